@@ -1,0 +1,122 @@
+#include "experiments/cli.h"
+
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <memory>
+
+#include "gin/config.h"
+#include "gin/error.h"
+
+namespace gin::experiments {
+
+void setup_logging(const std::string& level, const std::string& log_file) {
+  std::vector<spdlog::sink_ptr> sinks;
+  sinks.push_back(std::make_shared<spdlog::sinks::stderr_color_sink_mt>());
+  if (!log_file.empty())
+    sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file, false));
+  auto logger = std::make_shared<spdlog::logger>("gin", sinks.begin(), sinks.end());
+  logger->set_level(spdlog::level::from_str(level));
+  logger->set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%^%l%$] %v");
+  logger->flush_on(spdlog::level::info);
+  spdlog::set_default_logger(logger);
+}
+
+void add_config_args(CLI::App& command, ConfigArgs& args) {
+  command.add_option("CONFIG", args.path, "experiment YAML file (see experiments/configs/)")
+      ->required();
+  command.add_option("--set", args.overrides, "override a key: --set section.key=value")
+      ->allow_extra_args(false);
+}
+
+namespace {
+
+/// A subcommand of DESIGN.md whose issue has not landed yet: listed in --help, exits 64.
+void add_pending(CLI::App& app, const std::string& name, const std::string& description,
+                 const std::string& issue) {
+  auto* cmd = app.add_subcommand(name, description + " [not available yet]");
+  cmd->allow_extras();
+  cmd->callback([name, issue]() {
+    throw UsageError("command '" + name + "' is not available yet (" + issue +
+                     " has not landed)");
+  });
+}
+
+/// `gin config CONFIG [--set k=v]... [--out FILE]`: validate and print the resolved config.
+void add_config_command(CLI::App& app) {
+  auto args = std::make_shared<ConfigArgs>();
+  auto out = std::make_shared<std::string>();
+  auto* cmd = app.add_subcommand("config", "validate a configuration and print it resolved");
+  add_config_args(*cmd, *args);
+  cmd->add_option("--out", *out, "write the resolved YAML to this file instead of stdout");
+  cmd->callback([args, out]() {
+    const Config config = load_config(args->path, args->overrides);
+    const std::string text = to_yaml(config);
+    if (out->empty()) {
+      std::cout << text;
+      return;
+    }
+    std::ofstream file(*out);
+    if (!(file << text)) throw Error(*out + ": cannot write the resolved configuration");
+  });
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+  CLI::App app{"gin: train, evaluate and deploy GIN driving policies in SUMO", "gin"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "gin-cpp 0.1.0");
+
+  add_config_command(app);
+  add_pending(app, "train", "train a policy: gin train CONFIG [--set k=v]... [--run-dir DIR] [--resume]",
+              "the runner issue");
+  add_pending(app, "eval", "deterministic evaluation: gin eval RUN_OR_CHECKPOINT [--episodes N] [--seed S]",
+              "the runner issue");
+  add_pending(app, "export", "TorchScript export: gin export RUN_OR_CHECKPOINT [--out DIR]",
+              "the runner issue");
+  add_pending(app, "rollout", "run episodes: gin rollout CONFIG --policy random|rule|FILE.pt [--episodes N]",
+              "the SUMO environment issue");
+  add_pending(app, "collect", "rule-driver demonstrations: gin collect CONFIG --episodes N --out FILE",
+              "the runner issue");
+  add_pending(app, "sweep", "one run per seed: gin sweep CONFIG --seeds 1,2,3 [--jobs J]",
+              "the runner issue");
+  add_pending(app, "table", "mean +- std over runs: gin table RUN_DIR...", "the runner issue");
+  add_pending(app, "plot", "learning curves: gin plot RUN_DIR... --out FILE.png", "the pictures issue");
+  add_pending(app, "render", "draw an episode: gin render RUN_OR_POLICY --out FILE", "the pictures issue");
+  add_pending(app, "tsne", "social-context map: gin tsne RUN --out FILE.png", "the pictures issue");
+  add_pending(app, "pretrain", "offline predictor training: gin pretrain CONFIG",
+              "the prediction baselines issue");
+  add_pending(app, "predict-eval", "ADE/FDE: gin predict-eval RUN_OR_CHECKPOINT --data FILE",
+              "the prediction baselines issue");
+
+  try {
+    app.parse(argc, argv);
+    return kOk;
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "gin: usage error: " << e.what() << " (see gin --help)\n";
+    return kUsage;
+  } catch (const UsageError& e) {
+    std::cerr << "gin: usage error: " << e.what() << "\n";
+    return kUsage;
+  } catch (const Error& e) {
+    std::cerr << "gin: error: " << e.what() << "\n";
+    return kError;
+  } catch (const std::exception& e) {
+    std::cerr << "gin: internal error: " << e.what() << "\n";
+    return kError;
+  }
+}
+
+}  // namespace gin::experiments

@@ -1,0 +1,60 @@
+#pragma once
+/// Options of the `algo` section: SAC / WCSAC / GIN hyper-parameters.
+#include <string>
+#include <vector>
+
+#include "gin/config_rules.h"
+
+namespace gin {
+
+struct AlgoOptions {
+  std::string name = "gin";            ///< sac | wcsac | gin
+  double gamma = 0.99;
+  double polyak_tau = 0.005;
+  int batch_size = 128;
+  double lr = 3e-4;                    ///< initial learning rate
+  double lr_final = 1e-4;              ///< learning rate after lr_decay_steps
+  long lr_decay_steps = 500000;        ///< env steps of linear decay
+  double grad_clip = 1.0;              ///< max gradient norm; 0 = off
+  double init_entropy_weight = 0.6931471805599453; ///< start of beta (softplus domain value)
+  bool cost_constraint = true;         ///< false: plain SAC objective
+  double cost_limit = 0.01;            ///< d per step
+  double episode_cost_limit = -1.0;    ///< > 0: derive d from an episode limit
+  double cvar_alpha = 0.1;             ///< risk level
+  double damp_scale = 100.0;
+  bool aux_cost = true;                ///< add the Eq. 9 hazard cost
+  long aux_cost_start = 10000;         ///< env step from which the hazard cost is added
+  double aux_cost_value = 1.0;         ///< cost of one hazard
+  double teacher_forcing = 0.5;        ///< decoder teacher forcing ratio in training
+  double prediction_lr = 1e-3;         ///< learning rate of encoder + decoder
+  bool rl_grad_to_encoder = false;     ///< let RL gradients reach the encoder
+
+  template <class V>
+  void visit(V& v) {
+    v("name", name, "algorithm", config::one_of({"sac", "wcsac", "gin"}));
+    v("gamma", gamma, "discount", config::left_open(0.0, 1.0));
+    v("polyak_tau", polyak_tau, "target update rate", config::left_open(0.0, 1.0));
+    v("batch_size", batch_size, "samples per update", config::closed(1, 100000));
+    v("lr", lr, "initial learning rate", config::positive());
+    v("lr_final", lr_final, "learning rate after lr_decay_steps", config::positive());
+    v("lr_decay_steps", lr_decay_steps, "env steps of linear decay", config::non_negative());
+    v("grad_clip", grad_clip, "max gradient norm, 0 = off", config::non_negative());
+    v("init_entropy_weight", init_entropy_weight, "initial entropy weight beta",
+      config::positive());
+    v("cost_constraint", cost_constraint, "constrain the cost (WCSAC); false = SAC objective");
+    v("cost_limit", cost_limit, "d: per-step cost limit", config::non_negative());
+    v("episode_cost_limit", episode_cost_limit, "> 0: derive d from this episode limit");
+    v("cvar_alpha", cvar_alpha, "CVaR risk level alpha", config::open(0.0, 1.0));
+    v("damp_scale", damp_scale, "damping of the safety weight", config::non_negative());
+    v("aux_cost", aux_cost, "add the Eq. 9 hazard cost from predicted trajectories");
+    v("aux_cost_start", aux_cost_start, "env step from which the hazard cost is added",
+      config::non_negative());
+    v("aux_cost_value", aux_cost_value, "cost of one hazard", config::non_negative());
+    v("teacher_forcing", teacher_forcing, "decoder teacher forcing ratio", config::closed(0, 1));
+    v("prediction_lr", prediction_lr, "learning rate of encoder + decoder", config::positive());
+    v("rl_grad_to_encoder", rl_grad_to_encoder, "let RL gradients reach the encoder");
+  }
+  std::vector<config::Problem> cross_check() const { return {}; }
+};
+
+}  // namespace gin

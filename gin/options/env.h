@@ -1,0 +1,110 @@
+#pragma once
+/// Options of the `env` section: the SUMO navigation environment.
+#include <string>
+#include <vector>
+
+#include "gin/config_rules.h"
+
+namespace gin {
+
+/// Reward weights (REFERENCE.md: reference reward formula).
+struct RewardOptions {
+  double success = 10.0;          ///< bonus on reaching the goal
+  double speed = 1.0;             ///< per m/s of speed along the path
+  double lateral_speed = 1.0;     ///< penalty per m/s across the path
+  double lateral_error = 0.2;     ///< penalty per m of cross-track error
+  double lateral_progress = 10.0; ///< reward per m of reduction of |e_lat|
+  double steer = 0.5;             ///< penalty per |steer| * |v_lon|
+  double heading = 0.5;           ///< penalty per |e_yaw| * |v_lon|
+
+  template <class V>
+  void visit(V& v) {
+    v("success", success, "bonus on reaching the goal", config::non_negative());
+    v("speed", speed, "reward per m/s along the path", config::non_negative());
+    v("lateral_speed", lateral_speed, "penalty per m/s across the path", config::non_negative());
+    v("lateral_error", lateral_error, "penalty per m of cross-track error", config::non_negative());
+    v("lateral_progress", lateral_progress, "reward per m that |e_lat| shrinks in a step",
+      config::non_negative());
+    v("steer", steer, "penalty per |steer| * |v_lon|", config::non_negative());
+    v("heading", heading, "penalty per |e_yaw| * |v_lon|", config::non_negative());
+  }
+  std::vector<config::Problem> cross_check() const { return {}; }
+};
+
+struct EnvOptions {
+  std::string net_file;                ///< SUMO .net.xml; empty = the built-in default map
+  double dt = 0.1;                     ///< s per step
+  double sensor_range = 40.0;          ///< m
+  double max_episode_seconds = 50.0;   ///< truncation
+  int npc_count = 40;                  ///< NPC vehicles kept near the route
+  double npc_radius = 120.0;           ///< m: NPCs farther than this from the ego are re-inserted
+  double npc_min_spawn_distance = 50.0;///< m: re-inserted NPCs start at least this far from the ego
+  double speed_factor_dev = 0.2;       ///< SUMO speedDev of NPCs (the paper's 20 %)
+  double ignore_rules_probability = 0.1; ///< share of NPCs that ignore lights and right of way
+  double route_length_min = 150.0;     ///< m
+  double route_length_max = 250.0;     ///< m
+  double goal_radius = 3.5;            ///< m
+  double off_lane_threshold = 1.75;    ///< m of |e_lat| that ends the episode
+  double region_margin = 10.0;         ///< m around the route's bounding box
+  double look_ahead = 5.0;             ///< m for the second half of F_k
+  double max_accel = 3.0;              ///< m/s^2 at action acc = +1
+  double max_brake = 6.0;              ///< m/s^2 at action acc = -1
+  double max_steer = 0.5;              ///< rad at action steer = +-1
+  double max_speed = 15.0;             ///< m/s cap of the ego model
+  double wheelbase = 2.7;              ///< m
+  double ego_length = 4.5;             ///< m
+  double ego_width = 1.8;              ///< m
+  double collision_cost_min = 1.0;     ///< cost of the gentlest collision
+  double collision_cost_max = 50.0;    ///< cost of the hardest collision
+  RewardOptions reward;
+
+  template <class V>
+  void visit(V& v) {
+    v("net_file", net_file, "SUMO .net.xml; empty = the built-in default map");
+    v("dt", dt, "simulation step, s", config::left_open(0.0, 1.0));
+    v("sensor_range", sensor_range, "m: vehicles within it are observed", config::positive());
+    v("max_episode_seconds", max_episode_seconds, "s: episodes are truncated after it",
+      config::positive());
+    v("npc_count", npc_count, "NPC vehicles kept near the route", config::non_negative());
+    v("npc_radius", npc_radius, "m: NPCs farther than this from the ego are re-inserted",
+      config::positive());
+    v("npc_min_spawn_distance", npc_min_spawn_distance,
+      "m: re-inserted NPCs start at least this far from the ego", config::non_negative());
+    v("speed_factor_dev", speed_factor_dev, "deviation of NPC speed factors", config::closed(0, 1));
+    v("ignore_rules_probability", ignore_rules_probability,
+      "share of NPCs ignoring traffic lights and right of way", config::closed(0, 1));
+    v("route_length_min", route_length_min, "m", config::positive());
+    v("route_length_max", route_length_max, "m", config::positive());
+    v("goal_radius", goal_radius, "m: success when the ego is this close to the goal",
+      config::positive());
+    v("off_lane_threshold", off_lane_threshold, "m of cross-track error that ends the episode",
+      config::positive());
+    v("region_margin", region_margin, "m around the route's bounding box", config::non_negative());
+    v("look_ahead", look_ahead, "m along the path for the look-ahead errors of F_k",
+      config::positive());
+    v("max_accel", max_accel, "m/s^2 at acc = +1", config::positive());
+    v("max_brake", max_brake, "m/s^2 at acc = -1", config::positive());
+    v("max_steer", max_steer, "rad at steer = +-1", config::open(0.0, 1.5));
+    v("max_speed", max_speed, "m/s cap of the ego model", config::positive());
+    v("wheelbase", wheelbase, "m", config::positive());
+    v("ego_length", ego_length, "m", config::positive());
+    v("ego_width", ego_width, "m", config::positive());
+    v("collision_cost_min", collision_cost_min, "cost of the gentlest collision",
+      config::non_negative());
+    v("collision_cost_max", collision_cost_max, "cost of the hardest collision",
+      config::non_negative());
+    v.group("reward", reward);
+  }
+  std::vector<config::Problem> cross_check() const {
+    std::vector<config::Problem> p;
+    if (route_length_min > route_length_max)
+      p.push_back({"route_length_min", "must not exceed env.route_length_max (" +
+                                           std::to_string(route_length_max) + ")"});
+    if (collision_cost_min > collision_cost_max)
+      p.push_back({"collision_cost_min", "must not exceed env.collision_cost_max (" +
+                                             std::to_string(collision_cost_max) + ")"});
+    return p;
+  }
+};
+
+}  // namespace gin

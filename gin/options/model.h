@@ -1,0 +1,53 @@
+#pragma once
+/// Options of the `model` section: network sizes and the encoder/head choices.
+#include <string>
+#include <vector>
+
+#include "gin/config_rules.h"
+
+namespace gin {
+
+struct ModelOptions {
+  std::string encoder = "social";     ///< social | vgru | random_noise | hmm | none
+  std::string head = "dap";           ///< dap | maxpool
+  int channels = 64;                  ///< graph-conv channels
+  int blocks = 3;                     ///< graph-conv blocks
+  int temporal_kernel = 5;            ///< temporal conv kernel (odd)
+  int gru_layers = 2;
+  int gru_hidden = 64;                ///< Dz
+  double decoder_dropout = 0.5;
+  int fusion_dim = 256;               ///< H_g size
+  double dap_tau = 5.0;               ///< m
+  int actor_hidden = 256;
+  int critic_hidden = 256;
+  bool state_dependent_std = false;   ///< actor log std from the state (else a parameter)
+  int hmm_states = 3;                 ///< hidden states of the Gaussian HMM encoder
+
+  template <class V>
+  void visit(V& v) {
+    v("encoder", encoder, "social-context encoder",
+      config::one_of({"social", "vgru", "random_noise", "hmm", "none"}));
+    v("head", head, "pooling head", config::one_of({"dap", "maxpool"}));
+    v("channels", channels, "graph-conv channels", config::closed(1, 1024));
+    v("blocks", blocks, "graph-conv blocks", config::closed(1, 16));
+    v("temporal_kernel", temporal_kernel, "temporal conv kernel (odd)", config::closed(1, 31));
+    v("gru_layers", gru_layers, "GRU layers of encoder and decoder", config::closed(1, 8));
+    v("gru_hidden", gru_hidden, "GRU hidden size = Dz", config::closed(1, 1024));
+    v("decoder_dropout", decoder_dropout, "decoder dropout", config::closed(0.0, 0.95));
+    v("fusion_dim", fusion_dim, "H_g size", config::closed(1, 4096));
+    v("dap_tau", dap_tau, "m: DAP weight scale", config::positive());
+    v("actor_hidden", actor_hidden, "actor hidden units", config::closed(1, 4096));
+    v("critic_hidden", critic_hidden, "critic hidden units", config::closed(1, 4096));
+    v("state_dependent_std", state_dependent_std, "actor log std computed from the state");
+    v("hmm_states", hmm_states, "hidden states of the Gaussian HMM", config::closed(1, 32));
+  }
+  std::vector<config::Problem> cross_check() const {
+    std::vector<config::Problem> p;
+    if (temporal_kernel % 2 == 0)
+      p.push_back({"temporal_kernel", "must be odd (same padding), got " +
+                                          std::to_string(temporal_kernel)});
+    return p;
+  }
+};
+
+}  // namespace gin

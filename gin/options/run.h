@@ -1,0 +1,60 @@
+#pragma once
+/// Options of the `train`, `eval` and `log` sections.
+#include <string>
+#include <vector>
+
+#include "gin/config_rules.h"
+
+namespace gin {
+
+struct TrainOptions {
+  long total_steps = 20000;        ///< env steps
+  long random_steps = 2000;        ///< uniform-random actions first
+  long update_after = 1000;        ///< first update at this step
+  int updates_per_step = 1;
+  long replay_size = 50000;        ///< frames kept
+  long checkpoint_every = 5000;    ///< env steps
+  int threads = 1;                 ///< torch intra-op threads
+  bool save_replay = false;        ///< store the replay with checkpoints
+
+  template <class V>
+  void visit(V& v) {
+    v("total_steps", total_steps, "env steps of training", config::at_least(1));
+    v("random_steps", random_steps, "uniform-random actions first", config::non_negative());
+    v("update_after", update_after, "first update at this env step", config::non_negative());
+    v("updates_per_step", updates_per_step, "updates per env step", config::closed(0, 100));
+    v("replay_size", replay_size, "frames kept in the replay", config::at_least(1));
+    v("checkpoint_every", checkpoint_every, "env steps between checkpoints", config::at_least(1));
+    v("threads", threads, "torch intra-op threads", config::closed(1, 256));
+    v("save_replay", save_replay, "store the replay with checkpoints");
+  }
+  std::vector<config::Problem> cross_check() const { return {}; }
+};
+
+struct EvalOptions {
+  long every_steps = 5000;   ///< env steps between evaluations
+  int episodes = 10;         ///< deterministic episodes per evaluation
+
+  template <class V>
+  void visit(V& v) {
+    v("every_steps", every_steps, "env steps between evaluations", config::at_least(1));
+    v("episodes", episodes, "deterministic episodes per evaluation", config::closed(1, 100000));
+  }
+  std::vector<config::Problem> cross_check() const { return {}; }
+};
+
+struct LogOptions {
+  std::string level = "info";      ///< trace | debug | info | warn | error
+  std::string method;              ///< label for tables and plots; empty = algo.name
+  double progress_seconds = 2.0;   ///< s between progress lines
+
+  template <class V>
+  void visit(V& v) {
+    v("level", level, "log level", config::one_of({"trace", "debug", "info", "warn", "error"}));
+    v("method", method, "label for tables and plots; empty = algo.name");
+    v("progress_seconds", progress_seconds, "s between progress lines", config::positive());
+  }
+  std::vector<config::Problem> cross_check() const { return {}; }
+};
+
+}  // namespace gin

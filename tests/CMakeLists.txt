@@ -1,0 +1,6 @@
+add_subdirectory(core)
+add_subdirectory(experiments)
+if(GIN_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,243 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "gin/config.h"
+#include "gin/error.h"
+
+namespace {
+
+/// Parses `text` and returns the ConfigError message (fails the test when none is thrown).
+std::string config_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    gin::parse_config(text, "exp.yaml", overrides);
+  } catch (const gin::ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ConfigError for:\n" << text;
+  return {};
+}
+
+TEST(Config, DefaultsWhenEmpty) {
+  const gin::Config c = gin::parse_config("", "<string>");
+  EXPECT_EQ(c.seed, 1u);
+  EXPECT_DOUBLE_EQ(c.env.dt, 0.1);
+  EXPECT_EQ(c.features.nodes, 10);
+  EXPECT_EQ(c.algo.name, "gin");
+  EXPECT_EQ(c.method_label(), "gin");
+}
+
+TEST(Config, ReadsValuesOfEveryType) {
+  const gin::Config c = gin::parse_config(R"(
+seed: 7
+env:
+  dt: 0.05
+  net_file: maps/x.net.xml
+  npc_count: 12
+  reward:
+    success: 20
+features:
+  wedge: false
+  normalization: symmetric
+log:
+  method: GIN-B3
+)", "exp.yaml");
+  EXPECT_EQ(c.seed, 7u);
+  EXPECT_DOUBLE_EQ(c.env.dt, 0.05);
+  EXPECT_EQ(c.env.net_file, "maps/x.net.xml");
+  EXPECT_EQ(c.env.npc_count, 12);
+  EXPECT_DOUBLE_EQ(c.env.reward.success, 20.0);
+  EXPECT_FALSE(c.features.wedge);
+  EXPECT_EQ(c.features.normalization, "symmetric");
+  EXPECT_EQ(c.method_label(), "GIN-B3");
+}
+
+// ---- at least ten distinct bad-config cases, each with the exact key and line ----
+
+TEST(ConfigErrors, UnknownKeyWithSuggestion) {
+  EXPECT_EQ(config_error("env:\n  dt: 0.1\n  dtt: 0.2\n"),
+            "exp.yaml:3: unknown key 'env.dtt' (did you mean 'env.dt'?)");
+}
+
+TEST(ConfigErrors, UnknownSectionWithSuggestion) {
+  EXPECT_EQ(config_error("seed: 3\nfeature:\n  nodes: 4\n"),
+            "exp.yaml:2: unknown key 'feature' (did you mean 'features'?)");
+}
+
+TEST(ConfigErrors, KeyInTheWrongSectionPointsToTheRightOne) {
+  EXPECT_EQ(config_error("algo:\n  gamma: 0.9\n  sensor_range: 30\n"),
+            "exp.yaml:3: unknown key 'algo.sensor_range' (did you mean 'env.sensor_range'?)");
+}
+
+TEST(ConfigErrors, UnknownNestedKey) {
+  EXPECT_EQ(config_error("env:\n  reward:\n    succes: 3\n"),
+            "exp.yaml:3: unknown key 'env.reward.succes' (did you mean 'env.reward.success'?)");
+}
+
+TEST(ConfigErrors, WrongTypeNumber) {
+  EXPECT_EQ(config_error("env:\n  dt: fast\n"),
+            "exp.yaml:2: env.dt: expected a finite number, got 'fast'");
+}
+
+TEST(ConfigErrors, WrongTypeInteger) {
+  EXPECT_EQ(config_error("\nalgo:\n  batch_size: 12.5\n"),
+            "exp.yaml:3: algo.batch_size: expected an integer, got '12.5'");
+}
+
+TEST(ConfigErrors, WrongTypeBool) {
+  EXPECT_EQ(config_error("features:\n  wedge: maybe\n"),
+            "exp.yaml:2: features.wedge: expected true or false, got 'maybe'");
+}
+
+TEST(ConfigErrors, MappingWhereScalarExpected) {
+  EXPECT_EQ(config_error("env:\n  dt:\n    a: 1\n"),
+            "exp.yaml:3: env.dt: expected a number, got a mapping");
+}
+
+TEST(ConfigErrors, NegativeBatch) {
+  EXPECT_EQ(config_error("algo:\n  batch_size: -4\n"),
+            "exp.yaml:2: algo.batch_size: -4 is out of range: allowed [1.0, 100000.0]");
+}
+
+TEST(ConfigErrors, TooFewNodes) {
+  EXPECT_EQ(config_error("features:\n  nodes: 1\n"),
+            "exp.yaml:2: features.nodes: 1 is out of range: allowed [2.0, 64.0]");
+}
+
+TEST(ConfigErrors, HistoryBelowOne) {
+  EXPECT_EQ(config_error("features:\n  history: 0\n"),
+            "exp.yaml:2: features.history: 0 is out of range: allowed [1.0, 200.0]");
+}
+
+TEST(ConfigErrors, NonPositiveDt) {
+  EXPECT_EQ(config_error("env:\n  max_steer: 0.3\n  dt: 0\n"),
+            "exp.yaml:3: env.dt: 0 is out of range: allowed (0.0, 1.0]");
+}
+
+TEST(ConfigErrors, AlphaOutsideOpenInterval) {
+  EXPECT_EQ(config_error("algo:\n  cvar_alpha: 1\n"),
+            "exp.yaml:2: algo.cvar_alpha: 1 is out of range: allowed (0.0, 1.0)");
+}
+
+TEST(ConfigErrors, ChoiceNotAllowed) {
+  EXPECT_EQ(config_error("model:\n  encoder: transformer\n"),
+            "exp.yaml:2: model.encoder: 'transformer' is not allowed: one of: social, vgru, "
+            "random_noise, hmm, none");
+}
+
+TEST(ConfigErrors, NegativeSeed) {
+  EXPECT_EQ(config_error("seed: -1\n"),
+            "exp.yaml:1: seed: expected a non-negative integer, got '-1'");
+}
+
+TEST(ConfigErrors, CrossFieldRouteLengths) {
+  EXPECT_EQ(config_error("env:\n  route_length_min: 300\n  route_length_max: 200\n"),
+            "exp.yaml:2: env.route_length_min: must not exceed env.route_length_max (200.000000)");
+}
+
+TEST(ConfigErrors, EvenTemporalKernel) {
+  EXPECT_EQ(config_error("model:\n  temporal_kernel: 4\n"),
+            "exp.yaml:2: model.temporal_kernel: must be odd (same padding), got 4");
+}
+
+TEST(ConfigErrors, MalformedYaml) {
+  const std::string msg = config_error("env:\n  dt: [0.1\n");
+  EXPECT_EQ(msg.rfind("exp.yaml:", 0), 0u) << msg;
+  EXPECT_NE(msg.find("malformed YAML"), std::string::npos) << msg;
+}
+
+TEST(ConfigErrors, SectionThatIsNotAMapping) {
+  EXPECT_EQ(config_error("seed: 2\nenv: 5\n"),
+            "exp.yaml:2: env: expected a mapping of keys, got '5'");
+}
+
+TEST(ConfigErrors, TopLevelNotAMapping) {
+  EXPECT_EQ(config_error("- a\n- b\n"),
+            "exp.yaml:1: expected a mapping of sections (seed, env, features, model, algo, "
+            "train, eval, log), got a list");
+}
+
+TEST(ConfigErrors, MissingFileNamesThePath) {
+  try {
+    gin::load_config("/nonexistent/dir/exp.yaml");
+    FAIL() << "no error";
+  } catch (const gin::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "/nonexistent/dir/exp.yaml: cannot open configuration file (missing or unreadable)");
+  }
+}
+
+// ---- --set overrides go through the same checks ----
+
+TEST(ConfigOverrides, OverrideWins) {
+  const gin::Config c = gin::parse_config("env:\n  dt: 0.1\n", "exp.yaml", {"env.dt=0.05", "seed=9"});
+  EXPECT_DOUBLE_EQ(c.env.dt, 0.05);
+  EXPECT_EQ(c.seed, 9u);
+}
+
+TEST(ConfigOverrides, OverrideCreatesMissingSection) {
+  const gin::Config c = gin::parse_config("", "exp.yaml", {"env.reward.success=3"});
+  EXPECT_DOUBLE_EQ(c.env.reward.success, 3.0);
+}
+
+TEST(ConfigOverrides, OverrideUnknownKey) {
+  EXPECT_EQ(config_error("", {"env.dtt=3"}),
+            "--set env.dtt=3: unknown key 'env.dtt' (did you mean 'env.dt'?)");
+}
+
+TEST(ConfigOverrides, OverrideOutOfRange) {
+  EXPECT_EQ(config_error("env:\n  dt: 0.1\n", {"env.dt=-1"}),
+            "--set env.dt=-1: env.dt: -1 is out of range: allowed (0.0, 1.0]");
+}
+
+TEST(ConfigOverrides, OverrideWithoutEquals) {
+  EXPECT_EQ(config_error("", {"env.dt"}), "--set env.dt: expected section.key=value");
+}
+
+// ---- round trip ----
+
+TEST(Config, RoundTripThroughYaml) {
+  gin::Config c;
+  c.seed = 123456789012345ULL;
+  c.env.dt = 0.05;
+  c.env.net_file = "a \"quoted\" path.net.xml";
+  c.env.reward.heading = 0.123456789;
+  c.features.wedge = false;
+  c.features.normalization = "symmetric";
+  c.algo.lr = 3e-4;
+  c.algo.lr_decay_steps = 1234567;
+  c.log.method = "GIN-B7";
+  const std::string text = gin::to_yaml(c);
+  const gin::Config back = gin::parse_config(text, "resolved.yaml");
+  EXPECT_EQ(gin::to_yaml(back), text);
+  EXPECT_EQ(back.seed, c.seed);
+  EXPECT_EQ(back.env.net_file, c.env.net_file);
+  EXPECT_EQ(back.env.reward.heading, c.env.reward.heading);
+  EXPECT_EQ(back.algo.lr, c.algo.lr);
+  EXPECT_EQ(back.features.wedge, false);
+  EXPECT_EQ(back.log.method, "GIN-B7");
+}
+
+TEST(Config, ShippedConfigsAreValid) {
+  for (const char* name : {"gin.yaml", "wcsac.yaml", "sac.yaml"}) {
+    const std::string path = std::string(GIN_SOURCE_DIR) + "/experiments/configs/" + name;
+    EXPECT_NO_THROW(gin::load_config(path)) << path;
+  }
+}
+
+TEST(Config, KeysAreListedInFileOrder) {
+  const auto keys = gin::config_keys();
+  ASSERT_FALSE(keys.empty());
+  EXPECT_EQ(keys.front(), "seed");
+  EXPECT_NE(std::find(keys.begin(), keys.end(), "env.reward.success"), keys.end());
+}
+
+TEST(Config, EditDistance) {
+  EXPECT_EQ(gin::edit_distance("kitten", "sitting"), 3u);
+  EXPECT_EQ(gin::edit_distance("", "abc"), 3u);
+  EXPECT_EQ(gin::edit_distance("same", "same"), 0u);
+}
+
+}  // namespace

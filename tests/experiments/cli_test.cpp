@@ -1,0 +1,74 @@
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result run_gin(const std::string& args) {
+  const std::string cmd = std::string(GIN_EXECUTABLE) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Cli, HelpListsTheCommands) {
+  const Result r = run_gin("--help");
+  EXPECT_EQ(r.code, 0) << r.output;
+  for (const char* cmd : {"train", "eval", "export", "rollout", "collect", "sweep", "table", "plot",
+                          "render", "config"})
+    EXPECT_NE(r.output.find(cmd), std::string::npos) << cmd << "\n" << r.output;
+}
+
+TEST(Cli, CommandHelpWorks) {
+  const Result r = run_gin("config --help");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("--set"), std::string::npos) << r.output;
+}
+
+TEST(Cli, NoCommandIsAUsageError) {
+  EXPECT_EQ(run_gin("").code, 64);
+  EXPECT_EQ(run_gin("frobnicate").code, 64);
+}
+
+TEST(Cli, ConfigPrintsTheResolvedYaml) {
+  const std::string path = write_temp("cli_ok.yaml", "env:\n  dt: 0.05\n");
+  const Result r = run_gin("config " + path + " --set seed=5");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("seed: 5"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("dt: 0.05"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadConfigIsOneLineAndExitTwo) {
+  const std::string path = write_temp("cli_bad.yaml", "env:\n  dtt: 0.05\n");
+  const Result r = run_gin("config " + path);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.output, "gin: error: " + path + ":2: unknown key 'env.dtt' (did you mean 'env.dt'?)\n");
+}
+
+TEST(Cli, MissingConfigNamesThePath) {
+  const Result r = run_gin("config /no/such/file.yaml");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("/no/such/file.yaml"), std::string::npos) << r.output;
+}
+
+}  // namespace
