@@ -1,8 +1,7 @@
-add_library(gin_core
-  error.cpp
-  seed.cpp
-  config.cpp
-)
+# gin::core. Sources are globbed per sub-folder so that components can be added without
+# editing this file: gin/*.cpp, gin/features/*.cpp, gin/geometry/*.cpp, gin/replay/*.cpp, ...
+file(GLOB_RECURSE GIN_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(gin_core ${GIN_CORE_SOURCES})
 add_library(gin::core ALIAS gin_core)
 target_include_directories(gin_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gin_core

@@ -1,5 +1,11 @@
-# Google Benchmark programs: they print figures and assert nothing. Run by hand:
+# Google Benchmark programs: they print figures and assert nothing (label: bench, never run by
+# ctest). Each tests/bench/<name>_bench.cpp becomes the executable bench_<name>. Run by hand:
 #   ./build/release/tests/bench/bench_blas
-add_executable(bench_blas blas_bench.cpp)
-target_link_libraries(bench_blas PRIVATE gin_project_options torch benchmark::benchmark)
-gin_use_pch(bench_blas)
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source ${BENCH_SOURCES})
+  get_filename_component(stem ${source} NAME_WE)
+  string(REGEX REPLACE "_bench$" "" name ${stem})
+  add_executable(bench_${name} ${source})
+  target_link_libraries(bench_${name} PRIVATE gin_project_options gin::experiments benchmark::benchmark)
+  gin_use_pch(bench_${name})
+endforeach()

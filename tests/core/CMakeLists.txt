@@ -1,3 +1,2 @@
-gin_add_gtest(test_core
-  SOURCES config_test.cpp seed_test.cpp error_test.cpp
-  LIBS gin::core)
+file(GLOB TEST_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+gin_add_gtest(test_core SOURCES ${TEST_CORE_SOURCES} LIBS gin::core)
