@@ -4,7 +4,10 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <dlfcn.h>
+
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -32,6 +35,16 @@ void add_config_args(CLI::App& command, ConfigArgs& args) {
       ->required();
   command.add_option("--set", args.overrides, "override a key: --set section.key=value")
       ->allow_extra_args(false);
+}
+
+void limit_blas_threads() {
+  // Debian's OpenBLAS (pthread build) ignores torch::set_num_threads and by default starts one
+  // thread per core; with torch's own threads on top, 2 cores oversubscribe (REFERENCE.md,
+  // Compute). Hold it at one thread unless the user asked for something else.
+  if (std::getenv("OPENBLAS_NUM_THREADS") != nullptr) return;
+  using SetThreads = void (*)(int);
+  if (auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+    set(1);
 }
 
 namespace {
@@ -69,6 +82,7 @@ void add_config_command(CLI::App& app) {
 }  // namespace
 
 int run_cli(int argc, char** argv) {
+  limit_blas_threads();
   CLI::App app{"gin: train, evaluate and deploy GIN driving policies in SUMO", "gin"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "gin-cpp 0.1.0");
