@@ -1,0 +1,56 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "gin/error.h"
+#include "gin/io/atomic_file.h"
+#include "gin/metrics.h"
+
+TEST(Metrics, AggregateByHand) {
+  std::vector<gin::EpisodeSummary> eps(3);
+  eps[0] = {10.0, 0.0, 200.0, 100, true, false, "goal"};
+  eps[1] = {-2.0, 30.0, 50.0, 40, false, true, "collision"};
+  eps[2] = {4.0, 0.0, 120.0, 300, false, false, "time_limit"};
+  const auto m = gin::aggregate(eps);
+  EXPECT_EQ(m.episodes, 3);
+  EXPECT_DOUBLE_EQ(m.episode_return.mean, 4.0);
+  EXPECT_NEAR(m.episode_return.std, std::sqrt((36.0 + 36.0 + 0.0) / 3.0), 1e-12);
+  EXPECT_NEAR(m.success_rate.mean, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(m.collision_rate.mean, 1.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(m.cost.mean, 10.0);
+  EXPECT_NEAR(m.survival_step.mean, 440.0 / 3.0, 1e-12);
+  // success step averages the successful episodes only
+  EXPECT_DOUBLE_EQ(m.success_step.mean, 100.0);
+  EXPECT_EQ(m.success_step.count, 1);
+}
+
+TEST(Metrics, EmptyAndJson) {
+  const auto m = gin::aggregate({});
+  EXPECT_EQ(m.episodes, 0);
+  const std::string json = gin::metrics_to_json(m);
+  EXPECT_NE(json.find("\"success_step\""), std::string::npos);
+  EXPECT_NE(gin::format_metrics_line(m).find("success_rate=0.000+-0.000"), std::string::npos);
+}
+
+TEST(AtomicFile, WritesAndReplaces) {
+  const std::string path = ::testing::TempDir() + "atomic_test.txt";
+  gin::io::write_file_atomic(path, "first");
+  EXPECT_EQ(gin::io::read_file(path), "first");
+  gin::io::write_file_atomic(path, "second, longer");
+  EXPECT_EQ(gin::io::read_file(path), "second, longer");
+  // no temporary file is left behind
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(::testing::TempDir()))
+    if (e.path().filename().string().find("atomic_test.txt.tmp") != std::string::npos) ++files;
+  EXPECT_EQ(files, 0);
+}
+
+TEST(AtomicFile, FailureNamesThePathAndKeepsNothingHalfWritten) {
+  EXPECT_THROW(gin::io::write_file_atomic("/nonexistent/dir/x.txt", "x"), gin::Error);
+  try {
+    gin::io::read_file("/nonexistent/dir/x.txt");
+    FAIL();
+  } catch (const gin::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/x.txt"), std::string::npos);
+  }
+}
