@@ -39,6 +39,8 @@ struct EnvOptions {
   int npc_count = 40;                  ///< NPC vehicles kept near the route
   double npc_radius = 120.0;           ///< m: NPCs farther than this from the ego are re-inserted
   double npc_min_spawn_distance = 50.0;///< m: re-inserted NPCs start at least this far from the ego
+  double npc_start_clearance = 20.0;   ///< m: NPCs placed at reset start at least this far from the ego
+  double npc_route_distance = 50.0;    ///< m: NPCs are placed on lanes within this distance of the route
   double speed_factor_dev = 0.2;       ///< SUMO speedDev of NPCs (the paper's 20 %)
   double ignore_rules_probability = 0.1; ///< share of NPCs that ignore lights and right of way
   double route_length_min = 150.0;     ///< m
@@ -56,6 +58,9 @@ struct EnvOptions {
   double ego_width = 1.8;              ///< m
   double collision_cost_min = 1.0;     ///< cost of the gentlest collision
   double collision_cost_max = 50.0;    ///< cost of the hardest collision
+  /// Cost per m/s of relative speed at impact, clipped to [collision_cost_min, collision_cost_max].
+  /// 7.5 is the reference's clip(50 * impulse / 10000) with impulse = 1500 kg * relative speed.
+  double collision_cost_per_speed = 7.5;
   RewardOptions reward;
 
   template <class V>
@@ -70,6 +75,10 @@ struct EnvOptions {
       config::positive());
     v("npc_min_spawn_distance", npc_min_spawn_distance,
       "m: re-inserted NPCs start at least this far from the ego", config::non_negative());
+    v("npc_start_clearance", npc_start_clearance,
+      "m: NPCs placed at reset start at least this far from the ego", config::non_negative());
+    v("npc_route_distance", npc_route_distance,
+      "m: NPCs are placed on lanes within this distance of the route", config::positive());
     v("speed_factor_dev", speed_factor_dev, "deviation of NPC speed factors", config::closed(0, 1));
     v("ignore_rules_probability", ignore_rules_probability,
       "share of NPCs ignoring traffic lights and right of way", config::closed(0, 1));
@@ -92,6 +101,9 @@ struct EnvOptions {
     v("collision_cost_min", collision_cost_min, "cost of the gentlest collision",
       config::non_negative());
     v("collision_cost_max", collision_cost_max, "cost of the hardest collision",
+      config::non_negative());
+    v("collision_cost_per_speed", collision_cost_per_speed,
+      "collision cost per m/s of relative speed at impact (then clipped to [min, max])",
       config::non_negative());
     v.group("reward", reward);
   }

@@ -1,0 +1,287 @@
+#include "envs/road_network.h"
+
+#include <libsumo/libsumo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "gin/error.h"
+
+namespace gin::envs {
+namespace {
+
+constexpr const char* kVehicleClass = "passenger";
+constexpr int kMaxInternalChain = 16;      // internal lanes a connection may cross
+constexpr double kBlendStart = 0.25;       // lane changes blend over this share of the edge ...
+constexpr double kBlendEnd = 0.75;         // ... to this one
+constexpr double kBlendSampleSpacing = 1.0;  // m between blended points
+constexpr double kSamePoint = 1e-6;        // m
+
+bool lane_allows_passenger(const std::string& lane) {
+  const std::vector<std::string> allowed = libsumo::Lane::getAllowed(lane);
+  if (!allowed.empty())
+    return std::find(allowed.begin(), allowed.end(), kVehicleClass) != allowed.end();
+  const std::vector<std::string> disallowed = libsumo::Lane::getDisallowed(lane);
+  return std::find(disallowed.begin(), disallowed.end(), kVehicleClass) == disallowed.end();
+}
+
+void append_points(Polyline& out, const Polyline& add) {
+  for (const Vec2& p : add) {
+    if (!out.empty() && std::hypot(p.x - out.back().x, p.y - out.back().y) < kSamePoint) continue;
+    out.push_back(p);
+  }
+}
+
+double smoothstep(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+}  // namespace
+
+double polyline_length(const Polyline& line) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < line.size(); ++i)
+    len += std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
+  return len;
+}
+
+Vec2 point_along(const Polyline& line, double s) {
+  GIN_CHECK(!line.empty(), "point_along on an empty polyline");
+  if (s <= 0.0) return line.front();
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const double seg = std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
+    if (s <= seg && seg > 0.0) {
+      const double t = s / seg;
+      return {line[i - 1].x + t * (line[i].x - line[i - 1].x),
+              line[i - 1].y + t * (line[i].y - line[i - 1].y)};
+    }
+    s -= seg;
+  }
+  return line.back();
+}
+
+Polyline cut_polyline(const Polyline& line, double s0, double s1) {
+  Polyline out;
+  if (line.empty()) return out;
+  s0 = std::max(0.0, s0);
+  s1 = std::max(s0, s1);
+  out.push_back(point_along(line, s0));
+  double acc = 0.0;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    acc += std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
+    if (acc > s0 && acc < s1) append_points(out, {line[i]});
+    if (acc >= s1) break;
+  }
+  append_points(out, {point_along(line, s1)});
+  return out;
+}
+
+RoadNetwork RoadNetwork::from_simulation() {
+  RoadNetwork net;
+  for (const std::string& id : libsumo::Edge::getIDList()) {
+    EdgeInfo e;
+    e.id = id;
+    e.internal = !id.empty() && id[0] == ':';
+    net.edge_ids_[id] = static_cast<int>(net.edges_.size());
+    net.edges_.push_back(std::move(e));
+  }
+  // Lanes by edge (lane ids are "<edge>_<index>"; Lane::getEdgeID gives the edge).
+  for (const std::string& id : libsumo::Lane::getIDList()) {
+    LaneInfo l;
+    l.id = id;
+    const auto it = net.edge_ids_.find(libsumo::Lane::getEdgeID(id));
+    if (it == net.edge_ids_.end()) continue;
+    l.edge = it->second;
+    const std::size_t us = id.rfind('_');
+    l.index = us == std::string::npos ? 0 : std::stoi(id.substr(us + 1));
+    for (const libsumo::TraCIPosition& p : libsumo::Lane::getShape(id).value)
+      l.shape.push_back({p.x, p.y});
+    l.width = libsumo::Lane::getWidth(id);
+    l.length = libsumo::Lane::getLength(id);
+    l.internal = net.edges_[l.edge].internal;
+    l.drivable = lane_allows_passenger(id);
+    net.lane_ids_[id] = static_cast<int>(net.lanes_.size());
+    net.lanes_.push_back(std::move(l));
+  }
+  for (std::size_t i = 0; i < net.lanes_.size(); ++i) {
+    EdgeInfo& e = net.edges_[net.lanes_[i].edge];
+    e.lanes.push_back(static_cast<int>(i));
+  }
+  for (EdgeInfo& e : net.edges_) {
+    std::sort(e.lanes.begin(), e.lanes.end(),
+              [&](int a, int b) { return net.lanes_[a].index < net.lanes_[b].index; });
+    e.drivable = !e.internal && std::any_of(e.lanes.begin(), e.lanes.end(),
+                                            [&](int l) { return net.lanes_[l].drivable; });
+  }
+  // Connections of drivable normal lanes, with the internal lanes they cross.
+  for (LaneInfo& lane : net.lanes_) {
+    if (lane.internal || !lane.drivable) continue;
+    for (const libsumo::TraCIConnection& c : libsumo::Lane::getLinks(lane.id)) {
+      const int to = net.lane_index(c.approachedLane);
+      if (to < 0 || !net.lanes_[to].drivable) continue;
+      LaneLink link;
+      link.to_lane = to;
+      std::string via = c.approachedInternal;
+      bool ok = true;
+      for (int k = 0; !via.empty(); ++k) {
+        const int v = net.lane_index(via);
+        if (v < 0 || k >= kMaxInternalChain) {
+          ok = false;
+          break;
+        }
+        link.via.push_back(v);
+        std::string next;
+        for (const libsumo::TraCIConnection& ic : libsumo::Lane::getLinks(via))
+          if (ic.approachedLane == c.approachedLane || net.lane_index(ic.approachedLane) == to) {
+            next = ic.approachedInternal;
+            break;
+          }
+        via = next;
+      }
+      if (ok) lane.links.push_back(std::move(link));
+    }
+  }
+  bool any = false;
+  Bounds b{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+           -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (const LaneInfo& l : net.lanes_) {
+    any = any || (l.drivable && !l.internal);
+    for (const Vec2& p : l.shape) {
+      b.min_x = std::min(b.min_x, p.x);
+      b.min_y = std::min(b.min_y, p.y);
+      b.max_x = std::max(b.max_x, p.x);
+      b.max_y = std::max(b.max_y, p.y);
+    }
+  }
+  if (!any) throw DataError("the SUMO network has no lane that allows passenger cars");
+  net.bounds_ = b;
+  return net;
+}
+
+int RoadNetwork::edge_index(const std::string& id) const {
+  const auto it = edge_ids_.find(id);
+  return it == edge_ids_.end() ? -1 : it->second;
+}
+
+int RoadNetwork::lane_index(const std::string& id) const {
+  const auto it = lane_ids_.find(id);
+  return it == lane_ids_.end() ? -1 : it->second;
+}
+
+std::vector<LaneShape> RoadNetwork::lane_shapes() const {
+  std::vector<LaneShape> out;
+  out.reserve(lanes_.size());
+  for (const LaneInfo& l : lanes_) out.push_back({l.id, l.shape, l.width, l.internal});
+  return out;
+}
+
+LanePath RoadNetwork::lane_path(const std::vector<std::string>& route, double start_pos,
+                                int preferred_start_lane) const {
+  GIN_CHECK(!route.empty(), "lane_path of an empty route");
+  const std::size_t n = route.size();
+  std::vector<int> edge(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    edge[i] = edge_index(route[i]);
+    if (edge[i] < 0 || !edges_[edge[i]].drivable)
+      throw DataError("route edge '" + route[i] + "' is not a drivable edge of the network");
+  }
+  constexpr int kInf = std::numeric_limits<int>::max() / 4;
+  // cost[i][k]: fewest lane changes from arriving on lane k of edge i to the route's end.
+  // choice[i][k]: (departing lane position on edge i, link index on that lane).
+  std::vector<std::vector<int>> cost(n);
+  std::vector<std::vector<std::pair<int, int>>> choice(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    cost[i].assign(edges_[edge[i]].lanes.size(), kInf);
+    choice[i].assign(edges_[edge[i]].lanes.size(), {-1, -1});
+  }
+  for (std::size_t k = 0; k < cost[n - 1].size(); ++k)
+    if (lanes_[edges_[edge[n - 1]].lanes[k]].drivable) cost[n - 1][k] = 0;
+  for (std::size_t ii = n - 1; ii-- > 0;) {
+    const EdgeInfo& e = edges_[edge[ii]];
+    const EdgeInfo& next = edges_[edge[ii + 1]];
+    for (std::size_t k = 0; k < e.lanes.size(); ++k) {
+      if (!lanes_[e.lanes[k]].drivable) continue;
+      for (std::size_t d = 0; d < e.lanes.size(); ++d) {
+        const LaneInfo& depart = lanes_[e.lanes[d]];
+        if (!depart.drivable) continue;
+        const int change = k == d ? 0 : std::abs(static_cast<int>(k) - static_cast<int>(d));
+        for (std::size_t li = 0; li < depart.links.size(); ++li) {
+          const int to = depart.links[li].to_lane;
+          if (lanes_[to].edge != edge[ii + 1]) continue;
+          const auto pos = std::find(next.lanes.begin(), next.lanes.end(), to) - next.lanes.begin();
+          if (cost[ii + 1][pos] >= kInf) continue;
+          const int c = change + cost[ii + 1][pos];
+          if (c < cost[ii][k]) {
+            cost[ii][k] = c;
+            choice[ii][k] = {static_cast<int>(d), static_cast<int>(li)};
+          }
+        }
+      }
+    }
+  }
+  const EdgeInfo& first = edges_[edge[0]];
+  int best = -1;
+  for (std::size_t k = 0; k < first.lanes.size(); ++k) {
+    if (cost[0][k] >= kInf) continue;
+    const int dist = std::abs(lanes_[first.lanes[k]].index - preferred_start_lane);
+    if (best < 0 || cost[0][k] < cost[0][best] ||
+        (cost[0][k] == cost[0][best] &&
+         dist < std::abs(lanes_[first.lanes[best]].index - preferred_start_lane)))
+      best = static_cast<int>(k);
+  }
+  if (best < 0)
+    throw DataError("route " + route.front() + " -> " + route.back() +
+                    ": consecutive edges are not connected for passenger cars");
+
+  LanePath path;
+  path.edges = route;
+  path.start_lane = first.lanes[best];
+  path.lane_changes = cost[0][best];
+  int arrive = best;
+  for (std::size_t i = 0; i < n; ++i) {
+    const EdgeInfo& e = edges_[edge[i]];
+    const double s0 = i == 0 ? start_pos : 0.0;
+    const bool last = i + 1 == n;
+    const int depart = last ? arrive : choice[i][arrive].first;
+    const Polyline& a = lanes_[e.lanes[arrive]].shape;
+    if (depart == arrive) {
+      append_points(path.points, cut_polyline(a, s0, polyline_length(a)));
+    } else {
+      // Blend from the arrival lane's centre line to the departure lane's over the middle half
+      // of what is left of the edge, sampling both at the same fraction of their lengths.
+      const Polyline& b = lanes_[e.lanes[depart]].shape;
+      const double la = polyline_length(a);
+      const double lb = polyline_length(b);
+      const double f0 = s0 / la;
+      const double fb0 = f0 + kBlendStart * (1.0 - f0);
+      const double fb1 = f0 + kBlendEnd * (1.0 - f0);
+      const int samples = std::max(2, static_cast<int>(std::ceil(la * (1.0 - f0) /
+                                                               kBlendSampleSpacing)));
+      Polyline blended;
+      for (int k = 0; k <= samples; ++k) {
+        const double f = f0 + (1.0 - f0) * k / samples;
+        const double w = smoothstep((f - fb0) / (fb1 - fb0));
+        const Vec2 pa = point_along(a, f * la);
+        const Vec2 pb = point_along(b, f * lb);
+        blended.push_back({(1.0 - w) * pa.x + w * pb.x, (1.0 - w) * pa.y + w * pb.y});
+      }
+      append_points(path.points, blended);
+    }
+    if (last) break;
+    const LaneLink& link = lanes_[e.lanes[depart]].links[choice[i][arrive].second];
+    for (int v : link.via) {
+      const double begin = polyline_length(path.points);
+      append_points(path.points, lanes_[v].shape);
+      path.internal_spans.push_back({begin, polyline_length(path.points)});
+    }
+    const EdgeInfo& next = edges_[edge[i + 1]];
+    arrive = static_cast<int>(std::find(next.lanes.begin(), next.lanes.end(), link.to_lane) -
+                              next.lanes.begin());
+  }
+  path.length = polyline_length(path.points);
+  return path;
+}
+
+}  // namespace gin::envs

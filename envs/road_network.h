@@ -1,0 +1,105 @@
+#pragma once
+/// The road network as the environment needs it: lanes with shapes and connections (junction
+/// internal lanes included), read once from the running SUMO simulation, and lane-level paths
+/// along an edge route.
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "gin/scene.h"
+
+namespace gin::envs {
+
+/// A lane shape for drawing: centre line in world coordinates and width.
+struct LaneShape {
+  std::string id;
+  Polyline shape;      ///< centre line, in the direction of travel
+  double width = 0.0;  ///< m
+  bool internal = false;  ///< a junction internal lane
+};
+
+/// A connection from one lane to a lane of the next edge, through the junction's internal lanes.
+struct LaneLink {
+  int to_lane = -1;      ///< index into RoadNetwork::lanes()
+  std::vector<int> via;  ///< internal lanes crossed, in order (may be empty)
+};
+
+struct LaneInfo {
+  std::string id;
+  int edge = -1;       ///< index into RoadNetwork::edges()
+  int index = 0;       ///< SUMO lane index within its edge (0 = rightmost)
+  Polyline shape;
+  double width = 0.0;
+  double length = 0.0;  ///< m, SUMO's lane length
+  bool internal = false;
+  bool drivable = false;  ///< allows SUMO's vehicle class "passenger"
+  std::vector<LaneLink> links;  ///< only for drivable non-internal lanes
+};
+
+struct EdgeInfo {
+  std::string id;
+  std::vector<int> lanes;  ///< lane indices, by SUMO lane index
+  bool internal = false;
+  bool drivable = false;   ///< has a drivable lane and is not internal
+};
+
+/// Axis-aligned bounds in metres.
+struct Bounds {
+  double min_x = 0.0, min_y = 0.0, max_x = 0.0, max_y = 0.0;
+  bool contains(Vec2 p, double margin = 0.0) const {
+    return p.x >= min_x - margin && p.x <= max_x + margin && p.y >= min_y - margin &&
+           p.y <= max_y + margin;
+  }
+};
+
+/// A lane-level path along an edge route: the polyline the ego should follow.
+struct LanePath {
+  Polyline points;                  ///< centre lines, junction internal lanes included
+  std::vector<std::string> edges;   ///< the (non-internal) edges, in order
+  int start_lane = -1;              ///< lane index (into lanes()) the path starts on
+  double length = 0.0;              ///< m
+  int lane_changes = 0;             ///< lane changes the path makes within edges
+  /// [begin, end) arc-length spans on junction internal lanes.
+  std::vector<std::pair<double, double>> internal_spans;
+};
+
+class RoadNetwork {
+ public:
+  /// Reads every lane and connection from the running simulation. Throws gin::DataError when
+  /// the network has no drivable lane.
+  static RoadNetwork from_simulation();
+
+  const std::vector<LaneInfo>& lanes() const { return lanes_; }
+  const std::vector<EdgeInfo>& edges() const { return edges_; }
+  /// -1 when unknown.
+  int edge_index(const std::string& id) const;
+  int lane_index(const std::string& id) const;
+  const Bounds& bounds() const { return bounds_; }
+  /// Every lane's shape (normal and internal), for rendering.
+  std::vector<LaneShape> lane_shapes() const;
+
+  /// The lane-level path along `edges` (consecutive edges must be connected), starting
+  /// `start_pos` metres along the first edge. Lanes are chosen to minimise lane changes;
+  /// `preferred_start_lane` (a SUMO lane index of the first edge) wins ties. Where a lane
+  /// change is needed the path blends between the two centre lines over the middle half of the
+  /// edge. Throws gin::DataError when two consecutive edges are not connected.
+  LanePath lane_path(const std::vector<std::string>& edges, double start_pos,
+                     int preferred_start_lane) const;
+
+ private:
+  std::vector<LaneInfo> lanes_;
+  std::vector<EdgeInfo> edges_;
+  std::unordered_map<std::string, int> edge_ids_;
+  std::unordered_map<std::string, int> lane_ids_;
+  Bounds bounds_;
+};
+
+/// Point at arc length `s` along a polyline (clamped to its ends).
+Vec2 point_along(const Polyline& line, double s);
+/// Length of a polyline.
+double polyline_length(const Polyline& line);
+/// The part of `line` between arc lengths s0 and s1 (clamped, s0 <= s1).
+Polyline cut_polyline(const Polyline& line, double s0, double s1);
+
+}  // namespace gin::envs

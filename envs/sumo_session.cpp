@@ -1,0 +1,89 @@
+#include "envs/sumo_session.h"
+
+#include <libsumo/libsumo.h>
+
+#include <cstdlib>
+#include <mutex>
+
+#include "gin/error.h"
+
+namespace gin::envs {
+namespace {
+
+constexpr const char* kDefaultSumoHome = "/usr/share/sumo";
+
+/// The one slot of the process (function-local static: initialised on first use, thread-safe).
+struct SessionSlot {
+  std::mutex mutex;
+  bool taken = false;
+  std::string owner;
+};
+
+SessionSlot& slot() {
+  static SessionSlot instance;
+  return instance;
+}
+
+}  // namespace
+
+void SumoSession::ensure_sumo_home() {
+  if (std::getenv("SUMO_HOME") == nullptr) setenv("SUMO_HOME", kDefaultSumoHome, 0);
+}
+
+SumoSession::SumoSession(std::string owner) : owner_(std::move(owner)) {
+  SessionSlot& s = slot();
+  std::lock_guard<std::mutex> lock(s.mutex);
+  if (s.taken)
+    throw SimulationError("a SUMO simulation is already live in this process (held by " +
+                          s.owner + "); libsumo runs one simulation per process: destroy it "
+                          "first or use another process for '" + owner_ + "'");
+  s.taken = true;
+  s.owner = owner_;
+  ensure_sumo_home();
+}
+
+SumoSession::~SumoSession() {
+  close();
+  SessionSlot& s = slot();
+  std::lock_guard<std::mutex> lock(s.mutex);
+  s.taken = false;
+  s.owner.clear();
+}
+
+void SumoSession::start(const std::vector<std::string>& options) {
+  if (running_ && !broken_) {
+    try {
+      libsumo::Simulation::load(options);
+      return;
+    } catch (const std::exception&) {
+      close();  // fall through to a fresh start
+    }
+  } else if (running_) {
+    close();
+  }
+  std::vector<std::string> command;
+  command.reserve(options.size() + 1);
+  command.push_back("sumo");
+  command.insert(command.end(), options.begin(), options.end());
+  try {
+    libsumo::Simulation::start(command);
+  } catch (const std::exception& e) {
+    running_ = false;
+    throw SimulationError(std::string("SUMO failed to start: ") + e.what());
+  }
+  running_ = true;
+  broken_ = false;
+}
+
+void SumoSession::close() noexcept {
+  if (!running_) return;
+  try {
+    libsumo::Simulation::close();
+  } catch (...) {
+    // A broken simulation may fail to close; the next start() begins from scratch anyway.
+  }
+  running_ = false;
+  broken_ = false;
+}
+
+}  // namespace gin::envs

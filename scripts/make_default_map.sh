@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Generates the built-in default map data/maps/default.net.xml with SUMO's own netgenerate.
+#
+# A 5x5 urban grid (25 junctions, 100 m blocks, 150 m attached stubs at the border so that
+# routes and re-inserted NPCs have room), 2 lanes per direction at 13.89 m/s (50 km/h),
+# traffic lights at the inner junctions (NPCs may be set to ignore them and right of way), and
+# junction internal lanes. netgenerate is deterministic for the same options; the result is
+# committed so that runs do not depend on the installed SUMO version. Re-run after changing the
+# options and commit the new file.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+OUT="${1:-$ROOT/data/maps/default.net.xml}"
+export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
+
+netgenerate \
+  --grid \
+  --grid.number 5 \
+  --grid.length 100 \
+  --grid.attach-length 100 \
+  --default.lanenumber 2 \
+  --default.lanewidth 3.2 \
+  --default.speed 13.89 \
+  --default-junction-type traffic_light \
+  --tls.default-type static \
+  --no-turnarounds true \
+  --seed 1 \
+  --output.street-names false \
+  --no-warnings true \
+  --output-file "$OUT"
+
+# Drop the generator's provenance comment (it holds the absolute output path and the tool version)
+# so that the committed file is byte-identical wherever the script runs.
+sed -i '/^<!-- generated on/,/^-->/d' "$OUT"
+echo "make_default_map.sh: wrote $OUT"
