@@ -13,6 +13,7 @@
 #include <iostream>
 #include <memory>
 
+#include "experiments/commands/commands.h"
 #include "gin/config.h"
 #include "gin/error.h"
 
@@ -98,9 +99,8 @@ int run_cli(int argc, char** argv) {
               "the SUMO environment issue");
   add_pending(app, "collect", "rule-driver demonstrations: gin collect CONFIG --episodes N --out FILE",
               "the runner issue");
-  add_pending(app, "sweep", "one run per seed: gin sweep CONFIG --seeds 1,2,3 [--jobs J]",
-              "the runner issue");
-  add_pending(app, "table", "mean +- std over runs: gin table RUN_DIR...", "the runner issue");
+  add_sweep_command(app);
+  add_table_command(app);
   add_pending(app, "plot", "learning curves: gin plot RUN_DIR... --out FILE.png", "the pictures issue");
   add_pending(app, "render", "draw an episode: gin render RUN_OR_POLICY --out FILE", "the pictures issue");
   add_pending(app, "tsne", "social-context map: gin tsne RUN --out FILE.png", "the pictures issue");

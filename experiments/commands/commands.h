@@ -1,0 +1,12 @@
+#pragma once
+/// Registration of the `gin` subcommands, one source file each under experiments/commands/.
+namespace CLI {
+class App;
+}
+
+namespace gin::experiments {
+
+void add_sweep_command(CLI::App& app);
+void add_table_command(CLI::App& app);
+
+}  // namespace gin::experiments
