@@ -201,3 +201,80 @@ TEST(Geometry, PolylinesEverySegmentTested) {
   EXPECT_TRUE(gg::polylines_intersect(gin::Polyline{{1, 1}}, gin::Polyline{{1, 1}}));
   EXPECT_FALSE(gg::polylines_intersect(a, gin::Polyline{}));
 }
+
+// ---- Eq. 9 hazard -------------------------------------------------------------------------
+
+#include "gin/geometry/hazard.h"
+
+namespace {
+// Ego box [-2, 2] x [-1, 1] heading +x, ego path straight ahead to x = 20.
+const gg::OrientedBox kEgoBox = gg::make_box(0, 0, 0, 4, 2);
+const gin::Polyline kEgoPath{{0, 0}, {10, 0}, {20, 0}};
+}  // namespace
+
+TEST(GeometryHazard, EachCaseFiresAlone) {
+  // 0: its box overlaps the ego box (box_box).
+  // 1: far box; its path enters the ego box without touching our path (box_path).
+  // 2: box across our path ahead; its path leads away from our path (path_box).
+  // 3: box and path off to the side; the path crosses ours at (17, 0) (path_path).
+  // 4: nothing.
+  const std::vector<gg::OrientedBox> boxes{
+      gg::make_box(3.0, 1.5, 0.0, 4, 2),          // x [1, 5], y [0.5, 2.5]
+      gg::make_box(0.0, 30.0, -M_PI / 2, 4, 2),   // far
+      gg::make_box(15.0, 0.0, M_PI / 2, 4, 2),    // x [14, 16], y [-2, 2]
+      gg::make_box(17.0, 20.0, -M_PI / 2, 4, 2),  // x [16, 18], y [18, 22]
+      gg::make_box(-30.0, 30.0, 0.0, 4, 2)};
+  const std::vector<gin::Polyline> paths{{{3.0, 1.5}, {8.0, 1.5}},
+                                         {{0.0, 30.0}, {0.0, 0.5}, {-0.5, 0.5}},
+                                         {{15.0, 1.0}, {15.0, 5.0}},
+                                         {{17.0, 20.0}, {17.0, -20.0}},
+                                         {{-30.0, 30.0}, {-25.0, 30.0}}};
+  const auto r = gg::hazard(kEgoBox, kEgoPath, boxes, paths);
+  ASSERT_EQ(r.vehicles.size(), 5u);
+  EXPECT_TRUE(r.hazard);
+  const auto only = [](const gg::VehicleHazard& v, bool bb, bool bp, bool pb, bool pp) {
+    return v.box_box == bb && v.box_path == bp && v.path_box == pb && v.path_path == pp;
+  };
+  EXPECT_TRUE(r.vehicles[0].box_box);
+  EXPECT_TRUE(only(r.vehicles[1], false, true, false, false));
+  EXPECT_TRUE(only(r.vehicles[2], false, false, true, false));
+  EXPECT_TRUE(only(r.vehicles[3], false, false, false, true));
+  EXPECT_TRUE(only(r.vehicles[4], false, false, false, false));
+  EXPECT_FALSE(r.vehicles[4].any());
+}
+
+TEST(GeometryHazard, NoHazardAndEveryVehicleChecked) {
+  // The reference overwrote the ego box with the last vehicle's: a scene whose last vehicle
+  // would "collide" with itself must stay hazard-free here.
+  std::vector<gg::OrientedBox> boxes{gg::make_box(0, 10, 0, 4, 2), gg::make_box(0, -10, 0, 4, 2)};
+  std::vector<gin::Polyline> paths{{{0, 10}, {20, 10}}, {{0, -10}, {20, -10}}};
+  const auto r = gg::hazard(kEgoBox, kEgoPath, boxes, paths);
+  EXPECT_FALSE(r.hazard);
+  for (const auto& v : r.vehicles) EXPECT_FALSE(v.any());
+  // Only the second of three vehicles is hazardous: it is found and reported at index 1.
+  boxes.insert(boxes.begin() + 1, gg::make_box(12, 0, 0, 4, 2));
+  paths.insert(paths.begin() + 1, gin::Polyline{{12, 0}, {14, 0}});
+  const auto r2 = gg::hazard(kEgoBox, kEgoPath, boxes, paths);
+  EXPECT_TRUE(r2.hazard);
+  EXPECT_FALSE(r2.vehicles[0].any());
+  EXPECT_TRUE(r2.vehicles[1].path_box);
+  EXPECT_TRUE(r2.vehicles[1].path_path);
+  EXPECT_FALSE(r2.vehicles[1].box_box);
+  EXPECT_FALSE(r2.vehicles[2].any());
+}
+
+TEST(GeometryHazard, BoxesOnlyAndSizeMismatch) {
+  std::vector<gg::OrientedBox> boxes{gg::make_box(3.9, 0, 0, 4, 2), gg::make_box(4.1, 0, 0, 4, 2)};
+  const auto r = gg::hazard(kEgoBox, gin::Polyline{}, boxes, {});
+  EXPECT_TRUE(r.hazard);
+  EXPECT_TRUE(r.vehicles[0].box_box);
+  EXPECT_FALSE(r.vehicles[1].box_box);
+  std::vector<gin::Polyline> one{{{0, 0}}};
+  EXPECT_THROW(gg::hazard(kEgoBox, kEgoPath, boxes, one), gin::Error);
+  // Reuse of the result storage.
+  gg::HazardResult out;
+  gg::hazard_into(kEgoBox, kEgoPath, boxes, {}, out);
+  gg::hazard_into(kEgoBox, gin::Polyline{}, {boxes[1]}, {}, out);  // box 1 only touches our path
+  ASSERT_EQ(out.vehicles.size(), 1u);
+  EXPECT_FALSE(out.hazard);
+}
