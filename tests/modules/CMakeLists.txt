@@ -1,1 +1,2 @@
-# test_modules: added by the modules issue (one gtest binary for the folder, see tests/core).
+file(GLOB TEST_MODULES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+gin_add_gtest(test_modules SOURCES ${TEST_MODULES_SOURCES} LIBS gin::modules)

@@ -1,0 +1,97 @@
+#include "modules/decoder.h"
+
+#include <vector>
+
+#include "gin/error.h"
+
+namespace gin::modules {
+
+TrajectoryDecoderImpl::TrajectoryDecoderImpl(const TrajectoryDecoderOptions& options_)
+    : options(options_) {
+  reset();
+}
+
+void TrajectoryDecoderImpl::reset() {
+  GIN_CHECK(options.gru_layers() > 0 && options.gru_hidden() > 0,
+            "TrajectoryDecoder: gru_layers and gru_hidden must be positive");
+  GIN_CHECK(options.dropout() >= 0.0 && options.dropout() < 1.0,
+            "TrajectoryDecoder: dropout must be in [0, 1), got " << options.dropout());
+  constexpr int64_t kDisplacement = 2;  // (dx, dy)
+  gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions(kDisplacement,
+                                                                    options.gru_hidden())
+                                                  .num_layers(options.gru_layers())
+                                                  .batch_first(true)));
+  output = register_module("output", torch::nn::Linear(options.gru_hidden(), kDisplacement));
+}
+
+DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
+                                             const torch::Tensor& last_displacement,
+                                             const torch::Tensor& current_positions,
+                                             int64_t horizon, const torch::Tensor& teacher,
+                                             double teacher_forcing_ratio,
+                                             c10::optional<at::Generator> generator) {
+  GIN_CHECK(last_displacement.dim() == 3 && last_displacement.size(2) == 2,
+            "TrajectoryDecoder: last_displacement must be [B, N, 2], got "
+                << last_displacement.sizes());
+  const int64_t b = last_displacement.size(0), n = last_displacement.size(1);
+  GIN_CHECK(current_positions.sizes() == last_displacement.sizes(),
+            "TrajectoryDecoder: current_positions must be [B, N, 2] like last_displacement, got "
+                << current_positions.sizes());
+  GIN_CHECK(hidden.dim() == 3 && hidden.size(0) == options.gru_layers() &&
+                hidden.size(1) == b * n && hidden.size(2) == options.gru_hidden(),
+            "TrajectoryDecoder: hidden must be [" << options.gru_layers() << ", " << b * n << ", "
+                                                  << options.gru_hidden() << "], got "
+                                                  << hidden.sizes());
+  GIN_CHECK(horizon > 0, "TrajectoryDecoder: horizon must be positive, got " << horizon);
+  GIN_CHECK(teacher_forcing_ratio >= 0.0 && teacher_forcing_ratio <= 1.0,
+            "TrajectoryDecoder: teacher_forcing_ratio must be in [0, 1], got "
+                << teacher_forcing_ratio);
+  const bool forcing = teacher.defined() && teacher_forcing_ratio > 0.0;
+  if (forcing)
+    GIN_CHECK(teacher.dim() == 4 && teacher.size(0) == b && teacher.size(1) == n &&
+                  teacher.size(2) >= horizon && teacher.size(3) == 2,
+              "TrajectoryDecoder: teacher must be [" << b << ", " << n << ", " << horizon
+                                                     << ", 2], got " << teacher.sizes());
+  const bool coin = forcing && teacher_forcing_ratio < 1.0;
+  const bool drop = is_training() && options.dropout() > 0.0;
+  GIN_CHECK(!(coin || drop) || generator.has_value(),
+            "TrajectoryDecoder: a generator is required for teacher forcing ratio "
+                << teacher_forcing_ratio << " and dropout " << (drop ? options.dropout() : 0.0));
+
+  const torch::Tensor teacher_flat =
+      forcing ? teacher.narrow(2, 0, horizon).reshape({b * n, horizon, 2}) : torch::Tensor();
+  torch::Tensor input = last_displacement.reshape({b * n, 1, 2});
+  torch::Tensor state = hidden;
+  std::vector<torch::Tensor> steps;
+  steps.reserve(horizon);
+  const double keep = 1.0 - options.dropout();
+  for (int64_t t = 0; t < horizon; ++t) {
+    auto [out, next_state] = gru->forward(input, state);
+    state = next_state;
+    torch::Tensor features = torch::tanh(out);
+    if (drop)
+      features = features * (torch::empty_like(features).bernoulli_(keep, generator) / keep);
+    const torch::Tensor displacement = output->forward(features) + input;  // skip connection
+    steps.push_back(displacement);
+    if (t + 1 == horizon) break;
+    if (!forcing) {
+      input = displacement;
+    } else {
+      const torch::Tensor truth = teacher_flat.narrow(1, t, 1);
+      if (!coin) {
+        input = truth;
+      } else {
+        const torch::Tensor use_truth =
+            torch::empty({b * n, 1, 1}, displacement.options().requires_grad(false))
+                .bernoulli_(teacher_forcing_ratio, generator)
+                .to(torch::kBool);
+        input = torch::where(use_truth, truth, displacement);
+      }
+    }
+  }
+  const torch::Tensor displacements = torch::cat(steps, 1).view({b, n, horizon, 2});
+  const torch::Tensor positions = displacements.cumsum(2) + current_positions.unsqueeze(2);
+  return {positions, displacements};
+}
+
+}  // namespace gin::modules

@@ -1,0 +1,260 @@
+#include "modules/export.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <torch/csrc/jit/api/module.h>
+#include <torch/csrc/jit/frontend/tracer.h>
+#include <torch/csrc/jit/serialization/import.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include "gin/error.h"
+
+namespace gin::modules {
+
+namespace {
+
+using Inputs = std::vector<torch::Tensor>;
+using TensorFn = std::function<torch::Tensor(const Inputs&)>;
+
+/// A frozen copy for tracing: eval mode, parameters without gradients (the tracer stores them
+/// as constants of the graph, which it refuses to do for tensors that require grad).
+template <class Holder>
+Holder frozen_clone(const Holder& module) {
+  using Impl = typename Holder::Impl;
+  auto copy = std::dynamic_pointer_cast<Impl>(module->clone());
+  GIN_CHECK(copy != nullptr, "export: clone() returned another module type");
+  copy->eval();
+  for (auto& p : copy->parameters()) p.requires_grad_(false);
+  return Holder(copy);
+}
+
+/// Traces fn on the example inputs and wraps the graph as `forward` of a fresh module.
+torch::jit::Module trace_module(const std::string& class_name, const Inputs& example,
+                                const std::vector<std::string>& names, const TensorFn& fn) {
+  torch::jit::Stack stack(example.begin(), example.end());
+  auto traced = torch::jit::tracer::trace(
+      std::move(stack),
+      [&fn](torch::jit::Stack in) -> torch::jit::Stack {
+        Inputs tensors;
+        for (const auto& v : in) tensors.push_back(v.toTensor());
+        return {fn(tensors)};
+      },
+      [](const torch::autograd::Variable&) { return std::string(); },
+      /*strict=*/true, /*force_outplace=*/false, /*self=*/nullptr, names);
+  std::shared_ptr<torch::jit::Graph> graph = traced.first->graph;
+  torch::jit::Module module(c10::QualifiedName("__torch__.gin." + class_name));
+  graph->insertInput(0, "self")->setType(module._ivalue()->type());
+  auto* function = module._ivalue()->compilation_unit()->create_function(
+      c10::QualifiedName(*module.type()->name(), "forward"), graph);
+  module.type()->addMethod(function);
+  return module;
+}
+
+double max_abs_diff(const torch::Tensor& a, const torch::Tensor& b) {
+  GIN_CHECK(a.sizes() == b.sizes(), "export check: shapes differ, " << a.sizes() << " vs "
+                                                                     << b.sizes());
+  return (a - b).abs().max().item<double>();
+}
+
+/// Random but plausible inputs: non-negative symmetric hop matrices normalised by column sums,
+/// a mask with the ego present, positions within tens of metres.
+struct CheckInputs {
+  torch::Tensor nodes, adjacency, positions, mask, path_features, last_displacement;
+};
+
+CheckInputs draw_inputs(const ExportSizes& s, at::Generator& gen) {
+  CheckInputs in;
+  const int64_t k = s.hops + 1;
+  in.nodes = torch::randn({1, s.channels, s.history, s.nodes}, gen);
+  torch::Tensor a = torch::rand({1, k, s.nodes, s.nodes}, gen);
+  a = a + a.transpose(2, 3);
+  in.adjacency = a / a.sum(2, true);
+  in.positions = torch::randn({1, s.nodes, 2}, gen) * 10.0;
+  in.mask = torch::empty({1, s.nodes}).bernoulli_(0.7, gen);
+  in.mask.index_put_({0, 0}, 1.0);
+  in.path_features = torch::randn({1, s.path_features}, gen);
+  in.last_displacement = torch::randn({1, s.nodes, 2}, gen) * 0.5;
+  return in;
+}
+
+std::string shape_json(std::initializer_list<int64_t> dims) {
+  std::ostringstream os;
+  os << "[";
+  bool first = true;
+  for (int64_t d : dims) {
+    os << (first ? "" : ", ") << d;
+    first = false;
+  }
+  os << "]";
+  return os.str();
+}
+
+struct SpecEntry {
+  std::string name, shape, units;
+};
+
+void write_entries(std::ostream& os, const std::vector<SpecEntry>& entries) {
+  os << "[\n";
+  for (size_t i = 0; i < entries.size(); ++i)
+    os << "        {\"name\": \"" << entries[i].name << "\", \"shape\": " << entries[i].shape
+       << ", \"dtype\": \"float32\", \"units\": \"" << entries[i].units << "\"}"
+       << (i + 1 < entries.size() ? "," : "") << "\n";
+  os << "      ]";
+}
+
+void write_spec(const std::string& spec_path, const ExportSizes& s, int64_t action_dim,
+                const std::string& encoder_kind, bool with_predictor, double policy_diff,
+                double predictor_diff) {
+  const int64_t k = s.hops + 1;
+  const SpecEntry nodes{"nodes", shape_json({1, s.channels, s.history, s.nodes}),
+                        "social-graph node features [batch, channel, frame, node], ego in node 0; "
+                        "units per channel as built by gin/features (m, rad, m/s, m/s^2, rad/s, "
+                        "mask 0/1), ego frame at the reference frame"};
+  const SpecEntry adjacency{"adjacency", shape_json({1, k, s.nodes, s.nodes}),
+                            "hop matrices 0..L, normalised, ST-GCN convention (column w = what "
+                            "node w gathers); dimensionless"};
+  const SpecEntry positions{"positions", shape_json({1, s.nodes, 2}),
+                            "current (x, y) of each node in the ego frame, m"};
+  const SpecEntry mask{"mask", shape_json({1, s.nodes}), "1 = node present, 0 = empty slot"};
+  const SpecEntry path{"path_features", shape_json({1, s.path_features}),
+                       "F_k: speed m/s, cross-track error m, heading error rad, and the two "
+                       "errors at the look-ahead point (m, rad)"};
+  const SpecEntry last{"last_displacement", shape_json({1, s.nodes, 2}),
+                       "last observed displacement per node (x, y), m per frame"};
+  std::ofstream os(spec_path);
+  GIN_CHECK(os.good(), "export: cannot write " << spec_path);
+  os << "{\n  \"format\": \"gin-cpp TorchScript export\",\n  \"version\": 1,\n"
+     << "  \"encoder\": \"" << encoder_kind << "\",\n"
+     << "  \"traced\": \"shapes are fixed to the ones below (batch 1); inputs are float32 on CPU\",\n"
+     << "  \"models\": {\n    \"policy\": {\n      \"file\": \"policy.pt\",\n      \"inputs\": ";
+  write_entries(os, {nodes, adjacency, positions, mask, path});
+  os << ",\n      \"outputs\": ";
+  write_entries(os, {{"action", shape_json({1, action_dim}),
+                      "deterministic tanh(mean) in [-1, 1]: [acceleration (>= 0 throttle, < 0 "
+                      "brake), steer]"}});
+  os << ",\n      \"max_abs_diff_to_native\": " << policy_diff << "\n    }";
+  if (with_predictor) {
+    os << ",\n    \"predictor\": {\n      \"file\": \"predictor.pt\",\n      \"inputs\": ";
+    write_entries(os, {nodes, adjacency, mask, last, positions});
+    os << ",\n      \"outputs\": ";
+    write_entries(os, {{"predicted_positions", shape_json({1, s.nodes, s.horizon, 2}),
+                        "future (x, y) per node and frame in the ego frame, m"}});
+    os << ",\n      \"max_abs_diff_to_native\": " << predictor_diff << "\n    }";
+  }
+  os << "\n  }\n}\n";
+  GIN_CHECK(os.good(), "export: failed writing " << spec_path);
+}
+
+/// Restores the train/eval mode of a module when it goes out of scope.
+class ModeGuard {
+ public:
+  explicit ModeGuard(torch::nn::Module& m) : module_(m), training_(m.is_training()) { m.eval(); }
+  ~ModeGuard() { module_.train(training_); }
+  ModeGuard(const ModeGuard&) = delete;
+  ModeGuard& operator=(const ModeGuard&) = delete;
+
+ private:
+  torch::nn::Module& module_;
+  bool training_;
+};
+
+}  // namespace
+
+ExportReport export_torchscript(const std::string& dir, ContextEncoder encoder, FusionDapHead head,
+                                SquashedGaussianActor actor, TrajectoryDecoder decoder,
+                                const ExportSizes& sizes, uint64_t seed, int checks) {
+  GIN_CHECK(encoder && head && actor, "export: encoder, head and actor are required");
+  GIN_CHECK(checks > 0, "export: checks must be positive, got " << checks);
+  if (encoder->options.kind() == "random_noise")
+    throw gin::Error("export: the random_noise encoder has no deterministic policy to export");
+  GIN_CHECK(encoder->options.in_channels() == sizes.channels,
+            "export: encoder expects " << encoder->options.in_channels() << " channels, sizes say "
+                                       << sizes.channels);
+  GIN_CHECK(actor->options.state_dim() == head->options.out_dim() + sizes.path_features,
+            "export: actor state_dim " << actor->options.state_dim() << " != H_g "
+                                       << head->options.out_dim() << " + F_k "
+                                       << sizes.path_features);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  GIN_CHECK(!ec, "export: cannot create directory " << dir << ": " << ec.message());
+
+  ExportReport report;
+  const std::filesystem::path root(dir);
+  report.policy_path = (root / "policy.pt").string();
+  report.spec_path = (root / "spec.json").string();
+  if (decoder) report.predictor_path = (root / "predictor.pt").string();
+
+  torch::NoGradGuard no_grad;
+  ModeGuard encoder_mode(*encoder), head_mode(*head), actor_mode(*actor);
+  std::unique_ptr<ModeGuard> decoder_mode;
+  if (decoder) decoder_mode = std::make_unique<ModeGuard>(*decoder);
+
+  auto fenc = frozen_clone(encoder);
+  auto fhead = frozen_clone(head);
+  auto factor = frozen_clone(actor);
+  const TensorFn policy_fn = [&](const Inputs& in) {
+    const torch::Tensor z = fenc->forward(in[0], in[1], in[3]).z;
+    const torch::Tensor hg = fhead->forward(z, in[2], in[3]);
+    return factor->act_deterministic(torch::cat({hg, in[4]}, 1));
+  };
+  auto native_policy = [&](const CheckInputs& c) {
+    const torch::Tensor z = encoder->forward(c.nodes, c.adjacency, c.mask).z;
+    const torch::Tensor hg = head->forward(z, c.positions, c.mask);
+    return actor->act_deterministic(torch::cat({hg, c.path_features}, 1));
+  };
+
+  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(seed);
+  const CheckInputs example = draw_inputs(sizes, gen);
+  trace_module("Policy",
+               {example.nodes, example.adjacency, example.positions, example.mask,
+                example.path_features},
+               {"nodes", "adjacency", "positions", "mask", "path_features"}, policy_fn)
+      .save(report.policy_path);
+
+  TrajectoryDecoder fdec{nullptr};
+  if (decoder) {
+    fdec = frozen_clone(decoder);
+    const TensorFn predictor_fn = [&](const Inputs& in) {
+      const torch::Tensor hidden = fenc->forward(in[0], in[1], in[2]).hidden;
+      return fdec->forward(hidden, in[3], in[4], sizes.horizon).positions;
+    };
+    trace_module("Predictor",
+                 {example.nodes, example.adjacency, example.mask, example.last_displacement,
+                  example.positions},
+                 {"nodes", "adjacency", "mask", "last_displacement", "positions"}, predictor_fn)
+        .save(report.predictor_path);
+  }
+
+  // Reload from disk and compare with the native (not the frozen) modules on fresh inputs.
+  torch::jit::Module policy = torch::jit::load(report.policy_path);
+  torch::jit::Module predictor;
+  if (decoder) predictor = torch::jit::load(report.predictor_path);
+  for (int i = 0; i < checks; ++i) {
+    const CheckInputs c = draw_inputs(sizes, gen);
+    const torch::Tensor jit_action =
+        policy.forward({c.nodes, c.adjacency, c.positions, c.mask, c.path_features}).toTensor();
+    report.policy_max_abs_diff =
+        std::max(report.policy_max_abs_diff, max_abs_diff(jit_action, native_policy(c)));
+    if (decoder) {
+      const torch::Tensor jit_positions =
+          predictor.forward({c.nodes, c.adjacency, c.mask, c.last_displacement, c.positions})
+              .toTensor();
+      const torch::Tensor hidden = encoder->forward(c.nodes, c.adjacency, c.mask).hidden;
+      const torch::Tensor native =
+          decoder->forward(hidden, c.last_displacement, c.positions, sizes.horizon).positions;
+      report.predictor_max_abs_diff =
+          std::max(report.predictor_max_abs_diff, max_abs_diff(jit_positions, native));
+    }
+  }
+  write_spec(report.spec_path, sizes, actor->options.action_dim(), encoder->options.kind(),
+             static_cast<bool>(decoder), report.policy_max_abs_diff,
+             report.predictor_max_abs_diff);
+  return report;
+}
+
+}  // namespace gin::modules

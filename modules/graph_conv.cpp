@@ -1,0 +1,88 @@
+#include "modules/graph_conv.h"
+
+#include <cmath>
+
+#include "gin/error.h"
+
+namespace gin::modules {
+
+namespace {
+/// PyTorch's default conv/linear initialisation: U(-1/sqrt(fan_in), 1/sqrt(fan_in)).
+torch::Tensor uniform_fan_in(torch::IntArrayRef shape, int64_t fan_in) {
+  const double bound = 1.0 / std::sqrt(static_cast<double>(fan_in));
+  return torch::empty(shape).uniform_(-bound, bound);
+}
+}  // namespace
+
+GraphConvBlockImpl::GraphConvBlockImpl(const GraphConvBlockOptions& options_) : options(options_) {
+  reset();
+}
+
+void GraphConvBlockImpl::reset() {
+  const int64_t cin = options.in_channels(), cout = options.out_channels();
+  const int64_t k = options.hops() + 1, kt = options.temporal_kernel();
+  GIN_CHECK(cin > 0 && cout > 0, "GraphConvBlock: channels must be positive, got " << cin << " -> "
+                                                                                  << cout);
+  GIN_CHECK(options.hops() >= 0, "GraphConvBlock: hops must be >= 0, got " << options.hops());
+  GIN_CHECK(kt > 0 && kt % 2 == 1, "GraphConvBlock: temporal_kernel must be odd, got " << kt);
+  // The reference's 1x1 conv has fan-in C_in for each of its (L+1)*C_out outputs.
+  graph_weight = register_parameter("graph_weight", uniform_fan_in({k, cin, cout}, cin));
+  graph_bias = register_parameter("graph_bias", uniform_fan_in({k, cout}, cin));
+  temporal_weight =
+      register_parameter("temporal_weight", uniform_fan_in({kt, cout, cout}, kt * cout));
+  temporal_bias = register_parameter("temporal_bias", uniform_fan_in({cout}, kt * cout));
+  residual_projection = nullptr;
+  if (options.residual() && cin != cout)
+    residual_projection = register_module("residual_projection", torch::nn::Linear(cin, cout));
+}
+
+torch::Tensor GraphConvBlockImpl::forward(const torch::Tensor& x, const torch::Tensor& adjacency) {
+  const int64_t cin = options.in_channels(), cout = options.out_channels();
+  const int64_t k = options.hops() + 1, kt = options.temporal_kernel(), pad = kt / 2;
+  GIN_CHECK(x.dim() == 4 && x.size(3) == cin,
+            "GraphConvBlock: x must be [B, N, T, " << cin << "], got " << x.sizes());
+  const int64_t b = x.size(0), n = x.size(1), t = x.size(2);
+  GIN_CHECK(adjacency.dim() == 4 && adjacency.size(0) == b && adjacency.size(1) == k &&
+                adjacency.size(2) == n && adjacency.size(3) == n,
+            "GraphConvBlock: adjacency must be [" << b << ", " << k << ", " << n << ", " << n
+                                                  << "], got " << adjacency.sizes());
+  const torch::Tensor xc = x.contiguous();
+  const torch::Tensor x_nodes = xc.view({b, n, t * cin});
+  const torch::Tensor a_t = adjacency.transpose(2, 3);  // [B, K, W, V]
+
+  // Graph product first (on C_in channels), then the per-hop 1x1 conv, summed over hops:
+  // out_w = sum_k W_k^T (sum_v A_k[v, w] x_v) + sum_k b_k colsum_k(w).
+  torch::Tensor graph;
+  for (int64_t hop = 0; hop < k; ++hop) {
+    const torch::Tensor gathered = torch::bmm(a_t.select(1, hop), x_nodes);  // [B, W, T*C_in]
+    const torch::Tensor flat = gathered.view({b * n * t, cin});
+    if (hop == 0)
+      graph = torch::mm(flat, graph_weight[0]);
+    else
+      graph = graph.addmm(flat, graph_weight[hop]);
+  }
+  const torch::Tensor colsum = adjacency.sum(2).transpose(1, 2);         // [B, W, K]
+  const torch::Tensor graph_bias_term = torch::matmul(colsum, graph_bias);  // [B, W, C_out]
+  graph = torch::relu(graph.view({b, n, t, cout}) + graph_bias_term.unsqueeze(2));
+
+  // Temporal conv as kt shifted products over one flat, zero-padded buffer. An extra zero
+  // sequence at the end keeps every shifted window in range; the rows between sequences are
+  // computed and dropped (pad / T extra work instead of an im2col copy of kt x the data).
+  const int64_t padded_t = t + 2 * pad;
+  const torch::Tensor padded =
+      torch::constant_pad_nd(graph.view({b * n, t, cout}), {0, 0, pad, pad, 0, 1});
+  const torch::Tensor padded_flat = padded.view({-1, cout});
+  const int64_t rows = b * n * padded_t;
+  torch::Tensor temporal = torch::addmm(temporal_bias, padded_flat.narrow(0, 0, rows),
+                                        temporal_weight[0]);
+  for (int64_t tap = 1; tap < kt; ++tap)
+    temporal = temporal.addmm(padded_flat.narrow(0, tap, rows), temporal_weight[tap]);
+  const torch::Tensor temporal_valid =
+      temporal.view({b, n, padded_t, cout}).narrow(2, 0, t);  // [B, N, T, C_out]
+
+  if (!options.residual()) return torch::relu(temporal_valid).contiguous();
+  const torch::Tensor residual = residual_projection ? residual_projection->forward(xc) : xc;
+  return torch::relu(temporal_valid + residual).contiguous();
+}
+
+}  // namespace gin::modules

@@ -1,0 +1,197 @@
+// Trajectory decoder and the pooling heads.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <cmath>
+
+#include "gin/error.h"
+#include "modules/decoder.h"
+#include "modules/heads.h"
+#include "tests/modules/module_checks.h"
+
+namespace gm = gin::modules;
+using gm::testing::max_abs;
+using torch::indexing::Slice;
+
+namespace {
+constexpr int64_t kB = 2, kN = 4, kT = 6, kDz = 10, kLayers = 2;
+
+at::Generator generator(uint64_t seed) { return at::make_generator<at::CPUGeneratorImpl>(seed); }
+
+struct DecoderInputs {
+  torch::Tensor hidden, last, current, teacher;
+};
+DecoderInputs decoder_inputs() {
+  torch::manual_seed(3);
+  return {torch::randn({kLayers, kB * kN, kDz}), torch::randn({kB, kN, 2}) * 0.5,
+          torch::randn({kB, kN, 2}) * 10.0, torch::randn({kB, kN, kT, 2}) * 0.5};
+}
+gm::TrajectoryDecoder small_decoder() {
+  return gm::TrajectoryDecoder(gm::TrajectoryDecoderOptions().gru_hidden(kDz).gru_layers(kLayers));
+}
+}  // namespace
+
+TEST(TrajectoryDecoder, ShapesAndCumulativePositions) {
+  auto dec = small_decoder();
+  dec->eval();
+  const auto in = decoder_inputs();
+  const gm::DecoderOutput out = dec->forward(in.hidden, in.last, in.current, kT);
+  EXPECT_EQ(out.positions.sizes(), (std::vector<int64_t>{kB, kN, kT, 2}));
+  EXPECT_EQ(out.displacements.sizes(), (std::vector<int64_t>{kB, kN, kT, 2}));
+  // positions_t = current + sum_{s <= t} displacement_s, summed by hand.
+  torch::Tensor expected = in.current.clone();
+  for (int64_t t = 0; t < kT; ++t) {
+    expected = expected + out.displacements.select(2, t);
+    EXPECT_LT(max_abs(out.positions.select(2, t), expected), 1e-5) << "step " << t;
+  }
+}
+
+TEST(TrajectoryDecoder, FirstStepIsSkipConnectionOverTheGruOutput) {
+  auto dec = small_decoder();
+  dec->eval();
+  const auto in = decoder_inputs();
+  const auto out = dec->forward(in.hidden, in.last, in.current, 1);
+  // One step by hand: GRU -> tanh -> linear, plus the input displacement.
+  auto [seq, h] = dec->gru->forward(in.last.reshape({kB * kN, 1, 2}), in.hidden);
+  const torch::Tensor by_hand =
+      (dec->output->forward(torch::tanh(seq)) + in.last.reshape({kB * kN, 1, 2})).view({kB, kN, 2});
+  EXPECT_LT(max_abs(out.displacements.select(2, 0), by_hand), 1e-6);
+}
+
+TEST(TrajectoryDecoder, TeacherForcing) {
+  torch::NoGradGuard g;
+  auto dec = small_decoder();
+  dec->eval();
+  const auto in = decoder_inputs();
+  const auto free_run = dec->forward(in.hidden, in.last, in.current, kT);
+  // Ratio 0: the teacher is ignored.
+  EXPECT_TRUE(torch::equal(dec->forward(in.hidden, in.last, in.current, kT, in.teacher, 0.0).positions,
+                           free_run.positions));
+  // Ratio 1: step t+1 reads the teacher's step t, so changing teacher step 3 changes only steps 4+.
+  const auto forced = dec->forward(in.hidden, in.last, in.current, kT, in.teacher, 1.0);
+  torch::Tensor other = in.teacher.clone();
+  other.index_put_({Slice(), Slice(), 3}, 5.0);
+  const auto forced2 = dec->forward(in.hidden, in.last, in.current, kT, other, 1.0);
+  EXPECT_LT(max_abs(forced.displacements.narrow(2, 0, 4), forced2.displacements.narrow(2, 0, 4)), 1e-7);
+  EXPECT_GT(max_abs(forced.displacements.select(2, 4), forced2.displacements.select(2, 4)), 1e-4);
+  EXPECT_GT(max_abs(forced.displacements, free_run.displacements), 1e-4);
+  // A ratio in (0, 1) needs the caller's generator, and is reproducible with it.
+  EXPECT_THROW(dec->forward(in.hidden, in.last, in.current, kT, in.teacher, 0.5), gin::Error);
+  const auto a = dec->forward(in.hidden, in.last, in.current, kT, in.teacher, 0.5, generator(1));
+  const auto b = dec->forward(in.hidden, in.last, in.current, kT, in.teacher, 0.5, generator(1));
+  EXPECT_TRUE(torch::equal(a.positions, b.positions));
+}
+
+TEST(TrajectoryDecoder, DropoutOnlyInTrainingAndSeeded) {
+  auto dec = small_decoder();
+  const auto in = decoder_inputs();
+  dec->train();
+  EXPECT_THROW(dec->forward(in.hidden, in.last, in.current, kT), gin::Error);
+  const auto a = dec->forward(in.hidden, in.last, in.current, kT, {}, 0.0, generator(2));
+  const auto b = dec->forward(in.hidden, in.last, in.current, kT, {}, 0.0, generator(2));
+  EXPECT_TRUE(torch::equal(a.positions, b.positions));
+  dec->eval();
+  const auto e = dec->forward(in.hidden, in.last, in.current, kT);
+  EXPECT_GT(max_abs(a.positions, e.positions), 1e-5);
+}
+
+TEST(TrajectoryDecoder, GradientsCloneAndChecks) {
+  auto dec = small_decoder();
+  dec->train();
+  const auto in = decoder_inputs();
+  const torch::Tensor hidden = in.hidden.clone().requires_grad_(true);
+  const auto out = dec->forward(hidden, in.last, in.current, kT, in.teacher, 0.5, generator(4));
+  gm::testing::expect_gradients_everywhere(*dec, (out.displacements - in.teacher).abs().mean());
+  EXPECT_TRUE(hidden.grad().defined());  // the prediction loss reaches the encoder
+  auto copy = std::dynamic_pointer_cast<gm::TrajectoryDecoderImpl>(dec->clone());
+  gm::testing::expect_clone_equal_and_distinct(*dec, *copy);
+  EXPECT_THROW(dec->forward(in.hidden.narrow(0, 0, 1), in.last, in.current, kT), gin::Error);
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(DapWeights, MatchHandValues) {
+  const torch::Tensor p = torch::tensor({{{3.0f, 4.0f}, {0.0f, 0.0f}, {-6.0f, 8.0f}}});
+  const torch::Tensor w = gm::dap_weights(p, 5.0);
+  EXPECT_NEAR(w[0][0].item<double>(), std::exp(-1.0), 1e-6);
+  EXPECT_NEAR(w[0][1].item<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(w[0][2].item<double>(), std::exp(-2.0), 1e-6);
+  EXPECT_THROW(gm::dap_weights(p, 0.0), gin::Error);
+}
+
+TEST(FusionDapHead, EqualsHandComputedMeanOverValidNodes) {
+  torch::manual_seed(5);
+  gm::FusionDapHead head(gm::FusionDapHeadOptions().z_dim(kDz).out_dim(7).tau(5.0));
+  const torch::Tensor z = torch::randn({1, 3, kDz});
+  const torch::Tensor p = torch::tensor({{{3.0f, 4.0f}, {1.0f, 0.0f}, {0.0f, 0.0f}}});
+  const torch::Tensor mask = torch::tensor({{1.0f, 1.0f, 0.0f}});
+  torch::NoGradGuard g;
+  torch::Tensor expected = torch::zeros({7});
+  for (int i = 0; i < 2; ++i) {
+    const torch::Tensor in = torch::cat({z[0][i], p[0][i]});
+    const torch::Tensor h = torch::relu(torch::mv(head->fusion->weight, in) + head->fusion->bias);
+    const double r = std::hypot(p[0][i][0].item<double>(), p[0][i][1].item<double>());
+    expected += h * std::exp(-r / 5.0);
+  }
+  expected /= 2.0;  // two valid nodes; the masked one at (0, 0) would have had weight 1
+  EXPECT_LT(max_abs(head->forward(z, p, mask)[0], expected), 1e-6);
+  // Without distance weighting: the plain mean over valid nodes.
+  gm::FusionDapHead plain(gm::FusionDapHeadOptions().z_dim(kDz).out_dim(7).distance_weighting(false));
+  plain->fusion->weight.copy_(head->fusion->weight);
+  plain->fusion->bias.copy_(head->fusion->bias);
+  const torch::Tensor local = torch::relu(head->fusion->forward(torch::cat({z, p}, 2)));
+  EXPECT_LT(max_abs(plain->forward(z, p, mask)[0], (local[0][0] + local[0][1]) / 2.0), 1e-6);
+}
+
+TEST(FusionDapHead, MaskedNodesPermutationEmptyAndGradients) {
+  torch::manual_seed(6);
+  gm::FusionDapHead head(gm::FusionDapHeadOptions().z_dim(kDz).out_dim(9));
+  const torch::Tensor z = torch::randn({kB, kN, kDz});
+  const torch::Tensor p = torch::randn({kB, kN, 2}) * 5.0;
+  torch::Tensor mask = torch::ones({kB, kN});
+  mask.index_put_({1, 2}, 0.0);
+  const torch::Tensor hg = head->forward(z, p, mask);
+  EXPECT_EQ(hg.sizes(), (std::vector<int64_t>{kB, 9}));
+  {
+    torch::NoGradGuard g;
+    torch::Tensor z2 = z.clone(), p2 = p.clone();
+    z2.index_put_({1, 2}, 50.0);
+    p2.index_put_({1, 2}, 0.0);
+    EXPECT_LT(max_abs(head->forward(z2, p2, mask), hg), 1e-6);
+    const torch::Tensor perm = torch::tensor({0, 2, 3, 1});
+    EXPECT_LT(max_abs(head->forward(z.index_select(1, perm), p.index_select(1, perm),
+                                    mask.index_select(1, perm)),
+                      hg),
+              1e-5);
+    EXPECT_TRUE(torch::equal(head->forward(z, p, torch::zeros({kB, kN})), torch::zeros({kB, 9})));
+    EXPECT_THROW(head->forward(z, p, torch::ones({kB, kN + 1})), gin::Error);
+  }
+  gm::testing::expect_gradients_everywhere(*head, (hg * torch::randn_like(hg)).sum());
+  auto copy = std::dynamic_pointer_cast<gm::FusionDapHeadImpl>(head->clone());
+  gm::testing::expect_clone_equal_and_distinct(*head, *copy);
+}
+
+TEST(MaxPoolHead, MaxOverValidVehicles) {
+  torch::manual_seed(8);
+  gm::MaxPoolHead head(gm::MaxPoolHeadOptions().in_features(9).out_dim(5));
+  const torch::Tensor x = torch::randn({kB, kN, 9});
+  torch::Tensor mask = torch::ones({kB, kN});
+  mask.index_put_({0, 1}, 0.0);
+  const torch::Tensor out = head->forward(x, mask);
+  EXPECT_EQ(out.sizes(), (std::vector<int64_t>{kB, 5}));
+  {
+    torch::NoGradGuard g;
+    const torch::Tensor local = torch::tanh(head->linear->forward(x));
+    const torch::Tensor valid0 = local[0].index_select(0, torch::tensor({0, 2, 3}));
+    EXPECT_LT(max_abs(out[0], std::get<0>(valid0.max(0))), 1e-7);
+    EXPECT_LT(max_abs(out[1], std::get<0>(local[1].max(0))), 1e-7);
+    torch::Tensor x2 = x.clone();
+    x2.index_put_({0, 1}, 100.0);  // masked
+    EXPECT_TRUE(torch::equal(head->forward(x2, mask), out));
+    EXPECT_TRUE(torch::equal(head->forward(x, torch::zeros({kB, kN})), torch::zeros({kB, 5})));
+  }
+  gm::testing::expect_gradients_everywhere(*head, (out * torch::randn_like(out)).sum());
+  auto copy = std::dynamic_pointer_cast<gm::MaxPoolHeadImpl>(head->clone());
+  gm::testing::expect_clone_equal_and_distinct(*head, *copy);
+}

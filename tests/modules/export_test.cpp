@@ -1,0 +1,230 @@
+// TorchScript export: files, spec, reload with torch::jit::load, and Python's torch.jit.load.
+#include <gtest/gtest.h>
+#include <torch/script.h>
+#include <torch/torch.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "gin/error.h"
+#include "modules/export.h"
+#include "tests/modules/module_checks.h"
+
+namespace gm = gin::modules;
+namespace fs = std::filesystem;
+using gm::testing::max_abs;
+
+namespace {
+
+struct Model {
+  gm::ContextEncoder encoder{nullptr};
+  gm::FusionDapHead head{nullptr};
+  gm::SquashedGaussianActor actor{nullptr};
+  gm::TrajectoryDecoder decoder{nullptr};
+  gm::ExportSizes sizes;
+};
+
+Model small_model(const std::string& kind) {
+  torch::manual_seed(11);
+  Model m;
+  m.sizes.channels = 10;
+  m.sizes.history = 8;
+  m.sizes.nodes = 5;
+  m.sizes.hops = 2;
+  m.sizes.horizon = 6;
+  m.encoder = gm::ContextEncoder(gm::ContextEncoderOptions()
+                                     .kind(kind)
+                                     .in_channels(10)
+                                     .channels(16)
+                                     .hops(2)
+                                     .gru_hidden(12));
+  m.head = gm::FusionDapHead(gm::FusionDapHeadOptions().z_dim(12).out_dim(24));
+  m.actor = gm::SquashedGaussianActor(gm::SquashedGaussianActorOptions(24 + 5).hidden(32));
+  m.decoder = gm::TrajectoryDecoder(gm::TrajectoryDecoderOptions().gru_hidden(12));
+  return m;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("gin_export_test_" + name + "_" +
+                                                    std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream is(p);
+  std::stringstream ss;
+  ss << is.rdbuf();
+  return ss.str();
+}
+
+struct Inputs {
+  torch::Tensor nodes, adjacency, positions, mask, path, last;
+};
+Inputs inputs(const gm::ExportSizes& s) {
+  torch::manual_seed(99);
+  Inputs in;
+  in.nodes = torch::randn({1, s.channels, s.history, s.nodes});
+  in.adjacency = gm::testing::random_adjacency(1, s.hops + 1, s.nodes);
+  in.positions = torch::randn({1, s.nodes, 2}) * 10;
+  in.mask = torch::tensor({{1.0f, 1.0f, 0.0f, 1.0f, 0.0f}});
+  in.path = torch::randn({1, s.path_features});
+  in.last = torch::randn({1, s.nodes, 2}) * 0.5;
+  return in;
+}
+
+torch::Tensor native_action(Model& m, const Inputs& in) {
+  torch::NoGradGuard g;
+  const torch::Tensor z = m.encoder->forward(in.nodes, in.adjacency, in.mask).z;
+  return m.actor->act_deterministic(torch::cat({m.head->forward(z, in.positions, in.mask), in.path}, 1));
+}
+torch::Tensor native_prediction(Model& m, const Inputs& in) {
+  torch::NoGradGuard g;
+  const torch::Tensor hidden = m.encoder->forward(in.nodes, in.adjacency, in.mask).hidden;
+  return m.decoder->forward(hidden, in.last, in.positions, m.sizes.horizon).positions;
+}
+
+void write_tensor(std::ostream& os, const torch::Tensor& t) {
+  const torch::Tensor c = t.contiguous().to(torch::kDouble);
+  os << c.dim();
+  for (auto d : c.sizes()) os << ' ' << d;
+  os << '\n';
+  const double* p = c.data_ptr<double>();
+  os.precision(17);
+  for (int64_t i = 0; i < c.numel(); ++i) os << p[i] << (i + 1 < c.numel() ? ' ' : '\n');
+}
+
+}  // namespace
+
+TEST(Export, RoundTripMatchesNative) {
+  for (const std::string kind : {"social", "vgru"}) {
+    Model m = small_model(kind);
+    m.decoder->train();  // export must evaluate in eval mode and restore the mode
+    const fs::path dir = fresh_dir(kind);
+    const gm::ExportReport r =
+        gm::export_torchscript(dir.string(), m.encoder, m.head, m.actor, m.decoder, m.sizes, 1);
+    EXPECT_LT(r.policy_max_abs_diff, 1e-5) << kind;
+    EXPECT_LT(r.predictor_max_abs_diff, 1e-5) << kind;
+    EXPECT_TRUE(m.decoder->is_training());
+    EXPECT_TRUE(m.actor->is_training() && m.encoder->is_training() && m.head->is_training());
+    for (const auto* f : {"policy.pt", "predictor.pt", "spec.json"})
+      EXPECT_TRUE(fs::exists(dir / f)) << f;
+    EXPECT_EQ(r.policy_path, (dir / "policy.pt").string());
+
+    // An independent reload: same outputs as the native modules on a new input.
+    m.decoder->eval();
+    const Inputs in = inputs(m.sizes);
+    torch::jit::Module policy = torch::jit::load((dir / "policy.pt").string());
+    const torch::Tensor action =
+        policy.forward({in.nodes, in.adjacency, in.positions, in.mask, in.path}).toTensor();
+    EXPECT_EQ(action.sizes(), (std::vector<int64_t>{1, 2}));
+    EXPECT_LT(max_abs(action, native_action(m, in)), 1e-5);
+    torch::jit::Module predictor = torch::jit::load((dir / "predictor.pt").string());
+    const torch::Tensor predicted =
+        predictor.forward({in.nodes, in.adjacency, in.mask, in.last, in.positions}).toTensor();
+    EXPECT_EQ(predicted.sizes(), (std::vector<int64_t>{1, 5, 6, 2}));
+    EXPECT_LT(max_abs(predicted, native_prediction(m, in)), 1e-5);
+    // The exported policy follows its parameters (no stale copy): change the actor, the
+    // native output moves away from the saved one.
+    {
+      torch::NoGradGuard g;
+      m.actor->mean_head->bias.add_(0.5);
+    }
+    EXPECT_GT(max_abs(action, native_action(m, in)), 1e-3);
+
+    const std::string spec = read_all(dir / "spec.json");
+    for (const auto* key : {"\"policy\"", "\"predictor\"", "\"nodes\"", "\"adjacency\"",
+                            "\"positions\"", "\"mask\"", "\"path_features\"",
+                            "\"last_displacement\"", "\"float32\"", "[1, 10, 8, 5]",
+                            "[1, 3, 5, 5]", "[1, 5, 6, 2]", "batch 1"})
+      EXPECT_NE(spec.find(key), std::string::npos) << key;
+    fs::remove_all(dir);
+  }
+}
+
+TEST(Export, WithoutDecoderAndRejectsRandomNoise) {
+  Model m = small_model("social");
+  const fs::path dir = fresh_dir("nodec");
+  const auto r = gm::export_torchscript(dir.string(), m.encoder, m.head, m.actor,
+                                        gm::TrajectoryDecoder{nullptr}, m.sizes);
+  EXPECT_TRUE(r.predictor_path.empty());
+  EXPECT_FALSE(fs::exists(dir / "predictor.pt"));
+  EXPECT_EQ(read_all(dir / "spec.json").find("\"predictor\""), std::string::npos);
+  fs::remove_all(dir);
+  Model rn = small_model("random_noise");
+  EXPECT_THROW(gm::export_torchscript(dir.string(), rn.encoder, rn.head, rn.actor, rn.decoder,
+                                      rn.sizes),
+               gin::Error);
+  gm::ExportSizes wrong = m.sizes;
+  wrong.path_features = 4;
+  EXPECT_THROW(gm::export_torchscript(dir.string(), m.encoder, m.head, m.actor, m.decoder, wrong),
+               gin::Error);
+}
+
+TEST(Export, LoadsInPythonTorch) {
+  const char* python = "/usr/bin/python3";
+  if (!fs::exists(python) ||
+      std::system("/usr/bin/python3 -c 'import torch' > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "/usr/bin/python3 with torch is not available: Python load not checked";
+  Model m = small_model("social");
+  const fs::path dir = fresh_dir("python");
+  gm::export_torchscript(dir.string(), m.encoder, m.head, m.actor, m.decoder, m.sizes);
+  m.decoder->eval();
+  const Inputs in = inputs(m.sizes);
+  {
+    std::ofstream os(dir / "inputs.txt");
+    for (const auto& t : {in.nodes, in.adjacency, in.positions, in.mask, in.path, in.last})
+      write_tensor(os, t);
+  }
+  {
+    std::ofstream py(dir / "check.py");
+    py << R"PY(import sys, torch
+d = sys.argv[1]
+lines = open(d + "/inputs.txt").read().split("\n")
+ts = []
+for i in range(0, 12, 2):
+    head = [int(v) for v in lines[i].split()]
+    vals = [float(v) for v in lines[i + 1].split()]
+    ts.append(torch.tensor(vals, dtype=torch.float32).reshape(head[1:]))
+nodes, adjacency, positions, mask, path, last = ts
+policy = torch.jit.load(d + "/policy.pt")
+predictor = torch.jit.load(d + "/predictor.pt")
+with torch.no_grad():
+    a = policy(nodes, adjacency, positions, mask, path)
+    p = predictor(nodes, adjacency, mask, last, positions)
+with open(d + "/python_out.txt", "w") as f:
+    for t in (a, p):
+        t = t.double().contiguous()
+        f.write(" ".join(str(v) for v in [t.dim()] + list(t.shape)) + "\n")
+        f.write(" ".join(repr(v) for v in t.flatten().tolist()) + "\n")
+)PY";
+  }
+  const std::string cmd = std::string(python) + " " + (dir / "check.py").string() + " " +
+                          dir.string() + " > " + (dir / "python_log.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read_all(dir / "python_log.txt");
+  std::ifstream is(dir / "python_out.txt");
+  auto read_tensor = [&is]() {
+    int64_t dim = 0;
+    is >> dim;
+    std::vector<int64_t> shape(dim);
+    int64_t numel = 1;
+    for (auto& d : shape) {
+      is >> d;
+      numel *= d;
+    }
+    std::vector<double> v(numel);
+    for (auto& x : v) is >> x;
+    return torch::tensor(v, torch::kDouble).reshape(shape).to(torch::kFloat);
+  };
+  const torch::Tensor py_action = read_tensor();
+  const torch::Tensor py_positions = read_tensor();
+  ASSERT_EQ(py_action.sizes(), (std::vector<int64_t>{1, 2}));
+  ASSERT_EQ(py_positions.sizes(), (std::vector<int64_t>{1, 5, 6, 2}));
+  EXPECT_LT(max_abs(py_action, native_action(m, in)), 1e-5);
+  EXPECT_LT(max_abs(py_positions, native_prediction(m, in)), 1e-5);
+  fs::remove_all(dir);
+}
