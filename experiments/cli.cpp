@@ -89,10 +89,8 @@ int run_cli(int argc, char** argv) {
   app.set_version_flag("--version", "gin-cpp 0.1.0");
 
   add_config_command(app);
-  add_pending(app, "train", "train a policy: gin train CONFIG [--set k=v]... [--run-dir DIR] [--resume]",
-              "the runner issue");
-  add_pending(app, "eval", "deterministic evaluation: gin eval RUN_OR_CHECKPOINT [--episodes N] [--seed S]",
-              "the runner issue");
+  add_train_command(app);
+  add_eval_command(app);
   add_pending(app, "export", "TorchScript export: gin export RUN_OR_CHECKPOINT [--out DIR]",
               "the runner issue");
   add_pending(app, "rollout", "run episodes: gin rollout CONFIG --policy random|rule|FILE.pt [--episodes N]",

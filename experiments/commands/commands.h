@@ -6,6 +6,8 @@ class App;
 
 namespace gin::experiments {
 
+void add_train_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_table_command(CLI::App& app);
 

@@ -29,6 +29,8 @@ void fsync_path(const std::string& path, bool directory) {
 
 }  // namespace
 
+void sync_file(const std::string& path) { fsync_path(path, false); }
+
 void sync_directory(const std::string& dir) { fsync_path(dir.empty() ? "." : dir, true); }
 
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& writer) {

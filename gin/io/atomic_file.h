@@ -17,6 +17,9 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
 /// Reads a whole file; throws gin::Error naming the path when it cannot.
 std::string read_file(const std::string& path);
 
+/// fsyncs a regular file's data (throws gin::Error naming the path when fsync fails).
+void sync_file(const std::string& path);
+
 /// fsyncs a folder so that a rename inside it is durable.
 void sync_directory(const std::string& dir);
 

@@ -1,0 +1,439 @@
+#include "experiments/trainer.h"
+
+#include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "algos/agent.h"
+#include "algos/sac.h"
+#include "envs/navigation_env.h"
+#include "experiments/signals.h"
+#include "gin/error.h"
+#include "gin/io/atomic_file.h"
+#include "gin/seed.h"
+
+namespace gin::experiments {
+namespace fs = std::filesystem;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const std::vector<std::string> kTrainColumns = {
+    "episode", "step", "return", "cost", "aux_cost", "distance", "steps", "success",
+    "collision", "reason", "q_loss", "actor_loss", "cost_mean_loss", "cost_variance_loss",
+    "prediction_loss", "prediction_ade", "q_mean", "qc_mean", "cvar_mean", "kappa", "beta",
+    "entropy", "lr"};
+
+std::vector<std::string> eval_columns() {
+  std::vector<std::string> c{"step", "episodes"};
+  for (const auto& [name, v] : metric_list(NavigationMetrics{})) {
+    c.push_back(name + "_mean");
+    c.push_back(name + "_std");
+  }
+  c.push_back("ade");
+  c.push_back("fde");
+  return c;
+}
+
+std::uint64_t train_episode_seed(const Config& c, long episode) {
+  return derive_seed(derive_seed(c.seed, "train_episodes"), static_cast<std::uint64_t>(episode));
+}
+std::uint64_t eval_episode_seed(const Config& c, int k) {
+  return derive_seed(derive_seed(c.seed, "eval"), static_cast<std::uint64_t>(k));
+}
+
+std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const long s = static_cast<long>(seconds);
+  char buf[32];
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  return buf;
+}
+
+/// Stops training with a message naming the loss and the step when an update is not finite.
+void check_finite(const algos::UpdateStats& s, long step, const std::string& last_checkpoint) {
+  const std::pair<const char*, double> losses[] = {
+      {"q_loss", s.q_loss},
+      {"actor_loss", s.actor_loss},
+      {"entropy_loss", s.entropy_loss},
+      {"cost_mean_loss", s.cost_mean_loss},
+      {"cost_variance_loss", s.cost_variance_loss},
+      {"kappa_loss", s.kappa_loss},
+      {"prediction_loss", s.prediction_loss}};
+  for (const auto& [name, v] : losses)
+    if (!std::isfinite(v))
+      throw NumericalError(std::string(name) + " is " + (std::isnan(v) ? "NaN" : "infinite") +
+                           " at env step " + std::to_string(step) +
+                           "; training stopped, the last good checkpoint is " +
+                           (last_checkpoint.empty() ? "(none yet)" : last_checkpoint) +
+                           " (continue with --resume)");
+}
+
+/// fsyncs every file of a checkpoint folder before it is renamed into place.
+void sync_tree(const std::string& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    io::sync_file(e.path().string());
+  }
+  io::sync_directory(dir);
+}
+
+std::string first_difference(const std::string& a, const std::string& b) {
+  std::istringstream sa(a), sb(b);
+  std::string la, lb;
+  while (true) {
+    const bool ha = static_cast<bool>(std::getline(sa, la));
+    const bool hb = static_cast<bool>(std::getline(sb, lb));
+    if (!ha && !hb) return {};
+    if (la != lb) return "'" + lb + "' in the run, '" + la + "' now";
+  }
+}
+
+}  // namespace
+
+std::string resolve_checkpoint_dir(const std::string& dir) {
+  if (fs::exists(fs::path(dir) / "runner.yaml")) return dir;
+  const std::string old = dir + ".old";
+  if (fs::exists(fs::path(old) / "runner.yaml")) return old;  // crash during the swap
+  return {};
+}
+
+std::string runner_state_to_yaml(const RunnerState& s) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "step: " << s.step << "\nepisode: " << s.episode << "\ntrain_rows: " << s.train_rows
+     << "\neval_rows: " << s.eval_rows << "\nnext_eval: " << s.next_eval
+     << "\nnext_checkpoint: " << s.next_checkpoint << "\nbest_success: " << s.best_success
+     << "\nbest_distance: " << s.best_distance << "\nsim_faults: " << s.sim_faults << "\n";
+  return os.str();
+}
+
+RunnerState runner_state_from_yaml(const std::string& text, const std::string& source) {
+  try {
+    const YAML::Node n = YAML::Load(text);
+    RunnerState s;
+    s.step = n["step"].as<long>();
+    s.episode = n["episode"].as<long>();
+    s.train_rows = n["train_rows"].as<long>();
+    s.eval_rows = n["eval_rows"].as<long>();
+    s.next_eval = n["next_eval"].as<long>();
+    s.next_checkpoint = n["next_checkpoint"].as<long>();
+    s.best_success = n["best_success"].as<double>();
+    s.best_distance = n["best_distance"].as<double>();
+    s.sim_faults = n["sim_faults"].as<long>();
+    return s;
+  } catch (const YAML::Exception& e) {
+    throw CheckpointError(source + ": corrupted runner state: " + e.msg);
+  }
+}
+
+std::string evaluation_json(const EvaluationResult& r, long step, const std::string& checkpoint) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "{\"step\": " << step << ", \"checkpoint\": \"" << checkpoint << "\", \"metrics\": "
+     << metrics_to_json(r.metrics);
+  if (r.has_prediction) os << ", \"ade\": " << r.ade << ", \"fde\": " << r.fde;
+  os << ", \"episodes\": [";
+  for (std::size_t i = 0; i < r.episodes.size(); ++i) {
+    const auto& e = r.episodes[i];
+    os << (i ? ", " : "") << "{\"return\": " << e.episode_return << ", \"cost\": " << e.cost
+       << ", \"distance\": " << e.distance << ", \"steps\": " << e.steps
+       << ", \"success\": " << (e.success ? "true" : "false")
+       << ", \"collision\": " << (e.collision ? "true" : "false") << ", \"reason\": \""
+       << e.reason << "\"}";
+  }
+  os << "]}\n";
+  return os.str();
+}
+
+EvaluationResult evaluate(algos::Agent& agent, envs::NavigationEnv& env, const Config& config,
+                          int episodes) {
+  EvaluationResult result;
+  auto* gin_agent = dynamic_cast<algos::Gin*>(&agent);
+  std::unique_ptr<replay::FrameStore> store;
+  if (gin_agent) {
+    replay::FrameStoreOptions o = agent.replay().options();
+    o.capacity = static_cast<long>(episodes) *
+                 static_cast<long>(std::ceil(config.env.max_episode_seconds / config.env.dt) + 2);
+    o.seed = derive_seed(config.seed, "eval_replay");
+    store = std::make_unique<replay::FrameStore>(o);
+  }
+  for (int k = 0; k < episodes; ++k) {
+    envs::Observation obs = env.reset(eval_episode_seed(config, k));
+    agent.begin_episode();
+    EpisodeSummary e;
+    while (true) {
+      const algos::ActResult act = agent.act(obs.frame, obs.path_features, algos::ActMode::kDeterministic);
+      envs::StepResult r;
+      try {
+        r = env.step(act.action);
+      } catch (const SimulationError& err) {
+        spdlog::warn("evaluation episode {}: SUMO failed: {}", k, err.what());
+        e.reason = "sim_error";
+        break;
+      }
+      if (store)
+        store->add(obs.frame, obs.path_features, act.action, r.reward, r.cost, r.terminated,
+                   r.truncated, r.observation.frame, r.observation.path_features);
+      e.episode_return += r.reward;
+      e.cost += r.cost;
+      e.steps += 1;
+      e.distance = r.info.route_progress;
+      if (r.terminated || r.truncated) {
+        e.reason = r.info.reason;
+        e.success = r.info.success();
+        e.collision = r.info.reason == "collision";
+        break;
+      }
+      obs = r.observation;
+    }
+    result.episodes.push_back(e);
+  }
+  result.metrics = aggregate(result.episodes);
+  if (gin_agent && store && store->transitions() > 0) {
+    // Masked ADE over all prediction windows of the evaluation episodes, in chunks.
+    std::vector<long> all;
+    for (long i = 0; i < store->records(); ++i) all.push_back(i);
+    double weighted = 0.0;
+    long counted = 0;
+    constexpr std::size_t kChunk = 256;
+    for (std::size_t i = 0; i < all.size(); i += kChunk) {
+      std::vector<long> part(all.begin() + i, all.begin() + std::min(all.size(), i + kChunk));
+      try {
+        const replay::SampledBatch batch = store->gather(part);
+        if (batch.size() == 0) continue;
+        const auto [loss, ade] = gin_agent->evaluate_prediction(batch);
+        weighted += ade * batch.size();
+        counted += static_cast<long>(batch.size());
+      } catch (const Error&) {
+        // records without a full transition (the last of an episode) are skipped
+      }
+    }
+    if (counted > 0) {
+      result.has_prediction = true;
+      result.ade = weighted / counted;
+    }
+  }
+  return result;
+}
+
+Trainer::Trainer(const Config& config, const RunDirectory& run_dir, bool resume)
+    : config_(config), run_(run_dir) {
+  if (resume) {
+    const Config saved = load_config(run_.config());
+    const std::string diff = first_difference(to_yaml(config), to_yaml(saved));
+    if (!diff.empty())
+      throw UsageError("--resume: the configuration differs from " + run_.config() + ": " + diff +
+                       " (resume with the run's own configuration)");
+  } else {
+    io::write_file_atomic(run_.config(), to_yaml(config_));
+  }
+  env_ = std::make_unique<envs::NavigationEnv>(config_.env, config_.seed);
+  agent_ = algos::make_agent(config_);
+  state_.next_eval = config_.eval.every_steps;
+  state_.next_checkpoint = config_.train.checkpoint_every;
+  if (resume) {
+    const std::string dir = resolve_checkpoint_dir(run_.latest_checkpoint());
+    if (dir.empty()) {
+      spdlog::warn("--resume: {} has no checkpoint yet; starting from step 0", run_.root);
+      truncate_csv_rows(run_.train_csv(), 0);
+      truncate_csv_rows(run_.eval_csv(), 0);
+    } else {
+      load_checkpoint(dir);
+      truncate_csv_rows(run_.train_csv(), state_.train_rows);
+      truncate_csv_rows(run_.eval_csv(), state_.eval_rows);
+      spdlog::info("resumed {} at step {} (episode {})", dir, state_.step, state_.episode);
+    }
+  }
+  train_log_ = CsvLog(run_.train_csv(), kTrainColumns);
+  eval_log_ = CsvLog(run_.eval_csv(), eval_columns());
+}
+
+Trainer::~Trainer() = default;
+
+void Trainer::save_checkpoint(const std::string& dir, bool with_replay) {
+  const std::string tmp = dir + ".tmp";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  agent_->save(tmp, with_replay);
+  io::write_file_atomic(tmp + "/runner.yaml", runner_state_to_yaml(state_));
+  sync_tree(tmp);
+  // Swap: dir -> dir.old, tmp -> dir, drop dir.old. A crash at any point leaves either dir or
+  // dir.old complete (resolve_checkpoint_dir() picks it up).
+  const std::string old = dir + ".old";
+  fs::remove_all(old);
+  if (fs::exists(dir)) fs::rename(dir, old);
+  fs::rename(tmp, dir);
+  io::sync_directory(fs::path(dir).parent_path().string());
+  fs::remove_all(old);
+}
+
+void Trainer::load_checkpoint(const std::string& dir) {
+  state_ = runner_state_from_yaml(io::read_file(dir + "/runner.yaml"), dir + "/runner.yaml");
+  agent_->load(dir);
+  if (agent_->env_steps() != state_.step)
+    throw CheckpointError(dir + ": agent has " + std::to_string(agent_->env_steps()) +
+                          " env steps but the runner state says " + std::to_string(state_.step));
+}
+
+EvaluationResult Trainer::run_evaluation() {
+  const EvaluationResult r = evaluate(*agent_, *env_, config_, config_.eval.episodes);
+  std::vector<std::string> row{std::to_string(state_.step), std::to_string(r.metrics.episodes)};
+  for (const auto& [name, v] : metric_list(r.metrics)) {
+    row.push_back(num(v.mean));
+    row.push_back(num(v.std));
+  }
+  row.push_back(r.has_prediction ? num(r.ade) : "");
+  row.push_back(r.has_prediction && r.fde > 0 ? num(r.fde) : "");
+  eval_log_.append(row);
+  state_.eval_rows += 1;
+  spdlog::info("eval at step {}: {}{}", state_.step, format_metrics_line(r.metrics),
+               r.has_prediction ? fmt::format(" ade={:.3f}", r.ade) : std::string());
+  const double success = r.metrics.success_rate.mean, distance = r.metrics.distance.mean;
+  if (success > state_.best_success ||
+      (success == state_.best_success && distance > state_.best_distance)) {
+    state_.best_success = success;
+    state_.best_distance = distance;
+    save_checkpoint(run_.best_checkpoint(), false);
+    spdlog::info("new best checkpoint: success {:.3f}, distance {:.1f} m", success, distance);
+  }
+  return r;
+}
+
+bool Trainer::run() {
+  install_stop_handlers();
+  const long total = config_.train.total_steps;
+  const auto start = Clock::now();
+  auto last_progress = start;
+  const long start_step = state_.step;
+
+  envs::Observation obs = env_->reset(train_episode_seed(config_, state_.episode));
+  agent_->begin_episode();
+  EpisodeSummary episode;
+  double episode_aux = 0.0;
+  algos::UpdateStats stats;
+  EpisodeSummary last_episode;
+  double last_success = -1.0;
+  std::string last_checkpoint =
+      resolve_checkpoint_dir(run_.latest_checkpoint()).empty() ? "" : run_.latest_checkpoint();
+
+  auto write_episode = [&](const std::string& reason) {
+    episode.reason = reason;
+    train_log_.append({std::to_string(state_.episode), std::to_string(state_.step),
+                       num(episode.episode_return), num(episode.cost), num(episode_aux),
+                       num(episode.distance), std::to_string(episode.steps),
+                       episode.success ? "1" : "0", episode.collision ? "1" : "0", reason,
+                       num(stats.q_loss), num(stats.actor_loss), num(stats.cost_mean_loss),
+                       num(stats.cost_variance_loss), num(stats.prediction_loss),
+                       num(stats.prediction_ade), num(stats.q_mean), num(stats.qc_mean),
+                       num(stats.cvar_mean), num(stats.kappa), num(stats.beta),
+                       num(stats.entropy), num(stats.lr)});
+    state_.train_rows += 1;
+    state_.episode += 1;
+    last_episode = episode;
+    episode = EpisodeSummary{};
+    episode_aux = 0.0;
+  };
+  auto checkpoint = [&]() {
+    save_checkpoint(run_.latest_checkpoint(), config_.train.save_replay);
+    last_checkpoint = run_.latest_checkpoint();
+    spdlog::info("checkpoint at step {} -> {}", state_.step, last_checkpoint);
+  };
+
+  bool episode_open = true;
+  while (state_.step < total) {
+    if (stop_requested() == StopRequest::kNow) {
+      spdlog::warn("stop requested: checkpoint at step {} (mid-episode)", state_.step);
+      checkpoint();
+      return false;
+    }
+    const algos::ActMode mode = state_.step < config_.train.random_steps ? algos::ActMode::kUniform
+                                                                          : algos::ActMode::kSample;
+    const algos::ActResult act = agent_->act(obs.frame, obs.path_features, mode);
+    envs::StepResult r;
+    bool faulted = false;
+    try {
+      r = env_->step(act.action);
+    } catch (const SimulationError& err) {
+      spdlog::warn("SUMO failed at step {}: {}; the episode is truncated", state_.step, err.what());
+      faulted = true;
+    }
+    if (faulted) {
+      state_.sim_faults += 1;
+      write_episode("sim_error");
+    } else {
+      agent_->observe({obs.frame, obs.path_features, act.action, r.reward, r.cost, r.terminated,
+                       r.truncated, r.observation.frame, r.observation.path_features});
+      episode.episode_return += r.reward;
+      episode.cost += r.cost + act.aux_cost;
+      episode_aux += act.aux_cost;
+      episode.steps += 1;
+      episode.distance = r.info.route_progress;
+    }
+    state_.step += 1;
+    if (!faulted && state_.step > config_.train.update_after) {
+      for (int u = 0; u < config_.train.updates_per_step; ++u) {
+        stats = agent_->update();
+        check_finite(stats, state_.step, last_checkpoint);
+      }
+    }
+    const bool done = faulted || r.terminated || r.truncated;
+    if (!faulted && done) {
+      episode.success = r.info.success();
+      episode.collision = r.info.reason == "collision";
+      if (r.info.reason == "sim_error") state_.sim_faults += 1;
+      write_episode(r.info.reason);
+    }
+    if (done) {
+      if (state_.step >= state_.next_eval) {
+        run_evaluation();
+        last_success = state_.best_success;
+        while (state_.next_eval <= state_.step) state_.next_eval += config_.eval.every_steps;
+      }
+      const bool stopping = stop_requested() != StopRequest::kNone;
+      if (state_.step >= state_.next_checkpoint || stopping) {
+        while (state_.next_checkpoint <= state_.step)
+          state_.next_checkpoint += config_.train.checkpoint_every;
+        checkpoint();
+      }
+      if (stopping) {
+        spdlog::warn("stop requested: stopped at the end of episode {}, step {}", state_.episode,
+                     state_.step);
+        return false;
+      }
+      obs = env_->reset(train_episode_seed(config_, state_.episode));
+      agent_->begin_episode();
+    } else {
+      obs = r.observation;
+    }
+    episode_open = !done;
+    const auto now = Clock::now();
+    if (std::chrono::duration<double>(now - last_progress).count() >= config_.log.progress_seconds) {
+      last_progress = now;
+      const double elapsed = std::chrono::duration<double>(now - start).count();
+      const double rate = (state_.step - start_step) / std::max(elapsed, 1e-9);
+      spdlog::info("step {}/{} ({:.1f}%) {:.1f} steps/s ETA {} | episodes {} last return {:.2f} "
+                   "cost {:.2f} {} | best eval success {:.2f}",
+                   state_.step, total, 100.0 * state_.step / total, rate,
+                   format_duration((total - state_.step) / std::max(rate, 1e-9)), state_.episode,
+                   last_episode.episode_return, last_episode.cost,
+                   last_episode.reason.empty() ? "-" : last_episode.reason,
+                   std::max(0.0, last_success));
+    }
+  }
+  if (episode_open && episode.steps > 0) write_episode("budget_end");
+  const EvaluationResult final_eval = run_evaluation();
+  checkpoint();
+  io::write_file_atomic(run_.eval_json(),
+                        evaluation_json(final_eval, state_.step, run_.latest_checkpoint()));
+  spdlog::info("training finished: {} steps, {} episodes, {} SUMO faults; run in {}", state_.step,
+               state_.episode, state_.sim_faults, run_.root);
+  return true;
+}
+
+}  // namespace gin::experiments
