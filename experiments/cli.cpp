@@ -91,8 +91,7 @@ int run_cli(int argc, char** argv) {
   add_config_command(app);
   add_train_command(app);
   add_eval_command(app);
-  add_pending(app, "export", "TorchScript export: gin export RUN_OR_CHECKPOINT [--out DIR]",
-              "the runner issue");
+  add_export_command(app);
   add_pending(app, "rollout", "run episodes: gin rollout CONFIG --policy random|rule|FILE.pt [--episodes N]",
               "the SUMO environment issue");
   add_pending(app, "collect", "rule-driver demonstrations: gin collect CONFIG --episodes N --out FILE",

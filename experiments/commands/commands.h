@@ -8,6 +8,7 @@ namespace gin::experiments {
 
 void add_train_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_export_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_table_command(CLI::App& app);
 

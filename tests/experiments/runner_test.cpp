@@ -1,0 +1,149 @@
+// End-to-end tests of the runner with real SUMO (label sumo): train, eval, export, resume,
+// sweep and table on a tiny configuration (tests/data/tiny_gin.yaml).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <set>
+#include <thread>
+
+#include "experiments/run_dir.h"
+#include "gin_process.h"
+
+namespace fs = std::filesystem;
+using gin_test::read_text;
+using gin_test::run_gin;
+
+namespace {
+
+const std::string kTiny = std::string(GIN_TEST_DATA_DIR) + "/tiny_gin.yaml";
+
+std::string fresh_dir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "gin_runner_" + name + "_" + std::to_string(::getpid());
+  fs::remove_all(dir);
+  return dir;
+}
+
+/// Episode column of train.csv.
+std::vector<long> episodes_of(const std::string& train_csv) {
+  std::vector<long> episodes;
+  const auto rows = gin::experiments::read_csv(train_csv);
+  for (std::size_t i = 1; i < rows.size(); ++i) episodes.push_back(std::stol(rows[i][0]));
+  return episodes;
+}
+
+long checkpoint_step(const std::string& run) {
+  const std::string text = read_text(run + "/checkpoints/latest/runner.yaml");
+  const auto pos = text.find("step: ");
+  return pos == std::string::npos ? -1 : std::stol(text.substr(pos + 6));
+}
+
+pid_t start_gin(const std::string& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string cmd = std::string(GIN_EXECUTABLE) + " " + args + " >/dev/null 2>&1";
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+TEST(RunnerSumo, TinyTrainingRunWritesEveryFileThenEvalAndExport) {
+  const std::string run = fresh_dir("e2e");
+  const auto train = run_gin("train " + kTiny + " --run-dir " + run);
+  ASSERT_EQ(train.code, 0) << train.output;
+  for (const char* f : {"config.yaml", "log.txt", "train.csv", "eval.csv", "eval.json",
+                        "checkpoints/latest/runner.yaml", "checkpoints/best/runner.yaml"})
+    EXPECT_TRUE(fs::exists(run + "/" + f)) << f;
+  EXPECT_EQ(checkpoint_step(run), 240);
+  EXPECT_GE(gin::experiments::count_csv_rows(run + "/train.csv"), 1u);
+  EXPECT_GE(gin::experiments::count_csv_rows(run + "/eval.csv"), 2u);  // step 120 and the end
+  EXPECT_NE(read_text(run + "/log.txt").find("steps/s"), std::string::npos);
+
+  const auto eval = run_gin("eval " + run + " --episodes 2");
+  ASSERT_EQ(eval.code, 0) << eval.output;
+  for (const char* m : {"return", "success_rate", "distance", "cost", "collision_rate",
+                        "survival_step", "success_step", "ade_m"})
+    EXPECT_NE(eval.output.find(m), std::string::npos) << m << "\n" << eval.output;
+
+  const auto exported = run_gin("export " + run);
+  ASSERT_EQ(exported.code, 0) << exported.output;
+  for (const char* f : {"export/policy.pt", "export/predictor.pt", "export/spec.json"})
+    EXPECT_TRUE(fs::exists(run + "/" + f)) << f;
+}
+
+TEST(RunnerSumo, ExistingRunDirectoryWithoutResumeIsRefused) {
+  const std::string run = fresh_dir("exists");
+  fs::create_directories(run);
+  std::ofstream(run + "/something") << "x";
+  const auto r = run_gin("train " + kTiny + " --run-dir " + run);
+  EXPECT_EQ(r.code, 64) << r.output;
+  EXPECT_NE(r.output.find("--resume"), std::string::npos) << r.output;
+}
+
+TEST(RunnerSumo, SigkillThenResumeEndsAtTheSameStepsWithoutGaps) {
+  const std::string run = fresh_dir("kill");
+  const std::string args = "train " + kTiny + " --run-dir " + run + " --set train.total_steps=400";
+  const pid_t pid = start_gin(args);
+  // Kill it once the first checkpoint exists.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
+  while (checkpoint_step(run) < 80 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_GE(checkpoint_step(run), 80) << "no checkpoint before the deadline";
+  ASSERT_LT(checkpoint_step(run), 400) << "finished before it could be killed";
+
+  const auto resumed = run_gin(args + " --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(checkpoint_step(run), 400);
+  const auto episodes = episodes_of(run + "/train.csv");
+  ASSERT_FALSE(episodes.empty());
+  for (std::size_t i = 0; i < episodes.size(); ++i) EXPECT_EQ(episodes[i], static_cast<long>(i));
+}
+
+TEST(RunnerSumo, SigintThenResumeEqualsAnUninterruptedRun) {
+  const std::string straight = fresh_dir("straight");
+  const std::string stopped = fresh_dir("stopped");
+  const std::string common = " --set train.total_steps=300 --set train.save_replay=true";
+  const auto a = run_gin("train " + kTiny + " --run-dir " + straight + common);
+  ASSERT_EQ(a.code, 0) << a.output;
+
+  const std::string args = "train " + kTiny + " --run-dir " + stopped + common;
+  const pid_t pid = start_gin(args);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
+  while (!fs::exists(stopped + "/train.csv") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  while (gin::experiments::count_csv_rows(stopped + "/train.csv") < 1 &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  const long at = checkpoint_step(stopped);
+  ASSERT_GT(at, 0);
+  ASSERT_LT(at, 300) << "finished before the signal";
+
+  const auto resumed = run_gin(args + " --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(read_text(stopped + "/train.csv"), read_text(straight + "/train.csv"));
+  EXPECT_EQ(read_text(stopped + "/eval.csv"), read_text(straight + "/eval.csv"));
+}
+
+TEST(RunnerSumo, SweepTwoSeedsTwoJobsThenTable) {
+  const std::string out = fresh_dir("sweep");
+  const auto sweep = run_gin("sweep " + kTiny + " --seeds 1,2 --jobs 2 --out-dir " + out +
+                             " --set train.total_steps=120 --set eval.every_steps=120");
+  ASSERT_EQ(sweep.code, 0) << sweep.output;
+  const auto table = run_gin("table " + out + "/seed_1 " + out + "/seed_2 --csv " + out + "/t.csv");
+  ASSERT_EQ(table.code, 0) << table.output;
+  EXPECT_NE(table.output.find("| GIN-tiny | 2 |"), std::string::npos) << table.output;
+  EXPECT_TRUE(fs::exists(out + "/t.csv"));
+}
+
+}  // namespace
