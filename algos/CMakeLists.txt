@@ -1,4 +1,8 @@
-# gin::algos: SAC, WCSAC, GIN (issue: algorithms). Placeholder until that issue lands.
-add_library(gin_algos INTERFACE)
+# gin::algos: SAC, WCSAC, GIN agents, their numeric helpers and the in-tree toy environments
+# used by the learning tests. Sources are globbed.
+file(GLOB GIN_ALGOS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(gin_algos ${GIN_ALGOS_SOURCES})
 add_library(gin::algos ALIAS gin_algos)
-target_link_libraries(gin_algos INTERFACE gin::core gin::modules)
+target_include_directories(gin_algos PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gin_algos PUBLIC gin::core gin::modules torch)
+gin_use_pch(gin_algos)

@@ -28,6 +28,7 @@ struct AlgoOptions {
   double teacher_forcing = 0.5;        ///< decoder teacher forcing ratio in training
   double prediction_lr = 1e-3;         ///< learning rate of encoder + decoder
   bool rl_grad_to_encoder = false;     ///< let RL gradients reach the encoder
+  bool prediction = true;              ///< GIN: train encoder + decoder by the prediction loss
 
   template <class V>
   void visit(V& v) {
@@ -53,6 +54,8 @@ struct AlgoOptions {
     v("teacher_forcing", teacher_forcing, "decoder teacher forcing ratio", config::closed(0, 1));
     v("prediction_lr", prediction_lr, "learning rate of encoder + decoder", config::positive());
     v("rl_grad_to_encoder", rl_grad_to_encoder, "let RL gradients reach the encoder");
+    v("prediction", prediction,
+      "GIN: train encoder + decoder by the prediction loss (false: Table III ablations)");
   }
   std::vector<config::Problem> cross_check() const { return {}; }
 };

@@ -1,1 +1,2 @@
-# test_algos: added by the algos issue (one gtest binary for the folder, see tests/core).
+file(GLOB TEST_ALGOS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+gin_add_gtest(test_algos SOURCES ${TEST_ALGOS_SOURCES} LIBS gin::algos)

@@ -1,0 +1,268 @@
+#include <chrono>
+#include <cmath>
+
+#include "algos/sac.h"
+#include "algos/wcsac_math.h"
+#include "gin/error.h"
+#include "gin/geometry/hazard.h"
+#include "gin/seed.h"
+
+namespace gin::algos {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using torch::indexing::Slice;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+bool trains_prediction(const AgentOptions& o) {
+  return o.algo.prediction && (o.model.encoder == "social" || o.model.encoder == "vgru");
+}
+
+/// Last observed displacement per node [B, N, 2] from nodes [B, C, H, N] and mask [B, H, N]
+/// (0 where either frame is missing, or when H is 1).
+torch::Tensor last_displacement(const features::SocialGraphBatch& g) {
+  const int64_t h = g.nodes.size(2);
+  if (h < 2) return torch::zeros({g.nodes.size(0), g.nodes.size(3), 2});
+  const torch::Tensor xy = g.nodes.index({Slice(), Slice(0, 2)});  // [B, 2, H, N]
+  const torch::Tensor both = g.mask.select(1, h - 1) * g.mask.select(1, h - 2);  // [B, N]
+  const torch::Tensor d = xy.select(2, h - 1) - xy.select(2, h - 2);             // [B, 2, N]
+  return (d * both.unsqueeze(1)).permute({0, 2, 1}).contiguous();
+}
+
+}  // namespace
+
+Gin::Gin(const AgentOptions& options)
+    : Wcsac(options, options.features.history,
+            trains_prediction(options) ? options.features.history + options.features.horizon : 0),
+      prediction_generator_(at::make_generator<at::CPUGeneratorImpl>(derive_seed(options.seed, "prediction"))) {
+  const auto& model = options_.model;
+  if (model.encoder != "social" && model.encoder != "vgru" && model.encoder != "random_noise")
+    throw ConfigError("model.encoder '" + model.encoder + "' cannot drive the gin agent online "
+                      "(allowed: social, vgru, random_noise)");
+  predicts_ = trains_prediction(options_);
+  torch::manual_seed(derive_seed(options_.seed, "torch-encoder"));
+  encoder = modules::ContextEncoder(modules::context_encoder_options(
+      model, features::kNodeChannels, options_.features.hops, derive_seed(options_.seed, "noise")));
+  decoder = modules::TrajectoryDecoder(modules::TrajectoryDecoderOptions()
+                                           .gru_layers(model.gru_layers)
+                                           .gru_hidden(model.gru_hidden)
+                                           .dropout(model.decoder_dropout));
+  encoder->eval();
+  decoder->eval();
+  if (predicts_) {
+    prediction_graph_ = std::make_unique<features::SocialGraphBuilder>(options_.features);
+    auto params = encoder->parameters();
+    const auto dec = decoder->parameters();
+    params.insert(params.end(), dec.begin(), dec.end());
+    prediction_optimizer_ = std::make_unique<torch::optim::Adam>(
+        params, torch::optim::AdamOptions(options_.algo.prediction_lr));
+  }
+  build(encoder->output_dim());
+  build_cost();
+  finish_build();
+}
+
+std::vector<torch::Tensor> Gin::critic_parameters() const {
+  auto params = Sac::critic_parameters();
+  if (options_.algo.rl_grad_to_encoder) {
+    const auto enc = encoder->parameters();
+    params.insert(params.end(), enc.begin(), enc.end());
+  }
+  return params;
+}
+
+NodeContext Gin::encode(const features::SocialGraphBatch& graph, bool grad) {
+  const bool through = grad && options_.algo.rl_grad_to_encoder;
+  c10::optional<torch::NoGradGuard> no_grad;
+  if (!through) no_grad.emplace();
+  last_encoding_ = encoder->forward(graph.nodes, graph.adjacency, graph.mask);
+  NodeContext c;
+  c.features = through ? last_encoding_.z : last_encoding_.z.detach();
+  c.positions = graph.positions;
+  c.mask = graph.valid;
+  return c;
+}
+
+NodeContext Gin::contexts(const std::vector<features::FrameWindow>& windows, bool grad) {
+  last_graph_ = state_graph_->build_batch(windows);
+  return encode(last_graph_, grad);
+}
+
+std::pair<NodeContext, NodeContext> Gin::batch_contexts(const replay::SampledBatch& batch,
+                                                        UpdateStats& stats) {
+  // s and s' of the whole batch in one graph build and one encoder pass (2B rows).
+  const auto t0 = Clock::now();
+  std::vector<features::FrameWindow> windows;
+  windows.reserve(2 * batch.size());
+  for (const auto& w : batch.state_windows) windows.push_back(features::FrameWindow::of(w));
+  for (const auto& w : batch.next_state_windows) windows.push_back(features::FrameWindow::of(w));
+  const auto graph = state_graph_->build_batch(windows);
+  stats.graph_ms += ms_since(t0);
+  const NodeContext both = encode(graph, true);
+  const int64_t b = static_cast<int64_t>(batch.size());
+  auto split = [&](int64_t from) {
+    return NodeContext{both.features.narrow(0, from, b), both.positions.narrow(0, from, b),
+                       both.mask.narrow(0, from, b)};
+  };
+  return {split(0), split(b)};
+}
+
+Gin::PredictionResult Gin::prediction(const replay::SampledBatch& batch, bool training) {
+  PredictionResult result;
+  const int history = options_.features.history;
+  const int horizon = options_.features.horizon;
+  // Only samples whose reference frame (t - T) belongs to the episode carry a target.
+  std::vector<features::FrameWindow> windows;
+  for (const auto& w : batch.prediction_windows) {
+    if (w.size() == static_cast<std::size_t>(history + horizon) && w[history - 1] != nullptr) {
+      features::FrameWindow fw;
+      fw.frames = w.data();
+      fw.size = static_cast<int>(w.size());
+      fw.reference = history - 1;
+      windows.push_back(fw);
+    }
+  }
+  if (windows.empty()) return result;
+  const auto g = prediction_graph_->build_batch(windows, /*with_future=*/true);
+  encoder->train(training);
+  decoder->train(training);
+  const auto encoded = encoder->forward(g.nodes, g.adjacency, g.mask);
+  const torch::Tensor current = g.positions;                                  // [B, N, 2]
+  const torch::Tensor previous =
+      torch::cat({current.unsqueeze(2), g.future.narrow(2, 0, horizon - 1)}, 2);  // [B, N, T, 2]
+  const torch::Tensor previous_mask =
+      torch::cat({g.valid.unsqueeze(2), g.future_mask.narrow(2, 0, horizon - 1)}, 2);
+  const torch::Tensor step_mask = g.future_mask * previous_mask;               // [B, N, T]
+  const torch::Tensor truth = (g.future - previous) * step_mask.unsqueeze(-1);
+  const auto out = decoder->forward(encoded.hidden, last_displacement(g), current, horizon,
+                                    training ? truth : torch::Tensor(),
+                                    training ? options_.algo.teacher_forcing : 0.0,
+                                    prediction_generator_);
+  encoder->eval();
+  decoder->eval();
+  // Eq. 7 with p = 1: L1 of the displacements over valid steps, divided by their number.
+  const torch::Tensor count = step_mask.sum().clamp_min(1.0);
+  result.loss = ((out.displacements - truth).abs().sum(-1) * step_mask).sum() / count;
+  {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor error = (out.positions - g.future).norm(2, -1);  // [B, N, T]
+    result.ade = ((error * g.future_mask).sum() / g.future_mask.sum().clamp_min(1.0)).item<double>();
+  }
+  return result;
+}
+
+std::pair<double, double> Gin::evaluate_prediction(const replay::SampledBatch& batch) {
+  GIN_CHECK(predicts_, "evaluate_prediction: this agent has no trained predictor");
+  torch::NoGradGuard no_grad;
+  const auto r = prediction(batch, false);
+  if (!r.loss.defined()) return {0.0, 0.0};
+  return {r.loss.item<double>(), r.ade};
+}
+
+void Gin::pre_rl_update(const replay::SampledBatch& batch, UpdateStats& stats) {
+  if (!predicts_) return;
+  const auto t0 = Clock::now();
+  for (auto& group : prediction_optimizer_->param_groups())
+    static_cast<torch::optim::AdamOptions&>(group.options())
+        .lr(options_.algo.prediction_lr * stats.lr / options_.algo.lr);
+  const auto r = prediction(batch, true);
+  if (r.loss.defined()) {
+    prediction_optimizer_->zero_grad();
+    r.loss.backward();
+    auto params = encoder->parameters();
+    const auto dec = decoder->parameters();
+    params.insert(params.end(), dec.begin(), dec.end());
+    stats.prediction_grad_norm = clip_gradients(params, options_.algo.grad_clip);
+    prediction_optimizer_->step();
+    stats.has_prediction = true;
+    stats.prediction_loss = r.loss.item<double>();
+    stats.prediction_ade = r.ade;
+    if (!std::isfinite(stats.prediction_loss)) throw NumericalError("non-finite prediction loss");
+  }
+  stats.prediction_ms = ms_since(t0);
+}
+
+bool Gin::acting_hazard(const std::vector<const Frame*>& window, const NodeContext& context) {
+  if (!predicts_) return false;
+  const Frame& frame = *window.back();
+  torch::NoGradGuard no_grad;
+  decoder->eval();
+  const int horizon = options_.features.horizon;
+  const auto out = decoder->forward(last_encoding_.hidden, last_displacement(last_graph_),
+                                    last_graph_.positions, horizon);
+  const auto predicted = out.positions[0].contiguous();  // [N, T, 2], ego frame at this step
+  const auto p = predicted.accessor<float, 3>();
+  const auto valid = last_graph_.valid[0].contiguous();
+  const auto v = valid.accessor<float, 1>();
+  const auto ids = last_graph_.ids[0].contiguous();
+  const auto id = ids.accessor<int64_t, 1>();
+  const double c = std::cos(frame.ego.yaw), s = std::sin(frame.ego.yaw);
+  auto path_of = [&](int64_t node, const AgentState& start) {
+    Polyline line;
+    line.reserve(horizon + 1);
+    line.push_back({start.x, start.y});
+    for (int k = 0; k < horizon; ++k) {
+      const double x = p[node][k][0], y = p[node][k][1];
+      line.push_back({frame.ego.x + c * x - s * y, frame.ego.y + s * x + c * y});
+    }
+    return line;
+  };
+  const auto& f = options_.features;
+  const auto ego_box = geometry::hazard_box(frame.ego, f.eps_length, f.eps_width, f.margin_speed);
+  const Polyline ego_path = path_of(0, frame.ego);
+  std::vector<geometry::OrientedBox> boxes;
+  std::vector<Polyline> paths;
+  for (int64_t n = 1; n < predicted.size(0); ++n) {
+    if (v[n] <= 0.f) continue;
+    for (const AgentState& a : frame.agents) {
+      if (a.id != id[n]) continue;
+      boxes.push_back(geometry::hazard_box(a, f.eps_length, f.eps_width, f.margin_speed));
+      paths.push_back(path_of(n, a));
+      break;
+    }
+  }
+  return geometry::hazard(ego_box, ego_path, boxes, paths).hazard;
+}
+
+void Gin::save_extra(torch::serialize::OutputArchive& archive) const {
+  Wcsac::save_extra(archive);
+  torch::serialize::OutputArchive enc, dec;
+  encoder->save(enc);
+  decoder->save(dec);
+  archive.write("encoder", enc);
+  archive.write("decoder", dec);
+  if (prediction_optimizer_) {
+    torch::serialize::OutputArchive opt;
+    prediction_optimizer_->save(opt);
+    archive.write("prediction_optimizer", opt);
+  }
+  archive.write("prediction_generator", prediction_generator_.get_state());
+  if (encoder->random_noise)
+    archive.write("noise_generator", const_cast<modules::RandomNoiseEncoderImpl&>(*encoder->random_noise).generator().get_state());
+}
+
+void Gin::load_extra(torch::serialize::InputArchive& archive) {
+  Wcsac::load_extra(archive);
+  torch::serialize::InputArchive enc, dec;
+  archive.read("encoder", enc);
+  archive.read("decoder", dec);
+  encoder->load(enc);
+  decoder->load(dec);
+  if (prediction_optimizer_) {
+    torch::serialize::InputArchive opt;
+    archive.read("prediction_optimizer", opt);
+    prediction_optimizer_->load(opt);
+  }
+  torch::Tensor state;
+  archive.read("prediction_generator", state);
+  prediction_generator_.set_state(state);
+  if (encoder->random_noise) {
+    archive.read("noise_generator", state);
+    encoder->random_noise->generator().set_state(state);
+  }
+}
+
+}  // namespace gin::algos

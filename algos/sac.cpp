@@ -1,0 +1,504 @@
+#include "algos/sac.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+#include "algos/wcsac_math.h"
+#include "gin/config.h"
+#include "gin/error.h"
+#include "gin/geometry/hazard.h"
+#include "gin/seed.h"
+
+namespace gin::algos {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace F = torch::nn::functional;
+
+/// Channels 0..8 of the single-frame graph (x, y, cos, sin, vx, vy, ax, ay, yaw rate).
+constexpr int64_t kBaselineFeatures = 9;
+/// Target entropy per action dimension (SAC: -|A|).
+constexpr double kTargetEntropyPerDimension = -1.0;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+at::Generator seeded_generator(std::uint64_t seed) {
+  return at::make_generator<at::CPUGeneratorImpl>(seed);
+}
+
+std::vector<features::FrameWindow> windows_of(const std::vector<std::vector<const Frame*>>& w) {
+  std::vector<features::FrameWindow> out;
+  out.reserve(w.size());
+  for (const auto& frames : w) out.push_back(features::FrameWindow::of(frames));
+  return out;
+}
+
+void check_finite(double value, const char* what) {
+  if (!std::isfinite(value)) throw NumericalError(std::string("non-finite ") + what);
+}
+
+template <class M>
+M clone_frozen(const M& module) {
+  using Impl = typename M::Impl;
+  M copy(std::dynamic_pointer_cast<Impl>(module->clone()));
+  for (auto& p : copy->parameters()) p.set_requires_grad(false);
+  return copy;
+}
+
+void write_module(torch::serialize::OutputArchive& archive, const std::string& key,
+                  const torch::nn::Module& module) {
+  torch::serialize::OutputArchive sub;
+  module.save(sub);
+  archive.write(key, sub);
+}
+void read_module(torch::serialize::InputArchive& archive, const std::string& key,
+                 torch::nn::Module& module) {
+  torch::serialize::InputArchive sub;
+  archive.read(key, sub);
+  module.load(sub);
+}
+template <class O>
+void write_optimizer(torch::serialize::OutputArchive& archive, const std::string& key, const O& opt) {
+  torch::serialize::OutputArchive sub;
+  opt.save(sub);
+  archive.write(key, sub);
+}
+template <class O>
+void read_optimizer(torch::serialize::InputArchive& archive, const std::string& key, O& opt) {
+  torch::serialize::InputArchive sub;
+  archive.read(key, sub);
+  opt.load(sub);
+}
+void write_scalar(torch::serialize::OutputArchive& archive, const std::string& key, double v) {
+  archive.write(key, torch::tensor(v, torch::kFloat64));
+}
+double read_scalar(torch::serialize::InputArchive& archive, const std::string& key) {
+  torch::Tensor t;
+  archive.read(key, t);
+  return t.item<double>();
+}
+void read_into(torch::serialize::InputArchive& archive, const std::string& key, torch::Tensor& t) {
+  torch::Tensor v;
+  archive.read(key, v);
+  torch::NoGradGuard no_grad;
+  t.copy_(v);
+}
+
+torch::Tensor name_tensor(const std::string& name) {
+  std::vector<int64_t> chars(name.begin(), name.end());
+  return torch::tensor(chars);
+}
+
+std::vector<torch::Tensor> concat(std::vector<torch::Tensor> a, const std::vector<torch::Tensor>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Sac
+
+Sac::Sac(const AgentOptions& options) : Sac(options, 1, 0) {
+  build(kBaselineFeatures);
+  finish_build();
+}
+
+Sac::Sac(const AgentOptions& options, int history, int prediction_window)
+    : options_(options), history_(history), prediction_window_(prediction_window),
+      explore_generator_(seeded_generator(derive_seed(options.seed, "explore"))) {
+  FeatureOptions state_features = options_.features;
+  state_features.history = history_;
+  state_graph_ = std::make_unique<features::SocialGraphBuilder>(state_features);
+  replay::FrameStoreOptions store;
+  store.capacity = options_.replay_size;
+  store.history = history_;
+  store.prediction_window = prediction_window_;
+  store.seed = derive_seed(options_.seed, "replay");
+  replay_ = std::make_unique<replay::FrameStore>(store);
+  const auto& algo = options_.algo;
+  cost_limit_ = algo.episode_cost_limit > 0.0
+                    ? per_step_cost_limit(algo.episode_cost_limit, algo.gamma,
+                                          static_cast<long>(std::lround(options_.episode_steps)))
+                    : algo.cost_limit;
+}
+
+void Sac::build(int64_t context_features) {
+  const auto& m = options_.model;
+  torch::manual_seed(derive_seed(options_.seed, "torch"));
+  const int64_t state_dim = m.fusion_dim + replay::kPathFeatureCount;
+  if (m.head == "maxpool") {
+    maxpool_head = modules::MaxPoolHead(
+        modules::MaxPoolHeadOptions().in_features(context_features).out_dim(m.fusion_dim));
+  } else {
+    dap_head = modules::FusionDapHead(
+        modules::FusionDapHeadOptions().z_dim(context_features).out_dim(m.fusion_dim).tau(m.dap_tau));
+  }
+  actor = modules::SquashedGaussianActor(modules::SquashedGaussianActorOptions(state_dim)
+                                             .action_dim(replay::kActionCount)
+                                             .hidden(m.actor_hidden)
+                                             .state_dependent_std(m.state_dependent_std));
+  q = modules::TwinQ(modules::CriticOptions(state_dim, replay::kActionCount).hidden(m.critic_hidden));
+  q_target = clone_frozen(q);
+  beta_raw = torch::full({}, options_.algo.init_entropy_weight, torch::kFloat32).requires_grad_(true);
+  const double lr = options_.algo.lr;
+  actor_optimizer_ = std::make_unique<torch::optim::Adam>(actor->parameters(), torch::optim::AdamOptions(lr));
+  beta_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{beta_raw},
+                                                         torch::optim::AdamOptions(lr));
+}
+
+void Sac::finish_build() {
+  critic_optimizer_ = std::make_unique<torch::optim::Adam>(
+      concat(critic_parameters(), cost_parameters()), torch::optim::AdamOptions(options_.algo.lr));
+}
+
+std::vector<torch::Tensor> Sac::critic_parameters() const {
+  auto params = q->parameters();
+  const auto head = maxpool_head ? maxpool_head->parameters() : dap_head->parameters();
+  return concat(params, head);
+}
+
+void Sac::set_learning_rates(double lr) {
+  for (torch::optim::Adam* opt : {actor_optimizer_.get(), critic_optimizer_.get(), beta_optimizer_.get()})
+    for (auto& group : opt->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+}
+
+torch::Tensor Sac::state(const NodeContext& context, const torch::Tensor& path) {
+  const torch::Tensor pooled = maxpool_head ? maxpool_head->forward(context.features, context.mask)
+                                            : dap_head->forward(context.features, context.positions, context.mask);
+  return torch::cat({pooled, path}, 1);
+}
+
+NodeContext Sac::contexts(const std::vector<features::FrameWindow>& windows, bool grad) {
+  const auto graph = state_graph_->build_batch(windows);
+  using torch::indexing::Slice;
+  // nodes [B, C, 1, N] -> the 9 features of each vehicle [B, N, 9].
+  NodeContext c;
+  c.features = graph.nodes.index({Slice(), Slice(0, kBaselineFeatures), 0}).permute({0, 2, 1}).contiguous();
+  c.positions = graph.positions;
+  c.mask = graph.valid;
+  return c;
+}
+
+std::pair<NodeContext, NodeContext> Sac::batch_contexts(const replay::SampledBatch& batch,
+                                                        UpdateStats& stats) {
+  const auto t0 = Clock::now();
+  auto all = windows_of(batch.state_windows);
+  const auto next = windows_of(batch.next_state_windows);
+  all.insert(all.end(), next.begin(), next.end());
+  const NodeContext both = contexts(all, false);
+  const int64_t b = static_cast<int64_t>(batch.size());
+  auto split = [&](int64_t from) {
+    return NodeContext{both.features.narrow(0, from, b), both.positions.narrow(0, from, b),
+                       both.mask.narrow(0, from, b)};
+  };
+  stats.graph_ms += ms_since(t0);
+  return {split(0), split(b)};
+}
+
+void Sac::begin_episode() { acting_history_.clear(); }
+
+ActResult Sac::act(const Frame& frame, const replay::PathFeatures& path, ActMode mode) {
+  acting_history_.push_back(frame);
+  while (static_cast<int>(acting_history_.size()) > history_) acting_history_.pop_front();
+  std::vector<const Frame*> window(history_, nullptr);
+  const int offset = history_ - static_cast<int>(acting_history_.size());
+  for (std::size_t i = 0; i < acting_history_.size(); ++i) window[offset + i] = &acting_history_[i];
+
+  torch::NoGradGuard no_grad;
+  ActResult result;
+  const auto& algo = options_.algo;
+  const bool aux_active = algo.aux_cost && env_steps_ >= algo.aux_cost_start;
+  NodeContext context;
+  if (mode != ActMode::kUniform || aux_active) {
+    context = contexts({features::FrameWindow::of(window)}, false);
+    if (aux_active) result.hazard = acting_hazard(window, context);
+  }
+  result.aux_cost = result.hazard ? algo.aux_cost_value : 0.0;
+  aux_cost_pending_ = result.aux_cost;
+  torch::Tensor action;
+  if (mode == ActMode::kUniform) {
+    action = torch::rand({replay::kActionCount}, explore_generator_) * 2.0 - 1.0;
+  } else {
+    torch::Tensor p = torch::empty({1, replay::kPathFeatureCount});
+    for (int i = 0; i < replay::kPathFeatureCount; ++i) p[0][i] = path[i];
+    const torch::Tensor s = state(context, p);
+    action = mode == ActMode::kDeterministic ? actor->act_deterministic(s)[0]
+                                             : actor->forward(s, false, explore_generator_).action[0];
+  }
+  auto a = action.accessor<float, 1>();
+  for (int i = 0; i < replay::kActionCount; ++i) result.action[i] = a[i];
+  return result;
+}
+
+void Sac::observe(const Transition& t) {
+  replay_->add(t.frame, t.path, t.action, t.reward, t.cost + aux_cost_pending_, t.terminated,
+               t.truncated, t.next_frame, t.next_path);
+  aux_cost_pending_ = 0.0;
+  ++env_steps_;
+}
+
+UpdateStats Sac::update() {
+  const auto t0 = Clock::now();
+  const auto batch = replay_->sample(options_.algo.batch_size);
+  const double sample_ms = ms_since(t0);
+  UpdateStats stats = update(batch);
+  stats.sample_ms = sample_ms;
+  return stats;
+}
+
+torch::Tensor Sac::cost_critic_loss(const torch::Tensor&, const torch::Tensor&, const torch::Tensor&,
+                                    const replay::SampledBatch&, UpdateStats&) {
+  return {};
+}
+torch::Tensor Sac::actor_cost_term(const torch::Tensor&, const torch::Tensor&, UpdateStats&) {
+  return {};
+}
+
+UpdateStats Sac::update(const replay::SampledBatch& batch) {
+  GIN_CHECK(batch.size() > 0, "update needs a non-empty batch");
+  const auto& algo = options_.algo;
+  UpdateStats stats;
+  stats.lr = linear_lr(env_steps_, algo.lr, algo.lr_final, algo.lr_decay_steps);
+  set_learning_rates(stats.lr);
+
+  pre_rl_update(batch, stats);
+
+  auto [context, next_context] = batch_contexts(batch, stats);
+  const auto t_rl = Clock::now();
+  const torch::Tensor beta = F::softplus(beta_raw).detach();
+  const torch::Tensor not_done = 1.0 - batch.terminated;  // truncations bootstrap
+
+  // Critic step (Q, the head, and the cost critic through the hook).
+  torch::Tensor next_state, next_action, q_backup;
+  {
+    torch::NoGradGuard no_grad;
+    next_state = state(next_context, batch.next_path_features);
+    const auto next = actor->forward(next_state, false, explore_generator_);
+    next_action = next.action;
+    const auto target = q_target->forward(next_state, next_action);
+    q_backup = batch.reward + algo.gamma * not_done * (torch::min(target.q1, target.q2) - beta * next.log_prob);
+  }
+  const torch::Tensor s = state(context, batch.path_features);
+  const auto qs = q->forward(s, batch.action);
+  const torch::Tensor q_loss = F::mse_loss(qs.q1, q_backup) + F::mse_loss(qs.q2, q_backup);
+  const torch::Tensor cost_loss = cost_critic_loss(s, next_state, next_action, batch, stats);
+  const torch::Tensor critic_loss = cost_loss.defined() ? q_loss + cost_loss : q_loss;
+  critic_optimizer_->zero_grad();
+  critic_loss.backward();
+  stats.critic_grad_norm = clip_gradients(critic_parameters(), algo.grad_clip);
+  stats.cost_grad_norm = clip_gradients(cost_parameters(), algo.grad_clip);
+  critic_optimizer_->step();
+  after_critic_step(stats);
+
+  // Actor step on the detached state.
+  const torch::Tensor s_detached = s.detach();
+  const auto pi = actor->forward(s_detached, false, explore_generator_);
+  const auto q_pi = q->forward(s_detached, pi.action);
+  torch::Tensor actor_loss = (beta * pi.log_prob - torch::min(q_pi.q1, q_pi.q2)).mean();
+  const torch::Tensor cost_term = actor_cost_term(s_detached, pi.action, stats);
+  if (cost_term.defined()) actor_loss = actor_loss + cost_term;
+  actor_optimizer_->zero_grad();
+  actor_loss.backward();
+  stats.actor_grad_norm = clip_gradients(actor->parameters(), algo.grad_clip);
+  actor_optimizer_->step();
+
+  // Entropy weight (target -|A|).
+  const double target_entropy = kTargetEntropyPerDimension * replay::kActionCount;
+  const torch::Tensor entropy_loss =
+      -(F::softplus(beta_raw) * (pi.log_prob.detach() + target_entropy)).mean();
+  beta_optimizer_->zero_grad();
+  entropy_loss.backward();
+  beta_optimizer_->step();
+
+  polyak_update(*q_target, *q, algo.polyak_tau);
+  after_update();
+  ++updates_;
+
+  stats.q_loss = q_loss.item<double>();
+  stats.actor_loss = actor_loss.item<double>();
+  stats.entropy_loss = entropy_loss.item<double>();
+  stats.q_mean = qs.q1.mean().item<double>();
+  stats.entropy = -pi.log_prob.mean().item<double>();
+  stats.beta = F::softplus(beta_raw).item<double>();
+  stats.rl_ms = ms_since(t_rl);
+  check_finite(stats.q_loss, "Q loss");
+  check_finite(stats.actor_loss, "actor loss");
+  return stats;
+}
+
+void Sac::save(const std::string& dir, bool with_replay) const {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw CheckpointError(dir + ": cannot create checkpoint directory: " + ec.message());
+  torch::serialize::OutputArchive archive;
+  archive.write("algorithm", name_tensor(name()));
+  write_module(archive, "actor", *actor);
+  write_module(archive, "q", *q);
+  write_module(archive, "q_target", *q_target);
+  if (maxpool_head) write_module(archive, "maxpool_head", *maxpool_head);
+  if (dap_head) write_module(archive, "dap_head", *dap_head);
+  archive.write("beta_raw", beta_raw.detach());
+  write_optimizer(archive, "actor_optimizer", *actor_optimizer_);
+  write_optimizer(archive, "critic_optimizer", *critic_optimizer_);
+  write_optimizer(archive, "beta_optimizer", *beta_optimizer_);
+  write_scalar(archive, "env_steps", static_cast<double>(env_steps_));
+  write_scalar(archive, "updates", static_cast<double>(updates_));
+  write_scalar(archive, "aux_cost_pending", aux_cost_pending_);
+  archive.write("explore_generator", explore_generator_.get_state());
+  save_extra(archive);
+  const std::string path = dir + "/agent.pt";
+  try {
+    archive.save_to(path + ".tmp");
+  } catch (const std::exception& e) {
+    throw CheckpointError(path + ": cannot write the agent: " + e.what());
+  }
+  fs::rename(path + ".tmp", path, ec);
+  if (ec) throw CheckpointError(path + ": cannot move the agent file into place: " + ec.message());
+  if (with_replay) replay_->save(dir + "/replay.bin");
+}
+
+void Sac::load(const std::string& dir) {
+  const std::string path = dir + "/agent.pt";
+  if (!std::filesystem::exists(path)) throw CheckpointError(path + ": no agent checkpoint");
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path);
+    torch::Tensor algorithm;
+    archive.read("algorithm", algorithm);
+    if (!torch::equal(algorithm, name_tensor(name())))
+      throw CheckpointError(path + ": checkpoint was written by another algorithm than " + name());
+    read_module(archive, "actor", *actor);
+    read_module(archive, "q", *q);
+    read_module(archive, "q_target", *q_target);
+    if (maxpool_head) read_module(archive, "maxpool_head", *maxpool_head);
+    if (dap_head) read_module(archive, "dap_head", *dap_head);
+    read_into(archive, "beta_raw", beta_raw);
+    read_optimizer(archive, "actor_optimizer", *actor_optimizer_);
+    read_optimizer(archive, "critic_optimizer", *critic_optimizer_);
+    read_optimizer(archive, "beta_optimizer", *beta_optimizer_);
+    env_steps_ = static_cast<long>(read_scalar(archive, "env_steps"));
+    updates_ = static_cast<long>(read_scalar(archive, "updates"));
+    aux_cost_pending_ = read_scalar(archive, "aux_cost_pending");
+    torch::Tensor generator_state;
+    archive.read("explore_generator", generator_state);
+    explore_generator_.set_state(generator_state);
+    load_extra(archive);
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw CheckpointError(path + ": cannot restore the agent (does the configuration match?): " +
+                          e.what());
+  }
+  const std::string replay_path = dir + "/replay.bin";
+  if (std::filesystem::exists(replay_path)) replay_->load(replay_path);
+  acting_history_.clear();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Wcsac
+
+Wcsac::Wcsac(const AgentOptions& options) : Wcsac(options, 1, 0) {
+  build(kBaselineFeatures);
+  build_cost();
+  finish_build();
+}
+
+Wcsac::Wcsac(const AgentOptions& options, int history, int prediction_window)
+    : Sac(options, history, prediction_window),
+      constrained_(options.algo.cost_constraint),
+      multiplier_(cvar_multiplier(options.algo.cvar_alpha)) {}
+
+void Wcsac::build_cost() {
+  const int64_t state_dim = options_.model.fusion_dim + replay::kPathFeatureCount;
+  cost = modules::GaussianCostCritic(
+      modules::CriticOptions(state_dim, replay::kActionCount).hidden(options_.model.critic_hidden));
+  cost_target = clone_frozen(cost);
+  kappa_raw = torch::zeros({}, torch::kFloat32).requires_grad_(true);
+  kappa_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{kappa_raw},
+                                                          torch::optim::AdamOptions(options_.algo.lr));
+}
+
+std::vector<torch::Tensor> Wcsac::cost_parameters() const {
+  return constrained_ ? cost->parameters() : std::vector<torch::Tensor>{};
+}
+
+torch::Tensor Wcsac::cost_critic_loss(const torch::Tensor& s, const torch::Tensor& next_state,
+                                      const torch::Tensor& next_action,
+                                      const replay::SampledBatch& batch, UpdateStats& stats) {
+  if (!constrained_) return {};
+  const double gamma = options_.algo.gamma;
+  const auto current = cost->forward(s, batch.action);
+  torch::Tensor mean_target, variance_target;
+  {
+    torch::NoGradGuard no_grad;
+    const auto next = cost_target->forward(next_state, next_action);
+    mean_target = cost_mean_target(batch.cost, next.mean, batch.terminated, gamma);
+    variance_target = cost_variance_target(batch.cost, current.mean.detach(), next.mean,
+                                           next.variance, batch.terminated, gamma);
+  }
+  const torch::Tensor mean_loss = F::mse_loss(current.mean, mean_target);
+  const torch::Tensor variance_loss = w2_variance_loss(current.variance, variance_target);
+  cvar_buffer_ = (current.mean + multiplier_ * torch::sqrt(current.variance)).detach();
+  stats.has_cost = true;
+  stats.cost_mean_loss = mean_loss.item<double>();
+  stats.cost_variance_loss = variance_loss.item<double>();
+  stats.qc_mean = current.mean.mean().item<double>();
+  stats.vc_mean = current.variance.mean().item<double>();
+  stats.cvar_mean = cvar_buffer_.mean().item<double>();
+  return mean_loss + variance_loss;
+}
+
+void Wcsac::after_critic_step(UpdateStats& stats) {
+  if (!constrained_) return;
+  // Safety weight against the limit, on CVaR(s, a_buffer) (detached).
+  const torch::Tensor loss = kappa_loss(F::softplus(kappa_raw), cost_limit_, cvar_buffer_);
+  kappa_optimizer_->zero_grad();
+  loss.backward();
+  kappa_optimizer_->step();
+  stats.kappa_loss = loss.item<double>();
+  stats.kappa = F::softplus(kappa_raw).item<double>();
+  stats.damp = options_.algo.damp_scale * (cost_limit_ - cvar_buffer_).mean().item<double>();
+}
+
+torch::Tensor Wcsac::actor_cost_term(const torch::Tensor& s, const torch::Tensor& action,
+                                     UpdateStats& stats) {
+  if (!constrained_) return {};
+  const auto c = cost->forward(s, action);
+  const torch::Tensor cvar_pi = c.mean + multiplier_ * torch::sqrt(c.variance);
+  const double kappa = F::softplus(kappa_raw).item<double>();
+  return ((kappa - stats.damp) * cvar_pi).mean();
+}
+
+void Wcsac::after_update() {
+  if (!constrained_) return;
+  polyak_update(*cost_target, *cost, options_.algo.polyak_tau);
+}
+
+void Wcsac::set_learning_rates(double lr) {
+  Sac::set_learning_rates(lr);
+  for (auto& group : kappa_optimizer_->param_groups())
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+}
+
+void Wcsac::save_extra(torch::serialize::OutputArchive& archive) const {
+  write_module(archive, "cost", *cost);
+  write_module(archive, "cost_target", *cost_target);
+  archive.write("kappa_raw", kappa_raw.detach());
+  write_optimizer(archive, "kappa_optimizer", *kappa_optimizer_);
+}
+
+void Wcsac::load_extra(torch::serialize::InputArchive& archive) {
+  read_module(archive, "cost", *cost);
+  read_module(archive, "cost_target", *cost_target);
+  read_into(archive, "kappa_raw", kappa_raw);
+  read_optimizer(archive, "kappa_optimizer", *kappa_optimizer_);
+}
+
+}  // namespace gin::algos

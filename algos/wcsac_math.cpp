@@ -1,0 +1,108 @@
+#include "algos/wcsac_math.h"
+
+#include <cmath>
+#include <limits>
+
+#include "gin/error.h"
+
+namespace gin::algos {
+namespace {
+constexpr double kInvSqrt2Pi = 0.39894228040143267794;
+constexpr double kVarianceMin = 1e-8;
+constexpr double kVarianceMax = 1e8;
+
+double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+double normal_pdf(double x) { return kInvSqrt2Pi * std::exp(-0.5 * x * x); }
+}  // namespace
+
+double normal_quantile(double p) {
+  GIN_CHECK(p > 0.0 && p < 1.0, "normal_quantile needs p in (0, 1), got " << p);
+  // Bisection to a bracket, then Newton on Phi(x) - p (Phi is monotone, phi > 0).
+  double lo = -40.0, hi = 40.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (normal_cdf(mid) < p ? lo : hi) = mid;
+  }
+  double x = 0.5 * (lo + hi);
+  for (int i = 0; i < 5; ++i) {
+    const double pdf = normal_pdf(x);
+    if (pdf <= 0.0) break;
+    x -= (normal_cdf(x) - p) / pdf;
+  }
+  return x;
+}
+
+double cvar_multiplier(double alpha) {
+  GIN_CHECK(alpha > 0.0 && alpha < 1.0, "CVaR risk level alpha must be in (0, 1), got " << alpha);
+  return normal_pdf(normal_quantile(alpha)) / alpha;
+}
+
+torch::Tensor cvar(const torch::Tensor& qc, const torch::Tensor& vc, double alpha) {
+  return qc + cvar_multiplier(alpha) * torch::sqrt(vc);
+}
+
+torch::Tensor cost_mean_target(const torch::Tensor& cost, const torch::Tensor& qc_next,
+                               const torch::Tensor& done, double gamma) {
+  return cost + gamma * (1.0 - done) * qc_next;
+}
+
+torch::Tensor cost_variance_target(const torch::Tensor& cost, const torch::Tensor& qc,
+                                   const torch::Tensor& qc_next, const torch::Tensor& vc_next,
+                                   const torch::Tensor& done, double gamma) {
+  const torch::Tensor alive = 1.0 - done;
+  const torch::Tensor bootstrap =
+      2.0 * gamma * cost * qc_next + gamma * gamma * vc_next + gamma * gamma * qc_next * qc_next;
+  return (cost * cost + alive * bootstrap - qc * qc).clamp(kVarianceMin, kVarianceMax);
+}
+
+torch::Tensor w2_variance_loss(const torch::Tensor& vc, const torch::Tensor& vt) {
+  return 0.5 * (vc + vt - 2.0 * torch::sqrt(vc * vt)).mean();
+}
+
+torch::Tensor kappa_loss(const torch::Tensor& kappa, double cost_limit, const torch::Tensor& cvar) {
+  return (kappa * (cost_limit - cvar.detach())).mean();
+}
+
+double per_step_cost_limit(double episode_limit, double gamma, long horizon) {
+  GIN_CHECK_GT(horizon, 0);
+  GIN_CHECK(gamma > 0.0 && gamma <= 1.0, "gamma must be in (0, 1], got " << gamma);
+  if (gamma == 1.0) return episode_limit / static_cast<double>(horizon);
+  return episode_limit * (1.0 - std::pow(gamma, static_cast<double>(horizon))) /
+         ((1.0 - gamma) * static_cast<double>(horizon));
+}
+
+void polyak_update(torch::nn::Module& target, const torch::nn::Module& source, double tau) {
+  torch::NoGradGuard no_grad;
+  const auto target_params = target.parameters();
+  const auto source_params = source.parameters();
+  GIN_CHECK_EQ(target_params.size(), source_params.size());
+  for (std::size_t i = 0; i < target_params.size(); ++i) {
+    auto t = target_params[i];
+    t.mul_(1.0 - tau).add_(source_params[i], tau);
+  }
+  const auto target_buffers = target.buffers();
+  const auto source_buffers = source.buffers();
+  GIN_CHECK_EQ(target_buffers.size(), source_buffers.size());
+  for (std::size_t i = 0; i < target_buffers.size(); ++i) {
+    auto t = target_buffers[i];
+    t.copy_(source_buffers[i]);
+  }
+}
+
+double clip_gradients(const std::vector<torch::Tensor>& parameters, double max_norm) {
+  std::vector<torch::Tensor> with_grad;
+  for (const auto& p : parameters)
+    if (p.grad().defined()) with_grad.push_back(p);
+  if (with_grad.empty()) return 0.0;
+  const double limit = max_norm > 0.0 ? max_norm : std::numeric_limits<double>::infinity();
+  return torch::nn::utils::clip_grad_norm_(with_grad, limit);
+}
+
+double linear_lr(long step, double lr0, double lr1, long decay_steps) {
+  if (decay_steps <= 0 || step <= 0) return lr0;
+  if (step >= decay_steps) return lr1;
+  const double f = static_cast<double>(step) / static_cast<double>(decay_steps);
+  return lr0 + (lr1 - lr0) * f;
+}
+
+}  // namespace gin::algos

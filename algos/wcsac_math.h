@@ -1,0 +1,59 @@
+#pragma once
+/// Numeric helpers of SAC / WCSAC (REFERENCE.md, WCSAC section). Each has a unit test against a
+/// hand-computed value in tests/algos/wcsac_math_test.cpp.
+#include <vector>
+
+#include <torch/types.h>
+
+namespace torch::nn {
+class Module;
+}
+
+namespace gin::algos {
+
+/// phi(Phi^-1(alpha)) / alpha: the CVaR multiplier of a Gaussian at risk level alpha in (0, 1).
+/// (The paper prints phi(Phi(alpha)); Phi^-1 is meant.) alpha 0.1 -> 1.7550, alpha 0.5 -> 0.7979.
+double cvar_multiplier(double alpha);
+
+/// Phi^-1(p): inverse CDF of the standard normal, p in (0, 1), to ~1e-12.
+double normal_quantile(double p);
+
+/// CVaR_alpha = Qc + cvar_multiplier(alpha) * sqrt(Vc) (Sec. II-B, Gamma). qc, vc [B] -> [B].
+torch::Tensor cvar(const torch::Tensor& qc, const torch::Tensor& vc, double alpha);
+
+/// Target of the cost mean: c + gamma (1 - done) Qc'(s', a'). All [B] (any equal shapes).
+torch::Tensor cost_mean_target(const torch::Tensor& cost, const torch::Tensor& qc_next,
+                               const torch::Tensor& done, double gamma);
+
+/// Target of the cost variance, with the done mask both reference codes forget:
+/// c^2 + (1 - done) (2 gamma c Qc' + gamma^2 Vc' + gamma^2 Qc'^2) - Qc^2, clipped to
+/// [1e-8, 1e8]. `qc` is the current critic's Qc(s, a) (detached by the caller). All [B] (any equal shapes).
+torch::Tensor cost_variance_target(const torch::Tensor& cost, const torch::Tensor& qc,
+                                   const torch::Tensor& qc_next, const torch::Tensor& vc_next,
+                                   const torch::Tensor& done, double gamma);
+
+/// The variance part of the 2-Wasserstein distance between N(., vc) and N(., vt):
+/// 0.5 mean(vc + vt - 2 sqrt(vc vt)). vc, vt [B] -> scalar.
+torch::Tensor w2_variance_loss(const torch::Tensor& vc, const torch::Tensor& vt);
+
+/// Loss of the safety weight: mean(kappa * (d - CVaR)), CVaR detached. Descending it raises
+/// kappa while CVaR > d and lowers it while CVaR < d. kappa scalar, cvar [B] -> scalar.
+torch::Tensor kappa_loss(const torch::Tensor& kappa, double cost_limit, const torch::Tensor& cvar);
+
+/// Per-step cost limit equivalent to an episode limit over `horizon` steps:
+/// d = limit (1 - gamma^T) / ((1 - gamma) T).
+double per_step_cost_limit(double episode_limit, double gamma, long horizon);
+
+/// target <- (1 - tau) target + tau source, parameter by parameter (and buffers copied), under
+/// NoGradGuard. Both modules must have the same structure (target made by clone()).
+void polyak_update(torch::nn::Module& target, const torch::nn::Module& source, double tau);
+
+/// Total gradient norm of the parameters that have a gradient, then (max_norm > 0) scales the
+/// gradients so that the norm is at most max_norm. Call after backward(), before step().
+/// Returns the norm before clipping.
+double clip_gradients(const std::vector<torch::Tensor>& parameters, double max_norm);
+
+/// Linear decay from lr0 at step 0 to lr1 at decay_steps, constant after; decay_steps 0 -> lr0.
+double linear_lr(long step, double lr0, double lr1, long decay_steps);
+
+}  // namespace gin::algos
