@@ -10,3 +10,8 @@ gin_use_pch(gin_experiments)
 
 add_executable(gin main.cpp)
 target_link_libraries(gin PRIVATE gin::experiments)
+
+# gin-drive: the deployment runner. Links the environment and the features, not gin::algos.
+add_executable(gin-drive drive/gin_drive.cpp)
+target_link_libraries(gin-drive PRIVATE gin_project_options gin::envs gin::core torch CLI11::CLI11)
+gin_use_pch(gin-drive)

@@ -1,6 +1,8 @@
 #include "experiments/trainer.h"
 
+#include <ATen/CPUGeneratorImpl.h>
 #include <spdlog/spdlog.h>
+#include <torch/torch.h>
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
@@ -261,6 +263,12 @@ void Trainer::save_checkpoint(const std::string& dir, bool with_replay) {
   fs::remove_all(tmp);
   fs::create_directories(tmp);
   agent_->save(tmp, with_replay);
+  {
+    // torch's global CPU generator (anything that does not use the agent's own generators).
+    auto generator = at::detail::getDefaultCPUGenerator();
+    std::lock_guard<std::mutex> lock(generator.mutex());
+    torch::save(generator.get_state(), tmp + "/torch_rng.pt");
+  }
   io::write_file_atomic(tmp + "/runner.yaml", runner_state_to_yaml(state_));
   sync_tree(tmp);
   // Swap: dir -> dir.old, tmp -> dir, drop dir.old. A crash at any point leaves either dir or
@@ -276,6 +284,13 @@ void Trainer::save_checkpoint(const std::string& dir, bool with_replay) {
 void Trainer::load_checkpoint(const std::string& dir) {
   state_ = runner_state_from_yaml(io::read_file(dir + "/runner.yaml"), dir + "/runner.yaml");
   agent_->load(dir);
+  if (fs::exists(dir + "/torch_rng.pt")) {
+    torch::Tensor rng;
+    torch::load(rng, dir + "/torch_rng.pt");
+    auto generator = at::detail::getDefaultCPUGenerator();
+    std::lock_guard<std::mutex> lock(generator.mutex());
+    generator.set_state(rng);
+  }
   if (agent_->env_steps() != state_.step)
     throw CheckpointError(dir + ": agent has " + std::to_string(agent_->env_steps()) +
                           " env steps but the runner state says " + std::to_string(state_.step));

@@ -72,6 +72,17 @@ TEST(RunnerSumo, TinyTrainingRunWritesEveryFileThenEvalAndExport) {
   ASSERT_EQ(exported.code, 0) << exported.output;
   for (const char* f : {"export/policy.pt", "export/predictor.pt", "export/spec.json"})
     EXPECT_TRUE(fs::exists(run + "/" + f)) << f;
+
+  // The deployment runner drives SUMO with the exported policy alone.
+  const std::string drive_cmd = std::string(GIN_DRIVE_EXECUTABLE) + " " + run +
+                                "/export/policy.pt --config " + run + "/config.yaml --episodes 1 2>&1";
+  FILE* pipe = popen(drive_cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string drive_out;
+  char buf[1024];
+  while (fgets(buf, sizeof buf, pipe)) drive_out += buf;
+  EXPECT_EQ(pclose(pipe), 0) << drive_out;
+  EXPECT_NE(drive_out.find("success_rate="), std::string::npos) << drive_out;
 }
 
 TEST(RunnerSumo, ExistingRunDirectoryWithoutResumeIsRefused) {

@@ -1,0 +1,126 @@
+// gin-drive: drives the SUMO environment with an exported TorchScript policy (policy.pt).
+// It links the environment and the features but not gin::algos or gin::modules: proof that an
+// export stands alone.
+//
+//   gin-drive POLICY.pt --config CONFIG [--episodes N] [--seed S] [--set k=v]...
+#include <torch/script.h>
+#include <torch/torch.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <deque>
+#include <iostream>
+
+#include "envs/navigation_env.h"
+#include "gin/config.h"
+#include "gin/error.h"
+#include "gin/features/social_graph.h"
+#include "gin/metrics.h"
+#include "gin/seed.h"
+
+namespace {
+
+struct DriveArgs {
+  std::string policy;
+  std::string config;
+  std::vector<std::string> overrides;
+  int episodes = 10;
+  long long seed = -1;
+};
+
+/// The observation of the last H frames as the policy's five inputs (batch 1).
+std::vector<torch::jit::IValue> policy_inputs(const gin::features::SocialGraphBuilder& builder,
+                                              const std::deque<gin::Frame>& history,
+                                              const std::array<double, 5>& path) {
+  const int h = builder.history();
+  std::vector<const gin::Frame*> window(h, nullptr);
+  const int offset = h - static_cast<int>(history.size());
+  for (std::size_t i = 0; i < history.size(); ++i) window[offset + i] = &history[i];
+  const gin::features::SocialGraph g = builder.build(gin::features::FrameWindow::of(window, h - 1));
+  auto fk = torch::empty({1, 5});
+  for (int i = 0; i < 5; ++i) fk[0][i] = static_cast<float>(path[i]);
+  return {g.nodes.unsqueeze(0), g.adjacency.unsqueeze(0), g.positions.unsqueeze(0),
+          g.valid.unsqueeze(0), fk};
+}
+
+int drive(const DriveArgs& a) {
+  gin::Config config = gin::load_config(a.config, a.overrides);
+  if (a.seed >= 0) config.seed = static_cast<std::uint64_t>(a.seed);
+  torch::set_num_threads(1);
+  torch::jit::Module policy;
+  try {
+    policy = torch::jit::load(a.policy);
+  } catch (const c10::Error& e) {
+    throw gin::DataError(a.policy + ": not a loadable TorchScript file: " +
+                         std::string(e.what_without_backtrace()));
+  }
+  policy.eval();
+  const gin::features::SocialGraphBuilder builder(config.features);
+  gin::envs::NavigationEnv env(config.env, config.seed);
+  torch::NoGradGuard no_grad;
+  std::vector<gin::EpisodeSummary> episodes;
+  for (int k = 0; k < a.episodes; ++k) {
+    auto obs = env.reset(gin::derive_seed(gin::derive_seed(config.seed, "eval"), k));
+    std::deque<gin::Frame> history{obs.frame};
+    gin::EpisodeSummary e;
+    while (true) {
+      torch::Tensor action;
+      try {
+        action = policy.forward(policy_inputs(builder, history, obs.path_features)).toTensor();
+      } catch (const c10::Error& err) {
+        throw gin::DataError(a.policy + ": the policy does not accept the inputs of " + a.config +
+                             " (features.nodes " + std::to_string(config.features.nodes) +
+                             ", history " + std::to_string(config.features.history) + ", hops " +
+                             std::to_string(config.features.hops) +
+                             "); see spec.json beside it. " + err.what_without_backtrace());
+      }
+      const auto r = env.step({action[0][0].item<double>(), action[0][1].item<double>()});
+      e.episode_return += r.reward;
+      e.cost += r.cost;
+      e.steps += 1;
+      e.distance = r.info.route_progress;
+      if (r.terminated || r.truncated) {
+        e.reason = r.info.reason;
+        e.success = r.info.success();
+        e.collision = r.info.reason == "collision";
+        break;
+      }
+      obs = r.observation;
+      history.push_back(obs.frame);
+      if (static_cast<int>(history.size()) > builder.history()) history.pop_front();
+    }
+    std::printf("episode %d: return=%.3f cost=%.3f distance=%.1f steps=%d reason=%s\n", k,
+                e.episode_return, e.cost, e.distance, e.steps, e.reason.c_str());
+    episodes.push_back(e);
+  }
+  std::printf("%s\n", gin::format_metrics_line(gin::aggregate(episodes)).c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gin-drive: drive SUMO with an exported TorchScript policy", "gin-drive"};
+  DriveArgs args;
+  app.add_option("POLICY", args.policy, "policy.pt written by gin export")->required();
+  app.add_option("--config", args.config, "experiment YAML (env and features must match the export)")
+      ->required();
+  app.add_option("--set", args.overrides, "override a key: --set section.key=value");
+  app.add_option("--episodes", args.episodes, "episodes")->capture_default_str();
+  app.add_option("--seed", args.seed, "root seed (default the config's)");
+  try {
+    app.parse(argc, argv);
+    return drive(args);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 64;
+  } catch (const gin::UsageError& e) {
+    std::cerr << "gin-drive: usage error: " << e.what() << "\n";
+    return 64;
+  } catch (const gin::Error& e) {
+    std::cerr << "gin-drive: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gin-drive: internal error: " << e.what() << "\n";
+    return 2;
+  }
+}
