@@ -33,12 +33,24 @@ constexpr int kSpeedModeEgo = 0;          // the ego is moved by moveToXY only
 constexpr int kLaneChangeModeOff = 0;
 constexpr int kKeepRouteFree = 2;          // moveToXY: map onto any lane
 constexpr int kRouteTries = 300;           // random start/goal draws before giving up
-constexpr int kSpawnTries = 30;            // draws per NPC insertion
+constexpr int kSpawnTries = 40;            // draws per NPC insertion
 constexpr int kNpcRouteTries = 4;          // random destinations per NPC
 constexpr double kSpawnSpacing = 10.0;     // m between candidate spawn points along a lane
 constexpr double kSpawnLaneEndMargin = 5.0;  // m kept free at both lane ends
-constexpr double kSpawnVehicleGap = 12.0;  // m from any vehicle to a new NPC
+constexpr double kSpawnVehicleGap = 10.0;  // m, bumper region kept free in the same lane
+constexpr double kSpawnSameLaneWidth = 2.0;  // m across within which a vehicle shares the lane
+constexpr double kSpawnSideGap = 3.0;      // m from vehicles in other lanes
+constexpr int kSpawnFailuresAtReset = 10;  // failed insertions before giving up at reset ...
+constexpr int kSpawnFailuresPerStep = 2;   // ... and in one step
 constexpr double kMaxPendingSeconds = 3.0; // an NPC not inserted by then is dropped
+// s an NPC may stand blocked before SUMO teleports it away (dissolves the gridlocks of dense
+// grids); a teleporting NPC is removed and replaced by the environment.
+constexpr int kTeleportSeconds = 10;
+// s a managed NPC may stand still (below kStandingSpeed) before it is removed and replaced: the
+// same remedy as SUMO's teleport, for the NPCs that teleporting does not reach (vehicles
+// queued behind a blocked one, or waiting for a lane change the ego blocks).
+constexpr double kStuckNpcSeconds = 10.0;
+constexpr double kStandingSpeed = 0.1;  // m/s
 constexpr double kGoalInternalMargin = 2.0;  // m: goals are moved out of junctions by this
 constexpr double kMinStartEdgeLength = 15.0; // m: shorter edges are not used as route starts
 constexpr double kStartPosMin = 0.05;      // share of the start lane before the start point ...
@@ -68,6 +80,7 @@ struct SpawnPoint {
   int lane = -1;     // into RoadNetwork::lanes()
   double pos = 0.0;  // m along the lane
   Vec2 xy;
+  double heading = 0.0;  // rad, lane direction there
 };
 
 struct Npc {
@@ -81,6 +94,7 @@ struct Npc {
   bool hold = false;
   bool have_prev = false;
   bool collided = false;  // with another NPC (SUMO's list): removed and replaced
+  double standing_since = -1.0;  // s; -1 while moving
   AgentState state;  // latest, centre based
 };
 
@@ -149,7 +163,7 @@ NavigationEnv::NavigationEnv(const EnvOptions& options, std::uint64_t root_seed)
                          "--collision.check-junctions", "true",
                          "--collision.mingap-factor", "0",
                          "--lanechange.duration", "2",
-                         "--time-to-teleport", "-1",
+                         "--time-to-teleport", std::to_string(kTeleportSeconds),
                          "--ignore-route-errors", "true",
                          "--no-step-log", "true",
                          "--no-warnings", "true",
@@ -182,7 +196,12 @@ NavigationEnv::NavigationEnv(const EnvOptions& options, std::uint64_t root_seed)
     if (l.internal || !l.drivable) continue;
     const double len = polyline_length(l.shape);
     for (double s = kSpawnLaneEndMargin; s <= len - kSpawnLaneEndMargin; s += kSpawnSpacing)
-      impl_->all_spawn_points.push_back({static_cast<int>(i), s, point_along(l.shape, s)});
+    {
+      const Vec2 a = point_along(l.shape, std::max(0.0, s - 0.5));
+      const Vec2 b = point_along(l.shape, std::min(len, s + 0.5));
+      impl_->all_spawn_points.push_back(
+          {static_cast<int>(i), s, point_along(l.shape, s), std::atan2(b.y - a.y, b.x - a.x)});
+    }
   }
   if (impl_->start_edges.empty())
     throw DataError("env.net_file '" + net_file_ + "': no drivable edge of at least " +
@@ -195,6 +214,13 @@ int NavigationEnv::live_npc_count() const {
   int n = 0;
   for (const Npc& npc : impl_->npcs) n += npc.inserted ? 1 : 0;
   return n;
+}
+
+std::vector<AgentState> NavigationEnv::npc_states() const {
+  std::vector<AgentState> out;
+  for (const Npc& npc : impl_->npcs)
+    if (npc.inserted) out.push_back(npc.state);
+  return out;
 }
 
 void NavigationEnv::inject_fault(int at_step, FaultKind kind) {
@@ -381,7 +407,7 @@ Observation NavigationEnv::reset(std::uint64_t seed, const ScenarioSpec& scenari
     throw SimulationError(std::string("SUMO: cannot insert a staged NPC: ") + e.what());
   }
   m.rebuild_npc_index();
-  if (m.random_npcs) top_up_npcs(options_.npc_start_clearance, 0.0);
+  if (m.random_npcs) top_up_npcs(options_.npc_start_clearance, 0.0, kSpawnFailuresAtReset);
 
   try {
     libsumo::Simulation::step();
@@ -390,6 +416,16 @@ Observation NavigationEnv::reset(std::uint64_t seed, const ScenarioSpec& scenari
     throw SimulationError(std::string("SUMO failed on the first step: ") + e.what());
   }
   read_npcs(0.0);
+  // NPCs SUMO could not insert at once are dropped: later ones enter far from the ego.
+  for (Npc& npc : m.npcs)
+    if (npc.managed && !npc.inserted) {
+      libsumo::Vehicle::remove(npc.sumo_id);
+      npc.sumo_id.clear();
+    }
+  m.npcs.erase(std::remove_if(m.npcs.begin(), m.npcs.end(),
+                              [](const Npc& n) { return n.sumo_id.empty(); }),
+               m.npcs.end());
+  m.rebuild_npc_index();
   m.tracker.reset({m.ego.x, m.ego.y});
   last_obs_ = observe(0.0);
   m.prev_abs_lateral = std::abs(last_obs_.path_features[1]);
@@ -407,13 +443,19 @@ bool NavigationEnv::spawn_npc(double min_distance, double time) {
   for (int attempt = 0; attempt < kSpawnTries; ++attempt) {
     const SpawnPoint& sp = points[m.rng.index(points.size())];
     const double d = distance(sp.xy, ego);
-    if (d < std::max(min_distance, kSpawnVehicleGap) || d > options_.npc_radius) continue;
-    bool clear = true;
+    if (d < min_distance || d > options_.npc_radius) continue;
+    // Clear of every vehicle: a long gap in the candidate's lane, a short one beside it.
+    const double hc = std::cos(sp.heading), hs = std::sin(sp.heading);
+    auto blocks = [&](Vec2 q) {
+      const double dx = q.x - sp.xy.x, dy = q.y - sp.xy.y;
+      const double along = dx * hc + dy * hs;
+      const double across = -dx * hs + dy * hc;
+      return std::abs(across) < kSpawnSameLaneWidth ? std::abs(along) < kSpawnVehicleGap
+                                                    : std::hypot(along, across) < kSpawnSideGap;
+    };
+    bool clear = !blocks(ego);
     for (const Npc& other : m.npcs)
-      if (distance(sp.xy, {other.state.x, other.state.y}) < kSpawnVehicleGap) {
-        clear = false;
-        break;
-      }
+      if (clear && blocks({other.state.x, other.state.y})) clear = false;
     if (!clear) continue;
     const LaneInfo& lane = net.lanes()[sp.lane];
     const std::string& edge = net.edges()[lane.edge].id;
@@ -450,12 +492,13 @@ bool NavigationEnv::spawn_npc(double min_distance, double time) {
   return false;
 }
 
-void NavigationEnv::top_up_npcs(double min_distance, double time) {
+void NavigationEnv::top_up_npcs(double min_distance, double time, int max_failures) {
   Impl& m = *impl_;
   int managed = 0;
   for (const Npc& npc : m.npcs) managed += npc.managed ? 1 : 0;
-  for (int k = managed; k < options_.npc_count; ++k)
-    if (!spawn_npc(min_distance, time)) break;
+  int failures = 0;
+  for (int k = managed; k < options_.npc_count && failures < max_failures; ++k)
+    if (!spawn_npc(min_distance, time)) ++failures;
 }
 
 void NavigationEnv::read_npcs(double time) {
@@ -476,6 +519,18 @@ void NavigationEnv::read_npcs(double time) {
                                 [](const Npc& n) { return n.sumo_id.empty(); }),
                  m.npcs.end());
     m.rebuild_npc_index();
+  }
+  for (const std::string& id : libsumo::Simulation::getStartingTeleportIDList()) {
+    const auto it = m.npc_index.find(id);
+    if (it == m.npc_index.end()) continue;
+    Npc& npc = m.npcs[it->second];
+    npc.inserted = false;  // off the road while teleporting
+    npc.have_prev = false;
+    npc.collided = true;   // managed ones are removed and replaced by manage_npcs
+  }
+  for (const std::string& id : libsumo::Simulation::getEndingTeleportIDList()) {
+    const auto it = m.npc_index.find(id);
+    if (it != m.npc_index.end()) m.npcs[it->second].inserted = true;
   }
   const double dt = options_.dt;
   for (Npc& npc : m.npcs) {
@@ -504,8 +559,11 @@ void NavigationEnv::read_npcs(double time) {
     }
     npc.state = s;
     npc.have_prev = true;
+    if (speed >= kStandingSpeed)
+      npc.standing_since = -1.0;
+    else if (npc.standing_since < 0.0)
+      npc.standing_since = time;
   }
-  (void)time;
 }
 
 void NavigationEnv::manage_npcs(double time) {
@@ -516,7 +574,8 @@ void NavigationEnv::manage_npcs(double time) {
     if (!npc.managed) continue;
     const bool far = npc.inserted && distance({npc.state.x, npc.state.y}, ego) > options_.npc_radius;
     const bool stuck = !npc.inserted && time - npc.added_time > kMaxPendingSeconds;
-    if (!far && !stuck && !npc.collided) continue;
+    const bool jammed = npc.standing_since >= 0.0 && time - npc.standing_since > kStuckNpcSeconds;
+    if (!far && !stuck && !jammed && !npc.collided) continue;
     libsumo::Vehicle::remove(npc.sumo_id);
     npc.sumo_id.clear();
     erased = true;
@@ -527,7 +586,8 @@ void NavigationEnv::manage_npcs(double time) {
                  m.npcs.end());
     m.rebuild_npc_index();
   }
-  if (m.random_npcs) top_up_npcs(options_.npc_min_spawn_distance, time);
+  if (m.random_npcs)
+    top_up_npcs(options_.npc_min_spawn_distance, time, kSpawnFailuresPerStep);
 }
 
 Observation NavigationEnv::observe(double time) {

@@ -125,6 +125,8 @@ class NavigationEnv {
   const Observation& last_observation() const { return last_obs_; }
   /// Number of NPCs currently in the simulation (inserted, not yet arrived).
   int live_npc_count() const;
+  /// Every NPC in the simulation (not only those within the sensor range), sorted by id.
+  std::vector<AgentState> npc_states() const;
 
   /// Test hook: step number `at_step` (1 = the first step after reset) of the next episodes
   /// fails once as `kind` says. A negative value disarms it.
@@ -134,7 +136,7 @@ class NavigationEnv {
   static std::string default_net_file();
 
  private:
-  void top_up_npcs(double min_distance, double time);
+  void top_up_npcs(double min_distance, double time, int max_failures);
   bool spawn_npc(double min_distance, double time);
   void read_npcs(double time);
   void manage_npcs(double time);

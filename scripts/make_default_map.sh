@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Generates the built-in default map data/maps/default.net.xml with SUMO's own netgenerate.
 #
-# A 5x5 urban grid (25 junctions, 100 m blocks, 150 m attached stubs at the border so that
+# A 5x5 urban grid (25 junctions, 100 m blocks, 100 m attached stubs at the border so that
 # routes and re-inserted NPCs have room), 2 lanes per direction at 13.89 m/s (50 km/h),
-# traffic lights at the inner junctions (NPCs may be set to ignore them and right of way), and
-# junction internal lanes. netgenerate is deterministic for the same options; the result is
+# priority junctions (the straight pair of roads has right of way, the crossing roads yield;
+# NPCs may be set to ignore right of way), and junction internal lanes. Priority rather than
+# traffic-light junctions: red phases of a static program (about 40 s) would eat most of a 50 s
+# episode on a 200 m route. netgenerate is deterministic for the same options; the result is
 # committed so that runs do not depend on the installed SUMO version. Re-run after changing the
 # options and commit the new file.
 set -euo pipefail
@@ -21,8 +23,7 @@ netgenerate \
   --default.lanenumber 2 \
   --default.lanewidth 3.2 \
   --default.speed 13.89 \
-  --default-junction-type traffic_light \
-  --tls.default-type static \
+  --default-junction-type priority \
   --no-turnarounds true \
   --seed 1 \
   --output.street-names false \

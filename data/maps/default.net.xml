@@ -26,10 +26,7 @@
         <lane id=":A0_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="110.40,101.60 89.60,101.60"/>
     </edge>
     <edge id=":A0_7" function="internal">
-        <lane id=":A0_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="110.40,101.60 105.44,100.89"/>
-    </edge>
-    <edge id=":A0_17" function="internal">
-        <lane id=":A0_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="105.44,100.89 105.15,100.85 101.40,98.60 99.15,94.85 98.40,89.60"/>
+        <lane id=":A0_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="110.40,101.60 105.15,100.85 101.40,98.60 99.15,94.85 98.40,89.60"/>
     </edge>
     <edge id=":A0_8" function="internal">
         <lane id=":A0_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="104.80,89.60 105.15,92.05 106.20,93.80 107.95,94.85 110.40,95.20"/>
@@ -41,8 +38,8 @@
     <edge id=":A0_11" function="internal">
         <lane id=":A0_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="101.60,89.60 100.89,94.56"/>
     </edge>
-    <edge id=":A0_18" function="internal">
-        <lane id=":A0_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="100.89,94.56 100.85,94.85 98.60,98.60 94.85,100.85 89.60,101.60"/>
+    <edge id=":A0_17" function="internal">
+        <lane id=":A0_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="100.89,94.56 100.85,94.85 98.60,98.60 94.85,100.85 89.60,101.60"/>
     </edge>
     <edge id=":A0_12" function="internal">
         <lane id=":A0_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="89.60,95.20 92.05,94.85 93.80,93.80 94.85,92.05 95.20,89.60"/>
@@ -52,10 +49,7 @@
         <lane id=":A0_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="89.60,98.40 110.40,98.40"/>
     </edge>
     <edge id=":A0_15" function="internal">
-        <lane id=":A0_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="89.60,98.40 94.56,99.11"/>
-    </edge>
-    <edge id=":A0_19" function="internal">
-        <lane id=":A0_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="94.56,99.11 94.85,99.15 98.60,101.40 100.85,105.15 101.60,110.40"/>
+        <lane id=":A0_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="89.60,98.40 94.85,99.15 98.60,101.40 100.85,105.15 101.60,110.40"/>
     </edge>
     <edge id=":A1_0" function="internal">
         <lane id=":A1_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="95.20,210.40 94.85,207.95 93.80,206.20 92.05,205.15 89.60,204.80"/>
@@ -78,10 +72,7 @@
         <lane id=":A1_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="110.40,201.60 89.60,201.60"/>
     </edge>
     <edge id=":A1_7" function="internal">
-        <lane id=":A1_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="110.40,201.60 105.44,200.89"/>
-    </edge>
-    <edge id=":A1_17" function="internal">
-        <lane id=":A1_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="105.44,200.89 105.15,200.85 101.40,198.60 99.15,194.85 98.40,189.60"/>
+        <lane id=":A1_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="110.40,201.60 105.15,200.85 101.40,198.60 99.15,194.85 98.40,189.60"/>
     </edge>
     <edge id=":A1_8" function="internal">
         <lane id=":A1_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="104.80,189.60 105.15,192.05 106.20,193.80 107.95,194.85 110.40,195.20"/>
@@ -93,8 +84,8 @@
     <edge id=":A1_11" function="internal">
         <lane id=":A1_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="101.60,189.60 100.89,194.56"/>
     </edge>
-    <edge id=":A1_18" function="internal">
-        <lane id=":A1_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="100.89,194.56 100.85,194.85 98.60,198.60 94.85,200.85 89.60,201.60"/>
+    <edge id=":A1_17" function="internal">
+        <lane id=":A1_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="100.89,194.56 100.85,194.85 98.60,198.60 94.85,200.85 89.60,201.60"/>
     </edge>
     <edge id=":A1_12" function="internal">
         <lane id=":A1_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="89.60,195.20 92.05,194.85 93.80,193.80 94.85,192.05 95.20,189.60"/>
@@ -104,10 +95,7 @@
         <lane id=":A1_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="89.60,198.40 110.40,198.40"/>
     </edge>
     <edge id=":A1_15" function="internal">
-        <lane id=":A1_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="89.60,198.40 94.56,199.11"/>
-    </edge>
-    <edge id=":A1_19" function="internal">
-        <lane id=":A1_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="94.56,199.11 94.85,199.15 98.60,201.40 100.85,205.15 101.60,210.40"/>
+        <lane id=":A1_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="89.60,198.40 94.85,199.15 98.60,201.40 100.85,205.15 101.60,210.40"/>
     </edge>
     <edge id=":A2_0" function="internal">
         <lane id=":A2_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="95.20,310.40 94.85,307.95 93.80,306.20 92.05,305.15 89.60,304.80"/>
@@ -130,10 +118,7 @@
         <lane id=":A2_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="110.40,301.60 89.60,301.60"/>
     </edge>
     <edge id=":A2_7" function="internal">
-        <lane id=":A2_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="110.40,301.60 105.44,300.89"/>
-    </edge>
-    <edge id=":A2_17" function="internal">
-        <lane id=":A2_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="105.44,300.89 105.15,300.85 101.40,298.60 99.15,294.85 98.40,289.60"/>
+        <lane id=":A2_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="110.40,301.60 105.15,300.85 101.40,298.60 99.15,294.85 98.40,289.60"/>
     </edge>
     <edge id=":A2_8" function="internal">
         <lane id=":A2_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="104.80,289.60 105.15,292.05 106.20,293.80 107.95,294.85 110.40,295.20"/>
@@ -145,8 +130,8 @@
     <edge id=":A2_11" function="internal">
         <lane id=":A2_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="101.60,289.60 100.89,294.56"/>
     </edge>
-    <edge id=":A2_18" function="internal">
-        <lane id=":A2_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="100.89,294.56 100.85,294.85 98.60,298.60 94.85,300.85 89.60,301.60"/>
+    <edge id=":A2_17" function="internal">
+        <lane id=":A2_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="100.89,294.56 100.85,294.85 98.60,298.60 94.85,300.85 89.60,301.60"/>
     </edge>
     <edge id=":A2_12" function="internal">
         <lane id=":A2_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="89.60,295.20 92.05,294.85 93.80,293.80 94.85,292.05 95.20,289.60"/>
@@ -156,10 +141,7 @@
         <lane id=":A2_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="89.60,298.40 110.40,298.40"/>
     </edge>
     <edge id=":A2_15" function="internal">
-        <lane id=":A2_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="89.60,298.40 94.56,299.11"/>
-    </edge>
-    <edge id=":A2_19" function="internal">
-        <lane id=":A2_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="94.56,299.11 94.85,299.15 98.60,301.40 100.85,305.15 101.60,310.40"/>
+        <lane id=":A2_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="89.60,298.40 94.85,299.15 98.60,301.40 100.85,305.15 101.60,310.40"/>
     </edge>
     <edge id=":A3_0" function="internal">
         <lane id=":A3_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="95.20,410.40 94.85,407.95 93.80,406.20 92.05,405.15 89.60,404.80"/>
@@ -182,10 +164,7 @@
         <lane id=":A3_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="110.40,401.60 89.60,401.60"/>
     </edge>
     <edge id=":A3_7" function="internal">
-        <lane id=":A3_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="110.40,401.60 105.44,400.89"/>
-    </edge>
-    <edge id=":A3_17" function="internal">
-        <lane id=":A3_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="105.44,400.89 105.15,400.85 101.40,398.60 99.15,394.85 98.40,389.60"/>
+        <lane id=":A3_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="110.40,401.60 105.15,400.85 101.40,398.60 99.15,394.85 98.40,389.60"/>
     </edge>
     <edge id=":A3_8" function="internal">
         <lane id=":A3_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="104.80,389.60 105.15,392.05 106.20,393.80 107.95,394.85 110.40,395.20"/>
@@ -197,8 +176,8 @@
     <edge id=":A3_11" function="internal">
         <lane id=":A3_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="101.60,389.60 100.89,394.56"/>
     </edge>
-    <edge id=":A3_18" function="internal">
-        <lane id=":A3_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="100.89,394.56 100.85,394.85 98.60,398.60 94.85,400.85 89.60,401.60"/>
+    <edge id=":A3_17" function="internal">
+        <lane id=":A3_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="100.89,394.56 100.85,394.85 98.60,398.60 94.85,400.85 89.60,401.60"/>
     </edge>
     <edge id=":A3_12" function="internal">
         <lane id=":A3_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="89.60,395.20 92.05,394.85 93.80,393.80 94.85,392.05 95.20,389.60"/>
@@ -208,10 +187,7 @@
         <lane id=":A3_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="89.60,398.40 110.40,398.40"/>
     </edge>
     <edge id=":A3_15" function="internal">
-        <lane id=":A3_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="89.60,398.40 94.56,399.11"/>
-    </edge>
-    <edge id=":A3_19" function="internal">
-        <lane id=":A3_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="94.56,399.11 94.85,399.15 98.60,401.40 100.85,405.15 101.60,410.40"/>
+        <lane id=":A3_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="89.60,398.40 94.85,399.15 98.60,401.40 100.85,405.15 101.60,410.40"/>
     </edge>
     <edge id=":A4_0" function="internal">
         <lane id=":A4_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="95.20,510.40 94.85,507.95 93.80,506.20 92.05,505.15 89.60,504.80"/>
@@ -234,10 +210,7 @@
         <lane id=":A4_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="110.40,501.60 89.60,501.60"/>
     </edge>
     <edge id=":A4_7" function="internal">
-        <lane id=":A4_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="110.40,501.60 105.44,500.89"/>
-    </edge>
-    <edge id=":A4_17" function="internal">
-        <lane id=":A4_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="105.44,500.89 105.15,500.85 101.40,498.60 99.15,494.85 98.40,489.60"/>
+        <lane id=":A4_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="110.40,501.60 105.15,500.85 101.40,498.60 99.15,494.85 98.40,489.60"/>
     </edge>
     <edge id=":A4_8" function="internal">
         <lane id=":A4_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="104.80,489.60 105.15,492.05 106.20,493.80 107.95,494.85 110.40,495.20"/>
@@ -249,8 +222,8 @@
     <edge id=":A4_11" function="internal">
         <lane id=":A4_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="101.60,489.60 100.89,494.56"/>
     </edge>
-    <edge id=":A4_18" function="internal">
-        <lane id=":A4_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="100.89,494.56 100.85,494.85 98.60,498.60 94.85,500.85 89.60,501.60"/>
+    <edge id=":A4_17" function="internal">
+        <lane id=":A4_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="100.89,494.56 100.85,494.85 98.60,498.60 94.85,500.85 89.60,501.60"/>
     </edge>
     <edge id=":A4_12" function="internal">
         <lane id=":A4_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="89.60,495.20 92.05,494.85 93.80,493.80 94.85,492.05 95.20,489.60"/>
@@ -260,10 +233,7 @@
         <lane id=":A4_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="89.60,498.40 110.40,498.40"/>
     </edge>
     <edge id=":A4_15" function="internal">
-        <lane id=":A4_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="89.60,498.40 94.56,499.11"/>
-    </edge>
-    <edge id=":A4_19" function="internal">
-        <lane id=":A4_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="94.56,499.11 94.85,499.15 98.60,501.40 100.85,505.15 101.60,510.40"/>
+        <lane id=":A4_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="89.60,498.40 94.85,499.15 98.60,501.40 100.85,505.15 101.60,510.40"/>
     </edge>
     <edge id=":B0_0" function="internal">
         <lane id=":B0_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="195.20,110.40 194.85,107.95 193.80,106.20 192.05,105.15 189.60,104.80"/>
@@ -286,10 +256,7 @@
         <lane id=":B0_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="210.40,101.60 189.60,101.60"/>
     </edge>
     <edge id=":B0_7" function="internal">
-        <lane id=":B0_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="210.40,101.60 205.44,100.89"/>
-    </edge>
-    <edge id=":B0_17" function="internal">
-        <lane id=":B0_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="205.44,100.89 205.15,100.85 201.40,98.60 199.15,94.85 198.40,89.60"/>
+        <lane id=":B0_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="210.40,101.60 205.15,100.85 201.40,98.60 199.15,94.85 198.40,89.60"/>
     </edge>
     <edge id=":B0_8" function="internal">
         <lane id=":B0_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="204.80,89.60 205.15,92.05 206.20,93.80 207.95,94.85 210.40,95.20"/>
@@ -301,8 +268,8 @@
     <edge id=":B0_11" function="internal">
         <lane id=":B0_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="201.60,89.60 200.89,94.56"/>
     </edge>
-    <edge id=":B0_18" function="internal">
-        <lane id=":B0_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="200.89,94.56 200.85,94.85 198.60,98.60 194.85,100.85 189.60,101.60"/>
+    <edge id=":B0_17" function="internal">
+        <lane id=":B0_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="200.89,94.56 200.85,94.85 198.60,98.60 194.85,100.85 189.60,101.60"/>
     </edge>
     <edge id=":B0_12" function="internal">
         <lane id=":B0_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="189.60,95.20 192.05,94.85 193.80,93.80 194.85,92.05 195.20,89.60"/>
@@ -312,10 +279,7 @@
         <lane id=":B0_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="189.60,98.40 210.40,98.40"/>
     </edge>
     <edge id=":B0_15" function="internal">
-        <lane id=":B0_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="189.60,98.40 194.56,99.11"/>
-    </edge>
-    <edge id=":B0_19" function="internal">
-        <lane id=":B0_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="194.56,99.11 194.85,99.15 198.60,101.40 200.85,105.15 201.60,110.40"/>
+        <lane id=":B0_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="189.60,98.40 194.85,99.15 198.60,101.40 200.85,105.15 201.60,110.40"/>
     </edge>
     <edge id=":B1_0" function="internal">
         <lane id=":B1_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="195.20,210.40 194.85,207.95 193.80,206.20 192.05,205.15 189.60,204.80"/>
@@ -338,10 +302,7 @@
         <lane id=":B1_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="210.40,201.60 189.60,201.60"/>
     </edge>
     <edge id=":B1_7" function="internal">
-        <lane id=":B1_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="210.40,201.60 205.44,200.89"/>
-    </edge>
-    <edge id=":B1_17" function="internal">
-        <lane id=":B1_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="205.44,200.89 205.15,200.85 201.40,198.60 199.15,194.85 198.40,189.60"/>
+        <lane id=":B1_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="210.40,201.60 205.15,200.85 201.40,198.60 199.15,194.85 198.40,189.60"/>
     </edge>
     <edge id=":B1_8" function="internal">
         <lane id=":B1_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="204.80,189.60 205.15,192.05 206.20,193.80 207.95,194.85 210.40,195.20"/>
@@ -353,8 +314,8 @@
     <edge id=":B1_11" function="internal">
         <lane id=":B1_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="201.60,189.60 200.89,194.56"/>
     </edge>
-    <edge id=":B1_18" function="internal">
-        <lane id=":B1_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="200.89,194.56 200.85,194.85 198.60,198.60 194.85,200.85 189.60,201.60"/>
+    <edge id=":B1_17" function="internal">
+        <lane id=":B1_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="200.89,194.56 200.85,194.85 198.60,198.60 194.85,200.85 189.60,201.60"/>
     </edge>
     <edge id=":B1_12" function="internal">
         <lane id=":B1_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="189.60,195.20 192.05,194.85 193.80,193.80 194.85,192.05 195.20,189.60"/>
@@ -364,10 +325,7 @@
         <lane id=":B1_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="189.60,198.40 210.40,198.40"/>
     </edge>
     <edge id=":B1_15" function="internal">
-        <lane id=":B1_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="189.60,198.40 194.56,199.11"/>
-    </edge>
-    <edge id=":B1_19" function="internal">
-        <lane id=":B1_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="194.56,199.11 194.85,199.15 198.60,201.40 200.85,205.15 201.60,210.40"/>
+        <lane id=":B1_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="189.60,198.40 194.85,199.15 198.60,201.40 200.85,205.15 201.60,210.40"/>
     </edge>
     <edge id=":B2_0" function="internal">
         <lane id=":B2_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="195.20,310.40 194.85,307.95 193.80,306.20 192.05,305.15 189.60,304.80"/>
@@ -390,10 +348,7 @@
         <lane id=":B2_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="210.40,301.60 189.60,301.60"/>
     </edge>
     <edge id=":B2_7" function="internal">
-        <lane id=":B2_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="210.40,301.60 205.44,300.89"/>
-    </edge>
-    <edge id=":B2_17" function="internal">
-        <lane id=":B2_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="205.44,300.89 205.15,300.85 201.40,298.60 199.15,294.85 198.40,289.60"/>
+        <lane id=":B2_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="210.40,301.60 205.15,300.85 201.40,298.60 199.15,294.85 198.40,289.60"/>
     </edge>
     <edge id=":B2_8" function="internal">
         <lane id=":B2_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="204.80,289.60 205.15,292.05 206.20,293.80 207.95,294.85 210.40,295.20"/>
@@ -405,8 +360,8 @@
     <edge id=":B2_11" function="internal">
         <lane id=":B2_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="201.60,289.60 200.89,294.56"/>
     </edge>
-    <edge id=":B2_18" function="internal">
-        <lane id=":B2_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="200.89,294.56 200.85,294.85 198.60,298.60 194.85,300.85 189.60,301.60"/>
+    <edge id=":B2_17" function="internal">
+        <lane id=":B2_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="200.89,294.56 200.85,294.85 198.60,298.60 194.85,300.85 189.60,301.60"/>
     </edge>
     <edge id=":B2_12" function="internal">
         <lane id=":B2_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="189.60,295.20 192.05,294.85 193.80,293.80 194.85,292.05 195.20,289.60"/>
@@ -416,10 +371,7 @@
         <lane id=":B2_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="189.60,298.40 210.40,298.40"/>
     </edge>
     <edge id=":B2_15" function="internal">
-        <lane id=":B2_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="189.60,298.40 194.56,299.11"/>
-    </edge>
-    <edge id=":B2_19" function="internal">
-        <lane id=":B2_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="194.56,299.11 194.85,299.15 198.60,301.40 200.85,305.15 201.60,310.40"/>
+        <lane id=":B2_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="189.60,298.40 194.85,299.15 198.60,301.40 200.85,305.15 201.60,310.40"/>
     </edge>
     <edge id=":B3_0" function="internal">
         <lane id=":B3_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="195.20,410.40 194.85,407.95 193.80,406.20 192.05,405.15 189.60,404.80"/>
@@ -442,10 +394,7 @@
         <lane id=":B3_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="210.40,401.60 189.60,401.60"/>
     </edge>
     <edge id=":B3_7" function="internal">
-        <lane id=":B3_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="210.40,401.60 205.44,400.89"/>
-    </edge>
-    <edge id=":B3_17" function="internal">
-        <lane id=":B3_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="205.44,400.89 205.15,400.85 201.40,398.60 199.15,394.85 198.40,389.60"/>
+        <lane id=":B3_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="210.40,401.60 205.15,400.85 201.40,398.60 199.15,394.85 198.40,389.60"/>
     </edge>
     <edge id=":B3_8" function="internal">
         <lane id=":B3_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="204.80,389.60 205.15,392.05 206.20,393.80 207.95,394.85 210.40,395.20"/>
@@ -457,8 +406,8 @@
     <edge id=":B3_11" function="internal">
         <lane id=":B3_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="201.60,389.60 200.89,394.56"/>
     </edge>
-    <edge id=":B3_18" function="internal">
-        <lane id=":B3_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="200.89,394.56 200.85,394.85 198.60,398.60 194.85,400.85 189.60,401.60"/>
+    <edge id=":B3_17" function="internal">
+        <lane id=":B3_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="200.89,394.56 200.85,394.85 198.60,398.60 194.85,400.85 189.60,401.60"/>
     </edge>
     <edge id=":B3_12" function="internal">
         <lane id=":B3_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="189.60,395.20 192.05,394.85 193.80,393.80 194.85,392.05 195.20,389.60"/>
@@ -468,10 +417,7 @@
         <lane id=":B3_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="189.60,398.40 210.40,398.40"/>
     </edge>
     <edge id=":B3_15" function="internal">
-        <lane id=":B3_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="189.60,398.40 194.56,399.11"/>
-    </edge>
-    <edge id=":B3_19" function="internal">
-        <lane id=":B3_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="194.56,399.11 194.85,399.15 198.60,401.40 200.85,405.15 201.60,410.40"/>
+        <lane id=":B3_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="189.60,398.40 194.85,399.15 198.60,401.40 200.85,405.15 201.60,410.40"/>
     </edge>
     <edge id=":B4_0" function="internal">
         <lane id=":B4_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="195.20,510.40 194.85,507.95 193.80,506.20 192.05,505.15 189.60,504.80"/>
@@ -494,10 +440,7 @@
         <lane id=":B4_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="210.40,501.60 189.60,501.60"/>
     </edge>
     <edge id=":B4_7" function="internal">
-        <lane id=":B4_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="210.40,501.60 205.44,500.89"/>
-    </edge>
-    <edge id=":B4_17" function="internal">
-        <lane id=":B4_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="205.44,500.89 205.15,500.85 201.40,498.60 199.15,494.85 198.40,489.60"/>
+        <lane id=":B4_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="210.40,501.60 205.15,500.85 201.40,498.60 199.15,494.85 198.40,489.60"/>
     </edge>
     <edge id=":B4_8" function="internal">
         <lane id=":B4_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="204.80,489.60 205.15,492.05 206.20,493.80 207.95,494.85 210.40,495.20"/>
@@ -509,8 +452,8 @@
     <edge id=":B4_11" function="internal">
         <lane id=":B4_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="201.60,489.60 200.89,494.56"/>
     </edge>
-    <edge id=":B4_18" function="internal">
-        <lane id=":B4_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="200.89,494.56 200.85,494.85 198.60,498.60 194.85,500.85 189.60,501.60"/>
+    <edge id=":B4_17" function="internal">
+        <lane id=":B4_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="200.89,494.56 200.85,494.85 198.60,498.60 194.85,500.85 189.60,501.60"/>
     </edge>
     <edge id=":B4_12" function="internal">
         <lane id=":B4_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="189.60,495.20 192.05,494.85 193.80,493.80 194.85,492.05 195.20,489.60"/>
@@ -520,10 +463,7 @@
         <lane id=":B4_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="189.60,498.40 210.40,498.40"/>
     </edge>
     <edge id=":B4_15" function="internal">
-        <lane id=":B4_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="189.60,498.40 194.56,499.11"/>
-    </edge>
-    <edge id=":B4_19" function="internal">
-        <lane id=":B4_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="194.56,499.11 194.85,499.15 198.60,501.40 200.85,505.15 201.60,510.40"/>
+        <lane id=":B4_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="189.60,498.40 194.85,499.15 198.60,501.40 200.85,505.15 201.60,510.40"/>
     </edge>
     <edge id=":C0_0" function="internal">
         <lane id=":C0_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="295.20,110.40 294.85,107.95 293.80,106.20 292.05,105.15 289.60,104.80"/>
@@ -546,10 +486,7 @@
         <lane id=":C0_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="310.40,101.60 289.60,101.60"/>
     </edge>
     <edge id=":C0_7" function="internal">
-        <lane id=":C0_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="310.40,101.60 305.44,100.89"/>
-    </edge>
-    <edge id=":C0_17" function="internal">
-        <lane id=":C0_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="305.44,100.89 305.15,100.85 301.40,98.60 299.15,94.85 298.40,89.60"/>
+        <lane id=":C0_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="310.40,101.60 305.15,100.85 301.40,98.60 299.15,94.85 298.40,89.60"/>
     </edge>
     <edge id=":C0_8" function="internal">
         <lane id=":C0_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="304.80,89.60 305.15,92.05 306.20,93.80 307.95,94.85 310.40,95.20"/>
@@ -561,8 +498,8 @@
     <edge id=":C0_11" function="internal">
         <lane id=":C0_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="301.60,89.60 300.89,94.56"/>
     </edge>
-    <edge id=":C0_18" function="internal">
-        <lane id=":C0_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="300.89,94.56 300.85,94.85 298.60,98.60 294.85,100.85 289.60,101.60"/>
+    <edge id=":C0_17" function="internal">
+        <lane id=":C0_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="300.89,94.56 300.85,94.85 298.60,98.60 294.85,100.85 289.60,101.60"/>
     </edge>
     <edge id=":C0_12" function="internal">
         <lane id=":C0_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="289.60,95.20 292.05,94.85 293.80,93.80 294.85,92.05 295.20,89.60"/>
@@ -572,10 +509,7 @@
         <lane id=":C0_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="289.60,98.40 310.40,98.40"/>
     </edge>
     <edge id=":C0_15" function="internal">
-        <lane id=":C0_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="289.60,98.40 294.56,99.11"/>
-    </edge>
-    <edge id=":C0_19" function="internal">
-        <lane id=":C0_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="294.56,99.11 294.85,99.15 298.60,101.40 300.85,105.15 301.60,110.40"/>
+        <lane id=":C0_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="289.60,98.40 294.85,99.15 298.60,101.40 300.85,105.15 301.60,110.40"/>
     </edge>
     <edge id=":C1_0" function="internal">
         <lane id=":C1_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="295.20,210.40 294.85,207.95 293.80,206.20 292.05,205.15 289.60,204.80"/>
@@ -598,10 +532,7 @@
         <lane id=":C1_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="310.40,201.60 289.60,201.60"/>
     </edge>
     <edge id=":C1_7" function="internal">
-        <lane id=":C1_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="310.40,201.60 305.44,200.89"/>
-    </edge>
-    <edge id=":C1_17" function="internal">
-        <lane id=":C1_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="305.44,200.89 305.15,200.85 301.40,198.60 299.15,194.85 298.40,189.60"/>
+        <lane id=":C1_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="310.40,201.60 305.15,200.85 301.40,198.60 299.15,194.85 298.40,189.60"/>
     </edge>
     <edge id=":C1_8" function="internal">
         <lane id=":C1_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="304.80,189.60 305.15,192.05 306.20,193.80 307.95,194.85 310.40,195.20"/>
@@ -613,8 +544,8 @@
     <edge id=":C1_11" function="internal">
         <lane id=":C1_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="301.60,189.60 300.89,194.56"/>
     </edge>
-    <edge id=":C1_18" function="internal">
-        <lane id=":C1_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="300.89,194.56 300.85,194.85 298.60,198.60 294.85,200.85 289.60,201.60"/>
+    <edge id=":C1_17" function="internal">
+        <lane id=":C1_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="300.89,194.56 300.85,194.85 298.60,198.60 294.85,200.85 289.60,201.60"/>
     </edge>
     <edge id=":C1_12" function="internal">
         <lane id=":C1_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="289.60,195.20 292.05,194.85 293.80,193.80 294.85,192.05 295.20,189.60"/>
@@ -624,10 +555,7 @@
         <lane id=":C1_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="289.60,198.40 310.40,198.40"/>
     </edge>
     <edge id=":C1_15" function="internal">
-        <lane id=":C1_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="289.60,198.40 294.56,199.11"/>
-    </edge>
-    <edge id=":C1_19" function="internal">
-        <lane id=":C1_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="294.56,199.11 294.85,199.15 298.60,201.40 300.85,205.15 301.60,210.40"/>
+        <lane id=":C1_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="289.60,198.40 294.85,199.15 298.60,201.40 300.85,205.15 301.60,210.40"/>
     </edge>
     <edge id=":C2_0" function="internal">
         <lane id=":C2_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="295.20,310.40 294.85,307.95 293.80,306.20 292.05,305.15 289.60,304.80"/>
@@ -650,10 +578,7 @@
         <lane id=":C2_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="310.40,301.60 289.60,301.60"/>
     </edge>
     <edge id=":C2_7" function="internal">
-        <lane id=":C2_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="310.40,301.60 305.44,300.89"/>
-    </edge>
-    <edge id=":C2_17" function="internal">
-        <lane id=":C2_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="305.44,300.89 305.15,300.85 301.40,298.60 299.15,294.85 298.40,289.60"/>
+        <lane id=":C2_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="310.40,301.60 305.15,300.85 301.40,298.60 299.15,294.85 298.40,289.60"/>
     </edge>
     <edge id=":C2_8" function="internal">
         <lane id=":C2_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="304.80,289.60 305.15,292.05 306.20,293.80 307.95,294.85 310.40,295.20"/>
@@ -665,8 +590,8 @@
     <edge id=":C2_11" function="internal">
         <lane id=":C2_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="301.60,289.60 300.89,294.56"/>
     </edge>
-    <edge id=":C2_18" function="internal">
-        <lane id=":C2_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="300.89,294.56 300.85,294.85 298.60,298.60 294.85,300.85 289.60,301.60"/>
+    <edge id=":C2_17" function="internal">
+        <lane id=":C2_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="300.89,294.56 300.85,294.85 298.60,298.60 294.85,300.85 289.60,301.60"/>
     </edge>
     <edge id=":C2_12" function="internal">
         <lane id=":C2_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="289.60,295.20 292.05,294.85 293.80,293.80 294.85,292.05 295.20,289.60"/>
@@ -676,10 +601,7 @@
         <lane id=":C2_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="289.60,298.40 310.40,298.40"/>
     </edge>
     <edge id=":C2_15" function="internal">
-        <lane id=":C2_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="289.60,298.40 294.56,299.11"/>
-    </edge>
-    <edge id=":C2_19" function="internal">
-        <lane id=":C2_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="294.56,299.11 294.85,299.15 298.60,301.40 300.85,305.15 301.60,310.40"/>
+        <lane id=":C2_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="289.60,298.40 294.85,299.15 298.60,301.40 300.85,305.15 301.60,310.40"/>
     </edge>
     <edge id=":C3_0" function="internal">
         <lane id=":C3_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="295.20,410.40 294.85,407.95 293.80,406.20 292.05,405.15 289.60,404.80"/>
@@ -702,10 +624,7 @@
         <lane id=":C3_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="310.40,401.60 289.60,401.60"/>
     </edge>
     <edge id=":C3_7" function="internal">
-        <lane id=":C3_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="310.40,401.60 305.44,400.89"/>
-    </edge>
-    <edge id=":C3_17" function="internal">
-        <lane id=":C3_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="305.44,400.89 305.15,400.85 301.40,398.60 299.15,394.85 298.40,389.60"/>
+        <lane id=":C3_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="310.40,401.60 305.15,400.85 301.40,398.60 299.15,394.85 298.40,389.60"/>
     </edge>
     <edge id=":C3_8" function="internal">
         <lane id=":C3_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="304.80,389.60 305.15,392.05 306.20,393.80 307.95,394.85 310.40,395.20"/>
@@ -717,8 +636,8 @@
     <edge id=":C3_11" function="internal">
         <lane id=":C3_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="301.60,389.60 300.89,394.56"/>
     </edge>
-    <edge id=":C3_18" function="internal">
-        <lane id=":C3_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="300.89,394.56 300.85,394.85 298.60,398.60 294.85,400.85 289.60,401.60"/>
+    <edge id=":C3_17" function="internal">
+        <lane id=":C3_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="300.89,394.56 300.85,394.85 298.60,398.60 294.85,400.85 289.60,401.60"/>
     </edge>
     <edge id=":C3_12" function="internal">
         <lane id=":C3_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="289.60,395.20 292.05,394.85 293.80,393.80 294.85,392.05 295.20,389.60"/>
@@ -728,10 +647,7 @@
         <lane id=":C3_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="289.60,398.40 310.40,398.40"/>
     </edge>
     <edge id=":C3_15" function="internal">
-        <lane id=":C3_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="289.60,398.40 294.56,399.11"/>
-    </edge>
-    <edge id=":C3_19" function="internal">
-        <lane id=":C3_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="294.56,399.11 294.85,399.15 298.60,401.40 300.85,405.15 301.60,410.40"/>
+        <lane id=":C3_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="289.60,398.40 294.85,399.15 298.60,401.40 300.85,405.15 301.60,410.40"/>
     </edge>
     <edge id=":C4_0" function="internal">
         <lane id=":C4_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="295.20,510.40 294.85,507.95 293.80,506.20 292.05,505.15 289.60,504.80"/>
@@ -754,10 +670,7 @@
         <lane id=":C4_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="310.40,501.60 289.60,501.60"/>
     </edge>
     <edge id=":C4_7" function="internal">
-        <lane id=":C4_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="310.40,501.60 305.44,500.89"/>
-    </edge>
-    <edge id=":C4_17" function="internal">
-        <lane id=":C4_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="305.44,500.89 305.15,500.85 301.40,498.60 299.15,494.85 298.40,489.60"/>
+        <lane id=":C4_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="310.40,501.60 305.15,500.85 301.40,498.60 299.15,494.85 298.40,489.60"/>
     </edge>
     <edge id=":C4_8" function="internal">
         <lane id=":C4_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="304.80,489.60 305.15,492.05 306.20,493.80 307.95,494.85 310.40,495.20"/>
@@ -769,8 +682,8 @@
     <edge id=":C4_11" function="internal">
         <lane id=":C4_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="301.60,489.60 300.89,494.56"/>
     </edge>
-    <edge id=":C4_18" function="internal">
-        <lane id=":C4_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="300.89,494.56 300.85,494.85 298.60,498.60 294.85,500.85 289.60,501.60"/>
+    <edge id=":C4_17" function="internal">
+        <lane id=":C4_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="300.89,494.56 300.85,494.85 298.60,498.60 294.85,500.85 289.60,501.60"/>
     </edge>
     <edge id=":C4_12" function="internal">
         <lane id=":C4_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="289.60,495.20 292.05,494.85 293.80,493.80 294.85,492.05 295.20,489.60"/>
@@ -780,10 +693,7 @@
         <lane id=":C4_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="289.60,498.40 310.40,498.40"/>
     </edge>
     <edge id=":C4_15" function="internal">
-        <lane id=":C4_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="289.60,498.40 294.56,499.11"/>
-    </edge>
-    <edge id=":C4_19" function="internal">
-        <lane id=":C4_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="294.56,499.11 294.85,499.15 298.60,501.40 300.85,505.15 301.60,510.40"/>
+        <lane id=":C4_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="289.60,498.40 294.85,499.15 298.60,501.40 300.85,505.15 301.60,510.40"/>
     </edge>
     <edge id=":D0_0" function="internal">
         <lane id=":D0_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="395.20,110.40 394.85,107.95 393.80,106.20 392.05,105.15 389.60,104.80"/>
@@ -806,10 +716,7 @@
         <lane id=":D0_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="410.40,101.60 389.60,101.60"/>
     </edge>
     <edge id=":D0_7" function="internal">
-        <lane id=":D0_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="410.40,101.60 405.44,100.89"/>
-    </edge>
-    <edge id=":D0_17" function="internal">
-        <lane id=":D0_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="405.44,100.89 405.15,100.85 401.40,98.60 399.15,94.85 398.40,89.60"/>
+        <lane id=":D0_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="410.40,101.60 405.15,100.85 401.40,98.60 399.15,94.85 398.40,89.60"/>
     </edge>
     <edge id=":D0_8" function="internal">
         <lane id=":D0_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="404.80,89.60 405.15,92.05 406.20,93.80 407.95,94.85 410.40,95.20"/>
@@ -821,8 +728,8 @@
     <edge id=":D0_11" function="internal">
         <lane id=":D0_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="401.60,89.60 400.89,94.56"/>
     </edge>
-    <edge id=":D0_18" function="internal">
-        <lane id=":D0_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="400.89,94.56 400.85,94.85 398.60,98.60 394.85,100.85 389.60,101.60"/>
+    <edge id=":D0_17" function="internal">
+        <lane id=":D0_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="400.89,94.56 400.85,94.85 398.60,98.60 394.85,100.85 389.60,101.60"/>
     </edge>
     <edge id=":D0_12" function="internal">
         <lane id=":D0_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="389.60,95.20 392.05,94.85 393.80,93.80 394.85,92.05 395.20,89.60"/>
@@ -832,10 +739,7 @@
         <lane id=":D0_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="389.60,98.40 410.40,98.40"/>
     </edge>
     <edge id=":D0_15" function="internal">
-        <lane id=":D0_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="389.60,98.40 394.56,99.11"/>
-    </edge>
-    <edge id=":D0_19" function="internal">
-        <lane id=":D0_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="394.56,99.11 394.85,99.15 398.60,101.40 400.85,105.15 401.60,110.40"/>
+        <lane id=":D0_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="389.60,98.40 394.85,99.15 398.60,101.40 400.85,105.15 401.60,110.40"/>
     </edge>
     <edge id=":D1_0" function="internal">
         <lane id=":D1_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="395.20,210.40 394.85,207.95 393.80,206.20 392.05,205.15 389.60,204.80"/>
@@ -858,10 +762,7 @@
         <lane id=":D1_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="410.40,201.60 389.60,201.60"/>
     </edge>
     <edge id=":D1_7" function="internal">
-        <lane id=":D1_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="410.40,201.60 405.44,200.89"/>
-    </edge>
-    <edge id=":D1_17" function="internal">
-        <lane id=":D1_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="405.44,200.89 405.15,200.85 401.40,198.60 399.15,194.85 398.40,189.60"/>
+        <lane id=":D1_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="410.40,201.60 405.15,200.85 401.40,198.60 399.15,194.85 398.40,189.60"/>
     </edge>
     <edge id=":D1_8" function="internal">
         <lane id=":D1_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="404.80,189.60 405.15,192.05 406.20,193.80 407.95,194.85 410.40,195.20"/>
@@ -873,8 +774,8 @@
     <edge id=":D1_11" function="internal">
         <lane id=":D1_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="401.60,189.60 400.89,194.56"/>
     </edge>
-    <edge id=":D1_18" function="internal">
-        <lane id=":D1_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="400.89,194.56 400.85,194.85 398.60,198.60 394.85,200.85 389.60,201.60"/>
+    <edge id=":D1_17" function="internal">
+        <lane id=":D1_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="400.89,194.56 400.85,194.85 398.60,198.60 394.85,200.85 389.60,201.60"/>
     </edge>
     <edge id=":D1_12" function="internal">
         <lane id=":D1_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="389.60,195.20 392.05,194.85 393.80,193.80 394.85,192.05 395.20,189.60"/>
@@ -884,10 +785,7 @@
         <lane id=":D1_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="389.60,198.40 410.40,198.40"/>
     </edge>
     <edge id=":D1_15" function="internal">
-        <lane id=":D1_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="389.60,198.40 394.56,199.11"/>
-    </edge>
-    <edge id=":D1_19" function="internal">
-        <lane id=":D1_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="394.56,199.11 394.85,199.15 398.60,201.40 400.85,205.15 401.60,210.40"/>
+        <lane id=":D1_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="389.60,198.40 394.85,199.15 398.60,201.40 400.85,205.15 401.60,210.40"/>
     </edge>
     <edge id=":D2_0" function="internal">
         <lane id=":D2_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="395.20,310.40 394.85,307.95 393.80,306.20 392.05,305.15 389.60,304.80"/>
@@ -910,10 +808,7 @@
         <lane id=":D2_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="410.40,301.60 389.60,301.60"/>
     </edge>
     <edge id=":D2_7" function="internal">
-        <lane id=":D2_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="410.40,301.60 405.44,300.89"/>
-    </edge>
-    <edge id=":D2_17" function="internal">
-        <lane id=":D2_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="405.44,300.89 405.15,300.85 401.40,298.60 399.15,294.85 398.40,289.60"/>
+        <lane id=":D2_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="410.40,301.60 405.15,300.85 401.40,298.60 399.15,294.85 398.40,289.60"/>
     </edge>
     <edge id=":D2_8" function="internal">
         <lane id=":D2_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="404.80,289.60 405.15,292.05 406.20,293.80 407.95,294.85 410.40,295.20"/>
@@ -925,8 +820,8 @@
     <edge id=":D2_11" function="internal">
         <lane id=":D2_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="401.60,289.60 400.89,294.56"/>
     </edge>
-    <edge id=":D2_18" function="internal">
-        <lane id=":D2_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="400.89,294.56 400.85,294.85 398.60,298.60 394.85,300.85 389.60,301.60"/>
+    <edge id=":D2_17" function="internal">
+        <lane id=":D2_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="400.89,294.56 400.85,294.85 398.60,298.60 394.85,300.85 389.60,301.60"/>
     </edge>
     <edge id=":D2_12" function="internal">
         <lane id=":D2_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="389.60,295.20 392.05,294.85 393.80,293.80 394.85,292.05 395.20,289.60"/>
@@ -936,10 +831,7 @@
         <lane id=":D2_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="389.60,298.40 410.40,298.40"/>
     </edge>
     <edge id=":D2_15" function="internal">
-        <lane id=":D2_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="389.60,298.40 394.56,299.11"/>
-    </edge>
-    <edge id=":D2_19" function="internal">
-        <lane id=":D2_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="394.56,299.11 394.85,299.15 398.60,301.40 400.85,305.15 401.60,310.40"/>
+        <lane id=":D2_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="389.60,298.40 394.85,299.15 398.60,301.40 400.85,305.15 401.60,310.40"/>
     </edge>
     <edge id=":D3_0" function="internal">
         <lane id=":D3_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="395.20,410.40 394.85,407.95 393.80,406.20 392.05,405.15 389.60,404.80"/>
@@ -962,10 +854,7 @@
         <lane id=":D3_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="410.40,401.60 389.60,401.60"/>
     </edge>
     <edge id=":D3_7" function="internal">
-        <lane id=":D3_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="410.40,401.60 405.44,400.89"/>
-    </edge>
-    <edge id=":D3_17" function="internal">
-        <lane id=":D3_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="405.44,400.89 405.15,400.85 401.40,398.60 399.15,394.85 398.40,389.60"/>
+        <lane id=":D3_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="410.40,401.60 405.15,400.85 401.40,398.60 399.15,394.85 398.40,389.60"/>
     </edge>
     <edge id=":D3_8" function="internal">
         <lane id=":D3_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="404.80,389.60 405.15,392.05 406.20,393.80 407.95,394.85 410.40,395.20"/>
@@ -977,8 +866,8 @@
     <edge id=":D3_11" function="internal">
         <lane id=":D3_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="401.60,389.60 400.89,394.56"/>
     </edge>
-    <edge id=":D3_18" function="internal">
-        <lane id=":D3_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="400.89,394.56 400.85,394.85 398.60,398.60 394.85,400.85 389.60,401.60"/>
+    <edge id=":D3_17" function="internal">
+        <lane id=":D3_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="400.89,394.56 400.85,394.85 398.60,398.60 394.85,400.85 389.60,401.60"/>
     </edge>
     <edge id=":D3_12" function="internal">
         <lane id=":D3_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="389.60,395.20 392.05,394.85 393.80,393.80 394.85,392.05 395.20,389.60"/>
@@ -988,10 +877,7 @@
         <lane id=":D3_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="389.60,398.40 410.40,398.40"/>
     </edge>
     <edge id=":D3_15" function="internal">
-        <lane id=":D3_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="389.60,398.40 394.56,399.11"/>
-    </edge>
-    <edge id=":D3_19" function="internal">
-        <lane id=":D3_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="394.56,399.11 394.85,399.15 398.60,401.40 400.85,405.15 401.60,410.40"/>
+        <lane id=":D3_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="389.60,398.40 394.85,399.15 398.60,401.40 400.85,405.15 401.60,410.40"/>
     </edge>
     <edge id=":D4_0" function="internal">
         <lane id=":D4_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="395.20,510.40 394.85,507.95 393.80,506.20 392.05,505.15 389.60,504.80"/>
@@ -1014,10 +900,7 @@
         <lane id=":D4_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="410.40,501.60 389.60,501.60"/>
     </edge>
     <edge id=":D4_7" function="internal">
-        <lane id=":D4_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="410.40,501.60 405.44,500.89"/>
-    </edge>
-    <edge id=":D4_17" function="internal">
-        <lane id=":D4_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="405.44,500.89 405.15,500.85 401.40,498.60 399.15,494.85 398.40,489.60"/>
+        <lane id=":D4_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="410.40,501.60 405.15,500.85 401.40,498.60 399.15,494.85 398.40,489.60"/>
     </edge>
     <edge id=":D4_8" function="internal">
         <lane id=":D4_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="404.80,489.60 405.15,492.05 406.20,493.80 407.95,494.85 410.40,495.20"/>
@@ -1029,8 +912,8 @@
     <edge id=":D4_11" function="internal">
         <lane id=":D4_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="401.60,489.60 400.89,494.56"/>
     </edge>
-    <edge id=":D4_18" function="internal">
-        <lane id=":D4_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="400.89,494.56 400.85,494.85 398.60,498.60 394.85,500.85 389.60,501.60"/>
+    <edge id=":D4_17" function="internal">
+        <lane id=":D4_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="400.89,494.56 400.85,494.85 398.60,498.60 394.85,500.85 389.60,501.60"/>
     </edge>
     <edge id=":D4_12" function="internal">
         <lane id=":D4_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="389.60,495.20 392.05,494.85 393.80,493.80 394.85,492.05 395.20,489.60"/>
@@ -1040,10 +923,7 @@
         <lane id=":D4_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="389.60,498.40 410.40,498.40"/>
     </edge>
     <edge id=":D4_15" function="internal">
-        <lane id=":D4_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="389.60,498.40 394.56,499.11"/>
-    </edge>
-    <edge id=":D4_19" function="internal">
-        <lane id=":D4_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="394.56,499.11 394.85,499.15 398.60,501.40 400.85,505.15 401.60,510.40"/>
+        <lane id=":D4_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="389.60,498.40 394.85,499.15 398.60,501.40 400.85,505.15 401.60,510.40"/>
     </edge>
     <edge id=":E0_0" function="internal">
         <lane id=":E0_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="495.20,110.40 494.85,107.95 493.80,106.20 492.05,105.15 489.60,104.80"/>
@@ -1066,10 +946,7 @@
         <lane id=":E0_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="510.40,101.60 489.60,101.60"/>
     </edge>
     <edge id=":E0_7" function="internal">
-        <lane id=":E0_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="510.40,101.60 505.44,100.89"/>
-    </edge>
-    <edge id=":E0_17" function="internal">
-        <lane id=":E0_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="505.44,100.89 505.15,100.85 501.40,98.60 499.15,94.85 498.40,89.60"/>
+        <lane id=":E0_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="510.40,101.60 505.15,100.85 501.40,98.60 499.15,94.85 498.40,89.60"/>
     </edge>
     <edge id=":E0_8" function="internal">
         <lane id=":E0_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="504.80,89.60 505.15,92.05 506.20,93.80 507.95,94.85 510.40,95.20"/>
@@ -1081,8 +958,8 @@
     <edge id=":E0_11" function="internal">
         <lane id=":E0_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="501.60,89.60 500.89,94.56"/>
     </edge>
-    <edge id=":E0_18" function="internal">
-        <lane id=":E0_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="500.89,94.56 500.85,94.85 498.60,98.60 494.85,100.85 489.60,101.60"/>
+    <edge id=":E0_17" function="internal">
+        <lane id=":E0_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="500.89,94.56 500.85,94.85 498.60,98.60 494.85,100.85 489.60,101.60"/>
     </edge>
     <edge id=":E0_12" function="internal">
         <lane id=":E0_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="489.60,95.20 492.05,94.85 493.80,93.80 494.85,92.05 495.20,89.60"/>
@@ -1092,10 +969,7 @@
         <lane id=":E0_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="489.60,98.40 510.40,98.40"/>
     </edge>
     <edge id=":E0_15" function="internal">
-        <lane id=":E0_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="489.60,98.40 494.56,99.11"/>
-    </edge>
-    <edge id=":E0_19" function="internal">
-        <lane id=":E0_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="494.56,99.11 494.85,99.15 498.60,101.40 500.85,105.15 501.60,110.40"/>
+        <lane id=":E0_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="489.60,98.40 494.85,99.15 498.60,101.40 500.85,105.15 501.60,110.40"/>
     </edge>
     <edge id=":E1_0" function="internal">
         <lane id=":E1_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="495.20,210.40 494.85,207.95 493.80,206.20 492.05,205.15 489.60,204.80"/>
@@ -1118,10 +992,7 @@
         <lane id=":E1_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="510.40,201.60 489.60,201.60"/>
     </edge>
     <edge id=":E1_7" function="internal">
-        <lane id=":E1_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="510.40,201.60 505.44,200.89"/>
-    </edge>
-    <edge id=":E1_17" function="internal">
-        <lane id=":E1_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="505.44,200.89 505.15,200.85 501.40,198.60 499.15,194.85 498.40,189.60"/>
+        <lane id=":E1_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="510.40,201.60 505.15,200.85 501.40,198.60 499.15,194.85 498.40,189.60"/>
     </edge>
     <edge id=":E1_8" function="internal">
         <lane id=":E1_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="504.80,189.60 505.15,192.05 506.20,193.80 507.95,194.85 510.40,195.20"/>
@@ -1133,8 +1004,8 @@
     <edge id=":E1_11" function="internal">
         <lane id=":E1_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="501.60,189.60 500.89,194.56"/>
     </edge>
-    <edge id=":E1_18" function="internal">
-        <lane id=":E1_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="500.89,194.56 500.85,194.85 498.60,198.60 494.85,200.85 489.60,201.60"/>
+    <edge id=":E1_17" function="internal">
+        <lane id=":E1_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="500.89,194.56 500.85,194.85 498.60,198.60 494.85,200.85 489.60,201.60"/>
     </edge>
     <edge id=":E1_12" function="internal">
         <lane id=":E1_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="489.60,195.20 492.05,194.85 493.80,193.80 494.85,192.05 495.20,189.60"/>
@@ -1144,10 +1015,7 @@
         <lane id=":E1_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="489.60,198.40 510.40,198.40"/>
     </edge>
     <edge id=":E1_15" function="internal">
-        <lane id=":E1_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="489.60,198.40 494.56,199.11"/>
-    </edge>
-    <edge id=":E1_19" function="internal">
-        <lane id=":E1_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="494.56,199.11 494.85,199.15 498.60,201.40 500.85,205.15 501.60,210.40"/>
+        <lane id=":E1_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="489.60,198.40 494.85,199.15 498.60,201.40 500.85,205.15 501.60,210.40"/>
     </edge>
     <edge id=":E2_0" function="internal">
         <lane id=":E2_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="495.20,310.40 494.85,307.95 493.80,306.20 492.05,305.15 489.60,304.80"/>
@@ -1170,10 +1038,7 @@
         <lane id=":E2_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="510.40,301.60 489.60,301.60"/>
     </edge>
     <edge id=":E2_7" function="internal">
-        <lane id=":E2_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="510.40,301.60 505.44,300.89"/>
-    </edge>
-    <edge id=":E2_17" function="internal">
-        <lane id=":E2_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="505.44,300.89 505.15,300.85 501.40,298.60 499.15,294.85 498.40,289.60"/>
+        <lane id=":E2_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="510.40,301.60 505.15,300.85 501.40,298.60 499.15,294.85 498.40,289.60"/>
     </edge>
     <edge id=":E2_8" function="internal">
         <lane id=":E2_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="504.80,289.60 505.15,292.05 506.20,293.80 507.95,294.85 510.40,295.20"/>
@@ -1185,8 +1050,8 @@
     <edge id=":E2_11" function="internal">
         <lane id=":E2_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="501.60,289.60 500.89,294.56"/>
     </edge>
-    <edge id=":E2_18" function="internal">
-        <lane id=":E2_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="500.89,294.56 500.85,294.85 498.60,298.60 494.85,300.85 489.60,301.60"/>
+    <edge id=":E2_17" function="internal">
+        <lane id=":E2_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="500.89,294.56 500.85,294.85 498.60,298.60 494.85,300.85 489.60,301.60"/>
     </edge>
     <edge id=":E2_12" function="internal">
         <lane id=":E2_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="489.60,295.20 492.05,294.85 493.80,293.80 494.85,292.05 495.20,289.60"/>
@@ -1196,10 +1061,7 @@
         <lane id=":E2_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="489.60,298.40 510.40,298.40"/>
     </edge>
     <edge id=":E2_15" function="internal">
-        <lane id=":E2_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="489.60,298.40 494.56,299.11"/>
-    </edge>
-    <edge id=":E2_19" function="internal">
-        <lane id=":E2_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="494.56,299.11 494.85,299.15 498.60,301.40 500.85,305.15 501.60,310.40"/>
+        <lane id=":E2_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="489.60,298.40 494.85,299.15 498.60,301.40 500.85,305.15 501.60,310.40"/>
     </edge>
     <edge id=":E3_0" function="internal">
         <lane id=":E3_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="495.20,410.40 494.85,407.95 493.80,406.20 492.05,405.15 489.60,404.80"/>
@@ -1222,10 +1084,7 @@
         <lane id=":E3_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="510.40,401.60 489.60,401.60"/>
     </edge>
     <edge id=":E3_7" function="internal">
-        <lane id=":E3_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="510.40,401.60 505.44,400.89"/>
-    </edge>
-    <edge id=":E3_17" function="internal">
-        <lane id=":E3_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="505.44,400.89 505.15,400.85 501.40,398.60 499.15,394.85 498.40,389.60"/>
+        <lane id=":E3_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="510.40,401.60 505.15,400.85 501.40,398.60 499.15,394.85 498.40,389.60"/>
     </edge>
     <edge id=":E3_8" function="internal">
         <lane id=":E3_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="504.80,389.60 505.15,392.05 506.20,393.80 507.95,394.85 510.40,395.20"/>
@@ -1237,8 +1096,8 @@
     <edge id=":E3_11" function="internal">
         <lane id=":E3_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="501.60,389.60 500.89,394.56"/>
     </edge>
-    <edge id=":E3_18" function="internal">
-        <lane id=":E3_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="500.89,394.56 500.85,394.85 498.60,398.60 494.85,400.85 489.60,401.60"/>
+    <edge id=":E3_17" function="internal">
+        <lane id=":E3_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="500.89,394.56 500.85,394.85 498.60,398.60 494.85,400.85 489.60,401.60"/>
     </edge>
     <edge id=":E3_12" function="internal">
         <lane id=":E3_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="489.60,395.20 492.05,394.85 493.80,393.80 494.85,392.05 495.20,389.60"/>
@@ -1248,10 +1107,7 @@
         <lane id=":E3_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="489.60,398.40 510.40,398.40"/>
     </edge>
     <edge id=":E3_15" function="internal">
-        <lane id=":E3_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="489.60,398.40 494.56,399.11"/>
-    </edge>
-    <edge id=":E3_19" function="internal">
-        <lane id=":E3_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="494.56,399.11 494.85,399.15 498.60,401.40 500.85,405.15 501.60,410.40"/>
+        <lane id=":E3_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="489.60,398.40 494.85,399.15 498.60,401.40 500.85,405.15 501.60,410.40"/>
     </edge>
     <edge id=":E4_0" function="internal">
         <lane id=":E4_0_0" index="0" speed="6.51" length="9.03" width="3.20" shape="495.20,510.40 494.85,507.95 493.80,506.20 492.05,505.15 489.60,504.80"/>
@@ -1274,10 +1130,7 @@
         <lane id=":E4_5_1" index="1" speed="13.89" length="20.80" width="3.20" shape="510.40,501.60 489.60,501.60"/>
     </edge>
     <edge id=":E4_7" function="internal">
-        <lane id=":E4_7_0" index="0" speed="9.26" length="5.01" width="3.20" shape="510.40,501.60 505.44,500.89"/>
-    </edge>
-    <edge id=":E4_17" function="internal">
-        <lane id=":E4_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="505.44,500.89 505.15,500.85 501.40,498.60 499.15,494.85 498.40,489.60"/>
+        <lane id=":E4_7_0" index="0" speed="9.26" length="19.35" width="3.20" shape="510.40,501.60 505.15,500.85 501.40,498.60 499.15,494.85 498.40,489.60"/>
     </edge>
     <edge id=":E4_8" function="internal">
         <lane id=":E4_8_0" index="0" speed="6.51" length="9.03" width="3.20" shape="504.80,489.60 505.15,492.05 506.20,493.80 507.95,494.85 510.40,495.20"/>
@@ -1289,8 +1142,8 @@
     <edge id=":E4_11" function="internal">
         <lane id=":E4_11_0" index="0" speed="9.26" length="5.01" width="3.20" shape="501.60,489.60 500.89,494.56"/>
     </edge>
-    <edge id=":E4_18" function="internal">
-        <lane id=":E4_18_0" index="0" speed="9.26" length="14.34" width="3.20" shape="500.89,494.56 500.85,494.85 498.60,498.60 494.85,500.85 489.60,501.60"/>
+    <edge id=":E4_17" function="internal">
+        <lane id=":E4_17_0" index="0" speed="9.26" length="14.34" width="3.20" shape="500.89,494.56 500.85,494.85 498.60,498.60 494.85,500.85 489.60,501.60"/>
     </edge>
     <edge id=":E4_12" function="internal">
         <lane id=":E4_12_0" index="0" speed="6.51" length="9.03" width="3.20" shape="489.60,495.20 492.05,494.85 493.80,493.80 494.85,492.05 495.20,489.60"/>
@@ -1300,10 +1153,7 @@
         <lane id=":E4_13_1" index="1" speed="13.89" length="20.80" width="3.20" shape="489.60,498.40 510.40,498.40"/>
     </edge>
     <edge id=":E4_15" function="internal">
-        <lane id=":E4_15_0" index="0" speed="9.26" length="5.01" width="3.20" shape="489.60,498.40 494.56,499.11"/>
-    </edge>
-    <edge id=":E4_19" function="internal">
-        <lane id=":E4_19_0" index="0" speed="9.26" length="14.34" width="3.20" shape="494.56,499.11 494.85,499.15 498.60,501.40 500.85,505.15 501.60,510.40"/>
+        <lane id=":E4_15_0" index="0" speed="9.26" length="19.35" width="3.20" shape="489.60,498.40 494.85,499.15 498.60,501.40 500.85,505.15 501.60,510.40"/>
     </edge>
 
     <edge id="A0A1" from="A0" to="A1" priority="-1">
@@ -1787,606 +1637,455 @@
         <lane id="top4E4_1" index="1" speed="13.89" length="89.60" width="3.20" shape="498.40,600.00 498.40,510.40"/>
     </edge>
 
-    <tlLogic id="A0" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="A1" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="A2" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="A3" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="A4" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="B0" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="B1" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="B2" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="B3" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="B4" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="C0" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="C1" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="C2" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="C3" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="C4" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="D0" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="D1" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="D2" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="D3" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="D4" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="E0" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="E1" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="E2" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="E3" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-    <tlLogic id="E4" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
-    </tlLogic>
-
-    <junction id="A0" type="traffic_light" x="100.00" y="100.00" incLanes="A1A0_0 A1A0_1 B0A0_0 B0A0_1 bottom0A0_0 bottom0A0_1 left0A0_0 left0A0_1" intLanes=":A0_0_0 :A0_1_0 :A0_1_1 :A0_16_0 :A0_4_0 :A0_5_0 :A0_5_1 :A0_17_0 :A0_8_0 :A0_9_0 :A0_9_1 :A0_18_0 :A0_12_0 :A0_13_0 :A0_13_1 :A0_19_0" shape="93.60,110.40 106.40,110.40 106.84,108.18 107.40,107.40 108.18,106.84 109.18,106.51 110.40,106.40 110.40,93.60 108.18,93.16 107.40,92.60 106.84,91.82 106.51,90.82 106.40,89.60 93.60,89.60 93.16,91.82 92.60,92.60 91.82,93.16 90.82,93.49 89.60,93.60 89.60,106.40 91.82,106.84 92.60,107.40 93.16,108.18 93.49,109.18">
+    <junction id="A0" type="priority" x="100.00" y="100.00" incLanes="A1A0_0 A1A0_1 B0A0_0 B0A0_1 bottom0A0_0 bottom0A0_1 left0A0_0 left0A0_1" intLanes=":A0_0_0 :A0_1_0 :A0_1_1 :A0_16_0 :A0_4_0 :A0_5_0 :A0_5_1 :A0_7_0 :A0_8_0 :A0_9_0 :A0_9_1 :A0_17_0 :A0_12_0 :A0_13_0 :A0_13_1 :A0_15_0" shape="93.60,110.40 106.40,110.40 106.84,108.18 107.40,107.40 108.18,106.84 109.18,106.51 110.40,106.40 110.40,93.60 108.18,93.16 107.40,92.60 106.84,91.82 106.51,90.82 106.40,89.60 93.60,89.60 93.16,91.82 92.60,92.60 91.82,93.16 90.82,93.49 89.60,93.60 89.60,106.40 91.82,106.84 92.60,107.40 93.16,108.18 93.49,109.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="A1" type="traffic_light" x="100.00" y="200.00" incLanes="A2A1_0 A2A1_1 B1A1_0 B1A1_1 A0A1_0 A0A1_1 left1A1_0 left1A1_1" intLanes=":A1_0_0 :A1_1_0 :A1_1_1 :A1_16_0 :A1_4_0 :A1_5_0 :A1_5_1 :A1_17_0 :A1_8_0 :A1_9_0 :A1_9_1 :A1_18_0 :A1_12_0 :A1_13_0 :A1_13_1 :A1_19_0" shape="93.60,210.40 106.40,210.40 106.84,208.18 107.40,207.40 108.18,206.84 109.18,206.51 110.40,206.40 110.40,193.60 108.18,193.16 107.40,192.60 106.84,191.82 106.51,190.82 106.40,189.60 93.60,189.60 93.16,191.82 92.60,192.60 91.82,193.16 90.82,193.49 89.60,193.60 89.60,206.40 91.82,206.84 92.60,207.40 93.16,208.18 93.49,209.18">
+    <junction id="A1" type="priority" x="100.00" y="200.00" incLanes="A2A1_0 A2A1_1 B1A1_0 B1A1_1 A0A1_0 A0A1_1 left1A1_0 left1A1_1" intLanes=":A1_0_0 :A1_1_0 :A1_1_1 :A1_16_0 :A1_4_0 :A1_5_0 :A1_5_1 :A1_7_0 :A1_8_0 :A1_9_0 :A1_9_1 :A1_17_0 :A1_12_0 :A1_13_0 :A1_13_1 :A1_15_0" shape="93.60,210.40 106.40,210.40 106.84,208.18 107.40,207.40 108.18,206.84 109.18,206.51 110.40,206.40 110.40,193.60 108.18,193.16 107.40,192.60 106.84,191.82 106.51,190.82 106.40,189.60 93.60,189.60 93.16,191.82 92.60,192.60 91.82,193.16 90.82,193.49 89.60,193.60 89.60,206.40 91.82,206.84 92.60,207.40 93.16,208.18 93.49,209.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="A2" type="traffic_light" x="100.00" y="300.00" incLanes="A3A2_0 A3A2_1 B2A2_0 B2A2_1 A1A2_0 A1A2_1 left2A2_0 left2A2_1" intLanes=":A2_0_0 :A2_1_0 :A2_1_1 :A2_16_0 :A2_4_0 :A2_5_0 :A2_5_1 :A2_17_0 :A2_8_0 :A2_9_0 :A2_9_1 :A2_18_0 :A2_12_0 :A2_13_0 :A2_13_1 :A2_19_0" shape="93.60,310.40 106.40,310.40 106.84,308.18 107.40,307.40 108.18,306.84 109.18,306.51 110.40,306.40 110.40,293.60 108.18,293.16 107.40,292.60 106.84,291.82 106.51,290.82 106.40,289.60 93.60,289.60 93.16,291.82 92.60,292.60 91.82,293.16 90.82,293.49 89.60,293.60 89.60,306.40 91.82,306.84 92.60,307.40 93.16,308.18 93.49,309.18">
+    <junction id="A2" type="priority" x="100.00" y="300.00" incLanes="A3A2_0 A3A2_1 B2A2_0 B2A2_1 A1A2_0 A1A2_1 left2A2_0 left2A2_1" intLanes=":A2_0_0 :A2_1_0 :A2_1_1 :A2_16_0 :A2_4_0 :A2_5_0 :A2_5_1 :A2_7_0 :A2_8_0 :A2_9_0 :A2_9_1 :A2_17_0 :A2_12_0 :A2_13_0 :A2_13_1 :A2_15_0" shape="93.60,310.40 106.40,310.40 106.84,308.18 107.40,307.40 108.18,306.84 109.18,306.51 110.40,306.40 110.40,293.60 108.18,293.16 107.40,292.60 106.84,291.82 106.51,290.82 106.40,289.60 93.60,289.60 93.16,291.82 92.60,292.60 91.82,293.16 90.82,293.49 89.60,293.60 89.60,306.40 91.82,306.84 92.60,307.40 93.16,308.18 93.49,309.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="A3" type="traffic_light" x="100.00" y="400.00" incLanes="A4A3_0 A4A3_1 B3A3_0 B3A3_1 A2A3_0 A2A3_1 left3A3_0 left3A3_1" intLanes=":A3_0_0 :A3_1_0 :A3_1_1 :A3_16_0 :A3_4_0 :A3_5_0 :A3_5_1 :A3_17_0 :A3_8_0 :A3_9_0 :A3_9_1 :A3_18_0 :A3_12_0 :A3_13_0 :A3_13_1 :A3_19_0" shape="93.60,410.40 106.40,410.40 106.84,408.18 107.40,407.40 108.18,406.84 109.18,406.51 110.40,406.40 110.40,393.60 108.18,393.16 107.40,392.60 106.84,391.82 106.51,390.82 106.40,389.60 93.60,389.60 93.16,391.82 92.60,392.60 91.82,393.16 90.82,393.49 89.60,393.60 89.60,406.40 91.82,406.84 92.60,407.40 93.16,408.18 93.49,409.18">
+    <junction id="A3" type="priority" x="100.00" y="400.00" incLanes="A4A3_0 A4A3_1 B3A3_0 B3A3_1 A2A3_0 A2A3_1 left3A3_0 left3A3_1" intLanes=":A3_0_0 :A3_1_0 :A3_1_1 :A3_16_0 :A3_4_0 :A3_5_0 :A3_5_1 :A3_7_0 :A3_8_0 :A3_9_0 :A3_9_1 :A3_17_0 :A3_12_0 :A3_13_0 :A3_13_1 :A3_15_0" shape="93.60,410.40 106.40,410.40 106.84,408.18 107.40,407.40 108.18,406.84 109.18,406.51 110.40,406.40 110.40,393.60 108.18,393.16 107.40,392.60 106.84,391.82 106.51,390.82 106.40,389.60 93.60,389.60 93.16,391.82 92.60,392.60 91.82,393.16 90.82,393.49 89.60,393.60 89.60,406.40 91.82,406.84 92.60,407.40 93.16,408.18 93.49,409.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="A4" type="traffic_light" x="100.00" y="500.00" incLanes="top0A4_0 top0A4_1 B4A4_0 B4A4_1 A3A4_0 A3A4_1 left4A4_0 left4A4_1" intLanes=":A4_0_0 :A4_1_0 :A4_1_1 :A4_16_0 :A4_4_0 :A4_5_0 :A4_5_1 :A4_17_0 :A4_8_0 :A4_9_0 :A4_9_1 :A4_18_0 :A4_12_0 :A4_13_0 :A4_13_1 :A4_19_0" shape="93.60,510.40 106.40,510.40 106.84,508.18 107.40,507.40 108.18,506.84 109.18,506.51 110.40,506.40 110.40,493.60 108.18,493.16 107.40,492.60 106.84,491.82 106.51,490.82 106.40,489.60 93.60,489.60 93.16,491.82 92.60,492.60 91.82,493.16 90.82,493.49 89.60,493.60 89.60,506.40 91.82,506.84 92.60,507.40 93.16,508.18 93.49,509.18">
+    <junction id="A4" type="priority" x="100.00" y="500.00" incLanes="top0A4_0 top0A4_1 B4A4_0 B4A4_1 A3A4_0 A3A4_1 left4A4_0 left4A4_1" intLanes=":A4_0_0 :A4_1_0 :A4_1_1 :A4_16_0 :A4_4_0 :A4_5_0 :A4_5_1 :A4_7_0 :A4_8_0 :A4_9_0 :A4_9_1 :A4_17_0 :A4_12_0 :A4_13_0 :A4_13_1 :A4_15_0" shape="93.60,510.40 106.40,510.40 106.84,508.18 107.40,507.40 108.18,506.84 109.18,506.51 110.40,506.40 110.40,493.60 108.18,493.16 107.40,492.60 106.84,491.82 106.51,490.82 106.40,489.60 93.60,489.60 93.16,491.82 92.60,492.60 91.82,493.16 90.82,493.49 89.60,493.60 89.60,506.40 91.82,506.84 92.60,507.40 93.16,508.18 93.49,509.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="B0" type="traffic_light" x="200.00" y="100.00" incLanes="B1B0_0 B1B0_1 C0B0_0 C0B0_1 bottom1B0_0 bottom1B0_1 A0B0_0 A0B0_1" intLanes=":B0_0_0 :B0_1_0 :B0_1_1 :B0_16_0 :B0_4_0 :B0_5_0 :B0_5_1 :B0_17_0 :B0_8_0 :B0_9_0 :B0_9_1 :B0_18_0 :B0_12_0 :B0_13_0 :B0_13_1 :B0_19_0" shape="193.60,110.40 206.40,110.40 206.84,108.18 207.40,107.40 208.18,106.84 209.18,106.51 210.40,106.40 210.40,93.60 208.18,93.16 207.40,92.60 206.84,91.82 206.51,90.82 206.40,89.60 193.60,89.60 193.16,91.82 192.60,92.60 191.82,93.16 190.82,93.49 189.60,93.60 189.60,106.40 191.82,106.84 192.60,107.40 193.16,108.18 193.49,109.18">
+    <junction id="B0" type="priority" x="200.00" y="100.00" incLanes="B1B0_0 B1B0_1 C0B0_0 C0B0_1 bottom1B0_0 bottom1B0_1 A0B0_0 A0B0_1" intLanes=":B0_0_0 :B0_1_0 :B0_1_1 :B0_16_0 :B0_4_0 :B0_5_0 :B0_5_1 :B0_7_0 :B0_8_0 :B0_9_0 :B0_9_1 :B0_17_0 :B0_12_0 :B0_13_0 :B0_13_1 :B0_15_0" shape="193.60,110.40 206.40,110.40 206.84,108.18 207.40,107.40 208.18,106.84 209.18,106.51 210.40,106.40 210.40,93.60 208.18,93.16 207.40,92.60 206.84,91.82 206.51,90.82 206.40,89.60 193.60,89.60 193.16,91.82 192.60,92.60 191.82,93.16 190.82,93.49 189.60,93.60 189.60,106.40 191.82,106.84 192.60,107.40 193.16,108.18 193.49,109.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="B1" type="traffic_light" x="200.00" y="200.00" incLanes="B2B1_0 B2B1_1 C1B1_0 C1B1_1 B0B1_0 B0B1_1 A1B1_0 A1B1_1" intLanes=":B1_0_0 :B1_1_0 :B1_1_1 :B1_16_0 :B1_4_0 :B1_5_0 :B1_5_1 :B1_17_0 :B1_8_0 :B1_9_0 :B1_9_1 :B1_18_0 :B1_12_0 :B1_13_0 :B1_13_1 :B1_19_0" shape="193.60,210.40 206.40,210.40 206.84,208.18 207.40,207.40 208.18,206.84 209.18,206.51 210.40,206.40 210.40,193.60 208.18,193.16 207.40,192.60 206.84,191.82 206.51,190.82 206.40,189.60 193.60,189.60 193.16,191.82 192.60,192.60 191.82,193.16 190.82,193.49 189.60,193.60 189.60,206.40 191.82,206.84 192.60,207.40 193.16,208.18 193.49,209.18">
+    <junction id="B1" type="priority" x="200.00" y="200.00" incLanes="B2B1_0 B2B1_1 C1B1_0 C1B1_1 B0B1_0 B0B1_1 A1B1_0 A1B1_1" intLanes=":B1_0_0 :B1_1_0 :B1_1_1 :B1_16_0 :B1_4_0 :B1_5_0 :B1_5_1 :B1_7_0 :B1_8_0 :B1_9_0 :B1_9_1 :B1_17_0 :B1_12_0 :B1_13_0 :B1_13_1 :B1_15_0" shape="193.60,210.40 206.40,210.40 206.84,208.18 207.40,207.40 208.18,206.84 209.18,206.51 210.40,206.40 210.40,193.60 208.18,193.16 207.40,192.60 206.84,191.82 206.51,190.82 206.40,189.60 193.60,189.60 193.16,191.82 192.60,192.60 191.82,193.16 190.82,193.49 189.60,193.60 189.60,206.40 191.82,206.84 192.60,207.40 193.16,208.18 193.49,209.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="B2" type="traffic_light" x="200.00" y="300.00" incLanes="B3B2_0 B3B2_1 C2B2_0 C2B2_1 B1B2_0 B1B2_1 A2B2_0 A2B2_1" intLanes=":B2_0_0 :B2_1_0 :B2_1_1 :B2_16_0 :B2_4_0 :B2_5_0 :B2_5_1 :B2_17_0 :B2_8_0 :B2_9_0 :B2_9_1 :B2_18_0 :B2_12_0 :B2_13_0 :B2_13_1 :B2_19_0" shape="193.60,310.40 206.40,310.40 206.84,308.18 207.40,307.40 208.18,306.84 209.18,306.51 210.40,306.40 210.40,293.60 208.18,293.16 207.40,292.60 206.84,291.82 206.51,290.82 206.40,289.60 193.60,289.60 193.16,291.82 192.60,292.60 191.82,293.16 190.82,293.49 189.60,293.60 189.60,306.40 191.82,306.84 192.60,307.40 193.16,308.18 193.49,309.18">
+    <junction id="B2" type="priority" x="200.00" y="300.00" incLanes="B3B2_0 B3B2_1 C2B2_0 C2B2_1 B1B2_0 B1B2_1 A2B2_0 A2B2_1" intLanes=":B2_0_0 :B2_1_0 :B2_1_1 :B2_16_0 :B2_4_0 :B2_5_0 :B2_5_1 :B2_7_0 :B2_8_0 :B2_9_0 :B2_9_1 :B2_17_0 :B2_12_0 :B2_13_0 :B2_13_1 :B2_15_0" shape="193.60,310.40 206.40,310.40 206.84,308.18 207.40,307.40 208.18,306.84 209.18,306.51 210.40,306.40 210.40,293.60 208.18,293.16 207.40,292.60 206.84,291.82 206.51,290.82 206.40,289.60 193.60,289.60 193.16,291.82 192.60,292.60 191.82,293.16 190.82,293.49 189.60,293.60 189.60,306.40 191.82,306.84 192.60,307.40 193.16,308.18 193.49,309.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="B3" type="traffic_light" x="200.00" y="400.00" incLanes="B4B3_0 B4B3_1 C3B3_0 C3B3_1 B2B3_0 B2B3_1 A3B3_0 A3B3_1" intLanes=":B3_0_0 :B3_1_0 :B3_1_1 :B3_16_0 :B3_4_0 :B3_5_0 :B3_5_1 :B3_17_0 :B3_8_0 :B3_9_0 :B3_9_1 :B3_18_0 :B3_12_0 :B3_13_0 :B3_13_1 :B3_19_0" shape="193.60,410.40 206.40,410.40 206.84,408.18 207.40,407.40 208.18,406.84 209.18,406.51 210.40,406.40 210.40,393.60 208.18,393.16 207.40,392.60 206.84,391.82 206.51,390.82 206.40,389.60 193.60,389.60 193.16,391.82 192.60,392.60 191.82,393.16 190.82,393.49 189.60,393.60 189.60,406.40 191.82,406.84 192.60,407.40 193.16,408.18 193.49,409.18">
+    <junction id="B3" type="priority" x="200.00" y="400.00" incLanes="B4B3_0 B4B3_1 C3B3_0 C3B3_1 B2B3_0 B2B3_1 A3B3_0 A3B3_1" intLanes=":B3_0_0 :B3_1_0 :B3_1_1 :B3_16_0 :B3_4_0 :B3_5_0 :B3_5_1 :B3_7_0 :B3_8_0 :B3_9_0 :B3_9_1 :B3_17_0 :B3_12_0 :B3_13_0 :B3_13_1 :B3_15_0" shape="193.60,410.40 206.40,410.40 206.84,408.18 207.40,407.40 208.18,406.84 209.18,406.51 210.40,406.40 210.40,393.60 208.18,393.16 207.40,392.60 206.84,391.82 206.51,390.82 206.40,389.60 193.60,389.60 193.16,391.82 192.60,392.60 191.82,393.16 190.82,393.49 189.60,393.60 189.60,406.40 191.82,406.84 192.60,407.40 193.16,408.18 193.49,409.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="B4" type="traffic_light" x="200.00" y="500.00" incLanes="top1B4_0 top1B4_1 C4B4_0 C4B4_1 B3B4_0 B3B4_1 A4B4_0 A4B4_1" intLanes=":B4_0_0 :B4_1_0 :B4_1_1 :B4_16_0 :B4_4_0 :B4_5_0 :B4_5_1 :B4_17_0 :B4_8_0 :B4_9_0 :B4_9_1 :B4_18_0 :B4_12_0 :B4_13_0 :B4_13_1 :B4_19_0" shape="193.60,510.40 206.40,510.40 206.84,508.18 207.40,507.40 208.18,506.84 209.18,506.51 210.40,506.40 210.40,493.60 208.18,493.16 207.40,492.60 206.84,491.82 206.51,490.82 206.40,489.60 193.60,489.60 193.16,491.82 192.60,492.60 191.82,493.16 190.82,493.49 189.60,493.60 189.60,506.40 191.82,506.84 192.60,507.40 193.16,508.18 193.49,509.18">
+    <junction id="B4" type="priority" x="200.00" y="500.00" incLanes="top1B4_0 top1B4_1 C4B4_0 C4B4_1 B3B4_0 B3B4_1 A4B4_0 A4B4_1" intLanes=":B4_0_0 :B4_1_0 :B4_1_1 :B4_16_0 :B4_4_0 :B4_5_0 :B4_5_1 :B4_7_0 :B4_8_0 :B4_9_0 :B4_9_1 :B4_17_0 :B4_12_0 :B4_13_0 :B4_13_1 :B4_15_0" shape="193.60,510.40 206.40,510.40 206.84,508.18 207.40,507.40 208.18,506.84 209.18,506.51 210.40,506.40 210.40,493.60 208.18,493.16 207.40,492.60 206.84,491.82 206.51,490.82 206.40,489.60 193.60,489.60 193.16,491.82 192.60,492.60 191.82,493.16 190.82,493.49 189.60,493.60 189.60,506.40 191.82,506.84 192.60,507.40 193.16,508.18 193.49,509.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="C0" type="traffic_light" x="300.00" y="100.00" incLanes="C1C0_0 C1C0_1 D0C0_0 D0C0_1 bottom2C0_0 bottom2C0_1 B0C0_0 B0C0_1" intLanes=":C0_0_0 :C0_1_0 :C0_1_1 :C0_16_0 :C0_4_0 :C0_5_0 :C0_5_1 :C0_17_0 :C0_8_0 :C0_9_0 :C0_9_1 :C0_18_0 :C0_12_0 :C0_13_0 :C0_13_1 :C0_19_0" shape="293.60,110.40 306.40,110.40 306.84,108.18 307.40,107.40 308.18,106.84 309.18,106.51 310.40,106.40 310.40,93.60 308.18,93.16 307.40,92.60 306.84,91.82 306.51,90.82 306.40,89.60 293.60,89.60 293.16,91.82 292.60,92.60 291.82,93.16 290.82,93.49 289.60,93.60 289.60,106.40 291.82,106.84 292.60,107.40 293.16,108.18 293.49,109.18">
+    <junction id="C0" type="priority" x="300.00" y="100.00" incLanes="C1C0_0 C1C0_1 D0C0_0 D0C0_1 bottom2C0_0 bottom2C0_1 B0C0_0 B0C0_1" intLanes=":C0_0_0 :C0_1_0 :C0_1_1 :C0_16_0 :C0_4_0 :C0_5_0 :C0_5_1 :C0_7_0 :C0_8_0 :C0_9_0 :C0_9_1 :C0_17_0 :C0_12_0 :C0_13_0 :C0_13_1 :C0_15_0" shape="293.60,110.40 306.40,110.40 306.84,108.18 307.40,107.40 308.18,106.84 309.18,106.51 310.40,106.40 310.40,93.60 308.18,93.16 307.40,92.60 306.84,91.82 306.51,90.82 306.40,89.60 293.60,89.60 293.16,91.82 292.60,92.60 291.82,93.16 290.82,93.49 289.60,93.60 289.60,106.40 291.82,106.84 292.60,107.40 293.16,108.18 293.49,109.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="C1" type="traffic_light" x="300.00" y="200.00" incLanes="C2C1_0 C2C1_1 D1C1_0 D1C1_1 C0C1_0 C0C1_1 B1C1_0 B1C1_1" intLanes=":C1_0_0 :C1_1_0 :C1_1_1 :C1_16_0 :C1_4_0 :C1_5_0 :C1_5_1 :C1_17_0 :C1_8_0 :C1_9_0 :C1_9_1 :C1_18_0 :C1_12_0 :C1_13_0 :C1_13_1 :C1_19_0" shape="293.60,210.40 306.40,210.40 306.84,208.18 307.40,207.40 308.18,206.84 309.18,206.51 310.40,206.40 310.40,193.60 308.18,193.16 307.40,192.60 306.84,191.82 306.51,190.82 306.40,189.60 293.60,189.60 293.16,191.82 292.60,192.60 291.82,193.16 290.82,193.49 289.60,193.60 289.60,206.40 291.82,206.84 292.60,207.40 293.16,208.18 293.49,209.18">
+    <junction id="C1" type="priority" x="300.00" y="200.00" incLanes="C2C1_0 C2C1_1 D1C1_0 D1C1_1 C0C1_0 C0C1_1 B1C1_0 B1C1_1" intLanes=":C1_0_0 :C1_1_0 :C1_1_1 :C1_16_0 :C1_4_0 :C1_5_0 :C1_5_1 :C1_7_0 :C1_8_0 :C1_9_0 :C1_9_1 :C1_17_0 :C1_12_0 :C1_13_0 :C1_13_1 :C1_15_0" shape="293.60,210.40 306.40,210.40 306.84,208.18 307.40,207.40 308.18,206.84 309.18,206.51 310.40,206.40 310.40,193.60 308.18,193.16 307.40,192.60 306.84,191.82 306.51,190.82 306.40,189.60 293.60,189.60 293.16,191.82 292.60,192.60 291.82,193.16 290.82,193.49 289.60,193.60 289.60,206.40 291.82,206.84 292.60,207.40 293.16,208.18 293.49,209.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="C2" type="traffic_light" x="300.00" y="300.00" incLanes="C3C2_0 C3C2_1 D2C2_0 D2C2_1 C1C2_0 C1C2_1 B2C2_0 B2C2_1" intLanes=":C2_0_0 :C2_1_0 :C2_1_1 :C2_16_0 :C2_4_0 :C2_5_0 :C2_5_1 :C2_17_0 :C2_8_0 :C2_9_0 :C2_9_1 :C2_18_0 :C2_12_0 :C2_13_0 :C2_13_1 :C2_19_0" shape="293.60,310.40 306.40,310.40 306.84,308.18 307.40,307.40 308.18,306.84 309.18,306.51 310.40,306.40 310.40,293.60 308.18,293.16 307.40,292.60 306.84,291.82 306.51,290.82 306.40,289.60 293.60,289.60 293.16,291.82 292.60,292.60 291.82,293.16 290.82,293.49 289.60,293.60 289.60,306.40 291.82,306.84 292.60,307.40 293.16,308.18 293.49,309.18">
+    <junction id="C2" type="priority" x="300.00" y="300.00" incLanes="C3C2_0 C3C2_1 D2C2_0 D2C2_1 C1C2_0 C1C2_1 B2C2_0 B2C2_1" intLanes=":C2_0_0 :C2_1_0 :C2_1_1 :C2_16_0 :C2_4_0 :C2_5_0 :C2_5_1 :C2_7_0 :C2_8_0 :C2_9_0 :C2_9_1 :C2_17_0 :C2_12_0 :C2_13_0 :C2_13_1 :C2_15_0" shape="293.60,310.40 306.40,310.40 306.84,308.18 307.40,307.40 308.18,306.84 309.18,306.51 310.40,306.40 310.40,293.60 308.18,293.16 307.40,292.60 306.84,291.82 306.51,290.82 306.40,289.60 293.60,289.60 293.16,291.82 292.60,292.60 291.82,293.16 290.82,293.49 289.60,293.60 289.60,306.40 291.82,306.84 292.60,307.40 293.16,308.18 293.49,309.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="C3" type="traffic_light" x="300.00" y="400.00" incLanes="C4C3_0 C4C3_1 D3C3_0 D3C3_1 C2C3_0 C2C3_1 B3C3_0 B3C3_1" intLanes=":C3_0_0 :C3_1_0 :C3_1_1 :C3_16_0 :C3_4_0 :C3_5_0 :C3_5_1 :C3_17_0 :C3_8_0 :C3_9_0 :C3_9_1 :C3_18_0 :C3_12_0 :C3_13_0 :C3_13_1 :C3_19_0" shape="293.60,410.40 306.40,410.40 306.84,408.18 307.40,407.40 308.18,406.84 309.18,406.51 310.40,406.40 310.40,393.60 308.18,393.16 307.40,392.60 306.84,391.82 306.51,390.82 306.40,389.60 293.60,389.60 293.16,391.82 292.60,392.60 291.82,393.16 290.82,393.49 289.60,393.60 289.60,406.40 291.82,406.84 292.60,407.40 293.16,408.18 293.49,409.18">
+    <junction id="C3" type="priority" x="300.00" y="400.00" incLanes="C4C3_0 C4C3_1 D3C3_0 D3C3_1 C2C3_0 C2C3_1 B3C3_0 B3C3_1" intLanes=":C3_0_0 :C3_1_0 :C3_1_1 :C3_16_0 :C3_4_0 :C3_5_0 :C3_5_1 :C3_7_0 :C3_8_0 :C3_9_0 :C3_9_1 :C3_17_0 :C3_12_0 :C3_13_0 :C3_13_1 :C3_15_0" shape="293.60,410.40 306.40,410.40 306.84,408.18 307.40,407.40 308.18,406.84 309.18,406.51 310.40,406.40 310.40,393.60 308.18,393.16 307.40,392.60 306.84,391.82 306.51,390.82 306.40,389.60 293.60,389.60 293.16,391.82 292.60,392.60 291.82,393.16 290.82,393.49 289.60,393.60 289.60,406.40 291.82,406.84 292.60,407.40 293.16,408.18 293.49,409.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="C4" type="traffic_light" x="300.00" y="500.00" incLanes="top2C4_0 top2C4_1 D4C4_0 D4C4_1 C3C4_0 C3C4_1 B4C4_0 B4C4_1" intLanes=":C4_0_0 :C4_1_0 :C4_1_1 :C4_16_0 :C4_4_0 :C4_5_0 :C4_5_1 :C4_17_0 :C4_8_0 :C4_9_0 :C4_9_1 :C4_18_0 :C4_12_0 :C4_13_0 :C4_13_1 :C4_19_0" shape="293.60,510.40 306.40,510.40 306.84,508.18 307.40,507.40 308.18,506.84 309.18,506.51 310.40,506.40 310.40,493.60 308.18,493.16 307.40,492.60 306.84,491.82 306.51,490.82 306.40,489.60 293.60,489.60 293.16,491.82 292.60,492.60 291.82,493.16 290.82,493.49 289.60,493.60 289.60,506.40 291.82,506.84 292.60,507.40 293.16,508.18 293.49,509.18">
+    <junction id="C4" type="priority" x="300.00" y="500.00" incLanes="top2C4_0 top2C4_1 D4C4_0 D4C4_1 C3C4_0 C3C4_1 B4C4_0 B4C4_1" intLanes=":C4_0_0 :C4_1_0 :C4_1_1 :C4_16_0 :C4_4_0 :C4_5_0 :C4_5_1 :C4_7_0 :C4_8_0 :C4_9_0 :C4_9_1 :C4_17_0 :C4_12_0 :C4_13_0 :C4_13_1 :C4_15_0" shape="293.60,510.40 306.40,510.40 306.84,508.18 307.40,507.40 308.18,506.84 309.18,506.51 310.40,506.40 310.40,493.60 308.18,493.16 307.40,492.60 306.84,491.82 306.51,490.82 306.40,489.60 293.60,489.60 293.16,491.82 292.60,492.60 291.82,493.16 290.82,493.49 289.60,493.60 289.60,506.40 291.82,506.84 292.60,507.40 293.16,508.18 293.49,509.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="D0" type="traffic_light" x="400.00" y="100.00" incLanes="D1D0_0 D1D0_1 E0D0_0 E0D0_1 bottom3D0_0 bottom3D0_1 C0D0_0 C0D0_1" intLanes=":D0_0_0 :D0_1_0 :D0_1_1 :D0_16_0 :D0_4_0 :D0_5_0 :D0_5_1 :D0_17_0 :D0_8_0 :D0_9_0 :D0_9_1 :D0_18_0 :D0_12_0 :D0_13_0 :D0_13_1 :D0_19_0" shape="393.60,110.40 406.40,110.40 406.84,108.18 407.40,107.40 408.18,106.84 409.18,106.51 410.40,106.40 410.40,93.60 408.18,93.16 407.40,92.60 406.84,91.82 406.51,90.82 406.40,89.60 393.60,89.60 393.16,91.82 392.60,92.60 391.82,93.16 390.82,93.49 389.60,93.60 389.60,106.40 391.82,106.84 392.60,107.40 393.16,108.18 393.49,109.18">
+    <junction id="D0" type="priority" x="400.00" y="100.00" incLanes="D1D0_0 D1D0_1 E0D0_0 E0D0_1 bottom3D0_0 bottom3D0_1 C0D0_0 C0D0_1" intLanes=":D0_0_0 :D0_1_0 :D0_1_1 :D0_16_0 :D0_4_0 :D0_5_0 :D0_5_1 :D0_7_0 :D0_8_0 :D0_9_0 :D0_9_1 :D0_17_0 :D0_12_0 :D0_13_0 :D0_13_1 :D0_15_0" shape="393.60,110.40 406.40,110.40 406.84,108.18 407.40,107.40 408.18,106.84 409.18,106.51 410.40,106.40 410.40,93.60 408.18,93.16 407.40,92.60 406.84,91.82 406.51,90.82 406.40,89.60 393.60,89.60 393.16,91.82 392.60,92.60 391.82,93.16 390.82,93.49 389.60,93.60 389.60,106.40 391.82,106.84 392.60,107.40 393.16,108.18 393.49,109.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="D1" type="traffic_light" x="400.00" y="200.00" incLanes="D2D1_0 D2D1_1 E1D1_0 E1D1_1 D0D1_0 D0D1_1 C1D1_0 C1D1_1" intLanes=":D1_0_0 :D1_1_0 :D1_1_1 :D1_16_0 :D1_4_0 :D1_5_0 :D1_5_1 :D1_17_0 :D1_8_0 :D1_9_0 :D1_9_1 :D1_18_0 :D1_12_0 :D1_13_0 :D1_13_1 :D1_19_0" shape="393.60,210.40 406.40,210.40 406.84,208.18 407.40,207.40 408.18,206.84 409.18,206.51 410.40,206.40 410.40,193.60 408.18,193.16 407.40,192.60 406.84,191.82 406.51,190.82 406.40,189.60 393.60,189.60 393.16,191.82 392.60,192.60 391.82,193.16 390.82,193.49 389.60,193.60 389.60,206.40 391.82,206.84 392.60,207.40 393.16,208.18 393.49,209.18">
+    <junction id="D1" type="priority" x="400.00" y="200.00" incLanes="D2D1_0 D2D1_1 E1D1_0 E1D1_1 D0D1_0 D0D1_1 C1D1_0 C1D1_1" intLanes=":D1_0_0 :D1_1_0 :D1_1_1 :D1_16_0 :D1_4_0 :D1_5_0 :D1_5_1 :D1_7_0 :D1_8_0 :D1_9_0 :D1_9_1 :D1_17_0 :D1_12_0 :D1_13_0 :D1_13_1 :D1_15_0" shape="393.60,210.40 406.40,210.40 406.84,208.18 407.40,207.40 408.18,206.84 409.18,206.51 410.40,206.40 410.40,193.60 408.18,193.16 407.40,192.60 406.84,191.82 406.51,190.82 406.40,189.60 393.60,189.60 393.16,191.82 392.60,192.60 391.82,193.16 390.82,193.49 389.60,193.60 389.60,206.40 391.82,206.84 392.60,207.40 393.16,208.18 393.49,209.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="D2" type="traffic_light" x="400.00" y="300.00" incLanes="D3D2_0 D3D2_1 E2D2_0 E2D2_1 D1D2_0 D1D2_1 C2D2_0 C2D2_1" intLanes=":D2_0_0 :D2_1_0 :D2_1_1 :D2_16_0 :D2_4_0 :D2_5_0 :D2_5_1 :D2_17_0 :D2_8_0 :D2_9_0 :D2_9_1 :D2_18_0 :D2_12_0 :D2_13_0 :D2_13_1 :D2_19_0" shape="393.60,310.40 406.40,310.40 406.84,308.18 407.40,307.40 408.18,306.84 409.18,306.51 410.40,306.40 410.40,293.60 408.18,293.16 407.40,292.60 406.84,291.82 406.51,290.82 406.40,289.60 393.60,289.60 393.16,291.82 392.60,292.60 391.82,293.16 390.82,293.49 389.60,293.60 389.60,306.40 391.82,306.84 392.60,307.40 393.16,308.18 393.49,309.18">
+    <junction id="D2" type="priority" x="400.00" y="300.00" incLanes="D3D2_0 D3D2_1 E2D2_0 E2D2_1 D1D2_0 D1D2_1 C2D2_0 C2D2_1" intLanes=":D2_0_0 :D2_1_0 :D2_1_1 :D2_16_0 :D2_4_0 :D2_5_0 :D2_5_1 :D2_7_0 :D2_8_0 :D2_9_0 :D2_9_1 :D2_17_0 :D2_12_0 :D2_13_0 :D2_13_1 :D2_15_0" shape="393.60,310.40 406.40,310.40 406.84,308.18 407.40,307.40 408.18,306.84 409.18,306.51 410.40,306.40 410.40,293.60 408.18,293.16 407.40,292.60 406.84,291.82 406.51,290.82 406.40,289.60 393.60,289.60 393.16,291.82 392.60,292.60 391.82,293.16 390.82,293.49 389.60,293.60 389.60,306.40 391.82,306.84 392.60,307.40 393.16,308.18 393.49,309.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="D3" type="traffic_light" x="400.00" y="400.00" incLanes="D4D3_0 D4D3_1 E3D3_0 E3D3_1 D2D3_0 D2D3_1 C3D3_0 C3D3_1" intLanes=":D3_0_0 :D3_1_0 :D3_1_1 :D3_16_0 :D3_4_0 :D3_5_0 :D3_5_1 :D3_17_0 :D3_8_0 :D3_9_0 :D3_9_1 :D3_18_0 :D3_12_0 :D3_13_0 :D3_13_1 :D3_19_0" shape="393.60,410.40 406.40,410.40 406.84,408.18 407.40,407.40 408.18,406.84 409.18,406.51 410.40,406.40 410.40,393.60 408.18,393.16 407.40,392.60 406.84,391.82 406.51,390.82 406.40,389.60 393.60,389.60 393.16,391.82 392.60,392.60 391.82,393.16 390.82,393.49 389.60,393.60 389.60,406.40 391.82,406.84 392.60,407.40 393.16,408.18 393.49,409.18">
+    <junction id="D3" type="priority" x="400.00" y="400.00" incLanes="D4D3_0 D4D3_1 E3D3_0 E3D3_1 D2D3_0 D2D3_1 C3D3_0 C3D3_1" intLanes=":D3_0_0 :D3_1_0 :D3_1_1 :D3_16_0 :D3_4_0 :D3_5_0 :D3_5_1 :D3_7_0 :D3_8_0 :D3_9_0 :D3_9_1 :D3_17_0 :D3_12_0 :D3_13_0 :D3_13_1 :D3_15_0" shape="393.60,410.40 406.40,410.40 406.84,408.18 407.40,407.40 408.18,406.84 409.18,406.51 410.40,406.40 410.40,393.60 408.18,393.16 407.40,392.60 406.84,391.82 406.51,390.82 406.40,389.60 393.60,389.60 393.16,391.82 392.60,392.60 391.82,393.16 390.82,393.49 389.60,393.60 389.60,406.40 391.82,406.84 392.60,407.40 393.16,408.18 393.49,409.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="D4" type="traffic_light" x="400.00" y="500.00" incLanes="top3D4_0 top3D4_1 E4D4_0 E4D4_1 D3D4_0 D3D4_1 C4D4_0 C4D4_1" intLanes=":D4_0_0 :D4_1_0 :D4_1_1 :D4_16_0 :D4_4_0 :D4_5_0 :D4_5_1 :D4_17_0 :D4_8_0 :D4_9_0 :D4_9_1 :D4_18_0 :D4_12_0 :D4_13_0 :D4_13_1 :D4_19_0" shape="393.60,510.40 406.40,510.40 406.84,508.18 407.40,507.40 408.18,506.84 409.18,506.51 410.40,506.40 410.40,493.60 408.18,493.16 407.40,492.60 406.84,491.82 406.51,490.82 406.40,489.60 393.60,489.60 393.16,491.82 392.60,492.60 391.82,493.16 390.82,493.49 389.60,493.60 389.60,506.40 391.82,506.84 392.60,507.40 393.16,508.18 393.49,509.18">
+    <junction id="D4" type="priority" x="400.00" y="500.00" incLanes="top3D4_0 top3D4_1 E4D4_0 E4D4_1 D3D4_0 D3D4_1 C4D4_0 C4D4_1" intLanes=":D4_0_0 :D4_1_0 :D4_1_1 :D4_16_0 :D4_4_0 :D4_5_0 :D4_5_1 :D4_7_0 :D4_8_0 :D4_9_0 :D4_9_1 :D4_17_0 :D4_12_0 :D4_13_0 :D4_13_1 :D4_15_0" shape="393.60,510.40 406.40,510.40 406.84,508.18 407.40,507.40 408.18,506.84 409.18,506.51 410.40,506.40 410.40,493.60 408.18,493.16 407.40,492.60 406.84,491.82 406.51,490.82 406.40,489.60 393.60,489.60 393.16,491.82 392.60,492.60 391.82,493.16 390.82,493.49 389.60,493.60 389.60,506.40 391.82,506.84 392.60,507.40 393.16,508.18 393.49,509.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="E0" type="traffic_light" x="500.00" y="100.00" incLanes="E1E0_0 E1E0_1 right0E0_0 right0E0_1 bottom4E0_0 bottom4E0_1 D0E0_0 D0E0_1" intLanes=":E0_0_0 :E0_1_0 :E0_1_1 :E0_16_0 :E0_4_0 :E0_5_0 :E0_5_1 :E0_17_0 :E0_8_0 :E0_9_0 :E0_9_1 :E0_18_0 :E0_12_0 :E0_13_0 :E0_13_1 :E0_19_0" shape="493.60,110.40 506.40,110.40 506.84,108.18 507.40,107.40 508.18,106.84 509.18,106.51 510.40,106.40 510.40,93.60 508.18,93.16 507.40,92.60 506.84,91.82 506.51,90.82 506.40,89.60 493.60,89.60 493.16,91.82 492.60,92.60 491.82,93.16 490.82,93.49 489.60,93.60 489.60,106.40 491.82,106.84 492.60,107.40 493.16,108.18 493.49,109.18">
+    <junction id="E0" type="priority" x="500.00" y="100.00" incLanes="E1E0_0 E1E0_1 right0E0_0 right0E0_1 bottom4E0_0 bottom4E0_1 D0E0_0 D0E0_1" intLanes=":E0_0_0 :E0_1_0 :E0_1_1 :E0_16_0 :E0_4_0 :E0_5_0 :E0_5_1 :E0_7_0 :E0_8_0 :E0_9_0 :E0_9_1 :E0_17_0 :E0_12_0 :E0_13_0 :E0_13_1 :E0_15_0" shape="493.60,110.40 506.40,110.40 506.84,108.18 507.40,107.40 508.18,106.84 509.18,106.51 510.40,106.40 510.40,93.60 508.18,93.16 507.40,92.60 506.84,91.82 506.51,90.82 506.40,89.60 493.60,89.60 493.16,91.82 492.60,92.60 491.82,93.16 490.82,93.49 489.60,93.60 489.60,106.40 491.82,106.84 492.60,107.40 493.16,108.18 493.49,109.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="E1" type="traffic_light" x="500.00" y="200.00" incLanes="E2E1_0 E2E1_1 right1E1_0 right1E1_1 E0E1_0 E0E1_1 D1E1_0 D1E1_1" intLanes=":E1_0_0 :E1_1_0 :E1_1_1 :E1_16_0 :E1_4_0 :E1_5_0 :E1_5_1 :E1_17_0 :E1_8_0 :E1_9_0 :E1_9_1 :E1_18_0 :E1_12_0 :E1_13_0 :E1_13_1 :E1_19_0" shape="493.60,210.40 506.40,210.40 506.84,208.18 507.40,207.40 508.18,206.84 509.18,206.51 510.40,206.40 510.40,193.60 508.18,193.16 507.40,192.60 506.84,191.82 506.51,190.82 506.40,189.60 493.60,189.60 493.16,191.82 492.60,192.60 491.82,193.16 490.82,193.49 489.60,193.60 489.60,206.40 491.82,206.84 492.60,207.40 493.16,208.18 493.49,209.18">
+    <junction id="E1" type="priority" x="500.00" y="200.00" incLanes="E2E1_0 E2E1_1 right1E1_0 right1E1_1 E0E1_0 E0E1_1 D1E1_0 D1E1_1" intLanes=":E1_0_0 :E1_1_0 :E1_1_1 :E1_16_0 :E1_4_0 :E1_5_0 :E1_5_1 :E1_7_0 :E1_8_0 :E1_9_0 :E1_9_1 :E1_17_0 :E1_12_0 :E1_13_0 :E1_13_1 :E1_15_0" shape="493.60,210.40 506.40,210.40 506.84,208.18 507.40,207.40 508.18,206.84 509.18,206.51 510.40,206.40 510.40,193.60 508.18,193.16 507.40,192.60 506.84,191.82 506.51,190.82 506.40,189.60 493.60,189.60 493.16,191.82 492.60,192.60 491.82,193.16 490.82,193.49 489.60,193.60 489.60,206.40 491.82,206.84 492.60,207.40 493.16,208.18 493.49,209.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="E2" type="traffic_light" x="500.00" y="300.00" incLanes="E3E2_0 E3E2_1 right2E2_0 right2E2_1 E1E2_0 E1E2_1 D2E2_0 D2E2_1" intLanes=":E2_0_0 :E2_1_0 :E2_1_1 :E2_16_0 :E2_4_0 :E2_5_0 :E2_5_1 :E2_17_0 :E2_8_0 :E2_9_0 :E2_9_1 :E2_18_0 :E2_12_0 :E2_13_0 :E2_13_1 :E2_19_0" shape="493.60,310.40 506.40,310.40 506.84,308.18 507.40,307.40 508.18,306.84 509.18,306.51 510.40,306.40 510.40,293.60 508.18,293.16 507.40,292.60 506.84,291.82 506.51,290.82 506.40,289.60 493.60,289.60 493.16,291.82 492.60,292.60 491.82,293.16 490.82,293.49 489.60,293.60 489.60,306.40 491.82,306.84 492.60,307.40 493.16,308.18 493.49,309.18">
+    <junction id="E2" type="priority" x="500.00" y="300.00" incLanes="E3E2_0 E3E2_1 right2E2_0 right2E2_1 E1E2_0 E1E2_1 D2E2_0 D2E2_1" intLanes=":E2_0_0 :E2_1_0 :E2_1_1 :E2_16_0 :E2_4_0 :E2_5_0 :E2_5_1 :E2_7_0 :E2_8_0 :E2_9_0 :E2_9_1 :E2_17_0 :E2_12_0 :E2_13_0 :E2_13_1 :E2_15_0" shape="493.60,310.40 506.40,310.40 506.84,308.18 507.40,307.40 508.18,306.84 509.18,306.51 510.40,306.40 510.40,293.60 508.18,293.16 507.40,292.60 506.84,291.82 506.51,290.82 506.40,289.60 493.60,289.60 493.16,291.82 492.60,292.60 491.82,293.16 490.82,293.49 489.60,293.60 489.60,306.40 491.82,306.84 492.60,307.40 493.16,308.18 493.49,309.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="E3" type="traffic_light" x="500.00" y="400.00" incLanes="E4E3_0 E4E3_1 right3E3_0 right3E3_1 E2E3_0 E2E3_1 D3E3_0 D3E3_1" intLanes=":E3_0_0 :E3_1_0 :E3_1_1 :E3_16_0 :E3_4_0 :E3_5_0 :E3_5_1 :E3_17_0 :E3_8_0 :E3_9_0 :E3_9_1 :E3_18_0 :E3_12_0 :E3_13_0 :E3_13_1 :E3_19_0" shape="493.60,410.40 506.40,410.40 506.84,408.18 507.40,407.40 508.18,406.84 509.18,406.51 510.40,406.40 510.40,393.60 508.18,393.16 507.40,392.60 506.84,391.82 506.51,390.82 506.40,389.60 493.60,389.60 493.16,391.82 492.60,392.60 491.82,393.16 490.82,393.49 489.60,393.60 489.60,406.40 491.82,406.84 492.60,407.40 493.16,408.18 493.49,409.18">
+    <junction id="E3" type="priority" x="500.00" y="400.00" incLanes="E4E3_0 E4E3_1 right3E3_0 right3E3_1 E2E3_0 E2E3_1 D3E3_0 D3E3_1" intLanes=":E3_0_0 :E3_1_0 :E3_1_1 :E3_16_0 :E3_4_0 :E3_5_0 :E3_5_1 :E3_7_0 :E3_8_0 :E3_9_0 :E3_9_1 :E3_17_0 :E3_12_0 :E3_13_0 :E3_13_1 :E3_15_0" shape="493.60,410.40 506.40,410.40 506.84,408.18 507.40,407.40 508.18,406.84 509.18,406.51 510.40,406.40 510.40,393.60 508.18,393.16 507.40,392.60 506.84,391.82 506.51,390.82 506.40,389.60 493.60,389.60 493.16,391.82 492.60,392.60 491.82,393.16 490.82,393.49 489.60,393.60 489.60,406.40 491.82,406.84 492.60,407.40 493.16,408.18 493.49,409.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
-    <junction id="E4" type="traffic_light" x="500.00" y="500.00" incLanes="top4E4_0 top4E4_1 right4E4_0 right4E4_1 E3E4_0 E3E4_1 D4E4_0 D4E4_1" intLanes=":E4_0_0 :E4_1_0 :E4_1_1 :E4_16_0 :E4_4_0 :E4_5_0 :E4_5_1 :E4_17_0 :E4_8_0 :E4_9_0 :E4_9_1 :E4_18_0 :E4_12_0 :E4_13_0 :E4_13_1 :E4_19_0" shape="493.60,510.40 506.40,510.40 506.84,508.18 507.40,507.40 508.18,506.84 509.18,506.51 510.40,506.40 510.40,493.60 508.18,493.16 507.40,492.60 506.84,491.82 506.51,490.82 506.40,489.60 493.60,489.60 493.16,491.82 492.60,492.60 491.82,493.16 490.82,493.49 489.60,493.60 489.60,506.40 491.82,506.84 492.60,507.40 493.16,508.18 493.49,509.18">
+    <junction id="E4" type="priority" x="500.00" y="500.00" incLanes="top4E4_0 top4E4_1 right4E4_0 right4E4_1 E3E4_0 E3E4_1 D4E4_0 D4E4_1" intLanes=":E4_0_0 :E4_1_0 :E4_1_1 :E4_16_0 :E4_4_0 :E4_5_0 :E4_5_1 :E4_7_0 :E4_8_0 :E4_9_0 :E4_9_1 :E4_17_0 :E4_12_0 :E4_13_0 :E4_13_1 :E4_15_0" shape="493.60,510.40 506.40,510.40 506.84,508.18 507.40,507.40 508.18,506.84 509.18,506.51 510.40,506.40 510.40,493.60 508.18,493.16 507.40,492.60 506.84,491.82 506.51,490.82 506.40,489.60 493.60,489.60 493.16,491.82 492.60,492.60 491.82,493.16 490.82,493.49 489.60,493.60 489.60,506.40 491.82,506.84 492.60,507.40 493.16,508.18 493.49,509.18">
         <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="1"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="0000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="0000011000000000" foes="1110011011100000" cont="1"/>
         <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
         <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
         <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="0"/>
         <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="9"  response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="0000000000000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="0000000000000110" foes="1110000011100110" cont="1"/>
         <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
         <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
         <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="0"/>
     </junction>
     <junction id="bottom0" type="dead_end" x="100.00" y="0.00" incLanes="A0bottom0_0 A0bottom0_1" intLanes="" shape="100.00,0.00 93.60,0.00 100.00,0.00" fringe="outer"/>
     <junction id="bottom1" type="dead_end" x="200.00" y="0.00" incLanes="B0bottom1_0 B0bottom1_1" intLanes="" shape="200.00,0.00 193.60,0.00 200.00,0.00" fringe="outer"/>
@@ -2410,506 +2109,456 @@
     <junction id="top4" type="dead_end" x="500.00" y="600.00" incLanes="E4top4_0 E4top4_1" intLanes="" shape="500.00,600.00 506.40,600.00 500.00,600.00" fringe="outer"/>
 
     <junction id=":A0_16_0" type="internal" x="99.11" y="105.44" incLanes=":A0_3_0 bottom0A0_0 bottom0A0_1" intLanes=":A0_5_0 :A0_5_1 :A0_7_0 :A0_8_0 :A0_9_0 :A0_9_1 :A0_13_0 :A0_13_1 :A0_15_0"/>
-    <junction id=":A0_17_0" type="internal" x="105.44" y="100.89" incLanes=":A0_7_0 left0A0_0 left0A0_1" intLanes=":A0_1_0 :A0_1_1 :A0_3_0 :A0_9_0 :A0_9_1 :A0_11_0 :A0_12_0 :A0_13_0 :A0_13_1"/>
-    <junction id=":A0_18_0" type="internal" x="100.89" y="94.56" incLanes=":A0_11_0 A1A0_0 A1A0_1" intLanes=":A0_0_0 :A0_1_0 :A0_1_1 :A0_5_0 :A0_5_1 :A0_7_0 :A0_13_0 :A0_13_1 :A0_15_0"/>
-    <junction id=":A0_19_0" type="internal" x="94.56" y="99.11" incLanes=":A0_15_0 B0A0_0 B0A0_1" intLanes=":A0_1_0 :A0_1_1 :A0_3_0 :A0_4_0 :A0_5_0 :A0_5_1 :A0_9_0 :A0_9_1 :A0_11_0"/>
+    <junction id=":A0_17_0" type="internal" x="100.89" y="94.56" incLanes=":A0_11_0 A1A0_0 A1A0_1" intLanes=":A0_0_0 :A0_1_0 :A0_1_1 :A0_5_0 :A0_5_1 :A0_7_0 :A0_13_0 :A0_13_1 :A0_15_0"/>
     <junction id=":A1_16_0" type="internal" x="99.11" y="205.44" incLanes=":A1_3_0 A0A1_0 A0A1_1" intLanes=":A1_5_0 :A1_5_1 :A1_7_0 :A1_8_0 :A1_9_0 :A1_9_1 :A1_13_0 :A1_13_1 :A1_15_0"/>
-    <junction id=":A1_17_0" type="internal" x="105.44" y="200.89" incLanes=":A1_7_0 left1A1_0 left1A1_1" intLanes=":A1_1_0 :A1_1_1 :A1_3_0 :A1_9_0 :A1_9_1 :A1_11_0 :A1_12_0 :A1_13_0 :A1_13_1"/>
-    <junction id=":A1_18_0" type="internal" x="100.89" y="194.56" incLanes=":A1_11_0 A2A1_0 A2A1_1" intLanes=":A1_0_0 :A1_1_0 :A1_1_1 :A1_5_0 :A1_5_1 :A1_7_0 :A1_13_0 :A1_13_1 :A1_15_0"/>
-    <junction id=":A1_19_0" type="internal" x="94.56" y="199.11" incLanes=":A1_15_0 B1A1_0 B1A1_1" intLanes=":A1_1_0 :A1_1_1 :A1_3_0 :A1_4_0 :A1_5_0 :A1_5_1 :A1_9_0 :A1_9_1 :A1_11_0"/>
+    <junction id=":A1_17_0" type="internal" x="100.89" y="194.56" incLanes=":A1_11_0 A2A1_0 A2A1_1" intLanes=":A1_0_0 :A1_1_0 :A1_1_1 :A1_5_0 :A1_5_1 :A1_7_0 :A1_13_0 :A1_13_1 :A1_15_0"/>
     <junction id=":A2_16_0" type="internal" x="99.11" y="305.44" incLanes=":A2_3_0 A1A2_0 A1A2_1" intLanes=":A2_5_0 :A2_5_1 :A2_7_0 :A2_8_0 :A2_9_0 :A2_9_1 :A2_13_0 :A2_13_1 :A2_15_0"/>
-    <junction id=":A2_17_0" type="internal" x="105.44" y="300.89" incLanes=":A2_7_0 left2A2_0 left2A2_1" intLanes=":A2_1_0 :A2_1_1 :A2_3_0 :A2_9_0 :A2_9_1 :A2_11_0 :A2_12_0 :A2_13_0 :A2_13_1"/>
-    <junction id=":A2_18_0" type="internal" x="100.89" y="294.56" incLanes=":A2_11_0 A3A2_0 A3A2_1" intLanes=":A2_0_0 :A2_1_0 :A2_1_1 :A2_5_0 :A2_5_1 :A2_7_0 :A2_13_0 :A2_13_1 :A2_15_0"/>
-    <junction id=":A2_19_0" type="internal" x="94.56" y="299.11" incLanes=":A2_15_0 B2A2_0 B2A2_1" intLanes=":A2_1_0 :A2_1_1 :A2_3_0 :A2_4_0 :A2_5_0 :A2_5_1 :A2_9_0 :A2_9_1 :A2_11_0"/>
+    <junction id=":A2_17_0" type="internal" x="100.89" y="294.56" incLanes=":A2_11_0 A3A2_0 A3A2_1" intLanes=":A2_0_0 :A2_1_0 :A2_1_1 :A2_5_0 :A2_5_1 :A2_7_0 :A2_13_0 :A2_13_1 :A2_15_0"/>
     <junction id=":A3_16_0" type="internal" x="99.11" y="405.44" incLanes=":A3_3_0 A2A3_0 A2A3_1" intLanes=":A3_5_0 :A3_5_1 :A3_7_0 :A3_8_0 :A3_9_0 :A3_9_1 :A3_13_0 :A3_13_1 :A3_15_0"/>
-    <junction id=":A3_17_0" type="internal" x="105.44" y="400.89" incLanes=":A3_7_0 left3A3_0 left3A3_1" intLanes=":A3_1_0 :A3_1_1 :A3_3_0 :A3_9_0 :A3_9_1 :A3_11_0 :A3_12_0 :A3_13_0 :A3_13_1"/>
-    <junction id=":A3_18_0" type="internal" x="100.89" y="394.56" incLanes=":A3_11_0 A4A3_0 A4A3_1" intLanes=":A3_0_0 :A3_1_0 :A3_1_1 :A3_5_0 :A3_5_1 :A3_7_0 :A3_13_0 :A3_13_1 :A3_15_0"/>
-    <junction id=":A3_19_0" type="internal" x="94.56" y="399.11" incLanes=":A3_15_0 B3A3_0 B3A3_1" intLanes=":A3_1_0 :A3_1_1 :A3_3_0 :A3_4_0 :A3_5_0 :A3_5_1 :A3_9_0 :A3_9_1 :A3_11_0"/>
+    <junction id=":A3_17_0" type="internal" x="100.89" y="394.56" incLanes=":A3_11_0 A4A3_0 A4A3_1" intLanes=":A3_0_0 :A3_1_0 :A3_1_1 :A3_5_0 :A3_5_1 :A3_7_0 :A3_13_0 :A3_13_1 :A3_15_0"/>
     <junction id=":A4_16_0" type="internal" x="99.11" y="505.44" incLanes=":A4_3_0 A3A4_0 A3A4_1" intLanes=":A4_5_0 :A4_5_1 :A4_7_0 :A4_8_0 :A4_9_0 :A4_9_1 :A4_13_0 :A4_13_1 :A4_15_0"/>
-    <junction id=":A4_17_0" type="internal" x="105.44" y="500.89" incLanes=":A4_7_0 left4A4_0 left4A4_1" intLanes=":A4_1_0 :A4_1_1 :A4_3_0 :A4_9_0 :A4_9_1 :A4_11_0 :A4_12_0 :A4_13_0 :A4_13_1"/>
-    <junction id=":A4_18_0" type="internal" x="100.89" y="494.56" incLanes=":A4_11_0 top0A4_0 top0A4_1" intLanes=":A4_0_0 :A4_1_0 :A4_1_1 :A4_5_0 :A4_5_1 :A4_7_0 :A4_13_0 :A4_13_1 :A4_15_0"/>
-    <junction id=":A4_19_0" type="internal" x="94.56" y="499.11" incLanes=":A4_15_0 B4A4_0 B4A4_1" intLanes=":A4_1_0 :A4_1_1 :A4_3_0 :A4_4_0 :A4_5_0 :A4_5_1 :A4_9_0 :A4_9_1 :A4_11_0"/>
+    <junction id=":A4_17_0" type="internal" x="100.89" y="494.56" incLanes=":A4_11_0 top0A4_0 top0A4_1" intLanes=":A4_0_0 :A4_1_0 :A4_1_1 :A4_5_0 :A4_5_1 :A4_7_0 :A4_13_0 :A4_13_1 :A4_15_0"/>
     <junction id=":B0_16_0" type="internal" x="199.11" y="105.44" incLanes=":B0_3_0 bottom1B0_0 bottom1B0_1" intLanes=":B0_5_0 :B0_5_1 :B0_7_0 :B0_8_0 :B0_9_0 :B0_9_1 :B0_13_0 :B0_13_1 :B0_15_0"/>
-    <junction id=":B0_17_0" type="internal" x="205.44" y="100.89" incLanes=":B0_7_0 A0B0_0 A0B0_1" intLanes=":B0_1_0 :B0_1_1 :B0_3_0 :B0_9_0 :B0_9_1 :B0_11_0 :B0_12_0 :B0_13_0 :B0_13_1"/>
-    <junction id=":B0_18_0" type="internal" x="200.89" y="94.56" incLanes=":B0_11_0 B1B0_0 B1B0_1" intLanes=":B0_0_0 :B0_1_0 :B0_1_1 :B0_5_0 :B0_5_1 :B0_7_0 :B0_13_0 :B0_13_1 :B0_15_0"/>
-    <junction id=":B0_19_0" type="internal" x="194.56" y="99.11" incLanes=":B0_15_0 C0B0_0 C0B0_1" intLanes=":B0_1_0 :B0_1_1 :B0_3_0 :B0_4_0 :B0_5_0 :B0_5_1 :B0_9_0 :B0_9_1 :B0_11_0"/>
+    <junction id=":B0_17_0" type="internal" x="200.89" y="94.56" incLanes=":B0_11_0 B1B0_0 B1B0_1" intLanes=":B0_0_0 :B0_1_0 :B0_1_1 :B0_5_0 :B0_5_1 :B0_7_0 :B0_13_0 :B0_13_1 :B0_15_0"/>
     <junction id=":B1_16_0" type="internal" x="199.11" y="205.44" incLanes=":B1_3_0 B0B1_0 B0B1_1" intLanes=":B1_5_0 :B1_5_1 :B1_7_0 :B1_8_0 :B1_9_0 :B1_9_1 :B1_13_0 :B1_13_1 :B1_15_0"/>
-    <junction id=":B1_17_0" type="internal" x="205.44" y="200.89" incLanes=":B1_7_0 A1B1_0 A1B1_1" intLanes=":B1_1_0 :B1_1_1 :B1_3_0 :B1_9_0 :B1_9_1 :B1_11_0 :B1_12_0 :B1_13_0 :B1_13_1"/>
-    <junction id=":B1_18_0" type="internal" x="200.89" y="194.56" incLanes=":B1_11_0 B2B1_0 B2B1_1" intLanes=":B1_0_0 :B1_1_0 :B1_1_1 :B1_5_0 :B1_5_1 :B1_7_0 :B1_13_0 :B1_13_1 :B1_15_0"/>
-    <junction id=":B1_19_0" type="internal" x="194.56" y="199.11" incLanes=":B1_15_0 C1B1_0 C1B1_1" intLanes=":B1_1_0 :B1_1_1 :B1_3_0 :B1_4_0 :B1_5_0 :B1_5_1 :B1_9_0 :B1_9_1 :B1_11_0"/>
+    <junction id=":B1_17_0" type="internal" x="200.89" y="194.56" incLanes=":B1_11_0 B2B1_0 B2B1_1" intLanes=":B1_0_0 :B1_1_0 :B1_1_1 :B1_5_0 :B1_5_1 :B1_7_0 :B1_13_0 :B1_13_1 :B1_15_0"/>
     <junction id=":B2_16_0" type="internal" x="199.11" y="305.44" incLanes=":B2_3_0 B1B2_0 B1B2_1" intLanes=":B2_5_0 :B2_5_1 :B2_7_0 :B2_8_0 :B2_9_0 :B2_9_1 :B2_13_0 :B2_13_1 :B2_15_0"/>
-    <junction id=":B2_17_0" type="internal" x="205.44" y="300.89" incLanes=":B2_7_0 A2B2_0 A2B2_1" intLanes=":B2_1_0 :B2_1_1 :B2_3_0 :B2_9_0 :B2_9_1 :B2_11_0 :B2_12_0 :B2_13_0 :B2_13_1"/>
-    <junction id=":B2_18_0" type="internal" x="200.89" y="294.56" incLanes=":B2_11_0 B3B2_0 B3B2_1" intLanes=":B2_0_0 :B2_1_0 :B2_1_1 :B2_5_0 :B2_5_1 :B2_7_0 :B2_13_0 :B2_13_1 :B2_15_0"/>
-    <junction id=":B2_19_0" type="internal" x="194.56" y="299.11" incLanes=":B2_15_0 C2B2_0 C2B2_1" intLanes=":B2_1_0 :B2_1_1 :B2_3_0 :B2_4_0 :B2_5_0 :B2_5_1 :B2_9_0 :B2_9_1 :B2_11_0"/>
+    <junction id=":B2_17_0" type="internal" x="200.89" y="294.56" incLanes=":B2_11_0 B3B2_0 B3B2_1" intLanes=":B2_0_0 :B2_1_0 :B2_1_1 :B2_5_0 :B2_5_1 :B2_7_0 :B2_13_0 :B2_13_1 :B2_15_0"/>
     <junction id=":B3_16_0" type="internal" x="199.11" y="405.44" incLanes=":B3_3_0 B2B3_0 B2B3_1" intLanes=":B3_5_0 :B3_5_1 :B3_7_0 :B3_8_0 :B3_9_0 :B3_9_1 :B3_13_0 :B3_13_1 :B3_15_0"/>
-    <junction id=":B3_17_0" type="internal" x="205.44" y="400.89" incLanes=":B3_7_0 A3B3_0 A3B3_1" intLanes=":B3_1_0 :B3_1_1 :B3_3_0 :B3_9_0 :B3_9_1 :B3_11_0 :B3_12_0 :B3_13_0 :B3_13_1"/>
-    <junction id=":B3_18_0" type="internal" x="200.89" y="394.56" incLanes=":B3_11_0 B4B3_0 B4B3_1" intLanes=":B3_0_0 :B3_1_0 :B3_1_1 :B3_5_0 :B3_5_1 :B3_7_0 :B3_13_0 :B3_13_1 :B3_15_0"/>
-    <junction id=":B3_19_0" type="internal" x="194.56" y="399.11" incLanes=":B3_15_0 C3B3_0 C3B3_1" intLanes=":B3_1_0 :B3_1_1 :B3_3_0 :B3_4_0 :B3_5_0 :B3_5_1 :B3_9_0 :B3_9_1 :B3_11_0"/>
+    <junction id=":B3_17_0" type="internal" x="200.89" y="394.56" incLanes=":B3_11_0 B4B3_0 B4B3_1" intLanes=":B3_0_0 :B3_1_0 :B3_1_1 :B3_5_0 :B3_5_1 :B3_7_0 :B3_13_0 :B3_13_1 :B3_15_0"/>
     <junction id=":B4_16_0" type="internal" x="199.11" y="505.44" incLanes=":B4_3_0 B3B4_0 B3B4_1" intLanes=":B4_5_0 :B4_5_1 :B4_7_0 :B4_8_0 :B4_9_0 :B4_9_1 :B4_13_0 :B4_13_1 :B4_15_0"/>
-    <junction id=":B4_17_0" type="internal" x="205.44" y="500.89" incLanes=":B4_7_0 A4B4_0 A4B4_1" intLanes=":B4_1_0 :B4_1_1 :B4_3_0 :B4_9_0 :B4_9_1 :B4_11_0 :B4_12_0 :B4_13_0 :B4_13_1"/>
-    <junction id=":B4_18_0" type="internal" x="200.89" y="494.56" incLanes=":B4_11_0 top1B4_0 top1B4_1" intLanes=":B4_0_0 :B4_1_0 :B4_1_1 :B4_5_0 :B4_5_1 :B4_7_0 :B4_13_0 :B4_13_1 :B4_15_0"/>
-    <junction id=":B4_19_0" type="internal" x="194.56" y="499.11" incLanes=":B4_15_0 C4B4_0 C4B4_1" intLanes=":B4_1_0 :B4_1_1 :B4_3_0 :B4_4_0 :B4_5_0 :B4_5_1 :B4_9_0 :B4_9_1 :B4_11_0"/>
+    <junction id=":B4_17_0" type="internal" x="200.89" y="494.56" incLanes=":B4_11_0 top1B4_0 top1B4_1" intLanes=":B4_0_0 :B4_1_0 :B4_1_1 :B4_5_0 :B4_5_1 :B4_7_0 :B4_13_0 :B4_13_1 :B4_15_0"/>
     <junction id=":C0_16_0" type="internal" x="299.11" y="105.44" incLanes=":C0_3_0 bottom2C0_0 bottom2C0_1" intLanes=":C0_5_0 :C0_5_1 :C0_7_0 :C0_8_0 :C0_9_0 :C0_9_1 :C0_13_0 :C0_13_1 :C0_15_0"/>
-    <junction id=":C0_17_0" type="internal" x="305.44" y="100.89" incLanes=":C0_7_0 B0C0_0 B0C0_1" intLanes=":C0_1_0 :C0_1_1 :C0_3_0 :C0_9_0 :C0_9_1 :C0_11_0 :C0_12_0 :C0_13_0 :C0_13_1"/>
-    <junction id=":C0_18_0" type="internal" x="300.89" y="94.56" incLanes=":C0_11_0 C1C0_0 C1C0_1" intLanes=":C0_0_0 :C0_1_0 :C0_1_1 :C0_5_0 :C0_5_1 :C0_7_0 :C0_13_0 :C0_13_1 :C0_15_0"/>
-    <junction id=":C0_19_0" type="internal" x="294.56" y="99.11" incLanes=":C0_15_0 D0C0_0 D0C0_1" intLanes=":C0_1_0 :C0_1_1 :C0_3_0 :C0_4_0 :C0_5_0 :C0_5_1 :C0_9_0 :C0_9_1 :C0_11_0"/>
+    <junction id=":C0_17_0" type="internal" x="300.89" y="94.56" incLanes=":C0_11_0 C1C0_0 C1C0_1" intLanes=":C0_0_0 :C0_1_0 :C0_1_1 :C0_5_0 :C0_5_1 :C0_7_0 :C0_13_0 :C0_13_1 :C0_15_0"/>
     <junction id=":C1_16_0" type="internal" x="299.11" y="205.44" incLanes=":C1_3_0 C0C1_0 C0C1_1" intLanes=":C1_5_0 :C1_5_1 :C1_7_0 :C1_8_0 :C1_9_0 :C1_9_1 :C1_13_0 :C1_13_1 :C1_15_0"/>
-    <junction id=":C1_17_0" type="internal" x="305.44" y="200.89" incLanes=":C1_7_0 B1C1_0 B1C1_1" intLanes=":C1_1_0 :C1_1_1 :C1_3_0 :C1_9_0 :C1_9_1 :C1_11_0 :C1_12_0 :C1_13_0 :C1_13_1"/>
-    <junction id=":C1_18_0" type="internal" x="300.89" y="194.56" incLanes=":C1_11_0 C2C1_0 C2C1_1" intLanes=":C1_0_0 :C1_1_0 :C1_1_1 :C1_5_0 :C1_5_1 :C1_7_0 :C1_13_0 :C1_13_1 :C1_15_0"/>
-    <junction id=":C1_19_0" type="internal" x="294.56" y="199.11" incLanes=":C1_15_0 D1C1_0 D1C1_1" intLanes=":C1_1_0 :C1_1_1 :C1_3_0 :C1_4_0 :C1_5_0 :C1_5_1 :C1_9_0 :C1_9_1 :C1_11_0"/>
+    <junction id=":C1_17_0" type="internal" x="300.89" y="194.56" incLanes=":C1_11_0 C2C1_0 C2C1_1" intLanes=":C1_0_0 :C1_1_0 :C1_1_1 :C1_5_0 :C1_5_1 :C1_7_0 :C1_13_0 :C1_13_1 :C1_15_0"/>
     <junction id=":C2_16_0" type="internal" x="299.11" y="305.44" incLanes=":C2_3_0 C1C2_0 C1C2_1" intLanes=":C2_5_0 :C2_5_1 :C2_7_0 :C2_8_0 :C2_9_0 :C2_9_1 :C2_13_0 :C2_13_1 :C2_15_0"/>
-    <junction id=":C2_17_0" type="internal" x="305.44" y="300.89" incLanes=":C2_7_0 B2C2_0 B2C2_1" intLanes=":C2_1_0 :C2_1_1 :C2_3_0 :C2_9_0 :C2_9_1 :C2_11_0 :C2_12_0 :C2_13_0 :C2_13_1"/>
-    <junction id=":C2_18_0" type="internal" x="300.89" y="294.56" incLanes=":C2_11_0 C3C2_0 C3C2_1" intLanes=":C2_0_0 :C2_1_0 :C2_1_1 :C2_5_0 :C2_5_1 :C2_7_0 :C2_13_0 :C2_13_1 :C2_15_0"/>
-    <junction id=":C2_19_0" type="internal" x="294.56" y="299.11" incLanes=":C2_15_0 D2C2_0 D2C2_1" intLanes=":C2_1_0 :C2_1_1 :C2_3_0 :C2_4_0 :C2_5_0 :C2_5_1 :C2_9_0 :C2_9_1 :C2_11_0"/>
+    <junction id=":C2_17_0" type="internal" x="300.89" y="294.56" incLanes=":C2_11_0 C3C2_0 C3C2_1" intLanes=":C2_0_0 :C2_1_0 :C2_1_1 :C2_5_0 :C2_5_1 :C2_7_0 :C2_13_0 :C2_13_1 :C2_15_0"/>
     <junction id=":C3_16_0" type="internal" x="299.11" y="405.44" incLanes=":C3_3_0 C2C3_0 C2C3_1" intLanes=":C3_5_0 :C3_5_1 :C3_7_0 :C3_8_0 :C3_9_0 :C3_9_1 :C3_13_0 :C3_13_1 :C3_15_0"/>
-    <junction id=":C3_17_0" type="internal" x="305.44" y="400.89" incLanes=":C3_7_0 B3C3_0 B3C3_1" intLanes=":C3_1_0 :C3_1_1 :C3_3_0 :C3_9_0 :C3_9_1 :C3_11_0 :C3_12_0 :C3_13_0 :C3_13_1"/>
-    <junction id=":C3_18_0" type="internal" x="300.89" y="394.56" incLanes=":C3_11_0 C4C3_0 C4C3_1" intLanes=":C3_0_0 :C3_1_0 :C3_1_1 :C3_5_0 :C3_5_1 :C3_7_0 :C3_13_0 :C3_13_1 :C3_15_0"/>
-    <junction id=":C3_19_0" type="internal" x="294.56" y="399.11" incLanes=":C3_15_0 D3C3_0 D3C3_1" intLanes=":C3_1_0 :C3_1_1 :C3_3_0 :C3_4_0 :C3_5_0 :C3_5_1 :C3_9_0 :C3_9_1 :C3_11_0"/>
+    <junction id=":C3_17_0" type="internal" x="300.89" y="394.56" incLanes=":C3_11_0 C4C3_0 C4C3_1" intLanes=":C3_0_0 :C3_1_0 :C3_1_1 :C3_5_0 :C3_5_1 :C3_7_0 :C3_13_0 :C3_13_1 :C3_15_0"/>
     <junction id=":C4_16_0" type="internal" x="299.11" y="505.44" incLanes=":C4_3_0 C3C4_0 C3C4_1" intLanes=":C4_5_0 :C4_5_1 :C4_7_0 :C4_8_0 :C4_9_0 :C4_9_1 :C4_13_0 :C4_13_1 :C4_15_0"/>
-    <junction id=":C4_17_0" type="internal" x="305.44" y="500.89" incLanes=":C4_7_0 B4C4_0 B4C4_1" intLanes=":C4_1_0 :C4_1_1 :C4_3_0 :C4_9_0 :C4_9_1 :C4_11_0 :C4_12_0 :C4_13_0 :C4_13_1"/>
-    <junction id=":C4_18_0" type="internal" x="300.89" y="494.56" incLanes=":C4_11_0 top2C4_0 top2C4_1" intLanes=":C4_0_0 :C4_1_0 :C4_1_1 :C4_5_0 :C4_5_1 :C4_7_0 :C4_13_0 :C4_13_1 :C4_15_0"/>
-    <junction id=":C4_19_0" type="internal" x="294.56" y="499.11" incLanes=":C4_15_0 D4C4_0 D4C4_1" intLanes=":C4_1_0 :C4_1_1 :C4_3_0 :C4_4_0 :C4_5_0 :C4_5_1 :C4_9_0 :C4_9_1 :C4_11_0"/>
+    <junction id=":C4_17_0" type="internal" x="300.89" y="494.56" incLanes=":C4_11_0 top2C4_0 top2C4_1" intLanes=":C4_0_0 :C4_1_0 :C4_1_1 :C4_5_0 :C4_5_1 :C4_7_0 :C4_13_0 :C4_13_1 :C4_15_0"/>
     <junction id=":D0_16_0" type="internal" x="399.11" y="105.44" incLanes=":D0_3_0 bottom3D0_0 bottom3D0_1" intLanes=":D0_5_0 :D0_5_1 :D0_7_0 :D0_8_0 :D0_9_0 :D0_9_1 :D0_13_0 :D0_13_1 :D0_15_0"/>
-    <junction id=":D0_17_0" type="internal" x="405.44" y="100.89" incLanes=":D0_7_0 C0D0_0 C0D0_1" intLanes=":D0_1_0 :D0_1_1 :D0_3_0 :D0_9_0 :D0_9_1 :D0_11_0 :D0_12_0 :D0_13_0 :D0_13_1"/>
-    <junction id=":D0_18_0" type="internal" x="400.89" y="94.56" incLanes=":D0_11_0 D1D0_0 D1D0_1" intLanes=":D0_0_0 :D0_1_0 :D0_1_1 :D0_5_0 :D0_5_1 :D0_7_0 :D0_13_0 :D0_13_1 :D0_15_0"/>
-    <junction id=":D0_19_0" type="internal" x="394.56" y="99.11" incLanes=":D0_15_0 E0D0_0 E0D0_1" intLanes=":D0_1_0 :D0_1_1 :D0_3_0 :D0_4_0 :D0_5_0 :D0_5_1 :D0_9_0 :D0_9_1 :D0_11_0"/>
+    <junction id=":D0_17_0" type="internal" x="400.89" y="94.56" incLanes=":D0_11_0 D1D0_0 D1D0_1" intLanes=":D0_0_0 :D0_1_0 :D0_1_1 :D0_5_0 :D0_5_1 :D0_7_0 :D0_13_0 :D0_13_1 :D0_15_0"/>
     <junction id=":D1_16_0" type="internal" x="399.11" y="205.44" incLanes=":D1_3_0 D0D1_0 D0D1_1" intLanes=":D1_5_0 :D1_5_1 :D1_7_0 :D1_8_0 :D1_9_0 :D1_9_1 :D1_13_0 :D1_13_1 :D1_15_0"/>
-    <junction id=":D1_17_0" type="internal" x="405.44" y="200.89" incLanes=":D1_7_0 C1D1_0 C1D1_1" intLanes=":D1_1_0 :D1_1_1 :D1_3_0 :D1_9_0 :D1_9_1 :D1_11_0 :D1_12_0 :D1_13_0 :D1_13_1"/>
-    <junction id=":D1_18_0" type="internal" x="400.89" y="194.56" incLanes=":D1_11_0 D2D1_0 D2D1_1" intLanes=":D1_0_0 :D1_1_0 :D1_1_1 :D1_5_0 :D1_5_1 :D1_7_0 :D1_13_0 :D1_13_1 :D1_15_0"/>
-    <junction id=":D1_19_0" type="internal" x="394.56" y="199.11" incLanes=":D1_15_0 E1D1_0 E1D1_1" intLanes=":D1_1_0 :D1_1_1 :D1_3_0 :D1_4_0 :D1_5_0 :D1_5_1 :D1_9_0 :D1_9_1 :D1_11_0"/>
+    <junction id=":D1_17_0" type="internal" x="400.89" y="194.56" incLanes=":D1_11_0 D2D1_0 D2D1_1" intLanes=":D1_0_0 :D1_1_0 :D1_1_1 :D1_5_0 :D1_5_1 :D1_7_0 :D1_13_0 :D1_13_1 :D1_15_0"/>
     <junction id=":D2_16_0" type="internal" x="399.11" y="305.44" incLanes=":D2_3_0 D1D2_0 D1D2_1" intLanes=":D2_5_0 :D2_5_1 :D2_7_0 :D2_8_0 :D2_9_0 :D2_9_1 :D2_13_0 :D2_13_1 :D2_15_0"/>
-    <junction id=":D2_17_0" type="internal" x="405.44" y="300.89" incLanes=":D2_7_0 C2D2_0 C2D2_1" intLanes=":D2_1_0 :D2_1_1 :D2_3_0 :D2_9_0 :D2_9_1 :D2_11_0 :D2_12_0 :D2_13_0 :D2_13_1"/>
-    <junction id=":D2_18_0" type="internal" x="400.89" y="294.56" incLanes=":D2_11_0 D3D2_0 D3D2_1" intLanes=":D2_0_0 :D2_1_0 :D2_1_1 :D2_5_0 :D2_5_1 :D2_7_0 :D2_13_0 :D2_13_1 :D2_15_0"/>
-    <junction id=":D2_19_0" type="internal" x="394.56" y="299.11" incLanes=":D2_15_0 E2D2_0 E2D2_1" intLanes=":D2_1_0 :D2_1_1 :D2_3_0 :D2_4_0 :D2_5_0 :D2_5_1 :D2_9_0 :D2_9_1 :D2_11_0"/>
+    <junction id=":D2_17_0" type="internal" x="400.89" y="294.56" incLanes=":D2_11_0 D3D2_0 D3D2_1" intLanes=":D2_0_0 :D2_1_0 :D2_1_1 :D2_5_0 :D2_5_1 :D2_7_0 :D2_13_0 :D2_13_1 :D2_15_0"/>
     <junction id=":D3_16_0" type="internal" x="399.11" y="405.44" incLanes=":D3_3_0 D2D3_0 D2D3_1" intLanes=":D3_5_0 :D3_5_1 :D3_7_0 :D3_8_0 :D3_9_0 :D3_9_1 :D3_13_0 :D3_13_1 :D3_15_0"/>
-    <junction id=":D3_17_0" type="internal" x="405.44" y="400.89" incLanes=":D3_7_0 C3D3_0 C3D3_1" intLanes=":D3_1_0 :D3_1_1 :D3_3_0 :D3_9_0 :D3_9_1 :D3_11_0 :D3_12_0 :D3_13_0 :D3_13_1"/>
-    <junction id=":D3_18_0" type="internal" x="400.89" y="394.56" incLanes=":D3_11_0 D4D3_0 D4D3_1" intLanes=":D3_0_0 :D3_1_0 :D3_1_1 :D3_5_0 :D3_5_1 :D3_7_0 :D3_13_0 :D3_13_1 :D3_15_0"/>
-    <junction id=":D3_19_0" type="internal" x="394.56" y="399.11" incLanes=":D3_15_0 E3D3_0 E3D3_1" intLanes=":D3_1_0 :D3_1_1 :D3_3_0 :D3_4_0 :D3_5_0 :D3_5_1 :D3_9_0 :D3_9_1 :D3_11_0"/>
+    <junction id=":D3_17_0" type="internal" x="400.89" y="394.56" incLanes=":D3_11_0 D4D3_0 D4D3_1" intLanes=":D3_0_0 :D3_1_0 :D3_1_1 :D3_5_0 :D3_5_1 :D3_7_0 :D3_13_0 :D3_13_1 :D3_15_0"/>
     <junction id=":D4_16_0" type="internal" x="399.11" y="505.44" incLanes=":D4_3_0 D3D4_0 D3D4_1" intLanes=":D4_5_0 :D4_5_1 :D4_7_0 :D4_8_0 :D4_9_0 :D4_9_1 :D4_13_0 :D4_13_1 :D4_15_0"/>
-    <junction id=":D4_17_0" type="internal" x="405.44" y="500.89" incLanes=":D4_7_0 C4D4_0 C4D4_1" intLanes=":D4_1_0 :D4_1_1 :D4_3_0 :D4_9_0 :D4_9_1 :D4_11_0 :D4_12_0 :D4_13_0 :D4_13_1"/>
-    <junction id=":D4_18_0" type="internal" x="400.89" y="494.56" incLanes=":D4_11_0 top3D4_0 top3D4_1" intLanes=":D4_0_0 :D4_1_0 :D4_1_1 :D4_5_0 :D4_5_1 :D4_7_0 :D4_13_0 :D4_13_1 :D4_15_0"/>
-    <junction id=":D4_19_0" type="internal" x="394.56" y="499.11" incLanes=":D4_15_0 E4D4_0 E4D4_1" intLanes=":D4_1_0 :D4_1_1 :D4_3_0 :D4_4_0 :D4_5_0 :D4_5_1 :D4_9_0 :D4_9_1 :D4_11_0"/>
+    <junction id=":D4_17_0" type="internal" x="400.89" y="494.56" incLanes=":D4_11_0 top3D4_0 top3D4_1" intLanes=":D4_0_0 :D4_1_0 :D4_1_1 :D4_5_0 :D4_5_1 :D4_7_0 :D4_13_0 :D4_13_1 :D4_15_0"/>
     <junction id=":E0_16_0" type="internal" x="499.11" y="105.44" incLanes=":E0_3_0 bottom4E0_0 bottom4E0_1" intLanes=":E0_5_0 :E0_5_1 :E0_7_0 :E0_8_0 :E0_9_0 :E0_9_1 :E0_13_0 :E0_13_1 :E0_15_0"/>
-    <junction id=":E0_17_0" type="internal" x="505.44" y="100.89" incLanes=":E0_7_0 D0E0_0 D0E0_1" intLanes=":E0_1_0 :E0_1_1 :E0_3_0 :E0_9_0 :E0_9_1 :E0_11_0 :E0_12_0 :E0_13_0 :E0_13_1"/>
-    <junction id=":E0_18_0" type="internal" x="500.89" y="94.56" incLanes=":E0_11_0 E1E0_0 E1E0_1" intLanes=":E0_0_0 :E0_1_0 :E0_1_1 :E0_5_0 :E0_5_1 :E0_7_0 :E0_13_0 :E0_13_1 :E0_15_0"/>
-    <junction id=":E0_19_0" type="internal" x="494.56" y="99.11" incLanes=":E0_15_0 right0E0_0 right0E0_1" intLanes=":E0_1_0 :E0_1_1 :E0_3_0 :E0_4_0 :E0_5_0 :E0_5_1 :E0_9_0 :E0_9_1 :E0_11_0"/>
+    <junction id=":E0_17_0" type="internal" x="500.89" y="94.56" incLanes=":E0_11_0 E1E0_0 E1E0_1" intLanes=":E0_0_0 :E0_1_0 :E0_1_1 :E0_5_0 :E0_5_1 :E0_7_0 :E0_13_0 :E0_13_1 :E0_15_0"/>
     <junction id=":E1_16_0" type="internal" x="499.11" y="205.44" incLanes=":E1_3_0 E0E1_0 E0E1_1" intLanes=":E1_5_0 :E1_5_1 :E1_7_0 :E1_8_0 :E1_9_0 :E1_9_1 :E1_13_0 :E1_13_1 :E1_15_0"/>
-    <junction id=":E1_17_0" type="internal" x="505.44" y="200.89" incLanes=":E1_7_0 D1E1_0 D1E1_1" intLanes=":E1_1_0 :E1_1_1 :E1_3_0 :E1_9_0 :E1_9_1 :E1_11_0 :E1_12_0 :E1_13_0 :E1_13_1"/>
-    <junction id=":E1_18_0" type="internal" x="500.89" y="194.56" incLanes=":E1_11_0 E2E1_0 E2E1_1" intLanes=":E1_0_0 :E1_1_0 :E1_1_1 :E1_5_0 :E1_5_1 :E1_7_0 :E1_13_0 :E1_13_1 :E1_15_0"/>
-    <junction id=":E1_19_0" type="internal" x="494.56" y="199.11" incLanes=":E1_15_0 right1E1_0 right1E1_1" intLanes=":E1_1_0 :E1_1_1 :E1_3_0 :E1_4_0 :E1_5_0 :E1_5_1 :E1_9_0 :E1_9_1 :E1_11_0"/>
+    <junction id=":E1_17_0" type="internal" x="500.89" y="194.56" incLanes=":E1_11_0 E2E1_0 E2E1_1" intLanes=":E1_0_0 :E1_1_0 :E1_1_1 :E1_5_0 :E1_5_1 :E1_7_0 :E1_13_0 :E1_13_1 :E1_15_0"/>
     <junction id=":E2_16_0" type="internal" x="499.11" y="305.44" incLanes=":E2_3_0 E1E2_0 E1E2_1" intLanes=":E2_5_0 :E2_5_1 :E2_7_0 :E2_8_0 :E2_9_0 :E2_9_1 :E2_13_0 :E2_13_1 :E2_15_0"/>
-    <junction id=":E2_17_0" type="internal" x="505.44" y="300.89" incLanes=":E2_7_0 D2E2_0 D2E2_1" intLanes=":E2_1_0 :E2_1_1 :E2_3_0 :E2_9_0 :E2_9_1 :E2_11_0 :E2_12_0 :E2_13_0 :E2_13_1"/>
-    <junction id=":E2_18_0" type="internal" x="500.89" y="294.56" incLanes=":E2_11_0 E3E2_0 E3E2_1" intLanes=":E2_0_0 :E2_1_0 :E2_1_1 :E2_5_0 :E2_5_1 :E2_7_0 :E2_13_0 :E2_13_1 :E2_15_0"/>
-    <junction id=":E2_19_0" type="internal" x="494.56" y="299.11" incLanes=":E2_15_0 right2E2_0 right2E2_1" intLanes=":E2_1_0 :E2_1_1 :E2_3_0 :E2_4_0 :E2_5_0 :E2_5_1 :E2_9_0 :E2_9_1 :E2_11_0"/>
+    <junction id=":E2_17_0" type="internal" x="500.89" y="294.56" incLanes=":E2_11_0 E3E2_0 E3E2_1" intLanes=":E2_0_0 :E2_1_0 :E2_1_1 :E2_5_0 :E2_5_1 :E2_7_0 :E2_13_0 :E2_13_1 :E2_15_0"/>
     <junction id=":E3_16_0" type="internal" x="499.11" y="405.44" incLanes=":E3_3_0 E2E3_0 E2E3_1" intLanes=":E3_5_0 :E3_5_1 :E3_7_0 :E3_8_0 :E3_9_0 :E3_9_1 :E3_13_0 :E3_13_1 :E3_15_0"/>
-    <junction id=":E3_17_0" type="internal" x="505.44" y="400.89" incLanes=":E3_7_0 D3E3_0 D3E3_1" intLanes=":E3_1_0 :E3_1_1 :E3_3_0 :E3_9_0 :E3_9_1 :E3_11_0 :E3_12_0 :E3_13_0 :E3_13_1"/>
-    <junction id=":E3_18_0" type="internal" x="500.89" y="394.56" incLanes=":E3_11_0 E4E3_0 E4E3_1" intLanes=":E3_0_0 :E3_1_0 :E3_1_1 :E3_5_0 :E3_5_1 :E3_7_0 :E3_13_0 :E3_13_1 :E3_15_0"/>
-    <junction id=":E3_19_0" type="internal" x="494.56" y="399.11" incLanes=":E3_15_0 right3E3_0 right3E3_1" intLanes=":E3_1_0 :E3_1_1 :E3_3_0 :E3_4_0 :E3_5_0 :E3_5_1 :E3_9_0 :E3_9_1 :E3_11_0"/>
+    <junction id=":E3_17_0" type="internal" x="500.89" y="394.56" incLanes=":E3_11_0 E4E3_0 E4E3_1" intLanes=":E3_0_0 :E3_1_0 :E3_1_1 :E3_5_0 :E3_5_1 :E3_7_0 :E3_13_0 :E3_13_1 :E3_15_0"/>
     <junction id=":E4_16_0" type="internal" x="499.11" y="505.44" incLanes=":E4_3_0 E3E4_0 E3E4_1" intLanes=":E4_5_0 :E4_5_1 :E4_7_0 :E4_8_0 :E4_9_0 :E4_9_1 :E4_13_0 :E4_13_1 :E4_15_0"/>
-    <junction id=":E4_17_0" type="internal" x="505.44" y="500.89" incLanes=":E4_7_0 D4E4_0 D4E4_1" intLanes=":E4_1_0 :E4_1_1 :E4_3_0 :E4_9_0 :E4_9_1 :E4_11_0 :E4_12_0 :E4_13_0 :E4_13_1"/>
-    <junction id=":E4_18_0" type="internal" x="500.89" y="494.56" incLanes=":E4_11_0 top4E4_0 top4E4_1" intLanes=":E4_0_0 :E4_1_0 :E4_1_1 :E4_5_0 :E4_5_1 :E4_7_0 :E4_13_0 :E4_13_1 :E4_15_0"/>
-    <junction id=":E4_19_0" type="internal" x="494.56" y="499.11" incLanes=":E4_15_0 right4E4_0 right4E4_1" intLanes=":E4_1_0 :E4_1_1 :E4_3_0 :E4_4_0 :E4_5_0 :E4_5_1 :E4_9_0 :E4_9_1 :E4_11_0"/>
+    <junction id=":E4_17_0" type="internal" x="500.89" y="494.56" incLanes=":E4_11_0 top4E4_0 top4E4_1" intLanes=":E4_0_0 :E4_1_0 :E4_1_1 :E4_5_0 :E4_5_1 :E4_7_0 :E4_13_0 :E4_13_1 :E4_15_0"/>
 
-    <connection from="A0A1" to="A1B1" fromLane="0" toLane="0" via=":A1_8_0" tl="A1" linkIndex="8" dir="r" state="O"/>
-    <connection from="A0A1" to="A1A2" fromLane="0" toLane="0" via=":A1_9_0" tl="A1" linkIndex="9" dir="s" state="O"/>
-    <connection from="A0A1" to="A1A2" fromLane="1" toLane="1" via=":A1_9_1" tl="A1" linkIndex="10" dir="s" state="O"/>
-    <connection from="A0A1" to="A1left1" fromLane="1" toLane="1" via=":A1_11_0" tl="A1" linkIndex="11" dir="l" state="o"/>
-    <connection from="A0B0" to="B0bottom1" fromLane="0" toLane="0" via=":B0_12_0" tl="B0" linkIndex="12" dir="r" state="o"/>
-    <connection from="A0B0" to="B0C0" fromLane="0" toLane="0" via=":B0_13_0" tl="B0" linkIndex="13" dir="s" state="o"/>
-    <connection from="A0B0" to="B0C0" fromLane="1" toLane="1" via=":B0_13_1" tl="B0" linkIndex="14" dir="s" state="o"/>
-    <connection from="A0B0" to="B0B1" fromLane="1" toLane="1" via=":B0_15_0" tl="B0" linkIndex="15" dir="l" state="o"/>
-    <connection from="A1A0" to="A0left0" fromLane="0" toLane="0" via=":A0_0_0" tl="A0" linkIndex="0" dir="r" state="O"/>
-    <connection from="A1A0" to="A0bottom0" fromLane="0" toLane="0" via=":A0_1_0" tl="A0" linkIndex="1" dir="s" state="O"/>
-    <connection from="A1A0" to="A0bottom0" fromLane="1" toLane="1" via=":A0_1_1" tl="A0" linkIndex="2" dir="s" state="O"/>
-    <connection from="A1A0" to="A0B0" fromLane="1" toLane="1" via=":A0_3_0" tl="A0" linkIndex="3" dir="l" state="o"/>
-    <connection from="A1A2" to="A2B2" fromLane="0" toLane="0" via=":A2_8_0" tl="A2" linkIndex="8" dir="r" state="O"/>
-    <connection from="A1A2" to="A2A3" fromLane="0" toLane="0" via=":A2_9_0" tl="A2" linkIndex="9" dir="s" state="O"/>
-    <connection from="A1A2" to="A2A3" fromLane="1" toLane="1" via=":A2_9_1" tl="A2" linkIndex="10" dir="s" state="O"/>
-    <connection from="A1A2" to="A2left2" fromLane="1" toLane="1" via=":A2_11_0" tl="A2" linkIndex="11" dir="l" state="o"/>
-    <connection from="A1B1" to="B1B0" fromLane="0" toLane="0" via=":B1_12_0" tl="B1" linkIndex="12" dir="r" state="o"/>
-    <connection from="A1B1" to="B1C1" fromLane="0" toLane="0" via=":B1_13_0" tl="B1" linkIndex="13" dir="s" state="o"/>
-    <connection from="A1B1" to="B1C1" fromLane="1" toLane="1" via=":B1_13_1" tl="B1" linkIndex="14" dir="s" state="o"/>
-    <connection from="A1B1" to="B1B2" fromLane="1" toLane="1" via=":B1_15_0" tl="B1" linkIndex="15" dir="l" state="o"/>
-    <connection from="A2A1" to="A1left1" fromLane="0" toLane="0" via=":A1_0_0" tl="A1" linkIndex="0" dir="r" state="O"/>
-    <connection from="A2A1" to="A1A0" fromLane="0" toLane="0" via=":A1_1_0" tl="A1" linkIndex="1" dir="s" state="O"/>
-    <connection from="A2A1" to="A1A0" fromLane="1" toLane="1" via=":A1_1_1" tl="A1" linkIndex="2" dir="s" state="O"/>
-    <connection from="A2A1" to="A1B1" fromLane="1" toLane="1" via=":A1_3_0" tl="A1" linkIndex="3" dir="l" state="o"/>
-    <connection from="A2A3" to="A3B3" fromLane="0" toLane="0" via=":A3_8_0" tl="A3" linkIndex="8" dir="r" state="O"/>
-    <connection from="A2A3" to="A3A4" fromLane="0" toLane="0" via=":A3_9_0" tl="A3" linkIndex="9" dir="s" state="O"/>
-    <connection from="A2A3" to="A3A4" fromLane="1" toLane="1" via=":A3_9_1" tl="A3" linkIndex="10" dir="s" state="O"/>
-    <connection from="A2A3" to="A3left3" fromLane="1" toLane="1" via=":A3_11_0" tl="A3" linkIndex="11" dir="l" state="o"/>
-    <connection from="A2B2" to="B2B1" fromLane="0" toLane="0" via=":B2_12_0" tl="B2" linkIndex="12" dir="r" state="o"/>
-    <connection from="A2B2" to="B2C2" fromLane="0" toLane="0" via=":B2_13_0" tl="B2" linkIndex="13" dir="s" state="o"/>
-    <connection from="A2B2" to="B2C2" fromLane="1" toLane="1" via=":B2_13_1" tl="B2" linkIndex="14" dir="s" state="o"/>
-    <connection from="A2B2" to="B2B3" fromLane="1" toLane="1" via=":B2_15_0" tl="B2" linkIndex="15" dir="l" state="o"/>
-    <connection from="A3A2" to="A2left2" fromLane="0" toLane="0" via=":A2_0_0" tl="A2" linkIndex="0" dir="r" state="O"/>
-    <connection from="A3A2" to="A2A1" fromLane="0" toLane="0" via=":A2_1_0" tl="A2" linkIndex="1" dir="s" state="O"/>
-    <connection from="A3A2" to="A2A1" fromLane="1" toLane="1" via=":A2_1_1" tl="A2" linkIndex="2" dir="s" state="O"/>
-    <connection from="A3A2" to="A2B2" fromLane="1" toLane="1" via=":A2_3_0" tl="A2" linkIndex="3" dir="l" state="o"/>
-    <connection from="A3A4" to="A4B4" fromLane="0" toLane="0" via=":A4_8_0" tl="A4" linkIndex="8" dir="r" state="O"/>
-    <connection from="A3A4" to="A4top0" fromLane="0" toLane="0" via=":A4_9_0" tl="A4" linkIndex="9" dir="s" state="O"/>
-    <connection from="A3A4" to="A4top0" fromLane="1" toLane="1" via=":A4_9_1" tl="A4" linkIndex="10" dir="s" state="O"/>
-    <connection from="A3A4" to="A4left4" fromLane="1" toLane="1" via=":A4_11_0" tl="A4" linkIndex="11" dir="l" state="o"/>
-    <connection from="A3B3" to="B3B2" fromLane="0" toLane="0" via=":B3_12_0" tl="B3" linkIndex="12" dir="r" state="o"/>
-    <connection from="A3B3" to="B3C3" fromLane="0" toLane="0" via=":B3_13_0" tl="B3" linkIndex="13" dir="s" state="o"/>
-    <connection from="A3B3" to="B3C3" fromLane="1" toLane="1" via=":B3_13_1" tl="B3" linkIndex="14" dir="s" state="o"/>
-    <connection from="A3B3" to="B3B4" fromLane="1" toLane="1" via=":B3_15_0" tl="B3" linkIndex="15" dir="l" state="o"/>
-    <connection from="A4A3" to="A3left3" fromLane="0" toLane="0" via=":A3_0_0" tl="A3" linkIndex="0" dir="r" state="O"/>
-    <connection from="A4A3" to="A3A2" fromLane="0" toLane="0" via=":A3_1_0" tl="A3" linkIndex="1" dir="s" state="O"/>
-    <connection from="A4A3" to="A3A2" fromLane="1" toLane="1" via=":A3_1_1" tl="A3" linkIndex="2" dir="s" state="O"/>
-    <connection from="A4A3" to="A3B3" fromLane="1" toLane="1" via=":A3_3_0" tl="A3" linkIndex="3" dir="l" state="o"/>
-    <connection from="A4B4" to="B4B3" fromLane="0" toLane="0" via=":B4_12_0" tl="B4" linkIndex="12" dir="r" state="o"/>
-    <connection from="A4B4" to="B4C4" fromLane="0" toLane="0" via=":B4_13_0" tl="B4" linkIndex="13" dir="s" state="o"/>
-    <connection from="A4B4" to="B4C4" fromLane="1" toLane="1" via=":B4_13_1" tl="B4" linkIndex="14" dir="s" state="o"/>
-    <connection from="A4B4" to="B4top1" fromLane="1" toLane="1" via=":B4_15_0" tl="B4" linkIndex="15" dir="l" state="o"/>
-    <connection from="B0A0" to="A0A1" fromLane="0" toLane="0" via=":A0_4_0" tl="A0" linkIndex="4" dir="r" state="o"/>
-    <connection from="B0A0" to="A0left0" fromLane="0" toLane="0" via=":A0_5_0" tl="A0" linkIndex="5" dir="s" state="o"/>
-    <connection from="B0A0" to="A0left0" fromLane="1" toLane="1" via=":A0_5_1" tl="A0" linkIndex="6" dir="s" state="o"/>
-    <connection from="B0A0" to="A0bottom0" fromLane="1" toLane="1" via=":A0_7_0" tl="A0" linkIndex="7" dir="l" state="o"/>
-    <connection from="B0B1" to="B1C1" fromLane="0" toLane="0" via=":B1_8_0" tl="B1" linkIndex="8" dir="r" state="O"/>
-    <connection from="B0B1" to="B1B2" fromLane="0" toLane="0" via=":B1_9_0" tl="B1" linkIndex="9" dir="s" state="O"/>
-    <connection from="B0B1" to="B1B2" fromLane="1" toLane="1" via=":B1_9_1" tl="B1" linkIndex="10" dir="s" state="O"/>
-    <connection from="B0B1" to="B1A1" fromLane="1" toLane="1" via=":B1_11_0" tl="B1" linkIndex="11" dir="l" state="o"/>
-    <connection from="B0C0" to="C0bottom2" fromLane="0" toLane="0" via=":C0_12_0" tl="C0" linkIndex="12" dir="r" state="o"/>
-    <connection from="B0C0" to="C0D0" fromLane="0" toLane="0" via=":C0_13_0" tl="C0" linkIndex="13" dir="s" state="o"/>
-    <connection from="B0C0" to="C0D0" fromLane="1" toLane="1" via=":C0_13_1" tl="C0" linkIndex="14" dir="s" state="o"/>
-    <connection from="B0C0" to="C0C1" fromLane="1" toLane="1" via=":C0_15_0" tl="C0" linkIndex="15" dir="l" state="o"/>
-    <connection from="B1A1" to="A1A2" fromLane="0" toLane="0" via=":A1_4_0" tl="A1" linkIndex="4" dir="r" state="o"/>
-    <connection from="B1A1" to="A1left1" fromLane="0" toLane="0" via=":A1_5_0" tl="A1" linkIndex="5" dir="s" state="o"/>
-    <connection from="B1A1" to="A1left1" fromLane="1" toLane="1" via=":A1_5_1" tl="A1" linkIndex="6" dir="s" state="o"/>
-    <connection from="B1A1" to="A1A0" fromLane="1" toLane="1" via=":A1_7_0" tl="A1" linkIndex="7" dir="l" state="o"/>
-    <connection from="B1B0" to="B0A0" fromLane="0" toLane="0" via=":B0_0_0" tl="B0" linkIndex="0" dir="r" state="O"/>
-    <connection from="B1B0" to="B0bottom1" fromLane="0" toLane="0" via=":B0_1_0" tl="B0" linkIndex="1" dir="s" state="O"/>
-    <connection from="B1B0" to="B0bottom1" fromLane="1" toLane="1" via=":B0_1_1" tl="B0" linkIndex="2" dir="s" state="O"/>
-    <connection from="B1B0" to="B0C0" fromLane="1" toLane="1" via=":B0_3_0" tl="B0" linkIndex="3" dir="l" state="o"/>
-    <connection from="B1B2" to="B2C2" fromLane="0" toLane="0" via=":B2_8_0" tl="B2" linkIndex="8" dir="r" state="O"/>
-    <connection from="B1B2" to="B2B3" fromLane="0" toLane="0" via=":B2_9_0" tl="B2" linkIndex="9" dir="s" state="O"/>
-    <connection from="B1B2" to="B2B3" fromLane="1" toLane="1" via=":B2_9_1" tl="B2" linkIndex="10" dir="s" state="O"/>
-    <connection from="B1B2" to="B2A2" fromLane="1" toLane="1" via=":B2_11_0" tl="B2" linkIndex="11" dir="l" state="o"/>
-    <connection from="B1C1" to="C1C0" fromLane="0" toLane="0" via=":C1_12_0" tl="C1" linkIndex="12" dir="r" state="o"/>
-    <connection from="B1C1" to="C1D1" fromLane="0" toLane="0" via=":C1_13_0" tl="C1" linkIndex="13" dir="s" state="o"/>
-    <connection from="B1C1" to="C1D1" fromLane="1" toLane="1" via=":C1_13_1" tl="C1" linkIndex="14" dir="s" state="o"/>
-    <connection from="B1C1" to="C1C2" fromLane="1" toLane="1" via=":C1_15_0" tl="C1" linkIndex="15" dir="l" state="o"/>
-    <connection from="B2A2" to="A2A3" fromLane="0" toLane="0" via=":A2_4_0" tl="A2" linkIndex="4" dir="r" state="o"/>
-    <connection from="B2A2" to="A2left2" fromLane="0" toLane="0" via=":A2_5_0" tl="A2" linkIndex="5" dir="s" state="o"/>
-    <connection from="B2A2" to="A2left2" fromLane="1" toLane="1" via=":A2_5_1" tl="A2" linkIndex="6" dir="s" state="o"/>
-    <connection from="B2A2" to="A2A1" fromLane="1" toLane="1" via=":A2_7_0" tl="A2" linkIndex="7" dir="l" state="o"/>
-    <connection from="B2B1" to="B1A1" fromLane="0" toLane="0" via=":B1_0_0" tl="B1" linkIndex="0" dir="r" state="O"/>
-    <connection from="B2B1" to="B1B0" fromLane="0" toLane="0" via=":B1_1_0" tl="B1" linkIndex="1" dir="s" state="O"/>
-    <connection from="B2B1" to="B1B0" fromLane="1" toLane="1" via=":B1_1_1" tl="B1" linkIndex="2" dir="s" state="O"/>
-    <connection from="B2B1" to="B1C1" fromLane="1" toLane="1" via=":B1_3_0" tl="B1" linkIndex="3" dir="l" state="o"/>
-    <connection from="B2B3" to="B3C3" fromLane="0" toLane="0" via=":B3_8_0" tl="B3" linkIndex="8" dir="r" state="O"/>
-    <connection from="B2B3" to="B3B4" fromLane="0" toLane="0" via=":B3_9_0" tl="B3" linkIndex="9" dir="s" state="O"/>
-    <connection from="B2B3" to="B3B4" fromLane="1" toLane="1" via=":B3_9_1" tl="B3" linkIndex="10" dir="s" state="O"/>
-    <connection from="B2B3" to="B3A3" fromLane="1" toLane="1" via=":B3_11_0" tl="B3" linkIndex="11" dir="l" state="o"/>
-    <connection from="B2C2" to="C2C1" fromLane="0" toLane="0" via=":C2_12_0" tl="C2" linkIndex="12" dir="r" state="o"/>
-    <connection from="B2C2" to="C2D2" fromLane="0" toLane="0" via=":C2_13_0" tl="C2" linkIndex="13" dir="s" state="o"/>
-    <connection from="B2C2" to="C2D2" fromLane="1" toLane="1" via=":C2_13_1" tl="C2" linkIndex="14" dir="s" state="o"/>
-    <connection from="B2C2" to="C2C3" fromLane="1" toLane="1" via=":C2_15_0" tl="C2" linkIndex="15" dir="l" state="o"/>
-    <connection from="B3A3" to="A3A4" fromLane="0" toLane="0" via=":A3_4_0" tl="A3" linkIndex="4" dir="r" state="o"/>
-    <connection from="B3A3" to="A3left3" fromLane="0" toLane="0" via=":A3_5_0" tl="A3" linkIndex="5" dir="s" state="o"/>
-    <connection from="B3A3" to="A3left3" fromLane="1" toLane="1" via=":A3_5_1" tl="A3" linkIndex="6" dir="s" state="o"/>
-    <connection from="B3A3" to="A3A2" fromLane="1" toLane="1" via=":A3_7_0" tl="A3" linkIndex="7" dir="l" state="o"/>
-    <connection from="B3B2" to="B2A2" fromLane="0" toLane="0" via=":B2_0_0" tl="B2" linkIndex="0" dir="r" state="O"/>
-    <connection from="B3B2" to="B2B1" fromLane="0" toLane="0" via=":B2_1_0" tl="B2" linkIndex="1" dir="s" state="O"/>
-    <connection from="B3B2" to="B2B1" fromLane="1" toLane="1" via=":B2_1_1" tl="B2" linkIndex="2" dir="s" state="O"/>
-    <connection from="B3B2" to="B2C2" fromLane="1" toLane="1" via=":B2_3_0" tl="B2" linkIndex="3" dir="l" state="o"/>
-    <connection from="B3B4" to="B4C4" fromLane="0" toLane="0" via=":B4_8_0" tl="B4" linkIndex="8" dir="r" state="O"/>
-    <connection from="B3B4" to="B4top1" fromLane="0" toLane="0" via=":B4_9_0" tl="B4" linkIndex="9" dir="s" state="O"/>
-    <connection from="B3B4" to="B4top1" fromLane="1" toLane="1" via=":B4_9_1" tl="B4" linkIndex="10" dir="s" state="O"/>
-    <connection from="B3B4" to="B4A4" fromLane="1" toLane="1" via=":B4_11_0" tl="B4" linkIndex="11" dir="l" state="o"/>
-    <connection from="B3C3" to="C3C2" fromLane="0" toLane="0" via=":C3_12_0" tl="C3" linkIndex="12" dir="r" state="o"/>
-    <connection from="B3C3" to="C3D3" fromLane="0" toLane="0" via=":C3_13_0" tl="C3" linkIndex="13" dir="s" state="o"/>
-    <connection from="B3C3" to="C3D3" fromLane="1" toLane="1" via=":C3_13_1" tl="C3" linkIndex="14" dir="s" state="o"/>
-    <connection from="B3C3" to="C3C4" fromLane="1" toLane="1" via=":C3_15_0" tl="C3" linkIndex="15" dir="l" state="o"/>
-    <connection from="B4A4" to="A4top0" fromLane="0" toLane="0" via=":A4_4_0" tl="A4" linkIndex="4" dir="r" state="o"/>
-    <connection from="B4A4" to="A4left4" fromLane="0" toLane="0" via=":A4_5_0" tl="A4" linkIndex="5" dir="s" state="o"/>
-    <connection from="B4A4" to="A4left4" fromLane="1" toLane="1" via=":A4_5_1" tl="A4" linkIndex="6" dir="s" state="o"/>
-    <connection from="B4A4" to="A4A3" fromLane="1" toLane="1" via=":A4_7_0" tl="A4" linkIndex="7" dir="l" state="o"/>
-    <connection from="B4B3" to="B3A3" fromLane="0" toLane="0" via=":B3_0_0" tl="B3" linkIndex="0" dir="r" state="O"/>
-    <connection from="B4B3" to="B3B2" fromLane="0" toLane="0" via=":B3_1_0" tl="B3" linkIndex="1" dir="s" state="O"/>
-    <connection from="B4B3" to="B3B2" fromLane="1" toLane="1" via=":B3_1_1" tl="B3" linkIndex="2" dir="s" state="O"/>
-    <connection from="B4B3" to="B3C3" fromLane="1" toLane="1" via=":B3_3_0" tl="B3" linkIndex="3" dir="l" state="o"/>
-    <connection from="B4C4" to="C4C3" fromLane="0" toLane="0" via=":C4_12_0" tl="C4" linkIndex="12" dir="r" state="o"/>
-    <connection from="B4C4" to="C4D4" fromLane="0" toLane="0" via=":C4_13_0" tl="C4" linkIndex="13" dir="s" state="o"/>
-    <connection from="B4C4" to="C4D4" fromLane="1" toLane="1" via=":C4_13_1" tl="C4" linkIndex="14" dir="s" state="o"/>
-    <connection from="B4C4" to="C4top2" fromLane="1" toLane="1" via=":C4_15_0" tl="C4" linkIndex="15" dir="l" state="o"/>
-    <connection from="C0B0" to="B0B1" fromLane="0" toLane="0" via=":B0_4_0" tl="B0" linkIndex="4" dir="r" state="o"/>
-    <connection from="C0B0" to="B0A0" fromLane="0" toLane="0" via=":B0_5_0" tl="B0" linkIndex="5" dir="s" state="o"/>
-    <connection from="C0B0" to="B0A0" fromLane="1" toLane="1" via=":B0_5_1" tl="B0" linkIndex="6" dir="s" state="o"/>
-    <connection from="C0B0" to="B0bottom1" fromLane="1" toLane="1" via=":B0_7_0" tl="B0" linkIndex="7" dir="l" state="o"/>
-    <connection from="C0C1" to="C1D1" fromLane="0" toLane="0" via=":C1_8_0" tl="C1" linkIndex="8" dir="r" state="O"/>
-    <connection from="C0C1" to="C1C2" fromLane="0" toLane="0" via=":C1_9_0" tl="C1" linkIndex="9" dir="s" state="O"/>
-    <connection from="C0C1" to="C1C2" fromLane="1" toLane="1" via=":C1_9_1" tl="C1" linkIndex="10" dir="s" state="O"/>
-    <connection from="C0C1" to="C1B1" fromLane="1" toLane="1" via=":C1_11_0" tl="C1" linkIndex="11" dir="l" state="o"/>
-    <connection from="C0D0" to="D0bottom3" fromLane="0" toLane="0" via=":D0_12_0" tl="D0" linkIndex="12" dir="r" state="o"/>
-    <connection from="C0D0" to="D0E0" fromLane="0" toLane="0" via=":D0_13_0" tl="D0" linkIndex="13" dir="s" state="o"/>
-    <connection from="C0D0" to="D0E0" fromLane="1" toLane="1" via=":D0_13_1" tl="D0" linkIndex="14" dir="s" state="o"/>
-    <connection from="C0D0" to="D0D1" fromLane="1" toLane="1" via=":D0_15_0" tl="D0" linkIndex="15" dir="l" state="o"/>
-    <connection from="C1B1" to="B1B2" fromLane="0" toLane="0" via=":B1_4_0" tl="B1" linkIndex="4" dir="r" state="o"/>
-    <connection from="C1B1" to="B1A1" fromLane="0" toLane="0" via=":B1_5_0" tl="B1" linkIndex="5" dir="s" state="o"/>
-    <connection from="C1B1" to="B1A1" fromLane="1" toLane="1" via=":B1_5_1" tl="B1" linkIndex="6" dir="s" state="o"/>
-    <connection from="C1B1" to="B1B0" fromLane="1" toLane="1" via=":B1_7_0" tl="B1" linkIndex="7" dir="l" state="o"/>
-    <connection from="C1C0" to="C0B0" fromLane="0" toLane="0" via=":C0_0_0" tl="C0" linkIndex="0" dir="r" state="O"/>
-    <connection from="C1C0" to="C0bottom2" fromLane="0" toLane="0" via=":C0_1_0" tl="C0" linkIndex="1" dir="s" state="O"/>
-    <connection from="C1C0" to="C0bottom2" fromLane="1" toLane="1" via=":C0_1_1" tl="C0" linkIndex="2" dir="s" state="O"/>
-    <connection from="C1C0" to="C0D0" fromLane="1" toLane="1" via=":C0_3_0" tl="C0" linkIndex="3" dir="l" state="o"/>
-    <connection from="C1C2" to="C2D2" fromLane="0" toLane="0" via=":C2_8_0" tl="C2" linkIndex="8" dir="r" state="O"/>
-    <connection from="C1C2" to="C2C3" fromLane="0" toLane="0" via=":C2_9_0" tl="C2" linkIndex="9" dir="s" state="O"/>
-    <connection from="C1C2" to="C2C3" fromLane="1" toLane="1" via=":C2_9_1" tl="C2" linkIndex="10" dir="s" state="O"/>
-    <connection from="C1C2" to="C2B2" fromLane="1" toLane="1" via=":C2_11_0" tl="C2" linkIndex="11" dir="l" state="o"/>
-    <connection from="C1D1" to="D1D0" fromLane="0" toLane="0" via=":D1_12_0" tl="D1" linkIndex="12" dir="r" state="o"/>
-    <connection from="C1D1" to="D1E1" fromLane="0" toLane="0" via=":D1_13_0" tl="D1" linkIndex="13" dir="s" state="o"/>
-    <connection from="C1D1" to="D1E1" fromLane="1" toLane="1" via=":D1_13_1" tl="D1" linkIndex="14" dir="s" state="o"/>
-    <connection from="C1D1" to="D1D2" fromLane="1" toLane="1" via=":D1_15_0" tl="D1" linkIndex="15" dir="l" state="o"/>
-    <connection from="C2B2" to="B2B3" fromLane="0" toLane="0" via=":B2_4_0" tl="B2" linkIndex="4" dir="r" state="o"/>
-    <connection from="C2B2" to="B2A2" fromLane="0" toLane="0" via=":B2_5_0" tl="B2" linkIndex="5" dir="s" state="o"/>
-    <connection from="C2B2" to="B2A2" fromLane="1" toLane="1" via=":B2_5_1" tl="B2" linkIndex="6" dir="s" state="o"/>
-    <connection from="C2B2" to="B2B1" fromLane="1" toLane="1" via=":B2_7_0" tl="B2" linkIndex="7" dir="l" state="o"/>
-    <connection from="C2C1" to="C1B1" fromLane="0" toLane="0" via=":C1_0_0" tl="C1" linkIndex="0" dir="r" state="O"/>
-    <connection from="C2C1" to="C1C0" fromLane="0" toLane="0" via=":C1_1_0" tl="C1" linkIndex="1" dir="s" state="O"/>
-    <connection from="C2C1" to="C1C0" fromLane="1" toLane="1" via=":C1_1_1" tl="C1" linkIndex="2" dir="s" state="O"/>
-    <connection from="C2C1" to="C1D1" fromLane="1" toLane="1" via=":C1_3_0" tl="C1" linkIndex="3" dir="l" state="o"/>
-    <connection from="C2C3" to="C3D3" fromLane="0" toLane="0" via=":C3_8_0" tl="C3" linkIndex="8" dir="r" state="O"/>
-    <connection from="C2C3" to="C3C4" fromLane="0" toLane="0" via=":C3_9_0" tl="C3" linkIndex="9" dir="s" state="O"/>
-    <connection from="C2C3" to="C3C4" fromLane="1" toLane="1" via=":C3_9_1" tl="C3" linkIndex="10" dir="s" state="O"/>
-    <connection from="C2C3" to="C3B3" fromLane="1" toLane="1" via=":C3_11_0" tl="C3" linkIndex="11" dir="l" state="o"/>
-    <connection from="C2D2" to="D2D1" fromLane="0" toLane="0" via=":D2_12_0" tl="D2" linkIndex="12" dir="r" state="o"/>
-    <connection from="C2D2" to="D2E2" fromLane="0" toLane="0" via=":D2_13_0" tl="D2" linkIndex="13" dir="s" state="o"/>
-    <connection from="C2D2" to="D2E2" fromLane="1" toLane="1" via=":D2_13_1" tl="D2" linkIndex="14" dir="s" state="o"/>
-    <connection from="C2D2" to="D2D3" fromLane="1" toLane="1" via=":D2_15_0" tl="D2" linkIndex="15" dir="l" state="o"/>
-    <connection from="C3B3" to="B3B4" fromLane="0" toLane="0" via=":B3_4_0" tl="B3" linkIndex="4" dir="r" state="o"/>
-    <connection from="C3B3" to="B3A3" fromLane="0" toLane="0" via=":B3_5_0" tl="B3" linkIndex="5" dir="s" state="o"/>
-    <connection from="C3B3" to="B3A3" fromLane="1" toLane="1" via=":B3_5_1" tl="B3" linkIndex="6" dir="s" state="o"/>
-    <connection from="C3B3" to="B3B2" fromLane="1" toLane="1" via=":B3_7_0" tl="B3" linkIndex="7" dir="l" state="o"/>
-    <connection from="C3C2" to="C2B2" fromLane="0" toLane="0" via=":C2_0_0" tl="C2" linkIndex="0" dir="r" state="O"/>
-    <connection from="C3C2" to="C2C1" fromLane="0" toLane="0" via=":C2_1_0" tl="C2" linkIndex="1" dir="s" state="O"/>
-    <connection from="C3C2" to="C2C1" fromLane="1" toLane="1" via=":C2_1_1" tl="C2" linkIndex="2" dir="s" state="O"/>
-    <connection from="C3C2" to="C2D2" fromLane="1" toLane="1" via=":C2_3_0" tl="C2" linkIndex="3" dir="l" state="o"/>
-    <connection from="C3C4" to="C4D4" fromLane="0" toLane="0" via=":C4_8_0" tl="C4" linkIndex="8" dir="r" state="O"/>
-    <connection from="C3C4" to="C4top2" fromLane="0" toLane="0" via=":C4_9_0" tl="C4" linkIndex="9" dir="s" state="O"/>
-    <connection from="C3C4" to="C4top2" fromLane="1" toLane="1" via=":C4_9_1" tl="C4" linkIndex="10" dir="s" state="O"/>
-    <connection from="C3C4" to="C4B4" fromLane="1" toLane="1" via=":C4_11_0" tl="C4" linkIndex="11" dir="l" state="o"/>
-    <connection from="C3D3" to="D3D2" fromLane="0" toLane="0" via=":D3_12_0" tl="D3" linkIndex="12" dir="r" state="o"/>
-    <connection from="C3D3" to="D3E3" fromLane="0" toLane="0" via=":D3_13_0" tl="D3" linkIndex="13" dir="s" state="o"/>
-    <connection from="C3D3" to="D3E3" fromLane="1" toLane="1" via=":D3_13_1" tl="D3" linkIndex="14" dir="s" state="o"/>
-    <connection from="C3D3" to="D3D4" fromLane="1" toLane="1" via=":D3_15_0" tl="D3" linkIndex="15" dir="l" state="o"/>
-    <connection from="C4B4" to="B4top1" fromLane="0" toLane="0" via=":B4_4_0" tl="B4" linkIndex="4" dir="r" state="o"/>
-    <connection from="C4B4" to="B4A4" fromLane="0" toLane="0" via=":B4_5_0" tl="B4" linkIndex="5" dir="s" state="o"/>
-    <connection from="C4B4" to="B4A4" fromLane="1" toLane="1" via=":B4_5_1" tl="B4" linkIndex="6" dir="s" state="o"/>
-    <connection from="C4B4" to="B4B3" fromLane="1" toLane="1" via=":B4_7_0" tl="B4" linkIndex="7" dir="l" state="o"/>
-    <connection from="C4C3" to="C3B3" fromLane="0" toLane="0" via=":C3_0_0" tl="C3" linkIndex="0" dir="r" state="O"/>
-    <connection from="C4C3" to="C3C2" fromLane="0" toLane="0" via=":C3_1_0" tl="C3" linkIndex="1" dir="s" state="O"/>
-    <connection from="C4C3" to="C3C2" fromLane="1" toLane="1" via=":C3_1_1" tl="C3" linkIndex="2" dir="s" state="O"/>
-    <connection from="C4C3" to="C3D3" fromLane="1" toLane="1" via=":C3_3_0" tl="C3" linkIndex="3" dir="l" state="o"/>
-    <connection from="C4D4" to="D4D3" fromLane="0" toLane="0" via=":D4_12_0" tl="D4" linkIndex="12" dir="r" state="o"/>
-    <connection from="C4D4" to="D4E4" fromLane="0" toLane="0" via=":D4_13_0" tl="D4" linkIndex="13" dir="s" state="o"/>
-    <connection from="C4D4" to="D4E4" fromLane="1" toLane="1" via=":D4_13_1" tl="D4" linkIndex="14" dir="s" state="o"/>
-    <connection from="C4D4" to="D4top3" fromLane="1" toLane="1" via=":D4_15_0" tl="D4" linkIndex="15" dir="l" state="o"/>
-    <connection from="D0C0" to="C0C1" fromLane="0" toLane="0" via=":C0_4_0" tl="C0" linkIndex="4" dir="r" state="o"/>
-    <connection from="D0C0" to="C0B0" fromLane="0" toLane="0" via=":C0_5_0" tl="C0" linkIndex="5" dir="s" state="o"/>
-    <connection from="D0C0" to="C0B0" fromLane="1" toLane="1" via=":C0_5_1" tl="C0" linkIndex="6" dir="s" state="o"/>
-    <connection from="D0C0" to="C0bottom2" fromLane="1" toLane="1" via=":C0_7_0" tl="C0" linkIndex="7" dir="l" state="o"/>
-    <connection from="D0D1" to="D1E1" fromLane="0" toLane="0" via=":D1_8_0" tl="D1" linkIndex="8" dir="r" state="O"/>
-    <connection from="D0D1" to="D1D2" fromLane="0" toLane="0" via=":D1_9_0" tl="D1" linkIndex="9" dir="s" state="O"/>
-    <connection from="D0D1" to="D1D2" fromLane="1" toLane="1" via=":D1_9_1" tl="D1" linkIndex="10" dir="s" state="O"/>
-    <connection from="D0D1" to="D1C1" fromLane="1" toLane="1" via=":D1_11_0" tl="D1" linkIndex="11" dir="l" state="o"/>
-    <connection from="D0E0" to="E0bottom4" fromLane="0" toLane="0" via=":E0_12_0" tl="E0" linkIndex="12" dir="r" state="o"/>
-    <connection from="D0E0" to="E0right0" fromLane="0" toLane="0" via=":E0_13_0" tl="E0" linkIndex="13" dir="s" state="o"/>
-    <connection from="D0E0" to="E0right0" fromLane="1" toLane="1" via=":E0_13_1" tl="E0" linkIndex="14" dir="s" state="o"/>
-    <connection from="D0E0" to="E0E1" fromLane="1" toLane="1" via=":E0_15_0" tl="E0" linkIndex="15" dir="l" state="o"/>
-    <connection from="D1C1" to="C1C2" fromLane="0" toLane="0" via=":C1_4_0" tl="C1" linkIndex="4" dir="r" state="o"/>
-    <connection from="D1C1" to="C1B1" fromLane="0" toLane="0" via=":C1_5_0" tl="C1" linkIndex="5" dir="s" state="o"/>
-    <connection from="D1C1" to="C1B1" fromLane="1" toLane="1" via=":C1_5_1" tl="C1" linkIndex="6" dir="s" state="o"/>
-    <connection from="D1C1" to="C1C0" fromLane="1" toLane="1" via=":C1_7_0" tl="C1" linkIndex="7" dir="l" state="o"/>
-    <connection from="D1D0" to="D0C0" fromLane="0" toLane="0" via=":D0_0_0" tl="D0" linkIndex="0" dir="r" state="O"/>
-    <connection from="D1D0" to="D0bottom3" fromLane="0" toLane="0" via=":D0_1_0" tl="D0" linkIndex="1" dir="s" state="O"/>
-    <connection from="D1D0" to="D0bottom3" fromLane="1" toLane="1" via=":D0_1_1" tl="D0" linkIndex="2" dir="s" state="O"/>
-    <connection from="D1D0" to="D0E0" fromLane="1" toLane="1" via=":D0_3_0" tl="D0" linkIndex="3" dir="l" state="o"/>
-    <connection from="D1D2" to="D2E2" fromLane="0" toLane="0" via=":D2_8_0" tl="D2" linkIndex="8" dir="r" state="O"/>
-    <connection from="D1D2" to="D2D3" fromLane="0" toLane="0" via=":D2_9_0" tl="D2" linkIndex="9" dir="s" state="O"/>
-    <connection from="D1D2" to="D2D3" fromLane="1" toLane="1" via=":D2_9_1" tl="D2" linkIndex="10" dir="s" state="O"/>
-    <connection from="D1D2" to="D2C2" fromLane="1" toLane="1" via=":D2_11_0" tl="D2" linkIndex="11" dir="l" state="o"/>
-    <connection from="D1E1" to="E1E0" fromLane="0" toLane="0" via=":E1_12_0" tl="E1" linkIndex="12" dir="r" state="o"/>
-    <connection from="D1E1" to="E1right1" fromLane="0" toLane="0" via=":E1_13_0" tl="E1" linkIndex="13" dir="s" state="o"/>
-    <connection from="D1E1" to="E1right1" fromLane="1" toLane="1" via=":E1_13_1" tl="E1" linkIndex="14" dir="s" state="o"/>
-    <connection from="D1E1" to="E1E2" fromLane="1" toLane="1" via=":E1_15_0" tl="E1" linkIndex="15" dir="l" state="o"/>
-    <connection from="D2C2" to="C2C3" fromLane="0" toLane="0" via=":C2_4_0" tl="C2" linkIndex="4" dir="r" state="o"/>
-    <connection from="D2C2" to="C2B2" fromLane="0" toLane="0" via=":C2_5_0" tl="C2" linkIndex="5" dir="s" state="o"/>
-    <connection from="D2C2" to="C2B2" fromLane="1" toLane="1" via=":C2_5_1" tl="C2" linkIndex="6" dir="s" state="o"/>
-    <connection from="D2C2" to="C2C1" fromLane="1" toLane="1" via=":C2_7_0" tl="C2" linkIndex="7" dir="l" state="o"/>
-    <connection from="D2D1" to="D1C1" fromLane="0" toLane="0" via=":D1_0_0" tl="D1" linkIndex="0" dir="r" state="O"/>
-    <connection from="D2D1" to="D1D0" fromLane="0" toLane="0" via=":D1_1_0" tl="D1" linkIndex="1" dir="s" state="O"/>
-    <connection from="D2D1" to="D1D0" fromLane="1" toLane="1" via=":D1_1_1" tl="D1" linkIndex="2" dir="s" state="O"/>
-    <connection from="D2D1" to="D1E1" fromLane="1" toLane="1" via=":D1_3_0" tl="D1" linkIndex="3" dir="l" state="o"/>
-    <connection from="D2D3" to="D3E3" fromLane="0" toLane="0" via=":D3_8_0" tl="D3" linkIndex="8" dir="r" state="O"/>
-    <connection from="D2D3" to="D3D4" fromLane="0" toLane="0" via=":D3_9_0" tl="D3" linkIndex="9" dir="s" state="O"/>
-    <connection from="D2D3" to="D3D4" fromLane="1" toLane="1" via=":D3_9_1" tl="D3" linkIndex="10" dir="s" state="O"/>
-    <connection from="D2D3" to="D3C3" fromLane="1" toLane="1" via=":D3_11_0" tl="D3" linkIndex="11" dir="l" state="o"/>
-    <connection from="D2E2" to="E2E1" fromLane="0" toLane="0" via=":E2_12_0" tl="E2" linkIndex="12" dir="r" state="o"/>
-    <connection from="D2E2" to="E2right2" fromLane="0" toLane="0" via=":E2_13_0" tl="E2" linkIndex="13" dir="s" state="o"/>
-    <connection from="D2E2" to="E2right2" fromLane="1" toLane="1" via=":E2_13_1" tl="E2" linkIndex="14" dir="s" state="o"/>
-    <connection from="D2E2" to="E2E3" fromLane="1" toLane="1" via=":E2_15_0" tl="E2" linkIndex="15" dir="l" state="o"/>
-    <connection from="D3C3" to="C3C4" fromLane="0" toLane="0" via=":C3_4_0" tl="C3" linkIndex="4" dir="r" state="o"/>
-    <connection from="D3C3" to="C3B3" fromLane="0" toLane="0" via=":C3_5_0" tl="C3" linkIndex="5" dir="s" state="o"/>
-    <connection from="D3C3" to="C3B3" fromLane="1" toLane="1" via=":C3_5_1" tl="C3" linkIndex="6" dir="s" state="o"/>
-    <connection from="D3C3" to="C3C2" fromLane="1" toLane="1" via=":C3_7_0" tl="C3" linkIndex="7" dir="l" state="o"/>
-    <connection from="D3D2" to="D2C2" fromLane="0" toLane="0" via=":D2_0_0" tl="D2" linkIndex="0" dir="r" state="O"/>
-    <connection from="D3D2" to="D2D1" fromLane="0" toLane="0" via=":D2_1_0" tl="D2" linkIndex="1" dir="s" state="O"/>
-    <connection from="D3D2" to="D2D1" fromLane="1" toLane="1" via=":D2_1_1" tl="D2" linkIndex="2" dir="s" state="O"/>
-    <connection from="D3D2" to="D2E2" fromLane="1" toLane="1" via=":D2_3_0" tl="D2" linkIndex="3" dir="l" state="o"/>
-    <connection from="D3D4" to="D4E4" fromLane="0" toLane="0" via=":D4_8_0" tl="D4" linkIndex="8" dir="r" state="O"/>
-    <connection from="D3D4" to="D4top3" fromLane="0" toLane="0" via=":D4_9_0" tl="D4" linkIndex="9" dir="s" state="O"/>
-    <connection from="D3D4" to="D4top3" fromLane="1" toLane="1" via=":D4_9_1" tl="D4" linkIndex="10" dir="s" state="O"/>
-    <connection from="D3D4" to="D4C4" fromLane="1" toLane="1" via=":D4_11_0" tl="D4" linkIndex="11" dir="l" state="o"/>
-    <connection from="D3E3" to="E3E2" fromLane="0" toLane="0" via=":E3_12_0" tl="E3" linkIndex="12" dir="r" state="o"/>
-    <connection from="D3E3" to="E3right3" fromLane="0" toLane="0" via=":E3_13_0" tl="E3" linkIndex="13" dir="s" state="o"/>
-    <connection from="D3E3" to="E3right3" fromLane="1" toLane="1" via=":E3_13_1" tl="E3" linkIndex="14" dir="s" state="o"/>
-    <connection from="D3E3" to="E3E4" fromLane="1" toLane="1" via=":E3_15_0" tl="E3" linkIndex="15" dir="l" state="o"/>
-    <connection from="D4C4" to="C4top2" fromLane="0" toLane="0" via=":C4_4_0" tl="C4" linkIndex="4" dir="r" state="o"/>
-    <connection from="D4C4" to="C4B4" fromLane="0" toLane="0" via=":C4_5_0" tl="C4" linkIndex="5" dir="s" state="o"/>
-    <connection from="D4C4" to="C4B4" fromLane="1" toLane="1" via=":C4_5_1" tl="C4" linkIndex="6" dir="s" state="o"/>
-    <connection from="D4C4" to="C4C3" fromLane="1" toLane="1" via=":C4_7_0" tl="C4" linkIndex="7" dir="l" state="o"/>
-    <connection from="D4D3" to="D3C3" fromLane="0" toLane="0" via=":D3_0_0" tl="D3" linkIndex="0" dir="r" state="O"/>
-    <connection from="D4D3" to="D3D2" fromLane="0" toLane="0" via=":D3_1_0" tl="D3" linkIndex="1" dir="s" state="O"/>
-    <connection from="D4D3" to="D3D2" fromLane="1" toLane="1" via=":D3_1_1" tl="D3" linkIndex="2" dir="s" state="O"/>
-    <connection from="D4D3" to="D3E3" fromLane="1" toLane="1" via=":D3_3_0" tl="D3" linkIndex="3" dir="l" state="o"/>
-    <connection from="D4E4" to="E4E3" fromLane="0" toLane="0" via=":E4_12_0" tl="E4" linkIndex="12" dir="r" state="o"/>
-    <connection from="D4E4" to="E4right4" fromLane="0" toLane="0" via=":E4_13_0" tl="E4" linkIndex="13" dir="s" state="o"/>
-    <connection from="D4E4" to="E4right4" fromLane="1" toLane="1" via=":E4_13_1" tl="E4" linkIndex="14" dir="s" state="o"/>
-    <connection from="D4E4" to="E4top4" fromLane="1" toLane="1" via=":E4_15_0" tl="E4" linkIndex="15" dir="l" state="o"/>
-    <connection from="E0D0" to="D0D1" fromLane="0" toLane="0" via=":D0_4_0" tl="D0" linkIndex="4" dir="r" state="o"/>
-    <connection from="E0D0" to="D0C0" fromLane="0" toLane="0" via=":D0_5_0" tl="D0" linkIndex="5" dir="s" state="o"/>
-    <connection from="E0D0" to="D0C0" fromLane="1" toLane="1" via=":D0_5_1" tl="D0" linkIndex="6" dir="s" state="o"/>
-    <connection from="E0D0" to="D0bottom3" fromLane="1" toLane="1" via=":D0_7_0" tl="D0" linkIndex="7" dir="l" state="o"/>
-    <connection from="E0E1" to="E1right1" fromLane="0" toLane="0" via=":E1_8_0" tl="E1" linkIndex="8" dir="r" state="O"/>
-    <connection from="E0E1" to="E1E2" fromLane="0" toLane="0" via=":E1_9_0" tl="E1" linkIndex="9" dir="s" state="O"/>
-    <connection from="E0E1" to="E1E2" fromLane="1" toLane="1" via=":E1_9_1" tl="E1" linkIndex="10" dir="s" state="O"/>
-    <connection from="E0E1" to="E1D1" fromLane="1" toLane="1" via=":E1_11_0" tl="E1" linkIndex="11" dir="l" state="o"/>
-    <connection from="E1D1" to="D1D2" fromLane="0" toLane="0" via=":D1_4_0" tl="D1" linkIndex="4" dir="r" state="o"/>
-    <connection from="E1D1" to="D1C1" fromLane="0" toLane="0" via=":D1_5_0" tl="D1" linkIndex="5" dir="s" state="o"/>
-    <connection from="E1D1" to="D1C1" fromLane="1" toLane="1" via=":D1_5_1" tl="D1" linkIndex="6" dir="s" state="o"/>
-    <connection from="E1D1" to="D1D0" fromLane="1" toLane="1" via=":D1_7_0" tl="D1" linkIndex="7" dir="l" state="o"/>
-    <connection from="E1E0" to="E0D0" fromLane="0" toLane="0" via=":E0_0_0" tl="E0" linkIndex="0" dir="r" state="O"/>
-    <connection from="E1E0" to="E0bottom4" fromLane="0" toLane="0" via=":E0_1_0" tl="E0" linkIndex="1" dir="s" state="O"/>
-    <connection from="E1E0" to="E0bottom4" fromLane="1" toLane="1" via=":E0_1_1" tl="E0" linkIndex="2" dir="s" state="O"/>
-    <connection from="E1E0" to="E0right0" fromLane="1" toLane="1" via=":E0_3_0" tl="E0" linkIndex="3" dir="l" state="o"/>
-    <connection from="E1E2" to="E2right2" fromLane="0" toLane="0" via=":E2_8_0" tl="E2" linkIndex="8" dir="r" state="O"/>
-    <connection from="E1E2" to="E2E3" fromLane="0" toLane="0" via=":E2_9_0" tl="E2" linkIndex="9" dir="s" state="O"/>
-    <connection from="E1E2" to="E2E3" fromLane="1" toLane="1" via=":E2_9_1" tl="E2" linkIndex="10" dir="s" state="O"/>
-    <connection from="E1E2" to="E2D2" fromLane="1" toLane="1" via=":E2_11_0" tl="E2" linkIndex="11" dir="l" state="o"/>
-    <connection from="E2D2" to="D2D3" fromLane="0" toLane="0" via=":D2_4_0" tl="D2" linkIndex="4" dir="r" state="o"/>
-    <connection from="E2D2" to="D2C2" fromLane="0" toLane="0" via=":D2_5_0" tl="D2" linkIndex="5" dir="s" state="o"/>
-    <connection from="E2D2" to="D2C2" fromLane="1" toLane="1" via=":D2_5_1" tl="D2" linkIndex="6" dir="s" state="o"/>
-    <connection from="E2D2" to="D2D1" fromLane="1" toLane="1" via=":D2_7_0" tl="D2" linkIndex="7" dir="l" state="o"/>
-    <connection from="E2E1" to="E1D1" fromLane="0" toLane="0" via=":E1_0_0" tl="E1" linkIndex="0" dir="r" state="O"/>
-    <connection from="E2E1" to="E1E0" fromLane="0" toLane="0" via=":E1_1_0" tl="E1" linkIndex="1" dir="s" state="O"/>
-    <connection from="E2E1" to="E1E0" fromLane="1" toLane="1" via=":E1_1_1" tl="E1" linkIndex="2" dir="s" state="O"/>
-    <connection from="E2E1" to="E1right1" fromLane="1" toLane="1" via=":E1_3_0" tl="E1" linkIndex="3" dir="l" state="o"/>
-    <connection from="E2E3" to="E3right3" fromLane="0" toLane="0" via=":E3_8_0" tl="E3" linkIndex="8" dir="r" state="O"/>
-    <connection from="E2E3" to="E3E4" fromLane="0" toLane="0" via=":E3_9_0" tl="E3" linkIndex="9" dir="s" state="O"/>
-    <connection from="E2E3" to="E3E4" fromLane="1" toLane="1" via=":E3_9_1" tl="E3" linkIndex="10" dir="s" state="O"/>
-    <connection from="E2E3" to="E3D3" fromLane="1" toLane="1" via=":E3_11_0" tl="E3" linkIndex="11" dir="l" state="o"/>
-    <connection from="E3D3" to="D3D4" fromLane="0" toLane="0" via=":D3_4_0" tl="D3" linkIndex="4" dir="r" state="o"/>
-    <connection from="E3D3" to="D3C3" fromLane="0" toLane="0" via=":D3_5_0" tl="D3" linkIndex="5" dir="s" state="o"/>
-    <connection from="E3D3" to="D3C3" fromLane="1" toLane="1" via=":D3_5_1" tl="D3" linkIndex="6" dir="s" state="o"/>
-    <connection from="E3D3" to="D3D2" fromLane="1" toLane="1" via=":D3_7_0" tl="D3" linkIndex="7" dir="l" state="o"/>
-    <connection from="E3E2" to="E2D2" fromLane="0" toLane="0" via=":E2_0_0" tl="E2" linkIndex="0" dir="r" state="O"/>
-    <connection from="E3E2" to="E2E1" fromLane="0" toLane="0" via=":E2_1_0" tl="E2" linkIndex="1" dir="s" state="O"/>
-    <connection from="E3E2" to="E2E1" fromLane="1" toLane="1" via=":E2_1_1" tl="E2" linkIndex="2" dir="s" state="O"/>
-    <connection from="E3E2" to="E2right2" fromLane="1" toLane="1" via=":E2_3_0" tl="E2" linkIndex="3" dir="l" state="o"/>
-    <connection from="E3E4" to="E4right4" fromLane="0" toLane="0" via=":E4_8_0" tl="E4" linkIndex="8" dir="r" state="O"/>
-    <connection from="E3E4" to="E4top4" fromLane="0" toLane="0" via=":E4_9_0" tl="E4" linkIndex="9" dir="s" state="O"/>
-    <connection from="E3E4" to="E4top4" fromLane="1" toLane="1" via=":E4_9_1" tl="E4" linkIndex="10" dir="s" state="O"/>
-    <connection from="E3E4" to="E4D4" fromLane="1" toLane="1" via=":E4_11_0" tl="E4" linkIndex="11" dir="l" state="o"/>
-    <connection from="E4D4" to="D4top3" fromLane="0" toLane="0" via=":D4_4_0" tl="D4" linkIndex="4" dir="r" state="o"/>
-    <connection from="E4D4" to="D4C4" fromLane="0" toLane="0" via=":D4_5_0" tl="D4" linkIndex="5" dir="s" state="o"/>
-    <connection from="E4D4" to="D4C4" fromLane="1" toLane="1" via=":D4_5_1" tl="D4" linkIndex="6" dir="s" state="o"/>
-    <connection from="E4D4" to="D4D3" fromLane="1" toLane="1" via=":D4_7_0" tl="D4" linkIndex="7" dir="l" state="o"/>
-    <connection from="E4E3" to="E3D3" fromLane="0" toLane="0" via=":E3_0_0" tl="E3" linkIndex="0" dir="r" state="O"/>
-    <connection from="E4E3" to="E3E2" fromLane="0" toLane="0" via=":E3_1_0" tl="E3" linkIndex="1" dir="s" state="O"/>
-    <connection from="E4E3" to="E3E2" fromLane="1" toLane="1" via=":E3_1_1" tl="E3" linkIndex="2" dir="s" state="O"/>
-    <connection from="E4E3" to="E3right3" fromLane="1" toLane="1" via=":E3_3_0" tl="E3" linkIndex="3" dir="l" state="o"/>
-    <connection from="bottom0A0" to="A0B0" fromLane="0" toLane="0" via=":A0_8_0" tl="A0" linkIndex="8" dir="r" state="O"/>
-    <connection from="bottom0A0" to="A0A1" fromLane="0" toLane="0" via=":A0_9_0" tl="A0" linkIndex="9" dir="s" state="O"/>
-    <connection from="bottom0A0" to="A0A1" fromLane="1" toLane="1" via=":A0_9_1" tl="A0" linkIndex="10" dir="s" state="O"/>
-    <connection from="bottom0A0" to="A0left0" fromLane="1" toLane="1" via=":A0_11_0" tl="A0" linkIndex="11" dir="l" state="o"/>
-    <connection from="bottom1B0" to="B0C0" fromLane="0" toLane="0" via=":B0_8_0" tl="B0" linkIndex="8" dir="r" state="O"/>
-    <connection from="bottom1B0" to="B0B1" fromLane="0" toLane="0" via=":B0_9_0" tl="B0" linkIndex="9" dir="s" state="O"/>
-    <connection from="bottom1B0" to="B0B1" fromLane="1" toLane="1" via=":B0_9_1" tl="B0" linkIndex="10" dir="s" state="O"/>
-    <connection from="bottom1B0" to="B0A0" fromLane="1" toLane="1" via=":B0_11_0" tl="B0" linkIndex="11" dir="l" state="o"/>
-    <connection from="bottom2C0" to="C0D0" fromLane="0" toLane="0" via=":C0_8_0" tl="C0" linkIndex="8" dir="r" state="O"/>
-    <connection from="bottom2C0" to="C0C1" fromLane="0" toLane="0" via=":C0_9_0" tl="C0" linkIndex="9" dir="s" state="O"/>
-    <connection from="bottom2C0" to="C0C1" fromLane="1" toLane="1" via=":C0_9_1" tl="C0" linkIndex="10" dir="s" state="O"/>
-    <connection from="bottom2C0" to="C0B0" fromLane="1" toLane="1" via=":C0_11_0" tl="C0" linkIndex="11" dir="l" state="o"/>
-    <connection from="bottom3D0" to="D0E0" fromLane="0" toLane="0" via=":D0_8_0" tl="D0" linkIndex="8" dir="r" state="O"/>
-    <connection from="bottom3D0" to="D0D1" fromLane="0" toLane="0" via=":D0_9_0" tl="D0" linkIndex="9" dir="s" state="O"/>
-    <connection from="bottom3D0" to="D0D1" fromLane="1" toLane="1" via=":D0_9_1" tl="D0" linkIndex="10" dir="s" state="O"/>
-    <connection from="bottom3D0" to="D0C0" fromLane="1" toLane="1" via=":D0_11_0" tl="D0" linkIndex="11" dir="l" state="o"/>
-    <connection from="bottom4E0" to="E0right0" fromLane="0" toLane="0" via=":E0_8_0" tl="E0" linkIndex="8" dir="r" state="O"/>
-    <connection from="bottom4E0" to="E0E1" fromLane="0" toLane="0" via=":E0_9_0" tl="E0" linkIndex="9" dir="s" state="O"/>
-    <connection from="bottom4E0" to="E0E1" fromLane="1" toLane="1" via=":E0_9_1" tl="E0" linkIndex="10" dir="s" state="O"/>
-    <connection from="bottom4E0" to="E0D0" fromLane="1" toLane="1" via=":E0_11_0" tl="E0" linkIndex="11" dir="l" state="o"/>
-    <connection from="left0A0" to="A0bottom0" fromLane="0" toLane="0" via=":A0_12_0" tl="A0" linkIndex="12" dir="r" state="o"/>
-    <connection from="left0A0" to="A0B0" fromLane="0" toLane="0" via=":A0_13_0" tl="A0" linkIndex="13" dir="s" state="o"/>
-    <connection from="left0A0" to="A0B0" fromLane="1" toLane="1" via=":A0_13_1" tl="A0" linkIndex="14" dir="s" state="o"/>
-    <connection from="left0A0" to="A0A1" fromLane="1" toLane="1" via=":A0_15_0" tl="A0" linkIndex="15" dir="l" state="o"/>
-    <connection from="left1A1" to="A1A0" fromLane="0" toLane="0" via=":A1_12_0" tl="A1" linkIndex="12" dir="r" state="o"/>
-    <connection from="left1A1" to="A1B1" fromLane="0" toLane="0" via=":A1_13_0" tl="A1" linkIndex="13" dir="s" state="o"/>
-    <connection from="left1A1" to="A1B1" fromLane="1" toLane="1" via=":A1_13_1" tl="A1" linkIndex="14" dir="s" state="o"/>
-    <connection from="left1A1" to="A1A2" fromLane="1" toLane="1" via=":A1_15_0" tl="A1" linkIndex="15" dir="l" state="o"/>
-    <connection from="left2A2" to="A2A1" fromLane="0" toLane="0" via=":A2_12_0" tl="A2" linkIndex="12" dir="r" state="o"/>
-    <connection from="left2A2" to="A2B2" fromLane="0" toLane="0" via=":A2_13_0" tl="A2" linkIndex="13" dir="s" state="o"/>
-    <connection from="left2A2" to="A2B2" fromLane="1" toLane="1" via=":A2_13_1" tl="A2" linkIndex="14" dir="s" state="o"/>
-    <connection from="left2A2" to="A2A3" fromLane="1" toLane="1" via=":A2_15_0" tl="A2" linkIndex="15" dir="l" state="o"/>
-    <connection from="left3A3" to="A3A2" fromLane="0" toLane="0" via=":A3_12_0" tl="A3" linkIndex="12" dir="r" state="o"/>
-    <connection from="left3A3" to="A3B3" fromLane="0" toLane="0" via=":A3_13_0" tl="A3" linkIndex="13" dir="s" state="o"/>
-    <connection from="left3A3" to="A3B3" fromLane="1" toLane="1" via=":A3_13_1" tl="A3" linkIndex="14" dir="s" state="o"/>
-    <connection from="left3A3" to="A3A4" fromLane="1" toLane="1" via=":A3_15_0" tl="A3" linkIndex="15" dir="l" state="o"/>
-    <connection from="left4A4" to="A4A3" fromLane="0" toLane="0" via=":A4_12_0" tl="A4" linkIndex="12" dir="r" state="o"/>
-    <connection from="left4A4" to="A4B4" fromLane="0" toLane="0" via=":A4_13_0" tl="A4" linkIndex="13" dir="s" state="o"/>
-    <connection from="left4A4" to="A4B4" fromLane="1" toLane="1" via=":A4_13_1" tl="A4" linkIndex="14" dir="s" state="o"/>
-    <connection from="left4A4" to="A4top0" fromLane="1" toLane="1" via=":A4_15_0" tl="A4" linkIndex="15" dir="l" state="o"/>
-    <connection from="right0E0" to="E0E1" fromLane="0" toLane="0" via=":E0_4_0" tl="E0" linkIndex="4" dir="r" state="o"/>
-    <connection from="right0E0" to="E0D0" fromLane="0" toLane="0" via=":E0_5_0" tl="E0" linkIndex="5" dir="s" state="o"/>
-    <connection from="right0E0" to="E0D0" fromLane="1" toLane="1" via=":E0_5_1" tl="E0" linkIndex="6" dir="s" state="o"/>
-    <connection from="right0E0" to="E0bottom4" fromLane="1" toLane="1" via=":E0_7_0" tl="E0" linkIndex="7" dir="l" state="o"/>
-    <connection from="right1E1" to="E1E2" fromLane="0" toLane="0" via=":E1_4_0" tl="E1" linkIndex="4" dir="r" state="o"/>
-    <connection from="right1E1" to="E1D1" fromLane="0" toLane="0" via=":E1_5_0" tl="E1" linkIndex="5" dir="s" state="o"/>
-    <connection from="right1E1" to="E1D1" fromLane="1" toLane="1" via=":E1_5_1" tl="E1" linkIndex="6" dir="s" state="o"/>
-    <connection from="right1E1" to="E1E0" fromLane="1" toLane="1" via=":E1_7_0" tl="E1" linkIndex="7" dir="l" state="o"/>
-    <connection from="right2E2" to="E2E3" fromLane="0" toLane="0" via=":E2_4_0" tl="E2" linkIndex="4" dir="r" state="o"/>
-    <connection from="right2E2" to="E2D2" fromLane="0" toLane="0" via=":E2_5_0" tl="E2" linkIndex="5" dir="s" state="o"/>
-    <connection from="right2E2" to="E2D2" fromLane="1" toLane="1" via=":E2_5_1" tl="E2" linkIndex="6" dir="s" state="o"/>
-    <connection from="right2E2" to="E2E1" fromLane="1" toLane="1" via=":E2_7_0" tl="E2" linkIndex="7" dir="l" state="o"/>
-    <connection from="right3E3" to="E3E4" fromLane="0" toLane="0" via=":E3_4_0" tl="E3" linkIndex="4" dir="r" state="o"/>
-    <connection from="right3E3" to="E3D3" fromLane="0" toLane="0" via=":E3_5_0" tl="E3" linkIndex="5" dir="s" state="o"/>
-    <connection from="right3E3" to="E3D3" fromLane="1" toLane="1" via=":E3_5_1" tl="E3" linkIndex="6" dir="s" state="o"/>
-    <connection from="right3E3" to="E3E2" fromLane="1" toLane="1" via=":E3_7_0" tl="E3" linkIndex="7" dir="l" state="o"/>
-    <connection from="right4E4" to="E4top4" fromLane="0" toLane="0" via=":E4_4_0" tl="E4" linkIndex="4" dir="r" state="o"/>
-    <connection from="right4E4" to="E4D4" fromLane="0" toLane="0" via=":E4_5_0" tl="E4" linkIndex="5" dir="s" state="o"/>
-    <connection from="right4E4" to="E4D4" fromLane="1" toLane="1" via=":E4_5_1" tl="E4" linkIndex="6" dir="s" state="o"/>
-    <connection from="right4E4" to="E4E3" fromLane="1" toLane="1" via=":E4_7_0" tl="E4" linkIndex="7" dir="l" state="o"/>
-    <connection from="top0A4" to="A4left4" fromLane="0" toLane="0" via=":A4_0_0" tl="A4" linkIndex="0" dir="r" state="O"/>
-    <connection from="top0A4" to="A4A3" fromLane="0" toLane="0" via=":A4_1_0" tl="A4" linkIndex="1" dir="s" state="O"/>
-    <connection from="top0A4" to="A4A3" fromLane="1" toLane="1" via=":A4_1_1" tl="A4" linkIndex="2" dir="s" state="O"/>
-    <connection from="top0A4" to="A4B4" fromLane="1" toLane="1" via=":A4_3_0" tl="A4" linkIndex="3" dir="l" state="o"/>
-    <connection from="top1B4" to="B4A4" fromLane="0" toLane="0" via=":B4_0_0" tl="B4" linkIndex="0" dir="r" state="O"/>
-    <connection from="top1B4" to="B4B3" fromLane="0" toLane="0" via=":B4_1_0" tl="B4" linkIndex="1" dir="s" state="O"/>
-    <connection from="top1B4" to="B4B3" fromLane="1" toLane="1" via=":B4_1_1" tl="B4" linkIndex="2" dir="s" state="O"/>
-    <connection from="top1B4" to="B4C4" fromLane="1" toLane="1" via=":B4_3_0" tl="B4" linkIndex="3" dir="l" state="o"/>
-    <connection from="top2C4" to="C4B4" fromLane="0" toLane="0" via=":C4_0_0" tl="C4" linkIndex="0" dir="r" state="O"/>
-    <connection from="top2C4" to="C4C3" fromLane="0" toLane="0" via=":C4_1_0" tl="C4" linkIndex="1" dir="s" state="O"/>
-    <connection from="top2C4" to="C4C3" fromLane="1" toLane="1" via=":C4_1_1" tl="C4" linkIndex="2" dir="s" state="O"/>
-    <connection from="top2C4" to="C4D4" fromLane="1" toLane="1" via=":C4_3_0" tl="C4" linkIndex="3" dir="l" state="o"/>
-    <connection from="top3D4" to="D4C4" fromLane="0" toLane="0" via=":D4_0_0" tl="D4" linkIndex="0" dir="r" state="O"/>
-    <connection from="top3D4" to="D4D3" fromLane="0" toLane="0" via=":D4_1_0" tl="D4" linkIndex="1" dir="s" state="O"/>
-    <connection from="top3D4" to="D4D3" fromLane="1" toLane="1" via=":D4_1_1" tl="D4" linkIndex="2" dir="s" state="O"/>
-    <connection from="top3D4" to="D4E4" fromLane="1" toLane="1" via=":D4_3_0" tl="D4" linkIndex="3" dir="l" state="o"/>
-    <connection from="top4E4" to="E4D4" fromLane="0" toLane="0" via=":E4_0_0" tl="E4" linkIndex="0" dir="r" state="O"/>
-    <connection from="top4E4" to="E4E3" fromLane="0" toLane="0" via=":E4_1_0" tl="E4" linkIndex="1" dir="s" state="O"/>
-    <connection from="top4E4" to="E4E3" fromLane="1" toLane="1" via=":E4_1_1" tl="E4" linkIndex="2" dir="s" state="O"/>
-    <connection from="top4E4" to="E4right4" fromLane="1" toLane="1" via=":E4_3_0" tl="E4" linkIndex="3" dir="l" state="o"/>
+    <connection from="A0A1" to="A1B1" fromLane="0" toLane="0" via=":A1_8_0" dir="r" state="M"/>
+    <connection from="A0A1" to="A1A2" fromLane="0" toLane="0" via=":A1_9_0" dir="s" state="M"/>
+    <connection from="A0A1" to="A1A2" fromLane="1" toLane="1" via=":A1_9_1" dir="s" state="M"/>
+    <connection from="A0A1" to="A1left1" fromLane="1" toLane="1" via=":A1_11_0" dir="l" state="m"/>
+    <connection from="A0B0" to="B0bottom1" fromLane="0" toLane="0" via=":B0_12_0" dir="r" state="m"/>
+    <connection from="A0B0" to="B0C0" fromLane="0" toLane="0" via=":B0_13_0" dir="s" state="m"/>
+    <connection from="A0B0" to="B0C0" fromLane="1" toLane="1" via=":B0_13_1" dir="s" state="m"/>
+    <connection from="A0B0" to="B0B1" fromLane="1" toLane="1" via=":B0_15_0" dir="l" state="m"/>
+    <connection from="A1A0" to="A0left0" fromLane="0" toLane="0" via=":A0_0_0" dir="r" state="M"/>
+    <connection from="A1A0" to="A0bottom0" fromLane="0" toLane="0" via=":A0_1_0" dir="s" state="M"/>
+    <connection from="A1A0" to="A0bottom0" fromLane="1" toLane="1" via=":A0_1_1" dir="s" state="M"/>
+    <connection from="A1A0" to="A0B0" fromLane="1" toLane="1" via=":A0_3_0" dir="l" state="m"/>
+    <connection from="A1A2" to="A2B2" fromLane="0" toLane="0" via=":A2_8_0" dir="r" state="M"/>
+    <connection from="A1A2" to="A2A3" fromLane="0" toLane="0" via=":A2_9_0" dir="s" state="M"/>
+    <connection from="A1A2" to="A2A3" fromLane="1" toLane="1" via=":A2_9_1" dir="s" state="M"/>
+    <connection from="A1A2" to="A2left2" fromLane="1" toLane="1" via=":A2_11_0" dir="l" state="m"/>
+    <connection from="A1B1" to="B1B0" fromLane="0" toLane="0" via=":B1_12_0" dir="r" state="m"/>
+    <connection from="A1B1" to="B1C1" fromLane="0" toLane="0" via=":B1_13_0" dir="s" state="m"/>
+    <connection from="A1B1" to="B1C1" fromLane="1" toLane="1" via=":B1_13_1" dir="s" state="m"/>
+    <connection from="A1B1" to="B1B2" fromLane="1" toLane="1" via=":B1_15_0" dir="l" state="m"/>
+    <connection from="A2A1" to="A1left1" fromLane="0" toLane="0" via=":A1_0_0" dir="r" state="M"/>
+    <connection from="A2A1" to="A1A0" fromLane="0" toLane="0" via=":A1_1_0" dir="s" state="M"/>
+    <connection from="A2A1" to="A1A0" fromLane="1" toLane="1" via=":A1_1_1" dir="s" state="M"/>
+    <connection from="A2A1" to="A1B1" fromLane="1" toLane="1" via=":A1_3_0" dir="l" state="m"/>
+    <connection from="A2A3" to="A3B3" fromLane="0" toLane="0" via=":A3_8_0" dir="r" state="M"/>
+    <connection from="A2A3" to="A3A4" fromLane="0" toLane="0" via=":A3_9_0" dir="s" state="M"/>
+    <connection from="A2A3" to="A3A4" fromLane="1" toLane="1" via=":A3_9_1" dir="s" state="M"/>
+    <connection from="A2A3" to="A3left3" fromLane="1" toLane="1" via=":A3_11_0" dir="l" state="m"/>
+    <connection from="A2B2" to="B2B1" fromLane="0" toLane="0" via=":B2_12_0" dir="r" state="m"/>
+    <connection from="A2B2" to="B2C2" fromLane="0" toLane="0" via=":B2_13_0" dir="s" state="m"/>
+    <connection from="A2B2" to="B2C2" fromLane="1" toLane="1" via=":B2_13_1" dir="s" state="m"/>
+    <connection from="A2B2" to="B2B3" fromLane="1" toLane="1" via=":B2_15_0" dir="l" state="m"/>
+    <connection from="A3A2" to="A2left2" fromLane="0" toLane="0" via=":A2_0_0" dir="r" state="M"/>
+    <connection from="A3A2" to="A2A1" fromLane="0" toLane="0" via=":A2_1_0" dir="s" state="M"/>
+    <connection from="A3A2" to="A2A1" fromLane="1" toLane="1" via=":A2_1_1" dir="s" state="M"/>
+    <connection from="A3A2" to="A2B2" fromLane="1" toLane="1" via=":A2_3_0" dir="l" state="m"/>
+    <connection from="A3A4" to="A4B4" fromLane="0" toLane="0" via=":A4_8_0" dir="r" state="M"/>
+    <connection from="A3A4" to="A4top0" fromLane="0" toLane="0" via=":A4_9_0" dir="s" state="M"/>
+    <connection from="A3A4" to="A4top0" fromLane="1" toLane="1" via=":A4_9_1" dir="s" state="M"/>
+    <connection from="A3A4" to="A4left4" fromLane="1" toLane="1" via=":A4_11_0" dir="l" state="m"/>
+    <connection from="A3B3" to="B3B2" fromLane="0" toLane="0" via=":B3_12_0" dir="r" state="m"/>
+    <connection from="A3B3" to="B3C3" fromLane="0" toLane="0" via=":B3_13_0" dir="s" state="m"/>
+    <connection from="A3B3" to="B3C3" fromLane="1" toLane="1" via=":B3_13_1" dir="s" state="m"/>
+    <connection from="A3B3" to="B3B4" fromLane="1" toLane="1" via=":B3_15_0" dir="l" state="m"/>
+    <connection from="A4A3" to="A3left3" fromLane="0" toLane="0" via=":A3_0_0" dir="r" state="M"/>
+    <connection from="A4A3" to="A3A2" fromLane="0" toLane="0" via=":A3_1_0" dir="s" state="M"/>
+    <connection from="A4A3" to="A3A2" fromLane="1" toLane="1" via=":A3_1_1" dir="s" state="M"/>
+    <connection from="A4A3" to="A3B3" fromLane="1" toLane="1" via=":A3_3_0" dir="l" state="m"/>
+    <connection from="A4B4" to="B4B3" fromLane="0" toLane="0" via=":B4_12_0" dir="r" state="m"/>
+    <connection from="A4B4" to="B4C4" fromLane="0" toLane="0" via=":B4_13_0" dir="s" state="m"/>
+    <connection from="A4B4" to="B4C4" fromLane="1" toLane="1" via=":B4_13_1" dir="s" state="m"/>
+    <connection from="A4B4" to="B4top1" fromLane="1" toLane="1" via=":B4_15_0" dir="l" state="m"/>
+    <connection from="B0A0" to="A0A1" fromLane="0" toLane="0" via=":A0_4_0" dir="r" state="m"/>
+    <connection from="B0A0" to="A0left0" fromLane="0" toLane="0" via=":A0_5_0" dir="s" state="m"/>
+    <connection from="B0A0" to="A0left0" fromLane="1" toLane="1" via=":A0_5_1" dir="s" state="m"/>
+    <connection from="B0A0" to="A0bottom0" fromLane="1" toLane="1" via=":A0_7_0" dir="l" state="m"/>
+    <connection from="B0B1" to="B1C1" fromLane="0" toLane="0" via=":B1_8_0" dir="r" state="M"/>
+    <connection from="B0B1" to="B1B2" fromLane="0" toLane="0" via=":B1_9_0" dir="s" state="M"/>
+    <connection from="B0B1" to="B1B2" fromLane="1" toLane="1" via=":B1_9_1" dir="s" state="M"/>
+    <connection from="B0B1" to="B1A1" fromLane="1" toLane="1" via=":B1_11_0" dir="l" state="m"/>
+    <connection from="B0C0" to="C0bottom2" fromLane="0" toLane="0" via=":C0_12_0" dir="r" state="m"/>
+    <connection from="B0C0" to="C0D0" fromLane="0" toLane="0" via=":C0_13_0" dir="s" state="m"/>
+    <connection from="B0C0" to="C0D0" fromLane="1" toLane="1" via=":C0_13_1" dir="s" state="m"/>
+    <connection from="B0C0" to="C0C1" fromLane="1" toLane="1" via=":C0_15_0" dir="l" state="m"/>
+    <connection from="B1A1" to="A1A2" fromLane="0" toLane="0" via=":A1_4_0" dir="r" state="m"/>
+    <connection from="B1A1" to="A1left1" fromLane="0" toLane="0" via=":A1_5_0" dir="s" state="m"/>
+    <connection from="B1A1" to="A1left1" fromLane="1" toLane="1" via=":A1_5_1" dir="s" state="m"/>
+    <connection from="B1A1" to="A1A0" fromLane="1" toLane="1" via=":A1_7_0" dir="l" state="m"/>
+    <connection from="B1B0" to="B0A0" fromLane="0" toLane="0" via=":B0_0_0" dir="r" state="M"/>
+    <connection from="B1B0" to="B0bottom1" fromLane="0" toLane="0" via=":B0_1_0" dir="s" state="M"/>
+    <connection from="B1B0" to="B0bottom1" fromLane="1" toLane="1" via=":B0_1_1" dir="s" state="M"/>
+    <connection from="B1B0" to="B0C0" fromLane="1" toLane="1" via=":B0_3_0" dir="l" state="m"/>
+    <connection from="B1B2" to="B2C2" fromLane="0" toLane="0" via=":B2_8_0" dir="r" state="M"/>
+    <connection from="B1B2" to="B2B3" fromLane="0" toLane="0" via=":B2_9_0" dir="s" state="M"/>
+    <connection from="B1B2" to="B2B3" fromLane="1" toLane="1" via=":B2_9_1" dir="s" state="M"/>
+    <connection from="B1B2" to="B2A2" fromLane="1" toLane="1" via=":B2_11_0" dir="l" state="m"/>
+    <connection from="B1C1" to="C1C0" fromLane="0" toLane="0" via=":C1_12_0" dir="r" state="m"/>
+    <connection from="B1C1" to="C1D1" fromLane="0" toLane="0" via=":C1_13_0" dir="s" state="m"/>
+    <connection from="B1C1" to="C1D1" fromLane="1" toLane="1" via=":C1_13_1" dir="s" state="m"/>
+    <connection from="B1C1" to="C1C2" fromLane="1" toLane="1" via=":C1_15_0" dir="l" state="m"/>
+    <connection from="B2A2" to="A2A3" fromLane="0" toLane="0" via=":A2_4_0" dir="r" state="m"/>
+    <connection from="B2A2" to="A2left2" fromLane="0" toLane="0" via=":A2_5_0" dir="s" state="m"/>
+    <connection from="B2A2" to="A2left2" fromLane="1" toLane="1" via=":A2_5_1" dir="s" state="m"/>
+    <connection from="B2A2" to="A2A1" fromLane="1" toLane="1" via=":A2_7_0" dir="l" state="m"/>
+    <connection from="B2B1" to="B1A1" fromLane="0" toLane="0" via=":B1_0_0" dir="r" state="M"/>
+    <connection from="B2B1" to="B1B0" fromLane="0" toLane="0" via=":B1_1_0" dir="s" state="M"/>
+    <connection from="B2B1" to="B1B0" fromLane="1" toLane="1" via=":B1_1_1" dir="s" state="M"/>
+    <connection from="B2B1" to="B1C1" fromLane="1" toLane="1" via=":B1_3_0" dir="l" state="m"/>
+    <connection from="B2B3" to="B3C3" fromLane="0" toLane="0" via=":B3_8_0" dir="r" state="M"/>
+    <connection from="B2B3" to="B3B4" fromLane="0" toLane="0" via=":B3_9_0" dir="s" state="M"/>
+    <connection from="B2B3" to="B3B4" fromLane="1" toLane="1" via=":B3_9_1" dir="s" state="M"/>
+    <connection from="B2B3" to="B3A3" fromLane="1" toLane="1" via=":B3_11_0" dir="l" state="m"/>
+    <connection from="B2C2" to="C2C1" fromLane="0" toLane="0" via=":C2_12_0" dir="r" state="m"/>
+    <connection from="B2C2" to="C2D2" fromLane="0" toLane="0" via=":C2_13_0" dir="s" state="m"/>
+    <connection from="B2C2" to="C2D2" fromLane="1" toLane="1" via=":C2_13_1" dir="s" state="m"/>
+    <connection from="B2C2" to="C2C3" fromLane="1" toLane="1" via=":C2_15_0" dir="l" state="m"/>
+    <connection from="B3A3" to="A3A4" fromLane="0" toLane="0" via=":A3_4_0" dir="r" state="m"/>
+    <connection from="B3A3" to="A3left3" fromLane="0" toLane="0" via=":A3_5_0" dir="s" state="m"/>
+    <connection from="B3A3" to="A3left3" fromLane="1" toLane="1" via=":A3_5_1" dir="s" state="m"/>
+    <connection from="B3A3" to="A3A2" fromLane="1" toLane="1" via=":A3_7_0" dir="l" state="m"/>
+    <connection from="B3B2" to="B2A2" fromLane="0" toLane="0" via=":B2_0_0" dir="r" state="M"/>
+    <connection from="B3B2" to="B2B1" fromLane="0" toLane="0" via=":B2_1_0" dir="s" state="M"/>
+    <connection from="B3B2" to="B2B1" fromLane="1" toLane="1" via=":B2_1_1" dir="s" state="M"/>
+    <connection from="B3B2" to="B2C2" fromLane="1" toLane="1" via=":B2_3_0" dir="l" state="m"/>
+    <connection from="B3B4" to="B4C4" fromLane="0" toLane="0" via=":B4_8_0" dir="r" state="M"/>
+    <connection from="B3B4" to="B4top1" fromLane="0" toLane="0" via=":B4_9_0" dir="s" state="M"/>
+    <connection from="B3B4" to="B4top1" fromLane="1" toLane="1" via=":B4_9_1" dir="s" state="M"/>
+    <connection from="B3B4" to="B4A4" fromLane="1" toLane="1" via=":B4_11_0" dir="l" state="m"/>
+    <connection from="B3C3" to="C3C2" fromLane="0" toLane="0" via=":C3_12_0" dir="r" state="m"/>
+    <connection from="B3C3" to="C3D3" fromLane="0" toLane="0" via=":C3_13_0" dir="s" state="m"/>
+    <connection from="B3C3" to="C3D3" fromLane="1" toLane="1" via=":C3_13_1" dir="s" state="m"/>
+    <connection from="B3C3" to="C3C4" fromLane="1" toLane="1" via=":C3_15_0" dir="l" state="m"/>
+    <connection from="B4A4" to="A4top0" fromLane="0" toLane="0" via=":A4_4_0" dir="r" state="m"/>
+    <connection from="B4A4" to="A4left4" fromLane="0" toLane="0" via=":A4_5_0" dir="s" state="m"/>
+    <connection from="B4A4" to="A4left4" fromLane="1" toLane="1" via=":A4_5_1" dir="s" state="m"/>
+    <connection from="B4A4" to="A4A3" fromLane="1" toLane="1" via=":A4_7_0" dir="l" state="m"/>
+    <connection from="B4B3" to="B3A3" fromLane="0" toLane="0" via=":B3_0_0" dir="r" state="M"/>
+    <connection from="B4B3" to="B3B2" fromLane="0" toLane="0" via=":B3_1_0" dir="s" state="M"/>
+    <connection from="B4B3" to="B3B2" fromLane="1" toLane="1" via=":B3_1_1" dir="s" state="M"/>
+    <connection from="B4B3" to="B3C3" fromLane="1" toLane="1" via=":B3_3_0" dir="l" state="m"/>
+    <connection from="B4C4" to="C4C3" fromLane="0" toLane="0" via=":C4_12_0" dir="r" state="m"/>
+    <connection from="B4C4" to="C4D4" fromLane="0" toLane="0" via=":C4_13_0" dir="s" state="m"/>
+    <connection from="B4C4" to="C4D4" fromLane="1" toLane="1" via=":C4_13_1" dir="s" state="m"/>
+    <connection from="B4C4" to="C4top2" fromLane="1" toLane="1" via=":C4_15_0" dir="l" state="m"/>
+    <connection from="C0B0" to="B0B1" fromLane="0" toLane="0" via=":B0_4_0" dir="r" state="m"/>
+    <connection from="C0B0" to="B0A0" fromLane="0" toLane="0" via=":B0_5_0" dir="s" state="m"/>
+    <connection from="C0B0" to="B0A0" fromLane="1" toLane="1" via=":B0_5_1" dir="s" state="m"/>
+    <connection from="C0B0" to="B0bottom1" fromLane="1" toLane="1" via=":B0_7_0" dir="l" state="m"/>
+    <connection from="C0C1" to="C1D1" fromLane="0" toLane="0" via=":C1_8_0" dir="r" state="M"/>
+    <connection from="C0C1" to="C1C2" fromLane="0" toLane="0" via=":C1_9_0" dir="s" state="M"/>
+    <connection from="C0C1" to="C1C2" fromLane="1" toLane="1" via=":C1_9_1" dir="s" state="M"/>
+    <connection from="C0C1" to="C1B1" fromLane="1" toLane="1" via=":C1_11_0" dir="l" state="m"/>
+    <connection from="C0D0" to="D0bottom3" fromLane="0" toLane="0" via=":D0_12_0" dir="r" state="m"/>
+    <connection from="C0D0" to="D0E0" fromLane="0" toLane="0" via=":D0_13_0" dir="s" state="m"/>
+    <connection from="C0D0" to="D0E0" fromLane="1" toLane="1" via=":D0_13_1" dir="s" state="m"/>
+    <connection from="C0D0" to="D0D1" fromLane="1" toLane="1" via=":D0_15_0" dir="l" state="m"/>
+    <connection from="C1B1" to="B1B2" fromLane="0" toLane="0" via=":B1_4_0" dir="r" state="m"/>
+    <connection from="C1B1" to="B1A1" fromLane="0" toLane="0" via=":B1_5_0" dir="s" state="m"/>
+    <connection from="C1B1" to="B1A1" fromLane="1" toLane="1" via=":B1_5_1" dir="s" state="m"/>
+    <connection from="C1B1" to="B1B0" fromLane="1" toLane="1" via=":B1_7_0" dir="l" state="m"/>
+    <connection from="C1C0" to="C0B0" fromLane="0" toLane="0" via=":C0_0_0" dir="r" state="M"/>
+    <connection from="C1C0" to="C0bottom2" fromLane="0" toLane="0" via=":C0_1_0" dir="s" state="M"/>
+    <connection from="C1C0" to="C0bottom2" fromLane="1" toLane="1" via=":C0_1_1" dir="s" state="M"/>
+    <connection from="C1C0" to="C0D0" fromLane="1" toLane="1" via=":C0_3_0" dir="l" state="m"/>
+    <connection from="C1C2" to="C2D2" fromLane="0" toLane="0" via=":C2_8_0" dir="r" state="M"/>
+    <connection from="C1C2" to="C2C3" fromLane="0" toLane="0" via=":C2_9_0" dir="s" state="M"/>
+    <connection from="C1C2" to="C2C3" fromLane="1" toLane="1" via=":C2_9_1" dir="s" state="M"/>
+    <connection from="C1C2" to="C2B2" fromLane="1" toLane="1" via=":C2_11_0" dir="l" state="m"/>
+    <connection from="C1D1" to="D1D0" fromLane="0" toLane="0" via=":D1_12_0" dir="r" state="m"/>
+    <connection from="C1D1" to="D1E1" fromLane="0" toLane="0" via=":D1_13_0" dir="s" state="m"/>
+    <connection from="C1D1" to="D1E1" fromLane="1" toLane="1" via=":D1_13_1" dir="s" state="m"/>
+    <connection from="C1D1" to="D1D2" fromLane="1" toLane="1" via=":D1_15_0" dir="l" state="m"/>
+    <connection from="C2B2" to="B2B3" fromLane="0" toLane="0" via=":B2_4_0" dir="r" state="m"/>
+    <connection from="C2B2" to="B2A2" fromLane="0" toLane="0" via=":B2_5_0" dir="s" state="m"/>
+    <connection from="C2B2" to="B2A2" fromLane="1" toLane="1" via=":B2_5_1" dir="s" state="m"/>
+    <connection from="C2B2" to="B2B1" fromLane="1" toLane="1" via=":B2_7_0" dir="l" state="m"/>
+    <connection from="C2C1" to="C1B1" fromLane="0" toLane="0" via=":C1_0_0" dir="r" state="M"/>
+    <connection from="C2C1" to="C1C0" fromLane="0" toLane="0" via=":C1_1_0" dir="s" state="M"/>
+    <connection from="C2C1" to="C1C0" fromLane="1" toLane="1" via=":C1_1_1" dir="s" state="M"/>
+    <connection from="C2C1" to="C1D1" fromLane="1" toLane="1" via=":C1_3_0" dir="l" state="m"/>
+    <connection from="C2C3" to="C3D3" fromLane="0" toLane="0" via=":C3_8_0" dir="r" state="M"/>
+    <connection from="C2C3" to="C3C4" fromLane="0" toLane="0" via=":C3_9_0" dir="s" state="M"/>
+    <connection from="C2C3" to="C3C4" fromLane="1" toLane="1" via=":C3_9_1" dir="s" state="M"/>
+    <connection from="C2C3" to="C3B3" fromLane="1" toLane="1" via=":C3_11_0" dir="l" state="m"/>
+    <connection from="C2D2" to="D2D1" fromLane="0" toLane="0" via=":D2_12_0" dir="r" state="m"/>
+    <connection from="C2D2" to="D2E2" fromLane="0" toLane="0" via=":D2_13_0" dir="s" state="m"/>
+    <connection from="C2D2" to="D2E2" fromLane="1" toLane="1" via=":D2_13_1" dir="s" state="m"/>
+    <connection from="C2D2" to="D2D3" fromLane="1" toLane="1" via=":D2_15_0" dir="l" state="m"/>
+    <connection from="C3B3" to="B3B4" fromLane="0" toLane="0" via=":B3_4_0" dir="r" state="m"/>
+    <connection from="C3B3" to="B3A3" fromLane="0" toLane="0" via=":B3_5_0" dir="s" state="m"/>
+    <connection from="C3B3" to="B3A3" fromLane="1" toLane="1" via=":B3_5_1" dir="s" state="m"/>
+    <connection from="C3B3" to="B3B2" fromLane="1" toLane="1" via=":B3_7_0" dir="l" state="m"/>
+    <connection from="C3C2" to="C2B2" fromLane="0" toLane="0" via=":C2_0_0" dir="r" state="M"/>
+    <connection from="C3C2" to="C2C1" fromLane="0" toLane="0" via=":C2_1_0" dir="s" state="M"/>
+    <connection from="C3C2" to="C2C1" fromLane="1" toLane="1" via=":C2_1_1" dir="s" state="M"/>
+    <connection from="C3C2" to="C2D2" fromLane="1" toLane="1" via=":C2_3_0" dir="l" state="m"/>
+    <connection from="C3C4" to="C4D4" fromLane="0" toLane="0" via=":C4_8_0" dir="r" state="M"/>
+    <connection from="C3C4" to="C4top2" fromLane="0" toLane="0" via=":C4_9_0" dir="s" state="M"/>
+    <connection from="C3C4" to="C4top2" fromLane="1" toLane="1" via=":C4_9_1" dir="s" state="M"/>
+    <connection from="C3C4" to="C4B4" fromLane="1" toLane="1" via=":C4_11_0" dir="l" state="m"/>
+    <connection from="C3D3" to="D3D2" fromLane="0" toLane="0" via=":D3_12_0" dir="r" state="m"/>
+    <connection from="C3D3" to="D3E3" fromLane="0" toLane="0" via=":D3_13_0" dir="s" state="m"/>
+    <connection from="C3D3" to="D3E3" fromLane="1" toLane="1" via=":D3_13_1" dir="s" state="m"/>
+    <connection from="C3D3" to="D3D4" fromLane="1" toLane="1" via=":D3_15_0" dir="l" state="m"/>
+    <connection from="C4B4" to="B4top1" fromLane="0" toLane="0" via=":B4_4_0" dir="r" state="m"/>
+    <connection from="C4B4" to="B4A4" fromLane="0" toLane="0" via=":B4_5_0" dir="s" state="m"/>
+    <connection from="C4B4" to="B4A4" fromLane="1" toLane="1" via=":B4_5_1" dir="s" state="m"/>
+    <connection from="C4B4" to="B4B3" fromLane="1" toLane="1" via=":B4_7_0" dir="l" state="m"/>
+    <connection from="C4C3" to="C3B3" fromLane="0" toLane="0" via=":C3_0_0" dir="r" state="M"/>
+    <connection from="C4C3" to="C3C2" fromLane="0" toLane="0" via=":C3_1_0" dir="s" state="M"/>
+    <connection from="C4C3" to="C3C2" fromLane="1" toLane="1" via=":C3_1_1" dir="s" state="M"/>
+    <connection from="C4C3" to="C3D3" fromLane="1" toLane="1" via=":C3_3_0" dir="l" state="m"/>
+    <connection from="C4D4" to="D4D3" fromLane="0" toLane="0" via=":D4_12_0" dir="r" state="m"/>
+    <connection from="C4D4" to="D4E4" fromLane="0" toLane="0" via=":D4_13_0" dir="s" state="m"/>
+    <connection from="C4D4" to="D4E4" fromLane="1" toLane="1" via=":D4_13_1" dir="s" state="m"/>
+    <connection from="C4D4" to="D4top3" fromLane="1" toLane="1" via=":D4_15_0" dir="l" state="m"/>
+    <connection from="D0C0" to="C0C1" fromLane="0" toLane="0" via=":C0_4_0" dir="r" state="m"/>
+    <connection from="D0C0" to="C0B0" fromLane="0" toLane="0" via=":C0_5_0" dir="s" state="m"/>
+    <connection from="D0C0" to="C0B0" fromLane="1" toLane="1" via=":C0_5_1" dir="s" state="m"/>
+    <connection from="D0C0" to="C0bottom2" fromLane="1" toLane="1" via=":C0_7_0" dir="l" state="m"/>
+    <connection from="D0D1" to="D1E1" fromLane="0" toLane="0" via=":D1_8_0" dir="r" state="M"/>
+    <connection from="D0D1" to="D1D2" fromLane="0" toLane="0" via=":D1_9_0" dir="s" state="M"/>
+    <connection from="D0D1" to="D1D2" fromLane="1" toLane="1" via=":D1_9_1" dir="s" state="M"/>
+    <connection from="D0D1" to="D1C1" fromLane="1" toLane="1" via=":D1_11_0" dir="l" state="m"/>
+    <connection from="D0E0" to="E0bottom4" fromLane="0" toLane="0" via=":E0_12_0" dir="r" state="m"/>
+    <connection from="D0E0" to="E0right0" fromLane="0" toLane="0" via=":E0_13_0" dir="s" state="m"/>
+    <connection from="D0E0" to="E0right0" fromLane="1" toLane="1" via=":E0_13_1" dir="s" state="m"/>
+    <connection from="D0E0" to="E0E1" fromLane="1" toLane="1" via=":E0_15_0" dir="l" state="m"/>
+    <connection from="D1C1" to="C1C2" fromLane="0" toLane="0" via=":C1_4_0" dir="r" state="m"/>
+    <connection from="D1C1" to="C1B1" fromLane="0" toLane="0" via=":C1_5_0" dir="s" state="m"/>
+    <connection from="D1C1" to="C1B1" fromLane="1" toLane="1" via=":C1_5_1" dir="s" state="m"/>
+    <connection from="D1C1" to="C1C0" fromLane="1" toLane="1" via=":C1_7_0" dir="l" state="m"/>
+    <connection from="D1D0" to="D0C0" fromLane="0" toLane="0" via=":D0_0_0" dir="r" state="M"/>
+    <connection from="D1D0" to="D0bottom3" fromLane="0" toLane="0" via=":D0_1_0" dir="s" state="M"/>
+    <connection from="D1D0" to="D0bottom3" fromLane="1" toLane="1" via=":D0_1_1" dir="s" state="M"/>
+    <connection from="D1D0" to="D0E0" fromLane="1" toLane="1" via=":D0_3_0" dir="l" state="m"/>
+    <connection from="D1D2" to="D2E2" fromLane="0" toLane="0" via=":D2_8_0" dir="r" state="M"/>
+    <connection from="D1D2" to="D2D3" fromLane="0" toLane="0" via=":D2_9_0" dir="s" state="M"/>
+    <connection from="D1D2" to="D2D3" fromLane="1" toLane="1" via=":D2_9_1" dir="s" state="M"/>
+    <connection from="D1D2" to="D2C2" fromLane="1" toLane="1" via=":D2_11_0" dir="l" state="m"/>
+    <connection from="D1E1" to="E1E0" fromLane="0" toLane="0" via=":E1_12_0" dir="r" state="m"/>
+    <connection from="D1E1" to="E1right1" fromLane="0" toLane="0" via=":E1_13_0" dir="s" state="m"/>
+    <connection from="D1E1" to="E1right1" fromLane="1" toLane="1" via=":E1_13_1" dir="s" state="m"/>
+    <connection from="D1E1" to="E1E2" fromLane="1" toLane="1" via=":E1_15_0" dir="l" state="m"/>
+    <connection from="D2C2" to="C2C3" fromLane="0" toLane="0" via=":C2_4_0" dir="r" state="m"/>
+    <connection from="D2C2" to="C2B2" fromLane="0" toLane="0" via=":C2_5_0" dir="s" state="m"/>
+    <connection from="D2C2" to="C2B2" fromLane="1" toLane="1" via=":C2_5_1" dir="s" state="m"/>
+    <connection from="D2C2" to="C2C1" fromLane="1" toLane="1" via=":C2_7_0" dir="l" state="m"/>
+    <connection from="D2D1" to="D1C1" fromLane="0" toLane="0" via=":D1_0_0" dir="r" state="M"/>
+    <connection from="D2D1" to="D1D0" fromLane="0" toLane="0" via=":D1_1_0" dir="s" state="M"/>
+    <connection from="D2D1" to="D1D0" fromLane="1" toLane="1" via=":D1_1_1" dir="s" state="M"/>
+    <connection from="D2D1" to="D1E1" fromLane="1" toLane="1" via=":D1_3_0" dir="l" state="m"/>
+    <connection from="D2D3" to="D3E3" fromLane="0" toLane="0" via=":D3_8_0" dir="r" state="M"/>
+    <connection from="D2D3" to="D3D4" fromLane="0" toLane="0" via=":D3_9_0" dir="s" state="M"/>
+    <connection from="D2D3" to="D3D4" fromLane="1" toLane="1" via=":D3_9_1" dir="s" state="M"/>
+    <connection from="D2D3" to="D3C3" fromLane="1" toLane="1" via=":D3_11_0" dir="l" state="m"/>
+    <connection from="D2E2" to="E2E1" fromLane="0" toLane="0" via=":E2_12_0" dir="r" state="m"/>
+    <connection from="D2E2" to="E2right2" fromLane="0" toLane="0" via=":E2_13_0" dir="s" state="m"/>
+    <connection from="D2E2" to="E2right2" fromLane="1" toLane="1" via=":E2_13_1" dir="s" state="m"/>
+    <connection from="D2E2" to="E2E3" fromLane="1" toLane="1" via=":E2_15_0" dir="l" state="m"/>
+    <connection from="D3C3" to="C3C4" fromLane="0" toLane="0" via=":C3_4_0" dir="r" state="m"/>
+    <connection from="D3C3" to="C3B3" fromLane="0" toLane="0" via=":C3_5_0" dir="s" state="m"/>
+    <connection from="D3C3" to="C3B3" fromLane="1" toLane="1" via=":C3_5_1" dir="s" state="m"/>
+    <connection from="D3C3" to="C3C2" fromLane="1" toLane="1" via=":C3_7_0" dir="l" state="m"/>
+    <connection from="D3D2" to="D2C2" fromLane="0" toLane="0" via=":D2_0_0" dir="r" state="M"/>
+    <connection from="D3D2" to="D2D1" fromLane="0" toLane="0" via=":D2_1_0" dir="s" state="M"/>
+    <connection from="D3D2" to="D2D1" fromLane="1" toLane="1" via=":D2_1_1" dir="s" state="M"/>
+    <connection from="D3D2" to="D2E2" fromLane="1" toLane="1" via=":D2_3_0" dir="l" state="m"/>
+    <connection from="D3D4" to="D4E4" fromLane="0" toLane="0" via=":D4_8_0" dir="r" state="M"/>
+    <connection from="D3D4" to="D4top3" fromLane="0" toLane="0" via=":D4_9_0" dir="s" state="M"/>
+    <connection from="D3D4" to="D4top3" fromLane="1" toLane="1" via=":D4_9_1" dir="s" state="M"/>
+    <connection from="D3D4" to="D4C4" fromLane="1" toLane="1" via=":D4_11_0" dir="l" state="m"/>
+    <connection from="D3E3" to="E3E2" fromLane="0" toLane="0" via=":E3_12_0" dir="r" state="m"/>
+    <connection from="D3E3" to="E3right3" fromLane="0" toLane="0" via=":E3_13_0" dir="s" state="m"/>
+    <connection from="D3E3" to="E3right3" fromLane="1" toLane="1" via=":E3_13_1" dir="s" state="m"/>
+    <connection from="D3E3" to="E3E4" fromLane="1" toLane="1" via=":E3_15_0" dir="l" state="m"/>
+    <connection from="D4C4" to="C4top2" fromLane="0" toLane="0" via=":C4_4_0" dir="r" state="m"/>
+    <connection from="D4C4" to="C4B4" fromLane="0" toLane="0" via=":C4_5_0" dir="s" state="m"/>
+    <connection from="D4C4" to="C4B4" fromLane="1" toLane="1" via=":C4_5_1" dir="s" state="m"/>
+    <connection from="D4C4" to="C4C3" fromLane="1" toLane="1" via=":C4_7_0" dir="l" state="m"/>
+    <connection from="D4D3" to="D3C3" fromLane="0" toLane="0" via=":D3_0_0" dir="r" state="M"/>
+    <connection from="D4D3" to="D3D2" fromLane="0" toLane="0" via=":D3_1_0" dir="s" state="M"/>
+    <connection from="D4D3" to="D3D2" fromLane="1" toLane="1" via=":D3_1_1" dir="s" state="M"/>
+    <connection from="D4D3" to="D3E3" fromLane="1" toLane="1" via=":D3_3_0" dir="l" state="m"/>
+    <connection from="D4E4" to="E4E3" fromLane="0" toLane="0" via=":E4_12_0" dir="r" state="m"/>
+    <connection from="D4E4" to="E4right4" fromLane="0" toLane="0" via=":E4_13_0" dir="s" state="m"/>
+    <connection from="D4E4" to="E4right4" fromLane="1" toLane="1" via=":E4_13_1" dir="s" state="m"/>
+    <connection from="D4E4" to="E4top4" fromLane="1" toLane="1" via=":E4_15_0" dir="l" state="m"/>
+    <connection from="E0D0" to="D0D1" fromLane="0" toLane="0" via=":D0_4_0" dir="r" state="m"/>
+    <connection from="E0D0" to="D0C0" fromLane="0" toLane="0" via=":D0_5_0" dir="s" state="m"/>
+    <connection from="E0D0" to="D0C0" fromLane="1" toLane="1" via=":D0_5_1" dir="s" state="m"/>
+    <connection from="E0D0" to="D0bottom3" fromLane="1" toLane="1" via=":D0_7_0" dir="l" state="m"/>
+    <connection from="E0E1" to="E1right1" fromLane="0" toLane="0" via=":E1_8_0" dir="r" state="M"/>
+    <connection from="E0E1" to="E1E2" fromLane="0" toLane="0" via=":E1_9_0" dir="s" state="M"/>
+    <connection from="E0E1" to="E1E2" fromLane="1" toLane="1" via=":E1_9_1" dir="s" state="M"/>
+    <connection from="E0E1" to="E1D1" fromLane="1" toLane="1" via=":E1_11_0" dir="l" state="m"/>
+    <connection from="E1D1" to="D1D2" fromLane="0" toLane="0" via=":D1_4_0" dir="r" state="m"/>
+    <connection from="E1D1" to="D1C1" fromLane="0" toLane="0" via=":D1_5_0" dir="s" state="m"/>
+    <connection from="E1D1" to="D1C1" fromLane="1" toLane="1" via=":D1_5_1" dir="s" state="m"/>
+    <connection from="E1D1" to="D1D0" fromLane="1" toLane="1" via=":D1_7_0" dir="l" state="m"/>
+    <connection from="E1E0" to="E0D0" fromLane="0" toLane="0" via=":E0_0_0" dir="r" state="M"/>
+    <connection from="E1E0" to="E0bottom4" fromLane="0" toLane="0" via=":E0_1_0" dir="s" state="M"/>
+    <connection from="E1E0" to="E0bottom4" fromLane="1" toLane="1" via=":E0_1_1" dir="s" state="M"/>
+    <connection from="E1E0" to="E0right0" fromLane="1" toLane="1" via=":E0_3_0" dir="l" state="m"/>
+    <connection from="E1E2" to="E2right2" fromLane="0" toLane="0" via=":E2_8_0" dir="r" state="M"/>
+    <connection from="E1E2" to="E2E3" fromLane="0" toLane="0" via=":E2_9_0" dir="s" state="M"/>
+    <connection from="E1E2" to="E2E3" fromLane="1" toLane="1" via=":E2_9_1" dir="s" state="M"/>
+    <connection from="E1E2" to="E2D2" fromLane="1" toLane="1" via=":E2_11_0" dir="l" state="m"/>
+    <connection from="E2D2" to="D2D3" fromLane="0" toLane="0" via=":D2_4_0" dir="r" state="m"/>
+    <connection from="E2D2" to="D2C2" fromLane="0" toLane="0" via=":D2_5_0" dir="s" state="m"/>
+    <connection from="E2D2" to="D2C2" fromLane="1" toLane="1" via=":D2_5_1" dir="s" state="m"/>
+    <connection from="E2D2" to="D2D1" fromLane="1" toLane="1" via=":D2_7_0" dir="l" state="m"/>
+    <connection from="E2E1" to="E1D1" fromLane="0" toLane="0" via=":E1_0_0" dir="r" state="M"/>
+    <connection from="E2E1" to="E1E0" fromLane="0" toLane="0" via=":E1_1_0" dir="s" state="M"/>
+    <connection from="E2E1" to="E1E0" fromLane="1" toLane="1" via=":E1_1_1" dir="s" state="M"/>
+    <connection from="E2E1" to="E1right1" fromLane="1" toLane="1" via=":E1_3_0" dir="l" state="m"/>
+    <connection from="E2E3" to="E3right3" fromLane="0" toLane="0" via=":E3_8_0" dir="r" state="M"/>
+    <connection from="E2E3" to="E3E4" fromLane="0" toLane="0" via=":E3_9_0" dir="s" state="M"/>
+    <connection from="E2E3" to="E3E4" fromLane="1" toLane="1" via=":E3_9_1" dir="s" state="M"/>
+    <connection from="E2E3" to="E3D3" fromLane="1" toLane="1" via=":E3_11_0" dir="l" state="m"/>
+    <connection from="E3D3" to="D3D4" fromLane="0" toLane="0" via=":D3_4_0" dir="r" state="m"/>
+    <connection from="E3D3" to="D3C3" fromLane="0" toLane="0" via=":D3_5_0" dir="s" state="m"/>
+    <connection from="E3D3" to="D3C3" fromLane="1" toLane="1" via=":D3_5_1" dir="s" state="m"/>
+    <connection from="E3D3" to="D3D2" fromLane="1" toLane="1" via=":D3_7_0" dir="l" state="m"/>
+    <connection from="E3E2" to="E2D2" fromLane="0" toLane="0" via=":E2_0_0" dir="r" state="M"/>
+    <connection from="E3E2" to="E2E1" fromLane="0" toLane="0" via=":E2_1_0" dir="s" state="M"/>
+    <connection from="E3E2" to="E2E1" fromLane="1" toLane="1" via=":E2_1_1" dir="s" state="M"/>
+    <connection from="E3E2" to="E2right2" fromLane="1" toLane="1" via=":E2_3_0" dir="l" state="m"/>
+    <connection from="E3E4" to="E4right4" fromLane="0" toLane="0" via=":E4_8_0" dir="r" state="M"/>
+    <connection from="E3E4" to="E4top4" fromLane="0" toLane="0" via=":E4_9_0" dir="s" state="M"/>
+    <connection from="E3E4" to="E4top4" fromLane="1" toLane="1" via=":E4_9_1" dir="s" state="M"/>
+    <connection from="E3E4" to="E4D4" fromLane="1" toLane="1" via=":E4_11_0" dir="l" state="m"/>
+    <connection from="E4D4" to="D4top3" fromLane="0" toLane="0" via=":D4_4_0" dir="r" state="m"/>
+    <connection from="E4D4" to="D4C4" fromLane="0" toLane="0" via=":D4_5_0" dir="s" state="m"/>
+    <connection from="E4D4" to="D4C4" fromLane="1" toLane="1" via=":D4_5_1" dir="s" state="m"/>
+    <connection from="E4D4" to="D4D3" fromLane="1" toLane="1" via=":D4_7_0" dir="l" state="m"/>
+    <connection from="E4E3" to="E3D3" fromLane="0" toLane="0" via=":E3_0_0" dir="r" state="M"/>
+    <connection from="E4E3" to="E3E2" fromLane="0" toLane="0" via=":E3_1_0" dir="s" state="M"/>
+    <connection from="E4E3" to="E3E2" fromLane="1" toLane="1" via=":E3_1_1" dir="s" state="M"/>
+    <connection from="E4E3" to="E3right3" fromLane="1" toLane="1" via=":E3_3_0" dir="l" state="m"/>
+    <connection from="bottom0A0" to="A0B0" fromLane="0" toLane="0" via=":A0_8_0" dir="r" state="M"/>
+    <connection from="bottom0A0" to="A0A1" fromLane="0" toLane="0" via=":A0_9_0" dir="s" state="M"/>
+    <connection from="bottom0A0" to="A0A1" fromLane="1" toLane="1" via=":A0_9_1" dir="s" state="M"/>
+    <connection from="bottom0A0" to="A0left0" fromLane="1" toLane="1" via=":A0_11_0" dir="l" state="m"/>
+    <connection from="bottom1B0" to="B0C0" fromLane="0" toLane="0" via=":B0_8_0" dir="r" state="M"/>
+    <connection from="bottom1B0" to="B0B1" fromLane="0" toLane="0" via=":B0_9_0" dir="s" state="M"/>
+    <connection from="bottom1B0" to="B0B1" fromLane="1" toLane="1" via=":B0_9_1" dir="s" state="M"/>
+    <connection from="bottom1B0" to="B0A0" fromLane="1" toLane="1" via=":B0_11_0" dir="l" state="m"/>
+    <connection from="bottom2C0" to="C0D0" fromLane="0" toLane="0" via=":C0_8_0" dir="r" state="M"/>
+    <connection from="bottom2C0" to="C0C1" fromLane="0" toLane="0" via=":C0_9_0" dir="s" state="M"/>
+    <connection from="bottom2C0" to="C0C1" fromLane="1" toLane="1" via=":C0_9_1" dir="s" state="M"/>
+    <connection from="bottom2C0" to="C0B0" fromLane="1" toLane="1" via=":C0_11_0" dir="l" state="m"/>
+    <connection from="bottom3D0" to="D0E0" fromLane="0" toLane="0" via=":D0_8_0" dir="r" state="M"/>
+    <connection from="bottom3D0" to="D0D1" fromLane="0" toLane="0" via=":D0_9_0" dir="s" state="M"/>
+    <connection from="bottom3D0" to="D0D1" fromLane="1" toLane="1" via=":D0_9_1" dir="s" state="M"/>
+    <connection from="bottom3D0" to="D0C0" fromLane="1" toLane="1" via=":D0_11_0" dir="l" state="m"/>
+    <connection from="bottom4E0" to="E0right0" fromLane="0" toLane="0" via=":E0_8_0" dir="r" state="M"/>
+    <connection from="bottom4E0" to="E0E1" fromLane="0" toLane="0" via=":E0_9_0" dir="s" state="M"/>
+    <connection from="bottom4E0" to="E0E1" fromLane="1" toLane="1" via=":E0_9_1" dir="s" state="M"/>
+    <connection from="bottom4E0" to="E0D0" fromLane="1" toLane="1" via=":E0_11_0" dir="l" state="m"/>
+    <connection from="left0A0" to="A0bottom0" fromLane="0" toLane="0" via=":A0_12_0" dir="r" state="m"/>
+    <connection from="left0A0" to="A0B0" fromLane="0" toLane="0" via=":A0_13_0" dir="s" state="m"/>
+    <connection from="left0A0" to="A0B0" fromLane="1" toLane="1" via=":A0_13_1" dir="s" state="m"/>
+    <connection from="left0A0" to="A0A1" fromLane="1" toLane="1" via=":A0_15_0" dir="l" state="m"/>
+    <connection from="left1A1" to="A1A0" fromLane="0" toLane="0" via=":A1_12_0" dir="r" state="m"/>
+    <connection from="left1A1" to="A1B1" fromLane="0" toLane="0" via=":A1_13_0" dir="s" state="m"/>
+    <connection from="left1A1" to="A1B1" fromLane="1" toLane="1" via=":A1_13_1" dir="s" state="m"/>
+    <connection from="left1A1" to="A1A2" fromLane="1" toLane="1" via=":A1_15_0" dir="l" state="m"/>
+    <connection from="left2A2" to="A2A1" fromLane="0" toLane="0" via=":A2_12_0" dir="r" state="m"/>
+    <connection from="left2A2" to="A2B2" fromLane="0" toLane="0" via=":A2_13_0" dir="s" state="m"/>
+    <connection from="left2A2" to="A2B2" fromLane="1" toLane="1" via=":A2_13_1" dir="s" state="m"/>
+    <connection from="left2A2" to="A2A3" fromLane="1" toLane="1" via=":A2_15_0" dir="l" state="m"/>
+    <connection from="left3A3" to="A3A2" fromLane="0" toLane="0" via=":A3_12_0" dir="r" state="m"/>
+    <connection from="left3A3" to="A3B3" fromLane="0" toLane="0" via=":A3_13_0" dir="s" state="m"/>
+    <connection from="left3A3" to="A3B3" fromLane="1" toLane="1" via=":A3_13_1" dir="s" state="m"/>
+    <connection from="left3A3" to="A3A4" fromLane="1" toLane="1" via=":A3_15_0" dir="l" state="m"/>
+    <connection from="left4A4" to="A4A3" fromLane="0" toLane="0" via=":A4_12_0" dir="r" state="m"/>
+    <connection from="left4A4" to="A4B4" fromLane="0" toLane="0" via=":A4_13_0" dir="s" state="m"/>
+    <connection from="left4A4" to="A4B4" fromLane="1" toLane="1" via=":A4_13_1" dir="s" state="m"/>
+    <connection from="left4A4" to="A4top0" fromLane="1" toLane="1" via=":A4_15_0" dir="l" state="m"/>
+    <connection from="right0E0" to="E0E1" fromLane="0" toLane="0" via=":E0_4_0" dir="r" state="m"/>
+    <connection from="right0E0" to="E0D0" fromLane="0" toLane="0" via=":E0_5_0" dir="s" state="m"/>
+    <connection from="right0E0" to="E0D0" fromLane="1" toLane="1" via=":E0_5_1" dir="s" state="m"/>
+    <connection from="right0E0" to="E0bottom4" fromLane="1" toLane="1" via=":E0_7_0" dir="l" state="m"/>
+    <connection from="right1E1" to="E1E2" fromLane="0" toLane="0" via=":E1_4_0" dir="r" state="m"/>
+    <connection from="right1E1" to="E1D1" fromLane="0" toLane="0" via=":E1_5_0" dir="s" state="m"/>
+    <connection from="right1E1" to="E1D1" fromLane="1" toLane="1" via=":E1_5_1" dir="s" state="m"/>
+    <connection from="right1E1" to="E1E0" fromLane="1" toLane="1" via=":E1_7_0" dir="l" state="m"/>
+    <connection from="right2E2" to="E2E3" fromLane="0" toLane="0" via=":E2_4_0" dir="r" state="m"/>
+    <connection from="right2E2" to="E2D2" fromLane="0" toLane="0" via=":E2_5_0" dir="s" state="m"/>
+    <connection from="right2E2" to="E2D2" fromLane="1" toLane="1" via=":E2_5_1" dir="s" state="m"/>
+    <connection from="right2E2" to="E2E1" fromLane="1" toLane="1" via=":E2_7_0" dir="l" state="m"/>
+    <connection from="right3E3" to="E3E4" fromLane="0" toLane="0" via=":E3_4_0" dir="r" state="m"/>
+    <connection from="right3E3" to="E3D3" fromLane="0" toLane="0" via=":E3_5_0" dir="s" state="m"/>
+    <connection from="right3E3" to="E3D3" fromLane="1" toLane="1" via=":E3_5_1" dir="s" state="m"/>
+    <connection from="right3E3" to="E3E2" fromLane="1" toLane="1" via=":E3_7_0" dir="l" state="m"/>
+    <connection from="right4E4" to="E4top4" fromLane="0" toLane="0" via=":E4_4_0" dir="r" state="m"/>
+    <connection from="right4E4" to="E4D4" fromLane="0" toLane="0" via=":E4_5_0" dir="s" state="m"/>
+    <connection from="right4E4" to="E4D4" fromLane="1" toLane="1" via=":E4_5_1" dir="s" state="m"/>
+    <connection from="right4E4" to="E4E3" fromLane="1" toLane="1" via=":E4_7_0" dir="l" state="m"/>
+    <connection from="top0A4" to="A4left4" fromLane="0" toLane="0" via=":A4_0_0" dir="r" state="M"/>
+    <connection from="top0A4" to="A4A3" fromLane="0" toLane="0" via=":A4_1_0" dir="s" state="M"/>
+    <connection from="top0A4" to="A4A3" fromLane="1" toLane="1" via=":A4_1_1" dir="s" state="M"/>
+    <connection from="top0A4" to="A4B4" fromLane="1" toLane="1" via=":A4_3_0" dir="l" state="m"/>
+    <connection from="top1B4" to="B4A4" fromLane="0" toLane="0" via=":B4_0_0" dir="r" state="M"/>
+    <connection from="top1B4" to="B4B3" fromLane="0" toLane="0" via=":B4_1_0" dir="s" state="M"/>
+    <connection from="top1B4" to="B4B3" fromLane="1" toLane="1" via=":B4_1_1" dir="s" state="M"/>
+    <connection from="top1B4" to="B4C4" fromLane="1" toLane="1" via=":B4_3_0" dir="l" state="m"/>
+    <connection from="top2C4" to="C4B4" fromLane="0" toLane="0" via=":C4_0_0" dir="r" state="M"/>
+    <connection from="top2C4" to="C4C3" fromLane="0" toLane="0" via=":C4_1_0" dir="s" state="M"/>
+    <connection from="top2C4" to="C4C3" fromLane="1" toLane="1" via=":C4_1_1" dir="s" state="M"/>
+    <connection from="top2C4" to="C4D4" fromLane="1" toLane="1" via=":C4_3_0" dir="l" state="m"/>
+    <connection from="top3D4" to="D4C4" fromLane="0" toLane="0" via=":D4_0_0" dir="r" state="M"/>
+    <connection from="top3D4" to="D4D3" fromLane="0" toLane="0" via=":D4_1_0" dir="s" state="M"/>
+    <connection from="top3D4" to="D4D3" fromLane="1" toLane="1" via=":D4_1_1" dir="s" state="M"/>
+    <connection from="top3D4" to="D4E4" fromLane="1" toLane="1" via=":D4_3_0" dir="l" state="m"/>
+    <connection from="top4E4" to="E4D4" fromLane="0" toLane="0" via=":E4_0_0" dir="r" state="M"/>
+    <connection from="top4E4" to="E4E3" fromLane="0" toLane="0" via=":E4_1_0" dir="s" state="M"/>
+    <connection from="top4E4" to="E4E3" fromLane="1" toLane="1" via=":E4_1_1" dir="s" state="M"/>
+    <connection from="top4E4" to="E4right4" fromLane="1" toLane="1" via=":E4_3_0" dir="l" state="m"/>
 
     <connection from=":A0_0" to="A0left0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A0_1" to="A0bottom0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -2919,18 +2568,16 @@
     <connection from=":A0_4" to="A0A1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A0_5" to="A0left0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A0_5" to="A0left0" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A0_7" to="A0bottom0" fromLane="0" toLane="1" via=":A0_17_0" dir="l" state="m"/>
-    <connection from=":A0_17" to="A0bottom0" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A0_7" to="A0bottom0" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A0_8" to="A0B0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A0_9" to="A0A1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A0_9" to="A0A1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A0_11" to="A0left0" fromLane="0" toLane="1" via=":A0_18_0" dir="l" state="m"/>
-    <connection from=":A0_18" to="A0left0" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A0_11" to="A0left0" fromLane="0" toLane="1" via=":A0_17_0" dir="l" state="m"/>
+    <connection from=":A0_17" to="A0left0" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A0_12" to="A0bottom0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A0_13" to="A0B0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A0_13" to="A0B0" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A0_15" to="A0A1" fromLane="0" toLane="1" via=":A0_19_0" dir="l" state="m"/>
-    <connection from=":A0_19" to="A0A1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A0_15" to="A0A1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A1_0" to="A1left1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A1_1" to="A1A0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A1_1" to="A1A0" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -2939,18 +2586,16 @@
     <connection from=":A1_4" to="A1A2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A1_5" to="A1left1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A1_5" to="A1left1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A1_7" to="A1A0" fromLane="0" toLane="1" via=":A1_17_0" dir="l" state="m"/>
-    <connection from=":A1_17" to="A1A0" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A1_7" to="A1A0" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A1_8" to="A1B1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A1_9" to="A1A2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A1_9" to="A1A2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A1_11" to="A1left1" fromLane="0" toLane="1" via=":A1_18_0" dir="l" state="m"/>
-    <connection from=":A1_18" to="A1left1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A1_11" to="A1left1" fromLane="0" toLane="1" via=":A1_17_0" dir="l" state="m"/>
+    <connection from=":A1_17" to="A1left1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A1_12" to="A1A0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A1_13" to="A1B1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A1_13" to="A1B1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A1_15" to="A1A2" fromLane="0" toLane="1" via=":A1_19_0" dir="l" state="m"/>
-    <connection from=":A1_19" to="A1A2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A1_15" to="A1A2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A2_0" to="A2left2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A2_1" to="A2A1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A2_1" to="A2A1" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -2959,18 +2604,16 @@
     <connection from=":A2_4" to="A2A3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A2_5" to="A2left2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A2_5" to="A2left2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A2_7" to="A2A1" fromLane="0" toLane="1" via=":A2_17_0" dir="l" state="m"/>
-    <connection from=":A2_17" to="A2A1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A2_7" to="A2A1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A2_8" to="A2B2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A2_9" to="A2A3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A2_9" to="A2A3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A2_11" to="A2left2" fromLane="0" toLane="1" via=":A2_18_0" dir="l" state="m"/>
-    <connection from=":A2_18" to="A2left2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A2_11" to="A2left2" fromLane="0" toLane="1" via=":A2_17_0" dir="l" state="m"/>
+    <connection from=":A2_17" to="A2left2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A2_12" to="A2A1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A2_13" to="A2B2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A2_13" to="A2B2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A2_15" to="A2A3" fromLane="0" toLane="1" via=":A2_19_0" dir="l" state="m"/>
-    <connection from=":A2_19" to="A2A3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A2_15" to="A2A3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A3_0" to="A3left3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A3_1" to="A3A2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A3_1" to="A3A2" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -2979,18 +2622,16 @@
     <connection from=":A3_4" to="A3A4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A3_5" to="A3left3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A3_5" to="A3left3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A3_7" to="A3A2" fromLane="0" toLane="1" via=":A3_17_0" dir="l" state="m"/>
-    <connection from=":A3_17" to="A3A2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A3_7" to="A3A2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A3_8" to="A3B3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A3_9" to="A3A4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A3_9" to="A3A4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A3_11" to="A3left3" fromLane="0" toLane="1" via=":A3_18_0" dir="l" state="m"/>
-    <connection from=":A3_18" to="A3left3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A3_11" to="A3left3" fromLane="0" toLane="1" via=":A3_17_0" dir="l" state="m"/>
+    <connection from=":A3_17" to="A3left3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A3_12" to="A3A2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A3_13" to="A3B3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A3_13" to="A3B3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A3_15" to="A3A4" fromLane="0" toLane="1" via=":A3_19_0" dir="l" state="m"/>
-    <connection from=":A3_19" to="A3A4" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A3_15" to="A3A4" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A4_0" to="A4left4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A4_1" to="A4A3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A4_1" to="A4A3" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -2999,18 +2640,16 @@
     <connection from=":A4_4" to="A4top0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A4_5" to="A4left4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A4_5" to="A4left4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A4_7" to="A4A3" fromLane="0" toLane="1" via=":A4_17_0" dir="l" state="m"/>
-    <connection from=":A4_17" to="A4A3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A4_7" to="A4A3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A4_8" to="A4B4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A4_9" to="A4top0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A4_9" to="A4top0" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A4_11" to="A4left4" fromLane="0" toLane="1" via=":A4_18_0" dir="l" state="m"/>
-    <connection from=":A4_18" to="A4left4" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A4_11" to="A4left4" fromLane="0" toLane="1" via=":A4_17_0" dir="l" state="m"/>
+    <connection from=":A4_17" to="A4left4" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":A4_12" to="A4A3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":A4_13" to="A4B4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":A4_13" to="A4B4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":A4_15" to="A4top0" fromLane="0" toLane="1" via=":A4_19_0" dir="l" state="m"/>
-    <connection from=":A4_19" to="A4top0" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":A4_15" to="A4top0" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B0_0" to="B0A0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B0_1" to="B0bottom1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B0_1" to="B0bottom1" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3019,18 +2658,16 @@
     <connection from=":B0_4" to="B0B1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B0_5" to="B0A0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B0_5" to="B0A0" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B0_7" to="B0bottom1" fromLane="0" toLane="1" via=":B0_17_0" dir="l" state="m"/>
-    <connection from=":B0_17" to="B0bottom1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B0_7" to="B0bottom1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B0_8" to="B0C0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B0_9" to="B0B1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B0_9" to="B0B1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B0_11" to="B0A0" fromLane="0" toLane="1" via=":B0_18_0" dir="l" state="m"/>
-    <connection from=":B0_18" to="B0A0" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B0_11" to="B0A0" fromLane="0" toLane="1" via=":B0_17_0" dir="l" state="m"/>
+    <connection from=":B0_17" to="B0A0" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B0_12" to="B0bottom1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B0_13" to="B0C0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B0_13" to="B0C0" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B0_15" to="B0B1" fromLane="0" toLane="1" via=":B0_19_0" dir="l" state="m"/>
-    <connection from=":B0_19" to="B0B1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B0_15" to="B0B1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B1_0" to="B1A1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B1_1" to="B1B0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B1_1" to="B1B0" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3039,18 +2676,16 @@
     <connection from=":B1_4" to="B1B2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B1_5" to="B1A1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B1_5" to="B1A1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B1_7" to="B1B0" fromLane="0" toLane="1" via=":B1_17_0" dir="l" state="m"/>
-    <connection from=":B1_17" to="B1B0" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B1_7" to="B1B0" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B1_8" to="B1C1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B1_9" to="B1B2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B1_9" to="B1B2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B1_11" to="B1A1" fromLane="0" toLane="1" via=":B1_18_0" dir="l" state="m"/>
-    <connection from=":B1_18" to="B1A1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B1_11" to="B1A1" fromLane="0" toLane="1" via=":B1_17_0" dir="l" state="m"/>
+    <connection from=":B1_17" to="B1A1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B1_12" to="B1B0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B1_13" to="B1C1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B1_13" to="B1C1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B1_15" to="B1B2" fromLane="0" toLane="1" via=":B1_19_0" dir="l" state="m"/>
-    <connection from=":B1_19" to="B1B2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B1_15" to="B1B2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B2_0" to="B2A2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B2_1" to="B2B1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B2_1" to="B2B1" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3059,18 +2694,16 @@
     <connection from=":B2_4" to="B2B3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B2_5" to="B2A2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B2_5" to="B2A2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B2_7" to="B2B1" fromLane="0" toLane="1" via=":B2_17_0" dir="l" state="m"/>
-    <connection from=":B2_17" to="B2B1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B2_7" to="B2B1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B2_8" to="B2C2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B2_9" to="B2B3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B2_9" to="B2B3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B2_11" to="B2A2" fromLane="0" toLane="1" via=":B2_18_0" dir="l" state="m"/>
-    <connection from=":B2_18" to="B2A2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B2_11" to="B2A2" fromLane="0" toLane="1" via=":B2_17_0" dir="l" state="m"/>
+    <connection from=":B2_17" to="B2A2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B2_12" to="B2B1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B2_13" to="B2C2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B2_13" to="B2C2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B2_15" to="B2B3" fromLane="0" toLane="1" via=":B2_19_0" dir="l" state="m"/>
-    <connection from=":B2_19" to="B2B3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B2_15" to="B2B3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B3_0" to="B3A3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B3_1" to="B3B2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B3_1" to="B3B2" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3079,18 +2712,16 @@
     <connection from=":B3_4" to="B3B4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B3_5" to="B3A3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B3_5" to="B3A3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B3_7" to="B3B2" fromLane="0" toLane="1" via=":B3_17_0" dir="l" state="m"/>
-    <connection from=":B3_17" to="B3B2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B3_7" to="B3B2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B3_8" to="B3C3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B3_9" to="B3B4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B3_9" to="B3B4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B3_11" to="B3A3" fromLane="0" toLane="1" via=":B3_18_0" dir="l" state="m"/>
-    <connection from=":B3_18" to="B3A3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B3_11" to="B3A3" fromLane="0" toLane="1" via=":B3_17_0" dir="l" state="m"/>
+    <connection from=":B3_17" to="B3A3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B3_12" to="B3B2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B3_13" to="B3C3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B3_13" to="B3C3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B3_15" to="B3B4" fromLane="0" toLane="1" via=":B3_19_0" dir="l" state="m"/>
-    <connection from=":B3_19" to="B3B4" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B3_15" to="B3B4" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B4_0" to="B4A4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B4_1" to="B4B3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B4_1" to="B4B3" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3099,18 +2730,16 @@
     <connection from=":B4_4" to="B4top1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B4_5" to="B4A4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B4_5" to="B4A4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B4_7" to="B4B3" fromLane="0" toLane="1" via=":B4_17_0" dir="l" state="m"/>
-    <connection from=":B4_17" to="B4B3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B4_7" to="B4B3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B4_8" to="B4C4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B4_9" to="B4top1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B4_9" to="B4top1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B4_11" to="B4A4" fromLane="0" toLane="1" via=":B4_18_0" dir="l" state="m"/>
-    <connection from=":B4_18" to="B4A4" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B4_11" to="B4A4" fromLane="0" toLane="1" via=":B4_17_0" dir="l" state="m"/>
+    <connection from=":B4_17" to="B4A4" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":B4_12" to="B4B3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B4_13" to="B4C4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B4_13" to="B4C4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":B4_15" to="B4top1" fromLane="0" toLane="1" via=":B4_19_0" dir="l" state="m"/>
-    <connection from=":B4_19" to="B4top1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":B4_15" to="B4top1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C0_0" to="C0B0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C0_1" to="C0bottom2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C0_1" to="C0bottom2" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3119,18 +2748,16 @@
     <connection from=":C0_4" to="C0C1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C0_5" to="C0B0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C0_5" to="C0B0" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C0_7" to="C0bottom2" fromLane="0" toLane="1" via=":C0_17_0" dir="l" state="m"/>
-    <connection from=":C0_17" to="C0bottom2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C0_7" to="C0bottom2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C0_8" to="C0D0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C0_9" to="C0C1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C0_9" to="C0C1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C0_11" to="C0B0" fromLane="0" toLane="1" via=":C0_18_0" dir="l" state="m"/>
-    <connection from=":C0_18" to="C0B0" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C0_11" to="C0B0" fromLane="0" toLane="1" via=":C0_17_0" dir="l" state="m"/>
+    <connection from=":C0_17" to="C0B0" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C0_12" to="C0bottom2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C0_13" to="C0D0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C0_13" to="C0D0" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C0_15" to="C0C1" fromLane="0" toLane="1" via=":C0_19_0" dir="l" state="m"/>
-    <connection from=":C0_19" to="C0C1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C0_15" to="C0C1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C1_0" to="C1B1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C1_1" to="C1C0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C1_1" to="C1C0" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3139,18 +2766,16 @@
     <connection from=":C1_4" to="C1C2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C1_5" to="C1B1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C1_5" to="C1B1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C1_7" to="C1C0" fromLane="0" toLane="1" via=":C1_17_0" dir="l" state="m"/>
-    <connection from=":C1_17" to="C1C0" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C1_7" to="C1C0" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C1_8" to="C1D1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C1_9" to="C1C2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C1_9" to="C1C2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C1_11" to="C1B1" fromLane="0" toLane="1" via=":C1_18_0" dir="l" state="m"/>
-    <connection from=":C1_18" to="C1B1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C1_11" to="C1B1" fromLane="0" toLane="1" via=":C1_17_0" dir="l" state="m"/>
+    <connection from=":C1_17" to="C1B1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C1_12" to="C1C0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C1_13" to="C1D1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C1_13" to="C1D1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C1_15" to="C1C2" fromLane="0" toLane="1" via=":C1_19_0" dir="l" state="m"/>
-    <connection from=":C1_19" to="C1C2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C1_15" to="C1C2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C2_0" to="C2B2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C2_1" to="C2C1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C2_1" to="C2C1" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3159,18 +2784,16 @@
     <connection from=":C2_4" to="C2C3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C2_5" to="C2B2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C2_5" to="C2B2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C2_7" to="C2C1" fromLane="0" toLane="1" via=":C2_17_0" dir="l" state="m"/>
-    <connection from=":C2_17" to="C2C1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C2_7" to="C2C1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C2_8" to="C2D2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C2_9" to="C2C3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C2_9" to="C2C3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C2_11" to="C2B2" fromLane="0" toLane="1" via=":C2_18_0" dir="l" state="m"/>
-    <connection from=":C2_18" to="C2B2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C2_11" to="C2B2" fromLane="0" toLane="1" via=":C2_17_0" dir="l" state="m"/>
+    <connection from=":C2_17" to="C2B2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C2_12" to="C2C1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C2_13" to="C2D2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C2_13" to="C2D2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C2_15" to="C2C3" fromLane="0" toLane="1" via=":C2_19_0" dir="l" state="m"/>
-    <connection from=":C2_19" to="C2C3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C2_15" to="C2C3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C3_0" to="C3B3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C3_1" to="C3C2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C3_1" to="C3C2" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3179,18 +2802,16 @@
     <connection from=":C3_4" to="C3C4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C3_5" to="C3B3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C3_5" to="C3B3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C3_7" to="C3C2" fromLane="0" toLane="1" via=":C3_17_0" dir="l" state="m"/>
-    <connection from=":C3_17" to="C3C2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C3_7" to="C3C2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C3_8" to="C3D3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C3_9" to="C3C4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C3_9" to="C3C4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C3_11" to="C3B3" fromLane="0" toLane="1" via=":C3_18_0" dir="l" state="m"/>
-    <connection from=":C3_18" to="C3B3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C3_11" to="C3B3" fromLane="0" toLane="1" via=":C3_17_0" dir="l" state="m"/>
+    <connection from=":C3_17" to="C3B3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C3_12" to="C3C2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C3_13" to="C3D3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C3_13" to="C3D3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C3_15" to="C3C4" fromLane="0" toLane="1" via=":C3_19_0" dir="l" state="m"/>
-    <connection from=":C3_19" to="C3C4" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C3_15" to="C3C4" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C4_0" to="C4B4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C4_1" to="C4C3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C4_1" to="C4C3" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3199,18 +2820,16 @@
     <connection from=":C4_4" to="C4top2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C4_5" to="C4B4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C4_5" to="C4B4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C4_7" to="C4C3" fromLane="0" toLane="1" via=":C4_17_0" dir="l" state="m"/>
-    <connection from=":C4_17" to="C4C3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C4_7" to="C4C3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C4_8" to="C4D4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C4_9" to="C4top2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C4_9" to="C4top2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C4_11" to="C4B4" fromLane="0" toLane="1" via=":C4_18_0" dir="l" state="m"/>
-    <connection from=":C4_18" to="C4B4" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C4_11" to="C4B4" fromLane="0" toLane="1" via=":C4_17_0" dir="l" state="m"/>
+    <connection from=":C4_17" to="C4B4" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C4_12" to="C4C3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C4_13" to="C4D4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C4_13" to="C4D4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C4_15" to="C4top2" fromLane="0" toLane="1" via=":C4_19_0" dir="l" state="m"/>
-    <connection from=":C4_19" to="C4top2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C4_15" to="C4top2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D0_0" to="D0C0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D0_1" to="D0bottom3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D0_1" to="D0bottom3" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3219,18 +2838,16 @@
     <connection from=":D0_4" to="D0D1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D0_5" to="D0C0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D0_5" to="D0C0" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D0_7" to="D0bottom3" fromLane="0" toLane="1" via=":D0_17_0" dir="l" state="m"/>
-    <connection from=":D0_17" to="D0bottom3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D0_7" to="D0bottom3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D0_8" to="D0E0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D0_9" to="D0D1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D0_9" to="D0D1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D0_11" to="D0C0" fromLane="0" toLane="1" via=":D0_18_0" dir="l" state="m"/>
-    <connection from=":D0_18" to="D0C0" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D0_11" to="D0C0" fromLane="0" toLane="1" via=":D0_17_0" dir="l" state="m"/>
+    <connection from=":D0_17" to="D0C0" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D0_12" to="D0bottom3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D0_13" to="D0E0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D0_13" to="D0E0" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D0_15" to="D0D1" fromLane="0" toLane="1" via=":D0_19_0" dir="l" state="m"/>
-    <connection from=":D0_19" to="D0D1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D0_15" to="D0D1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D1_0" to="D1C1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D1_1" to="D1D0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D1_1" to="D1D0" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3239,18 +2856,16 @@
     <connection from=":D1_4" to="D1D2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D1_5" to="D1C1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D1_5" to="D1C1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D1_7" to="D1D0" fromLane="0" toLane="1" via=":D1_17_0" dir="l" state="m"/>
-    <connection from=":D1_17" to="D1D0" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D1_7" to="D1D0" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D1_8" to="D1E1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D1_9" to="D1D2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D1_9" to="D1D2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D1_11" to="D1C1" fromLane="0" toLane="1" via=":D1_18_0" dir="l" state="m"/>
-    <connection from=":D1_18" to="D1C1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D1_11" to="D1C1" fromLane="0" toLane="1" via=":D1_17_0" dir="l" state="m"/>
+    <connection from=":D1_17" to="D1C1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D1_12" to="D1D0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D1_13" to="D1E1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D1_13" to="D1E1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D1_15" to="D1D2" fromLane="0" toLane="1" via=":D1_19_0" dir="l" state="m"/>
-    <connection from=":D1_19" to="D1D2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D1_15" to="D1D2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D2_0" to="D2C2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D2_1" to="D2D1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D2_1" to="D2D1" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3259,18 +2874,16 @@
     <connection from=":D2_4" to="D2D3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D2_5" to="D2C2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D2_5" to="D2C2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D2_7" to="D2D1" fromLane="0" toLane="1" via=":D2_17_0" dir="l" state="m"/>
-    <connection from=":D2_17" to="D2D1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D2_7" to="D2D1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D2_8" to="D2E2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D2_9" to="D2D3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D2_9" to="D2D3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D2_11" to="D2C2" fromLane="0" toLane="1" via=":D2_18_0" dir="l" state="m"/>
-    <connection from=":D2_18" to="D2C2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D2_11" to="D2C2" fromLane="0" toLane="1" via=":D2_17_0" dir="l" state="m"/>
+    <connection from=":D2_17" to="D2C2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D2_12" to="D2D1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D2_13" to="D2E2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D2_13" to="D2E2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D2_15" to="D2D3" fromLane="0" toLane="1" via=":D2_19_0" dir="l" state="m"/>
-    <connection from=":D2_19" to="D2D3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D2_15" to="D2D3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D3_0" to="D3C3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D3_1" to="D3D2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D3_1" to="D3D2" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3279,18 +2892,16 @@
     <connection from=":D3_4" to="D3D4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D3_5" to="D3C3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D3_5" to="D3C3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D3_7" to="D3D2" fromLane="0" toLane="1" via=":D3_17_0" dir="l" state="m"/>
-    <connection from=":D3_17" to="D3D2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D3_7" to="D3D2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D3_8" to="D3E3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D3_9" to="D3D4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D3_9" to="D3D4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D3_11" to="D3C3" fromLane="0" toLane="1" via=":D3_18_0" dir="l" state="m"/>
-    <connection from=":D3_18" to="D3C3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D3_11" to="D3C3" fromLane="0" toLane="1" via=":D3_17_0" dir="l" state="m"/>
+    <connection from=":D3_17" to="D3C3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D3_12" to="D3D2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D3_13" to="D3E3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D3_13" to="D3E3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D3_15" to="D3D4" fromLane="0" toLane="1" via=":D3_19_0" dir="l" state="m"/>
-    <connection from=":D3_19" to="D3D4" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D3_15" to="D3D4" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D4_0" to="D4C4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D4_1" to="D4D3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D4_1" to="D4D3" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3299,18 +2910,16 @@
     <connection from=":D4_4" to="D4top3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D4_5" to="D4C4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D4_5" to="D4C4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D4_7" to="D4D3" fromLane="0" toLane="1" via=":D4_17_0" dir="l" state="m"/>
-    <connection from=":D4_17" to="D4D3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D4_7" to="D4D3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D4_8" to="D4E4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D4_9" to="D4top3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D4_9" to="D4top3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D4_11" to="D4C4" fromLane="0" toLane="1" via=":D4_18_0" dir="l" state="m"/>
-    <connection from=":D4_18" to="D4C4" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D4_11" to="D4C4" fromLane="0" toLane="1" via=":D4_17_0" dir="l" state="m"/>
+    <connection from=":D4_17" to="D4C4" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":D4_12" to="D4D3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":D4_13" to="D4E4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":D4_13" to="D4E4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":D4_15" to="D4top3" fromLane="0" toLane="1" via=":D4_19_0" dir="l" state="m"/>
-    <connection from=":D4_19" to="D4top3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":D4_15" to="D4top3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E0_0" to="E0D0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E0_1" to="E0bottom4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E0_1" to="E0bottom4" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3319,18 +2928,16 @@
     <connection from=":E0_4" to="E0E1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E0_5" to="E0D0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E0_5" to="E0D0" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E0_7" to="E0bottom4" fromLane="0" toLane="1" via=":E0_17_0" dir="l" state="m"/>
-    <connection from=":E0_17" to="E0bottom4" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E0_7" to="E0bottom4" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E0_8" to="E0right0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E0_9" to="E0E1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E0_9" to="E0E1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E0_11" to="E0D0" fromLane="0" toLane="1" via=":E0_18_0" dir="l" state="m"/>
-    <connection from=":E0_18" to="E0D0" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E0_11" to="E0D0" fromLane="0" toLane="1" via=":E0_17_0" dir="l" state="m"/>
+    <connection from=":E0_17" to="E0D0" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E0_12" to="E0bottom4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E0_13" to="E0right0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E0_13" to="E0right0" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E0_15" to="E0E1" fromLane="0" toLane="1" via=":E0_19_0" dir="l" state="m"/>
-    <connection from=":E0_19" to="E0E1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E0_15" to="E0E1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E1_0" to="E1D1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E1_1" to="E1E0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E1_1" to="E1E0" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3339,18 +2946,16 @@
     <connection from=":E1_4" to="E1E2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E1_5" to="E1D1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E1_5" to="E1D1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E1_7" to="E1E0" fromLane="0" toLane="1" via=":E1_17_0" dir="l" state="m"/>
-    <connection from=":E1_17" to="E1E0" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E1_7" to="E1E0" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E1_8" to="E1right1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E1_9" to="E1E2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E1_9" to="E1E2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E1_11" to="E1D1" fromLane="0" toLane="1" via=":E1_18_0" dir="l" state="m"/>
-    <connection from=":E1_18" to="E1D1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E1_11" to="E1D1" fromLane="0" toLane="1" via=":E1_17_0" dir="l" state="m"/>
+    <connection from=":E1_17" to="E1D1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E1_12" to="E1E0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E1_13" to="E1right1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E1_13" to="E1right1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E1_15" to="E1E2" fromLane="0" toLane="1" via=":E1_19_0" dir="l" state="m"/>
-    <connection from=":E1_19" to="E1E2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E1_15" to="E1E2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E2_0" to="E2D2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E2_1" to="E2E1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E2_1" to="E2E1" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3359,18 +2964,16 @@
     <connection from=":E2_4" to="E2E3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E2_5" to="E2D2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E2_5" to="E2D2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E2_7" to="E2E1" fromLane="0" toLane="1" via=":E2_17_0" dir="l" state="m"/>
-    <connection from=":E2_17" to="E2E1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E2_7" to="E2E1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E2_8" to="E2right2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E2_9" to="E2E3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E2_9" to="E2E3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E2_11" to="E2D2" fromLane="0" toLane="1" via=":E2_18_0" dir="l" state="m"/>
-    <connection from=":E2_18" to="E2D2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E2_11" to="E2D2" fromLane="0" toLane="1" via=":E2_17_0" dir="l" state="m"/>
+    <connection from=":E2_17" to="E2D2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E2_12" to="E2E1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E2_13" to="E2right2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E2_13" to="E2right2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E2_15" to="E2E3" fromLane="0" toLane="1" via=":E2_19_0" dir="l" state="m"/>
-    <connection from=":E2_19" to="E2E3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E2_15" to="E2E3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E3_0" to="E3D3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E3_1" to="E3E2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E3_1" to="E3E2" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3379,18 +2982,16 @@
     <connection from=":E3_4" to="E3E4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E3_5" to="E3D3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E3_5" to="E3D3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E3_7" to="E3E2" fromLane="0" toLane="1" via=":E3_17_0" dir="l" state="m"/>
-    <connection from=":E3_17" to="E3E2" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E3_7" to="E3E2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E3_8" to="E3right3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E3_9" to="E3E4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E3_9" to="E3E4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E3_11" to="E3D3" fromLane="0" toLane="1" via=":E3_18_0" dir="l" state="m"/>
-    <connection from=":E3_18" to="E3D3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E3_11" to="E3D3" fromLane="0" toLane="1" via=":E3_17_0" dir="l" state="m"/>
+    <connection from=":E3_17" to="E3D3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E3_12" to="E3E2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E3_13" to="E3right3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E3_13" to="E3right3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E3_15" to="E3E4" fromLane="0" toLane="1" via=":E3_19_0" dir="l" state="m"/>
-    <connection from=":E3_19" to="E3E4" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E3_15" to="E3E4" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E4_0" to="E4D4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E4_1" to="E4E3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E4_1" to="E4E3" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -3399,17 +3000,15 @@
     <connection from=":E4_4" to="E4top4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E4_5" to="E4D4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E4_5" to="E4D4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E4_7" to="E4E3" fromLane="0" toLane="1" via=":E4_17_0" dir="l" state="m"/>
-    <connection from=":E4_17" to="E4E3" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E4_7" to="E4E3" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E4_8" to="E4right4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E4_9" to="E4top4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E4_9" to="E4top4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E4_11" to="E4D4" fromLane="0" toLane="1" via=":E4_18_0" dir="l" state="m"/>
-    <connection from=":E4_18" to="E4D4" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E4_11" to="E4D4" fromLane="0" toLane="1" via=":E4_17_0" dir="l" state="m"/>
+    <connection from=":E4_17" to="E4D4" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":E4_12" to="E4E3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":E4_13" to="E4right4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E4_13" to="E4right4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":E4_15" to="E4top4" fromLane="0" toLane="1" via=":E4_19_0" dir="l" state="m"/>
-    <connection from=":E4_19" to="E4top4" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":E4_15" to="E4top4" fromLane="0" toLane="1" dir="l" state="M"/>
 
 </net>

@@ -1,0 +1,108 @@
+// Environment throughput: env steps per second on the default map with 40 NPCs at dt 0.1 s,
+// Frame and F_k extraction included (they are part of every step). Prints figures only.
+//   ./build/<dir>/tests/bench/bench_env
+// BM_EnvStepRandom      random policy, resets excluded from the timing (paused)
+// BM_EnvStepRandomWithResets  random policy, resets included (random episodes are short)
+// BM_EnvStepRule        rule driver (long episodes, NPCs re-inserted around the ego)
+// BM_EnvReset           one reset: SUMO reload, route planning, NPC insertion
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <random>
+
+#include "envs/navigation_env.h"
+#include "envs/rule_driver.h"
+#include "gin/options/env.h"
+
+namespace {
+
+constexpr int kNpcs = 40;
+constexpr double kDt = 0.1;
+
+gin::EnvOptions bench_options() {
+  gin::EnvOptions o;
+  o.npc_count = kNpcs;
+  o.dt = kDt;
+  return o;
+}
+
+/// One environment per process (libsumo), shared by the benchmarks.
+gin::envs::NavigationEnv& env() {
+  static gin::envs::NavigationEnv instance(bench_options(), 1);
+  return instance;
+}
+
+double uniform(std::mt19937_64& rng) {
+  return -1.0 + 2.0 * static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+}
+
+void run_random(benchmark::State& state, bool time_resets) {
+  auto& e = env();
+  std::mt19937_64 rng(7);
+  std::uint64_t seed = 0;
+  e.reset(seed++);
+  long long steps = 0, episodes = 0, agents = 0;
+  for (auto _ : state) {
+    const auto r = e.step({uniform(rng), uniform(rng)});
+    benchmark::DoNotOptimize(r.observation.path_features);
+    agents += static_cast<long long>(r.observation.frame.agents.size());
+    ++steps;
+    if (r.terminated || r.truncated) {
+      ++episodes;
+      if (!time_resets) state.PauseTiming();
+      e.reset(seed++);
+      if (!time_resets) state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(steps);
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps),
+                                                     benchmark::Counter::kIsRate);
+  state.counters["mean_episode_steps"] =
+      episodes > 0 ? static_cast<double>(steps) / episodes : static_cast<double>(steps);
+  state.counters["mean_agents_in_frame"] = static_cast<double>(agents) / std::max(1LL, steps);
+  state.counters["live_npcs"] = e.live_npc_count();
+}
+
+void BM_EnvStepRandom(benchmark::State& state) { run_random(state, false); }
+void BM_EnvStepRandomWithResets(benchmark::State& state) { run_random(state, true); }
+
+void BM_EnvStepRule(benchmark::State& state) {
+  auto& e = env();
+  gin::envs::RuleDriver driver(e.options());
+  std::uint64_t seed = 1000;
+  auto obs = e.reset(seed++);
+  long long steps = 0, agents = 0, npcs = 0;
+  for (auto _ : state) {
+    const auto r = e.step(driver.act(obs, e.route()));
+    obs = r.observation;
+    agents += static_cast<long long>(obs.frame.agents.size());
+    npcs += e.live_npc_count();
+    ++steps;
+    if (r.terminated || r.truncated) {
+      state.PauseTiming();
+      obs = e.reset(seed++);
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(steps);
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps),
+                                                     benchmark::Counter::kIsRate);
+  state.counters["mean_agents_in_frame"] = static_cast<double>(agents) / std::max(1LL, steps);
+  state.counters["mean_live_npcs"] = static_cast<double>(npcs) / std::max(1LL, steps);
+}
+
+void BM_EnvReset(benchmark::State& state) {
+  auto& e = env();
+  std::uint64_t seed = 5000;
+  for (auto _ : state) benchmark::DoNotOptimize(e.reset(seed++));
+  state.counters["live_npcs_after_reset"] = e.live_npc_count();
+}
+
+BENCHMARK(BM_EnvStepRandom)->MinTime(3.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EnvStepRandomWithResets)->MinTime(3.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EnvStepRule)->MinTime(3.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EnvReset)->MinTime(2.0)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
