@@ -81,6 +81,10 @@ class FrameStore {
   /// Same, for the given record slots (tests, benchmarks): every slot must hold a transition.
   SampledBatch gather(const std::vector<long>& records) const;
 
+  /// True when record `slot` holds a transition that gather() accepts.
+  bool has_transition(long slot) const {
+    return slot >= 0 && slot < static_cast<long>(size_) && (ring_[slot].flags & kHasTransition);
+  }
   /// Transitions that can be sampled now.
   long transitions() const { return transitions_; }
   /// Records held (transitions + final observations + an open tail).
