@@ -116,15 +116,16 @@ static void BM_SocialGraphBatchPrediction(benchmark::State& state) {
     builder.build_batch_into(windows, out);
     benchmark::DoNotOptimize(out.nodes.data_ptr<float>());
   }
-  state.counters["per_window_us"] = benchmark::Counter(
-      1e-6 * batch, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetItemsProcessed(state.iterations() * batch);  // items = windows
 }
 BENCHMARK(BM_SocialGraphBatchPrediction)->Arg(256)->Arg(500)->Unit(benchmark::kMillisecond);
 
 namespace {
-/// Ego and `n` others with `points`-point predicted polylines (constant-turn-rate motion over
-/// 1.2 s). `dense`: every vehicle within 12 m of the ego on curving paths whose bounding boxes
-/// overlap the ego's (the slow case); otherwise spread over 40 m on a multi-lane road.
+/// Ego and `n` others with `points`-point predicted polylines (straight motion over 1.2 s).
+/// Road: others spread over 40 m on a multi-lane road along +x. Dense: everyone heads along
+/// the diagonal within 6 m of the ego, in lanes 3.5 m and 7 m to either side, so every
+/// polyline's bounding box overlaps the ego path's while nothing intersects: no test is
+/// rejected early by the whole-polyline bounds and no hazard fires.
 struct HazardScene {
   gin::geometry::OrientedBox ego_box;
   gin::Polyline ego_path;
@@ -132,37 +133,40 @@ struct HazardScene {
   std::vector<gin::Polyline> paths;
 };
 
-gin::Polyline predicted(double x, double y, double yaw, double v, double turn, int points) {
+gin::Polyline predicted(double x, double y, double yaw, double v, int points) {
   gin::Polyline p;
   const double step = 1.2 / (points - 1);
-  for (int k = 0; k < points; ++k) {
-    p.push_back({x, y});
-    x += v * step * std::cos(yaw);
-    y += v * step * std::sin(yaw);
-    yaw += turn * step;
-  }
+  for (int k = 0; k < points; ++k)
+    p.push_back({x + v * step * k * std::cos(yaw), y + v * step * k * std::sin(yaw)});
   return p;
 }
 
 HazardScene hazard_scene(int n, int points, bool dense, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  HazardScene s;
+  const double yaw = dense ? M_PI / 4 : 0.0;
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  HazardScene scene;
   gin::AgentState ego;
-  ego.vx = 10.0;
-  s.ego_box = gin::geometry::hazard_box(ego, 0.8, 0.2, 5.0);
-  s.ego_path = predicted(0, 0, 0, 10.0, dense ? 0.3 : 0.0, points);
+  ego.yaw = yaw;
+  ego.vx = 10.0 * c;
+  ego.vy = 10.0 * s;
+  scene.ego_box = gin::geometry::hazard_box(ego, 0.8, 0.2, 5.0);
+  scene.ego_path = predicted(0, 0, yaw, 10.0, points);
   for (int i = 0; i < n; ++i) {
+    const double lateral = (dense ? 3.5 * (1 + i % 2) : 3.5 * (1 + i % 3)) * (i % 4 < 2 ? 1 : -1);
+    const double along = dense ? 6.0 * u(rng) : 40.0 * u(rng);
     gin::AgentState a;
-    const int lane = 1 + i % 3;  // 1 to 3 lanes left or right, never the ego's
-    a.x = dense ? 6.0 * u(rng) : 40.0 * u(rng);
-    a.y = 3.5 * lane * (i % 2 ? 1 : -1);
-    a.yaw = 0.0;
-    a.vx = 10.0 + 3.0 * u(rng);
-    s.boxes.push_back(gin::geometry::hazard_box(a, 0.8, 0.2, 5.0));
-    s.paths.push_back(predicted(a.x, a.y, a.yaw, a.vx, dense ? 0.1 * u(rng) : 0.0, points));
+    a.x = along * c - lateral * s;
+    a.y = along * s + lateral * c;
+    a.yaw = yaw;
+    const double v = 10.0 + 3.0 * u(rng);
+    a.vx = v * c;
+    a.vy = v * s;
+    scene.boxes.push_back(gin::geometry::hazard_box(a, 0.8, 0.2, 5.0));
+    scene.paths.push_back(predicted(a.x, a.y, yaw, v, points));
   }
-  return s;
+  return scene;
 }
 
 void run_hazard(benchmark::State& state, bool dense) {
