@@ -55,11 +55,10 @@ SocialGraphBuilder::SocialGraphBuilder(const FeatureOptions& options) : options_
   GIN_CHECK(options.horizon >= 1, "features.horizon must be >= 1, got " << options.horizon);
   GIN_CHECK(options.hops >= 0, "features.hops must be >= 0, got " << options.hops);
   GIN_CHECK(options.d_close > 0.0, "features.d_close must be positive, got " << options.d_close);
-  GIN_CHECK(options.edge_tau > 0.0,
-            "features.edge_tau must be positive, got " << options.edge_tau);
-  GIN_CHECK(options.normalization == "column" || options.normalization == "symmetric",
-            "features.normalization must be column or symmetric, got '" << options.normalization
-                                                                        << "'");
+  GIN_CHECK(options.edge_tau > 0.0, "features.edge_tau must be positive, got " << options.edge_tau);
+  GIN_CHECK(
+      options.normalization == "column" || options.normalization == "symmetric",
+      "features.normalization must be column or symmetric, got '" << options.normalization << "'");
   symmetric_ = options.normalization == "symmetric";
 }
 
@@ -73,8 +72,8 @@ void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffer
             "social graph: reference index " << window.reference << " outside a window of "
                                              << window.size << " frames");
   const Frame* ref = window.frames[window.reference];
-  GIN_CHECK(ref != nullptr, "social graph: the reference frame (index " << window.reference
-                                                                         << ") is padding");
+  GIN_CHECK(ref != nullptr,
+            "social graph: the reference frame (index " << window.reference << ") is padding");
   const EgoFrame ego(ref->ego);
 
   // Slot selection at the reference frame: ego, then nearest first (ties by id).
@@ -193,8 +192,9 @@ void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffer
     for (int j = 0; j < N; ++j) col[j] = row[j] = 0.0;
     for (int i = 0; i < N; ++i)
       for (int j = 0; j < N; ++j) {
-        w[i][j] = hop[i][j] <= L ? (options_.wedge ? std::exp(-dist[i][j] / options_.edge_tau) : 1.0)
-                                 : 0.0;
+        w[i][j] = hop[i][j] <= L
+                      ? (options_.wedge ? std::exp(-dist[i][j] / options_.edge_tau) : 1.0)
+                      : 0.0;
         col[j] += w[i][j];
         row[i] += w[i][j];
       }
@@ -212,8 +212,7 @@ void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffer
     for (int t = 0; t < T; ++t) {
       const Frame* f = frame_at(window, window.reference + 1 + t);
       for (int n = 0; n < N; ++n) {
-        const AgentState* a =
-            (f != nullptr && n < filled) ? find_agent(*f, slot_id[n]) : nullptr;
+        const AgentState* a = (f != nullptr && n < filled) ? find_agent(*f, slot_id[n]) : nullptr;
         const std::size_t k = static_cast<std::size_t>(n) * T + t;
         if (out.future_mask) out.future_mask[k] = a ? 1.0f : 0.0f;
         if (out.future) {
@@ -276,8 +275,8 @@ namespace {
 void check_batch_tensor(const at::Tensor& t, const char* name, at::IntArrayRef shape,
                         at::ScalarType dtype) {
   GIN_CHECK(t.defined(), "social graph batch: " << name << " is not allocated");
-  GIN_CHECK(t.sizes() == shape, "social graph batch: " << name << " has shape " << t.sizes()
-                                                       << ", expected " << shape);
+  GIN_CHECK(t.sizes() == shape,
+            "social graph batch: " << name << " has shape " << t.sizes() << ", expected " << shape);
   GIN_CHECK(t.scalar_type() == dtype && t.is_contiguous() && t.device().is_cpu(),
             "social graph batch: " << name << " must be a contiguous CPU tensor of "
                                    << at::toString(dtype));

@@ -56,7 +56,9 @@ gg::OrientedBox grown(gg::OrientedBox b, double by) {
 struct Rng {
   std::mt19937_64 engine;
   explicit Rng(std::uint64_t seed) : engine(seed) {}
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(engine); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(engine);
+  }
   int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(engine); }
   gg::OrientedBox box(double spread) {
     return gg::make_box(uniform(-spread, spread), uniform(-spread, spread), uniform(-M_PI, M_PI),
@@ -69,7 +71,8 @@ struct Rng {
   }
   gin::Polyline grid_walk(int points) {
     gin::Polyline line;
-    for (int i = 0; i < points; ++i) line.push_back({double(integer(-5, 5)), double(integer(-5, 5))});
+    for (int i = 0; i < points; ++i)
+      line.push_back({double(integer(-5, 5)), double(integer(-5, 5))});
     return line;
   }
   gin::Polyline walk(int points, double spread, double step) {
@@ -90,8 +93,9 @@ struct Rng {
 double near_collinearity(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   const double scale = 1.0 + std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y),
                                        std::abs(c.x), std::abs(c.y), std::abs(d.x), std::abs(d.y)});
-  const double m = std::min({std::abs(gg::orientation(a, b, c)), std::abs(gg::orientation(a, b, d)),
-                             std::abs(gg::orientation(c, d, a)), std::abs(gg::orientation(c, d, b))});
+  const double m =
+      std::min({std::abs(gg::orientation(a, b, c)), std::abs(gg::orientation(a, b, d)),
+                std::abs(gg::orientation(c, d, a)), std::abs(gg::orientation(c, d, b))});
   return m / (scale * scale);
 }
 }  // namespace
@@ -104,15 +108,16 @@ TEST(GeometryOracle, BoxBoxAgreesWithBoostOn100kCases) {
     const auto a = grid ? rng.grid_box() : rng.box(4.0);
     const auto b = grid ? rng.grid_box() : rng.box(4.0);
     const bool ours = gg::boxes_overlap(a, b);
-    touching += grid && ours &&
-                !gg::boxes_overlap(grown(a, -kTouchTolerance), grown(b, -kTouchTolerance));
+    touching +=
+        grid && ours && !gg::boxes_overlap(grown(a, -kTouchTolerance), grown(b, -kTouchTolerance));
     const bool theirs = bg::intersects(to_boost(a), to_boost(b));
     hits += theirs;
     if (ours != theirs) {
       ASSERT_FALSE(grid) << "exact grid case " << k << ": ours " << ours << ", boost " << theirs;
       ++disagreements;
-      const bool near_touching = gg::boxes_overlap(grown(a, kTouchTolerance), grown(b, kTouchTolerance)) &&
-                                 !gg::boxes_overlap(grown(a, -kTouchTolerance), grown(b, -kTouchTolerance));
+      const bool near_touching =
+          gg::boxes_overlap(grown(a, kTouchTolerance), grown(b, kTouchTolerance)) &&
+          !gg::boxes_overlap(grown(a, -kTouchTolerance), grown(b, -kTouchTolerance));
       ASSERT_TRUE(near_touching) << "case " << k << ": ours " << ours << ", boost " << theirs;
     }
     ASSERT_EQ(ours, gg::boxes_overlap(b, a)) << "asymmetric at case " << k;
@@ -140,13 +145,14 @@ TEST(GeometryOracle, SegmentSegmentAgreesWithBoostOn100kCases) {
     const bool theirs = bg::intersects(BSegment(BPoint(p[0].x, p[0].y), BPoint(p[1].x, p[1].y)),
                                        BSegment(BPoint(p[2].x, p[2].y), BPoint(p[3].x, p[3].y)));
     hits += theirs;
-    const bool zero_length = (p[0].x == p[1].x && p[0].y == p[1].y) || (p[2].x == p[3].x && p[2].y == p[3].y);
+    const bool zero_length =
+        (p[0].x == p[1].x && p[0].y == p[1].y) || (p[2].x == p[3].x && p[2].y == p[3].y);
     degenerate += zero_length;
     if (ours != theirs) {
       ++disagreements;
-      ASSERT_FALSE(grid) << "integer-grid case " << k << " (" << p[0].x << "," << p[0].y << ")-(" << p[1].x
-                         << "," << p[1].y << ") vs (" << p[2].x << "," << p[2].y << ")-(" << p[3].x << ","
-                         << p[3].y << "): ours " << ours << ", boost " << theirs;
+      ASSERT_FALSE(grid) << "integer-grid case " << k << " (" << p[0].x << "," << p[0].y << ")-("
+                         << p[1].x << "," << p[1].y << ") vs (" << p[2].x << "," << p[2].y << ")-("
+                         << p[3].x << "," << p[3].y << "): ours " << ours << ", boost " << theirs;
       ASSERT_LT(near_collinearity(p[0], p[1], p[2], p[3]), 1e-9) << "case " << k;
     }
     ASSERT_EQ(ours, gg::segments_intersect(p[2], p[3], p[0], p[1])) << "asymmetric at case " << k;
@@ -165,7 +171,8 @@ TEST(GeometryOracle, PolylineBoxAgreesWithBoostOn100kCases) {
   for (int k = 0; k < kCases; ++k) {
     const bool grid = k % 4 == 0;
     const auto box = grid ? rng.grid_box() : rng.box(2.0);
-    const auto line = grid ? rng.grid_walk(rng.integer(2, 4)) : rng.walk(rng.integer(2, 10), 5.0, 3.0);
+    const auto line =
+        grid ? rng.grid_walk(rng.integer(2, 4)) : rng.walk(rng.integer(2, 10), 5.0, 3.0);
     const bool ours = gg::polyline_intersects_box(line, box);
     touching += grid && ours && !gg::polyline_intersects_box(line, grown(box, -kTouchTolerance));
     const bool theirs = bg::intersects(to_boost(line), to_boost(box));

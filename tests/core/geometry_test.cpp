@@ -1,5 +1,5 @@
 // Hand-computed geometry cases: boxes, SAT, CCW segments (touching, collinear, degenerate),
-// polyline-box and polyline-polyline. The random property tests against Boost.Geometry live in
+// polyline-box, polyline-polyline and the Eq. 9 hazard. The random property tests against Boost.Geometry live in
 // geometry_oracle_test.cpp.
 #include <gtest/gtest.h>
 
@@ -7,6 +7,7 @@
 
 #include "gin/error.h"
 #include "gin/geometry/box.h"
+#include "gin/geometry/hazard.h"
 
 namespace gg = gin::geometry;
 using gin::Vec2;
@@ -97,8 +98,8 @@ TEST(Geometry, SatSeparatedOnlyByTheSecondBoxAxis) {
 TEST(Geometry, SatOverlapAndTouching) {
   const auto a = gg::make_box(0, 0, 0, 2, 2);
   EXPECT_TRUE(gg::boxes_overlap(a, gg::make_box(1.5, 0.0, 0.0, 2, 2)));
-  EXPECT_TRUE(gg::boxes_overlap(a, gg::make_box(2.0, 0.0, 0.0, 2, 2)));   // edges touch
-  EXPECT_TRUE(gg::boxes_overlap(a, gg::make_box(2.0, 2.0, 0.0, 2, 2)));   // corners touch
+  EXPECT_TRUE(gg::boxes_overlap(a, gg::make_box(2.0, 0.0, 0.0, 2, 2)));  // edges touch
+  EXPECT_TRUE(gg::boxes_overlap(a, gg::make_box(2.0, 2.0, 0.0, 2, 2)));  // corners touch
   EXPECT_FALSE(gg::boxes_overlap(a, gg::make_box(2.001, 0.0, 0.0, 2, 2)));
   // A diamond whose vertex just reaches a's edge at x = 1: centre at 1 + sqrt 2.
   const double s = std::sqrt(2.0);
@@ -135,10 +136,10 @@ TEST(Geometry, SegmentsTouching) {
 }
 
 TEST(Geometry, SegmentsCollinear) {
-  EXPECT_TRUE(gg::segments_intersect({0, 0}, {2, 0}, {1, 0}, {3, 0}));    // overlap
-  EXPECT_TRUE(gg::segments_intersect({0, 0}, {2, 0}, {2, 0}, {3, 0}));    // touch at an end
-  EXPECT_FALSE(gg::segments_intersect({0, 0}, {2, 0}, {2.5, 0}, {3, 0})); // gap
-  EXPECT_TRUE(gg::segments_intersect({0, 0}, {4, 4}, {1, 1}, {2, 2}));    // contained, diagonal
+  EXPECT_TRUE(gg::segments_intersect({0, 0}, {2, 0}, {1, 0}, {3, 0}));     // overlap
+  EXPECT_TRUE(gg::segments_intersect({0, 0}, {2, 0}, {2, 0}, {3, 0}));     // touch at an end
+  EXPECT_FALSE(gg::segments_intersect({0, 0}, {2, 0}, {2.5, 0}, {3, 0}));  // gap
+  EXPECT_TRUE(gg::segments_intersect({0, 0}, {4, 4}, {1, 1}, {2, 2}));     // contained, diagonal
   EXPECT_FALSE(gg::segments_intersect({0, 0}, {1, 1}, {2, 2}, {3, 3}));
 }
 
@@ -155,11 +156,11 @@ TEST(Geometry, SegmentsDegenerate) {
 }
 
 TEST(Geometry, SegmentBox) {
-  const auto box = gg::make_box(0, 0, 0, 4, 2);  // [-2, 2] x [-1, 1]
-  EXPECT_TRUE(gg::segment_intersects_box({-5, 0}, {5, 0}, box));     // crosses
-  EXPECT_TRUE(gg::segment_intersects_box({-0.5, 0}, {0.5, 0.2}, box)); // inside
-  EXPECT_TRUE(gg::segment_intersects_box({-5, 1}, {5, 1}, box));     // along the top edge
-  EXPECT_TRUE(gg::segment_intersects_box({2, 1}, {4, 3}, box));      // touches a corner
+  const auto box = gg::make_box(0, 0, 0, 4, 2);                         // [-2, 2] x [-1, 1]
+  EXPECT_TRUE(gg::segment_intersects_box({-5, 0}, {5, 0}, box));        // crosses
+  EXPECT_TRUE(gg::segment_intersects_box({-0.5, 0}, {0.5, 0.2}, box));  // inside
+  EXPECT_TRUE(gg::segment_intersects_box({-5, 1}, {5, 1}, box));        // along the top edge
+  EXPECT_TRUE(gg::segment_intersects_box({2, 1}, {4, 3}, box));         // touches a corner
   EXPECT_FALSE(gg::segment_intersects_box({-5, 1.01}, {5, 1.01}, box));
   EXPECT_FALSE(gg::segment_intersects_box({3, 3}, {4, -3}, box));
   // Diagonal passing the corner just outside: from (1.5, 3) to (3, 0.5) is at distance > 0.
@@ -204,7 +205,6 @@ TEST(Geometry, PolylinesEverySegmentTested) {
 
 // ---- Eq. 9 hazard -------------------------------------------------------------------------
 
-#include "gin/geometry/hazard.h"
 
 namespace {
 // Ego box [-2, 2] x [-1, 1] heading +x, ego path straight ahead to x = 20.

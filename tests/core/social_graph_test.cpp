@@ -1,13 +1,14 @@
 // SocialGraphBuilder against hand-computed expectations: slot selection, rotation into the ego
 // frame, padding and masking, adjacency and hop matrices on a 4-vehicle scene, Wedge weights,
 // both normalisations, window reference frames, and the batched form.
+#include "gin/features/social_graph.h"
+
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
 #include <cmath>
 
 #include "gin/error.h"
-#include "gin/features/social_graph.h"
 
 using gin::AgentState;
 using gin::FeatureOptions;
@@ -142,10 +143,10 @@ TEST(SocialGraph, PaddingAndMasking) {
   const SocialGraphBuilder builder(options(3, 4));
   const std::vector<const Frame*> w{&f0, nullptr, &f2};
   const auto g = builder.build(FrameWindow::of(w));
-  const auto expected_mask = torch::tensor({0.f, 0.f, 0.f,    // padding before the start
-                                            1.f, 0.f, 0.f,    // f0: ego only
-                                            0.f, 0.f, 0.f,    // null frame
-                                            1.f, 1.f, 0.f})   // reference: ego and 7
+  const auto expected_mask = torch::tensor({0.f, 0.f, 0.f,   // padding before the start
+                                            1.f, 0.f, 0.f,   // f0: ego only
+                                            0.f, 0.f, 0.f,   // null frame
+                                            1.f, 1.f, 0.f})  // reference: ego and 7
                                  .view({4, 3});
   EXPECT_TRUE(torch::equal(g.mask, expected_mask)) << g.mask;
   EXPECT_TRUE(torch::equal(g.nodes[gf::kChannelMask], expected_mask));
@@ -187,7 +188,8 @@ TEST(SocialGraph, AdjacencyAndHopsOnFourVehicles) {
   e[2][3][1] = quarter;
   EXPECT_TRUE(torch::allclose(g.adjacency, e, 1e-6, 1e-7)) << g.adjacency;
   // Column sums over hops are 1 for filled slots and 0 for empty ones.
-  EXPECT_TRUE(torch::allclose(g.adjacency.sum(at::IntArrayRef{0, 1}), torch::tensor({1.f, 1.f, 1.f, 1.f, 0.f, 0.f})));
+  EXPECT_TRUE(torch::allclose(g.adjacency.sum(at::IntArrayRef{0, 1}),
+                              torch::tensor({1.f, 1.f, 1.f, 1.f, 0.f, 0.f})));
 }
 
 TEST(SocialGraph, HopsZeroAndOne) {
@@ -196,7 +198,8 @@ TEST(SocialGraph, HopsZeroAndOne) {
   // L = 0: only self loops of filled slots, each normalised to 1.
   const auto g0 = SocialGraphBuilder(options(6, 1, 0)).build(FrameWindow::of(w));
   ASSERT_EQ(g0.adjacency.sizes(), (std::vector<int64_t>{1, 6, 6}));
-  EXPECT_TRUE(torch::equal(g0.adjacency[0], torch::diag(torch::tensor({1.f, 1.f, 1.f, 1.f, 0.f, 0.f}))));
+  EXPECT_TRUE(
+      torch::equal(g0.adjacency[0], torch::diag(torch::tensor({1.f, 1.f, 1.f, 1.f, 0.f, 0.f}))));
   // L = 1: direct edges only; ego {0,1}, A {0,1,2}, B {1,2,3}, C {2,3}: column sums 2,3,3,2.
   const auto g1 = SocialGraphBuilder(options(6, 1, 1)).build(FrameWindow::of(w));
   EXPECT_NEAR(at3(g1.adjacency, 0, 0, 0), 0.5, 1e-7);
@@ -209,7 +212,8 @@ TEST(SocialGraph, HopsZeroAndOne) {
 TEST(SocialGraph, WedgeWeightsColumnNormalised) {
   const Frame f = four_vehicle_scene();
   const std::vector<const Frame*> w{&f};
-  const auto g = SocialGraphBuilder(options(6, 1, 2, /*wedge=*/true, "column")).build(FrameWindow::of(w));
+  const auto g =
+      SocialGraphBuilder(options(6, 1, 2, /*wedge=*/true, "column")).build(FrameWindow::of(w));
   const auto e = [](double d) { return std::exp(-d / 5.0); };
   const double d_ac = std::sqrt(340.0);
   // Column sums of the weighted union.
@@ -252,8 +256,18 @@ TEST(SocialGraph, MaskedSlotsHaveNoEdges) {
   const Frame f = frame_with(agent(0, 0, 0), {agent(1, 1, 0)});
   const std::vector<const Frame*> w{&f};
   const auto g = SocialGraphBuilder(options(5, 1, 2, true)).build(FrameWindow::of(w));
-  EXPECT_EQ(g.adjacency.index({torch::indexing::Slice(), torch::indexing::Slice(2)}).abs().sum().item<float>(), 0.0f);
-  EXPECT_EQ(g.adjacency.index({torch::indexing::Slice(), torch::indexing::Slice(), torch::indexing::Slice(2)}).abs().sum().item<float>(), 0.0f);
+  EXPECT_EQ(g.adjacency.index({torch::indexing::Slice(), torch::indexing::Slice(2)})
+                .abs()
+                .sum()
+                .item<float>(),
+            0.0f);
+  EXPECT_EQ(
+      g.adjacency
+          .index({torch::indexing::Slice(), torch::indexing::Slice(), torch::indexing::Slice(2)})
+          .abs()
+          .sum()
+          .item<float>(),
+      0.0f);
 }
 
 TEST(SocialGraph, PredictionWindowReferenceInTheMiddle) {
@@ -275,10 +289,12 @@ TEST(SocialGraph, PredictionWindowReferenceInTheMiddle) {
   EXPECT_EQ(g.ids[1].item<int64_t>(), 5);
   // History x of vehicle 5 relative to the ego at frame 2 (x = 2): 4-2, 6-2, 8-2.
   EXPECT_TRUE(torch::allclose(g.nodes[gf::kChannelX].select(1, 1), torch::tensor({2.f, 4.f, 6.f})));
-  EXPECT_TRUE(torch::allclose(g.nodes[gf::kChannelX].select(1, 0), torch::tensor({-2.f, -1.f, 0.f})));
+  EXPECT_TRUE(
+      torch::allclose(g.nodes[gf::kChannelX].select(1, 0), torch::tensor({-2.f, -1.f, 0.f})));
   // Future: frames 3, 4, 5 in the same frame; vehicle 5 missing at frame 4.
   ASSERT_EQ(g.future.sizes(), (std::vector<int64_t>{2, 3, 2}));
-  EXPECT_TRUE(torch::allclose(g.future.select(2, 0), torch::tensor({{1.f, 2.f, 3.f}, {8.f, 0.f, 12.f}})));
+  EXPECT_TRUE(
+      torch::allclose(g.future.select(2, 0), torch::tensor({{1.f, 2.f, 3.f}, {8.f, 0.f, 12.f}})));
   EXPECT_TRUE(torch::equal(g.future_mask, torch::tensor({{1.f, 1.f, 1.f}, {1.f, 0.f, 1.f}})));
   // The same window with reference 5 (acting at the last frame): history frames 3..5, the
   // nearest vehicle is now 6, and a future beyond the window is fully masked.
