@@ -46,11 +46,11 @@ constexpr double kMaxPendingSeconds = 3.0; // an NPC not inserted by then is dro
 // s an NPC may stand blocked before SUMO teleports it away (dissolves the gridlocks of dense
 // grids); a teleporting NPC is removed and replaced by the environment.
 constexpr int kTeleportSeconds = 10;
-// s a managed NPC may stand still (below kStandingSpeed) before it is removed and replaced: the
-// same remedy as SUMO's teleport, for the NPCs that teleporting does not reach (vehicles
-// queued behind a blocked one, or waiting for a lane change the ego blocks).
+// A managed NPC that moves less than kStuckNpcDistance in kStuckNpcSeconds is removed and
+// replaced: the same remedy as SUMO's teleport, for the NPCs that teleporting does not reach
+// (vehicles queued behind a blocked one, or waiting for a gap the ego's presence never opens).
 constexpr double kStuckNpcSeconds = 10.0;
-constexpr double kStandingSpeed = 0.1;  // m/s
+constexpr double kStuckNpcDistance = 1.0;  // m
 constexpr double kGoalInternalMargin = 2.0;  // m: goals are moved out of junctions by this
 constexpr double kMinStartEdgeLength = 15.0; // m: shorter edges are not used as route starts
 constexpr double kStartPosMin = 0.05;      // share of the start lane before the start point ...
@@ -94,7 +94,8 @@ struct Npc {
   bool hold = false;
   bool have_prev = false;
   bool collided = false;  // with another NPC (SUMO's list): removed and replaced
-  double standing_since = -1.0;  // s; -1 while moving
+  Vec2 anchor;               // where it was at anchor_time (jam detection)
+  double anchor_time = -1.0;  // s; -1: not yet set
   AgentState state;  // latest, centre based
 };
 
@@ -559,10 +560,10 @@ void NavigationEnv::read_npcs(double time) {
     }
     npc.state = s;
     npc.have_prev = true;
-    if (speed >= kStandingSpeed)
-      npc.standing_since = -1.0;
-    else if (npc.standing_since < 0.0)
-      npc.standing_since = time;
+    if (npc.anchor_time < 0.0 || distance({s.x, s.y}, npc.anchor) > kStuckNpcDistance) {
+      npc.anchor = {s.x, s.y};
+      npc.anchor_time = time;
+    }
   }
 }
 
@@ -574,7 +575,8 @@ void NavigationEnv::manage_npcs(double time) {
     if (!npc.managed) continue;
     const bool far = npc.inserted && distance({npc.state.x, npc.state.y}, ego) > options_.npc_radius;
     const bool stuck = !npc.inserted && time - npc.added_time > kMaxPendingSeconds;
-    const bool jammed = npc.standing_since >= 0.0 && time - npc.standing_since > kStuckNpcSeconds;
+    const bool jammed =
+        npc.inserted && npc.anchor_time >= 0.0 && time - npc.anchor_time > kStuckNpcSeconds;
     if (!far && !stuck && !jammed && !npc.collided) continue;
     libsumo::Vehicle::remove(npc.sumo_id);
     npc.sumo_id.clear();

@@ -22,7 +22,7 @@ struct RuleDriverOptions {
   double min_gap = 3.0;             ///< m bumper to bumper at rest, IDM s0
   double corridor_margin = 0.6;     ///< m added to the ego's half width: the blocked corridor
   double scan_distance = 40.0;      ///< m ahead on the path that is checked
-  double prediction_horizon = 2.0;  ///< s of constant-velocity prediction for crossing traffic
+  double prediction_horizon = 1.0;  ///< s of constant-velocity prediction for crossing traffic
   double prediction_step = 0.25;    ///< s between predicted points
   double arrival_slack = 1.0;       ///< s: a predicted intrusion blocks when the ego could be
                                     ///< there no later than this after it
