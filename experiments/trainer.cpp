@@ -200,21 +200,17 @@ EvaluationResult evaluate(algos::Agent& agent, envs::NavigationEnv& env, const C
   if (gin_agent && store && store->transitions() > 0) {
     // Masked ADE over all prediction windows of the evaluation episodes, in chunks.
     std::vector<long> all;
-    for (long i = 0; i < store->records(); ++i) all.push_back(i);
+    for (long i = 0; i < store->records(); ++i)
+      if (store->has_transition(i)) all.push_back(i);
     double weighted = 0.0;
     long counted = 0;
     constexpr std::size_t kChunk = 256;
     for (std::size_t i = 0; i < all.size(); i += kChunk) {
       std::vector<long> part(all.begin() + i, all.begin() + std::min(all.size(), i + kChunk));
-      try {
-        const replay::SampledBatch batch = store->gather(part);
-        if (batch.size() == 0) continue;
-        const auto [loss, ade] = gin_agent->evaluate_prediction(batch);
-        weighted += ade * batch.size();
-        counted += static_cast<long>(batch.size());
-      } catch (const Error&) {
-        // records without a full transition (the last of an episode) are skipped
-      }
+      const replay::SampledBatch batch = store->gather(part);
+      const auto [loss, ade] = gin_agent->evaluate_prediction(batch);
+      weighted += ade * batch.size();
+      counted += static_cast<long>(batch.size());
     }
     if (counted > 0) {
       result.has_prediction = true;
@@ -354,8 +350,11 @@ bool Trainer::run() {
     episode = EpisodeSummary{};
     episode_aux = 0.0;
   };
+  EvaluationResult last_eval;
+  long last_eval_step = -1, last_checkpoint_step = -1;
   auto checkpoint = [&]() {
     save_checkpoint(run_.latest_checkpoint(), config_.train.save_replay);
+    last_checkpoint_step = state_.step;
     last_checkpoint = run_.latest_checkpoint();
     spdlog::info("checkpoint at step {} -> {}", state_.step, last_checkpoint);
   };
@@ -406,7 +405,8 @@ bool Trainer::run() {
     }
     if (done) {
       if (state_.step >= state_.next_eval) {
-        run_evaluation();
+        last_eval = run_evaluation();
+        last_eval_step = state_.step;
         last_success = state_.best_success;
         while (state_.next_eval <= state_.step) state_.next_eval += config_.eval.every_steps;
       }
@@ -442,8 +442,8 @@ bool Trainer::run() {
     }
   }
   if (episode_open && episode.steps > 0) write_episode("budget_end");
-  const EvaluationResult final_eval = run_evaluation();
-  checkpoint();
+  EvaluationResult final_eval = last_eval_step == state_.step ? last_eval : run_evaluation();
+  if (last_checkpoint_step != state_.step) checkpoint();
   io::write_file_atomic(run_.eval_json(),
                         evaluation_json(final_eval, state_.step, run_.latest_checkpoint()));
   spdlog::info("training finished: {} steps, {} episodes, {} SUMO faults; run in {}", state_.step,
