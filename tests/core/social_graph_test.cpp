@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "gin/error.h"
 
@@ -354,4 +356,160 @@ TEST(SocialGraph, Errors) {
   EXPECT_THROW(SocialGraphBuilder(options(4, 2, 2, false, "rows")), gin::Error);
   auto batch = builder.allocate_batch(2, false);
   EXPECT_THROW(builder.build_batch_into({FrameWindow::of(w, 0)}, batch), gin::Error);  // B 1 vs 2
+}
+
+namespace {
+/// A random scene over `frames` frames: `count` vehicles within 30 m, some dropping out.
+std::vector<Frame> random_scene(std::mt19937_64& rng, int count, int frames) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<AgentState> base;
+  for (int i = 0; i < count; ++i) {
+    AgentState a = agent(10 + i, 30 * u(rng), 30 * u(rng), kPi * u(rng));
+    a.vx = 10 * u(rng);
+    a.vy = 10 * u(rng);
+    a.ax = u(rng);
+    a.ay = u(rng);
+    a.yaw_rate = 0.3 * u(rng);
+    base.push_back(a);
+  }
+  AgentState ego = agent(0, 5 * u(rng), 5 * u(rng), kPi * u(rng));
+  ego.vx = 5 * u(rng);
+  std::vector<Frame> out;
+  for (int t = 0; t < frames; ++t) {
+    std::vector<AgentState> others;
+    for (const auto& a : base) {
+      if (std::uniform_int_distribution<int>(0, 9)(rng) == 0) continue;  // missing here
+      AgentState m = a;
+      m.x += 0.1 * t * a.vx;
+      m.y += 0.1 * t * a.vy;
+      others.push_back(m);
+    }
+    AgentState e = ego;
+    e.x += 0.1 * t * ego.vx;
+    out.push_back(frame_with(e, others, 0.1 * t));
+  }
+  return out;
+}
+
+/// Independent adjacency from positions [N, 2] and validity [N] with torch matrix powers.
+torch::Tensor oracle_adjacency(const torch::Tensor& positions, const torch::Tensor& valid,
+                               const FeatureOptions& o) {
+  const auto p = positions.to(torch::kDouble);
+  const auto v = valid.to(torch::kDouble);
+  const auto d = torch::cdist(p, p);
+  const auto vv = v.unsqueeze(0) * v.unsqueeze(1);
+  const auto a = (d <= o.d_close).to(torch::kDouble) * vv;
+  const int64_t n = p.size(0);
+  auto hop = torch::full({n, n}, o.hops + 1, torch::kLong);
+  auto power = torch::diag(v);  // a^0 restricted to filled slots
+  for (int k = 0; k <= o.hops; ++k) {
+    if (k > 0) power = torch::matmul(power, a);
+    hop = torch::where((power > 0) & (hop > o.hops), torch::full_like(hop, k), hop);
+  }
+  const auto within = (hop <= o.hops).to(torch::kDouble);
+  const auto w = within * (o.wedge ? torch::exp(-d / o.edge_tau) : torch::ones_like(d));
+  const auto col = w.sum(0);
+  const auto row = w.sum(1);
+  const auto safe = [](const torch::Tensor& x) {
+    return torch::where(x > 0, x, torch::ones_like(x));
+  };
+  const auto wn = o.normalization == "column"
+                      ? w / safe(col).unsqueeze(0)
+                      : w / torch::sqrt(safe(row).unsqueeze(1) * safe(row).unsqueeze(0));
+  std::vector<torch::Tensor> per_hop;
+  for (int k = 0; k <= o.hops; ++k)
+    per_hop.push_back(torch::where(hop == k, wn, torch::zeros_like(wn)));
+  return torch::stack(per_hop).to(torch::kFloat);
+}
+}  // namespace
+
+TEST(SocialGraph, AdjacencyMatchesTorchMatrixPowersOnRandomScenes) {
+  std::mt19937_64 rng(5);
+  int checked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    FeatureOptions o =
+        options(10, 2, trial % 4, trial % 2 == 0, trial % 3 ? "column" : "symmetric");
+    const auto frames = random_scene(rng, 6 + trial % 15, 2);
+    const std::vector<const Frame*> w{&frames[0], &frames[1]};
+    const auto g = SocialGraphBuilder(o).build(FrameWindow::of(w));
+    const auto expected = oracle_adjacency(g.positions, g.valid, o);
+    ASSERT_TRUE(torch::allclose(g.adjacency, expected, 1e-5, 1e-6)) << "trial " << trial << "\n"
+                                                                    << g.adjacency << "\n"
+                                                                    << expected;
+    checked += g.adjacency.index({torch::indexing::Slice(1)}).count_nonzero().item<int64_t>() > 0;
+  }
+  EXPECT_GT(checked, 100);  // most scenes have edges beyond hop 0
+}
+
+TEST(SocialGraph, InvariantToAgentOrderAndRigidMotion) {
+  std::mt19937_64 rng(11);
+  const FeatureOptions o = options(8, 5, 2, true, "column");
+  const SocialGraphBuilder builder(o);
+  for (int trial = 0; trial < 20; ++trial) {
+    const auto frames = random_scene(rng, 12, 7);
+    // Reordered agents, and the whole world turned by 0.7 rad and shifted by (100, -50).
+    std::vector<Frame> shuffled = frames, moved = frames;
+    const double c = std::cos(0.7), s = std::sin(0.7);
+    const auto move = [&](AgentState& a) {
+      const double x = a.x, y = a.y;
+      a.x = c * x - s * y + 100.0;
+      a.y = s * x + c * y - 50.0;
+      a.yaw += 0.7;
+      const double vx = a.vx, ax = a.ax;
+      a.vx = c * vx - s * a.vy;
+      a.vy = s * vx + c * a.vy;
+      a.ax = c * ax - s * a.ay;
+      a.ay = s * ax + c * a.ay;
+    };
+    for (auto& f : shuffled) std::shuffle(f.agents.begin(), f.agents.end(), rng);
+    for (auto& f : moved) {
+      move(f.ego);
+      for (auto& a : f.agents) move(a);
+    }
+    const auto ptrs = [](const std::vector<Frame>& fs) {
+      std::vector<const Frame*> p;
+      for (const auto& f : fs) p.push_back(&f);
+      return p;
+    };
+    const auto pa = ptrs(frames), pb = ptrs(shuffled), pc = ptrs(moved);
+    const auto a = builder.build(FrameWindow::of(pa, 4), true);
+    const auto b = builder.build(FrameWindow::of(pb, 4), true);
+    const auto m = builder.build(FrameWindow::of(pc, 4), true);
+    EXPECT_TRUE(torch::equal(a.nodes, b.nodes)) << trial;
+    EXPECT_TRUE(torch::equal(a.adjacency, b.adjacency)) << trial;
+    EXPECT_TRUE(torch::equal(a.ids, b.ids)) << trial;
+    EXPECT_TRUE(torch::equal(a.ids, m.ids)) << trial;
+    EXPECT_TRUE(torch::allclose(a.nodes, m.nodes, 1e-4, 1e-4)) << trial;
+    EXPECT_TRUE(torch::allclose(a.adjacency, m.adjacency, 1e-4, 1e-5)) << trial;
+    EXPECT_TRUE(torch::allclose(a.future, m.future, 1e-4, 1e-4)) << trial;
+    EXPECT_TRUE(torch::equal(a.future_mask, m.future_mask)) << trial;
+  }
+}
+
+TEST(SocialGraph, BatchedWithTwoThreadsEqualsSingle) {
+  std::mt19937_64 rng(3);
+  const auto frames = random_scene(rng, 15, 80);
+  std::vector<const Frame*> all;
+  for (const auto& f : frames) all.push_back(&f);
+  FeatureOptions o = options(10, 6, 2, true, "symmetric");
+  o.horizon = 6;
+  const SocialGraphBuilder builder(o);
+  std::vector<FrameWindow> windows;
+  for (int b = 0; b < 64; ++b) {
+    FrameWindow fw;
+    fw.frames = all.data() + b;
+    fw.size = 12;
+    fw.reference = 5;
+    windows.push_back(fw);
+  }
+  const int threads = at::get_num_threads();
+  at::set_num_threads(2);
+  const auto batch = builder.build_batch(windows, true);
+  at::set_num_threads(threads);
+  for (int b = 0; b < 64; b += 7) {
+    const auto g = builder.build(windows[b], true);
+    EXPECT_TRUE(torch::equal(batch.nodes[b], g.nodes)) << b;
+    EXPECT_TRUE(torch::equal(batch.adjacency[b], g.adjacency)) << b;
+    EXPECT_TRUE(torch::equal(batch.future[b], g.future)) << b;
+  }
 }
