@@ -1,6 +1,6 @@
 # gin::modules: torch::nn components (graph conv, encoders, decoder, heads, actor, critics) and
 # the TorchScript export. Sources are globbed so that components can be added without edits.
-file(GLOB GIN_MODULES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB_RECURSE GIN_MODULES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(gin_modules ${GIN_MODULES_SOURCES})
 add_library(gin::modules ALIAS gin_modules)
 target_include_directories(gin_modules PUBLIC ${PROJECT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "gin/error.h"
+#include "modules/detail/gru_inference.h"
 
 namespace gin::modules {
 
@@ -65,9 +66,15 @@ DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
   std::vector<torch::Tensor> steps;
   steps.reserve(horizon);
   const double keep = 1.0 - options.dropout();
+  const bool fused = !drop && detail::can_use_inference_gru(input);
   for (int64_t t = 0; t < horizon; ++t) {
-    auto [out, next_state] = gru->forward(input, state);
-    state = next_state;
+    torch::Tensor out;
+    if (fused) {
+      state = detail::gru_step(*gru, input.view({b * n, 2}), state);
+      out = state[state.size(0) - 1].unsqueeze(1);
+    } else {
+      std::tie(out, state) = gru->forward(input, state);
+    }
     torch::Tensor features = torch::tanh(out);
     if (drop)
       features = features * (torch::empty_like(features).bernoulli_(keep, generator) / keep);

@@ -4,6 +4,7 @@
 
 #include "gin/error.h"
 #include "gin/options/model.h"
+#include "modules/detail/gru_inference.h"
 
 namespace gin::modules {
 
@@ -18,6 +19,12 @@ void check_nodes(const torch::Tensor& nodes, int64_t channels, const char* who) 
 /// nodes [B, C, H, N] with masked entries zeroed -> node-major channels-last [B, N, H, C].
 torch::Tensor masked_node_major(const torch::Tensor& nodes, const torch::Tensor& frames) {
   return (nodes * frames.unsqueeze(1)).permute({0, 3, 2, 1}).contiguous();
+}
+
+/// Final hidden states [layers, B, H] of a batch-first GRU over x [B, T, In].
+torch::Tensor run_gru(torch::nn::GRU& gru, const torch::Tensor& x) {
+  if (detail::can_use_inference_gru(x)) return detail::gru_final_hidden(*gru, x);
+  return std::get<1>(gru->forward(x));
 }
 
 torch::nn::GRU make_gru(int64_t input, int64_t hidden, int64_t layers) {
@@ -72,8 +79,7 @@ EncoderOutput SocialEncoderImpl::forward(const torch::Tensor& nodes,
   const torch::Tensor adj = adjacency * node_mask(mask).view({b, 1, n, 1});
   torch::Tensor x = masked_node_major(nodes, frames);  // [B, N, H, C]
   for (const auto& block : *blocks) x = block->as<GraphConvBlock>()->forward(x, adj);
-  auto [sequence, hidden] = gru->forward(x.view({b * n, h, x.size(3)}));
-  (void)sequence;
+  const torch::Tensor hidden = run_gru(gru, x.view({b * n, h, x.size(3)}));
   return {hidden[hidden.size(0) - 1].view({b, n, options.gru_hidden()}), hidden};
 }
 
@@ -98,8 +104,7 @@ EncoderOutput VanillaGruEncoderImpl::forward(const torch::Tensor& nodes, const t
             "VanillaGruEncoder: mask " << mask.sizes() << " does not match nodes "
                                        << nodes.sizes());
   const torch::Tensor x = masked_node_major(nodes, frames).view({b * n, h, c});
-  auto [sequence, hidden] = gru->forward(x);
-  (void)sequence;
+  const torch::Tensor hidden = run_gru(gru, x);
   return {hidden[hidden.size(0) - 1].view({b, n, options.gru_hidden()}), hidden};
 }
 

@@ -195,3 +195,15 @@ TEST(MaxPoolHead, MaxOverValidVehicles) {
   auto copy = std::dynamic_pointer_cast<gm::MaxPoolHeadImpl>(head->clone());
   gm::testing::expect_clone_equal_and_distinct(*head, *copy);
 }
+
+TEST(TrajectoryDecoder, FusedInferenceStepMatchesNativeGru) {
+  auto dec = small_decoder();
+  dec->eval();
+  const auto in = decoder_inputs();
+  const torch::Tensor hidden = in.hidden.clone().requires_grad_(true);  // forces the native path
+  const auto native = dec->forward(hidden, in.last, in.current, kT);
+  torch::NoGradGuard g;
+  const auto fused = dec->forward(in.hidden, in.last, in.current, kT);
+  EXPECT_LT(max_abs(fused.positions, native.positions), 1e-5);
+  EXPECT_GT(max_abs(native.displacements, in.last.unsqueeze(2)), 1e-4);
+}

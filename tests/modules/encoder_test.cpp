@@ -256,3 +256,20 @@ TEST(ContextEncoder, SwitchesByKindAndRejectsUnknown) {
   model.encoder = "hmm";
   EXPECT_THROW(gm::ContextEncoder(gm::context_encoder_options(model, kC, kHops)), gin::Error);
 }
+
+TEST(SocialEncoder, FusedInferenceGruMatchesNativeGru) {
+  // Without gradients the encoders run a fused GRU; with gradients torch::nn::GRU.
+  const Scene s = random_scene();
+  auto social = small_social();
+  gm::VanillaGruEncoder vgru(gm::VanillaGruEncoderOptions(kC).gru_hidden(12).gru_layers(3));
+  const auto native_social = social->forward(s.nodes, s.adjacency, s.mask);
+  const auto native_vgru = vgru->forward(s.nodes, s.adjacency, s.mask);
+  ASSERT_TRUE(native_social.z.requires_grad());
+  torch::NoGradGuard g;
+  const auto fused_social = social->forward(s.nodes, s.adjacency, s.mask);
+  const auto fused_vgru = vgru->forward(s.nodes, s.adjacency, s.mask);
+  EXPECT_LT(max_abs(fused_social.hidden, native_social.hidden), 1e-5);
+  EXPECT_LT(max_abs(fused_vgru.hidden, native_vgru.hidden), 1e-5);
+  EXPECT_EQ(fused_vgru.hidden.sizes(), (std::vector<int64_t>{3, kB * kN, 12}));
+  EXPECT_GT(native_social.z.abs().max().item<double>(), 1e-3);
+}

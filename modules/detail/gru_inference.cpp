@@ -1,0 +1,112 @@
+#include "modules/detail/gru_inference.h"
+
+#include <torch/csrc/jit/frontend/tracer.h>
+
+#include <cmath>
+#include <string>
+
+#include "gin/error.h"
+
+namespace gin::modules::detail {
+
+namespace {
+struct LayerWeights {
+  torch::Tensor w_ih, w_hh, b_ih, b_hh;  // [3H, In], [3H, H], [3H], [3H]
+};
+
+LayerWeights layer_weights(torch::nn::GRUImpl& gru, int64_t layer) {
+  GIN_CHECK(gru.options.bias() && !gru.options.bidirectional(),
+            "inference GRU: needs biases and one direction");
+  const std::string l = std::to_string(layer);
+  auto get = [&gru](const std::string& name) {
+    const torch::Tensor* p = gru.named_parameters(/*recurse=*/false).find(name);
+    GIN_CHECK(p != nullptr, "inference GRU: no parameter " << name);
+    return *p;
+  };
+  return {get("weight_ih_l" + l), get("weight_hh_l" + l), get("bias_ih_l" + l),
+          get("bias_hh_l" + l)};
+}
+
+// expf is several times faster than tanhf in glibc; tanh(v) = 1 - 2 / (1 + exp(2v)) is exact in
+// the limits and within 1e-7 absolute elsewhere.
+inline float sigmoid(float v) { return 1.0f / (1.0f + std::exp(-v)); }
+inline float tanh_by_exp(float v) { return 1.0f - 2.0f / (1.0f + std::exp(2.0f * v)); }
+
+/// h <- GRU cell(h) given the input projection gx [B, 3H] (row stride gx_stride, b_ih included)
+/// and the recurrent product hh = h W_hh^T [B, 3H] (b_hh added here); optionally also writes
+/// h into out (row stride out_stride).
+void fused_gates(const float* gx, int64_t gx_stride, const float* hh, const float* b_hh, float* h,
+                 int64_t batch, int64_t hidden, float* out, int64_t out_stride) {
+  for (int64_t b = 0; b < batch; ++b) {
+    const float* x = gx + b * gx_stride;
+    const float* g = hh + b * 3 * hidden;
+    float* hb = h + b * hidden;
+    for (int64_t j = 0; j < hidden; ++j) {
+      const float r = sigmoid(x[j] + g[j] + b_hh[j]);
+      const float z = sigmoid(x[hidden + j] + g[hidden + j] + b_hh[hidden + j]);
+      const float n = tanh_by_exp(x[2 * hidden + j] + r * (g[2 * hidden + j] + b_hh[2 * hidden + j]));
+      hb[j] = n + z * (hb[j] - n);
+    }
+    if (out != nullptr) std::copy(hb, hb + hidden, out + b * out_stride);
+  }
+}
+}  // namespace
+
+bool can_use_inference_gru(const torch::Tensor& input) {
+  return !torch::GradMode::is_enabled() && !torch::jit::tracer::isTracing() &&
+         input.device().is_cpu() && input.scalar_type() == torch::kFloat;
+}
+
+torch::Tensor gru_final_hidden(torch::nn::GRUImpl& gru, const torch::Tensor& x) {
+  GIN_CHECK(x.dim() == 3 && gru.options.batch_first(), "inference GRU: x must be [B, T, In]");
+  const int64_t layers = gru.options.num_layers(), hidden = gru.options.hidden_size();
+  const int64_t batch = x.size(0), steps = x.size(1);
+  torch::Tensor final_state = torch::zeros({layers, batch, hidden}, x.options());
+  torch::Tensor sequence = x.contiguous();
+  torch::Tensor gh = torch::empty({batch, 3 * hidden}, x.options());
+  for (int64_t l = 0; l < layers; ++l) {
+    const LayerWeights w = layer_weights(gru, l);
+    // Input projections of every step in one product: [B*T, 3H].
+    const torch::Tensor gx =
+        torch::addmm(w.b_ih, sequence.view({batch * steps, sequence.size(2)}), w.w_ih.t());
+    torch::Tensor h = final_state[l];  // a view: updated in place
+    const bool last = l + 1 == layers;
+    torch::Tensor out = last ? torch::Tensor() : torch::empty({batch, steps, hidden}, x.options());
+    const torch::Tensor w_hh_t = w.w_hh.t().contiguous();
+    const torch::Tensor b_hh = w.b_hh.contiguous();
+    for (int64_t t = 0; t < steps; ++t) {
+      at::mm_out(gh, h, w_hh_t);
+      fused_gates(gx.data_ptr<float>() + t * 3 * hidden, steps * 3 * hidden, gh.data_ptr<float>(),
+                  b_hh.data_ptr<float>(), h.data_ptr<float>(), batch, hidden,
+                  last ? nullptr : out.data_ptr<float>() + t * hidden, steps * hidden);
+    }
+    if (!last) sequence = out;
+  }
+  return final_state;
+}
+
+torch::Tensor gru_step(torch::nn::GRUImpl& gru, const torch::Tensor& input,
+                       const torch::Tensor& state) {
+  const int64_t layers = gru.options.num_layers(), hidden = gru.options.hidden_size();
+  GIN_CHECK(input.dim() == 2 && state.dim() == 3 && state.size(0) == layers &&
+                state.size(1) == input.size(0) && state.size(2) == hidden,
+            "inference GRU step: input [B, In] and state [layers, B, H] expected, got "
+                << input.sizes() << " and " << state.sizes());
+  const int64_t batch = input.size(0);
+  torch::Tensor next = state.clone();
+  torch::Tensor gh = torch::empty({batch, 3 * hidden}, input.options());
+  torch::Tensor layer_input = input.contiguous();
+  for (int64_t l = 0; l < layers; ++l) {
+    const LayerWeights w = layer_weights(gru, l);
+    const torch::Tensor gx = torch::addmm(w.b_ih, layer_input, w.w_ih.t());
+    torch::Tensor h = next[l];
+    const torch::Tensor b_hh = w.b_hh.contiguous();
+    at::mm_out(gh, h, w.w_hh.t());
+    fused_gates(gx.data_ptr<float>(), 3 * hidden, gh.data_ptr<float>(), b_hh.data_ptr<float>(),
+                h.data_ptr<float>(), batch, hidden, nullptr, 0);
+    layer_input = h;
+  }
+  return next;
+}
+
+}  // namespace gin::modules::detail

@@ -1,0 +1,24 @@
+#pragma once
+/// A GRU forward for inference (no autograd), with the gate arithmetic fused in one loop.
+///
+/// At batch 1 (10 nodes) the native GRU spends its time in per-operator overhead (about ten
+/// small operators per layer and step); here each step is one matrix product plus one loop.
+/// Used only when gradients are off and no TorchScript trace is being recorded; the results
+/// equal torch::nn::GRU's (PyTorch gate order r, z, n) to float rounding.
+#include <torch/nn/modules/rnn.h>
+#include <torch/types.h>
+
+namespace gin::modules::detail {
+
+/// True when the fused path may be used: grad mode off, not tracing, float32 CPU input.
+bool can_use_inference_gru(const torch::Tensor& input);
+
+/// Final hidden states [layers, B, H] of a batch-first GRU on x [B, T, In] from h0 = 0.
+torch::Tensor gru_final_hidden(torch::nn::GRUImpl& gru, const torch::Tensor& x);
+
+/// One time step through every layer: input [B, In], state [layers, B, H] -> new state
+/// [layers, B, H] (the last layer's row is the step's output).
+torch::Tensor gru_step(torch::nn::GRUImpl& gru, const torch::Tensor& input,
+                       const torch::Tensor& state);
+
+}  // namespace gin::modules::detail

@@ -1,0 +1,205 @@
+// Neural-module timings at the paper's sizes (N 10, H 24, C 10, 64 channels, Dz 64, H_g 256).
+// Run with OPENBLAS_NUM_THREADS=1 (Debian's OpenBLAS ignores torch::set_num_threads):
+//   OPENBLAS_NUM_THREADS=1 ./build/release/tests/bench/bench_modules
+// Prints figures only.
+#include <benchmark/benchmark.h>
+#include <torch/script.h>
+#include <torch/torch.h>
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "modules/actor_critic.h"
+#include "modules/decoder.h"
+#include "modules/encoders.h"
+#include "modules/export.h"
+#include "modules/heads.h"
+
+namespace gm = gin::modules;
+
+namespace {
+constexpr int64_t kC = 10, kH = 24, kN = 10, kHops = 2, kFk = 5, kHorizon = 24;
+
+struct Policy {
+  gm::ContextEncoder encoder{gm::ContextEncoderOptions().in_channels(kC).hops(kHops)};
+  gm::FusionDapHead head{gm::FusionDapHeadOptions()};
+  gm::SquashedGaussianActor actor{gm::SquashedGaussianActorOptions(256 + kFk)};
+  gm::TrajectoryDecoder decoder{gm::TrajectoryDecoderOptions()};
+  Policy() {
+    encoder->eval();
+    head->eval();
+    actor->eval();
+    decoder->eval();
+  }
+};
+
+struct Batch {
+  torch::Tensor nodes, adjacency, positions, mask, path, last, teacher;
+  explicit Batch(int64_t b) {
+    torch::manual_seed(1);
+    nodes = torch::randn({b, kC, kH, kN});
+    torch::Tensor a = torch::rand({b, kHops + 1, kN, kN});
+    a = a + a.transpose(2, 3);
+    adjacency = a / a.sum(2, true);
+    positions = torch::randn({b, kN, 2}) * 10;
+    mask = (torch::rand({b, kN}) < 0.8).to(torch::kFloat);
+    mask.select(1, 0).fill_(1.0);
+    path = torch::randn({b, kFk});
+    last = torch::randn({b, kN, 2}) * 0.5;
+    teacher = torch::randn({b, kN, kHorizon, 2}) * 0.5;
+  }
+};
+
+void one_thread() { torch::set_num_threads(1); }
+}  // namespace
+
+/// Acting at batch 1: encoder + DAP + actor (deterministic), native C++ modules.
+static void BM_ActNative(benchmark::State& state) {
+  one_thread();
+  Policy p;
+  Batch x(1);
+  torch::NoGradGuard g;
+  for (auto _ : state) {
+    const torch::Tensor z = p.encoder->forward(x.nodes, x.adjacency, x.mask).z;
+    const torch::Tensor hg = p.head->forward(z, x.positions, x.mask);
+    torch::Tensor a = p.actor->act_deterministic(torch::cat({hg, x.path}, 1));
+    benchmark::DoNotOptimize(a.data_ptr<float>());
+  }
+}
+BENCHMARK(BM_ActNative)->Unit(benchmark::kMicrosecond);
+
+/// Acting at batch 1 through the exported policy.pt (torch::jit::load).
+static void BM_ActTorchScript(benchmark::State& state) {
+  one_thread();
+  Policy p;
+  gm::ExportSizes sizes;
+  sizes.channels = kC;
+  sizes.history = kH;
+  sizes.nodes = kN;
+  sizes.hops = kHops;
+  sizes.horizon = kHorizon;
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("gin_bench_export_" + std::to_string(::getpid()));
+  const auto report =
+      gm::export_torchscript(dir.string(), p.encoder, p.head, p.actor, p.decoder, sizes);
+  torch::jit::Module policy = torch::jit::load(report.policy_path);
+  Batch x(1);
+  torch::NoGradGuard g;
+  std::vector<torch::jit::IValue> in{x.nodes, x.adjacency, x.positions, x.mask, x.path};
+  for (auto _ : state) {
+    torch::Tensor a = policy.forward(in).toTensor();
+    benchmark::DoNotOptimize(a.data_ptr<float>());
+  }
+  state.counters["export_max_abs_diff"] = report.policy_max_abs_diff;
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_ActTorchScript)->Unit(benchmark::kMicrosecond);
+
+/// Predictor (encoder + 24-step decoder) at batch 1, native: the auxiliary-cost path.
+static void BM_PredictNative(benchmark::State& state) {
+  one_thread();
+  Policy p;
+  Batch x(1);
+  torch::NoGradGuard g;
+  for (auto _ : state) {
+    const torch::Tensor h = p.encoder->forward(x.nodes, x.adjacency, x.mask).hidden;
+    torch::Tensor pos = p.decoder->forward(h, x.last, x.positions, kHorizon).positions;
+    benchmark::DoNotOptimize(pos.data_ptr<float>());
+  }
+}
+BENCHMARK(BM_PredictNative)->Unit(benchmark::kMicrosecond);
+
+/// Encoder forward without gradients at batch B (WCSAC encodes s and s' each update).
+static void BM_EncoderNoGrad(benchmark::State& state) {
+  one_thread();
+  Policy p;
+  Batch x(state.range(0));
+  torch::NoGradGuard g;
+  for (auto _ : state) {
+    torch::Tensor z = p.encoder->forward(x.nodes, x.adjacency, x.mask).z;
+    benchmark::DoNotOptimize(z.data_ptr<float>());
+  }
+}
+BENCHMARK(BM_EncoderNoGrad)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+/// Only the three graph-conv blocks at batch B (no GRU), matmul form.
+static void BM_GraphBlocksNoGrad(benchmark::State& state) {
+  one_thread();
+  Policy p;
+  Batch x(state.range(0));
+  torch::NoGradGuard g;
+  const torch::Tensor in = x.nodes.permute({0, 3, 2, 1}).contiguous();
+  for (auto _ : state) {
+    torch::Tensor h = in;
+    for (const auto& block : *p.encoder->social->blocks)
+      h = block->as<gm::GraphConvBlock>()->forward(h, x.adjacency);
+    benchmark::DoNotOptimize(h.data_ptr<float>());
+  }
+}
+BENCHMARK(BM_GraphBlocksNoGrad)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+/// The same three blocks the reference's way: conv2d (mkldnn) + einsum in [B, C, T, N].
+static void BM_GraphBlocksConv2dReference(benchmark::State& state) {
+  one_thread();
+  Policy p;
+  Batch x(state.range(0));
+  torch::NoGradGuard g;
+  struct W {
+    torch::Tensor w1, b1, wt, bt, wr, br;
+  };
+  std::vector<W> ws;
+  for (const auto& block : *p.encoder->social->blocks) {
+    auto* b = block->as<gm::GraphConvBlock>();
+    const int64_t k = b->options.hops() + 1, cin = b->options.in_channels(),
+                  cout = b->options.out_channels();
+    W w{b->graph_weight.permute({0, 2, 1}).reshape({k * cout, cin, 1, 1}).contiguous(),
+        b->graph_bias.reshape({k * cout}), b->temporal_weight.permute({2, 1, 0}).unsqueeze(3).contiguous(),
+        b->temporal_bias, {}, {}};
+    if (b->residual_projection) {
+      w.wr = b->residual_projection->weight.view({cout, cin, 1, 1});
+      w.br = b->residual_projection->bias;
+    }
+    ws.push_back(w);
+  }
+  const int64_t b = state.range(0);
+  for (auto _ : state) {
+    torch::Tensor h = x.nodes;
+    for (const auto& w : ws) {
+      const int64_t cout = w.bt.size(0);
+      torch::Tensor y = torch::conv2d(h, w.w1, w.b1).view({b, kHops + 1, cout, kH, kN});
+      y = torch::relu(torch::einsum("bkctv,bkvw->bctw", {y, x.adjacency}));
+      y = torch::conv2d(y, w.wt, w.bt, 1, {2, 0});
+      const torch::Tensor res = w.wr.defined() ? torch::conv2d(h, w.wr, w.br) : h;
+      h = torch::relu(y + res);
+    }
+    benchmark::DoNotOptimize(h.data_ptr<float>());
+  }
+}
+BENCHMARK(BM_GraphBlocksConv2dReference)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+/// One prediction update at batch B: encoder + decoder (teacher forcing 0.5, dropout), masked
+/// L1 loss, backward (no optimiser step).
+static void BM_PredictionForwardBackward(benchmark::State& state) {
+  one_thread();
+  Policy p;
+  p.encoder->train();
+  p.decoder->train();
+  Batch x(state.range(0));
+  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(3);
+  const torch::Tensor valid = x.mask.view({x.mask.size(0), kN, 1, 1});
+  for (auto _ : state) {
+    p.encoder->zero_grad();
+    p.decoder->zero_grad();
+    const torch::Tensor h = p.encoder->forward(x.nodes, x.adjacency, x.mask).hidden;
+    const auto out = p.decoder->forward(h, x.last, x.positions, kHorizon, x.teacher, 0.5, gen);
+    const torch::Tensor loss =
+        ((out.displacements - x.teacher).abs() * valid).sum() / (valid.sum() * kHorizon * 2);
+    loss.backward();
+    benchmark::DoNotOptimize(loss.data_ptr<float>());
+  }
+}
+BENCHMARK(BM_PredictionForwardBackward)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+BENCHMARK_MAIN();
