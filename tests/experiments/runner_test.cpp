@@ -2,6 +2,7 @@
 // sweep and table on a tiny configuration (tests/data/tiny_gin.yaml).
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -39,6 +40,9 @@ long checkpoint_step(const std::string& run) {
   const auto pos = text.find("step: ");
   return pos == std::string::npos ? -1 : std::stol(text.substr(pos + 6));
 }
+
+/// True while the child has not exited (reaps it when it has).
+bool still_running(pid_t pid, int* status) { return ::waitpid(pid, status, WNOHANG) == 0; }
 
 pid_t start_gin(const std::string& args) {
   const pid_t pid = fork();
@@ -100,10 +104,13 @@ TEST(RunnerSumo, SigkillThenResumeEndsAtTheSameStepsWithoutGaps) {
   const pid_t pid = start_gin(args);
   // Kill it once the first checkpoint exists.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
-  while (checkpoint_step(run) < 80 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ::kill(pid, SIGKILL);
   int status = 0;
+  bool running = true;
+  while (checkpoint_step(run) < 80 && std::chrono::steady_clock::now() < deadline &&
+         (running = still_running(pid, &status)))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(running) << "gin train exited early with status " << status;
+  ::kill(pid, SIGKILL);
   ::waitpid(pid, &status, 0);
   ASSERT_GE(checkpoint_step(run), 80) << "no checkpoint before the deadline";
   ASSERT_LT(checkpoint_step(run), 400) << "finished before it could be killed";
@@ -126,13 +133,14 @@ TEST(RunnerSumo, SigintThenResumeEqualsAnUninterruptedRun) {
   const std::string args = "train " + kTiny + " --run-dir " + stopped + common;
   const pid_t pid = start_gin(args);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
-  while (!fs::exists(stopped + "/train.csv") && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  while (gin::experiments::count_csv_rows(stopped + "/train.csv") < 1 &&
-         std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ::kill(pid, SIGINT);
   int status = 0;
+  bool running = true;
+  while ((!fs::exists(stopped + "/train.csv") ||
+          gin::experiments::count_csv_rows(stopped + "/train.csv") < 1) &&
+         std::chrono::steady_clock::now() < deadline && (running = still_running(pid, &status)))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(running) << "gin train exited early with status " << status;
+  ::kill(pid, SIGINT);
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
