@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -221,10 +222,14 @@ TEST(Config, RoundTripThroughYaml) {
 }
 
 TEST(Config, ShippedConfigsAreValid) {
-  for (const char* name : {"gin.yaml", "wcsac.yaml", "sac.yaml"}) {
-    const std::string path = std::string(GIN_SOURCE_DIR) + "/experiments/configs/" + name;
-    EXPECT_NO_THROW(gin::load_config(path)) << path;
+  int count = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(
+           std::string(GIN_SOURCE_DIR) + "/experiments/configs")) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(gin::load_config(e.path().string())) << e.path();
+    ++count;
   }
+  EXPECT_GE(count, 3 + 3 + 8);  // CPU presets, paper presets, Table IV ablations
 }
 
 TEST(Config, KeysAreListedInFileOrder) {

@@ -1,0 +1,40 @@
+# SAC baseline with the reference values: single-frame max-pool features, no cost constraint,
+# 20 Hz, batch 500, 500 000 env steps.
+seed: 1
+env:
+  dt: 0.05
+  npc_count: 40
+  max_episode_seconds: 50
+features:
+  nodes: 10
+  history: 1
+  horizon: 1
+model:
+  encoder: none
+  head: maxpool
+  fusion_dim: 256
+  actor_hidden: 256
+  critic_hidden: 256
+algo:
+  name: sac
+  batch_size: 500
+  lr: 3.0e-4
+  lr_final: 1.0e-4
+  lr_decay_steps: 500000
+  cost_constraint: false
+  cost_limit: 0.01
+  cvar_alpha: 0.5
+  damp_scale: 10
+  aux_cost: false
+train:
+  total_steps: 500000
+  random_steps: 5000
+  update_after: 5000
+  replay_size: 50000
+  checkpoint_every: 10000
+  threads: 2
+eval:
+  every_steps: 10000
+  episodes: 20
+log:
+  method: SAC
