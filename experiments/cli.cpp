@@ -6,6 +6,8 @@
 
 #include <dlfcn.h>
 
+#include <csignal>
+
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include <memory>
 
 #include "experiments/commands/commands.h"
+#include "experiments/commands/rollout.h"
 #include "gin/config.h"
 #include "gin/error.h"
 
@@ -84,6 +87,8 @@ void add_config_command(CLI::App& app) {
 
 int run_cli(int argc, char** argv) {
   limit_blas_threads();
+  // A file-size limit (ulimit -f) or a full disk must surface as a write error, not kill us.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"gin: train, evaluate and deploy GIN driving policies in SUMO", "gin"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "gin-cpp 0.1.0");
@@ -92,19 +97,15 @@ int run_cli(int argc, char** argv) {
   add_train_command(app);
   add_eval_command(app);
   add_export_command(app);
-  add_pending(app, "rollout", "run episodes: gin rollout CONFIG --policy random|rule|FILE.pt [--episodes N]",
-              "the SUMO environment issue");
-  add_pending(app, "collect", "rule-driver demonstrations: gin collect CONFIG --episodes N --out FILE",
-              "the runner issue");
+  add_rollout_command(app);
+  add_collect_command(app);
   add_sweep_command(app);
   add_table_command(app);
-  add_pending(app, "plot", "learning curves: gin plot RUN_DIR... --out FILE.png", "the pictures issue");
-  add_pending(app, "render", "draw an episode: gin render RUN_OR_POLICY --out FILE", "the pictures issue");
-  add_pending(app, "tsne", "social-context map: gin tsne RUN --out FILE.png", "the pictures issue");
-  add_pending(app, "pretrain", "offline predictor training: gin pretrain CONFIG",
-              "the prediction baselines issue");
-  add_pending(app, "predict-eval", "ADE/FDE: gin predict-eval RUN_OR_CHECKPOINT --data FILE",
-              "the prediction baselines issue");
+  add_plot_command(app);
+  add_render_command(app);
+  add_tsne_command(app);
+  add_pretrain_command(app);
+  add_predict_eval_command(app);
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <limits>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -94,6 +96,33 @@ std::string first_difference(const std::string& a, const std::string& b) {
     if (!ha && !hb) return {};
     if (la != lb) return "'" + lb + "' in the run, '" + la + "' now";
   }
+}
+
+/// Test hooks of the reliability tests (docs/RELIABILITY.md), read from the environment:
+///   GIN_FAULT_SUMO_STEP=k   episode step k fails like SUMO raising (GIN_FAULT_SUMO_KIND=throw:
+///                           step() throws instead)
+///   GIN_FAULT_NAN_STEP=k    from env step k on, rewards are NaN (a loss becomes NaN)
+///   GIN_FAULT_SEED=s        the hooks apply only to the run whose root seed is s
+struct FaultHooks {
+  long sumo_step = -1;
+  bool sumo_throw = false;
+  long nan_step = -1;
+};
+
+long env_long(const char* name) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::atol(v) : -1;
+}
+
+FaultHooks fault_hooks(const Config& c) {
+  FaultHooks h;
+  const long seed = env_long("GIN_FAULT_SEED");
+  if (seed >= 0 && static_cast<std::uint64_t>(seed) != c.seed) return h;
+  h.sumo_step = env_long("GIN_FAULT_SUMO_STEP");
+  const char* kind = std::getenv("GIN_FAULT_SUMO_KIND");
+  h.sumo_throw = kind && std::string(kind) == "throw";
+  h.nan_step = env_long("GIN_FAULT_NAN_STEP");
+  return h;
 }
 
 }  // namespace
@@ -233,6 +262,13 @@ Trainer::Trainer(const Config& config, const RunDirectory& run_dir, bool resume)
   }
   env_ = std::make_unique<envs::NavigationEnv>(config_.env, config_.seed);
   agent_ = algos::make_agent(config_);
+  const FaultHooks hooks = fault_hooks(config_);
+  if (hooks.sumo_step > 0) {
+    env_->inject_fault(static_cast<int>(hooks.sumo_step),
+                       hooks.sumo_throw ? envs::FaultKind::kThrow : envs::FaultKind::kSumoError);
+    spdlog::warn("test hook: SUMO fault injected at episode step {}", hooks.sumo_step);
+  }
+  nan_reward_step_ = hooks.nan_step;
   state_.next_eval = config_.eval.every_steps;
   state_.next_checkpoint = config_.train.checkpoint_every;
   if (resume) {
@@ -256,6 +292,26 @@ Trainer::~Trainer() = default;
 
 void Trainer::save_checkpoint(const std::string& dir, bool with_replay) {
   const std::string tmp = dir + ".tmp";
+  try {
+    write_checkpoint_files(tmp, with_replay);
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw CheckpointError("checkpoint " + dir + " at step " + std::to_string(state_.step) +
+                          " could not be written (" + e.what() +
+                          "); the previous checkpoint is kept");
+  }
+  // Swap: dir -> dir.old, tmp -> dir, drop dir.old. A crash at any point leaves either dir or
+  // dir.old complete (resolve_checkpoint_dir() picks it up).
+  const std::string old = dir + ".old";
+  fs::remove_all(old);
+  if (fs::exists(dir)) fs::rename(dir, old);
+  fs::rename(tmp, dir);
+  io::sync_directory(fs::path(dir).parent_path().string());
+  fs::remove_all(old);
+}
+
+void Trainer::write_checkpoint_files(const std::string& tmp, bool with_replay) {
   fs::remove_all(tmp);
   fs::create_directories(tmp);
   agent_->save(tmp, with_replay);
@@ -267,14 +323,6 @@ void Trainer::save_checkpoint(const std::string& dir, bool with_replay) {
   }
   io::write_file_atomic(tmp + "/runner.yaml", runner_state_to_yaml(state_));
   sync_tree(tmp);
-  // Swap: dir -> dir.old, tmp -> dir, drop dir.old. A crash at any point leaves either dir or
-  // dir.old complete (resolve_checkpoint_dir() picks it up).
-  const std::string old = dir + ".old";
-  fs::remove_all(old);
-  if (fs::exists(dir)) fs::rename(dir, old);
-  fs::rename(tmp, dir);
-  io::sync_directory(fs::path(dir).parent_path().string());
-  fs::remove_all(old);
 }
 
 void Trainer::load_checkpoint(const std::string& dir) {
@@ -381,6 +429,8 @@ bool Trainer::run() {
       state_.sim_faults += 1;
       write_episode("sim_error");
     } else {
+      if (nan_reward_step_ >= 0 && state_.step >= nan_reward_step_)
+        r.reward = std::numeric_limits<double>::quiet_NaN();  // test hook
       agent_->observe({obs.frame, obs.path_features, act.action, r.reward, r.cost, r.terminated,
                        r.truncated, r.observation.frame, r.observation.path_features});
       episode.episode_return += r.reward;
@@ -392,7 +442,14 @@ bool Trainer::run() {
     state_.step += 1;
     if (!faulted && state_.step > config_.train.update_after) {
       for (int u = 0; u < config_.train.updates_per_step; ++u) {
-        stats = agent_->update();
+        try {
+          stats = agent_->update();
+        } catch (const NumericalError& e) {
+          throw NumericalError(std::string(e.what()) + " at env step " +
+                               std::to_string(state_.step) + "; training stopped, the last good "
+                               "checkpoint is " + (last_checkpoint.empty() ? "(none yet)" : last_checkpoint) +
+                               " (continue with --resume)");
+        }
         check_finite(stats, state_.step, last_checkpoint);
       }
     }

@@ -63,6 +63,7 @@ class Trainer {
 
  private:
   void save_checkpoint(const std::string& dir, bool with_replay);
+  void write_checkpoint_files(const std::string& tmp, bool with_replay);
   void load_checkpoint(const std::string& dir);
   EvaluationResult run_evaluation();
 
@@ -72,6 +73,7 @@ class Trainer {
   std::unique_ptr<envs::NavigationEnv> env_;
   std::unique_ptr<algos::Agent> agent_;
   CsvLog train_log_, eval_log_;
+  long nan_reward_step_ = -1;  ///< test hook (GIN_FAULT_NAN_STEP)
 };
 
 /// The folder a checkpoint is in after an interrupted swap (latest or latest.old).

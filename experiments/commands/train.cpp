@@ -48,7 +48,18 @@ int run_train(const TrainArgs& a) {
                a.resume ? " (resume)" : "", config.method_label(), config.seed,
                config.train.total_steps);
   configure_torch(config);
-  Trainer trainer(config, run, a.resume);
+  std::unique_ptr<Trainer> made;
+  try {
+    made = std::make_unique<Trainer>(config, run, a.resume);
+  } catch (...) {
+    // A fresh run that could not even start leaves nothing behind that looks like a result.
+    if (!a.resume) {
+      std::error_code ec;
+      std::filesystem::remove_all(run.root, ec);
+    }
+    throw;
+  }
+  Trainer& trainer = *made;
   const bool finished = trainer.run();
   std::cout << (finished ? "finished" : "stopped") << ": step " << trainer.state().step
             << ", run directory " << run.root << "\n";

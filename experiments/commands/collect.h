@@ -1,0 +1,21 @@
+#pragma once
+/// `gin collect`: rule-driver demonstrations (frames + outcomes) for the offline prediction
+/// baselines; the file format is algos/demonstrations.h, documented in docs/FORMATS.md.
+#include <cstdint>
+#include <functional>
+
+#include "algos/demonstrations.h"
+#include "gin/config.h"
+
+namespace gin::experiments {
+
+/// Runs the rule driver in the SUMO environment of `config`. Episode k uses env seed
+/// derive_seed(derive_seed(seed, "collect"), k). With successes_wanted > 0 it runs until that
+/// many episodes reached the goal (throwing gin::DataError after max_episodes tries) and returns
+/// every episode it ran; else it runs `episodes` episodes. `on_episode` (may be empty) sees each.
+algos::DemonstrationSet collect_demonstrations(
+    const Config& config, int episodes, std::uint64_t seed, int successes_wanted,
+    int max_episodes,
+    const std::function<void(int, const algos::DemonstrationEpisode&)>& on_episode = {});
+
+}  // namespace gin::experiments

@@ -1,0 +1,456 @@
+// `gin render RUN_OR_CHECKPOINT [--episode K | --seed S] [--steps a:b] --out FILE.png|.svg|.gif`:
+// a deterministic episode of a trained policy drawn from above, centred on the ego (north up):
+// lanes, the global route, the ego (red), other vehicles (grey), hazard boxes with their speed
+// margins (blue), predicted trajectories (green), vehicles for which Eq. 9 fires (orange, with
+// the case), and a caption. A PNG/SVG shows one step, a GIF the steps a..b.
+#include <cairo.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "algos/agent.h"
+#include "envs/navigation_env.h"
+#include "experiments/cli.h"
+#include "experiments/commands/commands.h"
+#include "experiments/drawing/canvas.h"
+#include "experiments/drawing/episode.h"
+#include "gin/error.h"
+#include "gin/geometry/box.h"
+
+namespace gin::experiments {
+namespace {
+
+using drawing::Align;
+using drawing::Rgb;
+using drawing::TextStyle;
+
+const Rgb kBackground = drawing::hex(0xeef0eb);
+const Rgb kAsphalt = drawing::hex(0xc6c6c6);
+const Rgb kLaneBorder = drawing::hex(0xffffff);
+const Rgb kRoute = drawing::hex(0x9467bd);
+const Rgb kEgo = drawing::hex(0xd62728);
+const Rgb kOther = drawing::hex(0x6b6b6b);
+const Rgb kOtherOutsideGraph = drawing::hex(0xa9a9a9);
+const Rgb kSafetyBox = drawing::hex(0x1f5fd0);
+const Rgb kPrediction = drawing::hex(0x1a9e3a);
+const Rgb kHazard = drawing::hex(0xff7f0e);
+const Rgb kText = drawing::hex(0x1a1a1a);
+
+struct RenderArgs {
+  std::string path;
+  std::string out;
+  int episode = 0;
+  long long seed = -1;
+  std::string steps;
+  int width = 800;
+  int height = 800;
+  double view = 50.0;
+};
+
+/// Steps a..b (frame indices, 0 = after reset); b < 0: to the end.
+struct StepRange {
+  int first = 0;
+  int last = -1;
+  bool given = false;
+};
+
+StepRange parse_steps(const std::string& text) {
+  StepRange r;
+  if (text.empty()) return r;
+  r.given = true;
+  try {
+    const auto colon = text.find(':');
+    std::size_t used = 0;
+    if (colon == std::string::npos) {
+      r.first = r.last = std::stoi(text, &used);
+      if (used != text.size()) throw std::invalid_argument(text);
+    } else {
+      const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
+      r.first = a.empty() ? 0 : std::stoi(a, &used);
+      if (!a.empty() && used != a.size()) throw std::invalid_argument(a);
+      r.last = b.empty() ? -1 : std::stoi(b, &used);
+      if (!b.empty() && used != b.size()) throw std::invalid_argument(b);
+    }
+  } catch (const std::exception&) {
+    throw UsageError("--steps '" + text + "': expected N or a:b (frame numbers, 0 = after reset)");
+  }
+  if (r.first < 0 || (r.last >= 0 && r.last < r.first))
+    throw UsageError("--steps '" + text + "': need 0 <= a <= b");
+  return r;
+}
+
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+void box_path(cairo_t* cr, const geometry::OrientedBox& b) {
+  const auto c = b.corners();
+  cairo_move_to(cr, c[0].x, c[0].y);
+  for (int i = 1; i < 4; ++i) cairo_line_to(cr, c[i].x, c[i].y);
+  cairo_close_path(cr);
+}
+
+void polyline_path(cairo_t* cr, const Polyline& line) {
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (i == 0) cairo_move_to(cr, line[i].x, line[i].y);
+    else cairo_line_to(cr, line[i].x, line[i].y);
+  }
+}
+
+/// Offset of a polyline by `d` to its left (per-vertex averaged normals).
+Polyline offset_left(const Polyline& line, double d) {
+  Polyline out;
+  const std::size_t n = line.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = line[i == 0 ? 0 : i - 1], b = line[i == n - 1 ? n - 1 : i + 1];
+    double tx = b.x - a.x, ty = b.y - a.y;
+    const double len = std::hypot(tx, ty);
+    if (len < 1e-9) continue;
+    tx /= len;
+    ty /= len;
+    out.push_back({line[i].x - ty * d, line[i].y + tx * d});
+  }
+  return out;
+}
+
+bool near_view(const Polyline& line, Vec2 centre, double radius) {
+  for (const Vec2& p : line)
+    if (std::abs(p.x - centre.x) < radius && std::abs(p.y - centre.y) < radius) return true;
+  for (std::size_t i = 1; i < line.size(); ++i) {  // a long straight segment through the view
+    const Vec2 a = line[i - 1], b = line[i];
+    const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+    const double t = l2 > 0 ? std::clamp(((centre.x - a.x) * dx + (centre.y - a.y) * dy) / l2, 0.0, 1.0) : 0.0;
+    if (std::hypot(a.x + t * dx - centre.x, a.y + t * dy - centre.y) < radius) return true;
+  }
+  return false;
+}
+
+std::string hazard_cases(const geometry::VehicleHazard& h) {
+  std::string s;
+  auto add = [&](bool on, const char* name) {
+    if (on) s += (s.empty() ? "" : ", ") + std::string(name);
+  };
+  add(h.box_box, "box/box");
+  add(h.box_path, "box/path");
+  add(h.path_box, "path/box");
+  add(h.path_path, "path/path");
+  return s;
+}
+
+/// A rounded white panel behind text.
+void panel(cairo_t* cr, double x, double y, double w, double h) {
+  const double r = 6;
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, x + w - r, y + r, r, -M_PI / 2, 0);
+  cairo_arc(cr, x + w - r, y + h - r, r, 0, M_PI / 2);
+  cairo_arc(cr, x + r, y + h - r, r, M_PI / 2, M_PI);
+  cairo_arc(cr, x + r, y + r, r, M_PI, 3 * M_PI / 2);
+  cairo_close_path(cr);
+  drawing::set_colour(cr, drawing::hex(0xffffff), 0.88);
+  cairo_fill_preserve(cr);
+  drawing::set_colour(cr, drawing::hex(0x999999));
+  cairo_set_line_width(cr, 1.0);
+  cairo_stroke(cr);
+}
+
+struct FrameContext {
+  const drawing::RecordedEpisode* episode;
+  const Config* config;
+  std::string title;
+  int total_frames = -1;  ///< known when the episode was recorded to its end
+  double view = 50.0;
+};
+
+void draw_frame(drawing::Canvas& canvas, const FrameContext& ctx, const drawing::RecordedStep& step) {
+  cairo_t* cr = canvas.cr();
+  const double w = canvas.width(), h = canvas.height();
+  const double scale = w / ctx.view;
+  const AgentState& ego = step.frame.ego;
+  const Vec2 centre{ego.x, ego.y};
+  const double radius = 0.75 * std::max(w, h) / scale;
+  const auto& f = ctx.config->features;
+  canvas.clear(kBackground);
+
+  cairo_save(cr);
+  cairo_translate(cr, w / 2, h / 2);
+  cairo_scale(cr, scale, -scale);
+  cairo_translate(cr, -ego.x, -ego.y);
+  const double px = 1.0 / scale;  // one pixel in metres
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+
+  // Road: asphalt of each lane's width, then white lane borders (normal lanes only).
+  drawing::set_colour(cr, kAsphalt);
+  for (const auto& lane : ctx.episode->lanes) {
+    if (lane.shape.size() < 2 || !near_view(lane.shape, centre, radius)) continue;
+    cairo_set_line_cap(cr, lane.internal ? CAIRO_LINE_CAP_ROUND : CAIRO_LINE_CAP_BUTT);
+    cairo_set_line_width(cr, std::max(lane.width, 1.0));
+    polyline_path(cr, lane.shape);
+    cairo_stroke(cr);
+  }
+  drawing::set_colour(cr, kLaneBorder, 0.9);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  cairo_set_line_width(cr, 1.2 * px);
+  for (const auto& lane : ctx.episode->lanes) {
+    if (lane.internal || lane.shape.size() < 2 || !near_view(lane.shape, centre, radius)) continue;
+    for (double side : {-0.5, 0.5}) {
+      polyline_path(cr, offset_left(lane.shape, side * lane.width));
+      cairo_stroke(cr);
+    }
+  }
+  // Global route and goal.
+  if (ctx.episode->route.size() > 1) {
+    drawing::set_colour(cr, kRoute, 0.4);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_width(cr, 1.0);
+    polyline_path(cr, ctx.episode->route);
+    cairo_stroke(cr);
+    const Vec2 goal = ctx.episode->route.back();
+    drawing::set_colour(cr, kRoute);
+    cairo_set_line_width(cr, 3 * px);
+    cairo_arc(cr, goal.x, goal.y, 3.5, 0, 2 * M_PI);
+    cairo_stroke(cr);
+  }
+
+  // Which vehicles are graph nodes, and which fired the hazard.
+  auto in_graph = [&](std::int64_t id) {
+    if (!step.has_prediction) return true;
+    return std::find(step.prediction.ids.begin(), step.prediction.ids.end(), id) !=
+           step.prediction.ids.end();
+  };
+  auto hazard_of = [&](std::int64_t id) -> const geometry::VehicleHazard* {
+    for (std::size_t i = 0; i < step.hazard_ids.size() && i < step.hazard.vehicles.size(); ++i)
+      if (step.hazard_ids[i] == id && step.hazard.vehicles[i].any()) return &step.hazard.vehicles[i];
+    return nullptr;
+  };
+
+  // Hazard boxes with their margins (blue; orange where Eq. 9 fired).
+  auto safety_box = [&](const AgentState& a, bool fired) {
+    box_path(cr, geometry::hazard_box(a, f.eps_length, f.eps_width, f.margin_speed));
+    drawing::set_colour(cr, fired ? kHazard : kSafetyBox, 0.95);
+    cairo_set_line_width(cr, (fired ? 3.0 : 1.6) * px);
+    cairo_stroke(cr);
+  };
+  for (const AgentState& a : step.frame.agents) safety_box(a, hazard_of(a.id) != nullptr);
+  safety_box(ego, step.hazard.hazard);
+
+  // Predicted trajectories (green), from the current position.
+  if (step.has_prediction) {
+    for (const auto& line : step.prediction.future) {
+      if (line.size() < 2) continue;
+      Polyline world;
+      for (const Vec2& q : line) world.push_back(drawing::ego_to_world(ego, q));
+      drawing::set_colour(cr, kPrediction);
+      cairo_set_line_width(cr, 2.2 * px);
+      cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+      polyline_path(cr, world);
+      cairo_stroke(cr);
+      for (std::size_t k = 1; k < world.size(); ++k) {
+        cairo_arc(cr, world[k].x, world[k].y, 2.2 * px, 0, 2 * M_PI);
+        cairo_fill(cr);
+      }
+    }
+  }
+
+  // Vehicles, with a light triangle at the front showing the heading.
+  auto vehicle = [&](const AgentState& a, Rgb colour) {
+    const auto b = geometry::box_from_agent(a);
+    box_path(cr, b);
+    drawing::set_colour(cr, colour);
+    cairo_fill_preserve(cr);
+    drawing::set_colour(cr, drawing::hex(0x222222));
+    cairo_set_line_width(cr, 1.0 * px);
+    cairo_stroke(cr);
+    const Vec2 u = b.axis_length(), v = b.axis_width();
+    const double l = b.half_length, hw = b.half_width;
+    cairo_move_to(cr, b.center.x + u.x * l * 0.92, b.center.y + u.y * l * 0.92);
+    cairo_line_to(cr, b.center.x + u.x * l * 0.45 + v.x * hw * 0.7, b.center.y + u.y * l * 0.45 + v.y * hw * 0.7);
+    cairo_line_to(cr, b.center.x + u.x * l * 0.45 - v.x * hw * 0.7, b.center.y + u.y * l * 0.45 - v.y * hw * 0.7);
+    cairo_close_path(cr);
+    drawing::set_colour(cr, drawing::hex(0xffffff), 0.75);
+    cairo_fill(cr);
+  };
+  for (const AgentState& a : step.frame.agents)
+    vehicle(a, hazard_of(a.id) ? kHazard : (in_graph(a.id) ? kOther : kOtherOutsideGraph));
+  vehicle(ego, kEgo);
+  cairo_restore(cr);
+
+  // Pixel-space labels: the Eq. 9 cases beside each vehicle that fired.
+  auto to_px = [&](Vec2 p) { return Vec2{w / 2 + (p.x - ego.x) * scale, h / 2 - (p.y - ego.y) * scale}; };
+  const TextStyle small{12.0, true, drawing::hex(0xb35400)};
+  for (const AgentState& a : step.frame.agents) {
+    const auto* hz = hazard_of(a.id);
+    if (!hz) continue;
+    const Vec2 p = to_px({a.x, a.y});
+    const std::string label = hazard_cases(*hz);
+    const double tw = drawing::text_width(cr, label, small);
+    drawing::set_colour(cr, drawing::hex(0xffffff), 0.85);
+    cairo_rectangle(cr, p.x + 14, p.y - 22, tw + 8, 17);
+    cairo_fill(cr);
+    drawing::draw_text(cr, p.x + 18, p.y - 13, label, small);
+  }
+
+  // Caption (top left).
+  const TextStyle bold{15.0, true, kText};
+  const TextStyle normal{14.0, false, kText};
+  std::vector<std::pair<std::string, TextStyle>> lines;
+  std::string step_text = "step " + std::to_string(step.index);
+  if (ctx.total_frames > 0) step_text += " / " + std::to_string(ctx.total_frames - 1);
+  step_text += fmt("   t = %.1f s", step.frame.time);
+  lines.push_back({ctx.title + "   " + step_text, bold});
+  std::string l2 = fmt("speed %.1f m/s", step.speed);
+  l2 += step.index == 0 ? "   reward -   cost -" : fmt("   reward %+.2f", step.reward) + fmt("   cost %.2f", step.cost);
+  l2 += fmt("   return %.1f", step.episode_return);
+  if (ctx.episode->route_length > 0)
+    l2 += fmt("   route %.0f", step.route_progress) + fmt(" / %.0f m", ctx.episode->route_length);
+  lines.push_back({l2, normal});
+  int fired = 0;
+  for (const auto& v : step.hazard.vehicles) fired += v.any() ? 1 : 0;
+  std::string l3 = step.has_prediction ? "Eq. 9 hazard (boxes + predicted paths): "
+                                       : "Eq. 9 hazard (boxes only, no predictor): ";
+  l3 += step.hazard.hazard ? std::to_string(fired) + " vehicle" + (fired == 1 ? "" : "s") : "none";
+  lines.push_back({l3, TextStyle{14.0, step.hazard.hazard, step.hazard.hazard ? drawing::hex(0xb35400) : kText}});
+  if (!step.reason.empty())
+    lines.push_back({"episode ended: " + step.reason + fmt("  (cost %.2f in total)", step.episode_cost),
+                     TextStyle{15.0, true, kEgo}});
+  double panel_w = 0;
+  for (const auto& [text, style] : lines) panel_w = std::max(panel_w, drawing::text_width(cr, text, style));
+  panel(cr, 8, 8, std::min(panel_w + 20, w - 16), 12 + 21.0 * lines.size());
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    drawing::draw_text(cr, 18, 8 + 17 + 21.0 * i, lines[i].first, lines[i].second);
+
+  // Legend (bottom) and scale bar (bottom right, above it).
+  const TextStyle key{12.5, false, kText};
+  struct Item {
+    std::string label;
+    Rgb colour;
+    int kind;  // 0 filled box, 1 outline, 2 line
+  };
+  const std::vector<Item> items = {{"ego", kEgo, 0},
+                                   {"other vehicle", kOther, 0},
+                                   {"not a graph node", kOtherOutsideGraph, 0},
+                                   {"hazard box", kSafetyBox, 1},
+                                   {"predicted path", kPrediction, 2},
+                                   {"route", kRoute, 2},
+                                   {"Eq. 9 fired", kHazard, 0}};
+  double legend_w = 12;
+  for (const auto& it : items) legend_w += 22 + drawing::text_width(cr, it.label, key) + 14;
+  const double ly = h - 34;
+  panel(cr, 8, ly, std::min(legend_w, w - 16), 26);
+  double x = 18;
+  for (const auto& it : items) {
+    if (x > w - 40) break;
+    if (it.kind == 0) {
+      drawing::set_colour(cr, it.colour);
+      cairo_rectangle(cr, x, ly + 7, 16, 12);
+      cairo_fill(cr);
+    } else if (it.kind == 1) {
+      drawing::set_colour(cr, it.colour);
+      cairo_set_line_width(cr, 2.0);
+      cairo_rectangle(cr, x + 1, ly + 8, 14, 10);
+      cairo_stroke(cr);
+    } else {
+      drawing::set_colour(cr, it.colour, it.colour.r == kRoute.r ? 0.6 : 1.0);
+      cairo_set_line_width(cr, 3.0);
+      cairo_move_to(cr, x, ly + 13);
+      cairo_line_to(cr, x + 16, ly + 13);
+      cairo_stroke(cr);
+    }
+    drawing::draw_text(cr, x + 22, ly + 13, it.label, key);
+    x += 22 + drawing::text_width(cr, it.label, key) + 14;
+  }
+  const double bar_m = ctx.view >= 40 ? 10.0 : 5.0;
+  const double bar_px = bar_m * scale;
+  const double bx = w - 20 - bar_px, by = ly - 16;
+  drawing::set_colour(cr, kText);
+  cairo_set_line_width(cr, 3.0);
+  cairo_move_to(cr, bx, by);
+  cairo_line_to(cr, bx + bar_px, by);
+  cairo_stroke(cr);
+  drawing::draw_text(cr, bx + bar_px / 2, by - 11, fmt("%.0f m", bar_m), TextStyle{12.0, true, kText},
+                     Align::kCenter);
+}
+
+void run_render(const RenderArgs& a) {
+  const auto format = drawing::image_format(
+      a.out, {drawing::ImageFormat::kPng, drawing::ImageFormat::kSvg, drawing::ImageFormat::kGif});
+  const StepRange range = parse_steps(a.steps);
+  if (format != drawing::ImageFormat::kGif && range.given && range.last != range.first)
+    throw UsageError("--steps '" + a.steps + "': a " + (format == drawing::ImageFormat::kSvg ? "SVG" : "PNG") +
+                     " shows one step (--steps N); write a .gif for a range");
+  if (a.width < 200 || a.height < 200) throw UsageError("--width/--height: at least 200 pixels");
+  if (!(a.view > 5.0)) throw UsageError("--view: more than 5 m");
+  drawing::LoadedPolicy policy = drawing::load_policy(a.path);
+  setup_logging(policy.config.log.level);
+  const std::uint64_t seed = a.seed >= 0 ? static_cast<std::uint64_t>(a.seed)
+                                         : drawing::evaluation_episode_seed(policy.config, a.episode);
+  envs::NavigationEnv env(policy.config.env, policy.config.seed);
+  const drawing::RecordedEpisode episode =
+      drawing::record_episode(*policy.agent, env, policy.config, seed, range.given ? range.last : -1);
+  const int frames = static_cast<int>(episode.steps.size());
+  if (range.first >= frames)
+    throw UsageError("--steps '" + a.steps + "': the episode ended after " + std::to_string(frames - 1) +
+                     " steps (frames 0.." + std::to_string(frames - 1) + ")");
+
+  FrameContext ctx;
+  ctx.episode = &episode;
+  ctx.config = &policy.config;
+  ctx.title = policy.config.method_label() +
+              (a.seed >= 0 ? "  seed " + std::to_string(a.seed) : "  eval episode " + std::to_string(a.episode));
+  ctx.total_frames = episode.complete ? frames : -1;
+  ctx.view = a.view;
+
+  if (format == drawing::ImageFormat::kGif) {
+    const int first = range.first, last = range.last < 0 ? frames - 1 : std::min(range.last, frames - 1);
+    drawing::GifWriter gif(a.out, a.width, a.height,
+                           static_cast<int>(std::lround(100.0 * policy.config.env.dt)));
+    drawing::Canvas canvas(a.width, a.height);
+    for (int k = first; k <= last; ++k) {
+      draw_frame(canvas, ctx, episode.steps[k]);
+      gif.add_frame(canvas);
+    }
+    gif.close();
+    std::cout << "wrote " << a.out << " (" << a.width << "x" << a.height << ", " << gif.frames()
+              << " frames, steps " << first << ".." << last << ")\n";
+    return;
+  }
+  const int k = range.given ? range.first : frames - 1;
+  drawing::Canvas canvas = drawing::Canvas::for_file(a.out, a.width, a.height);
+  draw_frame(canvas, ctx, episode.steps[k]);
+  canvas.save(a.out);
+  std::cout << "wrote " << a.out << " (" << a.width << "x" << a.height << ", step " << k << " of "
+            << frames - 1 << (episode.complete ? ", episode ended: " + episode.steps.back().reason : "")
+            << ")\n";
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  auto* cmd = app.add_subcommand(
+      "render", "draw a deterministic episode from above: PNG/SVG of one step or an animated GIF");
+  cmd->add_option("RUN_OR_CHECKPOINT", args->path,
+                  "run directory (best, else latest checkpoint) or a checkpoint folder")
+      ->required();
+  cmd->add_option("--out", args->out, "FILE.png or FILE.svg (one step) or FILE.gif (steps a..b)")->required();
+  auto* episode = cmd->add_option("--episode", args->episode,
+                                  "draw the K-th evaluation episode of the run (default 0)");
+  cmd->add_option("--seed", args->seed, "draw the episode with this environment seed instead")->excludes(episode);
+  cmd->add_option("--steps", args->steps,
+                  "frames: N or a:b (0 = after reset; default: the last frame for a picture, the "
+                  "whole episode for a GIF)");
+  cmd->add_option("--width", args->width, "pixels (default 800)");
+  cmd->add_option("--height", args->height, "pixels (default 800)");
+  cmd->add_option("--view", args->view, "metres across the picture (default 50)");
+  cmd->callback([args]() {
+    if (args->episode < 0) throw UsageError("--episode must be >= 0");
+    run_render(*args);
+  });
+}
+
+}  // namespace gin::experiments

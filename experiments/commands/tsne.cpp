@@ -1,0 +1,422 @@
+// `gin tsne RUN_OR_CHECKPOINT --out FILE.png [--episodes N] [--clusters K]`: see tsne.h.
+#include "experiments/commands/tsne.h"
+
+#include <cairo.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <random>
+
+#include "algos/agent.h"
+#include "envs/navigation_env.h"
+#include "experiments/cli.h"
+#include "experiments/commands/commands.h"
+#include "experiments/drawing/canvas.h"
+#include "experiments/drawing/episode.h"
+#include "gin/error.h"
+#include "gin/seed.h"
+
+namespace gin::experiments {
+
+// ---------------------------------------------------------------------------------------------
+// t-SNE
+
+namespace {
+
+Eigen::MatrixXd squared_distances(const Eigen::MatrixXd& x) {
+  const Eigen::VectorXd norms = x.rowwise().squaredNorm();
+  Eigen::MatrixXd d = (-2.0 * x * x.transpose()).colwise() + norms;
+  d.rowwise() += norms.transpose();
+  return d.cwiseMax(0.0);
+}
+
+double kl_divergence(const Eigen::MatrixXd& p, const Eigen::MatrixXd& q) {
+  double kl = 0.0;
+  for (Eigen::Index i = 0; i < p.rows(); ++i)
+    for (Eigen::Index j = 0; j < p.cols(); ++j)
+      if (p(i, j) > 1e-12) kl += p(i, j) * std::log(p(i, j) / std::max(q(i, j), 1e-12));
+  return kl;
+}
+
+}  // namespace
+
+Eigen::MatrixXd conditional_affinities(const Eigen::MatrixXd& x, double perplexity) {
+  const Eigen::Index n = x.rows();
+  GIN_CHECK(n >= 2, "t-SNE needs at least two points");
+  GIN_CHECK(perplexity > 1.0 && perplexity < n, "perplexity must be in (1, n)");
+  const Eigen::MatrixXd d = squared_distances(x);
+  const double target = std::log(perplexity);  // entropy in nats
+  Eigen::MatrixXd p = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd row(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double beta = 1.0, lo = 0.0, hi = std::numeric_limits<double>::infinity();
+    // Distances relative to the nearest neighbour keep exp() away from underflow.
+    double nearest = std::numeric_limits<double>::infinity();
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (j != i) nearest = std::min(nearest, d(i, j));
+    for (int iter = 0; iter < 200; ++iter) {
+      double sum = 0.0, weighted = 0.0;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        row(j) = j == i ? 0.0 : std::exp(-beta * (d(i, j) - nearest));
+        sum += row(j);
+        weighted += row(j) * (d(i, j) - nearest);
+      }
+      const double entropy = std::log(sum) + beta * weighted / sum;
+      if (std::abs(entropy - target) < 1e-5) break;
+      if (entropy > target) {  // too flat: narrower Gaussian
+        lo = beta;
+        beta = std::isinf(hi) ? beta * 2.0 : 0.5 * (beta + hi);
+      } else {
+        hi = beta;
+        beta = 0.5 * (beta + lo);
+      }
+    }
+    p.row(i) = row.transpose() / row.sum();
+  }
+  return p;
+}
+
+TsneResult tsne(const Eigen::MatrixXd& x, const TsneOptions& o) {
+  const Eigen::Index n = x.rows();
+  GIN_CHECK(n >= 4, "t-SNE needs at least four points");
+  GIN_CHECK(o.iterations > 0 && o.learning_rate > 0 && o.kl_every > 0, "t-SNE options out of range");
+  TsneResult result;
+  result.perplexity = std::min(o.perplexity, (n - 1) / 3.0);
+  result.perplexity = std::max(result.perplexity, 1.5);
+  const Eigen::MatrixXd conditional = conditional_affinities(x, result.perplexity);
+  Eigen::MatrixXd p = (conditional + conditional.transpose()) / (2.0 * n);
+  p = p.cwiseMax(1e-12);
+  p.diagonal().setZero();
+
+  std::mt19937_64 rng(o.seed);
+  std::normal_distribution<double> normal(0.0, 1e-4);
+  Eigen::MatrixXd y(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) y(i, 0) = normal(rng), y(i, 1) = normal(rng);
+  Eigen::MatrixXd update = Eigen::MatrixXd::Zero(n, 2), gains = Eigen::MatrixXd::Ones(n, 2);
+  Eigen::MatrixXd num(n, n), q(n, n), grad(n, 2);
+  for (int iter = 0; iter < o.iterations; ++iter) {
+    const bool exaggerate = iter < o.exaggeration_iterations;
+    const double momentum = iter < o.exaggeration_iterations ? 0.5 : 0.8;
+    num = (1.0 + squared_distances(y).array()).inverse().matrix();
+    num.diagonal().setZero();
+    q = (num / num.sum()).cwiseMax(1e-12);
+    const Eigen::MatrixXd pq =
+        ((exaggerate ? o.exaggeration : 1.0) * p - q).cwiseProduct(num);  // [n, n]
+    // dC/dy_i = 4 sum_j (p_ij - q_ij) (1 + |y_i - y_j|^2)^-1 (y_i - y_j)
+    grad = 4.0 * (pq.rowwise().sum().asDiagonal() * y - pq * y);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (int c = 0; c < 2; ++c) {
+        const bool same_sign = (grad(i, c) > 0) == (update(i, c) > 0);
+        gains(i, c) = std::max(0.01, same_sign ? gains(i, c) * 0.8 : gains(i, c) + 0.2);
+      }
+    update = momentum * update - o.learning_rate * gains.cwiseProduct(grad);
+    y += update;
+    y.rowwise() -= y.colwise().mean();
+    if ((iter + 1) % o.kl_every == 0 || iter + 1 == o.iterations) {
+      num = (1.0 + squared_distances(y).array()).inverse().matrix();
+      num.diagonal().setZero();
+      q = num / num.sum();
+      result.kl_iterations.push_back(iter + 1);
+      result.kl.push_back(kl_divergence(p, q));
+    }
+  }
+  result.embedding = y;
+  return result;
+}
+
+KMeansResult kmeans(const Eigen::MatrixXd& points, int k, std::uint64_t seed, int restarts) {
+  const Eigen::Index n = points.rows();
+  GIN_CHECK(k >= 1 && k <= n, "k-means: need 1 <= k <= number of points");
+  std::mt19937_64 rng(seed);
+  KMeansResult best;
+  best.inertia = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < std::max(1, restarts); ++r) {
+    // k-means++ seeding.
+    Eigen::MatrixXd centres(k, points.cols());
+    std::uniform_int_distribution<Eigen::Index> pick(0, n - 1);
+    centres.row(0) = points.row(pick(rng));
+    Eigen::VectorXd nearest = (points.rowwise() - centres.row(0)).rowwise().squaredNorm();
+    for (int c = 1; c < k; ++c) {
+      std::discrete_distribution<Eigen::Index> weighted(nearest.data(), nearest.data() + n);
+      centres.row(c) = points.row(nearest.sum() > 0 ? weighted(rng) : pick(rng));
+      nearest = nearest.cwiseMin((points.rowwise() - centres.row(c)).rowwise().squaredNorm());
+    }
+    std::vector<int> labels(n, -1);
+    double inertia = 0.0;
+    for (int iter = 0; iter < 300; ++iter) {
+      bool changed = false;
+      inertia = 0.0;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        Eigen::Index c;
+        inertia += (centres.rowwise() - points.row(i)).rowwise().squaredNorm().minCoeff(&c);
+        if (labels[i] != c) changed = true;
+        labels[i] = static_cast<int>(c);
+      }
+      if (!changed) break;
+      Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(k, points.cols());
+      std::vector<int> counts(k, 0);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        sums.row(labels[i]) += points.row(i);
+        counts[labels[i]] += 1;
+      }
+      for (int c = 0; c < k; ++c)
+        if (counts[c] > 0) centres.row(c) = sums.row(c) / counts[c];
+    }
+    if (inertia < best.inertia) {
+      best.inertia = inertia;
+      best.labels = labels;
+      best.centres = centres;
+    }
+  }
+  // Number the clusters by decreasing size (ties by the old number).
+  std::vector<int> counts(k, 0);
+  for (int l : best.labels) counts[l] += 1;
+  std::vector<int> order(k);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return counts[a] > counts[b]; });
+  std::vector<int> rename(k);
+  Eigen::MatrixXd centres(k, points.cols());
+  for (int i = 0; i < k; ++i) {
+    rename[order[i]] = i;
+    centres.row(i) = best.centres.row(order[i]);
+  }
+  for (int& l : best.labels) l = rename[l];
+  best.centres = centres;
+  return best;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The command
+
+namespace {
+
+using drawing::Align;
+using drawing::ChartArea;
+using drawing::TextStyle;
+
+struct TsneArgs {
+  std::string path;
+  std::string out;
+  int episodes = 0;
+  int clusters = 6;
+  int max_points = 1500;
+  double perplexity = 30.0;
+  int iterations = 1000;
+  bool with_ego = false;
+  int width = 1500;
+  int height = 820;
+};
+
+/// One other vehicle at one step: its Z and its trajectory relative to its current position
+/// (ego frame axes: +x the ego's heading).
+struct ContextSample {
+  std::vector<float> z;
+  Polyline history, future;
+};
+
+Polyline relative(const Polyline& line, Vec2 origin) {
+  Polyline out;
+  for (const Vec2& p : line) out.push_back({p.x - origin.x, p.y - origin.y});
+  return out;
+}
+
+void stroke_line(cairo_t* cr, const ChartArea& a, const Polyline& line) {
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (i == 0) cairo_move_to(cr, a.px(line[i].x), a.py(line[i].y));
+    else cairo_line_to(cr, a.px(line[i].x), a.py(line[i].y));
+  }
+  cairo_stroke(cr);
+}
+
+void run_tsne(const TsneArgs& a) {
+  drawing::image_format(a.out, {drawing::ImageFormat::kPng, drawing::ImageFormat::kSvg});
+  if (a.clusters < 1 || a.clusters > 12) throw UsageError("--clusters: 1 to 12");
+  if (a.max_points < 20) throw UsageError("--max-points: at least 20");
+  if (a.width < 600 || a.height < 400) throw UsageError("--width/--height: at least 600x400 pixels");
+  drawing::LoadedPolicy policy = drawing::load_policy(a.path);
+  setup_logging(policy.config.log.level);
+  if (policy.agent->name() != "gin")
+    throw UsageError("gin tsne needs a GIN run (its social context Z); '" + a.path + "' is " +
+                     policy.agent->name());
+  const int episodes = a.episodes > 0 ? a.episodes : policy.config.eval.episodes;
+  envs::NavigationEnv env(policy.config.env, policy.config.seed);
+  std::vector<ContextSample> samples;
+  bool has_future = false;
+  for (int k = 0; k < episodes; ++k) {
+    const auto e = drawing::record_episode(*policy.agent, env, policy.config,
+                                           drawing::evaluation_episode_seed(policy.config, k), -1);
+    for (const auto& step : e.steps) {
+      const auto& p = step.prediction;
+      for (std::size_t n = a.with_ego ? 0 : 1; n < p.ids.size(); ++n) {
+        if (p.history.empty() || p.history[n].empty()) continue;
+        ContextSample s;
+        s.z.assign(p.z.begin() + n * p.z_dim, p.z.begin() + (n + 1) * p.z_dim);
+        const Vec2 origin = p.history[n].back();
+        s.history = relative(p.history[n], origin);
+        s.future = relative(p.future[n], origin);
+        has_future = has_future || s.future.size() > 1;
+        samples.push_back(std::move(s));
+      }
+    }
+  }
+  const std::size_t collected = samples.size();
+  if (collected < 10)
+    throw DataError("gin tsne: only " + std::to_string(collected) + " context vectors in " +
+                    std::to_string(episodes) + " episodes (need 10; try more --episodes)");
+  if (samples.size() > static_cast<std::size_t>(a.max_points)) {
+    std::mt19937_64 rng(derive_seed(policy.config.seed, "tsne_subsample"));
+    std::shuffle(samples.begin(), samples.end(), rng);
+    samples.resize(a.max_points);
+  }
+  const Eigen::Index n = static_cast<Eigen::Index>(samples.size());
+  const int dz = static_cast<int>(samples.front().z.size());
+  Eigen::MatrixXd z(n, dz);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (int c = 0; c < dz; ++c) z(i, c) = samples[i].z[c];
+  TsneOptions options;
+  options.perplexity = a.perplexity;
+  options.iterations = a.iterations;
+  options.seed = derive_seed(policy.config.seed, "tsne");
+  const TsneResult embedded = tsne(z, options);
+  const int k = std::min<int>(a.clusters, static_cast<int>(n));
+  const KMeansResult clusters = kmeans(embedded.embedding, k, derive_seed(policy.config.seed, "kmeans"));
+  std::vector<int> sizes(k, 0);
+  for (int l : clusters.labels) sizes[l] += 1;
+
+  // Layout: the map on the left (square), the trajectory panels on the right.
+  drawing::Canvas canvas = drawing::Canvas::for_file(a.out, a.width, a.height);
+  cairo_t* cr = canvas.cr();
+  canvas.clear(drawing::hex(0xf7f7f7));
+  const double top = 78;
+  char head[256];
+  std::snprintf(head, sizeof head,
+                "Social context Z of %s vehicles: %d vectors from %d evaluation episode%s, t-SNE "
+                "(perplexity %.0f, KL %.2f), %d k-means clusters",
+                a.with_ego ? "the ego and other" : "other", static_cast<int>(n), episodes,
+                episodes == 1 ? "" : "s", embedded.perplexity, embedded.kl.back(), k);
+  drawing::draw_text(cr, 20, 22, policy.config.method_label() + ": " + head,
+                     TextStyle{16.0, true, drawing::hex(0x111111)});
+  drawing::draw_text(cr, 20, 48,
+                     "Right: each cluster's trajectories relative to the vehicle's current position, "
+                     "axes along the ego's heading (x forward, y left). Blue: observed history; red: "
+                     "predicted future" + std::string(has_future ? "." : " (no predictor in this run)."),
+                     TextStyle{12.5, false, drawing::hex(0x444444)});
+  const double map_size = std::min(a.height - top - 60, a.width * 0.45);
+  ChartArea map;
+  map.x = 70;
+  map.y = top + 20;
+  map.w = map.h = map_size;
+  const Eigen::Vector2d lo = embedded.embedding.colwise().minCoeff(), hi = embedded.embedding.colwise().maxCoeff();
+  const double span = std::max(hi.x() - lo.x(), hi.y() - lo.y()) * 1.08 + 1e-9;
+  const Eigen::Vector2d mid = 0.5 * (lo + hi);
+  map.x_lo = mid.x() - span / 2;
+  map.x_hi = mid.x() + span / 2;
+  map.y_lo = mid.y() - span / 2;
+  map.y_hi = mid.y() + span / 2;
+  drawing::draw_axes(cr, map, drawing::nice_ticks(map.x_lo, map.x_hi, 5),
+                     drawing::nice_ticks(map.y_lo, map.y_hi, 5), "t-SNE 1", "t-SNE 2", "");
+  cairo_save(cr);
+  cairo_rectangle(cr, map.x, map.y, map.w, map.h);
+  cairo_clip(cr);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    cairo_arc(cr, map.px(embedded.embedding(i, 0)), map.py(embedded.embedding(i, 1)), 3.0, 0, 2 * M_PI);
+    drawing::set_colour(cr, drawing::category_colour(clusters.labels[i]), 0.75);
+    cairo_fill(cr);
+  }
+  cairo_restore(cr);
+  for (int c = 0; c < k; ++c) {
+    const double x = map.px(clusters.centres(c, 0)), y = map.py(clusters.centres(c, 1));
+    cairo_arc(cr, x, y, 12, 0, 2 * M_PI);
+    drawing::set_colour(cr, drawing::hex(0xffffff), 0.9);
+    cairo_fill_preserve(cr);
+    drawing::set_colour(cr, drawing::category_colour(c));
+    cairo_set_line_width(cr, 2.0);
+    cairo_stroke(cr);
+    drawing::draw_text(cr, x, y, std::to_string(c), TextStyle{13.0, true, drawing::hex(0x111111)}, Align::kCenter);
+  }
+
+  // Trajectory panels: one shared metre scale so that lengths compare across clusters.
+  std::vector<double> extent;
+  for (const auto& s : samples)
+    for (const auto* line : {&s.history, &s.future})
+      for (const Vec2& p : *line) extent.push_back(std::max(std::abs(p.x), std::abs(p.y)));
+  std::sort(extent.begin(), extent.end());
+  const double reach = std::max(2.0, extent.empty() ? 2.0 : extent[extent.size() * 98 / 100] * 1.1);
+  const int cols = k <= 2 ? k : (k <= 6 ? 3 : 4);
+  const int rows = (k + cols - 1) / cols;
+  const double right_x = map.x + map.w + 70;
+  const double cell_w = (a.width - right_x - 10) / cols;
+  const double cell_h = (a.height - top - 10) / rows;
+  const double side = std::max(40.0, std::min(cell_w - 70, cell_h - 70));
+  constexpr int kMaxLines = 60;
+  std::mt19937_64 rng(derive_seed(policy.config.seed, "tsne_panels"));
+  for (int c = 0; c < k; ++c) {
+    ChartArea p;
+    p.x = right_x + (c % cols) * cell_w + 50;
+    p.y = top + 20 + (c / cols) * cell_h + 18;
+    p.w = p.h = side;
+    p.x_lo = p.y_lo = -reach;
+    p.x_hi = p.y_hi = reach;
+    const auto ticks = drawing::nice_ticks(-reach, reach, 4);
+    drawing::draw_axes(cr, p, ticks, ticks, "x (m)", "y (m)",
+                       "cluster " + std::to_string(c) + " (" + std::to_string(sizes[c]) + ")");
+    drawing::set_colour(cr, drawing::category_colour(c));
+    cairo_rectangle(cr, p.x - 1.5, p.y - 1.5, p.w + 3, p.h + 3);
+    cairo_set_line_width(cr, 3.0);
+    cairo_stroke(cr);
+    std::vector<std::size_t> members;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (clusters.labels[i] == c) members.push_back(i);
+    std::shuffle(members.begin(), members.end(), rng);
+    if (members.size() > kMaxLines) members.resize(kMaxLines);
+    cairo_save(cr);
+    cairo_rectangle(cr, p.x, p.y, p.w, p.h);
+    cairo_clip(cr);
+    cairo_set_line_width(cr, 1.4);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    for (std::size_t i : members) {
+      drawing::set_colour(cr, drawing::hex(0x1f5fd0), 0.45);
+      stroke_line(cr, p, samples[i].history);
+      drawing::set_colour(cr, drawing::hex(0xd62728), 0.45);
+      stroke_line(cr, p, samples[i].future);
+    }
+    cairo_arc(cr, p.px(0), p.py(0), 3.0, 0, 2 * M_PI);
+    drawing::set_colour(cr, drawing::hex(0x111111));
+    cairo_fill(cr);
+    cairo_restore(cr);
+  }
+  canvas.save(a.out);
+  std::cout << "wrote " << a.out << " (" << a.width << "x" << a.height << ", " << n << " of "
+            << collected << " context vectors, " << k << " clusters, KL " << embedded.kl.front()
+            << " at iteration " << embedded.kl_iterations.front() << " -> " << embedded.kl.back()
+            << " at " << embedded.kl_iterations.back() << ")\n";
+}
+
+}  // namespace
+
+void add_tsne_command(CLI::App& app) {
+  auto args = std::make_shared<TsneArgs>();
+  auto* cmd = app.add_subcommand(
+      "tsne", "social-context map (paper Fig. 7): t-SNE of Z over evaluation episodes, clustered");
+  cmd->add_option("RUN_OR_CHECKPOINT", args->path,
+                  "GIN run directory (best, else latest checkpoint) or a checkpoint folder")
+      ->required();
+  cmd->add_option("--out", args->out, "FILE.png or FILE.svg")->required();
+  cmd->add_option("--episodes", args->episodes, "evaluation episodes to collect Z from (default eval.episodes)");
+  cmd->add_option("--clusters", args->clusters, "k-means clusters on the embedding (default 6)");
+  cmd->add_option("--max-points", args->max_points, "embed at most this many vectors, a seeded sample (default 1500)");
+  cmd->add_option("--perplexity", args->perplexity, "t-SNE perplexity (default 30)");
+  cmd->add_option("--iterations", args->iterations, "t-SNE iterations (default 1000)");
+  cmd->add_flag("--with-ego", args->with_ego, "also embed the ego's own Z");
+  cmd->add_option("--width", args->width, "pixels (default 1500)");
+  cmd->add_option("--height", args->height, "pixels (default 820)");
+  cmd->callback([args]() { run_tsne(*args); });
+}
+
+}  // namespace gin::experiments

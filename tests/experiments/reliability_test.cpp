@@ -1,0 +1,266 @@
+// The reliability matrix of docs/RELIABILITY.md: bad input, faults and determinism, with real
+// SUMO and the real `gin` executable (label sumo).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <random>
+#include <thread>
+
+#include "experiments/run_dir.h"
+#include "gin_process.h"
+
+namespace fs = std::filesystem;
+using gin_test::read_text;
+using gin_test::run_gin;
+
+namespace {
+
+const std::string kTiny = std::string(GIN_TEST_DATA_DIR) + "/tiny_gin.yaml";
+
+std::string fresh_dir(const std::string& name) {
+  const std::string dir =
+      ::testing::TempDir() + "gin_rel_" + name + "_" + std::to_string(::getpid());
+  fs::remove_all(dir);
+  return dir;
+}
+
+long checkpoint_step(const std::string& dir) {
+  const std::string text = read_text(dir + "/runner.yaml");
+  const auto pos = text.find("step: ");
+  return pos == std::string::npos ? -1 : std::stol(text.substr(pos + 6));
+}
+
+/// A finished tiny run to damage in the checkpoint tests (120 steps).
+std::string trained_run(const std::string& name) {
+  const std::string run = fresh_dir(name);
+  const auto r = run_gin("train " + kTiny + " --run-dir " + run + " --set train.total_steps=120");
+  EXPECT_EQ(r.code, 0) << r.output;
+  return run;
+}
+
+int line_count(const std::string& text) {
+  int n = 0;
+  for (const char c : text) n += c == '\n';
+  return n;
+}
+
+// ---------------------------------------------------------------- bad input
+
+TEST(ReliabilitySumo, MissingNetFileIsOneLineAndLeavesNoRun) {
+  const std::string run = fresh_dir("nonet");
+  const auto r = run_gin("train " + kTiny + " --run-dir " + run +
+                         " --set env.net_file=/no/such/map.net.xml");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("/no/such/map.net.xml"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("gin: error: "), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(run)) << "a run directory was left behind";
+}
+
+TEST(ReliabilitySumo, FileThatIsNotASumoNetwork) {
+  const std::string run = fresh_dir("notnet");
+  const std::string net = gin_test::write_temp("not_a_network.net.xml", "<html>hello</html>\n");
+  const auto r = run_gin("train " + kTiny + " --run-dir " + run + " --set env.net_file=" + net);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("not_a_network.net.xml"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(run));
+}
+
+TEST(ReliabilitySumo, NetworkWithoutARouteOfTheRequestedLength) {
+  const std::string run = fresh_dir("noroute");
+  const auto r = run_gin("train " + kTiny + " --run-dir " + run +
+                         " --set env.route_length_min=50000 --set env.route_length_max=60000");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("route"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(run));
+}
+
+TEST(ReliabilitySumo, CheckpointFromAnotherConfigNamesTheTensor) {
+  const std::string run = trained_run("otherconfig");
+  // Same checkpoint, a configuration with wider graph convolutions.
+  const auto cfg = run_gin("config " + run + "/config.yaml --set model.channels=16 --out " + run +
+                           "/config.yaml");
+  ASSERT_EQ(cfg.code, 0) << cfg.output;
+  const auto r = run_gin("eval " + run + " --episodes 1");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("agent.pt"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("encoder"), std::string::npos) << "tensor not named:\n" << r.output;
+  EXPECT_FALSE(fs::exists(run + "/eval.json") && read_text(run + "/eval.json").find("\"episodes\": 1,") != std::string::npos);
+}
+
+TEST(ReliabilitySumo, TruncatedCheckpointIsACheckpointError) {
+  const std::string run = trained_run("truncated");
+  const std::string agent = run + "/checkpoints/latest/agent.pt";
+  ASSERT_TRUE(fs::exists(agent));
+  fs::resize_file(agent, fs::file_size(agent) / 2);
+  const auto r = run_gin("eval " + run + "/checkpoints/latest --episodes 1");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("agent.pt"), std::string::npos) << r.output;
+  EXPECT_EQ(line_count(r.output.substr(r.output.find("gin: error"))), 1) << r.output;
+}
+
+TEST(ReliabilitySumo, CorruptedCheckpointIsACheckpointError) {
+  const std::string run = trained_run("corrupted");
+  const std::string agent = run + "/checkpoints/latest/agent.pt";
+  std::string bytes = read_text(agent);
+  ASSERT_GT(bytes.size(), 1000u);
+  for (std::size_t i = bytes.size() / 3; i < bytes.size() / 3 + 256; ++i) bytes[i] ^= 0x5A;
+  std::ofstream(agent, std::ios::binary | std::ios::trunc) << bytes;
+  const auto r = run_gin("eval " + run + "/checkpoints/latest --episodes 1");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("agent.pt"), std::string::npos) << r.output;
+}
+
+TEST(ReliabilitySumo, PolicyWithOtherInputShapesThanTheConfig) {
+  const std::string run = trained_run("shapes");
+  ASSERT_EQ(run_gin("export " + run).code, 0);
+  const std::string cmd = std::string(GIN_DRIVE_EXECUTABLE) + " " + run +
+                          "/export/policy.pt --config " + run +
+                          "/config.yaml --set features.nodes=6 --episodes 1 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[1024];
+  while (fgets(buf, sizeof buf, pipe)) out += buf;
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 2) << out;
+  EXPECT_NE(out.find("does not accept"), std::string::npos) << out;
+  EXPECT_NE(out.find("features.nodes 6"), std::string::npos) << out;
+}
+
+TEST(ReliabilitySumo, FullDiskWhileCheckpointingKeepsThePreviousCheckpoint) {
+  // A 200 KiB file-size limit: the first checkpoint (~100 KiB of agent) may fit or not; the
+  // replay (save_replay) does not. Either way: exit 2 with a message, no torn checkpoint.
+  const std::string run = fresh_dir("diskfull");
+  const std::string cmd = "sh -c 'ulimit -f 200; exec " + std::string(GIN_EXECUTABLE) + " train " +
+                          kTiny + " --run-dir " + run +
+                          " --set train.save_replay=true --set train.replay_size=200000' 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[1024];
+  while (fgets(buf, sizeof buf, pipe)) out += buf;
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 2) << out;
+  EXPECT_NE(out.find("could not be written"), std::string::npos) << out;
+  EXPECT_NE(out.find("previous checkpoint is kept"), std::string::npos) << out;
+  // Whatever is at checkpoints/latest is complete (or there is none).
+  if (fs::exists(run + "/checkpoints/latest")) {
+    EXPECT_GT(checkpoint_step(run + "/checkpoints/latest"), 0);
+    EXPECT_TRUE(fs::exists(run + "/checkpoints/latest/agent.pt"));
+  }
+  EXPECT_FALSE(fs::exists(run + "/checkpoints/latest.tmp")) << "temporary checkpoint left";
+}
+
+// ---------------------------------------------------------------- faults
+
+TEST(ReliabilitySumo, SumoErrorMidEpisodeTruncatesAndTrainingContinues) {
+  for (const char* kind : {"error", "throw"}) {
+    const std::string run = fresh_dir(std::string("sumofault_") + kind);
+    const auto r = run_gin(std::string("train ") + kTiny + " --run-dir " + run);
+    ASSERT_EQ(r.code, 0) << r.output;  // warm-up: the same run without the hook works
+    fs::remove_all(run);
+    const std::string env = std::string("GIN_FAULT_SUMO_STEP=30 GIN_FAULT_SUMO_KIND=") + kind + " ";
+    const std::string cmd = env + GIN_EXECUTABLE + " train " + kTiny + " --run-dir " + run + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[1024];
+    while (fgets(buf, sizeof buf, pipe)) out += buf;
+    EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 0) << out;
+    EXPECT_NE(read_text(run + "/train.csv").find(",sim_error,"), std::string::npos) << kind;
+    EXPECT_EQ(read_text(run + "/log.txt").find(" 0 SUMO faults"), std::string::npos) << kind;
+    EXPECT_NE(read_text(run + "/log.txt").find("SUMO faults"), std::string::npos) << kind;
+    EXPECT_EQ(checkpoint_step(run + "/checkpoints/latest"), 240) << kind;
+  }
+}
+
+TEST(ReliabilitySumo, NanLossStopsNamingLossAndStepThenResumes) {
+  const std::string run = fresh_dir("nan");
+  const std::string cmd = std::string("GIN_FAULT_NAN_STEP=150 ") + GIN_EXECUTABLE + " train " +
+                          kTiny + " --run-dir " + run + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[1024];
+  while (fgets(buf, sizeof buf, pipe)) out += buf;
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 2) << out;
+  EXPECT_NE(out.find("NaN"), std::string::npos) << out;
+  EXPECT_NE(out.find("at env step"), std::string::npos) << out;
+  EXPECT_NE(out.find("last good checkpoint"), std::string::npos) << out;
+  const long kept = checkpoint_step(run + "/checkpoints/latest");
+  EXPECT_GT(kept, 0);
+  EXPECT_LT(kept, 150 + 80);
+  const auto resumed = run_gin("train " + kTiny + " --run-dir " + run + " --resume");
+  EXPECT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(checkpoint_step(run + "/checkpoints/latest"), 240);
+}
+
+TEST(ReliabilitySumo, SigkillDuringCheckpointingTwentyTimesLatestAlwaysLoads) {
+  const std::string run = fresh_dir("kill20");
+  std::mt19937 rng(12345);
+  std::uniform_int_distribution<int> delay_ms(300, 2500);
+  const std::string args = "train " + kTiny + " --run-dir " + run +
+                           " --set train.total_steps=100000 --set train.checkpoint_every=1" +
+                           " --set eval.every_steps=100000";
+  int loadable = 0;
+  for (int i = 0; i < 20; ++i) {
+    const bool resume = fs::exists(run + "/config.yaml");
+    const pid_t pid = fork();
+    if (pid == 0) {
+      const std::string cmd = "exec " + std::string(GIN_EXECUTABLE) + " " + args +
+                              (resume ? " --resume" : "") + " >/dev/null 2>&1";
+      execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    const std::string latest = run + "/checkpoints/latest";
+    const std::string dir = fs::exists(latest + "/runner.yaml") ? latest : latest + ".old";
+    if (!fs::exists(dir + "/runner.yaml")) continue;  // killed before the first checkpoint
+    const auto r = run_gin("eval " + dir + " --episodes 1 --out " + run + "/kill_eval.json");
+    EXPECT_EQ(r.code, 0) << "kill " << i << ": " << r.output;
+    loadable += r.code == 0;
+  }
+  EXPECT_GE(loadable, 10) << "too few kills happened after a checkpoint to mean anything";
+}
+
+TEST(ReliabilitySumo, SweepWithACrashingSeedFinishesTheOthersAndTableReportsIt) {
+  const std::string out = fresh_dir("sweepcrash");
+  const std::string cmd = std::string("GIN_FAULT_SEED=2 GIN_FAULT_NAN_STEP=50 ") + GIN_EXECUTABLE +
+                          " sweep " + kTiny + " --seeds 1,2 --jobs 2 --out-dir " + out +
+                          " --set train.total_steps=120 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string text;
+  char buf[1024];
+  while (fgets(buf, sizeof buf, pipe)) text += buf;
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 2) << text;
+  EXPECT_NE(text.find("seeds failed: 2"), std::string::npos) << text;
+  EXPECT_TRUE(fs::exists(out + "/seed_1/eval.json"));
+  const auto table = run_gin("table " + out + "/seed_1 " + out + "/seed_2");
+  EXPECT_EQ(table.code, 0) << table.output;
+  EXPECT_NE(table.output.find("| GIN-tiny | 1 |"), std::string::npos) << table.output;
+  EXPECT_NE(table.output.find("seed_2 (GIN-tiny, seed 2)"), std::string::npos) << table.output;
+}
+
+// ---------------------------------------------------------------- determinism
+
+TEST(DeterminismSumo, SameSeedSingleThreadIsBitIdenticalDifferentSeedDiffers) {
+  const std::string a = fresh_dir("det_a"), b = fresh_dir("det_b"), c = fresh_dir("det_c");
+  const std::string common = " --set train.total_steps=2000 --set train.threads=1 "
+                             "--set eval.every_steps=1000 --set train.checkpoint_every=1000";
+  ASSERT_EQ(run_gin("train " + kTiny + " --run-dir " + a + common).code, 0);
+  ASSERT_EQ(run_gin("train " + kTiny + " --run-dir " + b + common).code, 0);
+  ASSERT_EQ(run_gin("train " + kTiny + " --run-dir " + c + common + " --set seed=4").code, 0);
+  EXPECT_EQ(read_text(a + "/train.csv"), read_text(b + "/train.csv"));
+  EXPECT_EQ(read_text(a + "/eval.csv"), read_text(b + "/eval.csv"));
+  EXPECT_EQ(read_text(a + "/checkpoints/latest/agent.pt"),
+            read_text(b + "/checkpoints/latest/agent.pt"))
+      << "parameters differ";
+  EXPECT_NE(read_text(a + "/train.csv"), read_text(c + "/train.csv"));
+  EXPECT_NE(read_text(a + "/checkpoints/latest/agent.pt"),
+            read_text(c + "/checkpoints/latest/agent.pt"));
+}
+
+}  // namespace
