@@ -8,6 +8,20 @@
 /// the ego. Every reset reloads SUMO with a seed derived from the root seed and the episode
 /// seed, so the same (root_seed, seed) gives a bit-identical episode.
 ///
+/// Traffic: env.npc_count NPCs (SUMO's Krauss car-following and LC2013 lane changing, lane
+/// changes over 2 s, speed factor deviation env.speed_factor_dev) are placed on lanes within
+/// env.npc_route_distance of the route, at least env.npc_start_clearance from the ego at reset.
+/// A share env.ignore_rules_probability ignores right of way and red lights (SUMO speed mode 7).
+/// Every step the environment removes and replaces NPCs that are farther than env.npc_radius
+/// from the ego, that SUMO could not insert within 3 s, that collided with another NPC, that
+/// SUMO teleports (blocked 10 s), or that moved less than 1 m in 10 s (gridlock); replacements
+/// enter at least env.npc_min_spawn_distance from the ego. NPCs that reach their destination
+/// are replaced too. Ids are never reused within an episode.
+///
+/// Collisions: the project's oriented-box test (gin/geometry/box.h) of the ego against every
+/// NPC decides; SUMO's collision list (action "warn") is only a backstop. Cost =
+/// clip(env.collision_cost_per_speed * |v_ego - v_npc|, env.collision_cost_min, ..._max).
+///
 /// Coordinates: world frame in metres, yaw counter-clockwise from +x (SUMO's compass angles are
 /// converted here), vehicle positions are box centres (SUMO's are front bumpers).
 ///

@@ -99,7 +99,7 @@ void add_rollout_command(CLI::App& app) {
         args->seed >= 0 ? static_cast<std::uint64_t>(args->seed) : config.seed;
     const RolloutResult r =
         run_rollout(config, args->policy, args->episodes, seed, &print_episode);
-    std::printf("summary policy=%s episodes=%d %s\n", args->policy.c_str(), r.metrics.episodes,
+    std::printf("summary policy=%s %s\n", args->policy.c_str(),
                 format_metrics_line(r.metrics).c_str());
     std::printf("env_steps=%lld seconds=%.3f steps_per_second=%.1f\n", r.env_steps, r.seconds,
                 r.steps_per_second);
