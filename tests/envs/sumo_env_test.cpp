@@ -409,9 +409,20 @@ TEST(SumoEnvTraffic, NpcsStayAroundTheEgoAndReenterFarFromIt) {
       }
     }
     EXPECT_LE(static_cast<int>(npcs.size()), o.npc_count);
+    // The frame holds exactly the NPCs within the sensor range, with finite states.
+    std::size_t in_range = 0;
+    for (const auto& a : npcs)
+      in_range += std::hypot(a.x - obs.frame.ego.x, a.y - obs.frame.ego.y) <= o.sensor_range;
+    EXPECT_EQ(obs.frame.agents.size(), in_range);
+    for (const auto& a : obs.frame.agents) {
+      EXPECT_TRUE(std::isfinite(a.ax) && std::isfinite(a.ay) && std::isfinite(a.yaw_rate));
+      EXPECT_GT(a.id, 0);
+      EXPECT_GT(a.length, 0.0);
+    }
     if (r.terminated || r.truncated) break;
   }
   EXPECT_GE(env.live_npc_count(), o.npc_count / 2);
+  EXPECT_GT(late_entries, 0) << "NPCs left behind should have been replaced";
   RecordProperty("late_entries", late_entries);
 }
 
