@@ -52,7 +52,9 @@ struct SocialEncoderOptions {
   TORCH_ARG(int64_t, gru_hidden) = 64;
 };
 
-/// GIN's social encoder: graph-conv blocks, then a GRU over time for each node.
+/// GIN's social encoder: graph-conv blocks, then a GRU over time for each node. Small inputs
+/// (B*N*H <= kNodeMajorMaxRows) take the blocks' node-major matrix-product form, larger ones
+/// the conv2d form (see GraphConvBlock).
 /// Masked entries (mask 0) are zeroed at the input and masked nodes' rows of every hop matrix
 /// are zeroed, so a masked node never influences another node. No parameter is tied to a slot.
 class SocialEncoderImpl : public torch::nn::Cloneable<SocialEncoderImpl> {
@@ -63,6 +65,9 @@ class SocialEncoderImpl : public torch::nn::Cloneable<SocialEncoderImpl> {
   /// hidden [layers, B*N, Dz].
   EncoderOutput forward(const torch::Tensor& nodes, const torch::Tensor& adjacency,
                         const torch::Tensor& mask);
+
+  /// Largest B*N*H for the node-major form (batch 10 at N 10, H 24).
+  static constexpr int64_t kNodeMajorMaxRows = 2400;
 
   SocialEncoderOptions options;
   torch::nn::ModuleList blocks{nullptr};

@@ -36,16 +36,44 @@ void GraphConvBlockImpl::reset() {
     residual_projection = register_module("residual_projection", torch::nn::Linear(cin, cout));
 }
 
+namespace {
+void check_adjacency(const torch::Tensor& adjacency, int64_t b, int64_t k, int64_t n) {
+  GIN_CHECK(adjacency.dim() == 4 && adjacency.size(0) == b && adjacency.size(1) == k &&
+                adjacency.size(2) == n && adjacency.size(3) == n,
+            "GraphConvBlock: adjacency must be [" << b << ", " << k << ", " << n << ", " << n
+                                                  << "], got " << adjacency.sizes());
+}
+}  // namespace
+
 torch::Tensor GraphConvBlockImpl::forward(const torch::Tensor& x, const torch::Tensor& adjacency) {
+  const int64_t cin = options.in_channels(), cout = options.out_channels();
+  const int64_t k = options.hops() + 1, kt = options.temporal_kernel(), pad = kt / 2;
+  GIN_CHECK(x.dim() == 4 && x.size(1) == cin,
+            "GraphConvBlock: x must be [B, " << cin << ", T, N], got " << x.sizes());
+  const int64_t b = x.size(0), t = x.size(2), n = x.size(3);
+  check_adjacency(adjacency, b, k, n);
+  // The parameters are stored for the matrix-product form; conv2d wants [out, in, kh, kw].
+  const torch::Tensor w1 = graph_weight.permute({0, 2, 1}).reshape({k * cout, cin, 1, 1});
+  const torch::Tensor y = torch::conv2d(x, w1, graph_bias.reshape({k * cout}));
+  const torch::Tensor g = torch::relu(
+      torch::einsum("bkctv,bkvw->bctw", {y.view({b, k, cout, t, n}), adjacency}));
+  const torch::Tensor wt = temporal_weight.permute({2, 1, 0}).unsqueeze(3);  // [out, in, kt, 1]
+  const torch::Tensor temporal = torch::conv2d(g, wt, temporal_bias, 1, {pad, 0});
+  if (!options.residual()) return torch::relu(temporal);
+  if (!residual_projection) return torch::relu(temporal + x);
+  const torch::Tensor residual = torch::conv2d(
+      x, residual_projection->weight.view({cout, cin, 1, 1}), residual_projection->bias);
+  return torch::relu(temporal + residual);
+}
+
+torch::Tensor GraphConvBlockImpl::forward_node_major(const torch::Tensor& x,
+                                                     const torch::Tensor& adjacency) {
   const int64_t cin = options.in_channels(), cout = options.out_channels();
   const int64_t k = options.hops() + 1, kt = options.temporal_kernel(), pad = kt / 2;
   GIN_CHECK(x.dim() == 4 && x.size(3) == cin,
             "GraphConvBlock: x must be [B, N, T, " << cin << "], got " << x.sizes());
   const int64_t b = x.size(0), n = x.size(1), t = x.size(2);
-  GIN_CHECK(adjacency.dim() == 4 && adjacency.size(0) == b && adjacency.size(1) == k &&
-                adjacency.size(2) == n && adjacency.size(3) == n,
-            "GraphConvBlock: adjacency must be [" << b << ", " << k << ", " << n << ", " << n
-                                                  << "], got " << adjacency.sizes());
+  check_adjacency(adjacency, b, k, n);
   const torch::Tensor xc = x.contiguous();
   const torch::Tensor x_nodes = xc.view({b, n, t * cin});
   const torch::Tensor a_t = adjacency.transpose(2, 3);  // [B, K, W, V]

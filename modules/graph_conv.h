@@ -27,17 +27,25 @@ struct GraphConvBlockOptions {
 /// One block: 1x1 conv to (L+1)*C_out channels, product with the hop matrices (summed over
 /// hops), ReLU, temporal conv (kernel, 1), residual, ReLU.
 ///
-/// The block works in the node-major, channels-last layout [B, N, T, C] so that every step is
-/// a matrix product without layout copies. The 1x1 conv is applied after the graph product
-/// (both are linear and commute), which is cheaper when C_in < C_out. Hop matrices follow the
-/// ST-GCN convention: out_w = sum_k sum_v A[k, v, w] x_v (column w holds what node w gathers).
+/// Two formulations of the same function (tested equal):
+///  - forward: [B, C, T, N] with conv2d (oneDNN) and einsum, the reference's formulation; it is
+///    the faster one from a few dozen samples up (measured here: 0.29 s vs 0.48 s for three blocks
+///    at B 500, N 10, T 24, 64 channels, one thread);
+///  - forward_node_major: node-major, channels-last [B, N, T, C], every step a matrix product;
+///    the graph product comes before the 1x1 conv (both linear, they commute), and the
+///    temporal conv is kernel-many shifted products over one padded buffer. Faster at batch 1
+///    (0.74 ms vs 0.93 ms for three blocks), where operator overhead dominates.
+/// Hop matrices follow the ST-GCN convention: out_w = sum_k sum_v A[k, v, w] x_v (column w holds
+/// what node w gathers).
 class GraphConvBlockImpl : public torch::nn::Cloneable<GraphConvBlockImpl> {
  public:
   explicit GraphConvBlockImpl(const GraphConvBlockOptions& options);
   void reset() override;
 
-  /// x [B, N, T, C_in], adjacency [B, L+1, N, N] -> [B, N, T, C_out].
+  /// x [B, C_in, T, N], adjacency [B, L+1, N, N] -> [B, C_out, T, N].
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& adjacency);
+  /// x [B, N, T, C_in], adjacency [B, L+1, N, N] -> [B, N, T, C_out].
+  torch::Tensor forward_node_major(const torch::Tensor& x, const torch::Tensor& adjacency);
 
   GraphConvBlockOptions options;
   /// Graph 1x1 conv weights, [L+1, C_in, C_out] and bias [L+1, C_out].

@@ -65,10 +65,13 @@ TEST(GraphConvBlock, MatchesConv2dReference) {
     gm::GraphConvBlock block(gm::GraphConvBlockOptions(kC, cout).hops(kHops).temporal_kernel(5));
     const torch::Tensor x = torch::randn({kB, kC, kH, kN});
     const torch::Tensor a = gm::testing::random_adjacency(kB, kK, kN);
-    const torch::Tensor ours = block->forward(x.permute({0, 3, 2, 1}).contiguous(), a);
+    const torch::Tensor ours = block->forward_node_major(x.permute({0, 3, 2, 1}).contiguous(), a);
     ASSERT_EQ(ours.sizes(), (std::vector<int64_t>{kB, kN, kH, cout}));
-    const torch::Tensor ref = reference_block(*block, x, a).permute({0, 3, 2, 1});
-    EXPECT_LT(max_abs(ours, ref), 1e-4) << "C_out " << cout;
+    const torch::Tensor ref = reference_block(*block, x, a);
+    EXPECT_LT(max_abs(ours, ref.permute({0, 3, 2, 1})), 1e-4) << "C_out " << cout;
+    const torch::Tensor conv_form = block->forward(x, a);
+    ASSERT_EQ(conv_form.sizes(), (std::vector<int64_t>{kB, cout, kH, kN}));
+    EXPECT_LT(max_abs(conv_form, ref), 1e-4) << "C_out " << cout;
   }
 }
 
@@ -86,29 +89,37 @@ TEST(GraphConvBlock, KernelOneAndNoResidual) {
   const torch::Tensor ref = torch::relu(torch::conv2d(
       g, block->temporal_weight.permute({2, 1, 0}).unsqueeze(3), block->temporal_bias));
   EXPECT_EQ(o.temporal_kernel(), 1);
-  EXPECT_LT(max_abs(block->forward(x.permute({0, 3, 2, 1}).contiguous(), a),
+  EXPECT_LT(max_abs(block->forward_node_major(x.permute({0, 3, 2, 1}).contiguous(), a),
                     ref.permute({0, 3, 2, 1})),
             1e-4);
+  EXPECT_LT(max_abs(block->forward(x, a), ref), 1e-4);
 }
 
 TEST(GraphConvBlock, RejectsEvenKernelAndBadShapes) {
   EXPECT_THROW(gm::GraphConvBlock(gm::GraphConvBlockOptions(4, 4).temporal_kernel(4)), gin::Error);
   gm::GraphConvBlock block(gm::GraphConvBlockOptions(4, 4));
-  EXPECT_NO_THROW(block->forward(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 3, 3})));
+  EXPECT_NO_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 3, 3})));
+  EXPECT_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 4, 4})), gin::Error);
+  EXPECT_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 2, 3, 3})), gin::Error);
+  EXPECT_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 5}), torch::zeros({1, 3, 3, 3})), gin::Error);
+  EXPECT_NO_THROW(block->forward(torch::zeros({1, 4, 5, 3}), torch::zeros({1, 3, 3, 3})));
   EXPECT_THROW(block->forward(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 4, 4})), gin::Error);
-  EXPECT_THROW(block->forward(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 2, 3, 3})), gin::Error);
-  EXPECT_THROW(block->forward(torch::zeros({1, 3, 5, 5}), torch::zeros({1, 3, 3, 3})), gin::Error);
+  EXPECT_THROW(block->forward(torch::zeros({1, 4, 5, 3}), torch::zeros({1, 3, 4, 4})), gin::Error);
 }
 
 TEST(GraphConvBlock, GradientsAndClone) {
   gm::GraphConvBlock block(gm::GraphConvBlockOptions(kC, 16));
   const torch::Tensor x = torch::randn({kB, kN, kH, kC});
   const torch::Tensor a = gm::testing::random_adjacency(kB, kK, kN);
-  gm::testing::expect_gradients_everywhere(*block, (block->forward(x, a) * torch::randn({kB, kN, kH, 16})).sum());
+  gm::testing::expect_gradients_everywhere(
+      *block, (block->forward_node_major(x, a) * torch::randn({kB, kN, kH, 16})).sum());
+  const torch::Tensor x_bctn = x.permute({0, 3, 2, 1}).contiguous();
+  gm::testing::expect_gradients_everywhere(
+      *block, (block->forward(x_bctn, a) * torch::randn({kB, 16, kH, kN})).sum());
   auto copy = std::dynamic_pointer_cast<gm::GraphConvBlockImpl>(block->clone());
   gm::testing::expect_clone_equal_and_distinct(*block, *copy);
   torch::NoGradGuard g;
-  EXPECT_TRUE(torch::equal(block->forward(x, a), copy->forward(x, a)));
+  EXPECT_TRUE(torch::equal(block->forward_node_major(x, a), copy->forward_node_major(x, a)));
 }
 
 TEST(SocialEncoder, ShapesGradientsClone) {
@@ -272,4 +283,23 @@ TEST(SocialEncoder, FusedInferenceGruMatchesNativeGru) {
   EXPECT_LT(max_abs(fused_vgru.hidden, native_vgru.hidden), 1e-5);
   EXPECT_EQ(fused_vgru.hidden.sizes(), (std::vector<int64_t>{3, kB * kN, 12}));
   EXPECT_GT(native_social.z.abs().max().item<double>(), 1e-3);
+}
+
+TEST(SocialEncoder, LargeBatchConvFormEqualsSmallBatchNodeMajorForm) {
+  // 60 x 6 x 8 rows take the conv2d form; chunks of 3 take the node-major form.
+  torch::NoGradGuard g;
+  auto enc = small_social();
+  torch::manual_seed(12);
+  const int64_t big = 60;
+  ASSERT_GT(big * kN * kH, gm::SocialEncoderImpl::kNodeMajorMaxRows);
+  ASSERT_LE(kB * kN * kH, gm::SocialEncoderImpl::kNodeMajorMaxRows);
+  const torch::Tensor nodes = torch::randn({big, kC, kH, kN});
+  const torch::Tensor adjacency = gm::testing::random_adjacency(big, kK, kN);
+  const torch::Tensor mask = (torch::rand({big, kN}) < 0.7).to(torch::kFloat);
+  const auto whole = enc->forward(nodes, adjacency, mask);
+  std::vector<torch::Tensor> parts;
+  for (int64_t i = 0; i < big; i += kB)
+    parts.push_back(enc->forward(nodes.narrow(0, i, kB), adjacency.narrow(0, i, kB),
+                                 mask.narrow(0, i, kB)).z);
+  EXPECT_LT(max_abs(whole.z, torch::cat(parts, 0)), 1e-5);
 }
