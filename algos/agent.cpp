@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "algos/hmm_agent.h"
 #include "algos/sac.h"
 #include "gin/config.h"
 #include "gin/error.h"
@@ -27,7 +28,8 @@ std::unique_ptr<Agent> make_agent(const Config& config) {
     return std::make_unique<Wcsac>(o);
   }
   if (name == "gin") {
-    if (encoder == "none" || encoder == "hmm")
+    if (encoder == "hmm") return std::make_unique<HmmWcsac>(o);  // Table III HMM ablation
+    if (encoder == "none")
       throw ConfigError("algo.name gin needs model.encoder social, vgru or random_noise (got '" +
                         encoder + "')");
     return std::make_unique<Gin>(o);

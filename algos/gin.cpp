@@ -1,6 +1,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "algos/predictor_training.h"
 #include "algos/sac.h"
 #include "algos/wcsac_math.h"
 #include "gin/error.h"
@@ -19,17 +20,6 @@ double ms_since(Clock::time_point t0) {
 
 bool trains_prediction(const AgentOptions& o) {
   return o.algo.prediction && (o.model.encoder == "social" || o.model.encoder == "vgru");
-}
-
-/// Last observed displacement per node [B, N, 2] from nodes [B, C, H, N] and mask [B, H, N]
-/// (0 where either frame is missing, or when H is 1).
-torch::Tensor last_displacement(const features::SocialGraphBatch& g) {
-  const int64_t h = g.nodes.size(2);
-  if (h < 2) return torch::zeros({g.nodes.size(0), g.nodes.size(3), 2});
-  const torch::Tensor xy = g.nodes.index({Slice(), Slice(0, 2)});  // [B, 2, H, N]
-  const torch::Tensor both = g.mask.select(1, h - 1) * g.mask.select(1, h - 2);  // [B, N]
-  const torch::Tensor d = xy.select(2, h - 1) - xy.select(2, h - 2);             // [B, 2, N]
-  return (d * both.unsqueeze(1)).permute({0, 2, 1}).contiguous();
 }
 
 }  // namespace
@@ -52,6 +42,9 @@ Gin::Gin(const AgentOptions& options)
                                            .dropout(model.decoder_dropout));
   encoder->eval();
   decoder->eval();
+  // Start from an offline-trained predictor (gin pretrain) when one is named.
+  if (!model.pretrained_encoder.empty())
+    load_predictor_file(model.pretrained_encoder, encoder, decoder);
   if (predicts_) {
     prediction_graph_ = std::make_unique<features::SocialGraphBuilder>(options_.features);
     auto params = encoder->parameters();
@@ -127,30 +120,12 @@ Gin::PredictionResult Gin::prediction(const replay::SampledBatch& batch, bool tr
   }
   if (windows.empty()) return result;
   const auto g = prediction_graph_->build_batch(windows, /*with_future=*/true);
-  encoder->train(training);
-  decoder->train(training);
-  const auto encoded = encoder->forward(g.nodes, g.adjacency, g.mask);
-  const torch::Tensor current = g.positions;                                  // [B, N, 2]
-  const torch::Tensor previous =
-      torch::cat({current.unsqueeze(2), g.future.narrow(2, 0, horizon - 1)}, 2);  // [B, N, T, 2]
-  const torch::Tensor previous_mask =
-      torch::cat({g.valid.unsqueeze(2), g.future_mask.narrow(2, 0, horizon - 1)}, 2);
-  const torch::Tensor step_mask = g.future_mask * previous_mask;               // [B, N, T]
-  const torch::Tensor truth = (g.future - previous) * step_mask.unsqueeze(-1);
-  const auto out = decoder->forward(encoded.hidden, last_displacement(g), current, horizon,
-                                    training ? truth : torch::Tensor(),
-                                    training ? options_.algo.teacher_forcing : 0.0,
-                                    prediction_generator_);
-  encoder->eval();
-  decoder->eval();
-  // Eq. 7 with p = 1: L1 of the displacements over valid steps, divided by their number.
-  const torch::Tensor count = step_mask.sum().clamp_min(1.0);
-  result.loss = ((out.displacements - truth).abs().sum(-1) * step_mask).sum() / count;
-  {
-    torch::NoGradGuard no_grad;
-    const torch::Tensor error = (out.positions - g.future).norm(2, -1);  // [B, N, T]
-    result.ade = ((error * g.future_mask).sum() / g.future_mask.sum().clamp_min(1.0)).item<double>();
-  }
+  // The forward pass, Eq. 7 loss and masked ADE are shared with offline pretraining
+  // (algos/predictor_training.h).
+  const auto out = predictor_forward(encoder, decoder, g, horizon, training,
+                                     options_.algo.teacher_forcing, prediction_generator_);
+  result.loss = out.loss;
+  result.ade = masked_ade(out.positions.detach(), g.future, g.future_mask);
   return result;
 }
 
@@ -163,7 +138,7 @@ std::pair<double, double> Gin::evaluate_prediction(const replay::SampledBatch& b
 }
 
 void Gin::pre_rl_update(const replay::SampledBatch& batch, UpdateStats& stats) {
-  if (!predicts_) return;
+  if (!predicts_ || options_.algo.freeze_encoder) return;  // frozen: a pretrained predictor
   const auto t0 = Clock::now();
   for (auto& group : prediction_optimizer_->param_groups())
     static_cast<torch::optim::AdamOptions&>(group.options())

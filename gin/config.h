@@ -10,6 +10,7 @@
 #include "gin/options/env.h"
 #include "gin/options/features.h"
 #include "gin/options/model.h"
+#include "gin/options/pretrain.h"
 #include "gin/options/run.h"
 
 namespace gin {
@@ -23,6 +24,7 @@ struct Config {
   TrainOptions train;
   EvalOptions eval;
   LogOptions log;
+  PretrainOptions pretrain;  ///< offline predictor training (gin pretrain)
 
   template <class V>
   void visit(V& v) {
@@ -34,6 +36,7 @@ struct Config {
     v.group("train", train);
     v.group("eval", eval);
     v.group("log", log);
+    v.group("pretrain", pretrain);
   }
 
   /// The label runs are grouped by in tables and plots (log.method, else algo.name).

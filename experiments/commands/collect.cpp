@@ -1,6 +1,7 @@
 // `gin collect CONFIG --episodes N --out FILE [--seed S] [--successes K]`: rule-driver
 // demonstrations for the offline prediction baselines, in the format of docs/FORMATS.md.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>

@@ -29,6 +29,7 @@ struct AlgoOptions {
   double prediction_lr = 1e-3;         ///< learning rate of encoder + decoder
   bool rl_grad_to_encoder = false;     ///< let RL gradients reach the encoder
   bool prediction = true;              ///< GIN: train encoder + decoder by the prediction loss
+  bool freeze_encoder = false;         ///< GIN: keep a pretrained encoder + decoder fixed
 
   template <class V>
   void visit(V& v) {
@@ -56,6 +57,8 @@ struct AlgoOptions {
     v("rl_grad_to_encoder", rl_grad_to_encoder, "let RL gradients reach the encoder");
     v("prediction", prediction,
       "GIN: train encoder + decoder by the prediction loss (false: Table III ablations)");
+    v("freeze_encoder", freeze_encoder,
+      "GIN: no prediction updates (a pretrained encoder + decoder stay fixed; hazards still used)");
   }
   std::vector<config::Problem> cross_check() const { return {}; }
 };

@@ -22,6 +22,7 @@ struct ModelOptions {
   int critic_hidden = 256;
   bool state_dependent_std = false;   ///< actor log std from the state (else a parameter)
   int hmm_states = 3;                 ///< hidden states of the Gaussian HMM encoder
+  std::string pretrained_encoder;     ///< predictor file (gin pretrain) to start encoder + decoder from
 
   template <class V>
   void visit(V& v) {
@@ -40,6 +41,8 @@ struct ModelOptions {
     v("critic_hidden", critic_hidden, "critic hidden units", config::closed(1, 4096));
     v("state_dependent_std", state_dependent_std, "actor log std computed from the state");
     v("hmm_states", hmm_states, "hidden states of the Gaussian HMM", config::closed(1, 32));
+    v("pretrained_encoder", pretrained_encoder,
+      "predictor file from gin pretrain to initialise encoder + decoder, empty = none");
   }
   std::vector<config::Problem> cross_check() const {
     std::vector<config::Problem> p;

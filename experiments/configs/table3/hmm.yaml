@@ -1,9 +1,9 @@
 # Table III encoder ablation HMM: a Gaussian HMM (model.hmm_states hidden states, the paper's 3)
 # fitted by Baum-Welch on accident-free demonstration samples; the social context of a node is
-# its filtered state posterior (algos/hmm.h). Fit:
-#   gin pretrain experiments/configs/table3/hmm.yaml
-# (needs runs/demos/train.bin, see experiments/configs/table2/collect.yaml). Training a policy on
-# the HMM context (gin train with model.encoder hmm) is not wired into the GIN agent yet.
+# its filtered state posterior (algos/hmm.h), WCSAC with DAP on top (algos/hmm_agent.h).
+#   gin collect experiments/configs/table2/collect.yaml --successes 200 --out runs/demos/train.bin
+#   gin pretrain experiments/configs/table3/hmm.yaml      # -> runs/pretrain-HMM-hmm-seed1/checkpoints/hmm.txt
+#   gin train experiments/configs/table3/hmm.yaml
 seed: 1
 env:
   dt: 0.1
@@ -15,15 +15,22 @@ features:
 model:
   encoder: hmm
   hmm_states: 3
+  head: dap
+  pretrained_encoder: runs/pretrain-HMM-hmm-seed1/checkpoints/hmm.txt
+algo:
+  name: gin
+  prediction: false
+  batch_size: 128
+  cvar_alpha: 0.1
+  cost_limit: 0.01
+  damp_scale: 100
+  aux_cost: false
+train:
+  total_steps: 20000
 pretrain:
-  train_data: runs/demos/train.bin   # gin collect experiments/configs/table2/collect.yaml --successes 200 --out runs/demos/train.bin
-  test_data: runs/demos/test.bin     # gin collect experiments/configs/table2/collect.yaml --episodes 20 --seed 1001 --out runs/demos/test.bin
+  train_data: runs/demos/train.bin
   successes_only: true
-  validation_fraction: 0.1
-  epochs: 30
-  patience: 5
-  batch_size: 64
-  lr: 0.001
-  stride: 1
+  hmm_iterations: 100
+  hmm_tolerance: 0.0001
 log:
   method: HMM
