@@ -108,7 +108,7 @@ void write_entries(std::ostream& os, const std::vector<SpecEntry>& entries) {
 }
 
 void write_spec(const std::string& spec_path, const ExportSizes& s, int64_t action_dim,
-                const std::string& encoder_kind, bool with_predictor, double policy_diff,
+                const std::string& encoder_kind, const std::string& head_kind, bool with_predictor, double policy_diff,
                 double predictor_diff) {
   const int64_t k = s.hops + 1;
   const SpecEntry nodes{"nodes", shape_json({1, s.channels, s.history, s.nodes}),
@@ -130,6 +130,7 @@ void write_spec(const std::string& spec_path, const ExportSizes& s, int64_t acti
   GIN_CHECK(os.good(), "export: cannot write " << spec_path);
   os << "{\n  \"format\": \"gin-cpp TorchScript export\",\n  \"version\": 1,\n"
      << "  \"encoder\": \"" << encoder_kind << "\",\n"
+     << "  \"head\": \"" << head_kind << "\",\n"
      << "  \"traced\": \"shapes are fixed to the ones below (batch 1); inputs are float32 on CPU\",\n"
      << "  \"models\": {\n    \"policy\": {\n      \"file\": \"policy.pt\",\n      \"inputs\": ";
   write_entries(os, {nodes, adjacency, positions, mask, path});
@@ -163,11 +164,21 @@ class ModeGuard {
   bool training_;
 };
 
-}  // namespace
+torch::Tensor apply_head(FusionDapHead& head, const torch::Tensor& z, const torch::Tensor& positions,
+                         const torch::Tensor& mask) {
+  return head->forward(z, positions, mask);
+}
+torch::Tensor apply_head(MaxPoolHead& head, const torch::Tensor& z, const torch::Tensor&,
+                         const torch::Tensor& mask) {
+  return head->forward(z, mask);
+}
+const char* head_name(const FusionDapHead&) { return "dap"; }
+const char* head_name(const MaxPoolHead&) { return "maxpool"; }
 
-ExportReport export_torchscript(const std::string& dir, ContextEncoder encoder, FusionDapHead head,
-                                SquashedGaussianActor actor, TrajectoryDecoder decoder,
-                                const ExportSizes& sizes, uint64_t seed, int checks) {
+template <class Head>
+ExportReport export_impl(const std::string& dir, ContextEncoder encoder, Head head,
+                         SquashedGaussianActor actor, TrajectoryDecoder decoder,
+                         const ExportSizes& sizes, uint64_t seed, int checks) {
   GIN_CHECK(encoder && head && actor, "export: encoder, head and actor are required");
   GIN_CHECK(checks > 0, "export: checks must be positive, got " << checks);
   if (encoder->options.kind() == "random_noise")
@@ -175,7 +186,7 @@ ExportReport export_torchscript(const std::string& dir, ContextEncoder encoder, 
   GIN_CHECK(encoder->options.in_channels() == sizes.channels,
             "export: encoder expects " << encoder->options.in_channels() << " channels, sizes say "
                                        << sizes.channels);
-  GIN_CHECK(actor->options.state_dim() == head->options.out_dim() + sizes.path_features,
+  GIN_CHECK(head->options.out_dim() + sizes.path_features == actor->options.state_dim(),
             "export: actor state_dim " << actor->options.state_dim() << " != H_g "
                                        << head->options.out_dim() << " + F_k "
                                        << sizes.path_features);
@@ -199,12 +210,12 @@ ExportReport export_torchscript(const std::string& dir, ContextEncoder encoder, 
   auto factor = frozen_clone(actor);
   const TensorFn policy_fn = [&](const Inputs& in) {
     const torch::Tensor z = fenc->forward(in[0], in[1], in[3]).z;
-    const torch::Tensor hg = fhead->forward(z, in[2], in[3]);
+    const torch::Tensor hg = apply_head(fhead, z, in[2], in[3]);
     return factor->act_deterministic(torch::cat({hg, in[4]}, 1));
   };
   auto native_policy = [&](const CheckInputs& c) {
     const torch::Tensor z = encoder->forward(c.nodes, c.adjacency, c.mask).z;
-    const torch::Tensor hg = head->forward(z, c.positions, c.mask);
+    const torch::Tensor hg = apply_head(head, z, c.positions, c.mask);
     return actor->act_deterministic(torch::cat({hg, c.path_features}, 1));
   };
 
@@ -252,9 +263,27 @@ ExportReport export_torchscript(const std::string& dir, ContextEncoder encoder, 
     }
   }
   write_spec(report.spec_path, sizes, actor->options.action_dim(), encoder->options.kind(),
-             static_cast<bool>(decoder), report.policy_max_abs_diff,
+             head_name(head), static_cast<bool>(decoder), report.policy_max_abs_diff,
              report.predictor_max_abs_diff);
   return report;
+}
+
+}  // namespace
+
+ExportReport export_torchscript(const std::string& dir, ContextEncoder encoder, FusionDapHead head,
+                                SquashedGaussianActor actor, TrajectoryDecoder decoder,
+                                const ExportSizes& sizes, uint64_t seed, int checks) {
+  return export_impl(dir, std::move(encoder), std::move(head), std::move(actor),
+                     std::move(decoder), sizes, seed, checks);
+}
+
+ExportReport export_torchscript(const std::string& dir, ContextEncoder encoder, MaxPoolHead head,
+                                SquashedGaussianActor actor, TrajectoryDecoder decoder,
+                                const ExportSizes& sizes, uint64_t seed, int checks) {
+  GIN_CHECK(head && encoder && head->options.in_features() == encoder->output_dim(),
+            "export: the max-pool head must read Z (in_features = Dz)");
+  return export_impl(dir, std::move(encoder), std::move(head), std::move(actor),
+                     std::move(decoder), sizes, seed, checks);
 }
 
 }  // namespace gin::modules

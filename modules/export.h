@@ -46,4 +46,10 @@ ExportReport export_torchscript(const std::string& dir, ContextEncoder encoder, 
                                 SquashedGaussianActor actor, TrajectoryDecoder decoder,
                                 const ExportSizes& sizes, uint64_t seed = 0, int checks = 4);
 
+/// The same with max pooling of Z (model.head = maxpool, the "no DAP" ablation): the head reads
+/// Z [1, N, Dz] and the mask; policy.pt keeps the same five inputs (positions unused).
+ExportReport export_torchscript(const std::string& dir, ContextEncoder encoder, MaxPoolHead head,
+                                SquashedGaussianActor actor, TrajectoryDecoder decoder,
+                                const ExportSizes& sizes, uint64_t seed = 0, int checks = 4);
+
 }  // namespace gin::modules

@@ -124,8 +124,8 @@ static void BM_EncoderNoGrad(benchmark::State& state) {
 }
 BENCHMARK(BM_EncoderNoGrad)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-/// Only the three graph-conv blocks at batch B (no GRU), matmul form.
-static void BM_GraphBlocksNoGrad(benchmark::State& state) {
+/// Only the three graph-conv blocks at batch B (no GRU), node-major matrix-product form.
+static void BM_GraphBlocksNodeMajorNoGrad(benchmark::State& state) {
   one_thread();
   Policy p;
   Batch x(state.range(0));
@@ -134,50 +134,26 @@ static void BM_GraphBlocksNoGrad(benchmark::State& state) {
   for (auto _ : state) {
     torch::Tensor h = in;
     for (const auto& block : *p.encoder->social->blocks)
-      h = block->as<gm::GraphConvBlock>()->forward(h, x.adjacency);
+      h = block->as<gm::GraphConvBlock>()->forward_node_major(h, x.adjacency);
     benchmark::DoNotOptimize(h.data_ptr<float>());
   }
 }
-BENCHMARK(BM_GraphBlocksNoGrad)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_GraphBlocksNodeMajorNoGrad)->Arg(1)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-/// The same three blocks the reference's way: conv2d (mkldnn) + einsum in [B, C, T, N].
-static void BM_GraphBlocksConv2dReference(benchmark::State& state) {
+/// The same three blocks in the conv2d (oneDNN) + einsum form, [B, C, T, N].
+static void BM_GraphBlocksConvFormNoGrad(benchmark::State& state) {
   one_thread();
   Policy p;
   Batch x(state.range(0));
   torch::NoGradGuard g;
-  struct W {
-    torch::Tensor w1, b1, wt, bt, wr, br;
-  };
-  std::vector<W> ws;
-  for (const auto& block : *p.encoder->social->blocks) {
-    auto* b = block->as<gm::GraphConvBlock>();
-    const int64_t k = b->options.hops() + 1, cin = b->options.in_channels(),
-                  cout = b->options.out_channels();
-    W w{b->graph_weight.permute({0, 2, 1}).reshape({k * cout, cin, 1, 1}).contiguous(),
-        b->graph_bias.reshape({k * cout}), b->temporal_weight.permute({2, 1, 0}).unsqueeze(3).contiguous(),
-        b->temporal_bias, {}, {}};
-    if (b->residual_projection) {
-      w.wr = b->residual_projection->weight.view({cout, cin, 1, 1});
-      w.br = b->residual_projection->bias;
-    }
-    ws.push_back(w);
-  }
-  const int64_t b = state.range(0);
   for (auto _ : state) {
     torch::Tensor h = x.nodes;
-    for (const auto& w : ws) {
-      const int64_t cout = w.bt.size(0);
-      torch::Tensor y = torch::conv2d(h, w.w1, w.b1).view({b, kHops + 1, cout, kH, kN});
-      y = torch::relu(torch::einsum("bkctv,bkvw->bctw", {y, x.adjacency}));
-      y = torch::conv2d(y, w.wt, w.bt, 1, {2, 0});
-      const torch::Tensor res = w.wr.defined() ? torch::conv2d(h, w.wr, w.br) : h;
-      h = torch::relu(y + res);
-    }
+    for (const auto& block : *p.encoder->social->blocks)
+      h = block->as<gm::GraphConvBlock>()->forward(h, x.adjacency);
     benchmark::DoNotOptimize(h.data_ptr<float>());
   }
 }
-BENCHMARK(BM_GraphBlocksConv2dReference)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_GraphBlocksConvFormNoGrad)->Arg(1)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 /// One prediction update at batch B: encoder + decoder (teacher forcing 0.5, dropout), masked
 /// L1 loss, backward (no optimiser step).

@@ -228,3 +228,27 @@ with open(d + "/python_out.txt", "w") as f:
   EXPECT_LT(max_abs(py_positions, native_prediction(m, in)), 1e-5);
   fs::remove_all(dir);
 }
+
+TEST(Export, MaxPoolHeadOverZ) {
+  Model m = small_model("social");
+  gm::MaxPoolHead head(gm::MaxPoolHeadOptions().in_features(12).out_dim(24));
+  const fs::path dir = fresh_dir("maxpool");
+  const auto r = gm::export_torchscript(dir.string(), m.encoder, head, m.actor,
+                                        gm::TrajectoryDecoder{nullptr}, m.sizes);
+  EXPECT_LT(r.policy_max_abs_diff, 1e-5);
+  EXPECT_NE(read_all(dir / "spec.json").find("\"head\": \"maxpool\""), std::string::npos);
+  const Inputs in = inputs(m.sizes);
+  torch::jit::Module policy = torch::jit::load(r.policy_path);
+  torch::NoGradGuard g;
+  const torch::Tensor z = m.encoder->forward(in.nodes, in.adjacency, in.mask).z;
+  const torch::Tensor native =
+      m.actor->act_deterministic(torch::cat({head->forward(z, in.mask), in.path}, 1));
+  EXPECT_LT(max_abs(policy.forward({in.nodes, in.adjacency, in.positions, in.mask, in.path}).toTensor(),
+                    native),
+            1e-5);
+  fs::remove_all(dir);
+  gm::MaxPoolHead wrong(gm::MaxPoolHeadOptions().in_features(9).out_dim(24));
+  EXPECT_THROW(gm::export_torchscript(dir.string(), m.encoder, wrong, m.actor,
+                                      gm::TrajectoryDecoder{nullptr}, m.sizes),
+               gin::Error);
+}
