@@ -90,7 +90,10 @@ struct UpdateStats {
   double entropy = 0;           ///< -mean log pi of the actor's samples
   double actor_grad_norm = 0, critic_grad_norm = 0, cost_grad_norm = 0, prediction_grad_norm = 0;
   double lr = 0;                ///< learning rate of this update (linear decay)
-  double sample_ms = 0, graph_ms = 0, prediction_ms = 0, rl_ms = 0;  ///< where the time went
+  /// Where the time went (ms): sampling and unpacking frames, building the s / s' graphs, the
+  /// encoder forward for s and s', the prediction step (graph, forward, backward, step), the
+  /// RL losses and steps.
+  double sample_ms = 0, graph_ms = 0, encode_ms = 0, prediction_ms = 0, rl_ms = 0;
 };
 
 /// The interface every algorithm implements. Not thread-safe.

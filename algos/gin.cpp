@@ -94,7 +94,9 @@ std::pair<NodeContext, NodeContext> Gin::batch_contexts(const replay::SampledBat
   for (const auto& w : batch.next_state_windows) windows.push_back(features::FrameWindow::of(w));
   const auto graph = state_graph_->build_batch(windows);
   stats.graph_ms += ms_since(t0);
+  const auto t1 = Clock::now();
   const NodeContext both = encode(graph, true);
+  stats.encode_ms += ms_since(t1);
   const int64_t b = static_cast<int64_t>(batch.size());
   auto split = [&](int64_t from) {
     return NodeContext{both.features.narrow(0, from, b), both.positions.narrow(0, from, b),
