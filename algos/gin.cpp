@@ -204,6 +204,55 @@ bool Gin::acting_hazard(const std::vector<const Frame*>& window, const NodeConte
   return geometry::hazard(ego_box, ego_path, boxes, paths).hazard;
 }
 
+Gin::ActingPrediction Gin::last_prediction() {
+  GIN_CHECK(last_graph_.nodes.defined() && last_encoding_.z.defined() &&
+                last_graph_.nodes.size(0) == 1 && last_encoding_.z.size(0) == 1,
+            "last_prediction: call it right after act() on a policy action");
+  torch::NoGradGuard no_grad;
+  const int horizon = options_.features.horizon;
+  torch::Tensor predicted;  // [N, T, 2]
+  if (predicts_) {
+    decoder->eval();
+    predicted = decoder
+                    ->forward(last_encoding_.hidden, last_displacement(last_graph_),
+                              last_graph_.positions, horizon)
+                    .positions[0]
+                    .contiguous();
+  }
+  const auto nodes = last_graph_.nodes[0].contiguous();  // [C, H, N]
+  const auto n_acc = nodes.accessor<float, 3>();
+  const auto mask_tensor = last_graph_.mask[0].contiguous();  // [H, N]
+  const auto mask = mask_tensor.accessor<float, 2>();
+  const auto valid = last_graph_.valid[0].contiguous();
+  const auto v = valid.accessor<float, 1>();
+  const auto ids = last_graph_.ids[0].contiguous();
+  const auto id = ids.accessor<int64_t, 1>();
+  const auto pos = last_graph_.positions[0].contiguous();
+  const auto p = pos.accessor<float, 2>();
+  const int64_t frames = nodes.size(1);
+  ActingPrediction out;
+  std::vector<int64_t> slots;
+  for (int64_t n = 0; n < nodes.size(2); ++n) {
+    if (v[n] <= 0.f) continue;
+    slots.push_back(n);
+    out.ids.push_back(id[n]);
+    Polyline history;
+    for (int64_t t = 0; t < frames; ++t)
+      if (mask[t][n] > 0.f)
+        history.push_back({n_acc[features::kChannelX][t][n], n_acc[features::kChannelY][t][n]});
+    out.history.push_back(std::move(history));
+    Polyline future;
+    if (predicted.defined()) {
+      const auto f = predicted.accessor<float, 3>();
+      future.push_back({p[n][0], p[n][1]});
+      for (int k = 0; k < horizon; ++k) future.push_back({f[n][k][0], f[n][k][1]});
+    }
+    out.future.push_back(std::move(future));
+  }
+  out.z = last_encoding_.z[0].index_select(0, torch::tensor(slots, torch::kLong)).clone();
+  return out;
+}
+
 void Gin::save_extra(torch::serialize::OutputArchive& archive) const {
   Wcsac::save_extra(archive);
   torch::serialize::OutputArchive enc, dec;

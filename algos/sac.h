@@ -165,6 +165,20 @@ class Gin : public Wcsac {
   /// Prediction loss and ADE of a batch of prediction windows, without a gradient step.
   std::pair<double, double> evaluate_prediction(const replay::SampledBatch& batch);
 
+  /// What the last act() saw and predicted, for pictures (gin render, gin tsne): one entry per
+  /// filled node slot of the acting window, slot order (the ego, id 0, first). Every polyline is
+  /// in the ego frame of the acting step (origin at the ego, +x along its heading), metres.
+  struct ActingPrediction {
+    std::vector<std::int64_t> ids;   ///< AgentState::id per filled slot
+    std::vector<Polyline> history;   ///< observed positions, oldest first, ending at the current one
+    std::vector<Polyline> future;    ///< current position then T_f predicted ones (empty polylines
+                                     ///< when the agent has no trained predictor)
+    torch::Tensor z;                 ///< [n, Dz] social context of those slots
+  };
+  /// Call right after act() (before any update): throws gin::Error when no acting window was
+  /// encoded (act() not called, or only uniform warm-up actions without the hazard).
+  ActingPrediction last_prediction();
+
  protected:
   NodeContext contexts(const std::vector<features::FrameWindow>& windows, bool grad) override;
   std::pair<NodeContext, NodeContext> batch_contexts(const replay::SampledBatch& batch,

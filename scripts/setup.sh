@@ -11,6 +11,7 @@ PACKAGES=(
   libgtest-dev googletest libbenchmark-dev
   libboost-dev            # Boost.Geometry: independent oracle in the geometry property tests
   libcairo2-dev           # PNG/SVG drawing for plots and renders
+  libgif-dev              # animated GIF of gin render
   sumo sumo-tools         # SUMO 1.15: libsumocpp, netgenerate, duarouter
   python3-torch           # checks that exported TorchScript loads in Python
 )

@@ -179,7 +179,8 @@ void run_plot(const PlotArgs& a) {
     const std::string label = config.method_label();
     auto it = std::find_if(methods.begin(), methods.end(), [&](auto& m) { return m.label == label; });
     if (it == methods.end()) {
-      methods.push_back(MethodData{label});
+      methods.emplace_back();
+      methods.back().label = label;
       it = std::prev(methods.end());
     }
     it->runs += 1;

@@ -185,15 +185,13 @@ void draw_text(cairo_t* cr, double x, double y, const std::string& text, const T
   select_font(cr, style);
   cairo_text_extents_t e;
   cairo_text_extents(cr, text.c_str(), &e);
-  cairo_font_extents_t f;
-  cairo_font_extents(cr, &f);
   cairo_translate(cr, x, y);
   cairo_rotate(cr, -angle);
   double dx = 0.0;
   if (align == Align::kCenter) dx = -e.x_advance / 2;
   if (align == Align::kRight) dx = -e.x_advance;
-  // Vertical middle of the capitals: the baseline sits half the ascent below y.
-  cairo_move_to(cr, dx, 0.5 * (f.ascent - f.descent) * 0.85);
+  // Vertical middle of the capitals: DejaVu Sans capitals are 0.73 em tall.
+  cairo_move_to(cr, dx, 0.365 * style.size);
   set_colour(cr, style.colour);
   cairo_show_text(cr, text.c_str());
   cairo_restore(cr);
@@ -210,8 +208,9 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
       break;
     }
   std::vector<double> ticks;
-  const double first = std::floor(lo / step + 1e-9) * step;
-  for (double v = first; v <= hi + step * 0.5 + 1e-9; v += step) {
+  const double first = std::floor(lo / step + 1e-9);
+  for (int i = 0; i < 1000; ++i) {
+    const double v = (first + i) * step;
     ticks.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
     if (v >= hi - 1e-9 * step) break;
   }
