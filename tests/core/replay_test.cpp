@@ -5,6 +5,7 @@
 #include <random>
 
 #include "gin/error.h"
+#include "gin/features/social_graph.h"
 #include "gin/replay/frame_store.h"
 
 namespace {
@@ -155,6 +156,71 @@ TEST(ReplayFrameStore, WindowsRebuiltEqualOnlineWindowsAcrossEpisodes) {
   EXPECT_NE(batch.next_state_windows[5][history - 2], nullptr);
   // next_path_features is F_k of the next observation.
   EXPECT_NEAR(batch.next_path_features[0][3].item<float>(), 0.1, 1e-6);
+}
+
+TEST(ReplayFrameStore, GraphsFromStoredWindowsEqualGraphsBuiltOnline) {
+  // The same check through the batched SocialGraphBuilder: s_t and s_t+1 graphs, and the 2H
+  // prediction graph with its future targets, from the store vs from the online frames.
+  gin::FeatureOptions f;
+  f.nodes = 5;
+  f.history = 3;
+  f.horizon = 3;
+  const gin::features::SocialGraphBuilder builder(f);
+  FrameStore store({500, f.history, f.history + f.horizon, 1});
+  SyntheticTraffic traffic(21, 7);
+  std::vector<std::deque<Frame>> online;
+  for (int episode = 0; episode < 2; ++episode) {
+    traffic.reset();
+    std::deque<Frame> frames{traffic.frame};
+    for (int t = 0; t < 9; ++t) {
+      const Frame obs = traffic.frame;
+      const auto p = traffic.path();
+      traffic.advance(0.1);
+      frames.push_back(traffic.frame);
+      store.add(obs, p, {0, 0}, 0, 0, false, t == 8, traffic.frame, traffic.path());
+      online.push_back(frames);
+    }
+  }
+  std::vector<long> slots;
+  for (long s = 0; s < store.records(); ++s)
+    if (store.has_transition(s)) slots.push_back(s);
+  ASSERT_EQ(slots.size(), online.size());
+  const auto batch = store.gather(slots);
+  std::vector<gin::features::FrameWindow> stored_s, online_s, stored_n, online_n, stored_p, online_p;
+  std::vector<std::vector<const Frame*>> keep;  // online windows must outlive the build
+  keep.reserve(3 * online.size());
+  const int window = f.history + f.horizon;
+  for (std::size_t b = 0; b < online.size(); ++b) {
+    keep.push_back(online_window(online[b], f.history, 1));
+    online_s.push_back(gin::features::FrameWindow::of(keep.back()));
+    keep.push_back(online_window(online[b], f.history, 0));
+    online_n.push_back(gin::features::FrameWindow::of(keep.back()));
+    stored_s.push_back(gin::features::FrameWindow::of(batch.state_windows[b]));
+    stored_n.push_back(gin::features::FrameWindow::of(batch.next_state_windows[b]));
+    if (batch.prediction_windows[b][f.history - 1] != nullptr) {
+      keep.push_back(online_window(online[b], window, 1));
+      online_p.push_back(gin::features::FrameWindow::of(keep.back(), f.history - 1));
+      stored_p.push_back(gin::features::FrameWindow::of(batch.prediction_windows[b], f.history - 1));
+    }
+  }
+  ASSERT_FALSE(stored_p.empty());
+  auto expect_same = [](const gin::features::SocialGraphBatch& a, const gin::features::SocialGraphBatch& b,
+                        bool future) {
+    EXPECT_TRUE(torch::allclose(a.nodes, b.nodes, 1e-4, 1e-4));
+    EXPECT_TRUE(torch::equal(a.mask, b.mask));
+    EXPECT_TRUE(torch::allclose(a.adjacency, b.adjacency, 1e-4, 1e-4));
+    EXPECT_TRUE(torch::allclose(a.positions, b.positions, 1e-4, 1e-4));
+    EXPECT_TRUE(torch::equal(a.ids, b.ids));
+    if (future) {
+      EXPECT_TRUE(torch::allclose(a.future, b.future, 1e-4, 1e-4));
+      EXPECT_TRUE(torch::equal(a.future_mask, b.future_mask));
+    }
+  };
+  expect_same(builder.build_batch(stored_s), builder.build_batch(online_s), false);
+  expect_same(builder.build_batch(stored_n), builder.build_batch(online_n), false);
+  const auto stored_graph = builder.build_batch(stored_p, true);
+  expect_same(stored_graph, builder.build_batch(online_p, true), true);
+  EXPECT_GT(stored_graph.future_mask.sum().item<float>(), 0.0f);  // the targets are not empty
 }
 
 TEST(ReplayFrameStore, OverwrittenFramesAreMissingNotWrong) {
