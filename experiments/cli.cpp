@@ -5,8 +5,10 @@
 #include <spdlog/spdlog.h>
 
 #include <dlfcn.h>
+#include <malloc.h>
 
 #include <csignal>
+#include <limits>
 
 #include <CLI/CLI.hpp>
 #include <cstdlib>
@@ -39,6 +41,14 @@ void add_config_args(CLI::App& command, ConfigArgs& args) {
       ->required();
   command.add_option("--set", args.overrides, "override a key: --set section.key=value")
       ->allow_extra_args(false);
+}
+
+void tune_allocator() {
+  // glibc hands large freed blocks back to the OS and maps them again on the next update:
+  // 150k-420k page faults per update in the reference (REFERENCE.md, Compute). Keep them:
+  // the largest mmap threshold mallopt accepts, and never trim the heap.
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
 }
 
 void limit_blas_threads() {
@@ -87,6 +97,7 @@ void add_config_command(CLI::App& app) {
 
 int run_cli(int argc, char** argv) {
   limit_blas_threads();
+  tune_allocator();
   // A file-size limit (ulimit -f) or a full disk must surface as a write error, not kill us.
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"gin: train, evaluate and deploy GIN driving policies in SUMO", "gin"};
