@@ -297,6 +297,7 @@ void run_plot(const PlotArgs& a) {
       y_lo = 0.0;
       y_hi = 1.0;
     } else {
+      const bool non_negative = y_lo >= 0.0;  // costs, distances: no negative axis
       const double pad = std::max(1e-6, 0.06 * (y_hi - y_lo));
       if (y_hi - y_lo < 1e-9) {
         y_lo -= std::max(1.0, std::abs(y_lo) * 0.1);
@@ -306,6 +307,7 @@ void run_plot(const PlotArgs& a) {
         y_hi += pad;
       }
       if (y_lo > 0 && y_lo < 0.25 * (y_hi - y_lo)) y_lo = 0.0;  // show zero when it is close
+      if (non_negative) y_lo = std::max(0.0, y_lo);
     }
     const auto y_ticks = drawing::nice_ticks(y_lo, y_hi, 5);
     const auto x_ticks = drawing::nice_ticks(0.0, x_max, 6);
