@@ -332,6 +332,7 @@ void run_tsne(const TsneArgs& a) {
   cairo_restore(cr);
   for (int c = 0; c < k; ++c) {
     const double x = map.px(clusters.centres(c, 0)), y = map.py(clusters.centres(c, 1));
+    cairo_new_path(cr);  // draw_text leaves a current point: no line from the last label
     cairo_arc(cr, x, y, 12, 0, 2 * M_PI);
     drawing::set_colour(cr, drawing::hex(0xffffff), 0.9);
     cairo_fill_preserve(cr);
@@ -348,7 +349,7 @@ void run_tsne(const TsneArgs& a) {
       for (const Vec2& p : *line) extent.push_back(std::max(std::abs(p.x), std::abs(p.y)));
   std::sort(extent.begin(), extent.end());
   const double reach = std::max(2.0, extent.empty() ? 2.0 : extent[extent.size() * 98 / 100] * 1.1);
-  const int cols = k <= 2 ? k : (k <= 6 ? 3 : 4);
+  const int cols = k <= 2 ? k : (k <= 4 ? 2 : (k <= 6 ? 3 : 4));
   const int rows = (k + cols - 1) / cols;
   const double right_x = map.x + map.w + 70;
   const double cell_w = (a.width - right_x - 10) / cols;
