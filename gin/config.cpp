@@ -335,8 +335,16 @@ Config parse_config(const std::string& yaml_text, const std::string& source,
                       e.msg);
   }
   if (root.IsDefined() && !root.IsNull() && !root.IsMap())
-    throw ConfigError(source + ":1: expected a mapping of sections (seed, env, features, model, "
-                      "algo, train, eval, log), got " + scalar_text(root));
+  {
+    std::string sections;
+    for (const auto& k : all_keys()) {
+      const std::string top = k.substr(0, k.find('.'));
+      if (sections.find(top + ",") == std::string::npos) sections += top + ", ";
+    }
+    sections.resize(sections.size() - 2);
+    throw ConfigError(source + ":1: expected a mapping of sections (" + sections + "), got " +
+                      scalar_text(root));
+  }
   std::map<std::string, std::string> override_values;
   for (const auto& o : overrides) apply_override(root, o, override_values);
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
