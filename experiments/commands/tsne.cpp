@@ -85,7 +85,9 @@ Eigen::MatrixXd conditional_affinities(const Eigen::MatrixXd& x, double perplexi
 TsneResult tsne(const Eigen::MatrixXd& x, const TsneOptions& o) {
   const Eigen::Index n = x.rows();
   GIN_CHECK(n >= 4, "t-SNE needs at least four points");
-  GIN_CHECK(o.iterations > 0 && o.learning_rate > 0 && o.kl_every > 0, "t-SNE options out of range");
+  GIN_CHECK(o.iterations > 0 && o.learning_rate >= 0 && o.kl_every > 0, "t-SNE options out of range");
+  const double learning_rate =
+      o.learning_rate > 0 ? o.learning_rate : std::max(n / std::max(o.exaggeration, 1.0) / 4.0, 50.0);
   TsneResult result;
   result.perplexity = std::min(o.perplexity, (n - 1) / 3.0);
   result.perplexity = std::max(result.perplexity, 1.5);
@@ -115,7 +117,7 @@ TsneResult tsne(const Eigen::MatrixXd& x, const TsneOptions& o) {
         const bool same_sign = (grad(i, c) > 0) == (update(i, c) > 0);
         gains(i, c) = std::max(0.01, same_sign ? gains(i, c) * 0.8 : gains(i, c) + 0.2);
       }
-    update = momentum * update - o.learning_rate * gains.cwiseProduct(grad);
+    update = momentum * update - learning_rate * gains.cwiseProduct(grad);
     y += update;
     y.rowwise() -= y.colwise().mean();
     if ((iter + 1) % o.kl_every == 0 || iter + 1 == o.iterations) {

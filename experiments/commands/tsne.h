@@ -20,7 +20,7 @@ struct TsneOptions {
   int iterations = 1000;
   int exaggeration_iterations = 250;  ///< P is multiplied by `exaggeration` for these
   double exaggeration = 12.0;
-  double learning_rate = 200.0;
+  double learning_rate = 0.0;       ///< 0: max(n / exaggeration / 4, 50) (scikit-learn's "auto")
   int kl_every = 50;                ///< record KL(P || Q) every this many iterations
   std::uint64_t seed = 1;           ///< initial embedding N(0, 1e-4 I)
 };
