@@ -272,11 +272,8 @@ void Gin::save_extra(torch::serialize::OutputArchive& archive) const {
 
 void Gin::load_extra(torch::serialize::InputArchive& archive) {
   Wcsac::load_extra(archive);
-  torch::serialize::InputArchive enc, dec;
-  archive.read("encoder", enc);
-  archive.read("decoder", dec);
-  encoder->load(enc);
-  decoder->load(dec);
+  load_module_checked(archive, "encoder", *encoder);
+  load_module_checked(archive, "decoder", *decoder);
   if (prediction_optimizer_) {
     torch::serialize::InputArchive opt;
     archive.read("prediction_optimizer", opt);

@@ -1,5 +1,7 @@
 #include "algos/sac.h"
 
+#include <map>
+#include <sstream>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +11,7 @@
 #include "algos/wcsac_math.h"
 #include "gin/config.h"
 #include "gin/error.h"
+#include "gin/io/atomic_file.h"
 #include "gin/geometry/hazard.h"
 #include "gin/seed.h"
 
@@ -60,7 +63,25 @@ void read_module(torch::serialize::InputArchive& archive, const std::string& key
                  torch::nn::Module& module) {
   torch::serialize::InputArchive sub;
   archive.read(key, sub);
+  // Module::load replaces each tensor (set_) whatever its shape: compare shapes afterwards and
+  // name every tensor whose checkpoint shape differs from the configuration's.
+  std::vector<std::pair<std::string, std::vector<int64_t>>> expected;
+  for (const auto& p : module.named_parameters()) expected.emplace_back(p.key(), p.value().sizes().vec());
+  for (const auto& b : module.named_buffers()) expected.emplace_back(b.key(), b.value().sizes().vec());
   module.load(sub);
+  std::string mismatches;
+  std::map<std::string, torch::Tensor> loaded;
+  for (const auto& p : module.named_parameters()) loaded[p.key()] = p.value();
+  for (const auto& b : module.named_buffers()) loaded[b.key()] = b.value();
+  for (const auto& [name, shape] : expected) {
+    const auto got = loaded[name].sizes().vec();
+    if (got == shape) continue;
+    mismatches += (mismatches.empty() ? "" : "; ") + key + "." + name + ": checkpoint " +
+                  c10::str(c10::IntArrayRef(got)) + " vs configuration " +
+                  c10::str(c10::IntArrayRef(shape));
+  }
+  if (!mismatches.empty())
+    throw CheckpointError("checkpoint does not match the configuration: " + mismatches);
 }
 template <class O>
 void write_optimizer(torch::serialize::OutputArchive& archive, const std::string& key, const O& opt) {
@@ -100,6 +121,11 @@ std::vector<torch::Tensor> concat(std::vector<torch::Tensor> a, const std::vecto
 }
 
 }  // namespace
+
+void load_module_checked(torch::serialize::InputArchive& archive, const std::string& key,
+                         torch::nn::Module& module) {
+  read_module(archive, key, module);
+}
 
 // ---------------------------------------------------------------------------------------------
 // Sac
@@ -354,13 +380,15 @@ void Sac::save(const std::string& dir, bool with_replay) const {
   archive.write("explore_generator", explore_generator_.get_state());
   save_extra(archive);
   const std::string path = dir + "/agent.pt";
+  // Serialise into memory first: torch's file writer finishes the zip in its destructor and a
+  // failed write there (disk full) terminates the process instead of throwing.
+  std::ostringstream bytes;
+  archive.save_to(bytes);
   try {
-    archive.save_to(path + ".tmp");
-  } catch (const std::exception& e) {
+    io::write_file_atomic(path, bytes.str());
+  } catch (const Error& e) {
     throw CheckpointError(path + ": cannot write the agent: " + e.what());
   }
-  fs::rename(path + ".tmp", path, ec);
-  if (ec) throw CheckpointError(path + ": cannot move the agent file into place: " + ec.message());
   if (with_replay) replay_->save(dir + "/replay.bin");
 }
 
@@ -390,8 +418,13 @@ void Sac::load(const std::string& dir) {
     archive.read("explore_generator", generator_state);
     explore_generator_.set_state(generator_state);
     load_extra(archive);
-  } catch (const CheckpointError&) {
-    throw;
+  } catch (const CheckpointError& e) {
+    const std::string what = e.what();
+    if (what.rfind(path, 0) == 0) throw;
+    throw CheckpointError(path + ": " + what);
+  } catch (const c10::Error& e) {
+    throw CheckpointError(path + ": cannot restore the agent (truncated, corrupted, or another "
+                          "configuration): " + e.what_without_backtrace());
   } catch (const std::exception& e) {
     throw CheckpointError(path + ": cannot restore the agent (does the configuration match?): " +
                           e.what());

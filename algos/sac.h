@@ -24,6 +24,11 @@
 
 namespace gin::algos {
 
+/// Reads the sub-archive `key` into `module`; throws CheckpointError naming every tensor whose
+/// shape in the checkpoint differs from the module's (Module::load alone would silently resize).
+void load_module_checked(torch::serialize::InputArchive& archive, const std::string& key,
+                         torch::nn::Module& module);
+
 /// Everything an agent is built from (make_agent fills it from gin::Config).
 struct AgentOptions {
   AlgoOptions algo;

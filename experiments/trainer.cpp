@@ -101,7 +101,8 @@ std::string first_difference(const std::string& a, const std::string& b) {
 /// Test hooks of the reliability tests (docs/RELIABILITY.md), read from the environment:
 ///   GIN_FAULT_SUMO_STEP=k   episode step k fails like SUMO raising (GIN_FAULT_SUMO_KIND=throw:
 ///                           step() throws instead)
-///   GIN_FAULT_NAN_STEP=k    from env step k on, rewards are NaN (a loss becomes NaN)
+///   GIN_FAULT_LOSS_STEP=k   from env step k on, rewards are 1e38 (finite, so the replay takes
+///                           them) and the critic loss overflows to infinity
 ///   GIN_FAULT_SEED=s        the hooks apply only to the run whose root seed is s
 struct FaultHooks {
   long sumo_step = -1;
@@ -121,11 +122,28 @@ FaultHooks fault_hooks(const Config& c) {
   h.sumo_step = env_long("GIN_FAULT_SUMO_STEP");
   const char* kind = std::getenv("GIN_FAULT_SUMO_KIND");
   h.sumo_throw = kind && std::string(kind) == "throw";
-  h.nan_step = env_long("GIN_FAULT_NAN_STEP");
+  h.nan_step = env_long("GIN_FAULT_LOSS_STEP");
   return h;
 }
 
 }  // namespace
+
+void verify_checkpoint(const std::string& dir) {
+  const std::string list = dir + "/checksums.txt";
+  if (!fs::exists(list)) throw CheckpointError(dir + ": incomplete checkpoint (no checksums.txt)");
+  std::istringstream lines(io::read_file(list));
+  for (std::string line; std::getline(lines, line);) {
+    if (line.size() < 19) continue;
+    const std::string expected = line.substr(0, 16), name = line.substr(18);
+    const std::string path = dir + "/" + name;
+    if (!fs::exists(path)) throw CheckpointError(path + ": missing from the checkpoint");
+    char hex[20];
+    std::snprintf(hex, sizeof hex, "%016llx",
+                  static_cast<unsigned long long>(fnv1a64(io::read_file(path))));
+    if (expected != hex)
+      throw CheckpointError(path + ": checksum mismatch (the file is corrupted or truncated)");
+  }
+}
 
 std::string resolve_checkpoint_dir(const std::string& dir) {
   if (fs::exists(fs::path(dir) / "runner.yaml")) return dir;
@@ -321,11 +339,22 @@ void Trainer::write_checkpoint_files(const std::string& tmp, bool with_replay) {
     std::lock_guard<std::mutex> lock(generator.mutex());
     torch::save(generator.get_state(), tmp + "/torch_rng.pt");
   }
+  // Checksums of every file, so that a corrupted (not only truncated) checkpoint is refused.
+  std::string sums;
+  for (const auto& e : fs::directory_iterator(tmp)) {
+    if (!e.is_regular_file()) continue;
+    char hex[20];
+    std::snprintf(hex, sizeof hex, "%016llx",
+                  static_cast<unsigned long long>(fnv1a64(io::read_file(e.path().string()))));
+    sums += std::string(hex) + "  " + e.path().filename().string() + "\n";
+  }
+  io::write_file_atomic(tmp + "/checksums.txt", sums);
   io::write_file_atomic(tmp + "/runner.yaml", runner_state_to_yaml(state_));
   sync_tree(tmp);
 }
 
 void Trainer::load_checkpoint(const std::string& dir) {
+  verify_checkpoint(dir);
   state_ = runner_state_from_yaml(io::read_file(dir + "/runner.yaml"), dir + "/runner.yaml");
   agent_->load(dir);
   if (fs::exists(dir + "/torch_rng.pt")) {
@@ -430,7 +459,7 @@ bool Trainer::run() {
       write_episode("sim_error");
     } else {
       if (nan_reward_step_ >= 0 && state_.step >= nan_reward_step_)
-        r.reward = std::numeric_limits<double>::quiet_NaN();  // test hook
+        r.reward = 1e38;  // test hook: the critic loss overflows
       agent_->observe({obs.frame, obs.path_features, act.action, r.reward, r.cost, r.terminated,
                        r.truncated, r.observation.frame, r.observation.path_features});
       episode.episode_return += r.reward;

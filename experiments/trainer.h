@@ -73,9 +73,12 @@ class Trainer {
   std::unique_ptr<envs::NavigationEnv> env_;
   std::unique_ptr<algos::Agent> agent_;
   CsvLog train_log_, eval_log_;
-  long nan_reward_step_ = -1;  ///< test hook (GIN_FAULT_NAN_STEP)
+  long nan_reward_step_ = -1;  ///< test hook (GIN_FAULT_LOSS_STEP)
 };
 
+/// Checks every file of a checkpoint against its checksums.txt; throws CheckpointError naming
+/// the file when one is missing, truncated or corrupted.
+void verify_checkpoint(const std::string& dir);
 /// The folder a checkpoint is in after an interrupted swap (latest or latest.old).
 std::string resolve_checkpoint_dir(const std::string& dir);
 /// Writes the runner state as YAML / reads it back (throws CheckpointError).

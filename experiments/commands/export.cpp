@@ -35,6 +35,7 @@ void run_export(const ExportArgs& a) {
   setup_logging(config.log.level);
   const std::string dir = resolve_checkpoint_dir(checkpoint);
   if (dir.empty()) throw CheckpointError(checkpoint + ": not a complete checkpoint (no runner.yaml)");
+  verify_checkpoint(dir);
   auto agent = algos::make_agent(config);
   agent->load(dir);
   auto* gin_agent = dynamic_cast<algos::Gin*>(agent.get());

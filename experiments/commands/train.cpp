@@ -94,6 +94,7 @@ void run_eval(const EvalArgs& a) {
   configure_torch(config);
   const std::string dir = resolve_checkpoint_dir(checkpoint);
   if (dir.empty()) throw CheckpointError(checkpoint + ": not a complete checkpoint (no runner.yaml)");
+  verify_checkpoint(dir);
   auto agent = algos::make_agent(config);
   agent->load(dir);
   envs::NavigationEnv env(config.env, config.seed);

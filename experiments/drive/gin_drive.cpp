@@ -67,12 +67,14 @@ int drive(const DriveArgs& a) {
       torch::Tensor action;
       try {
         action = policy.forward(policy_inputs(builder, history, obs.path_features)).toTensor();
-      } catch (const c10::Error& err) {
+      } catch (const std::exception& err) {
+        std::string why = err.what();
+        why = why.substr(0, why.find('\n'));
         throw gin::DataError(a.policy + ": the policy does not accept the inputs of " + a.config +
                              " (features.nodes " + std::to_string(config.features.nodes) +
                              ", history " + std::to_string(config.features.history) + ", hops " +
                              std::to_string(config.features.hops) +
-                             "); see spec.json beside it. " + err.what_without_backtrace());
+                             "); see spec.json beside it (" + why + ")");
       }
       const auto r = env.step({action[0][0].item<double>(), action[0][1].item<double>()});
       e.episode_return += r.reward;

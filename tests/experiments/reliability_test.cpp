@@ -10,6 +10,11 @@
 #include <random>
 #include <thread>
 
+#include <torch/script.h>
+#include <torch/torch.h>
+
+#include <map>
+
 #include "experiments/run_dir.h"
 #include "gin_process.h"
 
@@ -175,16 +180,16 @@ TEST(ReliabilitySumo, SumoErrorMidEpisodeTruncatesAndTrainingContinues) {
   }
 }
 
-TEST(ReliabilitySumo, NanLossStopsNamingLossAndStepThenResumes) {
+TEST(ReliabilitySumo, NonFiniteLossStopsNamingLossAndStepThenResumes) {
   const std::string run = fresh_dir("nan");
-  const std::string cmd = std::string("GIN_FAULT_NAN_STEP=150 ") + GIN_EXECUTABLE + " train " +
+  const std::string cmd = std::string("GIN_FAULT_LOSS_STEP=150 ") + GIN_EXECUTABLE + " train " +
                           kTiny + " --run-dir " + run + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   char buf[1024];
   while (fgets(buf, sizeof buf, pipe)) out += buf;
   EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 2) << out;
-  EXPECT_NE(out.find("NaN"), std::string::npos) << out;
+  EXPECT_NE(out.find("loss"), std::string::npos) << "loss not named:\n" << out;
   EXPECT_NE(out.find("at env step"), std::string::npos) << out;
   EXPECT_NE(out.find("last good checkpoint"), std::string::npos) << out;
   const long kept = checkpoint_step(run + "/checkpoints/latest");
@@ -228,7 +233,7 @@ TEST(ReliabilitySumo, SigkillDuringCheckpointingTwentyTimesLatestAlwaysLoads) {
 
 TEST(ReliabilitySumo, SweepWithACrashingSeedFinishesTheOthersAndTableReportsIt) {
   const std::string out = fresh_dir("sweepcrash");
-  const std::string cmd = std::string("GIN_FAULT_SEED=2 GIN_FAULT_NAN_STEP=50 ") + GIN_EXECUTABLE +
+  const std::string cmd = std::string("GIN_FAULT_SEED=2 GIN_FAULT_LOSS_STEP=50 ") + GIN_EXECUTABLE +
                           " sweep " + kTiny + " --seeds 1,2 --jobs 2 --out-dir " + out +
                           " --set train.total_steps=120 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -246,6 +251,27 @@ TEST(ReliabilitySumo, SweepWithACrashingSeedFinishesTheOthersAndTableReportsIt) 
 
 // ---------------------------------------------------------------- determinism
 
+/// Tensors (parameters, optimiser state, generator states) of two runs' latest checkpoints that
+/// are not bit-equal; -1 when the structures differ.
+int differing_tensors(const std::string& run_a, const std::string& run_b) {
+  auto a = torch::jit::load(run_a + "/checkpoints/latest/agent.pt");
+  auto b = torch::jit::load(run_b + "/checkpoints/latest/agent.pt");
+  std::map<std::string, torch::Tensor> ta, tb;
+  for (const auto& p : a.named_attributes(true))
+    if (p.value.isTensor()) ta[p.name] = p.value.toTensor();
+  for (const auto& p : b.named_attributes(true))
+    if (p.value.isTensor()) tb[p.name] = p.value.toTensor();
+  if (ta.size() != tb.size() || ta.empty()) return -1;
+  int differing = 0;
+  for (const auto& [name, t] : ta) {
+    const auto it = tb.find(name);
+    if (it == tb.end()) return -1;
+    differing += !(t.sizes() == it->second.sizes() && t.dtype() == it->second.dtype() &&
+                   torch::equal(t, it->second));
+  }
+  return differing;
+}
+
 TEST(DeterminismSumo, SameSeedSingleThreadIsBitIdenticalDifferentSeedDiffers) {
   const std::string a = fresh_dir("det_a"), b = fresh_dir("det_b"), c = fresh_dir("det_c");
   const std::string common = " --set train.total_steps=2000 --set train.threads=1 "
@@ -255,12 +281,9 @@ TEST(DeterminismSumo, SameSeedSingleThreadIsBitIdenticalDifferentSeedDiffers) {
   ASSERT_EQ(run_gin("train " + kTiny + " --run-dir " + c + common + " --set seed=4").code, 0);
   EXPECT_EQ(read_text(a + "/train.csv"), read_text(b + "/train.csv"));
   EXPECT_EQ(read_text(a + "/eval.csv"), read_text(b + "/eval.csv"));
-  EXPECT_EQ(read_text(a + "/checkpoints/latest/agent.pt"),
-            read_text(b + "/checkpoints/latest/agent.pt"))
-      << "parameters differ";
+  EXPECT_EQ(differing_tensors(a, b), 0) << "parameters differ between identical runs";
   EXPECT_NE(read_text(a + "/train.csv"), read_text(c + "/train.csv"));
-  EXPECT_NE(read_text(a + "/checkpoints/latest/agent.pt"),
-            read_text(c + "/checkpoints/latest/agent.pt"));
+  EXPECT_GT(differing_tensors(a, c), 0);
 }
 
 }  // namespace
