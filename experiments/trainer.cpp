@@ -304,6 +304,10 @@ Trainer::Trainer(const Config& config, const RunDirectory& run_dir, bool resume)
   }
   train_log_ = CsvLog(run_.train_csv(), kTrainColumns);
   eval_log_ = CsvLog(run_.eval_csv(), eval_columns());
+  // The first episode starts here, so that a network without a usable route fails before the
+  // run counts as started (the command then removes the fresh run directory).
+  first_observation_ = std::make_unique<envs::Observation>(
+      env_->reset(train_episode_seed(config_, state_.episode)));
 }
 
 Trainer::~Trainer() = default;
@@ -400,7 +404,10 @@ bool Trainer::run() {
   auto last_progress = start;
   const long start_step = state_.step;
 
-  envs::Observation obs = env_->reset(train_episode_seed(config_, state_.episode));
+  envs::Observation obs = first_observation_
+                              ? std::move(*first_observation_)
+                              : env_->reset(train_episode_seed(config_, state_.episode));
+  first_observation_.reset();
   agent_->begin_episode();
   EpisodeSummary episode;
   double episode_aux = 0.0;

@@ -12,6 +12,7 @@
 
 namespace gin::envs {
 class NavigationEnv;
+struct Observation;
 }
 namespace gin::algos {
 class Agent;
@@ -73,6 +74,7 @@ class Trainer {
   std::unique_ptr<envs::NavigationEnv> env_;
   std::unique_ptr<algos::Agent> agent_;
   CsvLog train_log_, eval_log_;
+  std::unique_ptr<envs::Observation> first_observation_;  ///< reset done by the constructor
   long nan_reward_step_ = -1;  ///< test hook (GIN_FAULT_LOSS_STEP)
 };
 

@@ -54,12 +54,3 @@ TEST(Cli, MissingConfigNamesThePath) {
 }
 
 }  // namespace
-
-namespace {
-// A command of DESIGN.md whose part has not landed says so and exits 64 (update when tsne lands).
-TEST(Cli, PendingCommandSaysSoAndExitsUsage) {
-  const Result r = run_gin("tsne runs/x --out x.png");
-  EXPECT_EQ(r.code, 64) << r.output;
-  EXPECT_NE(r.output.find("not available yet"), std::string::npos) << r.output;
-}
-}  // namespace

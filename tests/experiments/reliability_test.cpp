@@ -257,10 +257,10 @@ int differing_tensors(const std::string& run_a, const std::string& run_b) {
   auto a = torch::jit::load(run_a + "/checkpoints/latest/agent.pt");
   auto b = torch::jit::load(run_b + "/checkpoints/latest/agent.pt");
   std::map<std::string, torch::Tensor> ta, tb;
-  for (const auto& p : a.named_attributes(true))
-    if (p.value.isTensor()) ta[p.name] = p.value.toTensor();
-  for (const auto& p : b.named_attributes(true))
-    if (p.value.isTensor()) tb[p.name] = p.value.toTensor();
+  for (const auto& p : a.named_parameters(true)) ta[p.name] = p.value;
+  for (const auto& p : a.named_buffers(true)) ta["buffer:" + p.name] = p.value;
+  for (const auto& p : b.named_parameters(true)) tb[p.name] = p.value;
+  for (const auto& p : b.named_buffers(true)) tb["buffer:" + p.name] = p.value;
   if (ta.size() != tb.size() || ta.empty()) return -1;
   int differing = 0;
   for (const auto& [name, t] : ta) {
