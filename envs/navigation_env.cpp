@@ -163,7 +163,10 @@ NavigationEnv::NavigationEnv(const EnvOptions& options, std::uint64_t root_seed)
                          "--collision.action", "warn",
                          "--collision.check-junctions", "true",
                          "--collision.mingap-factor", "0",
-                         "--lanechange.duration", "2",
+                         // No "--lanechange.duration": continuous lane changes trip an
+                         // assertion in MSLaneChanger::getRealLeader that aborts the process
+                         // (Debian's SUMO 1.15 keeps asserts; eclipse-sumo/sumo#4580); it killed
+                         // a GIN training run at step 3334 here. Lane changes are instantaneous.
                          "--time-to-teleport", std::to_string(kTeleportSeconds),
                          "--ignore-route-errors", "true",
                          "--no-step-log", "true",

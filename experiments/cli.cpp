@@ -45,9 +45,12 @@ void add_config_args(CLI::App& command, ConfigArgs& args) {
 
 void tune_allocator() {
   // glibc hands large freed blocks back to the OS and maps them again on the next update:
-  // 150k-420k page faults per update in the reference (REFERENCE.md, Compute). Keep them:
-  // the largest mmap threshold mallopt accepts, and never trim the heap.
-  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  // 150k-420k page faults per update in the reference (REFERENCE.md, Compute), and a fault
+  // costs about 10 us on this kind of virtual machine. Blocks above the largest mmap threshold
+  // (32 MiB) are always mmapped, and the paper-size encoder allocates many of those. So never
+  // mmap, never trim: the heap grows to the peak of one update and is reused from then on
+  // (measured with bench_modules: a 61 MB ReLU 175 ms -> 3 ms, one block 1.6 s -> 0.1 s).
+  mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
 }
 

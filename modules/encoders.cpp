@@ -77,14 +77,11 @@ EncoderOutput SocialEncoderImpl::forward(const torch::Tensor& nodes,
   // A masked node gathers nothing from and gives nothing to the others: zero its rows (what it
   // sends) in every hop matrix.
   const torch::Tensor adj = adjacency * node_mask(mask).view({b, 1, n, 1});
-  torch::Tensor x;  // -> [B, N, H, C] for the GRU
-  if (b * n * h <= kNodeMajorMaxRows) {
-    x = masked_node_major(nodes, frames);
-    for (const auto& block : *blocks) x = block->as<GraphConvBlock>()->forward_node_major(x, adj);
-  } else {
-    x = nodes * frames.unsqueeze(1);
-    for (const auto& block : *blocks) x = block->as<GraphConvBlock>()->forward(x, adj);
-    x = x.permute({0, 3, 2, 1}).contiguous();
+  torch::Tensor x = masked_node_major(nodes, frames);  // [B, N, H, C], as the GRU wants it
+  const bool small = b * n * h <= kNodeMajorMaxRows;
+  for (const auto& block : *blocks) {
+    auto& impl = *block->as<GraphConvBlock>();
+    x = small ? impl.forward_node_major(x, adj) : impl.forward_channels_last(x, adj);
   }
   const torch::Tensor hidden = run_gru(gru, x.view({b * n, h, x.size(3)}));
   return {hidden[hidden.size(0) - 1].view({b, n, options.gru_hidden()}), hidden};

@@ -54,7 +54,7 @@ struct SocialEncoderOptions {
 
 /// GIN's social encoder: graph-conv blocks, then a GRU over time for each node. Small inputs
 /// (B*N*H <= kNodeMajorMaxRows) take the blocks' node-major matrix-product form, larger ones
-/// the conv2d form (see GraphConvBlock).
+/// the channels-last oneDNN form (see GraphConvBlock).
 /// Masked entries (mask 0) are zeroed at the input and masked nodes' rows of every hop matrix
 /// are zeroed, so a masked node never influences another node. No parameter is tied to a slot.
 class SocialEncoderImpl : public torch::nn::Cloneable<SocialEncoderImpl> {

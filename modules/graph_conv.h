@@ -27,14 +27,19 @@ struct GraphConvBlockOptions {
 /// One block: 1x1 conv to (L+1)*C_out channels, product with the hop matrices (summed over
 /// hops), ReLU, temporal conv (kernel, 1), residual, ReLU.
 ///
-/// Two formulations of the same function (tested equal):
-///  - forward: [B, C, T, N] with conv2d (oneDNN) and einsum, the reference's formulation; it is
-///    the faster one from a few dozen samples up (measured here: 0.29 s vs 0.48 s for three blocks
-///    at B 500, N 10, T 24, 64 channels, one thread);
-///  - forward_node_major: node-major, channels-last [B, N, T, C], every step a matrix product;
-///    the graph product comes before the 1x1 conv (both linear, they commute), and the
-///    temporal conv is kernel-many shifted products over one padded buffer. Faster at batch 1
-///    (0.74 ms vs 0.93 ms for three blocks), where operator overhead dominates.
+/// Three formulations of the same function (tested equal):
+///  - forward: [B, C, T, N] with conv2d and einsum, the reference's formulation and layout (kept
+///    as the readable reference; its einsum and NCHW convs copy layouts);
+///  - forward_channels_last: node-major [B, N, T, C] memory handed to oneDNN as a channels-last
+///    [B, C, N, T] tensor: per hop a 1x1 conv then a batched graph product, and the temporal conv
+///    as a (1, kernel) conv, with no layout copy. The fast form from a few samples up: three
+///    blocks at B 1000, N 10, T 24, 64 channels take about a fifth of the einsum form's time on
+///    one thread (see bench_modules), because oneDNN's nhwc kernels run these tall, narrow
+///    products several times faster than OpenBLAS and the NCHW path;
+///  - forward_node_major: the same layout with every step an OpenBLAS matrix product; the graph
+///    product comes before the 1x1 conv (both linear, they commute), and the temporal conv is
+///    kernel-many shifted products over one padded buffer. Faster at batch 1, where per-call
+///    overhead dominates.
 /// Hop matrices follow the ST-GCN convention: out_w = sum_k sum_v A[k, v, w] x_v (column w holds
 /// what node w gathers).
 class GraphConvBlockImpl : public torch::nn::Cloneable<GraphConvBlockImpl> {
@@ -46,6 +51,8 @@ class GraphConvBlockImpl : public torch::nn::Cloneable<GraphConvBlockImpl> {
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& adjacency);
   /// x [B, N, T, C_in], adjacency [B, L+1, N, N] -> [B, N, T, C_out].
   torch::Tensor forward_node_major(const torch::Tensor& x, const torch::Tensor& adjacency);
+  /// Same shapes as forward_node_major, through oneDNN channels-last convolutions.
+  torch::Tensor forward_channels_last(const torch::Tensor& x, const torch::Tensor& adjacency);
 
   GraphConvBlockOptions options;
   /// Graph 1x1 conv weights, [L+1, C_in, C_out] and bias [L+1, C_out].

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gin/error.h"
+#include "modules/detail/tall_linear.h"
 
 namespace gin::modules::detail {
 
@@ -63,19 +64,17 @@ torch::Tensor gru_final_hidden(torch::nn::GRUImpl& gru, const torch::Tensor& x) 
   const int64_t batch = x.size(0), steps = x.size(1);
   torch::Tensor final_state = torch::zeros({layers, batch, hidden}, x.options());
   torch::Tensor sequence = x.contiguous();
-  torch::Tensor gh = torch::empty({batch, 3 * hidden}, x.options());
   for (int64_t l = 0; l < layers; ++l) {
     const LayerWeights w = layer_weights(gru, l);
     // Input projections of every step in one product: [B*T, 3H].
     const torch::Tensor gx =
-        torch::addmm(w.b_ih, sequence.view({batch * steps, sequence.size(2)}), w.w_ih.t());
+        tall_linear(sequence.view({batch * steps, sequence.size(2)}), w.w_ih, w.b_ih);
     torch::Tensor h = final_state[l];  // a view: updated in place
     const bool last = l + 1 == layers;
     torch::Tensor out = last ? torch::Tensor() : torch::empty({batch, steps, hidden}, x.options());
-    const torch::Tensor w_hh_t = w.w_hh.t().contiguous();
     const torch::Tensor b_hh = w.b_hh.contiguous();
     for (int64_t t = 0; t < steps; ++t) {
-      at::mm_out(gh, h, w_hh_t);
+      const torch::Tensor gh = tall_linear(h, w.w_hh, torch::Tensor());
       fused_gates(gx.data_ptr<float>() + t * 3 * hidden, steps * 3 * hidden, gh.data_ptr<float>(),
                   b_hh.data_ptr<float>(), h.data_ptr<float>(), batch, hidden,
                   last ? nullptr : out.data_ptr<float>() + t * hidden, steps * hidden);

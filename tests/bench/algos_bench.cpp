@@ -1,6 +1,6 @@
 // Update timings of the agents (ms per update), with where the time goes.
-//   ./build/release/tests/bench/bench_algos                       (OpenBLAS held at 1 thread)
-//   GIN_BENCH_MALLOPT=1 ./build/release/tests/bench/bench_algos   (glibc malloc keeps freed memory)
+//   ./build/release/tests/bench/bench_algos       (OpenBLAS at 1 thread, gin's malloc settings)
+//   GIN_BENCH_MALLOPT=0 ./build/release/tests/bench/bench_algos   (glibc's default malloc)
 //   GIN_BENCH_PROFILE=trace.json ./build/release/tests/bench/bench_algos  (one profiled update)
 // Cases: GIN full update (prediction + WCSAC) at the paper sizes (batch 500, N 10, H 24, T 24,
 // 64 channels, 3 blocks, GRU 2 x 64, H_g 256, MLPs 256) and at the CPU preset
@@ -9,7 +9,6 @@
 // node slot filled most of the time). Counters: sample/graph/encode/prediction/rl ms per update and
 // minor page faults per update. Prints figures only.
 #include <benchmark/benchmark.h>
-#include <malloc.h>
 #include <sys/resource.h>
 
 #include <cstdlib>
@@ -127,11 +126,9 @@ int profile_one_update(const char* path) {
 
 int main(int argc, char** argv) {
   gin::experiments::limit_blas_threads();
-  if (const char* m = std::getenv("GIN_BENCH_MALLOPT"); m && std::string(m) == "1") {
-    // Keep freed memory mapped: no trimming, no mmap for large blocks.
-    mallopt(M_MMAP_THRESHOLD, 1 << 30);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  }
+  // The gin executable's allocator settings, unless GIN_BENCH_MALLOPT=0 asks for glibc's.
+  if (const char* m = std::getenv("GIN_BENCH_MALLOPT"); !m || std::string(m) != "0")
+    gin::experiments::tune_allocator();
   if (const char* p = std::getenv("GIN_BENCH_PROFILE")) return profile_one_update(p);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

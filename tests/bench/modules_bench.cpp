@@ -1,6 +1,6 @@
 // Neural-module timings at the paper's sizes (N 10, H 24, C 10, 64 channels, Dz 64, H_g 256).
-// Run with OPENBLAS_NUM_THREADS=1 (Debian's OpenBLAS ignores torch::set_num_threads):
-//   OPENBLAS_NUM_THREADS=1 ./build/release/tests/bench/bench_modules
+// OpenBLAS is held at one thread and malloc tuned as in the gin executable:
+//   ./build/release/tests/bench/bench_modules
 // Prints figures only.
 #include <benchmark/benchmark.h>
 #include <torch/script.h>
@@ -11,6 +11,7 @@
 
 #include <filesystem>
 
+#include "experiments/cli.h"
 #include "modules/actor_critic.h"
 #include "modules/decoder.h"
 #include "modules/encoders.h"
@@ -122,7 +123,7 @@ static void BM_EncoderNoGrad(benchmark::State& state) {
     benchmark::DoNotOptimize(z.data_ptr<float>());
   }
 }
-BENCHMARK(BM_EncoderNoGrad)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_EncoderNoGrad)->Arg(1)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 /// Only the three graph-conv blocks at batch B (no GRU), node-major matrix-product form.
 static void BM_GraphBlocksNodeMajorNoGrad(benchmark::State& state) {
@@ -138,7 +139,38 @@ static void BM_GraphBlocksNodeMajorNoGrad(benchmark::State& state) {
     benchmark::DoNotOptimize(h.data_ptr<float>());
   }
 }
-BENCHMARK(BM_GraphBlocksNodeMajorNoGrad)->Arg(1)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_GraphBlocksNodeMajorNoGrad)->Arg(1)->Arg(10)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+/// The same three blocks in the channels-last oneDNN form (node-major memory).
+static void BM_GraphBlocksChannelsLastNoGrad(benchmark::State& state) {
+  one_thread();
+  Policy p;
+  Batch x(state.range(0));
+  torch::NoGradGuard g;
+  const torch::Tensor in = x.nodes.permute({0, 3, 2, 1}).contiguous();
+  for (auto _ : state) {
+    torch::Tensor h = in;
+    for (const auto& block : *p.encoder->social->blocks)
+      h = block->as<gm::GraphConvBlock>()->forward_channels_last(h, x.adjacency);
+    benchmark::DoNotOptimize(h.data_ptr<float>());
+  }
+}
+BENCHMARK(BM_GraphBlocksChannelsLastNoGrad)->Arg(1)->Arg(10)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+/// The encoder's GRU alone (2 x 64 over H 24 for B*N sequences of 64 channels).
+static void BM_EncoderGruNoGrad(benchmark::State& state) {
+  one_thread();
+  Policy p;
+  const int64_t b = state.range(0);
+  torch::manual_seed(2);
+  const torch::Tensor in = torch::randn({b * kN, kH, 64});
+  torch::NoGradGuard g;
+  for (auto _ : state) {
+    torch::Tensor h = std::get<1>(p.encoder->social->gru->forward(in));
+    benchmark::DoNotOptimize(h.data_ptr<float>());
+  }
+}
+BENCHMARK(BM_EncoderGruNoGrad)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 /// The same three blocks in the conv2d (oneDNN) + einsum form, [B, C, T, N].
 static void BM_GraphBlocksConvFormNoGrad(benchmark::State& state) {
@@ -153,7 +185,7 @@ static void BM_GraphBlocksConvFormNoGrad(benchmark::State& state) {
     benchmark::DoNotOptimize(h.data_ptr<float>());
   }
 }
-BENCHMARK(BM_GraphBlocksConvFormNoGrad)->Arg(1)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_GraphBlocksConvFormNoGrad)->Arg(1)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 /// One prediction update at batch B: encoder + decoder (teacher forcing 0.5, dropout), masked
 /// L1 loss, backward (no optimiser step).
@@ -178,4 +210,11 @@ static void BM_PredictionForwardBackward(benchmark::State& state) {
 }
 BENCHMARK(BM_PredictionForwardBackward)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  gin::experiments::limit_blas_threads();
+  gin::experiments::tune_allocator();  // as the gin executable
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

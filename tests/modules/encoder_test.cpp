@@ -72,6 +72,11 @@ TEST(GraphConvBlock, MatchesConv2dReference) {
     const torch::Tensor conv_form = block->forward(x, a);
     ASSERT_EQ(conv_form.sizes(), (std::vector<int64_t>{kB, cout, kH, kN}));
     EXPECT_LT(max_abs(conv_form, ref), 1e-4) << "C_out " << cout;
+    const torch::Tensor channels_last =
+        block->forward_channels_last(x.permute({0, 3, 2, 1}).contiguous(), a);
+    ASSERT_EQ(channels_last.sizes(), (std::vector<int64_t>{kB, kN, kH, cout}));
+    EXPECT_TRUE(channels_last.is_contiguous());
+    EXPECT_LT(max_abs(channels_last, ref.permute({0, 3, 2, 1})), 1e-4) << "C_out " << cout;
   }
 }
 
@@ -93,6 +98,9 @@ TEST(GraphConvBlock, KernelOneAndNoResidual) {
                     ref.permute({0, 3, 2, 1})),
             1e-4);
   EXPECT_LT(max_abs(block->forward(x, a), ref), 1e-4);
+  EXPECT_LT(max_abs(block->forward_channels_last(x.permute({0, 3, 2, 1}).contiguous(), a),
+                    ref.permute({0, 3, 2, 1})),
+            1e-4);
 }
 
 TEST(GraphConvBlock, RejectsEvenKernelAndBadShapes) {
@@ -103,6 +111,9 @@ TEST(GraphConvBlock, RejectsEvenKernelAndBadShapes) {
   EXPECT_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 2, 3, 3})), gin::Error);
   EXPECT_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 5}), torch::zeros({1, 3, 3, 3})), gin::Error);
   EXPECT_NO_THROW(block->forward(torch::zeros({1, 4, 5, 3}), torch::zeros({1, 3, 3, 3})));
+  EXPECT_NO_THROW(block->forward_channels_last(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 3, 3})));
+  EXPECT_THROW(block->forward_channels_last(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 4, 4})), gin::Error);
+  EXPECT_THROW(block->forward_channels_last(torch::zeros({1, 3, 5, 5}), torch::zeros({1, 3, 3, 3})), gin::Error);
   EXPECT_THROW(block->forward(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 4, 4})), gin::Error);
   EXPECT_THROW(block->forward(torch::zeros({1, 4, 5, 3}), torch::zeros({1, 3, 4, 4})), gin::Error);
 }
@@ -113,6 +124,8 @@ TEST(GraphConvBlock, GradientsAndClone) {
   const torch::Tensor a = gm::testing::random_adjacency(kB, kK, kN);
   gm::testing::expect_gradients_everywhere(
       *block, (block->forward_node_major(x, a) * torch::randn({kB, kN, kH, 16})).sum());
+  gm::testing::expect_gradients_everywhere(
+      *block, (block->forward_channels_last(x, a) * torch::randn({kB, kN, kH, 16})).sum());
   const torch::Tensor x_bctn = x.permute({0, 3, 2, 1}).contiguous();
   gm::testing::expect_gradients_everywhere(
       *block, (block->forward(x_bctn, a) * torch::randn({kB, 16, kH, kN})).sum());
@@ -285,8 +298,8 @@ TEST(SocialEncoder, FusedInferenceGruMatchesNativeGru) {
   EXPECT_GT(native_social.z.abs().max().item<double>(), 1e-3);
 }
 
-TEST(SocialEncoder, LargeBatchConvFormEqualsSmallBatchNodeMajorForm) {
-  // 60 x 6 x 8 rows take the conv2d form; chunks of 3 take the node-major form.
+TEST(SocialEncoder, LargeBatchChannelsLastFormEqualsSmallBatchNodeMajorForm) {
+  // 60 x 6 x 8 rows take the channels-last form; chunks of 3 take the node-major form.
   torch::NoGradGuard g;
   auto enc = small_social();
   torch::manual_seed(12);
