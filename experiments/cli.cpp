@@ -4,8 +4,6 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include <dlfcn.h>
-#include <malloc.h>
 
 #include <csignal>
 #include <limits>
@@ -21,6 +19,7 @@
 #include "experiments/commands/rollout.h"
 #include "gin/config.h"
 #include "gin/error.h"
+#include "gin/process.h"
 
 namespace gin::experiments {
 
@@ -43,39 +42,7 @@ void add_config_args(CLI::App& command, ConfigArgs& args) {
       ->allow_extra_args(false);
 }
 
-void tune_allocator() {
-  // glibc hands large freed blocks back to the OS and maps them again on the next update:
-  // 150k-420k page faults per update in the reference (REFERENCE.md, Compute), and a fault
-  // costs about 10 us on this kind of virtual machine. Blocks above the largest mmap threshold
-  // (32 MiB) are always mmapped, and the paper-size encoder allocates many of those. So never
-  // mmap, never trim: the heap grows to the peak of one update and is reused from then on
-  // (measured with bench_modules: a 61 MB ReLU 175 ms -> 3 ms, one block 1.6 s -> 0.1 s).
-  mallopt(M_MMAP_MAX, 0);
-  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
-}
-
-void limit_blas_threads() {
-  // Debian's OpenBLAS (pthread build) ignores torch::set_num_threads and by default starts one
-  // thread per core; with torch's own threads on top, 2 cores oversubscribe (REFERENCE.md,
-  // Compute). Hold it at one thread unless the user asked for something else.
-  if (std::getenv("OPENBLAS_NUM_THREADS") != nullptr) return;
-  using SetThreads = void (*)(int);
-  if (auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
-    set(1);
-}
-
 namespace {
-
-/// A subcommand of DESIGN.md whose issue has not landed yet: listed in --help, exits 64.
-void add_pending(CLI::App& app, const std::string& name, const std::string& description,
-                 const std::string& issue) {
-  auto* cmd = app.add_subcommand(name, description + " [not available yet]");
-  cmd->allow_extras();
-  cmd->callback([name, issue]() {
-    throw UsageError("command '" + name + "' is not available yet (" + issue +
-                     " has not landed)");
-  });
-}
 
 /// `gin config CONFIG [--set k=v]... [--out FILE]`: validate and print the resolved config.
 void add_config_command(CLI::App& app) {
@@ -99,8 +66,7 @@ void add_config_command(CLI::App& app) {
 }  // namespace
 
 int run_cli(int argc, char** argv) {
-  limit_blas_threads();
-  tune_allocator();
+  prepare_process();
   // A file-size limit (ulimit -f) or a full disk must surface as a write error, not kill us.
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"gin: train, evaluate and deploy GIN driving policies in SUMO", "gin"};

@@ -20,12 +20,6 @@ int run_cli(int argc, char** argv);
 /// a file sink. Library code never configures logging.
 void setup_logging(const std::string& level, const std::string& log_file = "");
 
-/// Holds OpenBLAS at one thread (unless OPENBLAS_NUM_THREADS is set) so torch owns the cores.
-void limit_blas_threads();
-
-/// Keeps freed memory in the process (mallopt: no mmap, no trim): avoids page-fault storms.
-void tune_allocator();
-
 /// Options shared by commands that read an experiment configuration.
 struct ConfigArgs {
   std::string path;                    ///< the YAML file

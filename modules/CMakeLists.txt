@@ -6,3 +6,7 @@ add_library(gin::modules ALIAS gin_modules)
 target_include_directories(gin_modules PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gin_modules PUBLIC gin::core torch)
 gin_use_pch(gin_modules)
+# The GRU gate loop is vectorised by the compiler: it needs -O3 and -fno-trapping-math (to
+# if-convert the clamps), and it includes no torch header, so it skips the precompiled header.
+set_source_files_properties(detail/gru_gates.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math"
+                                                             SKIP_PRECOMPILE_HEADERS ON)

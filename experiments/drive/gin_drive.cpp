@@ -14,6 +14,7 @@
 #include "envs/navigation_env.h"
 #include "gin/config.h"
 #include "gin/error.h"
+#include "gin/process.h"
 #include "gin/features/social_graph.h"
 #include "gin/metrics.h"
 #include "gin/seed.h"
@@ -102,6 +103,7 @@ int drive(const DriveArgs& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  gin::prepare_process();
   CLI::App app{"gin-drive: drive SUMO with an exported TorchScript policy", "gin-drive"};
   DriveArgs args;
   app.add_option("POLICY", args.policy, "policy.pt written by gin export")->required();

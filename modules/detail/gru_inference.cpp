@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gin/error.h"
+#include "modules/detail/gru_gates.h"
 #include "modules/detail/tall_linear.h"
 
 namespace gin::modules::detail {
@@ -28,29 +29,6 @@ LayerWeights layer_weights(torch::nn::GRUImpl& gru, int64_t layer) {
           get("bias_hh_l" + l)};
 }
 
-// expf is several times faster than tanhf in glibc; tanh(v) = 1 - 2 / (1 + exp(2v)) is exact in
-// the limits and within 1e-7 absolute elsewhere.
-inline float sigmoid(float v) { return 1.0f / (1.0f + std::exp(-v)); }
-inline float tanh_by_exp(float v) { return 1.0f - 2.0f / (1.0f + std::exp(2.0f * v)); }
-
-/// h <- GRU cell(h) given the input projection gx [B, 3H] (row stride gx_stride, b_ih included)
-/// and the recurrent product hh = h W_hh^T [B, 3H] (b_hh added here); optionally also writes
-/// h into out (row stride out_stride).
-void fused_gates(const float* gx, int64_t gx_stride, const float* hh, const float* b_hh, float* h,
-                 int64_t batch, int64_t hidden, float* out, int64_t out_stride) {
-  for (int64_t b = 0; b < batch; ++b) {
-    const float* x = gx + b * gx_stride;
-    const float* g = hh + b * 3 * hidden;
-    float* hb = h + b * hidden;
-    for (int64_t j = 0; j < hidden; ++j) {
-      const float r = sigmoid(x[j] + g[j] + b_hh[j]);
-      const float z = sigmoid(x[hidden + j] + g[hidden + j] + b_hh[hidden + j]);
-      const float n = tanh_by_exp(x[2 * hidden + j] + r * (g[2 * hidden + j] + b_hh[2 * hidden + j]));
-      hb[j] = n + z * (hb[j] - n);
-    }
-    if (out != nullptr) std::copy(hb, hb + hidden, out + b * out_stride);
-  }
-}
 }  // namespace
 
 bool can_use_inference_gru(const torch::Tensor& input) {
@@ -73,9 +51,17 @@ torch::Tensor gru_final_hidden(torch::nn::GRUImpl& gru, const torch::Tensor& x) 
     const bool last = l + 1 == layers;
     torch::Tensor out = last ? torch::Tensor() : torch::empty({batch, steps, hidden}, x.options());
     const torch::Tensor b_hh = w.b_hh.contiguous();
+    // Recurrent product per step: oneDNN for many rows, else OpenBLAS into one reused buffer
+    // (at batch 1 a torch::linear call costs about 4x the product itself).
+    const bool tall = uses_tall_linear(batch, hidden);
+    const torch::Tensor w_hh_t = tall ? torch::Tensor() : w.w_hh.t().contiguous();
+    torch::Tensor gh = tall ? torch::Tensor() : torch::empty({batch, 3 * hidden}, x.options());
     for (int64_t t = 0; t < steps; ++t) {
-      const torch::Tensor gh = tall_linear(h, w.w_hh, torch::Tensor());
-      fused_gates(gx.data_ptr<float>() + t * 3 * hidden, steps * 3 * hidden, gh.data_ptr<float>(),
+      if (tall)
+        gh = tall_linear(h, w.w_hh, torch::Tensor());
+      else
+        at::mm_out(gh, h, w_hh_t);
+      gru_gates(gx.data_ptr<float>() + t * 3 * hidden, steps * 3 * hidden, gh.data_ptr<float>(),
                   b_hh.data_ptr<float>(), h.data_ptr<float>(), batch, hidden,
                   last ? nullptr : out.data_ptr<float>() + t * hidden, steps * hidden);
     }
@@ -101,7 +87,7 @@ torch::Tensor gru_step(torch::nn::GRUImpl& gru, const torch::Tensor& input,
     torch::Tensor h = next[l];
     const torch::Tensor b_hh = w.b_hh.contiguous();
     at::mm_out(gh, h, w.w_hh.t());
-    fused_gates(gx.data_ptr<float>(), 3 * hidden, gh.data_ptr<float>(), b_hh.data_ptr<float>(),
+    gru_gates(gx.data_ptr<float>(), 3 * hidden, gh.data_ptr<float>(), b_hh.data_ptr<float>(),
                 h.data_ptr<float>(), batch, hidden, nullptr, 0);
     layer_input = h;
   }

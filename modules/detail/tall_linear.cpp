@@ -13,15 +13,18 @@ int64_t rows_per_image(int64_t m) {
 }
 }  // namespace
 
+bool uses_tall_linear(int64_t rows, int64_t in) {
+  return rows >= kTallLinearMinRows && in <= kTallLinearMaxIn && rows_per_image(rows) > 0;
+}
+
 torch::Tensor tall_linear(const torch::Tensor& x, const torch::Tensor& weight,
                           const torch::Tensor& bias) {
   GIN_CHECK(x.dim() == 2 && weight.dim() == 2 && x.size(1) == weight.size(1),
             "tall_linear: x [M, " << weight.size(1) << "] expected, got " << x.sizes());
   const int64_t m = x.size(0), in = x.size(1), out = weight.size(0);
-  const int64_t r = rows_per_image(m);
-  if (m < kTallLinearMinRows || in > kTallLinearMaxIn || r == 0 || !x.device().is_cpu() ||
-      x.scalar_type() != torch::kFloat)
+  if (!uses_tall_linear(m, in) || !x.device().is_cpu() || x.scalar_type() != torch::kFloat)
     return torch::linear(x, weight, bias);
+  const int64_t r = rows_per_image(m);
   // [M, In] rows are the memory of a channels-last [M / r, In, r, 1] batch of images: a 1x1
   // convolution. oneDNN is fastest with a few hundred positions per image (measured: one image
   // of M positions or M images of one position are about 10x slower).

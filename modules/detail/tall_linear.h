@@ -15,6 +15,9 @@ namespace gin::modules::detail {
 constexpr int64_t kTallLinearMinRows = 4096;
 constexpr int64_t kTallLinearMaxIn = 128;
 
+/// True when tall_linear takes the oneDNN path for x [rows, in].
+bool uses_tall_linear(int64_t rows, int64_t in);
+
 /// x [M, In] (any strides), weight [Out, In], bias [Out] or undefined -> [M, Out] contiguous.
 torch::Tensor tall_linear(const torch::Tensor& x, const torch::Tensor& weight,
                           const torch::Tensor& bias);

@@ -17,6 +17,7 @@
 #include "algos/agent.h"
 #include "algos/toy_envs.h"
 #include "experiments/cli.h"
+#include "gin/process.h"
 #include "gin/config.h"
 
 namespace {
@@ -125,10 +126,10 @@ int profile_one_update(const char* path) {
 }
 
 int main(int argc, char** argv) {
-  gin::experiments::limit_blas_threads();
+  gin::limit_blas_threads();
   // The gin executable's allocator settings, unless GIN_BENCH_MALLOPT=0 asks for glibc's.
   if (const char* m = std::getenv("GIN_BENCH_MALLOPT"); !m || std::string(m) != "0")
-    gin::experiments::tune_allocator();
+    gin::tune_allocator();
   if (const char* p = std::getenv("GIN_BENCH_PROFILE")) return profile_one_update(p);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "experiments/cli.h"
+#include "gin/process.h"
 #include "modules/actor_critic.h"
 #include "modules/decoder.h"
 #include "modules/encoders.h"
@@ -211,8 +212,7 @@ static void BM_PredictionForwardBackward(benchmark::State& state) {
 BENCHMARK(BM_PredictionForwardBackward)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 int main(int argc, char** argv) {
-  gin::experiments::limit_blas_threads();
-  gin::experiments::tune_allocator();  // as the gin executable
+  gin::prepare_process();  // as the gin executable
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

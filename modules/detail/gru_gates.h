@@ -1,0 +1,24 @@
+#pragma once
+/// The GRU cell's gate arithmetic on raw float rows, vectorised (no torch headers).
+///
+/// Compiled with -O3 -fno-trapping-math and cloned for AVX-512, AVX2 and baseline x86-64
+/// (chosen at load time), with an exp built from a range reduction and a degree-6 polynomial
+/// (Cephes' expf coefficients, relative error about 1e-7) that the compiler can vectorise;
+/// glibc's expf is a scalar call. Used by the inference GRU (gru_inference.h).
+#include <cstdint>
+
+namespace gin::modules::detail {
+
+/// For each of `batch` rows: with gx the input projection [3H] (b_ih included), hh the
+/// recurrent product h W_hh^T [3H] (no bias) and b_hh [3H], in PyTorch's gate order (r, z, n):
+///   r = sigmoid(gx_r + hh_r + b_r), z = sigmoid(gx_z + hh_z + b_z),
+///   n = tanh(gx_n + r * (hh_n + b_n)), h <- n + z * (h - n).
+/// Row strides: gx_stride for gx, 3H for hh, H for h; when out is given, h is also copied to
+/// out (row stride out_stride).
+void gru_gates(const float* gx, int64_t gx_stride, const float* hh, const float* b_hh, float* h,
+               int64_t batch, int64_t hidden, float* out, int64_t out_stride);
+
+/// exp(x) as used by gru_gates, for tests (inputs clamped to [-87, 88]).
+float gru_gates_exp(float x);
+
+}  // namespace gin::modules::detail
