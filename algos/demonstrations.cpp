@@ -146,6 +146,7 @@ DemonstrationSet read_demonstrations(const std::string& path) {
       f.agents.resize(agents);
       for (AgentState& a : f.agents) a = in.get_agent();
     }
+    e.steps = frames > 0 ? static_cast<int>(frames) - 1 : 0;  // the reset frame, then one per step
   }
   if (!in.at_end()) throw DataError(path + ": trailing bytes after the last episode");
   return set;

@@ -9,20 +9,17 @@
 #include <string>
 #include <vector>
 
+#include "gin/metrics.h"
 #include "gin/scene.h"
 
 namespace gin::algos {
 
 /// One recorded episode: frames[0] is the observation after reset, frames[k] the one after
 /// step k (so frames.size() = steps + 1).
-struct DemonstrationEpisode {
+/// One episode: its outcome (return, cost, distance, steps, success, collision, reason: the
+/// EpisodeSummary) and every frame.
+struct DemonstrationEpisode : EpisodeSummary {
   std::uint64_t seed = 0;      ///< the environment seed of the episode
-  bool success = false;        ///< reached the goal
-  bool collision = false;      ///< ended by a collision
-  std::string reason;          ///< termination reason ("goal", "collision", "time_limit", ...)
-  double episode_return = 0.0;
-  double cost = 0.0;
-  double distance = 0.0;       ///< m of route progress
   std::vector<Frame> frames;
 };
 

@@ -149,6 +149,18 @@ struct NavigationEnv::Impl {
 
 std::string NavigationEnv::default_net_file() { return GIN_DEFAULT_MAP; }
 
+bool add_step(EpisodeSummary& summary, const StepResult& r, double extra_cost) {
+  summary.episode_return += r.reward;
+  summary.cost += r.cost + extra_cost;
+  summary.steps += 1;
+  summary.distance = r.info.route_progress;
+  if (!r.terminated && !r.truncated) return false;
+  summary.reason = r.info.reason;
+  summary.success = r.info.success();
+  summary.collision = r.info.reason == "collision";
+  return true;
+}
+
 NavigationEnv::NavigationEnv(const EnvOptions& options, std::uint64_t root_seed)
     : impl_(std::make_unique<Impl>("NavigationEnv")), options_(options), root_seed_(root_seed) {
   GIN_CHECK(options_.dt > 0.0, "env.dt must be positive, got " << options_.dt);

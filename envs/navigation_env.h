@@ -35,6 +35,7 @@
 
 #include "envs/road_network.h"
 #include "gin/features/path_tracking.h"
+#include "gin/metrics.h"
 #include "gin/options/env.h"
 #include "gin/scene.h"
 
@@ -73,6 +74,11 @@ struct StepResult {
   bool truncated = false;   ///< time_limit, sim_error (bootstrap through these)
   StepInfo info;
 };
+
+/// Adds one step to an episode's summary: reward, cost (plus extra_cost, e.g. GIN's auxiliary
+/// cost), one step and the route progress; when the step ended the episode also its reason,
+/// success and collision. Returns true when the episode ended.
+bool add_step(EpisodeSummary& summary, const StepResult& r, double extra_cost = 0.0);
 
 /// A hand-placed NPC of a staged scenario.
 struct NpcSpec {

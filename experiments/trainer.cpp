@@ -229,16 +229,7 @@ EvaluationResult evaluate(algos::Agent& agent, envs::NavigationEnv& env, const C
       if (store)
         store->add(obs.frame, obs.path_features, act.action, r.reward, r.cost, r.terminated,
                    r.truncated, r.observation.frame, r.observation.path_features);
-      e.episode_return += r.reward;
-      e.cost += r.cost;
-      e.steps += 1;
-      e.distance = r.info.route_progress;
-      if (r.terminated || r.truncated) {
-        e.reason = r.info.reason;
-        e.success = r.info.success();
-        e.collision = r.info.reason == "collision";
-        break;
-      }
+      if (envs::add_step(e, r)) break;
       obs = r.observation;
     }
     result.episodes.push_back(e);
@@ -400,9 +391,9 @@ EvaluationResult Trainer::run_evaluation() {
 bool Trainer::run() {
   install_stop_handlers();
   const long total = config_.train.total_steps;
-  const auto start = Clock::now();
-  auto last_progress = start;
-  const long start_step = state_.step;
+  auto last_progress = Clock::now();
+  long last_progress_step = state_.step;
+  double smoothed_rate = -1.0;  // steps/s over recent progress windows (updates make it vary)
 
   envs::Observation obs = first_observation_
                               ? std::move(*first_observation_)
@@ -522,9 +513,14 @@ bool Trainer::run() {
     episode_open = !done;
     const auto now = Clock::now();
     if (std::chrono::duration<double>(now - last_progress).count() >= config_.log.progress_seconds) {
+      const double window = std::chrono::duration<double>(now - last_progress).count();
+      const double recent = (state_.step - last_progress_step) / std::max(window, 1e-9);
       last_progress = now;
-      const double elapsed = std::chrono::duration<double>(now - start).count();
-      const double rate = (state_.step - start_step) / std::max(elapsed, 1e-9);
+      last_progress_step = state_.step;
+      // The ETA follows the recent rate: the random phase before update_after runs two orders
+      // of magnitude faster than training, so a whole-run average would promise minutes.
+      smoothed_rate = smoothed_rate < 0 ? recent : 0.7 * smoothed_rate + 0.3 * recent;
+      const double rate = smoothed_rate;
       spdlog::info("step {}/{} ({:.1f}%) {:.1f} steps/s ETA {} | episodes {} last return {:.2f} "
                    "cost {:.2f} {} | best eval success {:.2f}",
                    state_.step, total, 100.0 * state_.step / total, rate,

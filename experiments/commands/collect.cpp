@@ -42,17 +42,9 @@ algos::DemonstrationSet collect_demonstrations(const Config& config, int episode
     e.frames.push_back(obs.frame);
     for (;;) {
       const envs::StepResult r = env.step(driver.act(obs, env.route()));
-      e.episode_return += r.reward;
-      e.cost += r.cost;
-      e.distance = r.info.route_progress;
       e.frames.push_back(r.observation.frame);
       obs = r.observation;
-      if (r.terminated || r.truncated) {
-        e.reason = r.info.reason;
-        e.success = r.info.success();
-        e.collision = r.info.reason == "collision";
-        break;
-      }
+      if (envs::add_step(e, r)) break;
     }
     successes += e.success ? 1 : 0;
     if (on_episode) on_episode(k, e);

@@ -55,17 +55,8 @@ RolloutResult run_rollout(const Config& config, const std::string& policy, int e
       }
       const envs::StepResult r = env.step(action);
       ++result.env_steps;
-      summary.episode_return += r.reward;
-      summary.cost += r.cost;
-      summary.distance = r.info.route_progress;
-      summary.steps = r.info.step;
       obs = r.observation;
-      if (r.terminated || r.truncated) {
-        summary.reason = r.info.reason;
-        summary.success = r.info.success();
-        summary.collision = r.info.reason == "collision";
-        break;
-      }
+      if (envs::add_step(summary, r)) break;
     }
     result.episodes.push_back(summary);
     if (on_episode != nullptr) on_episode(k, summary);

@@ -78,16 +78,7 @@ int drive(const DriveArgs& a) {
                              "); see spec.json beside it (" + why + ")");
       }
       const auto r = env.step({action[0][0].item<double>(), action[0][1].item<double>()});
-      e.episode_return += r.reward;
-      e.cost += r.cost;
-      e.steps += 1;
-      e.distance = r.info.route_progress;
-      if (r.terminated || r.truncated) {
-        e.reason = r.info.reason;
-        e.success = r.info.success();
-        e.collision = r.info.reason == "collision";
-        break;
-      }
+      if (gin::envs::add_step(e, r)) break;
       obs = r.observation;
       history.push_back(obs.frame);
       if (static_cast<int>(history.size()) > builder.history()) history.pop_front();
