@@ -103,11 +103,15 @@ std::string first_difference(const std::string& a, const std::string& b) {
 ///                           step() throws instead)
 ///   GIN_FAULT_LOSS_STEP=k   from env step k on, rewards are 1e38 (finite, so the replay takes
 ///                           them) and the critic loss overflows to infinity
+///   GIN_FAULT_ABORT_STEP=k  the process aborts at env step k, as libsumo does on an internal
+///                           assertion; only in a first attempt (GIN_RESTART_COUNT unset or 0,
+///                           see gin train --restarts)
 ///   GIN_FAULT_SEED=s        the hooks apply only to the run whose root seed is s
 struct FaultHooks {
   long sumo_step = -1;
   bool sumo_throw = false;
   long nan_step = -1;
+  long abort_step = -1;
 };
 
 long env_long(const char* name) {
@@ -123,6 +127,7 @@ FaultHooks fault_hooks(const Config& c) {
   const char* kind = std::getenv("GIN_FAULT_SUMO_KIND");
   h.sumo_throw = kind && std::string(kind) == "throw";
   h.nan_step = env_long("GIN_FAULT_LOSS_STEP");
+  if (env_long("GIN_RESTART_COUNT") <= 0) h.abort_step = env_long("GIN_FAULT_ABORT_STEP");
   return h;
 }
 
@@ -278,6 +283,7 @@ Trainer::Trainer(const Config& config, const RunDirectory& run_dir, bool resume)
     spdlog::warn("test hook: SUMO fault injected at episode step {}", hooks.sumo_step);
   }
   nan_reward_step_ = hooks.nan_step;
+  abort_step_ = hooks.abort_step;
   state_.next_eval = config_.eval.every_steps;
   state_.next_checkpoint = config_.train.checkpoint_every;
   if (resume) {
@@ -467,6 +473,11 @@ bool Trainer::run() {
       episode.distance = r.info.route_progress;
     }
     state_.step += 1;
+    if (state_.step == abort_step_) {
+      spdlog::error("test hook: aborting the process at env step {}", state_.step);
+      spdlog::shutdown();
+      std::abort();
+    }
     if (!faulted && state_.step > config_.train.update_after) {
       for (int u = 0; u < config_.train.updates_per_step; ++u) {
         try {

@@ -76,6 +76,7 @@ class Trainer {
   CsvLog train_log_, eval_log_;
   std::unique_ptr<envs::Observation> first_observation_;  ///< reset done by the constructor
   long nan_reward_step_ = -1;  ///< test hook (GIN_FAULT_LOSS_STEP)
+  long abort_step_ = -1;       ///< test hook (GIN_FAULT_ABORT_STEP)
 };
 
 /// Checks every file of a checkpoint against its checksums.txt; throws CheckpointError naming

@@ -1,7 +1,5 @@
 // `gin sweep CONFIG --seeds 1,2,3 [--jobs J] [--set k=v]... [--out-dir DIR] [--resume]`:
 // one `gin train` process per seed (libsumo allows one simulation per process), J at a time.
-#include <fcntl.h>
-#include <spawn.h>
 #include <spdlog/spdlog.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,15 +8,13 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <cstring>
 #include <sstream>
 
+#include "experiments/child_process.h"
 #include "experiments/cli.h"
 #include "experiments/commands/commands.h"
 #include "gin/config.h"
 #include "gin/error.h"
-
-extern char** environ;
 
 namespace gin::experiments {
 namespace {
@@ -29,6 +25,7 @@ struct SweepArgs {
   int jobs = 1;
   std::string out_dir;
   bool resume = false;
+  int restarts = 0;
 };
 
 std::vector<std::uint64_t> parse_seeds(const std::string& text) {
@@ -43,22 +40,6 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text) {
   }
   if (seeds.empty()) throw UsageError("--seeds: expected a comma-separated list, e.g. 1,2,3");
   return seeds;
-}
-
-pid_t spawn_train(const std::vector<std::string>& argv, const std::string& log_path) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw Error("cannot start a training process: " + std::string(std::strerror(rc)));
-  return pid;
 }
 
 void run_sweep(const SweepArgs& a) {
@@ -98,7 +79,13 @@ void run_sweep(const SweepArgs& a) {
         argv.push_back(o);
       }
       if (a.resume && std::filesystem::exists(run_dir)) argv.push_back("--resume");
-      const pid_t pid = spawn_train(argv, out + "/seed_" + std::to_string(seed) + ".log");
+      if (a.restarts > 0) {
+        argv.push_back("--restarts");
+        argv.push_back(std::to_string(a.restarts));
+      }
+      ChildOptions child;
+      child.log_path = out + "/seed_" + std::to_string(seed) + ".log";
+      const pid_t pid = spawn_self(argv, child);
       running[pid] = seed;
       spdlog::info("sweep: seed {} started (pid {}) -> {}", seed, pid, run_dir);
     }
@@ -125,6 +112,8 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--jobs", args->jobs, "processes at a time")->capture_default_str();
   cmd->add_option("--out-dir", args->out_dir, "parent of the run directories (default runs/sweep-METHOD-CONFIG)");
   cmd->add_flag("--resume", args->resume, "resume seeds whose run directory exists");
+  cmd->add_option("--restarts", args->restarts, "per seed: restart a crashed training process from its latest checkpoint, at most N times (gin train --restarts)")
+      ->check(CLI::Range(0, 1000));
   cmd->callback([args]() {
     setup_logging("info");
     run_sweep(*args);

@@ -1,9 +1,13 @@
-// `gin train CONFIG [--set k=v]... [--run-dir DIR] [--resume]` and
+// `gin train CONFIG [--set k=v]... [--run-dir DIR] [--resume] [--restarts N]` and
 // `gin eval RUN_OR_CHECKPOINT [--episodes N] [--seed S]`.
 #include <spdlog/spdlog.h>
 #include <torch/torch.h>
 
+#include <signal.h>
+
 #include <CLI/CLI.hpp>
+#include <csignal>
+#include <fstream>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +15,7 @@
 
 #include "algos/agent.h"
 #include "envs/navigation_env.h"
+#include "experiments/child_process.h"
 #include "experiments/cli.h"
 #include "experiments/commands/commands.h"
 #include "experiments/signals.h"
@@ -37,11 +42,77 @@ struct TrainArgs {
   ConfigArgs config;
   std::string run_dir;
   bool resume = false;
+  int restarts = 0;
 };
+
+volatile sig_atomic_t g_child = 0;       // the supervised training process
+volatile sig_atomic_t g_forwarded = 0;   // a stop signal was passed on to it
+
+void forward_signal(int sig) {
+  g_forwarded = 1;
+  if (g_child > 0) ::kill(static_cast<pid_t>(g_child), sig);
+}
+
+void note_in_log(const RunDirectory& run, const std::string& line) {
+  spdlog::warn("{}", line);
+  std::ofstream log(run.log(), std::ios::app);
+  log << "[supervisor] " << line << "\n";
+}
+
+/// `gin train --restarts N`: the training runs in a child process, in its own process group so
+/// that Ctrl-C reaches this parent, which passes SIGINT/SIGTERM on once. A child that dies from
+/// any other signal (libsumo aborts the whole process on an internal assertion, see
+/// envs/navigation_env.cpp; the OOM killer) is started again with --resume, which continues from
+/// its latest checkpoint (from step 0 when it had none): at most N times. Exit codes pass through.
+void supervise(const TrainArgs& a, const Config& config, const std::string& dir) {
+  setup_logging(config.log.level);
+  std::signal(SIGINT, forward_signal);
+  std::signal(SIGTERM, forward_signal);
+  bool resume = a.resume;
+  for (int attempt = 0;; ++attempt) {
+    std::vector<std::string> argv{"gin", "train", a.config.path, "--run-dir", dir};
+    for (const auto& o : a.config.overrides) {
+      argv.push_back("--set");
+      argv.push_back(o);
+    }
+    if (resume) argv.push_back("--resume");
+    ChildOptions child;
+    child.own_process_group = true;
+    child.environment = {"GIN_RESTART_COUNT=" + std::to_string(attempt)};
+    g_child = static_cast<sig_atomic_t>(spawn_self(argv, child));
+    const ChildExit end = wait_child(static_cast<pid_t>(g_child));
+    g_child = 0;
+    if (end.signal == 0) {
+      if (end.exit_code == 0) return;
+      throw Error("gin train: the training process ended with " + end.describe() +
+                  " (its message is above)");
+    }
+    const bool crashed = !g_forwarded && end.signal != SIGINT && end.signal != SIGTERM;
+    if (!crashed || attempt >= a.restarts)
+      throw Error("gin train: the training process died with " + end.describe() +
+                  (crashed ? "; no restart left (--restarts " + std::to_string(a.restarts) + ")" : ""));
+    const bool started = std::filesystem::exists(dir + "/config.yaml");
+    const std::string line = "the training process died with " + end.describe() + "; restart " +
+                             std::to_string(attempt + 1) + " of " + std::to_string(a.restarts) +
+                             (started ? " from the latest checkpoint" : " from the start");
+    if (started)
+      note_in_log(RunDirectory::open(dir), line);
+    else
+      spdlog::warn("{}", line);
+    resume = started || a.resume;
+  }
+}
 
 int run_train(const TrainArgs& a) {
   const Config config = load_config(a.config.path, a.config.overrides);
   const std::string dir = a.run_dir.empty() ? default_run_dir(config, a.config.path) : a.run_dir;
+  if (a.restarts > 0) {
+    // Refuse here what the child would refuse, so that the message comes once.
+    if (!a.resume && std::filesystem::exists(dir)) RunDirectory::create(dir);
+    if (a.resume) RunDirectory::open(dir);
+    supervise(a, config, dir);
+    return 0;
+  }
   const RunDirectory run = a.resume ? RunDirectory::open(dir) : RunDirectory::create(dir);
   setup_logging(config.log.level, run.log());
   spdlog::info("gin train {} -> {}{} (method {}, seed {}, {} steps)", a.config.path, run.root,
@@ -114,6 +185,10 @@ void add_train_command(CLI::App& app) {
   add_config_args(*cmd, args->config);
   cmd->add_option("--run-dir", args->run_dir, "run directory (default runs/METHOD-CONFIG-seedS)");
   cmd->add_flag("--resume", args->resume, "continue the run directory from its latest checkpoint");
+  cmd->add_option("--restarts", args->restarts,
+                  "run the training in a child process and restart it from its latest checkpoint "
+                  "when it crashes, at most N times (default 0: no child process)")
+      ->check(CLI::Range(0, 1000));
   cmd->callback([args]() { run_train(*args); });
 }
 

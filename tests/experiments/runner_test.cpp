@@ -154,6 +154,32 @@ TEST(RunnerSumo, SigintThenResumeEqualsAnUninterruptedRun) {
   EXPECT_EQ(read_text(stopped + "/eval.csv"), read_text(straight + "/eval.csv"));
 }
 
+TEST(RunnerSumo, SupervisedRunPassesSigintOnOnceAndDoesNotRestart) {
+  // gin train --restarts: the parent gets the signal and forwards it once, so the child stops at
+  // the end of its episode (a second SIGINT would mean "stop now"), and a stop is not a crash.
+  const std::string run = fresh_dir("supervised_sigint");
+  const pid_t pid = start_gin("train " + kTiny + " --run-dir " + run +
+                              " --set train.total_steps=300 --restarts 3");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
+  int status = 0;
+  bool running = true;
+  while ((!fs::exists(run + "/train.csv") ||
+          gin::experiments::count_csv_rows(run + "/train.csv") < 1) &&
+         std::chrono::steady_clock::now() < deadline && (running = still_running(pid, &status)))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(running) << "gin train exited early with status " << status;
+  ::kill(pid, SIGINT);
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  const long at = checkpoint_step(run);
+  EXPECT_GT(at, 0);
+  EXPECT_LT(at, 300) << "finished before the signal";
+  EXPECT_EQ(read_text(run + "/log.txt").find("[supervisor]"), std::string::npos);
+  EXPECT_NE(read_text(run + "/log.txt").find("stop requested: stopped at the end of episode"),
+            std::string::npos);
+}
+
 TEST(RunnerSumo, SweepTwoSeedsTwoJobsThenTable) {
   const std::string out = fresh_dir("sweep");
   const auto sweep = run_gin("sweep " + kTiny + " --seeds 1,2 --jobs 2 --out-dir " + out +
