@@ -175,10 +175,12 @@ NavigationEnv::NavigationEnv(const EnvOptions& options, std::uint64_t root_seed)
                          "--collision.action", "warn",
                          "--collision.check-junctions", "true",
                          "--collision.mingap-factor", "0",
-                         // No "--lanechange.duration": continuous lane changes trip an
-                         // assertion in MSLaneChanger::getRealLeader that aborts the process
-                         // (Debian's SUMO 1.15 keeps asserts; eclipse-sumo/sumo#4580); it killed
-                         // a GIN training run at step 3334 here. Lane changes are instantaneous.
+                         // No "--lanechange.duration": continuous lane changes are a known
+                         // trigger of an assertion in MSVehicle::getBackPositionOnLane that
+                         // aborts the process (Debian's SUMO 1.15 keeps asserts;
+                         // eclipse-sumo/sumo#4580). The same assertion still fired once in a
+                         // 3000-step GIN run without them, from a path not identified here;
+                         // `gin train --restarts N` resumes such a run from its checkpoint.
                          "--time-to-teleport", std::to_string(kTeleportSeconds),
                          "--ignore-route-errors", "true",
                          "--no-step-log", "true",
