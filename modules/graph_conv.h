@@ -38,8 +38,8 @@ struct GraphConvBlockOptions {
 ///    products several times faster than OpenBLAS and the NCHW path;
 ///  - forward_node_major: the same layout with every step an OpenBLAS matrix product; the graph
 ///    product comes before the 1x1 conv (both linear, they commute), and the temporal conv is
-///    kernel-many shifted products over one padded buffer. Faster at batch 1, where per-call
-///    overhead dominates.
+///    one product over the unfolded windows. Faster at batch 1, where per-call overhead
+///    dominates.
 /// Hop matrices follow the ST-GCN convention: out_w = sum_k sum_v A[k, v, w] x_v (column w holds
 /// what node w gathers).
 class GraphConvBlockImpl : public torch::nn::Cloneable<GraphConvBlockImpl> {
