@@ -161,8 +161,11 @@ bool add_step(EpisodeSummary& summary, const StepResult& r, double extra_cost) {
   return true;
 }
 
+void link_sumo_assertions();  // envs/sumo_assert.cpp
+
 NavigationEnv::NavigationEnv(const EnvOptions& options, std::uint64_t root_seed)
     : impl_(std::make_unique<Impl>("NavigationEnv")), options_(options), root_seed_(root_seed) {
+  link_sumo_assertions();  // keeps SUMO's assertions from aborting the process
   GIN_CHECK(options_.dt > 0.0, "env.dt must be positive, got " << options_.dt);
   GIN_CHECK(options_.route_length_min <= options_.route_length_max,
             "env.route_length_min must not exceed env.route_length_max");
