@@ -32,4 +32,10 @@ for f in train.csv eval.csv; do
     echo "  b: $(sed -n "${line}p" "$work/b/$f")"
   fi
 done
+if /usr/bin/python3 -c "import torch" 2> /dev/null; then
+  echo "checkpoint tensors: $(/usr/bin/python3 "$here/compare_checkpoints.py" \
+    "$work/a/checkpoints/latest/agent.pt" "$work/b/checkpoints/latest/agent.pt")"
+else
+  echo "checkpoint tensors: not compared (/usr/bin/python3 has no torch)"
+fi
 echo "run directories: $work"
