@@ -301,13 +301,29 @@ Trainer::Trainer(const Config& config, const RunDirectory& run_dir, bool resume)
   }
   train_log_ = CsvLog(run_.train_csv(), kTrainColumns);
   eval_log_ = CsvLog(run_.eval_csv(), eval_columns());
+  restart_count_ = std::max(0L, env_long("GIN_RESTART_COUNT"));
+  first_episode_ = state_.episode;
+  if (restart_count_ > 0)
+    spdlog::warn("restart {} after a crash: episode {} gets another traffic seed", restart_count_,
+                 first_episode_);
   // The first episode starts here, so that a network without a usable route fails before the
   // run counts as started (the command then removes the fresh run directory).
   first_observation_ = std::make_unique<envs::Observation>(
-      env_->reset(train_episode_seed(config_, state_.episode)));
+      env_->reset(episode_seed(state_.episode)));
 }
 
 Trainer::~Trainer() = default;
+
+std::uint64_t Trainer::episode_seed(long episode) const {
+  const std::uint64_t seed = train_episode_seed(config_, episode);
+  // After a crash, `gin train --restarts` starts attempt k with GIN_RESTART_COUNT=k. Resuming
+  // from the same checkpoint is deterministic, so the first episode would meet the same crash
+  // again (it did, three times in a row, in the CPU-preset run): that one episode gets another
+  // traffic seed. A restarted run is therefore not bit-identical to an uninterrupted one.
+  if (restart_count_ > 0 && episode == first_episode_)
+    return derive_seed(seed, static_cast<std::uint64_t>(restart_count_));
+  return seed;
+}
 
 void Trainer::save_checkpoint(const std::string& dir, bool with_replay) {
   const std::string tmp = dir + ".tmp";
@@ -403,7 +419,7 @@ bool Trainer::run() {
 
   envs::Observation obs = first_observation_
                               ? std::move(*first_observation_)
-                              : env_->reset(train_episode_seed(config_, state_.episode));
+                              : env_->reset(episode_seed(state_.episode));
   first_observation_.reset();
   agent_->begin_episode();
   EpisodeSummary episode;
@@ -516,7 +532,7 @@ bool Trainer::run() {
                      state_.step);
         return false;
       }
-      obs = env_->reset(train_episode_seed(config_, state_.episode));
+      obs = env_->reset(episode_seed(state_.episode));
       agent_->begin_episode();
     } else {
       obs = r.observation;

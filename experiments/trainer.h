@@ -77,6 +77,10 @@ class Trainer {
   std::unique_ptr<envs::Observation> first_observation_;  ///< reset done by the constructor
   long nan_reward_step_ = -1;  ///< test hook (GIN_FAULT_LOSS_STEP)
   long abort_step_ = -1;       ///< test hook (GIN_FAULT_ABORT_STEP)
+  long restart_count_ = 0;     ///< GIN_RESTART_COUNT (gin train --restarts), 0 in a first attempt
+  long first_episode_ = 0;     ///< the episode this process started with
+  /// The environment seed of a training episode (see the .cpp for restarts).
+  std::uint64_t episode_seed(long episode) const;
 };
 
 /// Checks every file of a checkpoint against its checksums.txt; throws CheckpointError naming
