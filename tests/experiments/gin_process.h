@@ -15,15 +15,18 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-inline Result run_gin(const std::string& args) {
-  const std::string cmd = std::string(GIN_EXECUTABLE) + " " + args + " 2>&1";
+/// Runs `[env] gin args` through the shell. env: NAME=VALUE assignments for this run only.
+/// code: the exit code, or 128 + the signal that ended the process (as a shell reports it).
+inline Result run_gin(const std::string& args, const std::string& env = "") {
+  const std::string cmd =
+      (env.empty() ? "" : env + " ") + std::string(GIN_EXECUTABLE) + " " + args + " 2>&1";
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buf{};
   while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
   const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return r;
 }
 

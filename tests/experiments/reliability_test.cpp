@@ -201,18 +201,6 @@ TEST(ReliabilitySumo, NonFiniteLossStopsNamingLossAndStepThenResumes) {
   EXPECT_EQ(checkpoint_step(run + "/checkpoints/latest"), 240);
 }
 
-/// Runs `ENV gin ARGS` through the shell; the exit status as the shell reports it.
-gin_test::Result run_gin_with_env(const std::string& env, const std::string& args) {
-  const std::string cmd = env + " " + GIN_EXECUTABLE + " " + args + " 2>&1";
-  gin_test::Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[1024];
-  while (fgets(buf, sizeof buf, pipe)) r.output += buf;
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
-
 /// The episode column of train.csv is 0, 1, ..., n-1.
 bool episodes_contiguous(const std::string& csv) {
   std::istringstream lines(csv);
@@ -228,13 +216,13 @@ TEST(ReliabilitySumo, ProcessAbortIsRestartedFromTheLatestCheckpoint) {
   // As libsumo aborting on an internal assertion: the hook aborts at env step 150 (checkpoints
   // every 80 steps), in the first attempt only.
   const std::string bare = fresh_dir("abort_bare");
-  const auto died = run_gin_with_env("GIN_FAULT_ABORT_STEP=150", "train " + kTiny + " --run-dir " + bare);
+  const auto died = run_gin("train " + kTiny + " --run-dir " + bare, "GIN_FAULT_ABORT_STEP=150");
   EXPECT_EQ(died.code, 128 + SIGABRT) << died.output;
   EXPECT_EQ(checkpoint_step(bare + "/checkpoints/latest"), 80);
 
   const std::string run = fresh_dir("abort_supervised");
-  const auto r = run_gin_with_env("GIN_FAULT_ABORT_STEP=150",
-                                  "train " + kTiny + " --run-dir " + run + " --restarts 2");
+  const auto r = run_gin("train " + kTiny + " --run-dir " + run + " --restarts 2",
+                         "GIN_FAULT_ABORT_STEP=150");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("restart 1 of 2 from the latest checkpoint"), std::string::npos) << r.output;
   EXPECT_NE(read_text(run + "/log.txt").find("[supervisor] the training process died with signal 6"),

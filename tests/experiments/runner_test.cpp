@@ -44,6 +44,19 @@ long checkpoint_step(const std::string& run) {
 /// True while the child has not exited (reaps it when it has).
 bool still_running(pid_t pid, int* status) { return ::waitpid(pid, status, WNOHANG) == 0; }
 
+/// Waits (at most 3 minutes) until the run has written its first train.csv row; false when the
+/// process ended before that (status then holds its wait status).
+bool wait_for_first_episode(pid_t pid, const std::string& run, int* status) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
+  while (!fs::exists(run + "/train.csv") ||
+         gin::experiments::count_csv_rows(run + "/train.csv") < 1) {
+    if (!still_running(pid, status)) return false;
+    if (std::chrono::steady_clock::now() >= deadline) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
 pid_t start_gin(const std::string& args) {
   const pid_t pid = fork();
   if (pid == 0) {
@@ -132,14 +145,9 @@ TEST(RunnerSumo, SigintThenResumeEqualsAnUninterruptedRun) {
 
   const std::string args = "train " + kTiny + " --run-dir " + stopped + common;
   const pid_t pid = start_gin(args);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
   int status = 0;
-  bool running = true;
-  while ((!fs::exists(stopped + "/train.csv") ||
-          gin::experiments::count_csv_rows(stopped + "/train.csv") < 1) &&
-         std::chrono::steady_clock::now() < deadline && (running = still_running(pid, &status)))
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ASSERT_TRUE(running) << "gin train exited early with status " << status;
+  ASSERT_TRUE(wait_for_first_episode(pid, stopped, &status))
+      << "gin train exited early with status " << status;
   ::kill(pid, SIGINT);
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
@@ -160,14 +168,9 @@ TEST(RunnerSumo, SupervisedRunPassesSigintOnOnceAndDoesNotRestart) {
   const std::string run = fresh_dir("supervised_sigint");
   const pid_t pid = start_gin("train " + kTiny + " --run-dir " + run +
                               " --set train.total_steps=300 --restarts 3");
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
   int status = 0;
-  bool running = true;
-  while ((!fs::exists(run + "/train.csv") ||
-          gin::experiments::count_csv_rows(run + "/train.csv") < 1) &&
-         std::chrono::steady_clock::now() < deadline && (running = still_running(pid, &status)))
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ASSERT_TRUE(running) << "gin train exited early with status " << status;
+  ASSERT_TRUE(wait_for_first_episode(pid, run, &status))
+      << "gin train exited early with status " << status;
   ::kill(pid, SIGINT);
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
