@@ -55,6 +55,12 @@ class GraphConvBlockImpl : public torch::nn::Cloneable<GraphConvBlockImpl> {
   torch::Tensor forward_channels_last(const torch::Tensor& x, const torch::Tensor& adjacency);
 
   GraphConvBlockOptions options;
+ private:
+  /// forward_node_major without autograd: the products through detail::matmul (AVX-512 where
+  /// the processor has it) and the temporal windows read in place from the padded buffer.
+  torch::Tensor node_major_kernels(const torch::Tensor& xc, const torch::Tensor& adjacency);
+
+ public:
   /// Graph 1x1 conv weights, [L+1, C_in, C_out] and bias [L+1, C_out].
   torch::Tensor graph_weight, graph_bias;
   /// Temporal conv weights [kernel, C_out, C_out] (tap j multiplies frame t + j - kernel/2), bias [C_out].

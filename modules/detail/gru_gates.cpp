@@ -44,7 +44,63 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void gates_row(
   }
 }
 
+__attribute__((target_clones("avx512f", "avx2", "default"))) void train_gates_row(
+    const float* __restrict x, const float* __restrict g, const float* __restrict b,
+    const float* __restrict h_prev, float* __restrict h, float* __restrict saved, int64_t hidden) {
+  float* __restrict sr = saved;
+  float* __restrict sz = saved + hidden;
+  float* __restrict sn = saved + 2 * hidden;
+  float* __restrict shn = saved + 3 * hidden;
+  for (int64_t j = 0; j < hidden; ++j) {
+    const float r = 1.0f / (1.0f + exp_poly(-(x[j] + g[j] + b[j])));
+    const float z = 1.0f / (1.0f + exp_poly(-(x[hidden + j] + g[hidden + j] + b[hidden + j])));
+    const float hn = g[2 * hidden + j] + b[2 * hidden + j];
+    const float n = 1.0f - 2.0f / (1.0f + exp_poly(2.0f * (x[2 * hidden + j] + r * hn)));
+    h[j] = n + z * (h_prev[j] - n);
+    sr[j] = r;
+    sz[j] = z;
+    sn[j] = n;
+    shn[j] = hn;
+  }
+}
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) void backward_row(
+    const float* __restrict dh, const float* __restrict saved, const float* __restrict h_prev,
+    float* __restrict dgx, float* __restrict dgh, float* __restrict dh_prev, int64_t hidden) {
+  const float* __restrict sr = saved;
+  const float* __restrict sz = saved + hidden;
+  const float* __restrict sn = saved + 2 * hidden;
+  const float* __restrict shn = saved + 3 * hidden;
+  for (int64_t j = 0; j < hidden; ++j) {
+    const float r = sr[j], z = sz[j], n = sn[j], hn = shn[j], d = dh[j];
+    const float da = d * (1.0f - z) * (1.0f - n * n);  // through n = tanh(a)
+    const float dr = da * hn * r * (1.0f - r);
+    const float dz = d * (h_prev[j] - n) * z * (1.0f - z);
+    dgx[j] = dr;
+    dgx[hidden + j] = dz;
+    dgx[2 * hidden + j] = da;
+    dgh[j] = dr;
+    dgh[hidden + j] = dz;
+    dgh[2 * hidden + j] = da * r;
+    dh_prev[j] = d * z;
+  }
+}
+
 }  // namespace
+
+void gru_gates_train(const float* gx, int64_t gx_stride, const float* hh, const float* b_hh,
+                     const float* h_prev, float* h, float* saved, int64_t batch, int64_t hidden) {
+  for (int64_t row = 0; row < batch; ++row)
+    train_gates_row(gx + row * gx_stride, hh + row * 3 * hidden, b_hh, h_prev + row * hidden,
+                    h + row * hidden, saved + row * 4 * hidden, hidden);
+}
+
+void gru_gates_backward(const float* dh, const float* saved, const float* h_prev, float* dgx,
+                        float* dgh, float* dh_prev, int64_t batch, int64_t hidden) {
+  for (int64_t row = 0; row < batch; ++row)
+    backward_row(dh + row * hidden, saved + row * 4 * hidden, h_prev + row * hidden,
+                 dgx + row * 3 * hidden, dgh + row * 3 * hidden, dh_prev + row * hidden, hidden);
+}
 
 void gru_gates(const float* gx, int64_t gx_stride, const float* hh, const float* b_hh, float* h,
                int64_t batch, int64_t hidden, float* out, int64_t out_stride) {

@@ -18,6 +18,17 @@ namespace gin::modules::detail {
 void gru_gates(const float* gx, int64_t gx_stride, const float* hh, const float* b_hh, float* h,
                int64_t batch, int64_t hidden, float* out, int64_t out_stride);
 
+/// The training form of gru_gates: h_prev [batch, H] -> h [batch, H] (distinct buffers), and
+/// per row saved = [r, z, n, hh_n + b_n] ([batch, 4H]) for gru_gates_backward.
+void gru_gates_train(const float* gx, int64_t gx_stride, const float* hh, const float* b_hh,
+                     const float* h_prev, float* h, float* saved, int64_t batch, int64_t hidden);
+
+/// Backward of one GRU step from dL/dh [batch, H]: dgx = dL/d(gx) [batch, 3H] (also the b_ih
+/// gradient), dgh = dL/d(hh + b_hh) [batch, 3H] (the product's and b_hh's), and the direct part
+/// of dL/dh_prev, dh * z [batch, H] (the caller adds dgh W_hh).
+void gru_gates_backward(const float* dh, const float* saved, const float* h_prev, float* dgx,
+                        float* dgh, float* dh_prev, int64_t batch, int64_t hidden);
+
 /// exp(x) as used by gru_gates, for tests (inputs clamped to [-87, 88]).
 float gru_gates_exp(float x);
 

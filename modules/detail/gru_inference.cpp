@@ -7,7 +7,7 @@
 
 #include "gin/error.h"
 #include "modules/detail/gru_gates.h"
-#include "modules/detail/tall_linear.h"
+#include "modules/detail/matmul.h"
 
 namespace gin::modules::detail {
 
@@ -46,21 +46,17 @@ torch::Tensor gru_final_hidden(torch::nn::GRUImpl& gru, const torch::Tensor& x) 
     const LayerWeights w = layer_weights(gru, l);
     // Input projections of every step in one product: [B*T, 3H].
     const torch::Tensor gx =
-        tall_linear(sequence.view({batch * steps, sequence.size(2)}), w.w_ih, w.b_ih);
+        matmul(sequence.view({batch * steps, sequence.size(2)}), w.w_ih.t(), w.b_ih);
     torch::Tensor h = final_state[l];  // a view: updated in place
     const bool last = l + 1 == layers;
     torch::Tensor out = last ? torch::Tensor() : torch::empty({batch, steps, hidden}, x.options());
     const torch::Tensor b_hh = w.b_hh.contiguous();
-    // Recurrent product per step: oneDNN for many rows, else OpenBLAS into one reused buffer
-    // (at batch 1 a torch::linear call costs about 4x the product itself).
-    const bool tall = uses_tall_linear(batch, hidden);
-    const torch::Tensor w_hh_t = tall ? torch::Tensor() : w.w_hh.t().contiguous();
-    torch::Tensor gh = tall ? torch::Tensor() : torch::empty({batch, 3 * hidden}, x.options());
+    // Recurrent product per step into one reused buffer (at batch 1 a torch::linear call costs
+    // about 4x the product itself).
+    const torch::Tensor w_hh_t = w.w_hh.t().contiguous();
+    const torch::Tensor gh = torch::empty({batch, 3 * hidden}, x.options());
     for (int64_t t = 0; t < steps; ++t) {
-      if (tall)
-        gh = tall_linear(h, w.w_hh, torch::Tensor());
-      else
-        at::mm_out(gh, h, w_hh_t);
+      matmul_into(gh, h, w_hh_t, torch::Tensor());
       gru_gates(gx.data_ptr<float>() + t * 3 * hidden, steps * 3 * hidden, gh.data_ptr<float>(),
                   b_hh.data_ptr<float>(), h.data_ptr<float>(), batch, hidden,
                   last ? nullptr : out.data_ptr<float>() + t * hidden, steps * hidden);
@@ -83,10 +79,10 @@ torch::Tensor gru_step(torch::nn::GRUImpl& gru, const torch::Tensor& input,
   torch::Tensor layer_input = input.contiguous();
   for (int64_t l = 0; l < layers; ++l) {
     const LayerWeights w = layer_weights(gru, l);
-    const torch::Tensor gx = torch::addmm(w.b_ih, layer_input, w.w_ih.t());
+    const torch::Tensor gx = matmul(layer_input, w.w_ih.t(), w.b_ih);
     torch::Tensor h = next[l];
     const torch::Tensor b_hh = w.b_hh.contiguous();
-    at::mm_out(gh, h, w.w_hh.t());
+    matmul_into(gh, h, w.w_hh.t(), torch::Tensor());
     gru_gates(gx.data_ptr<float>(), 3 * hidden, gh.data_ptr<float>(), b_hh.data_ptr<float>(),
                 h.data_ptr<float>(), batch, hidden, nullptr, 0);
     layer_input = h;

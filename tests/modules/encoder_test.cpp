@@ -69,6 +69,12 @@ TEST(GraphConvBlock, MatchesConv2dReference) {
     ASSERT_EQ(ours.sizes(), (std::vector<int64_t>{kB, kN, kH, cout}));
     const torch::Tensor ref = reference_block(*block, x, a);
     EXPECT_LT(max_abs(ours, ref.permute({0, 3, 2, 1})), 1e-4) << "C_out " << cout;
+    {  // without autograd the same form runs on detail::matmul (AVX-512 where available)
+      torch::NoGradGuard no_grad;
+      const torch::Tensor kernels =
+          block->forward_node_major(x.permute({0, 3, 2, 1}).contiguous(), a);
+      EXPECT_LT(max_abs(kernels, ref.permute({0, 3, 2, 1})), 1e-4) << "C_out " << cout;
+    }
     const torch::Tensor conv_form = block->forward(x, a);
     ASSERT_EQ(conv_form.sizes(), (std::vector<int64_t>{kB, cout, kH, kN}));
     EXPECT_LT(max_abs(conv_form, ref), 1e-4) << "C_out " << cout;
@@ -97,6 +103,12 @@ TEST(GraphConvBlock, KernelOneAndNoResidual) {
   EXPECT_LT(max_abs(block->forward_node_major(x.permute({0, 3, 2, 1}).contiguous(), a),
                     ref.permute({0, 3, 2, 1})),
             1e-4);
+  {
+    torch::NoGradGuard no_grad;
+    EXPECT_LT(max_abs(block->forward_node_major(x.permute({0, 3, 2, 1}).contiguous(), a),
+                      ref.permute({0, 3, 2, 1})),
+              1e-4);
+  }
   EXPECT_LT(max_abs(block->forward(x, a), ref), 1e-4);
   EXPECT_LT(max_abs(block->forward_channels_last(x.permute({0, 3, 2, 1}).contiguous(), a),
                     ref.permute({0, 3, 2, 1})),

@@ -5,6 +5,8 @@
 
 #include "gin/error.h"
 #include "modules/detail/gru_gates.h"
+#include "modules/detail/matmul.h"
+#include "modules/detail/sgemm.h"
 #include "modules/detail/tall_linear.h"
 
 namespace gd = gin::modules::detail;
@@ -77,4 +79,80 @@ TEST(GruGates, MatchTorchCellFormula) {
   EXPECT_LT((h - ref).abs().max().item<double>(), 1e-6);
   EXPECT_TRUE(torch::equal(out.narrow(1, 0, hidden), h));
   EXPECT_EQ(out.narrow(1, hidden, hidden).abs().sum().item<double>(), 0.0);
+}
+
+// The AVX-512 product equals torch's over tile edges (rows 1..13, columns 1..130), overlapping
+// row strides, bias, accumulation and ReLU.
+TEST(Sgemm, EqualsTorchProductOverShapesAndOptions) {
+  if (!gd::sgemm_available()) GTEST_SKIP() << "this processor has no AVX-512F";
+  torch::manual_seed(7);
+  for (int64_t m : {1, 5, 6, 7, 13, 61})
+    for (int64_t n : {1, 15, 16, 17, 64, 65, 130, 192})
+      for (int64_t k : {1, 10, 64}) {
+        const torch::Tensor a = torch::randn({m, k + 3}).narrow(1, 1, k);  // row stride k + 3
+        const torch::Tensor b = torch::randn({k, n});
+        const torch::Tensor bias = torch::randn({n});
+        const torch::Tensor old = torch::randn({m, n});
+        for (int variant = 0; variant < 4; ++variant) {
+          const bool accumulate = variant & 1, relu = variant & 2;
+          torch::Tensor c = old.clone();
+          gd::sgemm(m, n, k, a.data_ptr<float>(), a.stride(0), b.data_ptr<float>(), n,
+                    variant == 0 ? nullptr : bias.data_ptr<float>(), c.data_ptr<float>(), n,
+                    accumulate, relu);
+          torch::Tensor ref = torch::mm(a, b);
+          if (variant != 0) ref += bias;
+          if (accumulate) ref += old;
+          if (relu) ref = ref.relu();
+          ASSERT_LT((c - ref).abs().max().item<double>(), 1e-4)
+              << m << "x" << k << "x" << n << " variant " << variant;
+        }
+      }
+}
+
+// The tensor wrappers: overlapping windows of a padded sequence, groups, and the torch
+// fallback when gradients are on give the same values.
+TEST(Sgemm, WrappersEqualTorchWithOverlappingWindows) {
+  torch::manual_seed(8);
+  const int64_t groups = 4, t = 9, c = 8, kt = 3;
+  const torch::Tensor padded = torch::randn({groups, t + kt - 1, c});
+  const torch::Tensor windows = padded.as_strided({groups, t, kt * c}, {(t + kt - 1) * c, c, 1});
+  const torch::Tensor w = torch::randn({kt * c, 5});
+  const torch::Tensor bias = torch::randn({5});
+  const torch::Tensor ref = (torch::matmul(windows.contiguous(), w) + bias).relu();
+  torch::Tensor out = torch::empty({groups, t, 5});
+  {
+    torch::NoGradGuard no_grad;
+    EXPECT_TRUE(gd::kernel_path(padded));
+    gd::batched_matmul_into(out, windows, w, bias, false, true);
+    EXPECT_LT((out - ref).abs().max().item<double>(), 1e-5);
+    const torch::Tensor rows = gd::matmul(windows[1], w, bias, true);
+    EXPECT_LT((rows - ref[1]).abs().max().item<double>(), 1e-5);
+  }
+  EXPECT_FALSE(gd::kernel_path(padded));  // grad mode on: the torch path
+  out.zero_();
+  gd::batched_matmul_into(out, windows, w, bias, false, true);
+  EXPECT_LT((out - ref).abs().max().item<double>(), 1e-5);
+  EXPECT_THROW(gd::matmul(torch::zeros({3, 4}), torch::zeros({5, 2}), torch::Tensor()), gin::Error);
+}
+
+// The transposed-A form (weight gradients): a reduction over K rows, across its cache chunks.
+TEST(Sgemm, TransposedFormEqualsTorchOverLongReductions) {
+  if (!gd::sgemm_available()) GTEST_SKIP() << "this processor has no AVX-512F";
+  torch::manual_seed(9);
+  for (int64_t k : {1, 255, 256, 257, 1000})
+    for (int64_t m : {5, 64, 192})
+      for (int64_t n : {7, 64, 192}) {
+        const torch::Tensor a = torch::randn({k, m + 2}).narrow(1, 0, m);  // [K, M], lda M + 2
+        const torch::Tensor b = torch::randn({k, n});
+        const torch::Tensor old = torch::randn({m, n});
+        for (bool accumulate : {false, true}) {
+          torch::Tensor c = old.clone();
+          gd::sgemm_tn(m, n, k, a.data_ptr<float>(), a.stride(0), b.data_ptr<float>(), n,
+                       c.data_ptr<float>(), n, accumulate);
+          torch::Tensor ref = torch::mm(a.t(), b);
+          if (accumulate) ref += old;
+          ASSERT_LT((c - ref).abs().max().item<double>(), 1e-3 * std::sqrt(double(k)))
+              << k << " rows, " << m << "x" << n << (accumulate ? " accumulated" : "");
+        }
+      }
 }

@@ -1,0 +1,29 @@
+#pragma once
+/// Matrix products for the encoder's inference paths: the AVX-512 kernel (sgemm.h) where the
+/// processor has it, torch's products otherwise. Not differentiable: callers use them only
+/// when kernel_path() says so (grad mode off, no TorchScript trace, float32 on the CPU).
+#include <torch/types.h>
+
+namespace gin::modules::detail {
+
+/// True when these products may replace torch's for x: no autograd, no trace, float32 CPU.
+/// (The AVX-512 check is inside: without it they fall back to torch and stay correct.)
+bool kernel_path(const torch::Tensor& x);
+
+/// out[M, N] (=|+=) a[M, K] w[K, N] + bias[N] (bias may be undefined), then ReLU if asked.
+/// a and out need unit column stride (any row stride, overlapping rows allowed for a); w is
+/// made contiguous. Rows are split over the intra-op threads when there are many.
+void matmul_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& w,
+                 const torch::Tensor& bias, bool accumulate = false, bool relu = false);
+
+/// The same product for each of G groups, with one w: out[g] (=|+=) a[g] w + bias (ReLU).
+/// a [G, M, K] and out [G, M, N] with unit column strides (a's rows may overlap, e.g. the
+/// sliding windows of a padded sequence); groups are split over the intra-op threads.
+void batched_matmul_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& w,
+                         const torch::Tensor& bias, bool accumulate = false, bool relu = false);
+
+/// a[M, K] w[K, N] + bias[N] -> a new contiguous [M, N].
+torch::Tensor matmul(const torch::Tensor& a, const torch::Tensor& w, const torch::Tensor& bias,
+                     bool relu = false);
+
+}  // namespace gin::modules::detail
