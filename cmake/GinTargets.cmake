@@ -4,6 +4,11 @@ add_library(gin_project_options INTERFACE)
 target_compile_features(gin_project_options INTERFACE cxx_std_17)
 target_compile_options(gin_project_options INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter -Wno-sign-compare>)
+# ATen's at::parallel_for is a header template: without -fopenmp (_OPENMP) it compiles to a
+# serial loop in our own code, whatever torch::set_num_threads says. Debian's libtorch runs its
+# operators on libgomp, so the project does too.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(gin_project_options INTERFACE OpenMP::OpenMP_CXX)
 
 # gin_use_pch(<target>): reuse the shared <torch/torch.h> precompiled header.
 function(gin_use_pch target)

@@ -4,6 +4,7 @@
 
 #include "gin/error.h"
 #include "modules/detail/gru_inference.h"
+#include "modules/detail/gru_train.h"
 
 namespace gin::modules {
 
@@ -67,11 +68,14 @@ DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
   steps.reserve(horizon);
   const double keep = 1.0 - options.dropout();
   const bool fused = !drop && detail::can_use_inference_gru(input);
+  const bool training_gru = !fused && detail::can_use_training_gru(*gru, input);
   for (int64_t t = 0; t < horizon; ++t) {
     torch::Tensor out;
     if (fused) {
       state = detail::gru_step(*gru, input.view({b * n, 2}), state);
       out = state[state.size(0) - 1].unsqueeze(1);
+    } else if (training_gru) {
+      std::tie(out, state) = detail::gru_train_forward(*gru, input, state);
     } else {
       std::tie(out, state) = gru->forward(input, state);
     }

@@ -5,6 +5,8 @@
 #include "gin/error.h"
 #include "gin/options/model.h"
 #include "modules/detail/gru_inference.h"
+#include "modules/detail/gru_train.h"
+#include "modules/detail/matmul.h"
 
 namespace gin::modules {
 
@@ -24,6 +26,8 @@ torch::Tensor masked_node_major(const torch::Tensor& nodes, const torch::Tensor&
 /// Final hidden states [layers, B, H] of a batch-first GRU over x [B, T, In].
 torch::Tensor run_gru(torch::nn::GRU& gru, const torch::Tensor& x) {
   if (detail::can_use_inference_gru(x)) return detail::gru_final_hidden(*gru, x);
+  if (detail::can_use_training_gru(*gru, x))
+    return std::get<1>(detail::gru_train_forward(*gru, x, torch::Tensor()));
   return std::get<1>(gru->forward(x));
 }
 
@@ -78,10 +82,14 @@ EncoderOutput SocialEncoderImpl::forward(const torch::Tensor& nodes,
   // sends) in every hop matrix.
   const torch::Tensor adj = adjacency * node_mask(mask).view({b, 1, n, 1});
   torch::Tensor x = masked_node_major(nodes, frames);  // [B, N, H, C], as the GRU wants it
-  const bool small = b * n * h <= kNodeMajorMaxRows;
+  // With the AVX-512 products the node-major form (detail/graph_block.h, one autograd node per
+  // block when training) is the fastest at every batch size with two threads: three blocks at
+  // B 1000 take 176 ms against oneDNN's 240 (412 against 382 on one thread), and its backward
+  // beats oneDNN's by more. Without them, oneDNN's channels-last form serves the large batches.
+  const bool node_major = b * n * h <= kNodeMajorMaxRows || detail::kernels_available(x);
   for (const auto& block : *blocks) {
     auto& impl = *block->as<GraphConvBlock>();
-    x = small ? impl.forward_node_major(x, adj) : impl.forward_channels_last(x, adj);
+    x = node_major ? impl.forward_node_major(x, adj) : impl.forward_channels_last(x, adj);
   }
   const torch::Tensor hidden = run_gru(gru, x.view({b * n, h, x.size(3)}));
   return {hidden[hidden.size(0) - 1].view({b, n, options.gru_hidden()}), hidden};

@@ -52,9 +52,10 @@ struct SocialEncoderOptions {
   TORCH_ARG(int64_t, gru_hidden) = 64;
 };
 
-/// GIN's social encoder: graph-conv blocks, then a GRU over time for each node. Small inputs
-/// (B*N*H <= kNodeMajorMaxRows) take the blocks' node-major matrix-product form, larger ones
-/// the channels-last oneDNN form (see GraphConvBlock).
+/// GIN's social encoder: graph-conv blocks, then a GRU over time for each node. The blocks
+/// take their node-major form (on the AVX-512 products where the processor has them, see
+/// GraphConvBlock) for small inputs (B*N*H <= kNodeMajorMaxRows) and wherever those products
+/// are available; else larger inputs take the channels-last oneDNN form.
 /// Masked entries (mask 0) are zeroed at the input and masked nodes' rows of every hop matrix
 /// are zeroed, so a masked node never influences another node. No parameter is tied to a slot.
 class SocialEncoderImpl : public torch::nn::Cloneable<SocialEncoderImpl> {

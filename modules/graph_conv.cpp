@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "gin/error.h"
+#include "modules/detail/graph_block.h"
 #include "modules/detail/matmul.h"
 
 namespace gin::modules {
@@ -76,7 +77,10 @@ torch::Tensor GraphConvBlockImpl::forward_node_major(const torch::Tensor& x,
   const int64_t b = x.size(0), n = x.size(1), t = x.size(2);
   check_adjacency(adjacency, b, k, n);
   const torch::Tensor xc = x.contiguous();
-  if (detail::kernel_path(xc)) return node_major_kernels(xc, adjacency);
+  // The same form on the AVX-512 products: plain without autograd, else as one autograd node.
+  if (detail::kernel_path(xc)) return detail::graph_block_forward(xc, adjacency, kernel_weights());
+  if (detail::autograd_kernel_path(xc))
+    return detail::graph_block_autograd(xc, adjacency.contiguous(), kernel_weights());
   const torch::Tensor x_nodes = xc.view({b, n, t * cin});
   const torch::Tensor a_t = adjacency.transpose(2, 3);  // [B, K, W, V]
 
@@ -110,43 +114,18 @@ torch::Tensor GraphConvBlockImpl::forward_node_major(const torch::Tensor& x,
   return torch::relu(temporal_valid + residual).contiguous();
 }
 
-torch::Tensor GraphConvBlockImpl::node_major_kernels(const torch::Tensor& xc,
-                                                     const torch::Tensor& adjacency) {
-  const int64_t cin = options.in_channels(), cout = options.out_channels();
-  const int64_t k = options.hops() + 1, kt = options.temporal_kernel(), pad = kt / 2;
-  const int64_t b = xc.size(0), n = xc.size(1), t = xc.size(2), rows = b * n * t;
-  const torch::Tensor a_t = adjacency.transpose(2, 3);  // [B, K, W, V]
-  const torch::Tensor x_rows = xc.view({rows, cin});
-  // Graph product, then the per-hop 1x1 conv accumulated in one buffer.
-  const torch::Tensor graph = torch::empty({rows, cout}, xc.options());
-  for (int64_t hop = 0; hop < k; ++hop) {
-    const torch::Tensor gathered = torch::bmm(a_t.select(1, hop), xc.view({b, n, t * cin}));
-    detail::matmul_into(graph, gathered.view({rows, cin}), graph_weight[hop], torch::Tensor(),
-                        /*accumulate=*/hop > 0);
+detail::GraphBlockWeights GraphConvBlockImpl::kernel_weights() const {
+  detail::GraphBlockWeights w;
+  w.graph_weight = graph_weight;
+  w.graph_bias = graph_bias;
+  w.temporal_weight = temporal_weight;
+  w.temporal_bias = temporal_bias;
+  if (residual_projection) {
+    w.residual_weight = residual_projection->weight;
+    w.residual_bias = residual_projection->bias;
   }
-  const torch::Tensor bias_term =
-      torch::matmul(adjacency.sum(2).transpose(1, 2), graph_bias);  // [B, W, C_out]
-  // ReLU(graph + bias) written straight into the middle of the zero-padded sequence buffer.
-  const torch::Tensor padded = torch::zeros({b * n, t + 2 * pad, cout}, xc.options());
-  torch::Tensor middle = padded.narrow(1, pad, t);
-  torch::add_out(middle, graph.view({b * n, t, cout}), bias_term.view({b * n, 1, cout}));
-  middle.relu_();
-  // Residual first, then the temporal conv added on top with its bias and the final ReLU. The
-  // temporal windows are overlapping rows of the padded buffer (row stride C, kt*C wide).
-  const torch::Tensor out = torch::empty({b, n, t, cout}, xc.options());
-  const torch::Tensor out_rows = out.view({rows, cout});
-  const bool add_residual = options.residual();
-  if (add_residual && residual_projection)
-    detail::matmul_into(out_rows, x_rows, residual_projection->weight.t(),
-                        residual_projection->bias);
-  else if (add_residual)
-    out_rows.copy_(x_rows);
-  const torch::Tensor windows =
-      padded.as_strided({b * n, t, kt * cout}, {(t + 2 * pad) * cout, cout, 1});
-  detail::batched_matmul_into(out.view({b * n, t, cout}), windows,
-                              temporal_weight.view({kt * cout, cout}), temporal_bias,
-                              /*accumulate=*/add_residual, /*relu=*/true);
-  return out;
+  w.residual = options.residual();
+  return w;
 }
 
 torch::Tensor GraphConvBlockImpl::forward_channels_last(const torch::Tensor& x,

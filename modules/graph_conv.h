@@ -7,6 +7,8 @@
 #include <torch/nn/pimpl.h>
 #include <torch/types.h>
 
+#include "modules/detail/graph_block.h"
+
 namespace gin::modules {
 
 struct GraphConvBlockOptions {
@@ -56,9 +58,8 @@ class GraphConvBlockImpl : public torch::nn::Cloneable<GraphConvBlockImpl> {
 
   GraphConvBlockOptions options;
  private:
-  /// forward_node_major without autograd: the products through detail::matmul (AVX-512 where
-  /// the processor has it) and the temporal windows read in place from the padded buffer.
-  torch::Tensor node_major_kernels(const torch::Tensor& xc, const torch::Tensor& adjacency);
+  /// The parameters for detail::graph_block_* (the kernel form of forward_node_major).
+  detail::GraphBlockWeights kernel_weights() const;
 
  public:
   /// Graph 1x1 conv weights, [L+1, C_in, C_out] and bias [L+1, C_out].

@@ -2,12 +2,16 @@
 
 #include <torch/csrc/jit/frontend/tracer.h>
 
+#include <ATen/Parallel.h>
+
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "gin/error.h"
 #include "modules/detail/gru_gates.h"
 #include "modules/detail/matmul.h"
+#include "modules/detail/sgemm.h"
 
 namespace gin::modules::detail {
 
@@ -55,11 +59,31 @@ torch::Tensor gru_final_hidden(torch::nn::GRUImpl& gru, const torch::Tensor& x) 
     // about 4x the product itself).
     const torch::Tensor w_hh_t = w.w_hh.t().contiguous();
     const torch::Tensor gh = torch::empty({batch, 3 * hidden}, x.options());
-    for (int64_t t = 0; t < steps; ++t) {
-      matmul_into(gh, h, w_hh_t, torch::Tensor());
-      gru_gates(gx.data_ptr<float>() + t * 3 * hidden, steps * 3 * hidden, gh.data_ptr<float>(),
-                  b_hh.data_ptr<float>(), h.data_ptr<float>(), batch, hidden,
-                  last ? nullptr : out.data_ptr<float>() + t * hidden, steps * hidden);
+    const float* gxp = gx.data_ptr<float>();
+    float* ghp = gh.data_ptr<float>();
+    float* hp = h.data_ptr<float>();
+    float* outp = last ? nullptr : out.data_ptr<float>();
+    if (sgemm_available()) {
+      // Rows are independent sequences: each task runs a block of rows through every step, so
+      // its h and gh rows stay in cache and there is one parallel region per layer.
+      const int64_t grain = std::max<int64_t>(6, 96 / std::max<int64_t>(1, hidden / 32) / 6 * 6);
+      at::parallel_for(0, batch, grain, [&](int64_t begin, int64_t end) {
+        const int64_t rows = end - begin;
+        for (int64_t t = 0; t < steps; ++t) {
+          sgemm(rows, 3 * hidden, hidden, hp + begin * hidden, hidden, w_hh_t.data_ptr<float>(),
+                3 * hidden, nullptr, ghp + begin * 3 * hidden, 3 * hidden, false, false);
+          gru_gates(gxp + (begin * steps + t) * 3 * hidden, steps * 3 * hidden,
+                    ghp + begin * 3 * hidden, b_hh.data_ptr<float>(), hp + begin * hidden, rows,
+                    hidden, outp == nullptr ? nullptr : outp + begin * steps * hidden + t * hidden,
+                    steps * hidden);
+        }
+      });
+    } else {
+      for (int64_t t = 0; t < steps; ++t) {
+        matmul_into(gh, h, w_hh_t, torch::Tensor());
+        gru_gates(gxp + t * 3 * hidden, steps * 3 * hidden, ghp, b_hh.data_ptr<float>(), hp,
+                  batch, hidden, outp == nullptr ? nullptr : outp + t * hidden, steps * hidden);
+      }
     }
     if (!last) sequence = out;
   }

@@ -2,6 +2,8 @@
 
 #include <ATen/Parallel.h>
 #include <algorithm>
+#include <vector>
+#include <torch/csrc/autograd/custom_function.h>
 #include <torch/csrc/jit/frontend/tracer.h>
 
 #include "gin/error.h"
@@ -12,6 +14,15 @@ namespace gin::modules::detail {
 bool kernel_path(const torch::Tensor& x) {
   return !torch::GradMode::is_enabled() && !torch::jit::tracer::isTracing() &&
          x.device().is_cpu() && x.scalar_type() == torch::kFloat;
+}
+
+bool kernels_available(const torch::Tensor& x) {
+  return !torch::jit::tracer::isTracing() && x.device().is_cpu() &&
+         x.scalar_type() == torch::kFloat && sgemm_available();
+}
+
+bool autograd_kernel_path(const torch::Tensor& x) {
+  return torch::GradMode::is_enabled() && kernels_available(x);
 }
 
 namespace {
@@ -83,11 +94,116 @@ void batched_matmul_into(const torch::Tensor& out, const torch::Tensor& a, const
   });
 }
 
+void bmm_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& b,
+              bool accumulate) {
+  GIN_CHECK(a.dim() == 3 && b.dim() == 3 && out.dim() == 3 && a.size(0) == b.size(0) &&
+                a.size(2) == b.size(1) && out.size(0) == a.size(0) && out.size(1) == a.size(1) &&
+                out.size(2) == b.size(2),
+            "bmm: a [G, M, K], b [G, K, N], out [G, M, N] expected, got "
+                << a.sizes() << ", " << b.sizes() << ", " << out.sizes());
+  const int64_t groups = a.size(0), m = a.size(1), k = a.size(2), n = b.size(2);
+  const bool unit = (a.stride(2) == 1 || k == 1) && (b.stride(2) == 1 || n == 1) &&
+                    (out.stride(2) == 1 || n == 1);
+  if (!sgemm_available() || !unit || !kernel_path(a)) {
+    if (accumulate)
+      out.add_(torch::bmm(a, b));
+    else
+      out.copy_(torch::bmm(a, b));
+    return;
+  }
+  const float* ap = a.data_ptr<float>();
+  const float* bp = b.data_ptr<float>();
+  float* op = out.data_ptr<float>();
+  at::parallel_for(0, groups, grain_for(k, n, m), [&](int64_t begin, int64_t end) {
+    for (int64_t g = begin; g < end; ++g)
+      sgemm(m, n, k, ap + g * a.stride(0), a.stride(1), bp + g * b.stride(0), b.stride(1),
+            nullptr, op + g * out.stride(0), out.stride(1), accumulate, false);
+  });
+}
+
+void matmul_tn_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& b,
+                    bool accumulate) {
+  GIN_CHECK(a.dim() == 2 && b.dim() == 2 && out.dim() == 2 && a.size(0) == b.size(0) &&
+                out.size(0) == a.size(1) && out.size(1) == b.size(1),
+            "matmul_tn: a [K, M], b [K, N], out [M, N] expected, got "
+                << a.sizes() << ", " << b.sizes() << ", " << out.sizes());
+  const int64_t k = a.size(0), m = a.size(1), n = b.size(1);
+  const bool unit = (a.stride(1) == 1 || m == 1) && (b.stride(1) == 1 || n == 1) &&
+                    out.is_contiguous();
+  if (!sgemm_available() || !unit || !kernel_path(a)) {
+    torch_product_into(out, a.t(), b, torch::Tensor(), accumulate, false);
+    return;
+  }
+  const float* ap = a.data_ptr<float>();
+  const float* bp = b.data_ptr<float>();
+  const int64_t lda = a.stride(0), ldb = b.stride(0);
+  const int threads = at::get_num_threads();
+  const int64_t per_thread = (k + threads - 1) / threads;
+  if (threads == 1 || k * m * n < 4000000 || per_thread < 256) {
+    sgemm_tn(m, n, k, ap, lda, bp, ldb, out.data_ptr<float>(), n, accumulate);
+    return;
+  }
+  // One partial sum per thread over its share of the K rows, then added in a fixed order.
+  const torch::Tensor partial = torch::empty({threads, m, n}, out.options());
+  at::parallel_for(0, threads, 1, [&](int64_t begin, int64_t end) {
+    for (int64_t t = begin; t < end; ++t) {
+      const int64_t p0 = t * per_thread, len = std::min(k, p0 + per_thread) - p0;
+      float* dst = partial[t].data_ptr<float>();
+      if (len <= 0) {
+        std::fill(dst, dst + m * n, 0.0f);
+        continue;
+      }
+      sgemm_tn(m, n, len, ap + p0 * lda, lda, bp + p0 * ldb, ldb, dst, n, false);
+    }
+  });
+  const torch::Tensor total = partial.sum(0);
+  if (accumulate)
+    out.add_(total);
+  else
+    out.copy_(total);
+}
+
 torch::Tensor matmul(const torch::Tensor& a, const torch::Tensor& w, const torch::Tensor& bias,
                      bool relu) {
   torch::Tensor out = torch::empty({a.size(0), w.size(1)}, a.options());
   matmul_into(out, a, w, bias, false, relu);
   return out;
+}
+
+namespace {
+struct LinearFunction : public torch::autograd::Function<LinearFunction> {
+  static torch::Tensor forward(torch::autograd::AutogradContext* ctx, const torch::Tensor& x2d,
+                               const torch::Tensor& weight, const torch::Tensor& bias) {
+    ctx->save_for_backward({x2d, weight});
+    ctx->saved_data["bias"] = bias.numel() > 0;
+    return matmul(x2d, weight.t(), bias.numel() > 0 ? bias : torch::Tensor());
+  }
+  static torch::autograd::tensor_list backward(torch::autograd::AutogradContext* ctx,
+                                               torch::autograd::tensor_list grads) {
+    const auto saved = ctx->get_saved_variables();
+    const torch::Tensor& x2d = saved[0];
+    const torch::Tensor weight = saved[1].contiguous();
+    const torch::Tensor dy = grads[0].contiguous();
+    const torch::Tensor dx = matmul(dy, weight, torch::Tensor());  // [M, In]
+    const torch::Tensor dw = torch::empty_like(weight);
+    matmul_tn_into(dw, dy, x2d);  // dy^T x: [Out, In]
+    const torch::Tensor db = ctx->saved_data["bias"].toBool() ? dy.sum(0) : torch::Tensor();
+    return {dx, dw, db};
+  }
+};
+}  // namespace
+
+torch::Tensor linear(const torch::Tensor& x, const torch::Tensor& weight, const torch::Tensor& bias) {
+  if (!kernels_available(x) || x.dim() < 1 || x.size(-1) != weight.size(1))
+    return torch::linear(x, weight, bias);
+  std::vector<int64_t> shape = x.sizes().vec();
+  shape.back() = weight.size(0);
+  const torch::Tensor x2d = x.reshape({-1, x.size(-1)});
+  const torch::Tensor x_rows = x2d.stride(1) == 1 ? x2d : x2d.contiguous();
+  if (!torch::GradMode::is_enabled()) return matmul(x_rows, weight.t(), bias).view(shape);
+  // LibTorch 1.13's custom functions take no undefined tensor: an empty one stands for "none".
+  const torch::Tensor b = bias.defined() ? bias : torch::empty({0}, x.options());
+  return LinearFunction::apply(x_rows, weight, b).view(shape);
 }
 
 }  // namespace gin::modules::detail

@@ -10,6 +10,14 @@ namespace gin::modules::detail {
 /// (The AVX-512 check is inside: without it they fall back to torch and stay correct.)
 bool kernel_path(const torch::Tensor& x);
 
+/// True when the AVX-512 kernel serves x: present on this processor, float32 CPU, no trace.
+bool kernels_available(const torch::Tensor& x);
+
+/// True when a custom autograd node built on these products may stand in for torch's operators
+/// on x: grad mode on and kernels_available (else torch's own operators are as fast and
+/// already differentiable).
+bool autograd_kernel_path(const torch::Tensor& x);
+
 /// out[M, N] (=|+=) a[M, K] w[K, N] + bias[N] (bias may be undefined), then ReLU if asked.
 /// a and out need unit column stride (any row stride, overlapping rows allowed for a); w is
 /// made contiguous. Rows are split over the intra-op threads when there are many.
@@ -21,6 +29,23 @@ void matmul_into(const torch::Tensor& out, const torch::Tensor& a, const torch::
 /// sliding windows of a padded sequence); groups are split over the intra-op threads.
 void batched_matmul_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& w,
                          const torch::Tensor& bias, bool accumulate = false, bool relu = false);
+
+/// out[M, N] (=|+=) a^T b with a [K, M] and b [K, N] (unit column strides): the weight
+/// gradient of a product, a reduction over K rows that is split over the intra-op threads
+/// (each sums its share of the rows, then the shares are added).
+void matmul_tn_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& b,
+                    bool accumulate = false);
+
+/// out[g] (=|+=) a[g] b[g] for each of G groups (a [G, M, K], b [G, K, N], out [G, M, N], unit
+/// column strides): torch::bmm_out's job, groups split over the intra-op threads.
+void bmm_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& b,
+              bool accumulate = false);
+
+/// torch::linear (x [..., In], weight [Out, In], bias [Out] or undefined -> [..., Out]) on the
+/// AVX-512 products where kernels_available: plain without autograd, else one autograd node
+/// whose backward is one product for the input and one transposed product for the weight.
+/// Elsewhere torch::linear itself.
+torch::Tensor linear(const torch::Tensor& x, const torch::Tensor& weight, const torch::Tensor& bias);
 
 /// a[M, K] w[K, N] + bias[N] -> a new contiguous [M, N].
 torch::Tensor matmul(const torch::Tensor& a, const torch::Tensor& w, const torch::Tensor& bias,

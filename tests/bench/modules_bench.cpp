@@ -9,6 +9,7 @@
 #include <ATen/CPUGeneratorImpl.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "experiments/cli.h"
@@ -54,7 +55,11 @@ struct Batch {
   }
 };
 
-void one_thread() { torch::set_num_threads(1); }
+/// One intra-op thread (as the figures), or GIN_BENCH_THREADS of them.
+void one_thread() {
+  const char* env = std::getenv("GIN_BENCH_THREADS");
+  torch::set_num_threads(env != nullptr ? std::max(1, std::atoi(env)) : 1);
+}
 }  // namespace
 
 /// Acting at batch 1: encoder + DAP + actor (deterministic), native C++ modules.
@@ -63,12 +68,14 @@ static void BM_ActNative(benchmark::State& state) {
   Policy p;
   Batch x(1);
   torch::NoGradGuard g;
-  for (auto _ : state) {
+  auto step = [&] {
     const torch::Tensor z = p.encoder->forward(x.nodes, x.adjacency, x.mask).z;
     const torch::Tensor hg = p.head->forward(z, x.positions, x.mask);
     torch::Tensor a = p.actor->act_deterministic(torch::cat({hg, x.path}, 1));
     benchmark::DoNotOptimize(a.data_ptr<float>());
-  }
+  };
+  step();  // untimed: the first pass pays for first-touch page faults
+  for (auto _ : state) step();
 }
 BENCHMARK(BM_ActNative)->Unit(benchmark::kMicrosecond);
 
@@ -90,10 +97,12 @@ static void BM_ActTorchScript(benchmark::State& state) {
   Batch x(1);
   torch::NoGradGuard g;
   std::vector<torch::jit::IValue> in{x.nodes, x.adjacency, x.positions, x.mask, x.path};
-  for (auto _ : state) {
+  auto step = [&] {
     torch::Tensor a = policy.forward(in).toTensor();
     benchmark::DoNotOptimize(a.data_ptr<float>());
-  }
+  };
+  step();  // untimed: the first pass pays for first-touch page faults
+  for (auto _ : state) step();
   state.counters["export_max_abs_diff"] = report.policy_max_abs_diff;
   std::filesystem::remove_all(dir);
 }
@@ -105,11 +114,13 @@ static void BM_PredictNative(benchmark::State& state) {
   Policy p;
   Batch x(1);
   torch::NoGradGuard g;
-  for (auto _ : state) {
+  auto step = [&] {
     const torch::Tensor h = p.encoder->forward(x.nodes, x.adjacency, x.mask).hidden;
     torch::Tensor pos = p.decoder->forward(h, x.last, x.positions, kHorizon).positions;
     benchmark::DoNotOptimize(pos.data_ptr<float>());
-  }
+  };
+  step();  // untimed: the first pass pays for first-touch page faults
+  for (auto _ : state) step();
 }
 BENCHMARK(BM_PredictNative)->Unit(benchmark::kMicrosecond);
 
@@ -119,10 +130,12 @@ static void BM_EncoderNoGrad(benchmark::State& state) {
   Policy p;
   Batch x(state.range(0));
   torch::NoGradGuard g;
-  for (auto _ : state) {
+  auto step = [&] {
     torch::Tensor z = p.encoder->forward(x.nodes, x.adjacency, x.mask).z;
     benchmark::DoNotOptimize(z.data_ptr<float>());
-  }
+  };
+  step();  // untimed: the first pass pays for first-touch page faults
+  for (auto _ : state) step();
 }
 BENCHMARK(BM_EncoderNoGrad)->Arg(1)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -133,12 +146,14 @@ static void BM_GraphBlocksNodeMajorNoGrad(benchmark::State& state) {
   Batch x(state.range(0));
   torch::NoGradGuard g;
   const torch::Tensor in = x.nodes.permute({0, 3, 2, 1}).contiguous();
-  for (auto _ : state) {
+  auto step = [&] {
     torch::Tensor h = in;
     for (const auto& block : *p.encoder->social->blocks)
       h = block->as<gm::GraphConvBlock>()->forward_node_major(h, x.adjacency);
     benchmark::DoNotOptimize(h.data_ptr<float>());
-  }
+  };
+  step();  // untimed: the first pass pays for first-touch page faults
+  for (auto _ : state) step();
 }
 BENCHMARK(BM_GraphBlocksNodeMajorNoGrad)->Arg(1)->Arg(10)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -149,12 +164,14 @@ static void BM_GraphBlocksChannelsLastNoGrad(benchmark::State& state) {
   Batch x(state.range(0));
   torch::NoGradGuard g;
   const torch::Tensor in = x.nodes.permute({0, 3, 2, 1}).contiguous();
-  for (auto _ : state) {
+  auto step = [&] {
     torch::Tensor h = in;
     for (const auto& block : *p.encoder->social->blocks)
       h = block->as<gm::GraphConvBlock>()->forward_channels_last(h, x.adjacency);
     benchmark::DoNotOptimize(h.data_ptr<float>());
-  }
+  };
+  step();  // untimed: the first pass pays for first-touch page faults
+  for (auto _ : state) step();
 }
 BENCHMARK(BM_GraphBlocksChannelsLastNoGrad)->Arg(1)->Arg(10)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -166,10 +183,12 @@ static void BM_EncoderGruNoGrad(benchmark::State& state) {
   torch::manual_seed(2);
   const torch::Tensor in = torch::randn({b * kN, kH, 64});
   torch::NoGradGuard g;
-  for (auto _ : state) {
+  auto step = [&] {
     torch::Tensor h = std::get<1>(p.encoder->social->gru->forward(in));
     benchmark::DoNotOptimize(h.data_ptr<float>());
-  }
+  };
+  step();  // untimed: the first pass pays for first-touch page faults
+  for (auto _ : state) step();
 }
 BENCHMARK(BM_EncoderGruNoGrad)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -179,12 +198,14 @@ static void BM_GraphBlocksConvFormNoGrad(benchmark::State& state) {
   Policy p;
   Batch x(state.range(0));
   torch::NoGradGuard g;
-  for (auto _ : state) {
+  auto step = [&] {
     torch::Tensor h = x.nodes;
     for (const auto& block : *p.encoder->social->blocks)
       h = block->as<gm::GraphConvBlock>()->forward(h, x.adjacency);
     benchmark::DoNotOptimize(h.data_ptr<float>());
-  }
+  };
+  step();  // untimed: the first pass pays for first-touch page faults
+  for (auto _ : state) step();
 }
 BENCHMARK(BM_GraphBlocksConvFormNoGrad)->Arg(1)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -198,7 +219,7 @@ static void BM_PredictionForwardBackward(benchmark::State& state) {
   Batch x(state.range(0));
   at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(3);
   const torch::Tensor valid = x.mask.view({x.mask.size(0), kN, 1, 1});
-  for (auto _ : state) {
+  auto step = [&] {
     p.encoder->zero_grad();
     p.decoder->zero_grad();
     const torch::Tensor h = p.encoder->forward(x.nodes, x.adjacency, x.mask).hidden;
@@ -207,9 +228,31 @@ static void BM_PredictionForwardBackward(benchmark::State& state) {
         ((out.displacements - x.teacher).abs() * valid).sum() / (valid.sum() * kHorizon * 2);
     loss.backward();
     benchmark::DoNotOptimize(loss.data_ptr<float>());
-  }
+  };
+  step();  // untimed: the first pass pays for first-touch page faults
+  for (auto _ : state) step();
 }
 BENCHMARK(BM_PredictionForwardBackward)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+/// The prediction update's encoder part alone at batch B: forward with autograd and the
+/// backward of a fixed projection of its hidden state.
+static void BM_EncoderForwardBackward(benchmark::State& state) {
+  one_thread();
+  Policy p;
+  p.encoder->train();
+  Batch x(state.range(0));
+  const torch::Tensor probe = torch::randn({2, state.range(0) * kN, 64});
+  auto step = [&] {
+    p.encoder->zero_grad();
+    const torch::Tensor h = p.encoder->forward(x.nodes, x.adjacency, x.mask).hidden;
+    const torch::Tensor loss = (h * probe).sum();
+    loss.backward();
+    benchmark::DoNotOptimize(loss.data_ptr<float>());
+  };
+  step();  // untimed: the first pass pays for first-touch page faults
+  for (auto _ : state) step();
+}
+BENCHMARK(BM_EncoderForwardBackward)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 int main(int argc, char** argv) {
   gin::prepare_process();  // as the gin executable

@@ -86,6 +86,41 @@ TEST(GraphConvBlock, MatchesConv2dReference) {
   }
 }
 
+// The node-major form's autograd node (detail::graph_block) gives the gradients of torch's
+// conv form for the input and every parameter: identity and projected residuals, no residual,
+// kernels 5 and 1.
+TEST(GraphConvBlock, KernelFormGradientsEqualTheConvForm) {
+  torch::manual_seed(21);
+  struct Case {
+    int64_t cout, kernel;
+    bool residual;
+  };
+  for (const Case c : {Case{kC, 5, true}, Case{16, 5, true}, Case{16, 1, false}, Case{16, 3, true}}) {
+    gm::GraphConvBlock block(gm::GraphConvBlockOptions(kC, c.cout)
+                                 .hops(kHops)
+                                 .temporal_kernel(c.kernel)
+                                 .residual(c.residual));
+    const torch::Tensor x = torch::randn({kB, kC, kH, kN}, torch::requires_grad());
+    const torch::Tensor a = gm::testing::random_adjacency(kB, kK, kN);
+    const torch::Tensor probe = torch::randn({kB, c.cout, kH, kN});
+    std::vector<torch::Tensor> wrt = block->parameters();
+    wrt.push_back(x);
+    const torch::Tensor ours =
+        block->forward_node_major(x.permute({0, 3, 2, 1}).contiguous(), a).permute({0, 3, 2, 1});
+    const torch::Tensor ref = block->forward(x, a);
+    EXPECT_LT(max_abs(ours, ref), 1e-4);
+    const auto g = torch::autograd::grad({(ours * probe).sum()}, wrt);
+    const auto g_ref = torch::autograd::grad({(ref * probe).sum()}, wrt);
+    ASSERT_EQ(g.size(), g_ref.size());
+    for (size_t i = 0; i < g.size(); ++i) {
+      ASSERT_TRUE(g[i].defined()) << "gradient " << i;
+      EXPECT_GT(g_ref[i].abs().max().item<double>(), 0.0) << "gradient " << i;
+      EXPECT_LT(max_abs(g[i], g_ref[i]), 1e-4 * std::max(1.0, g_ref[i].abs().max().item<double>()))
+          << "C_out " << c.cout << ", kernel " << c.kernel << ", gradient " << i;
+    }
+  }
+}
+
 TEST(GraphConvBlock, KernelOneAndNoResidual) {
   torch::manual_seed(2);
   gm::GraphConvBlock block(gm::GraphConvBlockOptions(kC, 8).temporal_kernel(1).residual(false));
@@ -310,8 +345,9 @@ TEST(SocialEncoder, FusedInferenceGruMatchesNativeGru) {
   EXPECT_GT(native_social.z.abs().max().item<double>(), 1e-3);
 }
 
-TEST(SocialEncoder, LargeBatchChannelsLastFormEqualsSmallBatchNodeMajorForm) {
-  // 60 x 6 x 8 rows take the channels-last form; chunks of 3 take the node-major form.
+TEST(SocialEncoder, LargeBatchEqualsSmallBatchChunks) {
+  // 60 x 6 x 8 rows take the large-batch form (channels-last, or the AVX-512 node-major form
+  // where available); chunks of 3 take the small-batch node-major form.
   torch::NoGradGuard g;
   auto enc = small_social();
   torch::manual_seed(12);

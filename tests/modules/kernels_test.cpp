@@ -5,6 +5,7 @@
 
 #include "gin/error.h"
 #include "modules/detail/gru_gates.h"
+#include "modules/detail/gru_train.h"
 #include "modules/detail/matmul.h"
 #include "modules/detail/sgemm.h"
 #include "modules/detail/tall_linear.h"
@@ -155,4 +156,66 @@ TEST(Sgemm, TransposedFormEqualsTorchOverLongReductions) {
               << k << " rows, " << m << "x" << n << (accumulate ? " accumulated" : "");
         }
       }
+}
+
+// The training GRU equals torch::nn::GRU in outputs and in the gradients of the input, the
+// initial state and every weight (hidden sizes on and off the 16-float vector width).
+TEST(TrainingGru, EqualsTorchGruInValuesAndGradients) {
+  torch::manual_seed(10);
+  for (int64_t hidden : {12, 64}) {
+    torch::nn::GRU gru(torch::nn::GRUOptions(5, hidden).num_layers(2).batch_first(true));
+    const torch::Tensor x = torch::randn({7, 6, 5}, torch::requires_grad());
+    const torch::Tensor h0 = torch::randn({2, 7, hidden}, torch::requires_grad());
+    if (!gd::can_use_training_gru(*gru, x)) GTEST_SKIP() << "no AVX-512F: torch's GRU is used";
+    {
+      torch::NoGradGuard no_grad;
+      EXPECT_FALSE(gd::can_use_training_gru(*gru, x));
+    }
+    for (bool with_h0 : {true, false}) {
+      const auto [out, hn] = gd::gru_train_forward(*gru, x, with_h0 ? h0 : torch::Tensor());
+      const auto [ref_out, ref_hn] = with_h0 ? gru->forward(x, h0) : gru->forward(x);
+      ASSERT_EQ(out.sizes(), ref_out.sizes());
+      ASSERT_EQ(hn.sizes(), ref_hn.sizes());
+      EXPECT_LT((out - ref_out).abs().max().item<double>(), 1e-5);
+      EXPECT_LT((hn - ref_hn).abs().max().item<double>(), 1e-5);
+      const torch::Tensor probe_out = torch::randn(out.sizes()), probe_hn = torch::randn(hn.sizes());
+      std::vector<torch::Tensor> wrt = gru->parameters();
+      wrt.push_back(x);
+      if (with_h0) wrt.push_back(h0);
+      const auto g = torch::autograd::grad({(out * probe_out).sum() + (hn * probe_hn).sum()}, wrt);
+      const auto g_ref =
+          torch::autograd::grad({(ref_out * probe_out).sum() + (ref_hn * probe_hn).sum()}, wrt);
+      for (size_t i = 0; i < wrt.size(); ++i)
+        EXPECT_LT((g[i] - g_ref[i]).abs().max().item<double>(),
+                  1e-5 * std::max(1.0, g_ref[i].abs().max().item<double>()))
+            << "hidden " << hidden << ", gradient " << i << (with_h0 ? " with h0" : "");
+    }
+  }
+}
+
+// detail::linear equals torch::linear in values and gradients, with and without bias, on 3-D
+// inputs and a non-contiguous one.
+TEST(Sgemm, LinearEqualsTorchLinearInValuesAndGradients) {
+  torch::manual_seed(11);
+  for (bool with_bias : {true, false}) {
+    const torch::Tensor x = torch::randn({4, 9, 13}, torch::requires_grad());
+    const torch::Tensor w = torch::randn({70, 13}, torch::requires_grad());
+    const torch::Tensor b = torch::randn({70}, torch::requires_grad());
+    const torch::Tensor bias = with_bias ? b : torch::Tensor();
+    const torch::Tensor probe = torch::randn({4, 9, 70});
+    const torch::Tensor ours = gd::linear(x, w, bias), ref = torch::linear(x, w, bias);
+    ASSERT_EQ(ours.sizes(), ref.sizes());
+    EXPECT_LT((ours - ref).abs().max().item<double>(), 1e-4);
+    std::vector<torch::Tensor> wrt{x, w};
+    if (with_bias) wrt.push_back(b);
+    const auto g = torch::autograd::grad({(ours * probe).sum()}, wrt);
+    const auto g_ref = torch::autograd::grad({(ref * probe).sum()}, wrt);
+    for (size_t i = 0; i < wrt.size(); ++i)
+      EXPECT_LT((g[i] - g_ref[i]).abs().max().item<double>(), 1e-4) << "gradient " << i;
+  }
+  torch::NoGradGuard no_grad;
+  const torch::Tensor xt = torch::randn({13, 20}).t();  // [20, 13], column stride 20
+  const torch::Tensor w = torch::randn({5, 13});
+  EXPECT_LT((gd::linear(xt, w, torch::Tensor()) - torch::linear(xt, w)).abs().max().item<double>(),
+            1e-4);
 }
