@@ -69,13 +69,15 @@ DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
   const double keep = 1.0 - options.dropout();
   const bool fused = !drop && detail::can_use_inference_gru(input);
   const bool training_gru = !fused && detail::can_use_training_gru(*gru, input);
+  std::vector<torch::Tensor> layer_states = training_gru ? hidden.unbind(0)
+                                                         : std::vector<torch::Tensor>();
   for (int64_t t = 0; t < horizon; ++t) {
     torch::Tensor out;
     if (fused) {
       state = detail::gru_step(*gru, input.view({b * n, 2}), state);
       out = state[state.size(0) - 1].unsqueeze(1);
     } else if (training_gru) {
-      std::tie(out, state) = detail::gru_train_forward(*gru, input, state);
+      out = detail::gru_train_step(*gru, input.view({b * n, 2}), layer_states).unsqueeze(1);
     } else {
       std::tie(out, state) = gru->forward(input, state);
     }

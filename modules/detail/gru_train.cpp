@@ -138,4 +138,19 @@ std::tuple<torch::Tensor, torch::Tensor> gru_train_forward(torch::nn::GRUImpl& g
   return {sequence, torch::stack(finals, 0)};
 }
 
+torch::Tensor gru_train_step(torch::nn::GRUImpl& gru, const torch::Tensor& input,
+                             std::vector<torch::Tensor>& states) {
+  const int64_t layers = gru.options.num_layers();
+  GIN_CHECK(input.dim() == 2 && static_cast<int64_t>(states.size()) == layers,
+            "training GRU step: input [B, In] and " << layers << " states expected, got "
+                                                    << input.sizes() << " and " << states.size());
+  torch::Tensor layer_input = input;
+  for (int64_t l = 0; l < layers; ++l) {
+    const LayerWeights w = layer_weights(gru, l);
+    states[l] = GruCell::apply(linear(layer_input, w.w_ih, w.b_ih), states[l], w.w_hh, w.b_hh);
+    layer_input = states[l];
+  }
+  return layer_input;
+}
+
 }  // namespace gin::modules::detail

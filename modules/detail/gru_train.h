@@ -6,6 +6,7 @@
 /// all steps. Results and gradients equal torch::nn::GRU's (gate order r, z, n) to float
 /// rounding (tests/modules/kernels_test.cpp).
 #include <tuple>
+#include <vector>
 
 #include <torch/nn/modules/rnn.h>
 #include <torch/types.h>
@@ -21,5 +22,11 @@ bool can_use_training_gru(const torch::nn::GRUImpl& gru, const torch::Tensor& x)
 std::tuple<torch::Tensor, torch::Tensor> gru_train_forward(torch::nn::GRUImpl& gru,
                                                            const torch::Tensor& x,
                                                            const torch::Tensor& h0);
+
+/// One step through every layer for step-wise callers (the decoder): input [B, In], states
+/// one [B, H] per layer (replaced by the new ones) -> the last layer's new state [B, H].
+/// Keeps the layers' states apart, so no per-step stacking or splitting enters the graph.
+torch::Tensor gru_train_step(torch::nn::GRUImpl& gru, const torch::Tensor& input,
+                             std::vector<torch::Tensor>& states);
 
 }  // namespace gin::modules::detail

@@ -207,3 +207,35 @@ TEST(TrajectoryDecoder, FusedInferenceStepMatchesNativeGru) {
   EXPECT_LT(max_abs(fused.positions, native.positions), 1e-5);
   EXPECT_GT(max_abs(native.displacements, in.last.unsqueeze(2)), 1e-4);
 }
+
+// With autograd the decoder's steps run on the training GRU (detail/gru_train.h) where the
+// processor has AVX-512: its positions and every gradient equal a decoder written out with
+// torch::nn::GRU's own forward (teacher forcing 1, no dropout: deterministic).
+TEST(TrajectoryDecoder, TrainingStepsEqualTorchGruInValuesAndGradients) {
+  gm::TrajectoryDecoder dec(
+      gm::TrajectoryDecoderOptions().gru_hidden(kDz).gru_layers(kLayers).dropout(0.0));
+  dec->train();
+  const auto in = decoder_inputs();
+  const torch::Tensor hidden = in.hidden.clone().requires_grad_(true);
+  const auto ours = dec->forward(hidden, in.last, in.current, kT, in.teacher, 1.0);
+  // The reference: the same loop on gru->forward.
+  torch::Tensor input = in.last.reshape({kB * kN, 1, 2}), state = hidden;
+  std::vector<torch::Tensor> steps;
+  for (int64_t t = 0; t < kT; ++t) {
+    torch::Tensor out;
+    std::tie(out, state) = dec->gru->forward(input, state);
+    steps.push_back(dec->output->forward(torch::tanh(out)) + input);
+    input = in.teacher.reshape({kB * kN, kT, 2}).narrow(1, t, 1);
+  }
+  const torch::Tensor ref = torch::cat(steps, 1).view({kB, kN, kT, 2}).cumsum(2) +
+                            in.current.unsqueeze(2);
+  EXPECT_LT(max_abs(ours.positions, ref), 1e-5);
+  std::vector<torch::Tensor> wrt = dec->parameters();
+  wrt.push_back(hidden);
+  const torch::Tensor probe = torch::randn(ref.sizes());
+  const auto g = torch::autograd::grad({(ours.positions * probe).sum()}, wrt);
+  const auto g_ref = torch::autograd::grad({(ref * probe).sum()}, wrt);
+  for (size_t i = 0; i < wrt.size(); ++i)
+    EXPECT_LT(max_abs(g[i], g_ref[i]), 1e-4 * std::max(1.0, g_ref[i].abs().max().item<double>()))
+        << "gradient " << i;
+}
