@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "gin/error.h"
+#include "modules/detail/matmul.h"
 
 namespace gin::modules {
 
@@ -14,6 +15,26 @@ torch::nn::Sequential relu_mlp(int64_t in, int64_t hidden) {
   return torch::nn::Sequential(torch::nn::Linear(in, hidden), torch::nn::ReLU(),
                                torch::nn::Linear(hidden, hidden), torch::nn::ReLU(),
                                torch::nn::Linear(hidden, 1));
+}
+
+/// A Sequential of Linear / ReLU / Tanh layers, its products through detail::linear (the
+/// AVX-512 kernel where available, torch::linear elsewhere and while tracing).
+torch::Tensor mlp_forward(torch::nn::Sequential& mlp, torch::Tensor x) {
+  for (const auto& layer : mlp->children()) {
+    if (const auto* l = dynamic_cast<torch::nn::LinearImpl*>(layer.get()))
+      x = detail::linear(x, l->weight, l->bias);
+    else if (dynamic_cast<torch::nn::ReLUImpl*>(layer.get()) != nullptr)
+      x = torch::relu(x);
+    else if (dynamic_cast<torch::nn::TanhImpl*>(layer.get()) != nullptr)
+      x = torch::tanh(x);
+    else
+      throw gin::Error("mlp_forward: unsupported layer " + layer->name());
+  }
+  return x;
+}
+
+torch::Tensor linear_forward(torch::nn::Linear& l, const torch::Tensor& x) {
+  return detail::linear(x, l->weight, l->bias);
 }
 
 torch::Tensor state_action(const torch::Tensor& state, const torch::Tensor& action,
@@ -66,7 +87,7 @@ void SquashedGaussianActorImpl::reset() {
 }
 
 torch::Tensor SquashedGaussianActorImpl::log_std(const torch::Tensor& hidden_features) {
-  const torch::Tensor raw = log_std_head ? log_std_head->forward(hidden_features) : log_std_param;
+  const torch::Tensor raw = log_std_head ? linear_forward(log_std_head, hidden_features) : log_std_param;
   return raw.clamp(options.log_std_min(), options.log_std_max());
 }
 
@@ -77,8 +98,8 @@ ActorOutput SquashedGaussianActorImpl::forward(const torch::Tensor& state, bool 
                                                         << state.sizes());
   GIN_CHECK(deterministic || generator.has_value(),
             "SquashedGaussianActor: sampling needs a generator");
-  const torch::Tensor features = trunk->forward(state);
-  const torch::Tensor mean = mean_head->forward(features);
+  const torch::Tensor features = mlp_forward(trunk, state);
+  const torch::Tensor mean = linear_forward(mean_head, features);
   const torch::Tensor ls = log_std(features).expand_as(mean);
   torch::Tensor u = mean;
   if (!deterministic) {
@@ -93,7 +114,7 @@ torch::Tensor SquashedGaussianActorImpl::act_deterministic(const torch::Tensor& 
   GIN_CHECK(state.dim() == 2 && state.size(1) == options.state_dim(),
             "SquashedGaussianActor: state must be [B, " << options.state_dim() << "], got "
                                                         << state.sizes());
-  return torch::tanh(mean_head->forward(trunk->forward(state)));
+  return torch::tanh(linear_forward(mean_head, mlp_forward(trunk, state)));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -109,7 +130,7 @@ void TwinQImpl::reset() {
 
 TwinQOutput TwinQImpl::forward(const torch::Tensor& state, const torch::Tensor& action) {
   const torch::Tensor x = state_action(state, action, options, "TwinQ");
-  return {q1->forward(x).squeeze(1), q2->forward(x).squeeze(1)};
+  return {mlp_forward(q1, x).squeeze(1), mlp_forward(q2, x).squeeze(1)};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -129,8 +150,8 @@ void GaussianCostCriticImpl::reset() {
 CostCriticOutput GaussianCostCriticImpl::forward(const torch::Tensor& state,
                                                  const torch::Tensor& action) {
   const torch::Tensor x = state_action(state, action, options, "GaussianCostCritic");
-  return {mean_net->forward(x).squeeze(1),
-          torch::softplus(variance_net->forward(x).squeeze(1)) + options.variance_floor()};
+  return {mlp_forward(mean_net, x).squeeze(1),
+          torch::softplus(mlp_forward(variance_net, x).squeeze(1)) + options.variance_floor()};
 }
 
 }  // namespace gin::modules

@@ -5,6 +5,7 @@
 #include "gin/error.h"
 #include "modules/detail/gru_inference.h"
 #include "modules/detail/gru_train.h"
+#include "modules/detail/random_mask.h"
 
 namespace gin::modules {
 
@@ -83,7 +84,8 @@ DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
     }
     torch::Tensor features = torch::tanh(out);
     if (drop)
-      features = features * (torch::empty_like(features).bernoulli_(keep, generator) / keep);
+      features = features * detail::bernoulli_mask(features.sizes(), keep, 1.0 / keep,
+                                                   *generator, features.options());
     const torch::Tensor displacement = output->forward(features) + input;  // skip connection
     steps.push_back(displacement);
     if (t + 1 == horizon) break;
@@ -95,8 +97,8 @@ DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
         input = truth;
       } else {
         const torch::Tensor use_truth =
-            torch::empty({b * n, 1, 1}, displacement.options().requires_grad(false))
-                .bernoulli_(teacher_forcing_ratio, generator)
+            detail::bernoulli_mask({b * n, 1, 1}, teacher_forcing_ratio, 1.0, *generator,
+                                   displacement.options())
                 .to(torch::kBool);
         input = torch::where(use_truth, truth, displacement);
       }

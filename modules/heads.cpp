@@ -1,6 +1,7 @@
 #include "modules/heads.h"
 
 #include "gin/error.h"
+#include "modules/detail/matmul.h"
 
 namespace gin::modules {
 
@@ -33,7 +34,8 @@ torch::Tensor FusionDapHeadImpl::forward(const torch::Tensor& z, const torch::Te
                                                  << positions.sizes());
   GIN_CHECK(mask.dim() == 2 && mask.size(0) == b && mask.size(1) == n,
             "FusionDapHead: mask must be [" << b << ", " << n << "], got " << mask.sizes());
-  const torch::Tensor local = torch::relu(fusion->forward(torch::cat({z, positions}, 2)));
+  const torch::Tensor local = torch::relu(
+      detail::linear(torch::cat({z, positions}, 2), fusion->weight, fusion->bias));
   const torch::Tensor valid = mask.to(local.scalar_type());
   const torch::Tensor weights =
       options.distance_weighting() ? valid * dap_weights(positions, options.tau()) : valid;
@@ -60,7 +62,7 @@ torch::Tensor MaxPoolHeadImpl::forward(const torch::Tensor& features, const torc
                 mask.size(1) == features.size(1),
             "MaxPoolHead: mask must be [B, N] matching features " << features.sizes() << ", got "
                                                                   << mask.sizes());
-  const torch::Tensor local = torch::tanh(linear->forward(features));  // in (-1, 1)
+  const torch::Tensor local = torch::tanh(detail::linear(features, linear->weight, linear->bias));  // in (-1, 1)
   const torch::Tensor valid = mask.to(torch::kBool);
   // Below tanh's range, so an invalid vehicle never wins the max.
   constexpr double kBelowTanh = -2.0;

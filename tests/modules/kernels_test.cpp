@@ -3,10 +3,13 @@
 #include <cmath>
 #include <torch/torch.h>
 
+#include <ATen/CPUGeneratorImpl.h>
+
 #include "gin/error.h"
 #include "modules/detail/gru_gates.h"
 #include "modules/detail/gru_train.h"
 #include "modules/detail/matmul.h"
+#include "modules/detail/random_mask.h"
 #include "modules/detail/sgemm.h"
 #include "modules/detail/tall_linear.h"
 
@@ -218,4 +221,27 @@ TEST(Sgemm, LinearEqualsTorchLinearInValuesAndGradients) {
   const torch::Tensor w = torch::randn({5, 13});
   EXPECT_LT((gd::linear(xt, w, torch::Tensor()) - torch::linear(xt, w)).abs().max().item<double>(),
             1e-4);
+}
+
+// Masks keep the asked fraction, repeat for a repeated generator state, differ between draws,
+// and do not depend on the thread count.
+TEST(BernoulliMask, FractionReproducibilityAndThreads) {
+  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(42);
+  const torch::Tensor a = gd::bernoulli_mask({1000, 1000}, 0.3, 2.0, gen, torch::TensorOptions());
+  EXPECT_NEAR(a.mean().item<double>() / 2.0, 0.3, 0.003);
+  EXPECT_TRUE(((a == 0) | (a == 2)).all().item<bool>());
+  const torch::Tensor b = gd::bernoulli_mask({1000, 1000}, 0.3, 2.0, gen, torch::TensorOptions());
+  EXPECT_FALSE(torch::equal(a, b));
+  const int threads = at::get_num_threads();
+  for (int t : {1, 2}) {
+    at::set_num_threads(t);
+    at::Generator again = at::make_generator<at::CPUGeneratorImpl>(42);
+    EXPECT_TRUE(torch::equal(a, gd::bernoulli_mask({1000, 1000}, 0.3, 2.0, again,
+                                                   torch::TensorOptions())))
+        << t << " threads";
+  }
+  at::set_num_threads(threads);
+  EXPECT_EQ(gd::bernoulli_mask({5}, 0.0, 1.0, gen, torch::TensorOptions()).sum().item<double>(), 0);
+  EXPECT_EQ(gd::bernoulli_mask({5}, 1.0, 1.0, gen, torch::TensorOptions()).sum().item<double>(), 5);
+  EXPECT_THROW(gd::bernoulli_mask({5}, 1.5, 1.0, gen, torch::TensorOptions()), gin::Error);
 }
