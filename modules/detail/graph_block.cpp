@@ -32,34 +32,48 @@ torch::Tensor forward_impl(const torch::Tensor& x, const torch::Tensor& adjacenc
   const torch::Tensor x_nodes = x.view({b, n, t * cin});
   // Hop products into a hop-major buffer, so that each hop's rows form one [rows, C_in] matrix.
   const torch::Tensor gathered = torch::empty({k, b, n * t, cin}, x.options());
-  const torch::Tensor graph = torch::empty({rows, cout}, x.options());
-  for (int64_t hop = 0; hop < k; ++hop) {
+  for (int64_t hop = 0; hop < k; ++hop)
     bmm_into(gathered[hop].view({b, n, t * cin}), a_t.select(1, hop), x_nodes);
-    matmul_into(graph, gathered[hop].view({rows, cin}), w.graph_weight[hop], torch::Tensor(),
-                /*accumulate=*/hop > 0);
-  }
   const torch::Tensor colsum = adjacency.sum(2).transpose(1, 2).reshape({b * n, k});
   const torch::Tensor bias_term = torch::mm(colsum, w.graph_bias);  // [B*N, C_out]
-  torch::Tensor padded = torch::zeros({b * n, t + 2 * pad, cout}, x.options());
-  torch::Tensor middle = padded.narrow(1, pad, t);
-  torch::add_out(middle, graph.view({b * n, t, cout}), bias_term.unsqueeze(1));
-  middle.relu_();
-  // Residual first, then the temporal conv added on top with its bias and the final ReLU.
+  // The per-hop 1x1 convs summed straight into the middle of the zero-padded sequence buffer:
+  // the first adds the bias term (one row per node), the last applies the ReLU.
+  torch::Tensor padded = torch::empty({b * n, t + 2 * pad, cout}, x.options());
+  if (pad > 0) {
+    padded.narrow(1, 0, pad).zero_();
+    padded.narrow(1, pad + t, pad).zero_();
+  }
+  const torch::Tensor middle = padded.narrow(1, pad, t);
+  for (int64_t hop = 0; hop < k; ++hop)
+    batched_matmul_into(middle, gathered[hop].view({b * n, t, cin}), w.graph_weight[hop],
+                        torch::Tensor(), /*accumulate=*/hop > 0, /*relu=*/hop + 1 == k,
+                        hop == 0 ? bias_term.view({b * n, 1, cout}).expand({b * n, t, cout})
+                                 : torch::Tensor());
+  // The temporal conv over the windows of the padded buffer, with its bias, the residual (the
+  // input itself, or its projection computed first into out) and the final ReLU.
   const torch::Tensor out = torch::empty({b, n, t, cout}, x.options());
-  const torch::Tensor out_rows = out.view({rows, cout});
-  if (w.residual && w.residual_weight.defined())
-    matmul_into(out_rows, x.view({rows, cin}), w.residual_weight.t(), w.residual_bias);
-  else if (w.residual)
-    out_rows.copy_(x.view({rows, cin}));
-  batched_matmul_into(out.view({b * n, t, cout}), windows_of(padded, t, kt),
+  const torch::Tensor out_groups = out.view({b * n, t, cout});
+  const bool projected = w.residual && w.residual_weight.defined();
+  if (projected)
+    matmul_into(out.view({rows, cout}), x.view({rows, cin}), w.residual_weight.t(),
+                w.residual_bias);
+  batched_matmul_into(out_groups, windows_of(padded, t, kt),
                       w.temporal_weight.view({kt * cout, cout}), w.temporal_bias,
-                      /*accumulate=*/w.residual, /*relu=*/true);
+                      /*accumulate=*/projected, /*relu=*/true,
+                      w.residual && !projected ? x.view({b * n, t, cin}) : torch::Tensor());
   if (tape != nullptr) *tape = {gathered, colsum, padded, out};
   return out;
 }
 
 using torch::autograd::AutogradContext;
 using torch::autograd::tensor_list;
+
+/// The residual projection's weight gradient dS^T X, [C_out, C_in].
+torch::Tensor residual_gradients(const torch::Tensor& ds_rows, const torch::Tensor& x_rows) {
+  const torch::Tensor dw = torch::empty({ds_rows.size(1), x_rows.size(1)}, ds_rows.options());
+  matmul_tn_into(dw, ds_rows, x_rows);
+  return dw;
+}
 
 struct GraphBlockFunction : public torch::autograd::Function<GraphBlockFunction> {
   static torch::Tensor forward(AutogradContext* ctx, const torch::Tensor& x,
@@ -99,12 +113,18 @@ struct GraphBlockFunction : public torch::autograd::Function<GraphBlockFunction>
     const int64_t padded_rows = b * n * (t + 2 * pad);
 
     // Through the final ReLU, into a zero-padded buffer laid out as the forward's.
-    torch::Tensor d_padded = torch::zeros({b * n, t + 2 * pad, cout}, x.options());
+    torch::Tensor d_padded = torch::empty({b * n, t + 2 * pad, cout}, x.options());
+    if (pad > 0) {
+      d_padded.narrow(1, 0, pad).zero_();
+      d_padded.narrow(1, pad + t, pad).zero_();
+    }
     torch::Tensor ds = d_padded.narrow(1, pad, t);
     torch::threshold_backward_out(ds, grads[0].contiguous().view({b * n, t, cout}),
                                   out.view({b * n, t, cout}), 0.0);
-    const torch::Tensor ds_rows = ds.contiguous().view({rows, cout});
-    const torch::Tensor d_temporal_bias = ds_rows.sum(0);
+    const torch::Tensor d_temporal_bias = ds.sum(torch::IntArrayRef{0, 1});
+    // Row-major [rows, C_out] copy only for the residual projection's products.
+    const torch::Tensor ds_rows =
+        projected ? ds.contiguous().view({rows, cout}) : torch::Tensor();
 
     // Temporal weight: every padded row r of the forward buffer starts a window; its output
     // gradient sits p rows later in d_padded (zero for the rows between sequences).
@@ -130,17 +150,23 @@ struct GraphBlockFunction : public torch::autograd::Function<GraphBlockFunction>
     for (int64_t hop = 0; hop < k; ++hop)
       matmul_tn_into(d_graph_weight[hop], gathered[hop].view({rows, cin}), du_rows);
 
-    // Input: residual part, then each hop's A_k (dU W_k^T) added per sample.
-    torch::Tensor dx = torch::empty({b, n, t, cin}, x.options());
+    // Input (unless it needs none, as the first block's features): residual part, then each
+    // hop's A_k (dU W_k^T) added per sample.
+    torch::Tensor dx;
+    if (!ctx->needs_input_grad(0))
+      return {dx, torch::Tensor(), d_graph_weight, d_graph_bias,
+              d_temporal_weight.view({kt, cout, cout}), d_temporal_bias,
+              projected ? residual_gradients(ds_rows, x.view({rows, cin})) : torch::Tensor(),
+              projected ? d_temporal_bias.clone() : torch::Tensor(), torch::Tensor()};
+    dx = torch::empty({b, n, t, cin}, x.options());
     const torch::Tensor dx_rows = dx.view({rows, cin});
     torch::Tensor d_residual_weight, d_residual_bias;
     if (residual && projected) {
       matmul_into(dx_rows, ds_rows, residual_weight, torch::Tensor());
-      d_residual_weight = torch::empty({cout, cin}, x.options());
-      matmul_tn_into(d_residual_weight, ds_rows, x.view({rows, cin}));
+      d_residual_weight = residual_gradients(ds_rows, x.view({rows, cin}));
       d_residual_bias = d_temporal_bias.clone();
     } else if (residual) {
-      dx_rows.copy_(ds_rows);
+      dx.view({b * n, t, cin}).copy_(ds);
     } else {
       dx_rows.zero_();
     }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "gin/error.h"
 #include "modules/detail/gru_gates.h"
@@ -40,11 +41,61 @@ bool can_use_inference_gru(const torch::Tensor& input) {
          input.device().is_cpu() && input.scalar_type() == torch::kFloat;
 }
 
+namespace {
+/// The AVX-512 form: rows are independent sequences, so blocks of kBlockRows rows run through
+/// every step and every layer in turn, the input projection computed step by step. Each
+/// block's states and gate buffers stay in the first-level caches, no [B*T, 3H] projection is
+/// ever stored, and there is one parallel region for the whole GRU.
+void final_hidden_blocked(torch::nn::GRUImpl& gru, const torch::Tensor& x,
+                          torch::Tensor& final_state) {
+  constexpr int64_t kBlockRows = 48;
+  const int64_t layers = gru.options.num_layers(), hidden = gru.options.hidden_size();
+  const int64_t batch = x.size(0), steps = x.size(1), in = x.size(2);
+  std::vector<torch::Tensor> w_ih_t, w_hh_t, b_ih, b_hh;
+  for (int64_t l = 0; l < layers; ++l) {
+    const LayerWeights w = layer_weights(gru, l);
+    w_ih_t.push_back(w.w_ih.t().contiguous());  // [In_l, 3H]
+    w_hh_t.push_back(w.w_hh.t().contiguous());  // [H, 3H]
+    b_ih.push_back(w.b_ih.contiguous());
+    b_hh.push_back(w.b_hh.contiguous());
+  }
+  const float* xp = x.data_ptr<float>();
+  float* state = final_state.data_ptr<float>();
+  const int64_t g = 3 * hidden;
+  at::parallel_for(0, (batch + kBlockRows - 1) / kBlockRows, 1, [&](int64_t first, int64_t last) {
+    std::vector<float> gx(kBlockRows * g), gh(kBlockRows * g);
+    for (int64_t block = first; block < last; ++block) {
+      const int64_t r0 = block * kBlockRows, rows = std::min(kBlockRows, batch - r0);
+      for (int64_t t = 0; t < steps; ++t) {
+        const float* input = xp + (r0 * steps + t) * in;
+        int64_t input_width = in, input_stride = steps * in;
+        for (int64_t l = 0; l < layers; ++l) {
+          float* h = state + (l * batch + r0) * hidden;
+          sgemm(rows, g, input_width, input, input_stride, w_ih_t[l].data_ptr<float>(), g,
+                b_ih[l].data_ptr<float>(), gx.data(), g, false, false);
+          sgemm(rows, g, hidden, h, hidden, w_hh_t[l].data_ptr<float>(), g, nullptr, gh.data(),
+                g, false, false);
+          gru_gates(gx.data(), g, gh.data(), b_hh[l].data_ptr<float>(), h, rows, hidden, nullptr,
+                    0);
+          input = h;
+          input_width = hidden;
+          input_stride = hidden;
+        }
+      }
+    }
+  });
+}
+}  // namespace
+
 torch::Tensor gru_final_hidden(torch::nn::GRUImpl& gru, const torch::Tensor& x) {
   GIN_CHECK(x.dim() == 3 && gru.options.batch_first(), "inference GRU: x must be [B, T, In]");
   const int64_t layers = gru.options.num_layers(), hidden = gru.options.hidden_size();
   const int64_t batch = x.size(0), steps = x.size(1);
   torch::Tensor final_state = torch::zeros({layers, batch, hidden}, x.options());
+  if (sgemm_available()) {
+    final_hidden_blocked(gru, x.contiguous(), final_state);
+    return final_state;
+  }
   torch::Tensor sequence = x.contiguous();
   for (int64_t l = 0; l < layers; ++l) {
     const LayerWeights w = layer_weights(gru, l);
@@ -59,31 +110,11 @@ torch::Tensor gru_final_hidden(torch::nn::GRUImpl& gru, const torch::Tensor& x) 
     // about 4x the product itself).
     const torch::Tensor w_hh_t = w.w_hh.t().contiguous();
     const torch::Tensor gh = torch::empty({batch, 3 * hidden}, x.options());
-    const float* gxp = gx.data_ptr<float>();
-    float* ghp = gh.data_ptr<float>();
-    float* hp = h.data_ptr<float>();
-    float* outp = last ? nullptr : out.data_ptr<float>();
-    if (sgemm_available()) {
-      // Rows are independent sequences: each task runs a block of rows through every step, so
-      // its h and gh rows stay in cache and there is one parallel region per layer.
-      const int64_t grain = std::max<int64_t>(6, 96 / std::max<int64_t>(1, hidden / 32) / 6 * 6);
-      at::parallel_for(0, batch, grain, [&](int64_t begin, int64_t end) {
-        const int64_t rows = end - begin;
-        for (int64_t t = 0; t < steps; ++t) {
-          sgemm(rows, 3 * hidden, hidden, hp + begin * hidden, hidden, w_hh_t.data_ptr<float>(),
-                3 * hidden, nullptr, ghp + begin * 3 * hidden, 3 * hidden, false, false);
-          gru_gates(gxp + (begin * steps + t) * 3 * hidden, steps * 3 * hidden,
-                    ghp + begin * 3 * hidden, b_hh.data_ptr<float>(), hp + begin * hidden, rows,
-                    hidden, outp == nullptr ? nullptr : outp + begin * steps * hidden + t * hidden,
-                    steps * hidden);
-        }
-      });
-    } else {
-      for (int64_t t = 0; t < steps; ++t) {
-        matmul_into(gh, h, w_hh_t, torch::Tensor());
-        gru_gates(gxp + t * 3 * hidden, steps * 3 * hidden, ghp, b_hh.data_ptr<float>(), hp,
-                  batch, hidden, outp == nullptr ? nullptr : outp + t * hidden, steps * hidden);
-      }
+    for (int64_t t = 0; t < steps; ++t) {
+      matmul_into(gh, h, w_hh_t, torch::Tensor());
+      gru_gates(gx.data_ptr<float>() + t * 3 * hidden, steps * 3 * hidden, gh.data_ptr<float>(),
+                b_hh.data_ptr<float>(), h.data_ptr<float>(), batch, hidden,
+                last ? nullptr : out.data_ptr<float>() + t * hidden, steps * hidden);
     }
     if (!last) sequence = out;
   }

@@ -4,6 +4,7 @@
 #include <torch/csrc/autograd/custom_function.h>
 #include <torch/csrc/jit/frontend/tracer.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,16 @@ namespace {
 
 using torch::autograd::AutogradContext;
 
-/// Rows per parallel task of a step (whole 6-row tiles of the product kernel).
-constexpr int64_t kRowsPerTask = 96;
+/// fn(begin, end) over blocks of 96 rows (whole 6-row tiles of the product kernel, small
+/// enough for a block's product and gates to stay in cache), the blocks split over threads.
+template <class Fn>
+void for_row_blocks(int64_t rows, const Fn& fn) {
+  constexpr int64_t kBlockRows = 96;
+  at::parallel_for(0, (rows + kBlockRows - 1) / kBlockRows, 1, [&](int64_t first, int64_t last) {
+    for (int64_t block = first; block < last; ++block)
+      fn(block * kBlockRows, std::min(rows, (block + 1) * kBlockRows));
+  });
+}
 using torch::autograd::tensor_list;
 
 /// One GRU step h' = cell(gx, h) with gx the step's input projection (b_ih included).
@@ -40,7 +49,7 @@ struct GruCell : public torch::autograd::Function<GruCell> {
     float *ghp = gh.data_ptr<float>(), *outp = out.data_ptr<float>(), *sp = saved.data_ptr<float>();
     const int64_t gx_stride = gxc.stride(0);
     // Each task: the recurrent product of its rows, then their gates while still in cache.
-    at::parallel_for(0, batch, kRowsPerTask, [&](int64_t begin, int64_t end) {
+    for_row_blocks(batch, [&](int64_t begin, int64_t end) {
       sgemm(end - begin, 3 * hidden, hidden, hp + begin * hidden, hidden, wp, 3 * hidden, nullptr,
             ghp + begin * 3 * hidden, 3 * hidden, false, false);
       gru_gates_train(gxp + begin * gx_stride, gx_stride, ghp + begin * 3 * hidden, bp,
@@ -67,7 +76,7 @@ struct GruCell : public torch::autograd::Function<GruCell> {
     float *dgxp = dgx.data_ptr<float>(), *dghp = dgh.data_ptr<float>();
     float* dhpp = dh_prev.data_ptr<float>();
     // Each task: its rows' gate gradients, then dh_prev = dh * z + dgh W_hh for them.
-    at::parallel_for(0, batch, kRowsPerTask, [&](int64_t begin, int64_t end) {
+    for_row_blocks(batch, [&](int64_t begin, int64_t end) {
       gru_gates_backward(dhp + begin * hidden, sp + begin * 4 * hidden, hp + begin * hidden,
                          dgxp + begin * 3 * hidden, dghp + begin * 3 * hidden,
                          dhpp + begin * hidden, end - begin, hidden);
@@ -77,6 +86,101 @@ struct GruCell : public torch::autograd::Function<GruCell> {
     const torch::Tensor dw = torch::empty({3 * hidden, hidden}, hc.options());
     matmul_tn_into(dw, dgh, hc);  // dgh^T h
     return {dgx, dh_prev, dw, dgh.sum(0)};
+  }
+};
+
+/// fn(first row, rows, scratch) over blocks of kSequenceBlockRows rows, the blocks split over
+/// the threads; scratch holds kSequenceBlockRows x width floats, reused across a thread's blocks.
+constexpr int64_t kSequenceBlockRows = 48;
+template <class Fn>
+void for_row_blocks_with_scratch(int64_t batch, int64_t width, const Fn& fn) {
+  const int64_t blocks = (batch + kSequenceBlockRows - 1) / kSequenceBlockRows;
+  at::parallel_for(0, blocks, 1, [&](int64_t first, int64_t last) {
+    std::vector<float> scratch(static_cast<size_t>(kSequenceBlockRows * width));
+    for (int64_t block = first; block < last; ++block) {
+      const int64_t r0 = block * kSequenceBlockRows;
+      fn(r0, std::min(kSequenceBlockRows, batch - r0), scratch);
+    }
+  });
+}
+
+/// A whole layer over T steps as one node: gx [B, T, 3H] (the input projections, b_ih
+/// included), h0 [B, H] -> {h_1..h_T as [B, T, H], h_T as [B, H]}. Blocks of rows run through
+/// every step forward, and backward through time, each on its own thread; the recurrent weight
+/// gradient is then one transposed product over all B*T rows.
+struct GruSequence : public torch::autograd::Function<GruSequence> {
+  static tensor_list forward(AutogradContext* ctx, const torch::Tensor& gx,
+                             const torch::Tensor& h0, const torch::Tensor& w_hh,
+                             const torch::Tensor& b_hh) {
+    const int64_t batch = gx.size(0), steps = gx.size(1), hidden = h0.size(1), g = 3 * hidden;
+    const torch::Tensor gxc = gx.contiguous(), h0c = h0.contiguous(), bc = b_hh.contiguous();
+    const torch::Tensor w_hh_t = w_hh.t().contiguous();  // [H, 3H]
+    const torch::Tensor out = torch::empty({batch, steps, hidden}, h0.options());
+    const torch::Tensor saved = torch::empty({batch, steps, 4 * hidden}, h0.options());
+    const float *gxp = gxc.data_ptr<float>(), *h0p = h0c.data_ptr<float>();
+    const float *wp = w_hh_t.data_ptr<float>(), *bp = bc.data_ptr<float>();
+    float *outp = out.data_ptr<float>(), *sp = saved.data_ptr<float>();
+    for_row_blocks_with_scratch(batch, g, [&](int64_t r0, int64_t rows, std::vector<float>& gh) {
+      for (int64_t t = 0; t < steps; ++t) {
+        const float* h_prev = t == 0 ? h0p + r0 * hidden : outp + (r0 * steps + t - 1) * hidden;
+        const int64_t prev_stride = t == 0 ? hidden : steps * hidden;
+        sgemm(rows, g, hidden, h_prev, prev_stride, wp, g, nullptr, gh.data(), g, false, false);
+        for (int64_t r = 0; r < rows; ++r) {
+          const int64_t row = (r0 + r) * steps + t;
+          gru_gates_train(gxp + row * g, 0, gh.data() + r * g, bp, h_prev + r * prev_stride,
+                          outp + row * hidden, sp + row * 4 * hidden, 1, hidden);
+        }
+      }
+    });
+    ctx->save_for_backward({h0c, w_hh, out, saved});
+    return {out, out.select(1, steps - 1).clone()};
+  }
+
+  static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
+    const auto v = ctx->get_saved_variables();
+    const torch::Tensor &h0 = v[0], &out = v[2], &saved = v[3];
+    const torch::Tensor w_hh = v[1].contiguous();
+    const int64_t batch = out.size(0), steps = out.size(1), hidden = out.size(2), g = 3 * hidden;
+    const torch::Tensor d_out = grads[0].defined() ? grads[0].contiguous()
+                                                   : torch::zeros_like(out);
+    const torch::Tensor d_last = grads[1].defined() ? grads[1].contiguous()
+                                                    : torch::zeros({batch, hidden}, out.options());
+    const torch::Tensor dgx = torch::empty({batch, steps, g}, out.options());
+    const torch::Tensor dgh = torch::empty({batch, steps, g}, out.options());
+    const torch::Tensor dh0 = torch::empty({batch, hidden}, out.options());
+    const float *dop = d_out.data_ptr<float>(), *dlp = d_last.data_ptr<float>();
+    const float *sp = saved.data_ptr<float>(), *outp = out.data_ptr<float>();
+    const float *h0p = h0.data_ptr<float>(), *wp = w_hh.data_ptr<float>();
+    float *dgxp = dgx.data_ptr<float>(), *dghp = dgh.data_ptr<float>(), *dh0p = dh0.data_ptr<float>();
+    for_row_blocks_with_scratch(batch, hidden, [&](int64_t r0, int64_t rows, std::vector<float>& carry) {
+      // carry: dL/dh_t from the later steps, [rows, H].
+      std::vector<float> dh(rows * hidden), direct(rows * hidden);
+      std::fill(carry.begin(), carry.begin() + rows * hidden, 0.0f);
+      for (int64_t t = steps - 1; t >= 0; --t) {
+        for (int64_t r = 0; r < rows; ++r) {
+          const int64_t row = (r0 + r) * steps + t;
+          for (int64_t j = 0; j < hidden; ++j)
+            dh[r * hidden + j] = dop[row * hidden + j] + carry[r * hidden + j] +
+                                 (t == steps - 1 ? dlp[(r0 + r) * hidden + j] : 0.0f);
+          const float* h_prev = t == 0 ? h0p + (r0 + r) * hidden : outp + (row - 1) * hidden;
+          gru_gates_backward(dh.data() + r * hidden, sp + row * 4 * hidden, h_prev,
+                             dgxp + row * g, dghp + row * g, direct.data() + r * hidden, 1,
+                             hidden);
+        }
+        // carry = direct + dgh_t W_hh for the block's rows (dgh_t rows have stride T*3H).
+        std::copy(direct.begin(), direct.end(), carry.begin());
+        sgemm(rows, hidden, g, dghp + (r0 * steps + t) * g, steps * g, wp, hidden, nullptr,
+              carry.data(), hidden, /*accumulate=*/true, false);
+      }
+      std::copy(carry.begin(), carry.begin() + rows * hidden, dh0p + r0 * hidden);
+    });
+    // dW_hh = sum over rows and steps of dgh_t^T h_{t-1}.
+    const torch::Tensor h_prev =
+        torch::cat({h0.unsqueeze(1), out.narrow(1, 0, steps - 1)}, 1).view({batch * steps, hidden});
+    const torch::Tensor dgh_rows = dgh.view({batch * steps, g});
+    const torch::Tensor dw = torch::empty({g, hidden}, out.options());
+    matmul_tn_into(dw, dgh_rows, h_prev);
+    return {dgx.view({batch, steps, g}), dh0, dw, dgh_rows.sum(0)};
   }
 };
 
@@ -110,7 +214,8 @@ std::tuple<torch::Tensor, torch::Tensor> gru_train_forward(torch::nn::GRUImpl& g
                                                            const torch::Tensor& h0) {
   const int64_t layers = gru.options.num_layers(), hidden = gru.options.hidden_size();
   GIN_CHECK(x.dim() == 3, "training GRU: x must be [B, T, In], got " << x.sizes());
-  const int64_t batch = x.size(0), steps = x.size(1);
+  const int64_t batch = x.size(0);
+  GIN_CHECK(x.size(1) > 0, "training GRU: x needs at least one step, got " << x.sizes());
   GIN_CHECK(!h0.defined() || (h0.dim() == 3 && h0.size(0) == layers && h0.size(1) == batch &&
                               h0.size(2) == hidden),
             "training GRU: h0 must be [" << layers << ", " << batch << ", " << hidden << "], got "
@@ -124,16 +229,9 @@ std::tuple<torch::Tensor, torch::Tensor> gru_train_forward(torch::nn::GRUImpl& g
   for (int64_t l = 0; l < layers; ++l) {
     const LayerWeights w = layer_weights(gru, l);
     const torch::Tensor gx = linear(sequence, w.w_ih, w.b_ih);  // [B, T, 3H]
-    const std::vector<torch::Tensor> gx_steps = gx.unbind(1);
-    std::vector<torch::Tensor> outputs;
-    outputs.reserve(steps);
-    torch::Tensor h = initial[l];
-    for (int64_t t = 0; t < steps; ++t) {
-      h = GruCell::apply(gx_steps[t], h, w.w_hh, w.b_hh);
-      outputs.push_back(h);
-    }
-    finals.push_back(h);
-    sequence = torch::stack(outputs, 1);
+    const tensor_list out = GruSequence::apply(gx, initial[l], w.w_hh, w.b_hh);
+    sequence = out[0];
+    finals.push_back(out[1]);
   }
   return {sequence, torch::stack(finals, 0)};
 }

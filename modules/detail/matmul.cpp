@@ -70,17 +70,30 @@ void matmul_into(const torch::Tensor& out, const torch::Tensor& a, const torch::
 }
 
 void batched_matmul_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& w,
-                         const torch::Tensor& bias, bool accumulate, bool relu) {
+                         const torch::Tensor& bias, bool accumulate, bool relu,
+                         const torch::Tensor& addend) {
   GIN_CHECK(a.dim() == 3 && w.dim() == 2 && out.dim() == 3 && a.size(2) == w.size(0) &&
                 out.size(0) == a.size(0) && out.size(1) == a.size(1) && out.size(2) == w.size(1),
             "batched matmul: a [G, M, K], w [K, N], out [G, M, N] expected, got "
                 << a.sizes() << ", " << w.sizes() << ", " << out.sizes());
   const int64_t groups = a.size(0), m = a.size(1), k = a.size(2), n = w.size(1);
-  const bool unit = (a.stride(2) == 1 || k == 1) && (out.stride(2) == 1 || n == 1);
+  GIN_CHECK(!addend.defined() || (addend.sizes() == out.sizes() && !accumulate),
+            "batched matmul: addend must be shaped as out " << out.sizes() << " (and not with "
+                                                            "accumulate), got " << addend.sizes());
+  const bool unit = (a.stride(2) == 1 || k == 1) && (out.stride(2) == 1 || n == 1) &&
+                    (!addend.defined() || addend.stride(2) == 1 || n == 1);
   if (!sgemm_available() || !unit || !kernel_path(a)) {
+    if (addend.defined()) {
+      torch::Tensor y = torch::matmul(a, w) + addend;
+      if (bias.defined()) y.add_(bias);
+      if (relu) y.relu_();
+      out.copy_(y);
+      return;
+    }
     torch_product_into(out, a, w, bias, accumulate, relu);
     return;
   }
+  const float* addp = addend.defined() ? addend.data_ptr<float>() : nullptr;
   const torch::Tensor wc = w.contiguous();
   const torch::Tensor bc = bias.defined() ? bias.contiguous() : torch::Tensor();
   const float* ap = a.data_ptr<float>();
@@ -88,9 +101,12 @@ void batched_matmul_into(const torch::Tensor& out, const torch::Tensor& a, const
   const float* bp = bc.defined() ? bc.data_ptr<float>() : nullptr;
   float* op = out.data_ptr<float>();
   at::parallel_for(0, groups, grain_for(k, n, m), [&](int64_t begin, int64_t end) {
-    for (int64_t g = begin; g < end; ++g)
-      sgemm(m, n, k, ap + g * a.stride(0), a.stride(1), wp, n, bp, op + g * out.stride(0),
-            out.stride(1), accumulate, relu);
+    for (int64_t g = begin; g < end; ++g) {
+      float* og = op + g * out.stride(0);
+      const float* add = addp != nullptr ? addp + g * addend.stride(0) : (accumulate ? og : nullptr);
+      sgemm_add(m, n, k, ap + g * a.stride(0), a.stride(1), wp, n, bp, og, out.stride(1), add,
+                addp != nullptr ? addend.stride(1) : out.stride(1), relu);
+    }
   });
 }
 
@@ -194,7 +210,11 @@ struct LinearFunction : public torch::autograd::Function<LinearFunction> {
 }  // namespace
 
 torch::Tensor linear(const torch::Tensor& x, const torch::Tensor& weight, const torch::Tensor& bias) {
-  if (!kernels_available(x) || x.dim() < 1 || x.size(-1) != weight.size(1))
+  // A few rows (acting): OpenBLAS reads the weight transposed in place, where the kernel would
+  // first copy it (a 256 x 256 copy costs more than a product of one row).
+  constexpr int64_t kMinRows = 32;
+  if (!kernels_available(x) || x.dim() < 1 || x.size(-1) != weight.size(1) ||
+      x.numel() < kMinRows * x.size(-1))
     return torch::linear(x, weight, bias);
   std::vector<int64_t> shape = x.sizes().vec();
   shape.back() = weight.size(0);

@@ -14,7 +14,7 @@ constexpr int kVectors = 4;  // 16-float vectors per register tile (64 columns)
 template <int R, int V, bool TransA>
 __attribute__((target("avx512f"), always_inline)) inline void tile(
     int64_t k, const float* a, int64_t lda, const float* b, int64_t ldb, const float* bias,
-    float* c, int64_t ldc, bool accumulate, bool relu, __mmask16 tail) {
+    float* c, int64_t ldc, const float* add, int64_t ldadd, bool relu, __mmask16 tail) {
   __m512 acc[R][V];
 #pragma GCC unroll 8
   for (int r = 0; r < R; ++r)
@@ -41,7 +41,7 @@ __attribute__((target("avx512f"), always_inline)) inline void tile(
     for (int r = 0; r < R; ++r) {
       float* out = c + r * ldc + 16 * v;
       __m512 y = _mm512_add_ps(acc[r][v], bias_v);
-      if (accumulate) y = _mm512_add_ps(y, _mm512_maskz_loadu_ps(m, out));
+      if (add != nullptr) y = _mm512_add_ps(y, _mm512_maskz_loadu_ps(m, add + r * ldadd + 16 * v));
       if (relu) y = _mm512_max_ps(y, _mm512_setzero_ps());
       _mm512_mask_storeu_ps(out, m, y);
     }
@@ -52,21 +52,23 @@ template <int V, bool TransA>
 __attribute__((target("avx512f"))) void column_panel(int64_t m, int64_t k, const float* a,
                                                      int64_t lda, const float* b, int64_t ldb,
                                                      const float* bias, float* c, int64_t ldc,
-                                                     bool accumulate, bool relu, __mmask16 tail) {
+                                                     const float* add, int64_t ldadd, bool relu,
+                                                     __mmask16 tail) {
   // Row i of the product starts at a + i * lda (A row-major) or at a + i (A stored transposed).
   const int64_t row_step = TransA ? 1 : lda;
   int64_t i = 0;
   for (; i + kRows <= m; i += kRows)
-    tile<kRows, V, TransA>(k, a + i * row_step, lda, b, ldb, bias, c + i * ldc, ldc, accumulate,
-                           relu, tail);
+    tile<kRows, V, TransA>(k, a + i * row_step, lda, b, ldb, bias, c + i * ldc, ldc,
+                           add == nullptr ? nullptr : add + i * ldadd, ldadd, relu, tail);
   const float* ai = a + i * row_step;
   float* ci = c + i * ldc;
+  const float* addi = add == nullptr ? nullptr : add + i * ldadd;
   switch (m - i) {
-    case 5: tile<5, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, accumulate, relu, tail); break;
-    case 4: tile<4, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, accumulate, relu, tail); break;
-    case 3: tile<3, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, accumulate, relu, tail); break;
-    case 2: tile<2, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, accumulate, relu, tail); break;
-    case 1: tile<1, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, accumulate, relu, tail); break;
+    case 5: tile<5, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail); break;
+    case 4: tile<4, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail); break;
+    case 3: tile<3, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail); break;
+    case 2: tile<2, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail); break;
+    case 1: tile<1, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail); break;
     default: break;
   }
 }
@@ -81,7 +83,8 @@ bool sgemm_available() {
 namespace {
 template <bool TransA>
 void product(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, const float* b,
-             int64_t ldb, const float* bias, float* c, int64_t ldc, bool accumulate, bool relu) {
+             int64_t ldb, const float* bias, float* c, int64_t ldc, const float* add,
+             int64_t ldadd, bool relu) {
   for (int64_t j = 0; j < n; j += 16 * kVectors) {
     const int64_t cols = n - j < 16 * kVectors ? n - j : 16 * kVectors;
     const int vectors = static_cast<int>((cols + 15) / 16);
@@ -90,11 +93,12 @@ void product(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, const
     const float* bj = b + j;
     const float* biasj = bias != nullptr ? bias + j : nullptr;
     float* cj = c + j;
+    const float* addj = add == nullptr ? nullptr : add + j;
     switch (vectors) {
-      case 4: column_panel<4, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, accumulate, relu, tail); break;
-      case 3: column_panel<3, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, accumulate, relu, tail); break;
-      case 2: column_panel<2, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, accumulate, relu, tail); break;
-      default: column_panel<1, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, accumulate, relu, tail); break;
+      case 4: column_panel<4, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, addj, ldadd, relu, tail); break;
+      case 3: column_panel<3, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, addj, ldadd, relu, tail); break;
+      case 2: column_panel<2, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, addj, ldadd, relu, tail); break;
+      default: column_panel<1, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, addj, ldadd, relu, tail); break;
     }
   }
 }
@@ -102,7 +106,13 @@ void product(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, const
 
 void sgemm(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, const float* b,
            int64_t ldb, const float* bias, float* c, int64_t ldc, bool accumulate, bool relu) {
-  product<false>(m, n, k, a, lda, b, ldb, bias, c, ldc, accumulate, relu);
+  product<false>(m, n, k, a, lda, b, ldb, bias, c, ldc, accumulate ? c : nullptr, ldc, relu);
+}
+
+void sgemm_add(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, const float* b,
+               int64_t ldb, const float* bias, float* c, int64_t ldc, const float* add,
+               int64_t ldadd, bool relu) {
+  product<false>(m, n, k, a, lda, b, ldb, bias, c, ldc, add, ldadd, relu);
 }
 
 void sgemm_tn(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, const float* b,
@@ -113,7 +123,7 @@ void sgemm_tn(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, cons
   for (int64_t p = 0; p < k; p += kChunk) {
     const int64_t len = k - p < kChunk ? k - p : kChunk;
     product<true>(m, n, len, a + p * lda, lda, b + p * ldb, ldb, nullptr, c, ldc,
-                  accumulate || p > 0, false);
+                  accumulate || p > 0 ? c : nullptr, ldc, false);
   }
 }
 

@@ -23,6 +23,12 @@ bool sgemm_available();
 void sgemm(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, const float* b,
            int64_t ldb, const float* bias, float* c, int64_t ldc, bool accumulate, bool relu);
 
+/// As sgemm, with a separate addend: C = A B (+ bias) + D (ReLU if asked), D [M, N] with
+/// leading dimension ldadd (0 repeats one row for every row; D may be C itself).
+void sgemm_add(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, const float* b,
+               int64_t ldb, const float* bias, float* c, int64_t ldc, const float* add,
+               int64_t ldadd, bool relu);
+
 /// C[M, N] = A^T B (+ the old C when accumulate) with A stored [K, M] (row-major, leading
 /// dimension lda) and B [K, N]: the weight-gradient form, a reduction over K rows (taken in
 /// chunks that stay in cache). Requires sgemm_available().

@@ -121,6 +121,23 @@ TEST(GraphConvBlock, KernelFormGradientsEqualTheConvForm) {
   }
 }
 
+// An input that needs no gradient (the first block's features) leaves the parameter gradients
+// as they were.
+TEST(GraphConvBlock, KernelFormParameterGradientsWithoutInputGradient) {
+  torch::manual_seed(22);
+  gm::GraphConvBlock block(gm::GraphConvBlockOptions(kC, 16).hops(kHops));
+  const torch::Tensor x = torch::randn({kB, kN, kH, kC});
+  const torch::Tensor a = gm::testing::random_adjacency(kB, kK, kN);
+  const torch::Tensor probe = torch::randn({kB, kN, kH, 16});
+  const auto g = torch::autograd::grad({(block->forward_node_major(x, a) * probe).sum()},
+                                       block->parameters());
+  const torch::Tensor ref = block->forward(x.permute({0, 3, 2, 1}), a).permute({0, 3, 2, 1});
+  const auto g_ref = torch::autograd::grad({(ref * probe).sum()}, block->parameters());
+  for (size_t i = 0; i < g.size(); ++i)
+    EXPECT_LT(max_abs(g[i], g_ref[i]), 1e-4 * std::max(1.0, g_ref[i].abs().max().item<double>()))
+        << "gradient " << i;
+}
+
 TEST(GraphConvBlock, KernelOneAndNoResidual) {
   torch::manual_seed(2);
   gm::GraphConvBlock block(gm::GraphConvBlockOptions(kC, 8).temporal_kernel(1).residual(false));
