@@ -146,41 +146,46 @@ struct GruSequence : public torch::autograd::Function<GruSequence> {
     const torch::Tensor d_last = grads[1].defined() ? grads[1].contiguous()
                                                     : torch::zeros({batch, hidden}, out.options());
     const torch::Tensor dgx = torch::empty({batch, steps, g}, out.options());
-    const torch::Tensor dgh = torch::empty({batch, steps, g}, out.options());
     const torch::Tensor dh0 = torch::empty({batch, hidden}, out.options());
+    // The recurrent weight and bias gradients, one partial sum per thread (added in a fixed
+    // order below, so a given thread count always gives the same values).
+    const int threads = at::get_num_threads();
+    const torch::Tensor dw_parts = torch::zeros({threads, g, hidden}, out.options());
+    const torch::Tensor db_parts = torch::zeros({threads, g}, out.options());
     const float *dop = d_out.data_ptr<float>(), *dlp = d_last.data_ptr<float>();
     const float *sp = saved.data_ptr<float>(), *outp = out.data_ptr<float>();
     const float *h0p = h0.data_ptr<float>(), *wp = w_hh.data_ptr<float>();
-    float *dgxp = dgx.data_ptr<float>(), *dghp = dgh.data_ptr<float>(), *dh0p = dh0.data_ptr<float>();
+    float *dgxp = dgx.data_ptr<float>(), *dh0p = dh0.data_ptr<float>();
+    float *dwp = dw_parts.data_ptr<float>(), *dbp = db_parts.data_ptr<float>();
     for_row_blocks_with_scratch(batch, hidden, [&](int64_t r0, int64_t rows, std::vector<float>& carry) {
-      // carry: dL/dh_t from the later steps, [rows, H].
-      std::vector<float> dh(rows * hidden), direct(rows * hidden);
+      // carry: dL/dh_t from the later steps, [rows, H]; dgh: this step's dL/d(h W_hh^T + b_hh).
+      std::vector<float> dh(rows * hidden), direct(rows * hidden), dgh(rows * g);
+      float* dw_mine = dwp + at::get_thread_num() * g * hidden;
+      float* db_mine = dbp + at::get_thread_num() * g;
       std::fill(carry.begin(), carry.begin() + rows * hidden, 0.0f);
       for (int64_t t = steps - 1; t >= 0; --t) {
+        const float* h_prev = t == 0 ? h0p + r0 * hidden : outp + (r0 * steps + t - 1) * hidden;
+        const int64_t prev_stride = t == 0 ? hidden : steps * hidden;
         for (int64_t r = 0; r < rows; ++r) {
           const int64_t row = (r0 + r) * steps + t;
           for (int64_t j = 0; j < hidden; ++j)
             dh[r * hidden + j] = dop[row * hidden + j] + carry[r * hidden + j] +
                                  (t == steps - 1 ? dlp[(r0 + r) * hidden + j] : 0.0f);
-          const float* h_prev = t == 0 ? h0p + (r0 + r) * hidden : outp + (row - 1) * hidden;
-          gru_gates_backward(dh.data() + r * hidden, sp + row * 4 * hidden, h_prev,
-                             dgxp + row * g, dghp + row * g, direct.data() + r * hidden, 1,
-                             hidden);
+          gru_gates_backward(dh.data() + r * hidden, sp + row * 4 * hidden,
+                             h_prev + r * prev_stride, dgxp + row * g, dgh.data() + r * g,
+                             direct.data() + r * hidden, 1, hidden);
+          for (int64_t j = 0; j < g; ++j) db_mine[j] += dgh[r * g + j];
         }
-        // carry = direct + dgh_t W_hh for the block's rows (dgh_t rows have stride T*3H).
+        // carry = direct + dgh W_hh; the thread's dW_hh += dgh^T h_{t-1}.
         std::copy(direct.begin(), direct.end(), carry.begin());
-        sgemm(rows, hidden, g, dghp + (r0 * steps + t) * g, steps * g, wp, hidden, nullptr,
-              carry.data(), hidden, /*accumulate=*/true, false);
+        sgemm(rows, hidden, g, dgh.data(), g, wp, hidden, nullptr, carry.data(), hidden,
+              /*accumulate=*/true, false);
+        sgemm_tn(g, hidden, rows, dgh.data(), g, h_prev, prev_stride, dw_mine, hidden,
+                 /*accumulate=*/true);
       }
       std::copy(carry.begin(), carry.begin() + rows * hidden, dh0p + r0 * hidden);
     });
-    // dW_hh = sum over rows and steps of dgh_t^T h_{t-1}.
-    const torch::Tensor h_prev =
-        torch::cat({h0.unsqueeze(1), out.narrow(1, 0, steps - 1)}, 1).view({batch * steps, hidden});
-    const torch::Tensor dgh_rows = dgh.view({batch * steps, g});
-    const torch::Tensor dw = torch::empty({g, hidden}, out.options());
-    matmul_tn_into(dw, dgh_rows, h_prev);
-    return {dgx.view({batch, steps, g}), dh0, dw, dgh_rows.sum(0)};
+    return {dgx, dh0, dw_parts.sum(0), db_parts.sum(0)};
   }
 };
 
