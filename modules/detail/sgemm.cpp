@@ -2,6 +2,9 @@
 
 #include <immintrin.h>
 
+#include <cstdlib>
+#include <string>
+
 namespace gin::modules::detail {
 
 namespace {
@@ -76,7 +79,10 @@ __attribute__((target("avx512f"))) void column_panel(int64_t m, int64_t k, const
 }  // namespace
 
 bool sgemm_available() {
-  static const bool available = __builtin_cpu_supports("avx512f");
+  static const bool available = [] {
+    const char* off = std::getenv("GIN_DISABLE_AVX512");
+    return __builtin_cpu_supports("avx512f") && (off == nullptr || std::string(off) != "1");
+  }();
   return available;
 }
 

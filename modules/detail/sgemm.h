@@ -14,7 +14,8 @@
 
 namespace gin::modules::detail {
 
-/// True when this processor has AVX-512F (checked once).
+/// True when this processor has AVX-512F and GIN_DISABLE_AVX512=1 is not set (checked once;
+/// the variable lets the torch fallbacks be run and compared on any machine).
 bool sgemm_available();
 
 /// C[M, N] = A[M, K] B[K, N] (+ bias[N] when bias is not null) (+ the old C when accumulate),
