@@ -13,3 +13,6 @@ set_source_files_properties(detail/gru_gates.cpp PROPERTIES COMPILE_OPTIONS "-O3
 # The AVX-512 product kernel: -O3 for its unrolled register tiles, no torch header.
 set_source_files_properties(detail/sgemm.cpp PROPERTIES COMPILE_OPTIONS "-O3;-Wno-maybe-uninitialized"
                                                          SKIP_PRECOMPILE_HEADERS ON)
+# The dropout-mask hash loop: -O3 to vectorise it (no torch header).
+set_source_files_properties(detail/mask_kernel.cpp PROPERTIES COMPILE_OPTIONS "-O3"
+                                                              SKIP_PRECOMPILE_HEADERS ON)

@@ -4,7 +4,7 @@
 /// torch's bernoulli_ on this build draws element by element from the generator's Mersenne
 /// twister on one thread (about 5 ns an element: 40 ms of each paper-size prediction update).
 /// Here one 64-bit seed is drawn from the caller's generator per mask, and element i is decided
-/// by a SplitMix64 hash of (seed, i): the same values for any thread count, a generator that
+/// by a 32-bit integer hash of (seed, i) (mask_kernel.h, vectorised): the same values for any thread count, a generator that
 /// advances by one draw per mask (so checkpoints and seeds behave as before).
 #include <ATen/core/Generator.h>
 #include <torch/types.h>

@@ -254,6 +254,29 @@ static void BM_EncoderForwardBackward(benchmark::State& state) {
 }
 BENCHMARK(BM_EncoderForwardBackward)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
+/// The prediction update's decoder part alone at batch B: 24 autoregressive steps from a given
+/// GRU state (teacher forcing 0.5, dropout), masked L1 loss, backward.
+static void BM_DecoderForwardBackward(benchmark::State& state) {
+  one_thread();
+  Policy p;
+  p.decoder->train();
+  Batch x(state.range(0));
+  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(3);
+  const torch::Tensor hidden = torch::randn({2, state.range(0) * kN, 64}, torch::requires_grad());
+  const torch::Tensor valid = x.mask.view({x.mask.size(0), kN, 1, 1});
+  auto step = [&] {
+    p.decoder->zero_grad();
+    const auto out = p.decoder->forward(hidden, x.last, x.positions, kHorizon, x.teacher, 0.5, gen);
+    const torch::Tensor loss =
+        ((out.displacements - x.teacher).abs() * valid).sum() / (valid.sum() * kHorizon * 2);
+    loss.backward();
+    benchmark::DoNotOptimize(loss.data_ptr<float>());
+  };
+  step();  // untimed: the first pass pays for first-touch page faults
+  for (auto _ : state) step();
+}
+BENCHMARK(BM_DecoderForwardBackward)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
 int main(int argc, char** argv) {
   gin::prepare_process();  // as the gin executable
   benchmark::Initialize(&argc, argv);
