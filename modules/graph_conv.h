@@ -38,10 +38,12 @@ struct GraphConvBlockOptions {
 ///    blocks at B 1000, N 10, T 24, 64 channels take about a fifth of the einsum form's time on
 ///    one thread (see bench_modules), because oneDNN's nhwc kernels run these tall, narrow
 ///    products several times faster than OpenBLAS and the NCHW path;
-///  - forward_node_major: the same layout with every step an OpenBLAS matrix product; the graph
-///    product comes before the 1x1 conv (both linear, they commute), and the temporal conv is
-///    one product over the unfolded windows. Faster at batch 1, where per-call overhead
-///    dominates.
+///  - forward_node_major: the same layout with every step a matrix product; the graph product
+///    comes before the 1x1 conv (both linear, they commute), and the temporal conv is one
+///    product over the temporal windows. Where the processor has AVX-512 it runs as
+///    detail::graph_block (our own products; one autograd node with its own backward when
+///    training), the fastest form at every batch size; elsewhere on torch's operators, the
+///    fastest at batch 1.
 /// Hop matrices follow the ST-GCN convention: out_w = sum_k sum_v A[k, v, w] x_v (column w holds
 /// what node w gathers).
 class GraphConvBlockImpl : public torch::nn::Cloneable<GraphConvBlockImpl> {
