@@ -26,15 +26,26 @@ bool autograd_kernel_path(const torch::Tensor& x) {
 }
 
 namespace {
-/// The torch fallback of both products: same results to float rounding.
+/// The torch fallback of the products: same results to float rounding.
 void torch_product_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& w,
-                        const torch::Tensor& bias, bool accumulate, bool relu) {
+                        const torch::Tensor& bias, bool accumulate, bool relu,
+                        const torch::Tensor& addend = torch::Tensor()) {
   torch::Tensor y = torch::matmul(a, w);
   if (bias.defined()) y.add_(bias);
   if (accumulate) y.add_(out);
+  if (addend.defined()) y.add_(addend);
   if (relu) y.relu_();
   out.copy_(y);
 }
+
+/// w [K, N] and bias [N] (or undefined) made contiguous, with their raw pointers.
+struct Weights {
+  Weights(const torch::Tensor& weight, const torch::Tensor& bias_)
+      : w(weight.contiguous()), bias(bias_.defined() ? bias_.contiguous() : torch::Tensor()) {}
+  const float* wp() const { return w.data_ptr<float>(); }
+  const float* bp() const { return bias.defined() ? bias.data_ptr<float>() : nullptr; }
+  torch::Tensor w, bias;
+};
 
 /// Rows (or groups of `rows_each` rows) per task: about 2 M multiply-adds, whole 6-row tiles.
 int64_t grain_for(int64_t k, int64_t n, int64_t rows_each) {
@@ -56,11 +67,8 @@ void matmul_into(const torch::Tensor& out, const torch::Tensor& a, const torch::
     torch_product_into(out, a, w, bias, accumulate, relu);
     return;
   }
-  const torch::Tensor wc = w.contiguous();
-  const torch::Tensor bc = bias.defined() ? bias.contiguous() : torch::Tensor();
-  const float* ap = a.data_ptr<float>();
-  const float* wp = wc.data_ptr<float>();
-  const float* bp = bc.defined() ? bc.data_ptr<float>() : nullptr;
+  const Weights prepared(w, bias);
+  const float *ap = a.data_ptr<float>(), *wp = prepared.wp(), *bp = prepared.bp();
   float* op = out.data_ptr<float>();
   const int64_t lda = a.stride(0), ldo = out.stride(0);
   at::parallel_for(0, m, grain_for(k, n, 1), [&](int64_t begin, int64_t end) {
@@ -83,22 +91,12 @@ void batched_matmul_into(const torch::Tensor& out, const torch::Tensor& a, const
   const bool unit = (a.stride(2) == 1 || k == 1) && (out.stride(2) == 1 || n == 1) &&
                     (!addend.defined() || addend.stride(2) == 1 || n == 1);
   if (!sgemm_available() || !unit || !kernel_path(a)) {
-    if (addend.defined()) {
-      torch::Tensor y = torch::matmul(a, w) + addend;
-      if (bias.defined()) y.add_(bias);
-      if (relu) y.relu_();
-      out.copy_(y);
-      return;
-    }
-    torch_product_into(out, a, w, bias, accumulate, relu);
+    torch_product_into(out, a, w, bias, accumulate, relu, addend);
     return;
   }
   const float* addp = addend.defined() ? addend.data_ptr<float>() : nullptr;
-  const torch::Tensor wc = w.contiguous();
-  const torch::Tensor bc = bias.defined() ? bias.contiguous() : torch::Tensor();
-  const float* ap = a.data_ptr<float>();
-  const float* wp = wc.data_ptr<float>();
-  const float* bp = bc.defined() ? bc.data_ptr<float>() : nullptr;
+  const Weights prepared(w, bias);
+  const float *ap = a.data_ptr<float>(), *wp = prepared.wp(), *bp = prepared.bp();
   float* op = out.data_ptr<float>();
   at::parallel_for(0, groups, grain_for(k, n, m), [&](int64_t begin, int64_t end) {
     for (int64_t g = begin; g < end; ++g) {

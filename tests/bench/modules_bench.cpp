@@ -55,6 +55,12 @@ struct Batch {
   }
 };
 
+/// The masked L1 prediction loss of the benchmarks (Eq. 7's form).
+torch::Tensor prediction_loss(const gm::DecoderOutput& out, const Batch& x,
+                              const torch::Tensor& valid) {
+  return ((out.displacements - x.teacher).abs() * valid).sum() / (valid.sum() * kHorizon * 2);
+}
+
 /// One intra-op thread (as the figures), or GIN_BENCH_THREADS of them.
 void one_thread() {
   const char* env = std::getenv("GIN_BENCH_THREADS");
@@ -224,8 +230,7 @@ static void BM_PredictionForwardBackward(benchmark::State& state) {
     p.decoder->zero_grad();
     const torch::Tensor h = p.encoder->forward(x.nodes, x.adjacency, x.mask).hidden;
     const auto out = p.decoder->forward(h, x.last, x.positions, kHorizon, x.teacher, 0.5, gen);
-    const torch::Tensor loss =
-        ((out.displacements - x.teacher).abs() * valid).sum() / (valid.sum() * kHorizon * 2);
+    const torch::Tensor loss = prediction_loss(out, x, valid);
     loss.backward();
     benchmark::DoNotOptimize(loss.data_ptr<float>());
   };
@@ -267,8 +272,7 @@ static void BM_DecoderForwardBackward(benchmark::State& state) {
   auto step = [&] {
     p.decoder->zero_grad();
     const auto out = p.decoder->forward(hidden, x.last, x.positions, kHorizon, x.teacher, 0.5, gen);
-    const torch::Tensor loss =
-        ((out.displacements - x.teacher).abs() * valid).sum() / (valid.sum() * kHorizon * 2);
+    const torch::Tensor loss = prediction_loss(out, x, valid);
     loss.backward();
     benchmark::DoNotOptimize(loss.data_ptr<float>());
   };
