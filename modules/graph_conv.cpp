@@ -78,9 +78,12 @@ torch::Tensor GraphConvBlockImpl::forward_node_major(const torch::Tensor& x,
   check_adjacency(adjacency, b, k, n);
   const torch::Tensor xc = x.contiguous();
   // The same form on the AVX-512 products: plain without autograd, else as one autograd node.
-  if (detail::kernel_path(xc)) return detail::graph_block_forward(xc, adjacency, kernel_weights());
-  if (detail::autograd_kernel_path(xc))
+  // (Without AVX-512 the torch operators below are faster than those products' fallbacks.)
+  if (detail::kernels_available(xc)) {
+    if (!torch::GradMode::is_enabled())
+      return detail::graph_block_forward(xc, adjacency, kernel_weights());
     return detail::graph_block_autograd(xc, adjacency.contiguous(), kernel_weights());
+  }
   const torch::Tensor x_nodes = xc.view({b, n, t * cin});
   const torch::Tensor a_t = adjacency.transpose(2, 3);  // [B, K, W, V]
 

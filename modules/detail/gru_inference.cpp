@@ -13,6 +13,7 @@
 #include "modules/detail/gru_gates.h"
 #include "modules/detail/matmul.h"
 #include "modules/detail/sgemm.h"
+#include "modules/detail/tall_linear.h"
 
 namespace gin::modules::detail {
 
@@ -99,19 +100,24 @@ torch::Tensor gru_final_hidden(torch::nn::GRUImpl& gru, const torch::Tensor& x) 
   torch::Tensor sequence = x.contiguous();
   for (int64_t l = 0; l < layers; ++l) {
     const LayerWeights w = layer_weights(gru, l);
-    // Input projections of every step in one product: [B*T, 3H].
+    // Without AVX-512: the input projections of every step in one product ([B*T, 3H]), through
+    // oneDNN for tall inputs (tall_linear.h).
     const torch::Tensor gx =
-        matmul(sequence.view({batch * steps, sequence.size(2)}), w.w_ih.t(), w.b_ih);
+        tall_linear(sequence.view({batch * steps, sequence.size(2)}), w.w_ih, w.b_ih);
     torch::Tensor h = final_state[l];  // a view: updated in place
     const bool last = l + 1 == layers;
     torch::Tensor out = last ? torch::Tensor() : torch::empty({batch, steps, hidden}, x.options());
     const torch::Tensor b_hh = w.b_hh.contiguous();
-    // Recurrent product per step into one reused buffer (at batch 1 a torch::linear call costs
-    // about 4x the product itself).
+    // Recurrent product per step: oneDNN for many rows, else OpenBLAS into one reused buffer
+    // (at batch 1 a torch::linear call costs about 4x the product itself).
+    const bool tall = uses_tall_linear(batch, hidden);
     const torch::Tensor w_hh_t = w.w_hh.t().contiguous();
-    const torch::Tensor gh = torch::empty({batch, 3 * hidden}, x.options());
+    torch::Tensor gh = torch::empty({batch, 3 * hidden}, x.options());
     for (int64_t t = 0; t < steps; ++t) {
-      matmul_into(gh, h, w_hh_t, torch::Tensor());
+      if (tall)
+        gh = tall_linear(h, w.w_hh, torch::Tensor());
+      else
+        at::mm_out(gh, h, w_hh_t);
       gru_gates(gx.data_ptr<float>() + t * 3 * hidden, steps * 3 * hidden, gh.data_ptr<float>(),
                 b_hh.data_ptr<float>(), h.data_ptr<float>(), batch, hidden,
                 last ? nullptr : out.data_ptr<float>() + t * hidden, steps * hidden);
