@@ -1,8 +1,6 @@
 #include "modules/detail/gru_inference.h"
 
-#include <torch/csrc/jit/frontend/tracer.h>
 
-#include <ATen/Parallel.h>
 
 #include <algorithm>
 #include <cmath>
@@ -37,10 +35,7 @@ LayerWeights layer_weights(torch::nn::GRUImpl& gru, int64_t layer) {
 
 }  // namespace
 
-bool can_use_inference_gru(const torch::Tensor& input) {
-  return !torch::GradMode::is_enabled() && !torch::jit::tracer::isTracing() &&
-         input.device().is_cpu() && input.scalar_type() == torch::kFloat;
-}
+bool can_use_inference_gru(const torch::Tensor& input) { return kernel_path(input); }
 
 namespace {
 /// The AVX-512 form: rows are independent sequences, so blocks of kBlockRows rows run through
@@ -63,25 +58,23 @@ void final_hidden_blocked(torch::nn::GRUImpl& gru, const torch::Tensor& x,
   const float* xp = x.data_ptr<float>();
   float* state = final_state.data_ptr<float>();
   const int64_t g = 3 * hidden;
-  at::parallel_for(0, (batch + kBlockRows - 1) / kBlockRows, 1, [&](int64_t first, int64_t last) {
-    std::vector<float> gx(kBlockRows * g), gh(kBlockRows * g);
-    for (int64_t block = first; block < last; ++block) {
-      const int64_t r0 = block * kBlockRows, rows = std::min(kBlockRows, batch - r0);
-      for (int64_t t = 0; t < steps; ++t) {
-        const float* input = xp + (r0 * steps + t) * in;
-        int64_t input_width = in, input_stride = steps * in;
-        for (int64_t l = 0; l < layers; ++l) {
-          float* h = state + (l * batch + r0) * hidden;
-          sgemm(rows, g, input_width, input, input_stride, w_ih_t[l].data_ptr<float>(), g,
-                b_ih[l].data_ptr<float>(), gx.data(), g, false, false);
-          sgemm(rows, g, hidden, h, hidden, w_hh_t[l].data_ptr<float>(), g, nullptr, gh.data(),
-                g, false, false);
-          gru_gates(gx.data(), g, gh.data(), b_hh[l].data_ptr<float>(), h, rows, hidden, nullptr,
-                    0);
-          input = h;
-          input_width = hidden;
-          input_stride = hidden;
-        }
+  // scratch: the block's gx then gh, [rows, 3H] each.
+  for_row_blocks(batch, kBlockRows, 2 * g, [&](int64_t r0, int64_t rows, std::vector<float>& scratch) {
+    float* gx = scratch.data();
+    float* gh = scratch.data() + kBlockRows * g;
+    for (int64_t t = 0; t < steps; ++t) {
+      const float* input = xp + (r0 * steps + t) * in;
+      int64_t input_width = in, input_stride = steps * in;
+      for (int64_t l = 0; l < layers; ++l) {
+        float* h = state + (l * batch + r0) * hidden;
+        sgemm(rows, g, input_width, input, input_stride, w_ih_t[l].data_ptr<float>(), g,
+              b_ih[l].data_ptr<float>(), gx, g, false, false);
+        sgemm(rows, g, hidden, h, hidden, w_hh_t[l].data_ptr<float>(), g, nullptr, gh, g, false,
+              false);
+        gru_gates(gx, g, gh, b_hh[l].data_ptr<float>(), h, rows, hidden, nullptr, 0);
+        input = h;
+        input_width = hidden;
+        input_stride = hidden;
       }
     }
   });

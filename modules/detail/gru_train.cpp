@@ -1,8 +1,6 @@
 #include "modules/detail/gru_train.h"
 
-#include <ATen/Parallel.h>
 #include <torch/csrc/autograd/custom_function.h>
-#include <torch/csrc/jit/frontend/tracer.h>
 
 #include <algorithm>
 #include <string>
@@ -19,16 +17,12 @@ namespace {
 
 using torch::autograd::AutogradContext;
 
-/// fn(begin, end) over blocks of 96 rows (whole 6-row tiles of the product kernel, small
-/// enough for a block's product and gates to stay in cache), the blocks split over threads.
-template <class Fn>
-void for_row_blocks(int64_t rows, const Fn& fn) {
-  constexpr int64_t kBlockRows = 96;
-  at::parallel_for(0, (rows + kBlockRows - 1) / kBlockRows, 1, [&](int64_t first, int64_t last) {
-    for (int64_t block = first; block < last; ++block)
-      fn(block * kBlockRows, std::min(rows, (block + 1) * kBlockRows));
-  });
-}
+/// Rows per block of a decoder step (GruCell): whole 6-row tiles of the product kernel, small
+/// enough for a block's product and gates to stay in cache.
+constexpr int64_t kCellBlockRows = 96;
+/// Rows per block of a whole sequence (GruSequence).
+constexpr int64_t kSequenceBlockRows = 48;
+
 using torch::autograd::tensor_list;
 
 /// One GRU step h' = cell(gx, h) with gx the step's input projection (b_ih included).
@@ -49,12 +43,12 @@ struct GruCell : public torch::autograd::Function<GruCell> {
     float *ghp = gh.data_ptr<float>(), *outp = out.data_ptr<float>(), *sp = saved.data_ptr<float>();
     const int64_t gx_stride = gxc.stride(0);
     // Each task: the recurrent product of its rows, then their gates while still in cache.
-    for_row_blocks(batch, [&](int64_t begin, int64_t end) {
-      sgemm(end - begin, 3 * hidden, hidden, hp + begin * hidden, hidden, wp, 3 * hidden, nullptr,
+    for_row_blocks(batch, kCellBlockRows, 0, [&](int64_t begin, int64_t rows, std::vector<float>&) {
+      sgemm(rows, 3 * hidden, hidden, hp + begin * hidden, hidden, wp, 3 * hidden, nullptr,
             ghp + begin * 3 * hidden, 3 * hidden, false, false);
       gru_gates_train(gxp + begin * gx_stride, gx_stride, ghp + begin * 3 * hidden, bp,
-                      hp + begin * hidden, outp + begin * hidden, sp + begin * 4 * hidden,
-                      end - begin, hidden);
+                      hp + begin * hidden, outp + begin * hidden, sp + begin * 4 * hidden, rows,
+                      hidden);
     });
     ctx->save_for_backward({hc, w_hh, saved});
     return out;
@@ -76,11 +70,11 @@ struct GruCell : public torch::autograd::Function<GruCell> {
     float *dgxp = dgx.data_ptr<float>(), *dghp = dgh.data_ptr<float>();
     float* dhpp = dh_prev.data_ptr<float>();
     // Each task: its rows' gate gradients, then dh_prev = dh * z + dgh W_hh for them.
-    for_row_blocks(batch, [&](int64_t begin, int64_t end) {
+    for_row_blocks(batch, kCellBlockRows, 0, [&](int64_t begin, int64_t rows, std::vector<float>&) {
       gru_gates_backward(dhp + begin * hidden, sp + begin * 4 * hidden, hp + begin * hidden,
                          dgxp + begin * 3 * hidden, dghp + begin * 3 * hidden,
-                         dhpp + begin * hidden, end - begin, hidden);
-      sgemm(end - begin, hidden, 3 * hidden, dghp + begin * 3 * hidden, 3 * hidden, wp, hidden,
+                         dhpp + begin * hidden, rows, hidden);
+      sgemm(rows, hidden, 3 * hidden, dghp + begin * 3 * hidden, 3 * hidden, wp, hidden,
             nullptr, dhpp + begin * hidden, hidden, /*accumulate=*/true, false);
     });
     const torch::Tensor dw = torch::empty({3 * hidden, hidden}, hc.options());
@@ -89,25 +83,10 @@ struct GruCell : public torch::autograd::Function<GruCell> {
   }
 };
 
-/// fn(first row, rows, scratch) over blocks of kSequenceBlockRows rows, the blocks split over
-/// the threads; scratch holds kSequenceBlockRows x width floats, reused across a thread's blocks.
-constexpr int64_t kSequenceBlockRows = 48;
-template <class Fn>
-void for_row_blocks_with_scratch(int64_t batch, int64_t width, const Fn& fn) {
-  const int64_t blocks = (batch + kSequenceBlockRows - 1) / kSequenceBlockRows;
-  at::parallel_for(0, blocks, 1, [&](int64_t first, int64_t last) {
-    std::vector<float> scratch(static_cast<size_t>(kSequenceBlockRows * width));
-    for (int64_t block = first; block < last; ++block) {
-      const int64_t r0 = block * kSequenceBlockRows;
-      fn(r0, std::min(kSequenceBlockRows, batch - r0), scratch);
-    }
-  });
-}
-
 /// A whole layer over T steps as one node: gx [B, T, 3H] (the input projections, b_ih
 /// included), h0 [B, H] -> {h_1..h_T as [B, T, H], h_T as [B, H]}. Blocks of rows run through
-/// every step forward, and backward through time, each on its own thread; the recurrent weight
-/// gradient is then one transposed product over all B*T rows.
+/// every step forward, and backward through time, each on its own thread; each thread sums its
+/// share of the recurrent weight and bias gradients as it goes.
 struct GruSequence : public torch::autograd::Function<GruSequence> {
   static tensor_list forward(AutogradContext* ctx, const torch::Tensor& gx,
                              const torch::Tensor& h0, const torch::Tensor& w_hh,
@@ -120,7 +99,7 @@ struct GruSequence : public torch::autograd::Function<GruSequence> {
     const float *gxp = gxc.data_ptr<float>(), *h0p = h0c.data_ptr<float>();
     const float *wp = w_hh_t.data_ptr<float>(), *bp = bc.data_ptr<float>();
     float *outp = out.data_ptr<float>(), *sp = saved.data_ptr<float>();
-    for_row_blocks_with_scratch(batch, g, [&](int64_t r0, int64_t rows, std::vector<float>& gh) {
+    for_row_blocks(batch, kSequenceBlockRows, g, [&](int64_t r0, int64_t rows, std::vector<float>& gh) {
       for (int64_t t = 0; t < steps; ++t) {
         const float* h_prev = t == 0 ? h0p + r0 * hidden : outp + (r0 * steps + t - 1) * hidden;
         const int64_t prev_stride = t == 0 ? hidden : steps * hidden;
@@ -157,7 +136,7 @@ struct GruSequence : public torch::autograd::Function<GruSequence> {
     const float *h0p = h0.data_ptr<float>(), *wp = w_hh.data_ptr<float>();
     float *dgxp = dgx.data_ptr<float>(), *dh0p = dh0.data_ptr<float>();
     float *dwp = dw_parts.data_ptr<float>(), *dbp = db_parts.data_ptr<float>();
-    for_row_blocks_with_scratch(batch, hidden, [&](int64_t r0, int64_t rows, std::vector<float>& carry) {
+    for_row_blocks(batch, kSequenceBlockRows, hidden, [&](int64_t r0, int64_t rows, std::vector<float>& carry) {
       // carry: dL/dh_t from the later steps, [rows, H]; dgh: this step's dL/d(h W_hh^T + b_hh).
       std::vector<float> dh(rows * hidden), direct(rows * hidden), dgh(rows * g);
       float* dw_mine = dwp + at::get_thread_num() * g * hidden;
@@ -208,9 +187,7 @@ LayerWeights layer_weights(torch::nn::GRUImpl& gru, int64_t layer) {
 }  // namespace
 
 bool can_use_training_gru(const torch::nn::GRUImpl& gru, const torch::Tensor& x) {
-  return torch::GradMode::is_enabled() && !torch::jit::tracer::isTracing() &&
-         x.device().is_cpu() && x.scalar_type() == torch::kFloat && sgemm_available() &&
-         gru.options.bias() && !gru.options.bidirectional() && gru.options.dropout() == 0.0 &&
+  return autograd_kernel_path(x) && gru.options.bias() && !gru.options.bidirectional() && gru.options.dropout() == 0.0 &&
          gru.options.batch_first();
 }
 

@@ -2,8 +2,8 @@
 /// A GRU for training (autograd) whose steps are single graph nodes: one AVX-512 product and
 /// one fused gate loop forward, one gate loop and two products backward (gru_gates.h,
 /// sgemm.h), instead of the dozen small operators per step of torch's CPU GRU and their
-/// backward nodes. The input projections of a layer stay one differentiable torch::linear over
-/// all steps. Results and gradients equal torch::nn::GRU's (gate order r, z, n) to float
+/// backward nodes. The input projections of a layer stay one product over all steps
+/// (detail::linear). Results and gradients equal torch::nn::GRU's (gate order r, z, n) to float
 /// rounding (tests/modules/kernels_test.cpp).
 #include <tuple>
 #include <vector>

@@ -2,7 +2,11 @@
 /// Matrix products for the encoder's inference paths: the AVX-512 kernel (sgemm.h) where the
 /// processor has it, torch's products otherwise. Not differentiable: callers use them only
 /// when kernel_path() says so (grad mode off, no TorchScript trace, float32 on the CPU).
+#include <ATen/Parallel.h>
 #include <torch/types.h>
+
+#include <algorithm>
+#include <vector>
 
 namespace gin::modules::detail {
 
@@ -48,6 +52,21 @@ void bmm_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Ten
 /// whose backward is one product for the input and one transposed product for the weight.
 /// Elsewhere torch::linear itself.
 torch::Tensor linear(const torch::Tensor& x, const torch::Tensor& weight, const torch::Tensor& bias);
+
+/// fn(first row, rows, scratch) over blocks of `block` rows of a batch, the blocks split over the
+/// intra-op threads; scratch holds block x width floats, reused across one thread's blocks.
+/// For row-independent work (GRU steps) whose product and gates should stay in cache.
+template <class Fn>
+void for_row_blocks(int64_t batch, int64_t block, int64_t width, const Fn& fn) {
+  const int64_t blocks = (batch + block - 1) / block;
+  at::parallel_for(0, blocks, 1, [&](int64_t first, int64_t last) {
+    std::vector<float> scratch(static_cast<size_t>(block * width));
+    for (int64_t b = first; b < last; ++b) {
+      const int64_t r0 = b * block;
+      fn(r0, std::min(block, batch - r0), scratch);
+    }
+  });
+}
 
 /// a[M, K] w[K, N] + bias[N] -> a new contiguous [M, N].
 torch::Tensor matmul(const torch::Tensor& a, const torch::Tensor& w, const torch::Tensor& bias,
