@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "gin/error.h"
+#include "modules/detail/decoder_train.h"
 #include "modules/detail/gru_inference.h"
 #include "modules/detail/gru_train.h"
 #include "modules/detail/random_mask.h"
@@ -69,6 +70,26 @@ DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
   steps.reserve(horizon);
   const double keep = 1.0 - options.dropout();
   const bool fused = !drop && detail::can_use_inference_gru(input);
+  if (!fused && detail::can_use_training_decoder(*gru, *output, input)) {
+    // The whole rollout as one node (detail/decoder_train.h). The random draws come first, in
+    // the step-wise loop's order (per step: dropout, then the teacher-forcing coin), so both
+    // forms make the same choices from the same generator state.
+    torch::Tensor dropout_masks, use_truth;
+    if (drop) dropout_masks = torch::empty({horizon, b * n, options.gru_hidden()}, input.options());
+    if (forcing) use_truth = coin ? torch::zeros({horizon, b * n}, input.options())
+                                  : torch::ones({horizon, b * n}, input.options());
+    for (int64_t t = 0; t < horizon; ++t) {
+      if (drop) detail::bernoulli_fill(dropout_masks[t], keep, 1.0 / keep, *generator);
+      if (coin && t + 1 < horizon)
+        detail::bernoulli_fill(use_truth[t], teacher_forcing_ratio, 1.0, *generator);
+    }
+    const torch::Tensor displacements =
+        detail::decoder_rollout(*gru, *output, hidden, input.view({b * n, 2}), horizon,
+                                forcing ? teacher_flat.contiguous() : torch::Tensor(), use_truth,
+                                dropout_masks)
+            .view({b, n, horizon, 2});
+    return {displacements.cumsum(2) + current_positions.unsqueeze(2), displacements};
+  }
   const bool training_gru = !fused && detail::can_use_training_gru(*gru, input);
   std::vector<torch::Tensor> layer_states = training_gru ? hidden.unbind(0)
                                                          : std::vector<torch::Tensor>();

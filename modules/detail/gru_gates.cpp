@@ -86,7 +86,25 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void backward_row(
   }
 }
 
+__attribute__((target_clones("avx512f", "avx2", "default"))) void tanh_mask_row(
+    const float* __restrict x, const float* __restrict mask, float* __restrict y,
+    float* __restrict f, int64_t n) {
+  if (mask == nullptr) {
+    for (int64_t j = 0; j < n; ++j) f[j] = y[j] = 1.0f - 2.0f / (1.0f + exp_poly(2.0f * x[j]));
+    return;
+  }
+  for (int64_t j = 0; j < n; ++j) {
+    const float v = 1.0f - 2.0f / (1.0f + exp_poly(2.0f * x[j]));
+    y[j] = v;
+    f[j] = v * mask[j];
+  }
+}
+
 }  // namespace
+
+void tanh_masked(const float* x, const float* mask, float* y, float* f, int64_t n) {
+  tanh_mask_row(x, mask, y, f, n);
+}
 
 void gru_gates_train(const float* gx, int64_t gx_stride, const float* hh, const float* b_hh,
                      const float* h_prev, float* h, float* saved, int64_t batch, int64_t hidden) {

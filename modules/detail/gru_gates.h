@@ -29,6 +29,10 @@ void gru_gates_train(const float* gx, int64_t gx_stride, const float* hh, const 
 void gru_gates_backward(const float* dh, const float* saved, const float* h_prev, float* dgx,
                         float* dgh, float* dh_prev, int64_t batch, int64_t hidden);
 
+/// y = tanh(x) and f = y * mask (f = y when mask is null) for n elements: the decoder's output
+/// features and their dropout (detail/decoder_kernel.h).
+void tanh_masked(const float* x, const float* mask, float* y, float* f, int64_t n);
+
 /// exp(x) as used by gru_gates, for tests (inputs clamped to [-87, 88]).
 float gru_gates_exp(float x);
 

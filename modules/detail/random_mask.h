@@ -15,4 +15,8 @@ namespace gin::modules::detail {
 torch::Tensor bernoulli_mask(torch::IntArrayRef sizes, double p, double value,
                              at::Generator& generator, const torch::TensorOptions& options);
 
+/// bernoulli_mask into an existing contiguous float tensor: the same values as
+/// bernoulli_mask(out.sizes(), ...) from the same generator state, one draw.
+void bernoulli_fill(const torch::Tensor& out, double p, double value, at::Generator& generator);
+
 }  // namespace gin::modules::detail

@@ -8,6 +8,7 @@
 
 #include "gin/error.h"
 #include "modules/decoder.h"
+#include "modules/detail/random_mask.h"
 #include "modules/heads.h"
 #include "tests/modules/module_checks.h"
 
@@ -206,6 +207,71 @@ TEST(TrajectoryDecoder, FusedInferenceStepMatchesNativeGru) {
   const auto fused = dec->forward(in.hidden, in.last, in.current, kT);
   EXPECT_LT(max_abs(fused.positions, native.positions), 1e-5);
   EXPECT_GT(max_abs(native.displacements, in.last.unsqueeze(2)), 1e-4);
+}
+
+// In training with autograd the whole rollout is one node where the processor has AVX-512
+// (detail/decoder_train.h; elsewhere the step-wise form runs and this checks that one). Both
+// must equal the decoder written out step by step with torch::nn::GRU's forward and the same
+// random draws (per step: the dropout mask, then the teacher-forcing coin): values, and the
+// gradients of every parameter, the initial state, the last displacement and the teacher.
+// Batches of 8 and 120 rows (one block, and several blocks over the threads); free running and
+// coin-flip teacher forcing.
+TEST(TrajectoryDecoder, TrainingRolloutEqualsStepwiseTorchDecoder) {
+  constexpr double kKeep = 0.5;
+  for (const int64_t batch : {kB, int64_t{30}}) {
+    for (const double ratio : {0.0, 0.5}) {
+      SCOPED_TRACE("batch " + std::to_string(batch) + ", teacher forcing " + std::to_string(ratio));
+      const int64_t rows = batch * kN;
+      gm::TrajectoryDecoder dec(
+          gm::TrajectoryDecoderOptions().gru_hidden(kDz).gru_layers(kLayers).dropout(1.0 - kKeep));
+      dec->train();
+      torch::manual_seed(7);
+      const torch::Tensor hidden = torch::randn({kLayers, rows, kDz}).requires_grad_(true);
+      const torch::Tensor last = (torch::randn({batch, kN, 2}) * 0.5).requires_grad_(true);
+      const torch::Tensor current = torch::randn({batch, kN, 2}) * 10.0;
+      const torch::Tensor teacher = (torch::randn({batch, kN, kT, 2}) * 0.5).requires_grad_(true);
+      const bool forcing = ratio > 0.0;
+      const auto ours = dec->forward(hidden, last, current, kT,
+                                     forcing ? teacher : torch::Tensor(), ratio, generator(11));
+      at::Generator gen = generator(11);
+      torch::Tensor input = last.reshape({rows, 1, 2}), state = hidden;
+      const torch::Tensor truth = teacher.reshape({rows, kT, 2});
+      std::vector<torch::Tensor> steps;
+      for (int64_t t = 0; t < kT; ++t) {
+        torch::Tensor out;
+        std::tie(out, state) = dec->gru->forward(input, state);
+        const torch::Tensor f = torch::tanh(out);
+        const torch::Tensor kept =
+            f * gm::detail::bernoulli_mask(f.sizes(), kKeep, 1.0 / kKeep, gen, f.options());
+        const torch::Tensor displacement = dec->output->forward(kept) + input;
+        steps.push_back(displacement);
+        if (t + 1 == kT) break;
+        input = displacement;
+        if (forcing) {
+          const torch::Tensor use = gm::detail::bernoulli_mask({rows, 1, 1}, ratio, 1.0, gen,
+                                                               f.options())
+                                        .to(torch::kBool);
+          input = torch::where(use, truth.narrow(1, t, 1), displacement);
+        }
+      }
+      const torch::Tensor ref = torch::cat(steps, 1).view({batch, kN, kT, 2}).cumsum(2) +
+                                current.unsqueeze(2);
+      EXPECT_LT(max_abs(ours.positions, ref), 1e-5);
+      std::vector<torch::Tensor> wrt = dec->parameters();
+      wrt.push_back(hidden);
+      wrt.push_back(last);
+      if (forcing) wrt.push_back(teacher);
+      const torch::Tensor probe = torch::randn(ref.sizes());
+      const auto g = torch::autograd::grad({(ours.positions * probe).sum()}, wrt);
+      const auto g_ref = torch::autograd::grad({(ref * probe).sum()}, wrt);
+      for (size_t i = 0; i < wrt.size(); ++i) {
+        EXPECT_GT(g_ref[i].abs().max().item<double>(), 0.0) << "gradient " << i;
+        EXPECT_LT(max_abs(g[i], g_ref[i]),
+                  1e-4 * std::max(1.0, g_ref[i].abs().max().item<double>()))
+            << "gradient " << i;
+      }
+    }
+  }
 }
 
 // With autograd the decoder's steps run on the training GRU (detail/gru_train.h) where the
