@@ -1,79 +1,103 @@
 #include "modules/detail/graph_block.h"
 
+#include <ATen/Parallel.h>
 #include <torch/csrc/autograd/custom_function.h>
 
-#include "modules/detail/matmul.h"
+#include <memory>
+#include <vector>
+
+#include "gin/error.h"
+#include "modules/detail/graph_block_kernel.h"
+#include "modules/detail/sgemm.h"
 
 namespace gin::modules::detail {
 
 namespace {
 
-/// What the backward needs from the forward.
-struct Tape {
-  torch::Tensor gathered;  ///< [K, B, N*T, C_in]: A_k^T X per hop, rows (w, t)
-  torch::Tensor colsum;    ///< [B*N, K]: column sums of the hop matrices (the bias term)
-  torch::Tensor padded;    ///< [B*N, T + 2p, C_out]: ReLU(graph) with p zero rows each side
-  torch::Tensor out;       ///< [B, N, T, C_out]
+/// The kernel's view of a block call: shapes, and the weights made contiguous in its layouts
+/// (held here for the call's duration).
+struct Prepared {
+  GraphBlockShape shape;
+  GraphBlockParams params;
+  std::vector<torch::Tensor> hold;
+
+  const float* keep(const torch::Tensor& t) {
+    hold.push_back(t.contiguous());
+    return hold.back().data_ptr<float>();
+  }
 };
 
-/// The overlapping temporal windows of a padded [G, T + 2p, C] buffer: [G, T, kt*C].
-torch::Tensor windows_of(const torch::Tensor& padded, int64_t t, int64_t kt) {
-  const int64_t c = padded.size(2);
-  return padded.as_strided({padded.size(0), t, kt * c}, {padded.size(1) * c, c, 1},
-                           padded.storage_offset());
+Prepared prepare(const torch::Tensor& x, const torch::Tensor& adjacency,
+                 const torch::Tensor& graph_weight, const torch::Tensor& graph_bias,
+                 const torch::Tensor& temporal_weight, const torch::Tensor& temporal_bias,
+                 const torch::Tensor& residual_weight, const torch::Tensor& residual_bias,
+                 bool residual, bool backward) {
+  GIN_CHECK(sgemm_available(), "graph block kernel: needs AVX-512 (see kernels_available)");
+  Prepared p;
+  auto& s = p.shape;
+  s.nodes = x.size(1);
+  s.steps = x.size(2);
+  s.cin = x.size(3);
+  s.hops = graph_weight.size(0);
+  s.cout = graph_weight.size(2);
+  s.taps = temporal_weight.size(0);
+  GIN_CHECK(adjacency.dim() == 4 && adjacency.size(0) == x.size(0) && adjacency.size(1) == s.hops &&
+                adjacency.size(2) == s.nodes && adjacency.size(3) == s.nodes,
+            "graph block kernel: adjacency " << adjacency.sizes() << " does not match x "
+                                             << x.sizes());
+  const bool projected = residual_weight.defined() && residual_weight.numel() > 0;
+  GIN_CHECK(!residual || projected || s.cin == s.cout,
+            "graph block kernel: an identity residual needs C_in == C_out");
+  auto& w = p.params;
+  w.graph_weight = p.keep(graph_weight);
+  w.graph_bias = p.keep(graph_bias);
+  w.temporal_weight = p.keep(temporal_weight);
+  w.temporal_bias = p.keep(temporal_bias);
+  w.residual = residual;
+  if (projected) {
+    w.residual_weight_t = p.keep(residual_weight.t());
+    w.residual_bias = p.keep(residual_bias);
+  }
+  if (backward) {
+    w.graph_weight_t = p.keep(graph_weight.reshape({s.hops * s.cin, s.cout}).t());
+    w.temporal_flipped = p.keep(temporal_weight.flip({0}).transpose(1, 2));
+    if (projected) w.residual_weight = p.keep(residual_weight);
+  }
+  return p;
 }
 
-torch::Tensor forward_impl(const torch::Tensor& x, const torch::Tensor& adjacency,
-                           const GraphBlockWeights& w, Tape* tape) {
-  const int64_t b = x.size(0), n = x.size(1), t = x.size(2), cin = x.size(3);
-  const int64_t k = w.graph_weight.size(0), cout = w.graph_weight.size(2);
-  const int64_t kt = w.temporal_weight.size(0), pad = kt / 2, rows = b * n * t;
-  const torch::Tensor a_t = adjacency.transpose(2, 3).contiguous();  // [B, K, W, V]
-  const torch::Tensor x_nodes = x.view({b, n, t * cin});
-  // Hop products into a hop-major buffer, so that each hop's rows form one [rows, C_in] matrix.
-  const torch::Tensor gathered = torch::empty({k, b, n * t, cin}, x.options());
-  for (int64_t hop = 0; hop < k; ++hop)
-    bmm_into(gathered[hop].view({b, n, t * cin}), a_t.select(1, hop), x_nodes);
-  const torch::Tensor colsum = adjacency.sum(2).transpose(1, 2).reshape({b * n, k});
-  const torch::Tensor bias_term = torch::mm(colsum, w.graph_bias);  // [B*N, C_out]
-  // The per-hop 1x1 convs summed straight into the middle of the zero-padded sequence buffer:
-  // the first adds the bias term (one row per node), the last applies the ReLU.
-  torch::Tensor padded = torch::empty({b * n, t + 2 * pad, cout}, x.options());
-  if (pad > 0) {
-    padded.narrow(1, 0, pad).zero_();
-    padded.narrow(1, pad + t, pad).zero_();
-  }
-  const torch::Tensor middle = padded.narrow(1, pad, t);
-  for (int64_t hop = 0; hop < k; ++hop)
-    batched_matmul_into(middle, gathered[hop].view({b * n, t, cin}), w.graph_weight[hop],
-                        torch::Tensor(), /*accumulate=*/hop > 0, /*relu=*/hop + 1 == k,
-                        hop == 0 ? bias_term.view({b * n, 1, cout}).expand({b * n, t, cout})
-                                 : torch::Tensor());
-  // The temporal conv over the windows of the padded buffer, with its bias, the residual (the
-  // input itself, or its projection computed first into out) and the final ReLU.
-  const torch::Tensor out = torch::empty({b, n, t, cout}, x.options());
-  const torch::Tensor out_groups = out.view({b * n, t, cout});
-  const bool projected = w.residual && w.residual_weight.defined();
-  if (projected)
-    matmul_into(out.view({rows, cout}), x.view({rows, cin}), w.residual_weight.t(),
-                w.residual_bias);
-  batched_matmul_into(out_groups, windows_of(padded, t, kt),
-                      w.temporal_weight.view({kt * cout, cout}), w.temporal_bias,
-                      /*accumulate=*/projected, /*relu=*/true,
-                      w.residual && !projected ? x.view({b * n, t, cin}) : torch::Tensor());
-  if (tape != nullptr) *tape = {gathered, colsum, padded, out};
+/// fn(sample, scratch) for every sample, samples split over the intra-op threads; each thread
+/// has one scratch of `floats` floats.
+template <class Fn>
+void for_samples(int64_t batch, int64_t floats, const Fn& fn) {
+  at::parallel_for(0, batch, 1, [&](int64_t first, int64_t last) {
+    const std::unique_ptr<float[]> scratch(new float[static_cast<size_t>(floats)]);
+    for (int64_t b = first; b < last; ++b) fn(b, scratch.get());
+  });
+}
+
+/// x [B, N, T, C_in] and adjacency [B, K, N, N], both contiguous -> [B, N, T, C_out]; fills
+/// padded [B*N, T + 2p, C_out] when defined (the backward's tape).
+torch::Tensor forward_impl(const Prepared& p, const torch::Tensor& x,
+                           const torch::Tensor& adjacency, const torch::Tensor& padded) {
+  const GraphBlockShape& s = p.shape;
+  const int64_t b = x.size(0);
+  const torch::Tensor out = torch::empty({b, s.nodes, s.steps, s.cout}, x.options());
+  const float *xp = x.data_ptr<float>(), *ap = adjacency.data_ptr<float>();
+  float* op = out.data_ptr<float>();
+  float* pp = padded.defined() ? padded.data_ptr<float>() : nullptr;
+  const int64_t x_size = s.nodes * s.steps * s.cin, out_size = s.nodes * s.steps * s.cout;
+  const int64_t a_size = s.hops * s.nodes * s.nodes, p_size = s.nodes * s.padded_steps() * s.cout;
+  for_samples(b, graph_block_forward_scratch(s, pp == nullptr), [&](int64_t i, float* scratch) {
+    graph_block_forward_sample(s, p.params, xp + i * x_size, ap + i * a_size,
+                               pp == nullptr ? nullptr : pp + i * p_size, op + i * out_size,
+                               scratch);
+  });
   return out;
 }
 
 using torch::autograd::AutogradContext;
 using torch::autograd::tensor_list;
-
-/// The residual projection's weight gradient dS^T X, [C_out, C_in].
-torch::Tensor residual_gradients(const torch::Tensor& ds_rows, const torch::Tensor& x_rows) {
-  const torch::Tensor dw = torch::empty({ds_rows.size(1), x_rows.size(1)}, ds_rows.options());
-  matmul_tn_into(dw, ds_rows, x_rows);
-  return dw;
-}
 
 struct GraphBlockFunction : public torch::autograd::Function<GraphBlockFunction> {
   static torch::Tensor forward(AutogradContext* ctx, const torch::Tensor& x,
@@ -83,107 +107,62 @@ struct GraphBlockFunction : public torch::autograd::Function<GraphBlockFunction>
                                const torch::Tensor& temporal_bias,
                                const torch::Tensor& residual_weight,
                                const torch::Tensor& residual_bias, bool residual) {
-    const bool projected = residual_weight.numel() > 0;
-    const GraphBlockWeights w{graph_weight,
-                              graph_bias,
-                              temporal_weight,
-                              temporal_bias,
-                              projected ? residual_weight : torch::Tensor(),
-                              projected ? residual_bias : torch::Tensor(),
-                              residual};
-    Tape tape;
-    const torch::Tensor out = forward_impl(x, adjacency, w, &tape);
-    ctx->save_for_backward({x, adjacency, graph_weight, temporal_weight, residual_weight,
-                            tape.gathered, tape.colsum, tape.padded, out});
+    const torch::Tensor xc = x.contiguous(), ac = adjacency.contiguous();
+    const Prepared p = prepare(xc, ac, graph_weight, graph_bias, temporal_weight, temporal_bias,
+                               residual_weight, residual_bias, residual, /*backward=*/false);
+    const torch::Tensor padded = torch::empty(
+        {xc.size(0) * p.shape.nodes, p.shape.padded_steps(), p.shape.cout}, x.options());
+    const torch::Tensor out = forward_impl(p, xc, ac, padded);
+    ctx->save_for_backward({xc, ac, graph_weight, graph_bias, temporal_weight, temporal_bias,
+                            residual_weight, residual_bias, padded, out});
     ctx->saved_data["residual"] = residual;
-    ctx->saved_data["projected"] = projected;
     return out;
   }
 
   static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
-    const auto s = ctx->get_saved_variables();
-    const torch::Tensor &x = s[0], &adjacency = s[1], &graph_weight = s[2];
-    const torch::Tensor &temporal_weight = s[3], &residual_weight = s[4];
-    const torch::Tensor &gathered = s[5], &colsum = s[6], &padded = s[7], &out = s[8];
+    const auto v = ctx->get_saved_variables();
+    const torch::Tensor &x = v[0], &adjacency = v[1], &padded = v[8], &out = v[9];
     const bool residual = ctx->saved_data["residual"].toBool();
-    const bool projected = ctx->saved_data["projected"].toBool();
-    const int64_t b = x.size(0), n = x.size(1), t = x.size(2), cin = x.size(3);
-    const int64_t k = graph_weight.size(0), cout = graph_weight.size(2);
-    const int64_t kt = temporal_weight.size(0), pad = kt / 2, rows = b * n * t;
-    const int64_t padded_rows = b * n * (t + 2 * pad);
-
-    // Through the final ReLU, into a zero-padded buffer laid out as the forward's.
-    torch::Tensor d_padded = torch::empty({b * n, t + 2 * pad, cout}, x.options());
-    if (pad > 0) {
-      d_padded.narrow(1, 0, pad).zero_();
-      d_padded.narrow(1, pad + t, pad).zero_();
-    }
-    torch::Tensor ds = d_padded.narrow(1, pad, t);
-    torch::threshold_backward_out(ds, grads[0].contiguous().view({b * n, t, cout}),
-                                  out.view({b * n, t, cout}), 0.0);
-    const torch::Tensor d_temporal_bias = ds.sum(torch::IntArrayRef{0, 1});
-    // Row-major [rows, C_out] copy only for the residual projection's products.
-    const torch::Tensor ds_rows =
-        projected ? ds.contiguous().view({rows, cout}) : torch::Tensor();
-
-    // Temporal weight: every padded row r of the forward buffer starts a window; its output
-    // gradient sits p rows later in d_padded (zero for the rows between sequences).
-    const torch::Tensor all_windows =
-        padded.as_strided({padded_rows - 2 * pad, kt * cout}, {cout, 1});
-    const torch::Tensor shifted_ds =
-        d_padded.as_strided({padded_rows - 2 * pad, cout}, {cout, 1}, pad * cout);
-    const torch::Tensor d_temporal_weight = torch::empty({kt * cout, cout}, x.options());
-    matmul_tn_into(d_temporal_weight, all_windows, shifted_ds);
-
-    // Temporal input: the windows of d_padded times the taps reversed and transposed, then
-    // through the graph ReLU.
-    const torch::Tensor flipped =
-        temporal_weight.flip({0}).transpose(1, 2).reshape({kt * cout, cout});
-    torch::Tensor du = torch::empty({b * n, t, cout}, x.options());
-    batched_matmul_into(du, windows_of(d_padded, t, kt), flipped, torch::Tensor());
-    torch::threshold_backward_out(du, du, padded.narrow(1, pad, t), 0.0);
-    const torch::Tensor du_rows = du.view({rows, cout});
-
-    // Graph bias (through the column sums) and the per-hop 1x1 weights.
-    const torch::Tensor d_graph_bias = torch::mm(colsum.t(), du.sum(1));  // [K, C_out]
-    const torch::Tensor d_graph_weight = torch::empty({k, cin, cout}, x.options());
-    for (int64_t hop = 0; hop < k; ++hop)
-      matmul_tn_into(d_graph_weight[hop], gathered[hop].view({rows, cin}), du_rows);
-
-    // Input (unless it needs none, as the first block's features): residual part, then each
-    // hop's A_k (dU W_k^T) added per sample.
-    torch::Tensor dx;
-    if (!ctx->needs_input_grad(0))
-      return {dx, torch::Tensor(), d_graph_weight, d_graph_bias,
-              d_temporal_weight.view({kt, cout, cout}), d_temporal_bias,
-              projected ? residual_gradients(ds_rows, x.view({rows, cin})) : torch::Tensor(),
-              projected ? d_temporal_bias.clone() : torch::Tensor(), torch::Tensor()};
-    dx = torch::empty({b, n, t, cin}, x.options());
-    const torch::Tensor dx_rows = dx.view({rows, cin});
-    torch::Tensor d_residual_weight, d_residual_bias;
-    if (residual && projected) {
-      matmul_into(dx_rows, ds_rows, residual_weight, torch::Tensor());
-      d_residual_weight = residual_gradients(ds_rows, x.view({rows, cin}));
-      d_residual_bias = d_temporal_bias.clone();
-    } else if (residual) {
-      dx.view({b * n, t, cin}).copy_(ds);
-    } else {
-      dx_rows.zero_();
-    }
-    const torch::Tensor dg = torch::empty({rows, cin}, x.options());
-    for (int64_t hop = 0; hop < k; ++hop) {
-      matmul_into(dg, du_rows, graph_weight[hop].t(), torch::Tensor());
-      bmm_into(dx.view({b, n, t * cin}), adjacency.select(1, hop), dg.view({b, n, t * cin}),
-               /*accumulate=*/true);
-    }
+    const Prepared p = prepare(x, adjacency, v[2], v[3], v[4], v[5], v[6], v[7], residual,
+                               /*backward=*/true);
+    const GraphBlockShape& s = p.shape;
+    const bool projected = p.params.residual_weight != nullptr;
+    const GraphBlockGradLayout layout = graph_block_grad_layout(s, projected);
+    const int64_t b = x.size(0);
+    if (!grads[0].defined()) return tensor_list(9);
+    const torch::Tensor d_out = grads[0].contiguous();
+    // One partial sum of the weight gradients per thread, added in a fixed order below (a given
+    // thread count always gives the same values).
+    const int threads = at::get_num_threads();
+    const torch::Tensor parts = torch::zeros({threads, layout.total}, x.options());
+    const torch::Tensor dx = ctx->needs_input_grad(0) ? torch::empty_like(x) : torch::Tensor();
+    const float *xp = x.data_ptr<float>(), *ap = adjacency.data_ptr<float>();
+    const float *pp = padded.data_ptr<float>(), *op = out.data_ptr<float>();
+    const float* dop = d_out.data_ptr<float>();
+    float* dxp = dx.defined() ? dx.data_ptr<float>() : nullptr;
+    float* partp = parts.data_ptr<float>();
+    const int64_t x_size = s.nodes * s.steps * s.cin, out_size = s.nodes * s.steps * s.cout;
+    const int64_t a_size = s.hops * s.nodes * s.nodes, p_size = s.nodes * s.padded_steps() * s.cout;
+    for_samples(b, graph_block_backward_scratch(s), [&](int64_t i, float* scratch) {
+      graph_block_backward_sample(s, p.params, xp + i * x_size, ap + i * a_size, pp + i * p_size,
+                                  op + i * out_size, dop + i * out_size,
+                                  dxp == nullptr ? nullptr : dxp + i * x_size,
+                                  partp + at::get_thread_num() * layout.total, scratch);
+    });
+    const torch::Tensor total = parts.sum(0);
+    auto slice = [&](int64_t offset, torch::IntArrayRef sizes) {
+      int64_t count = 1;
+      for (int64_t d : sizes) count *= d;
+      return total.narrow(0, offset, count).view(sizes);
+    };
     return {dx,
             torch::Tensor(),
-            d_graph_weight,
-            d_graph_bias,
-            d_temporal_weight.view({kt, cout, cout}),
-            d_temporal_bias,
-            d_residual_weight,
-            d_residual_bias,
+            slice(layout.graph_weight, {s.hops, s.cin, s.cout}),
+            slice(layout.graph_bias, {s.hops, s.cout}),
+            slice(layout.temporal_weight, {s.taps, s.cout, s.cout}),
+            slice(layout.temporal_bias, {s.cout}),
+            projected ? slice(layout.residual_weight, {s.cout, s.cin}) : torch::Tensor(),
+            projected ? slice(layout.residual_bias, {s.cout}) : torch::Tensor(),
             torch::Tensor()};
   }
 };
@@ -192,7 +171,11 @@ struct GraphBlockFunction : public torch::autograd::Function<GraphBlockFunction>
 
 torch::Tensor graph_block_forward(const torch::Tensor& x, const torch::Tensor& adjacency,
                                   const GraphBlockWeights& w) {
-  return forward_impl(x, adjacency, w, nullptr);
+  const torch::Tensor xc = x.contiguous(), ac = adjacency.contiguous();
+  const Prepared p = prepare(xc, ac, w.graph_weight, w.graph_bias, w.temporal_weight,
+                             w.temporal_bias, w.residual_weight, w.residual_bias, w.residual,
+                             /*backward=*/false);
+  return forward_impl(p, xc, ac, torch::Tensor());
 }
 
 torch::Tensor graph_block_autograd(const torch::Tensor& x, const torch::Tensor& adjacency,

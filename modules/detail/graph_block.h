@@ -1,15 +1,17 @@
 #pragma once
-/// The graph-conv block (graph_conv.h) in node-major layout on detail::matmul's products, with
-/// its own backward: the form the encoder takes wherever the AVX-512 kernel is available.
+/// The graph-conv block (graph_conv.h) in node-major layout on the AVX-512 product kernel, with
+/// its own backward: the form the encoder takes wherever that kernel is available.
 ///
-/// Forward, per sample: the hop products A_k^T X (each [W, V] x [V, T*C_in]), their 1x1 convs
-/// summed into one buffer, ReLU(+ the bias term) written into the middle of a zero-padded
-/// sequence buffer, the temporal conv read as overlapping windows of that buffer (row stride C,
-/// kt*C wide) with the residual and the final ReLU fused into its product. Backward reuses the
-/// same window trick twice: the temporal weight gradient is one transposed product over all
-/// padded rows, and the input gradient of the temporal conv is the forward conv of the padded
-/// output gradient with the taps reversed and transposed. Tested equal to the torch form in
-/// values and in every gradient (tests/modules/encoder_test.cpp).
+/// Each sample runs through the whole block in a per-thread scratch that stays in cache
+/// (graph_block_kernel.h): the hop products A_k^T X gathered hop-interleaved, their 1x1 convs
+/// as one product with the stacked weights, ReLU(+ the bias term) into the middle of a
+/// zero-padded sequence buffer, the temporal conv read as overlapping windows of that buffer
+/// (row stride C, kt*C wide) with the residual and the final ReLU fused into its product.
+/// Backward, per sample: the temporal weight gradient is one transposed product over all the
+/// sample's padded rows, the temporal conv's input gradient is the forward conv of the padded
+/// output gradient with the taps reversed and transposed, and the hop products are recomputed
+/// rather than stored. Weight gradients are summed per thread, in a fixed order. Tested equal
+/// to the torch form in values and in every gradient (tests/modules/encoder_test.cpp).
 #include <torch/types.h>
 
 namespace gin::modules::detail {
@@ -30,7 +32,7 @@ torch::Tensor graph_block_forward(const torch::Tensor& x, const torch::Tensor& a
                                   const GraphBlockWeights& w);
 
 /// The same function as one autograd node (gradients for x and every weight; the adjacency
-/// gets none). Requires sgemm_available() for speed, but is correct without it.
+/// gets none). Both require sgemm_available() (gin::Error otherwise).
 torch::Tensor graph_block_autograd(const torch::Tensor& x, const torch::Tensor& adjacency,
                                    const GraphBlockWeights& w);
 

@@ -76,7 +76,16 @@ std::unique_ptr<Agent> filled_agent(const gin::Config& config, long steps) {
 void run_updates(benchmark::State& state, const gin::Config& config) {
   torch::set_num_threads(static_cast<int>(state.range(0)));
   auto agent = filled_agent(config, 1200);
-  agent->update();  // warm-up (allocator, first-touch)
+  // Warm-up, untimed: until an update takes no new pages (at most 5). The heap grows to its
+  // working size over the first updates (the allocator's free lists settle on a layout), a
+  // one-off cost of ~25k page faults that a training run pays once, not per update.
+  int warmup = 0;
+  long before = 0;
+  do {
+    before = minor_faults();
+    agent->update();
+    ++warmup;
+  } while (warmup < 5 && minor_faults() != before);
   double sample = 0, graph = 0, encode = 0, prediction = 0, rl = 0;
   long faults = 0, n = 0;
   for (auto _ : state) {
@@ -97,6 +106,7 @@ void run_updates(benchmark::State& state, const gin::Config& config) {
   state.counters["rl_ms"] = rl / n;
   state.counters["page_faults"] = static_cast<double>(faults) / n;
   state.counters["threads"] = static_cast<double>(state.range(0));
+  state.counters["warmup"] = warmup;
 }
 
 void BM_GinUpdatePaper(benchmark::State& state) { run_updates(state, gin_config(true)); }

@@ -1,0 +1,70 @@
+// The AVX-512 product kernel (modules/detail/sgemm.h) on the shapes the encoder, the GRUs and
+// their backward passes use, one thread, in GFLOP/s (counter gflops):
+//   ./build/release/tests/bench/bench_kernels
+// Prints figures only; without AVX-512 it reports that and skips.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "modules/detail/sgemm.h"
+
+namespace gd = gin::modules::detail;
+
+namespace {
+
+std::vector<float> random_floats(int64_t n) {
+  std::mt19937 gen(1);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<float> v(static_cast<size_t>(n));
+  for (float& x : v) x = u(gen);
+  return v;
+}
+
+/// C[M, N] = A[M, K] B[K, N]: M rows in blocks of `block` (as the callers split their rows).
+void BM_Sgemm(benchmark::State& state) {
+  if (!gd::sgemm_available()) {
+    state.SkipWithError("no AVX-512 on this processor");
+    return;
+  }
+  const int64_t m = state.range(0), n = state.range(1), k = state.range(2);
+  const auto a = random_floats(m * k), b = random_floats(k * n);
+  std::vector<float> c(static_cast<size_t>(m * n));
+  for (auto _ : state) {
+    gd::sgemm(m, n, k, a.data(), k, b.data(), n, nullptr, c.data(), n, false, false);
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.counters["gflops"] = benchmark::Counter(2.0 * m * n * k * state.iterations() * 1e-9,
+                                                benchmark::Counter::kIsRate);
+}
+// Temporal conv (K = 5 x 64), 1x1 hop conv (K 64), GRU input / recurrent products (N 192), the
+// recurrent products' backward (K 192), a 48-row GRU block step.
+BENCHMARK(BM_Sgemm)
+    ->Args({6000, 64, 320})
+    ->Args({6000, 64, 64})
+    ->Args({6000, 192, 64})
+    ->Args({6000, 64, 192})
+    ->Args({48, 192, 64})
+    ->Args({48, 64, 192});
+
+/// C[M, N] = A^T B with A [K, M], B [K, N]: the weight gradients (K = rows).
+void BM_SgemmTn(benchmark::State& state) {
+  if (!gd::sgemm_available()) {
+    state.SkipWithError("no AVX-512 on this processor");
+    return;
+  }
+  const int64_t m = state.range(0), n = state.range(1), k = state.range(2);
+  const auto a = random_floats(k * m), b = random_floats(k * n);
+  std::vector<float> c(static_cast<size_t>(m * n));
+  for (auto _ : state) {
+    gd::sgemm_tn(m, n, k, a.data(), m, b.data(), n, c.data(), n, false);
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.counters["gflops"] = benchmark::Counter(2.0 * m * n * k * state.iterations() * 1e-9,
+                                                benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SgemmTn)->Args({320, 64, 6000})->Args({64, 64, 6000})->Args({192, 64, 48})->Args({192, 64, 6000});
+
+}  // namespace
+
+BENCHMARK_MAIN();
