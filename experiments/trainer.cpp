@@ -539,7 +539,9 @@ bool Trainer::run() {
     }
     episode_open = !done;
     const auto now = Clock::now();
-    if (std::chrono::duration<double>(now - last_progress).count() >= config_.log.progress_seconds) {
+    // Every progress_seconds, and once at the last step (so that every run logs its rate).
+    if (std::chrono::duration<double>(now - last_progress).count() >= config_.log.progress_seconds ||
+        state_.step == total) {
       const double window = std::chrono::duration<double>(now - last_progress).count();
       const double recent = (state_.step - last_progress_step) / std::max(window, 1e-9);
       last_progress = now;
