@@ -59,7 +59,7 @@ Prepared prepare(const torch::Tensor& x, const torch::Tensor& adjacency,
     w.residual_bias = p.keep(residual_bias);
   }
   if (backward) {
-    w.graph_weight_t = p.keep(graph_weight.reshape({s.hops * s.cin, s.cout}).t());
+    w.graph_weight_t = p.keep(graph_weight.transpose(1, 2));
     w.temporal_flipped = p.keep(temporal_weight.flip({0}).transpose(1, 2));
     if (projected) w.residual_weight = p.keep(residual_weight);
   }

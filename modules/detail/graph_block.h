@@ -3,8 +3,8 @@
 /// its own backward: the form the encoder takes wherever that kernel is available.
 ///
 /// Each sample runs through the whole block in a per-thread scratch that stays in cache
-/// (graph_block_kernel.h): the hop products A_k^T X gathered hop-interleaved, their 1x1 convs
-/// as one product with the stacked weights, ReLU(+ the bias term) into the middle of a
+/// (graph_block_kernel.h): the hop products A_k^T X (one product per hop), their 1x1 convs
+/// summed, ReLU(+ the bias term) into the middle of a
 /// zero-padded sequence buffer, the temporal conv read as overlapping windows of that buffer
 /// (row stride C, kt*C wide) with the residual and the final ReLU fused into its product.
 /// Backward, per sample: the temporal weight gradient is one transposed product over all the

@@ -8,29 +8,12 @@ namespace gin::modules::detail {
 
 namespace {
 
-/// gathered row (w, t) = [ (A_0^T X)[w, t], ..., (A_{K-1}^T X)[w, t] ], each C_in wide.
-__attribute__((target("avx512f"))) void gather(const GraphBlockShape& s, const float* __restrict x, const float* __restrict adj,
-            float* __restrict gathered) {
-  const int64_t n = s.nodes, t_len = s.steps, cin = s.cin, g = s.hops * cin;
-  for (int64_t k = 0; k < s.hops; ++k) {
-    const float* a = adj + k * n * n;
-    for (int64_t w = 0; w < n; ++w) {
-      float* base = gathered + w * t_len * g + k * cin;
-      for (int64_t v = 0; v < n; ++v) {
-        const float coef = a[v * n + w];
-        const float* xv = x + v * t_len * cin;
-        for (int64_t t = 0; t < t_len; ++t) {
-          float* row = base + t * g;
-          const float* xr = xv + t * cin;
-          if (v == 0) {
-            for (int64_t c = 0; c < cin; ++c) row[c] = coef * xr[c];
-          } else {
-            for (int64_t c = 0; c < cin; ++c) row[c] += coef * xr[c];
-          }
-        }
-      }
-    }
-  }
+/// gathered[k] = A_k^T X for each hop: [K][N*T, C_in], one product [W, V] x [V, T*C_in] each.
+__attribute__((target("avx512f"))) void gather(const GraphBlockShape& s, const float* x,
+                                               const float* adj, float* gathered) {
+  const int64_t n = s.nodes, width = s.steps * s.cin;
+  for (int64_t k = 0; k < s.hops; ++k)
+    sgemm_tn(n, width, n, adj + k * n * n, n, x, width, gathered + k * n * width, width, false);
 }
 
 /// colsum[k, w] = sum_v A_k[v, w]: how much of each hop's bias node w receives.
@@ -92,7 +75,7 @@ __attribute__((target("avx512f"))) void graph_block_forward_sample(
     float* padded, float* out, float* scratch) {
   const int64_t n = s.nodes, t_len = s.steps, tp = s.padded_steps(), pad = s.pad();
   const int64_t cin = s.cin, cout = s.cout, g = s.hops * cin, window = s.taps * cout;
-  float* gathered = scratch;                   // [N*T, K*C_in]
+  float* gathered = scratch;                   // [K][N*T, C_in]
   float* bias_term = gathered + n * t_len * g;  // [N, C_out]
   float* colsum = bias_term + n * cout;         // [K, N]
   float* buffer = padded != nullptr ? padded : colsum + s.hops * n;  // [N, T + 2p, C_out]
@@ -104,12 +87,22 @@ __attribute__((target("avx512f"))) void graph_block_forward_sample(
       for (int64_t k = 0; k < s.hops; ++k) sum += colsum[k * n + v] * w.graph_bias[k * cout + c];
       bias_term[v * cout + c] = sum;
     }
-  // The graph part, ReLU(gathered W + bias term), into the middle of each node's padded rows.
+  // The graph part, ReLU(sum_k gathered_k W_k + bias term), into the middle of each node's
+  // padded rows.
   for (int64_t v = 0; v < n; ++v) {
     float* rows = buffer + v * tp * cout;
+    float* mid = rows + pad * cout;
     zero_pad_rows(s, rows);
-    sgemm_add(t_len, cout, g, gathered + v * t_len * g, g, w.graph_weight, cout, nullptr,
-              rows + pad * cout, cout, bias_term + v * cout, 0, /*relu=*/true);
+    for (int64_t k = 0; k < s.hops; ++k) {
+      const float* gk = gathered + (k * n + v) * t_len * cin;
+      const float* wk = w.graph_weight + k * cin * cout;
+      const bool last = k + 1 == s.hops;
+      if (k == 0)
+        sgemm_add(t_len, cout, cin, gk, cin, wk, cout, nullptr, mid, cout, bias_term + v * cout, 0,
+                  last);
+      else
+        sgemm(t_len, cout, cin, gk, cin, wk, cout, nullptr, mid, cout, /*accumulate=*/true, last);
+    }
   }
   // The temporal conv over each node's overlapping windows, with its bias, the residual and the
   // final ReLU.
@@ -144,8 +137,8 @@ __attribute__((target("avx512f"))) void graph_block_backward_sample(
   float* d_padded = scratch;              // [N, T + 2p, C_out]
   float* ds = d_padded + n * tp * cout;   // [N*T, C_out] through the final ReLU
   float* du = ds + rows * cout;           // [N*T, C_out] through the graph ReLU
-  float* gathered = du + rows * cout;     // [N*T, K*C_in]
-  float* dg = gathered + rows * g;        // [N*T, K*C_in]
+  float* gathered = du + rows * cout;     // [K][N*T, C_in]
+  float* dg = gathered + rows * g;        // [K][N*T, C_in]
   float* colsum = dg + rows * g;          // [K, N]
   float* du_sum = colsum + s.hops * n;    // [N, C_out]
 
@@ -192,7 +185,9 @@ __attribute__((target("avx512f"))) void graph_block_backward_sample(
       for (int64_t c = 0; c < cout; ++c) gb[k * cout + c] += cs * du_sum[v * cout + c];
     }
   gather(s, x, adjacency, gathered);
-  sgemm_tn(g, cout, rows, gathered, g, du, cout, grads + layout.graph_weight, cout, true);
+  for (int64_t k = 0; k < s.hops; ++k)
+    sgemm_tn(cin, cout, rows, gathered + k * rows * cin, cin, du, cout,
+             grads + layout.graph_weight + k * cin * cout, cout, true);
   if (projected)
     sgemm_tn(cout, cin, rows, ds, cout, x, cin, grads + layout.residual_weight, cin, true);
   if (dx == nullptr) return;
@@ -204,18 +199,13 @@ __attribute__((target("avx512f"))) void graph_block_backward_sample(
   } else {
     std::fill(dx, dx + rows * cin, 0.0f);
   }
-  sgemm(rows, g, cout, du, cout, w.graph_weight_t, g, nullptr, dg, g, false, false);
   for (int64_t k = 0; k < s.hops; ++k) {
-    const float* a = adjacency + k * n * n;
-    for (int64_t v = 0; v < n; ++v) {
-      float* dxv = dx + v * t_len * cin;
-      for (int64_t u = 0; u < n; ++u) {
-        const float coef = a[v * n + u];
-        const float* dgu = dg + u * t_len * g + k * cin;
-        for (int64_t t = 0; t < t_len; ++t)
-          for (int64_t c = 0; c < cin; ++c) dxv[t * cin + c] += coef * dgu[t * g + c];
-      }
-    }
+    float* dgk = dg + k * rows * cin;
+    sgemm(rows, cin, cout, du, cout, w.graph_weight_t + k * cout * cin, cin, nullptr, dgk, cin,
+          false, false);
+    // dx [V, T*C_in] += A_k [V, W] dg_k [W, T*C_in]
+    sgemm(n, t_len * cin, n, adjacency + k * n * n, n, dgk, t_len * cin, nullptr, dx, t_len * cin,
+          /*accumulate=*/true, false);
   }
 }
 

@@ -6,9 +6,8 @@
 ///
 /// Layouts (row-major): x [N, T, C_in]; adjacency [K, N, N] (A_k[v, w]: v sends to w); padded
 /// [N, T + 2p, C_out] (the graph output ReLU(sum_k (A_k^T X) W_k + bias term) between p zero
-/// rows each side); out [N, T, C_out]. The hop products are gathered hop-interleaved, one row
-/// [K * C_in] per (node, frame), so that the K per-hop 1x1 convs are one product with the
-/// stacked weights [K * C_in, C_out].
+/// rows each side); out [N, T, C_out]. The hop products A_k^T X are gathered hop-major,
+/// [K][N*T, C_in], each one product of the hop matrix with the sample's [N, T*C_in] input.
 #include <cstdint>
 
 namespace gin::modules::detail {
@@ -22,7 +21,7 @@ struct GraphBlockShape {
 /// The block's weights in the kernel's layouts.
 struct GraphBlockParams {
   const float* graph_weight = nullptr;       ///< [K * C_in, C_out] (the module's [K, C_in, C_out])
-  const float* graph_weight_t = nullptr;     ///< [C_out, K * C_in] (backward)
+  const float* graph_weight_t = nullptr;     ///< [K, C_out, C_in]: each hop's transposed (backward)
   const float* graph_bias = nullptr;         ///< [K, C_out]
   const float* temporal_weight = nullptr;    ///< [kt * C_out, C_out] (the module's [kt, C_out, C_out])
   const float* temporal_flipped = nullptr;   ///< taps reversed, each transposed (backward)
