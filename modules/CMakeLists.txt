@@ -16,7 +16,7 @@ set_source_files_properties(detail/sgemm.cpp PROPERTIES COMPILE_OPTIONS "-O3;-Wn
 # The dropout-mask hash loop: -O3 to vectorise it (no torch header).
 set_source_files_properties(detail/mask_kernel.cpp PROPERTIES COMPILE_OPTIONS "-O3"
                                                               SKIP_PRECOMPILE_HEADERS ON)
-# The decoder's rollout and the graph block's per-sample loops (the elementwise work around the
+# The GRU rollout (decoder and training encoder GRU) and the graph block's per-sample loops (the elementwise work around the
 # products): -O3, no torch header.
-set_source_files_properties(detail/decoder_kernel.cpp detail/graph_block_kernel.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math"
+set_source_files_properties(detail/gru_rollout_kernel.cpp detail/graph_block_kernel.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math"
                                                                 SKIP_PRECOMPILE_HEADERS ON)

@@ -3,9 +3,8 @@
 #include <vector>
 
 #include "gin/error.h"
-#include "modules/detail/decoder_train.h"
 #include "modules/detail/gru_inference.h"
-#include "modules/detail/gru_train.h"
+#include "modules/detail/gru_rollout.h"
 #include "modules/detail/random_mask.h"
 
 namespace gin::modules {
@@ -71,7 +70,7 @@ DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
   const double keep = 1.0 - options.dropout();
   const bool fused = !drop && detail::can_use_inference_gru(input);
   if (!fused && detail::can_use_training_decoder(*gru, *output, input)) {
-    // The whole rollout as one node (detail/decoder_train.h). The random draws come first, in
+    // The whole rollout as one node (detail/gru_rollout.h). The random draws come first, in
     // the step-wise loop's order (per step: dropout, then the teacher-forcing coin), so both
     // forms make the same choices from the same generator state.
     torch::Tensor dropout_masks, use_truth;
@@ -90,16 +89,11 @@ DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
             .view({b, n, horizon, 2});
     return {displacements.cumsum(2) + current_positions.unsqueeze(2), displacements};
   }
-  const bool training_gru = !fused && detail::can_use_training_gru(*gru, input);
-  std::vector<torch::Tensor> layer_states = training_gru ? hidden.unbind(0)
-                                                         : std::vector<torch::Tensor>();
   for (int64_t t = 0; t < horizon; ++t) {
     torch::Tensor out;
     if (fused) {
       state = detail::gru_step(*gru, input.view({b * n, 2}), state);
       out = state[state.size(0) - 1].unsqueeze(1);
-    } else if (training_gru) {
-      out = detail::gru_train_step(*gru, input.view({b * n, 2}), layer_states).unsqueeze(1);
     } else {
       std::tie(out, state) = gru->forward(input, state);
     }

@@ -5,7 +5,7 @@
 #include "gin/error.h"
 #include "gin/options/model.h"
 #include "modules/detail/gru_inference.h"
-#include "modules/detail/gru_train.h"
+#include "modules/detail/gru_rollout.h"
 #include "modules/detail/matmul.h"
 
 namespace gin::modules {
@@ -27,7 +27,7 @@ torch::Tensor masked_node_major(const torch::Tensor& nodes, const torch::Tensor&
 torch::Tensor run_gru(torch::nn::GRU& gru, const torch::Tensor& x) {
   if (detail::can_use_inference_gru(x)) return detail::gru_final_hidden(*gru, x);
   if (detail::can_use_training_gru(*gru, x))
-    return std::get<1>(detail::gru_train_forward(*gru, x, torch::Tensor()));
+    return detail::gru_rollout_final_states(*gru, x, torch::Tensor());
   return std::get<1>(gru->forward(x));
 }
 

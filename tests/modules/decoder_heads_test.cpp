@@ -274,7 +274,7 @@ TEST(TrajectoryDecoder, TrainingRolloutEqualsStepwiseTorchDecoder) {
   }
 }
 
-// With autograd the decoder's steps run on the training GRU (detail/gru_train.h) where the
+// With autograd the decoder runs on the training rollout (detail/gru_rollout.h) where the
 // processor has AVX-512: its positions and every gradient equal a decoder written out with
 // torch::nn::GRU's own forward (teacher forcing 1, no dropout: deterministic).
 TEST(TrajectoryDecoder, TrainingStepsEqualTorchGruInValuesAndGradients) {

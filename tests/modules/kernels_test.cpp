@@ -7,7 +7,7 @@
 
 #include "gin/error.h"
 #include "modules/detail/gru_gates.h"
-#include "modules/detail/gru_train.h"
+#include "modules/detail/gru_rollout.h"
 #include "modules/detail/matmul.h"
 #include "modules/detail/random_mask.h"
 #include "modules/detail/sgemm.h"
@@ -161,37 +161,41 @@ TEST(Sgemm, TransposedFormEqualsTorchOverLongReductions) {
       }
 }
 
-// The training GRU equals torch::nn::GRU in outputs and in the gradients of the input, the
-// initial state and every weight (hidden sizes on and off the 16-float vector width).
+// The encoders' training GRU (detail::gru_rollout_final_states, one autograd node over every
+// layer and step) equals torch::nn::GRU in its final states and in the gradients of every
+// parameter, the input and h0: hidden sizes off and on the vector width, with and without h0,
+// 7 rows (one block) and 110 rows (three blocks of 48 over the threads).
 TEST(TrainingGru, EqualsTorchGruInValuesAndGradients) {
   torch::manual_seed(10);
   for (int64_t hidden : {12, 64}) {
-    torch::nn::GRU gru(torch::nn::GRUOptions(5, hidden).num_layers(2).batch_first(true));
-    const torch::Tensor x = torch::randn({7, 6, 5}, torch::requires_grad());
-    const torch::Tensor h0 = torch::randn({2, 7, hidden}, torch::requires_grad());
-    if (!gd::can_use_training_gru(*gru, x)) GTEST_SKIP() << "no AVX-512F: torch's GRU is used";
-    {
-      torch::NoGradGuard no_grad;
-      EXPECT_FALSE(gd::can_use_training_gru(*gru, x));
-    }
-    for (bool with_h0 : {true, false}) {
-      const auto [out, hn] = gd::gru_train_forward(*gru, x, with_h0 ? h0 : torch::Tensor());
-      const auto [ref_out, ref_hn] = with_h0 ? gru->forward(x, h0) : gru->forward(x);
-      ASSERT_EQ(out.sizes(), ref_out.sizes());
-      ASSERT_EQ(hn.sizes(), ref_hn.sizes());
-      EXPECT_LT((out - ref_out).abs().max().item<double>(), 1e-5);
-      EXPECT_LT((hn - ref_hn).abs().max().item<double>(), 1e-5);
-      const torch::Tensor probe_out = torch::randn(out.sizes()), probe_hn = torch::randn(hn.sizes());
-      std::vector<torch::Tensor> wrt = gru->parameters();
-      wrt.push_back(x);
-      if (with_h0) wrt.push_back(h0);
-      const auto g = torch::autograd::grad({(out * probe_out).sum() + (hn * probe_hn).sum()}, wrt);
-      const auto g_ref =
-          torch::autograd::grad({(ref_out * probe_out).sum() + (ref_hn * probe_hn).sum()}, wrt);
-      for (size_t i = 0; i < wrt.size(); ++i)
-        EXPECT_LT((g[i] - g_ref[i]).abs().max().item<double>(),
-                  1e-5 * std::max(1.0, g_ref[i].abs().max().item<double>()))
-            << "hidden " << hidden << ", gradient " << i << (with_h0 ? " with h0" : "");
+    for (int64_t rows : {7, 110}) {
+      torch::nn::GRU gru(torch::nn::GRUOptions(5, hidden).num_layers(2).batch_first(true));
+      const torch::Tensor x = torch::randn({rows, 6, 5}, torch::requires_grad());
+      const torch::Tensor h0 = torch::randn({2, rows, hidden}, torch::requires_grad());
+      if (!gd::can_use_training_gru(*gru, x)) GTEST_SKIP() << "no AVX-512F: torch's GRU is used";
+      {
+        torch::NoGradGuard no_grad;
+        EXPECT_FALSE(gd::can_use_training_gru(*gru, x));
+      }
+      for (bool with_h0 : {true, false}) {
+        const torch::Tensor hn = gd::gru_rollout_final_states(*gru, x, with_h0 ? h0 : torch::Tensor());
+        const torch::Tensor ref_hn = std::get<1>(with_h0 ? gru->forward(x, h0) : gru->forward(x));
+        ASSERT_EQ(hn.sizes(), ref_hn.sizes());
+        EXPECT_LT((hn - ref_hn).abs().max().item<double>(), 1e-5);
+        const torch::Tensor probe = torch::randn(hn.sizes());
+        std::vector<torch::Tensor> wrt = gru->parameters();
+        wrt.push_back(x);
+        if (with_h0) wrt.push_back(h0);
+        const auto g = torch::autograd::grad({(hn * probe).sum()}, wrt);
+        const auto g_ref = torch::autograd::grad({(ref_hn * probe).sum()}, wrt);
+        for (size_t i = 0; i < wrt.size(); ++i) {
+          EXPECT_GT(g_ref[i].abs().max().item<double>(), 0.0) << "gradient " << i;
+          EXPECT_LT((g[i] - g_ref[i]).abs().max().item<double>(),
+                    1e-5 * std::max(1.0, g_ref[i].abs().max().item<double>()))
+              << "hidden " << hidden << ", rows " << rows << ", gradient " << i
+              << (with_h0 ? " with h0" : "");
+        }
+      }
     }
   }
 }
