@@ -28,12 +28,10 @@ bool autograd_kernel_path(const torch::Tensor& x) {
 namespace {
 /// The torch fallback of the products: same results to float rounding.
 void torch_product_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& w,
-                        const torch::Tensor& bias, bool accumulate, bool relu,
-                        const torch::Tensor& addend = torch::Tensor()) {
+                        const torch::Tensor& bias, bool accumulate, bool relu) {
   torch::Tensor y = torch::matmul(a, w);
   if (bias.defined()) y.add_(bias);
   if (accumulate) y.add_(out);
-  if (addend.defined()) y.add_(addend);
   if (relu) y.relu_();
   out.copy_(y);
 }
@@ -47,10 +45,9 @@ struct Weights {
   torch::Tensor w, bias;
 };
 
-/// Rows (or groups of `rows_each` rows) per task: about 2 M multiply-adds, whole 6-row tiles.
-int64_t grain_for(int64_t k, int64_t n, int64_t rows_each) {
-  const int64_t rows = std::max<int64_t>(6, 2000000 / std::max<int64_t>(1, k * n) / 6 * 6);
-  return std::max<int64_t>(1, rows / std::max<int64_t>(1, rows_each));
+/// Rows per task: about 2 M multiply-adds, whole 6-row tiles.
+int64_t grain_for(int64_t k, int64_t n) {
+  return std::max<int64_t>(6, 2000000 / std::max<int64_t>(1, k * n) / 6 * 6);
 }
 }  // namespace
 
@@ -71,67 +68,9 @@ void matmul_into(const torch::Tensor& out, const torch::Tensor& a, const torch::
   const float *ap = a.data_ptr<float>(), *wp = prepared.wp(), *bp = prepared.bp();
   float* op = out.data_ptr<float>();
   const int64_t lda = a.stride(0), ldo = out.stride(0);
-  at::parallel_for(0, m, grain_for(k, n, 1), [&](int64_t begin, int64_t end) {
+  at::parallel_for(0, m, grain_for(k, n), [&](int64_t begin, int64_t end) {
     sgemm(end - begin, n, k, ap + begin * lda, lda, wp, n, bp, op + begin * ldo, ldo, accumulate,
           relu);
-  });
-}
-
-void batched_matmul_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& w,
-                         const torch::Tensor& bias, bool accumulate, bool relu,
-                         const torch::Tensor& addend) {
-  GIN_CHECK(a.dim() == 3 && w.dim() == 2 && out.dim() == 3 && a.size(2) == w.size(0) &&
-                out.size(0) == a.size(0) && out.size(1) == a.size(1) && out.size(2) == w.size(1),
-            "batched matmul: a [G, M, K], w [K, N], out [G, M, N] expected, got "
-                << a.sizes() << ", " << w.sizes() << ", " << out.sizes());
-  const int64_t groups = a.size(0), m = a.size(1), k = a.size(2), n = w.size(1);
-  GIN_CHECK(!addend.defined() || (addend.sizes() == out.sizes() && !accumulate),
-            "batched matmul: addend must be shaped as out " << out.sizes() << " (and not with "
-                                                            "accumulate), got " << addend.sizes());
-  const bool unit = (a.stride(2) == 1 || k == 1) && (out.stride(2) == 1 || n == 1) &&
-                    (!addend.defined() || addend.stride(2) == 1 || n == 1);
-  if (!sgemm_available() || !unit || !kernel_path(a)) {
-    torch_product_into(out, a, w, bias, accumulate, relu, addend);
-    return;
-  }
-  const float* addp = addend.defined() ? addend.data_ptr<float>() : nullptr;
-  const Weights prepared(w, bias);
-  const float *ap = a.data_ptr<float>(), *wp = prepared.wp(), *bp = prepared.bp();
-  float* op = out.data_ptr<float>();
-  at::parallel_for(0, groups, grain_for(k, n, m), [&](int64_t begin, int64_t end) {
-    for (int64_t g = begin; g < end; ++g) {
-      float* og = op + g * out.stride(0);
-      const float* add = addp != nullptr ? addp + g * addend.stride(0) : (accumulate ? og : nullptr);
-      sgemm_add(m, n, k, ap + g * a.stride(0), a.stride(1), wp, n, bp, og, out.stride(1), add,
-                addp != nullptr ? addend.stride(1) : out.stride(1), relu);
-    }
-  });
-}
-
-void bmm_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& b,
-              bool accumulate) {
-  GIN_CHECK(a.dim() == 3 && b.dim() == 3 && out.dim() == 3 && a.size(0) == b.size(0) &&
-                a.size(2) == b.size(1) && out.size(0) == a.size(0) && out.size(1) == a.size(1) &&
-                out.size(2) == b.size(2),
-            "bmm: a [G, M, K], b [G, K, N], out [G, M, N] expected, got "
-                << a.sizes() << ", " << b.sizes() << ", " << out.sizes());
-  const int64_t groups = a.size(0), m = a.size(1), k = a.size(2), n = b.size(2);
-  const bool unit = (a.stride(2) == 1 || k == 1) && (b.stride(2) == 1 || n == 1) &&
-                    (out.stride(2) == 1 || n == 1);
-  if (!sgemm_available() || !unit || !kernel_path(a)) {
-    if (accumulate)
-      out.add_(torch::bmm(a, b));
-    else
-      out.copy_(torch::bmm(a, b));
-    return;
-  }
-  const float* ap = a.data_ptr<float>();
-  const float* bp = b.data_ptr<float>();
-  float* op = out.data_ptr<float>();
-  at::parallel_for(0, groups, grain_for(k, n, m), [&](int64_t begin, int64_t end) {
-    for (int64_t g = begin; g < end; ++g)
-      sgemm(m, n, k, ap + g * a.stride(0), a.stride(1), bp + g * b.stride(0), b.stride(1),
-            nullptr, op + g * out.stride(0), out.stride(1), accumulate, false);
   });
 }
 

@@ -28,24 +28,11 @@ bool autograd_kernel_path(const torch::Tensor& x);
 void matmul_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& w,
                  const torch::Tensor& bias, bool accumulate = false, bool relu = false);
 
-/// The same product for each of G groups, with one w: out[g] (=|+=) a[g] w + bias (+ addend[g])
-/// (ReLU). a [G, M, K], out and addend [G, M, N], all with unit column strides (a's rows may
-/// overlap, e.g. the sliding windows of a padded sequence; addend's row stride may be 0, one row
-/// for the whole group); groups are split over the intra-op threads.
-void batched_matmul_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& w,
-                         const torch::Tensor& bias, bool accumulate = false, bool relu = false,
-                         const torch::Tensor& addend = torch::Tensor());
-
 /// out[M, N] (=|+=) a^T b with a [K, M] and b [K, N] (unit column strides): the weight
 /// gradient of a product, a reduction over K rows that is split over the intra-op threads
 /// (each sums its share of the rows, then the shares are added).
 void matmul_tn_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& b,
                     bool accumulate = false);
-
-/// out[g] (=|+=) a[g] b[g] for each of G groups (a [G, M, K], b [G, K, N], out [G, M, N], unit
-/// column strides): torch::bmm_out's job, groups split over the intra-op threads.
-void bmm_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& b,
-              bool accumulate = false);
 
 /// torch::linear (x [..., In], weight [Out, In], bias [Out] or undefined -> [..., Out]) on the
 /// AVX-512 products where kernels_available: plain without autograd, else one autograd node

@@ -113,8 +113,8 @@ TEST(Sgemm, EqualsTorchProductOverShapesAndOptions) {
       }
 }
 
-// The tensor wrappers: overlapping windows of a padded sequence, groups, and the torch
-// fallback when gradients are on give the same values.
+// The tensor wrappers: overlapping windows of a padded sequence (rows of a that overlap), and
+// the torch fallback when gradients are on give the same values.
 TEST(Sgemm, WrappersEqualTorchWithOverlappingWindows) {
   torch::manual_seed(8);
   const int64_t groups = 4, t = 9, c = 8, kt = 3;
@@ -127,14 +127,14 @@ TEST(Sgemm, WrappersEqualTorchWithOverlappingWindows) {
   {
     torch::NoGradGuard no_grad;
     EXPECT_TRUE(gd::kernel_path(padded));
-    gd::batched_matmul_into(out, windows, w, bias, false, true);
+    for (int64_t g = 0; g < groups; ++g) gd::matmul_into(out[g], windows[g], w, bias, false, true);
     EXPECT_LT((out - ref).abs().max().item<double>(), 1e-5);
     const torch::Tensor rows = gd::matmul(windows[1], w, bias, true);
     EXPECT_LT((rows - ref[1]).abs().max().item<double>(), 1e-5);
   }
   EXPECT_FALSE(gd::kernel_path(padded));  // grad mode on: the torch path
   out.zero_();
-  gd::batched_matmul_into(out, windows, w, bias, false, true);
+  for (int64_t g = 0; g < groups; ++g) gd::matmul_into(out[g], windows[g], w, bias, false, true);
   EXPECT_LT((out - ref).abs().max().item<double>(), 1e-5);
   EXPECT_THROW(gd::matmul(torch::zeros({3, 4}), torch::zeros({5, 2}), torch::Tensor()), gin::Error);
 }
