@@ -21,8 +21,10 @@ std::vector<float> random_floats(int64_t n) {
   return v;
 }
 
-/// C[M, N] = A[M, K] B[K, N]: M rows in blocks of `block` (as the callers split their rows).
-void BM_Sgemm(benchmark::State& state) {
+/// Times product(a, b, c) for the shape (M, N, K) in the benchmark's arguments, A holding M*K
+/// floats and B K*N, and reports GFLOP/s.
+template <class Product>
+void time_product(benchmark::State& state, const Product& product) {
   if (!gd::sgemm_available()) {
     state.SkipWithError("no AVX-512 on this processor");
     return;
@@ -31,11 +33,19 @@ void BM_Sgemm(benchmark::State& state) {
   const auto a = random_floats(m * k), b = random_floats(k * n);
   std::vector<float> c(static_cast<size_t>(m * n));
   for (auto _ : state) {
-    gd::sgemm(m, n, k, a.data(), k, b.data(), n, nullptr, c.data(), n, false, false);
+    product(m, n, k, a.data(), b.data(), c.data());
     benchmark::DoNotOptimize(c.data());
   }
   state.counters["gflops"] = benchmark::Counter(2.0 * m * n * k * state.iterations() * 1e-9,
                                                 benchmark::Counter::kIsRate);
+}
+
+/// C[M, N] = A[M, K] B[K, N].
+void BM_Sgemm(benchmark::State& state) {
+  time_product(state, [](int64_t m, int64_t n, int64_t k, const float* a, const float* b,
+                         float* c) {
+    gd::sgemm(m, n, k, a, k, b, n, nullptr, c, n, false, false);
+  });
 }
 // Temporal conv (K = 5 x 64), 1x1 hop conv (K 64), GRU input / recurrent products (N 192), the
 // recurrent products' backward (K 192), a 48-row GRU block step.
@@ -49,19 +59,8 @@ BENCHMARK(BM_Sgemm)
 
 /// C[M, N] = A^T B with A [K, M], B [K, N]: the weight gradients (K = rows).
 void BM_SgemmTn(benchmark::State& state) {
-  if (!gd::sgemm_available()) {
-    state.SkipWithError("no AVX-512 on this processor");
-    return;
-  }
-  const int64_t m = state.range(0), n = state.range(1), k = state.range(2);
-  const auto a = random_floats(k * m), b = random_floats(k * n);
-  std::vector<float> c(static_cast<size_t>(m * n));
-  for (auto _ : state) {
-    gd::sgemm_tn(m, n, k, a.data(), m, b.data(), n, c.data(), n, false);
-    benchmark::DoNotOptimize(c.data());
-  }
-  state.counters["gflops"] = benchmark::Counter(2.0 * m * n * k * state.iterations() * 1e-9,
-                                                benchmark::Counter::kIsRate);
+  time_product(state, [](int64_t m, int64_t n, int64_t k, const float* a, const float* b,
+                         float* c) { gd::sgemm_tn(m, n, k, a, m, b, n, c, n, false); });
 }
 BENCHMARK(BM_SgemmTn)->Args({320, 64, 6000})->Args({64, 64, 6000})->Args({192, 64, 48})->Args({192, 64, 6000});
 
