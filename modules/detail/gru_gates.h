@@ -4,7 +4,8 @@
 /// Compiled with -O3 -fno-trapping-math and cloned for AVX-512, AVX2 and baseline x86-64
 /// (chosen at load time), with an exp built from a range reduction and a degree-6 polynomial
 /// (Cephes' expf coefficients, relative error about 1e-7) that the compiler can vectorise;
-/// glibc's expf is a scalar call. Used by the inference GRU (gru_inference.h).
+/// glibc's expf is a scalar call. Used by the inference GRU (gru_inference.h) and the training
+/// rollout (gru_rollout_kernel.h).
 #include <cstdint>
 
 namespace gin::modules::detail {
@@ -30,7 +31,7 @@ void gru_gates_backward(const float* dh, const float* saved, const float* h_prev
                         float* dgh, float* dh_prev, int64_t batch, int64_t hidden);
 
 /// y = tanh(x) and f = y * mask (f = y when mask is null) for n elements: the decoder's output
-/// features and their dropout (detail/decoder_kernel.h).
+/// features and their dropout (gru_rollout_kernel.h).
 void tanh_masked(const float* x, const float* mask, float* y, float* f, int64_t n);
 
 /// exp(x) as used by gru_gates, for tests (inputs clamped to [-87, 88]).

@@ -24,8 +24,10 @@ LayerWeights layer_weights(torch::nn::GRUImpl& gru, int64_t layer) {
   GIN_CHECK(gru.options.bias() && !gru.options.bidirectional(),
             "inference GRU: needs biases and one direction");
   const std::string l = std::to_string(layer);
-  auto get = [&gru](const std::string& name) {
-    const torch::Tensor* p = gru.named_parameters(/*recurse=*/false).find(name);
+  // The dict must outlive the lookups: find() points into it.
+  const auto params = gru.named_parameters(/*recurse=*/false);
+  auto get = [&params](const std::string& name) {
+    const torch::Tensor* p = params.find(name);
     GIN_CHECK(p != nullptr, "inference GRU: no parameter " << name);
     return *p;
   };

@@ -210,7 +210,7 @@ TEST(TrajectoryDecoder, FusedInferenceStepMatchesNativeGru) {
 }
 
 // In training with autograd the whole rollout is one node where the processor has AVX-512
-// (detail/decoder_train.h; elsewhere the step-wise form runs and this checks that one). Both
+// (detail/gru_rollout.h; elsewhere the step-wise form runs and this checks that one). Both
 // must equal the decoder written out step by step with torch::nn::GRU's forward and the same
 // random draws (per step: the dropout mask, then the teacher-forcing coin): values, and the
 // gradients of every parameter, the initial state, the last displacement and the teacher.
