@@ -76,16 +76,16 @@ std::unique_ptr<Agent> filled_agent(const gin::Config& config, long steps) {
 void run_updates(benchmark::State& state, const gin::Config& config) {
   torch::set_num_threads(static_cast<int>(state.range(0)));
   auto agent = filled_agent(config, 1200);
-  // Warm-up, untimed: until an update takes no new pages (at most 5). The heap grows to its
-  // working size over the first updates (the allocator's free lists settle on a layout), a
-  // one-off cost of ~25k page faults that a training run pays once, not per update.
-  int warmup = 0;
-  long before = 0;
-  do {
-    before = minor_faults();
+  // Warm-up, untimed: until two updates in a row take no new pages (at most 12). The heap grows
+  // to its working size over the first updates (the allocator's free lists settle on a
+  // layout), a one-off cost of ~25k page faults that a training run pays once, not per update.
+  int warmup = 0, quiet = 0;
+  while (warmup < 12 && quiet < 2) {
+    const long before = minor_faults();
     agent->update();
     ++warmup;
-  } while (warmup < 5 && minor_faults() != before);
+    quiet = minor_faults() == before ? quiet + 1 : 0;
+  }
   double sample = 0, graph = 0, encode = 0, prediction = 0, rl = 0;
   long faults = 0, n = 0;
   for (auto _ : state) {
