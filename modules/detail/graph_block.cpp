@@ -1,13 +1,12 @@
 #include "modules/detail/graph_block.h"
 
-#include <ATen/Parallel.h>
 #include <torch/csrc/autograd/custom_function.h>
 
-#include <memory>
 #include <vector>
 
 #include "gin/error.h"
 #include "modules/detail/graph_block_kernel.h"
+#include "modules/detail/matmul.h"
 #include "modules/detail/sgemm.h"
 
 namespace gin::modules::detail {
@@ -66,16 +65,6 @@ Prepared prepare(const torch::Tensor& x, const torch::Tensor& adjacency,
   return p;
 }
 
-/// fn(sample, scratch) for every sample, samples split over the intra-op threads; each thread
-/// has one scratch of `floats` floats.
-template <class Fn>
-void for_samples(int64_t batch, int64_t floats, const Fn& fn) {
-  at::parallel_for(0, batch, 1, [&](int64_t first, int64_t last) {
-    const std::unique_ptr<float[]> scratch(new float[static_cast<size_t>(floats)]);
-    for (int64_t b = first; b < last; ++b) fn(b, scratch.get());
-  });
-}
-
 /// x [B, N, T, C_in] and adjacency [B, K, N, N], both contiguous -> [B, N, T, C_out]; fills
 /// padded [B*N, T + 2p, C_out] when defined (the backward's tape).
 torch::Tensor forward_impl(const Prepared& p, const torch::Tensor& x,
@@ -88,11 +77,13 @@ torch::Tensor forward_impl(const Prepared& p, const torch::Tensor& x,
   float* pp = padded.defined() ? padded.data_ptr<float>() : nullptr;
   const int64_t x_size = s.nodes * s.steps * s.cin, out_size = s.nodes * s.steps * s.cout;
   const int64_t a_size = s.hops * s.nodes * s.nodes, p_size = s.nodes * s.padded_steps() * s.cout;
-  for_samples(b, graph_block_forward_scratch(s, pp == nullptr), [&](int64_t i, float* scratch) {
-    graph_block_forward_sample(s, p.params, xp + i * x_size, ap + i * a_size,
-                               pp == nullptr ? nullptr : pp + i * p_size, op + i * out_size,
-                               scratch);
-  });
+  // One sample per block: its whole block pass runs in the thread's scratch.
+  for_row_blocks(b, 1, graph_block_forward_scratch(s, pp == nullptr),
+                 [&](int64_t i, int64_t, std::vector<float>& scratch) {
+                   graph_block_forward_sample(s, p.params, xp + i * x_size, ap + i * a_size,
+                                              pp == nullptr ? nullptr : pp + i * p_size,
+                                              op + i * out_size, scratch.data());
+                 });
   return out;
 }
 
@@ -143,12 +134,15 @@ struct GraphBlockFunction : public torch::autograd::Function<GraphBlockFunction>
     float* partp = parts.data_ptr<float>();
     const int64_t x_size = s.nodes * s.steps * s.cin, out_size = s.nodes * s.steps * s.cout;
     const int64_t a_size = s.hops * s.nodes * s.nodes, p_size = s.nodes * s.padded_steps() * s.cout;
-    for_samples(b, graph_block_backward_scratch(s), [&](int64_t i, float* scratch) {
-      graph_block_backward_sample(s, p.params, xp + i * x_size, ap + i * a_size, pp + i * p_size,
-                                  op + i * out_size, dop + i * out_size,
-                                  dxp == nullptr ? nullptr : dxp + i * x_size,
-                                  partp + at::get_thread_num() * layout.total, scratch);
-    });
+    for_row_blocks(b, 1, graph_block_backward_scratch(s),
+                   [&](int64_t i, int64_t, std::vector<float>& scratch) {
+                     graph_block_backward_sample(s, p.params, xp + i * x_size, ap + i * a_size,
+                                                 pp + i * p_size, op + i * out_size,
+                                                 dop + i * out_size,
+                                                 dxp == nullptr ? nullptr : dxp + i * x_size,
+                                                 partp + at::get_thread_num() * layout.total,
+                                                 scratch.data());
+                   });
     const torch::Tensor total = parts.sum(0);
     auto slice = [&](int64_t offset, torch::IntArrayRef sizes) {
       int64_t count = 1;

@@ -33,11 +33,6 @@ __attribute__((target("avx512f"))) void zero_pad_rows(const GraphBlockShape& s, 
   std::fill(node_rows + (pad + s.steps) * c, node_rows + s.padded_steps() * c, 0.0f);
 }
 
-__attribute__((target("avx512f"))) void add_column_sums(float* __restrict acc, const float* __restrict x, int64_t rows, int64_t n) {
-  for (int64_t r = 0; r < rows; ++r)
-    for (int64_t j = 0; j < n; ++j) acc[j] += x[r * n + j];
-}
-
 }  // namespace
 
 GraphBlockGradLayout graph_block_grad_layout(const GraphBlockShape& s, bool projected) {

@@ -15,27 +15,20 @@
 
 namespace gin::modules::detail {
 
-namespace {
-struct LayerWeights {
-  torch::Tensor w_ih, w_hh, b_ih, b_hh;  // [3H, In], [3H, H], [3H], [3H]
-};
-
-LayerWeights layer_weights(torch::nn::GRUImpl& gru, int64_t layer) {
+GruLayerWeights gru_layer_weights(torch::nn::GRUImpl& gru, int64_t layer) {
   GIN_CHECK(gru.options.bias() && !gru.options.bidirectional(),
-            "inference GRU: needs biases and one direction");
+            "GRU kernels: need biases and one direction");
   const std::string l = std::to_string(layer);
   // The dict must outlive the lookups: find() points into it.
   const auto params = gru.named_parameters(/*recurse=*/false);
   auto get = [&params](const std::string& name) {
     const torch::Tensor* p = params.find(name);
-    GIN_CHECK(p != nullptr, "inference GRU: no parameter " << name);
+    GIN_CHECK(p != nullptr, "GRU kernels: no parameter " << name);
     return *p;
   };
   return {get("weight_ih_l" + l), get("weight_hh_l" + l), get("bias_ih_l" + l),
           get("bias_hh_l" + l)};
 }
-
-}  // namespace
 
 bool can_use_inference_gru(const torch::Tensor& input) { return kernel_path(input); }
 
@@ -51,7 +44,7 @@ void final_hidden_blocked(torch::nn::GRUImpl& gru, const torch::Tensor& x,
   const int64_t batch = x.size(0), steps = x.size(1), in = x.size(2);
   std::vector<torch::Tensor> w_ih_t, w_hh_t, b_ih, b_hh;
   for (int64_t l = 0; l < layers; ++l) {
-    const LayerWeights w = layer_weights(gru, l);
+    const GruLayerWeights w = gru_layer_weights(gru, l);
     w_ih_t.push_back(w.w_ih.t().contiguous());  // [In_l, 3H]
     w_hh_t.push_back(w.w_hh.t().contiguous());  // [H, 3H]
     b_ih.push_back(w.b_ih.contiguous());
@@ -94,7 +87,7 @@ torch::Tensor gru_final_hidden(torch::nn::GRUImpl& gru, const torch::Tensor& x) 
   }
   torch::Tensor sequence = x.contiguous();
   for (int64_t l = 0; l < layers; ++l) {
-    const LayerWeights w = layer_weights(gru, l);
+    const GruLayerWeights w = gru_layer_weights(gru, l);
     // Without AVX-512: the input projections of every step in one product ([B*T, 3H]), through
     // oneDNN for tall inputs (tall_linear.h).
     const torch::Tensor gx =
@@ -134,7 +127,7 @@ torch::Tensor gru_step(torch::nn::GRUImpl& gru, const torch::Tensor& input,
   torch::Tensor gh = torch::empty({batch, 3 * hidden}, input.options());
   torch::Tensor layer_input = input.contiguous();
   for (int64_t l = 0; l < layers; ++l) {
-    const LayerWeights w = layer_weights(gru, l);
+    const GruLayerWeights w = gru_layer_weights(gru, l);
     const torch::Tensor gx = matmul(layer_input, w.w_ih.t(), w.b_ih);
     torch::Tensor h = next[l];
     const torch::Tensor b_hh = w.b_hh.contiguous();

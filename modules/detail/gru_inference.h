@@ -10,6 +10,13 @@
 
 namespace gin::modules::detail {
 
+/// One layer's parameters (PyTorch gate order r, z, n): w_ih [3H, In], w_hh [3H, H], b_ih and
+/// b_hh [3H]. Also used by the training rollout (gru_rollout.h).
+struct GruLayerWeights {
+  torch::Tensor w_ih, w_hh, b_ih, b_hh;
+};
+GruLayerWeights gru_layer_weights(torch::nn::GRUImpl& gru, int64_t layer);
+
 /// True when the fused path may be used: grad mode off, not tracing, float32 CPU input.
 bool can_use_inference_gru(const torch::Tensor& input);
 

@@ -2,10 +2,10 @@
 
 #include <torch/csrc/autograd/custom_function.h>
 
-#include <string>
 #include <vector>
 
 #include "gin/error.h"
+#include "modules/detail/gru_inference.h"
 #include "modules/detail/gru_rollout_kernel.h"
 #include "modules/detail/matmul.h"
 
@@ -22,15 +22,10 @@ constexpr int64_t kBlockRows = 48;
 
 /// The GRU's parameters in the nodes' order: per layer w_ih, w_hh, b_ih, b_hh.
 std::vector<torch::Tensor> gru_weights(torch::nn::GRUImpl& gru) {
-  const auto params = gru.named_parameters(/*recurse=*/false);
   std::vector<torch::Tensor> w;
   for (int64_t l = 0; l < gru.options.num_layers(); ++l) {
-    const std::string s = std::to_string(l);
-    for (const char* name : {"weight_ih_l", "weight_hh_l", "bias_ih_l", "bias_hh_l"}) {
-      const torch::Tensor* p = params.find(name + s);
-      GIN_CHECK(p != nullptr, "GRU rollout: no GRU parameter " << name << s);
-      w.push_back(*p);
-    }
+    const GruLayerWeights layer = gru_layer_weights(gru, l);
+    w.insert(w.end(), {layer.w_ih, layer.w_hh, layer.b_ih, layer.b_hh});
   }
   return w;
 }

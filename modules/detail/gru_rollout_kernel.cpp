@@ -9,14 +9,6 @@ namespace gin::modules::detail {
 
 namespace {
 
-/// acc[n] += the column sums of x [rows, n].
-__attribute__((target("avx512f"))) void add_column_sums(float* __restrict acc,
-                                                        const float* __restrict x, int64_t rows,
-                                                        int64_t n) {
-  for (int64_t r = 0; r < rows; ++r)
-    for (int64_t j = 0; j < n; ++j) acc[j] += x[r * n + j];
-}
-
 bool truth_after(const GruRollout& d, int64_t t, int64_t row) {
   return d.use_truth != nullptr && d.use_truth[t * d.rows + row] > 0.5f;
 }

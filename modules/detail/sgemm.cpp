@@ -133,4 +133,11 @@ void sgemm_tn(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, cons
   }
 }
 
+__attribute__((target("avx512f"))) void add_column_sums(float* __restrict acc,
+                                                        const float* __restrict x, int64_t rows,
+                                                        int64_t n) {
+  for (int64_t r = 0; r < rows; ++r)
+    for (int64_t j = 0; j < n; ++j) acc[j] += x[r * n + j];
+}
+
 }  // namespace gin::modules::detail

@@ -36,4 +36,8 @@ void sgemm_add(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, con
 void sgemm_tn(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, const float* b,
               int64_t ldb, float* c, int64_t ldc, bool accumulate);
 
+/// acc[N] += the column sums of x [rows, N] (row-major, leading dimension N): the bias gradient
+/// that goes with sgemm_tn's weight gradient.
+void add_column_sums(float* acc, const float* x, int64_t rows, int64_t n);
+
 }  // namespace gin::modules::detail

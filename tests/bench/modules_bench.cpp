@@ -55,6 +55,13 @@ struct Batch {
   }
 };
 
+/// One untimed step (it pays for first-touch page faults), then the timed ones.
+template <class Step>
+void time_steps(benchmark::State& state, const Step& step) {
+  step();
+  for (auto _ : state) step();
+}
+
 /// The masked L1 prediction loss of the benchmarks (Eq. 7's form).
 torch::Tensor prediction_loss(const gm::DecoderOutput& out, const Batch& x,
                               const torch::Tensor& valid) {
@@ -80,8 +87,7 @@ static void BM_ActNative(benchmark::State& state) {
     torch::Tensor a = p.actor->act_deterministic(torch::cat({hg, x.path}, 1));
     benchmark::DoNotOptimize(a.data_ptr<float>());
   };
-  step();  // untimed: the first pass pays for first-touch page faults
-  for (auto _ : state) step();
+  time_steps(state, step);
 }
 BENCHMARK(BM_ActNative)->Unit(benchmark::kMicrosecond);
 
@@ -107,8 +113,7 @@ static void BM_ActTorchScript(benchmark::State& state) {
     torch::Tensor a = policy.forward(in).toTensor();
     benchmark::DoNotOptimize(a.data_ptr<float>());
   };
-  step();  // untimed: the first pass pays for first-touch page faults
-  for (auto _ : state) step();
+  time_steps(state, step);
   state.counters["export_max_abs_diff"] = report.policy_max_abs_diff;
   std::filesystem::remove_all(dir);
 }
@@ -125,8 +130,7 @@ static void BM_PredictNative(benchmark::State& state) {
     torch::Tensor pos = p.decoder->forward(h, x.last, x.positions, kHorizon).positions;
     benchmark::DoNotOptimize(pos.data_ptr<float>());
   };
-  step();  // untimed: the first pass pays for first-touch page faults
-  for (auto _ : state) step();
+  time_steps(state, step);
 }
 BENCHMARK(BM_PredictNative)->Unit(benchmark::kMicrosecond);
 
@@ -140,8 +144,7 @@ static void BM_EncoderNoGrad(benchmark::State& state) {
     torch::Tensor z = p.encoder->forward(x.nodes, x.adjacency, x.mask).z;
     benchmark::DoNotOptimize(z.data_ptr<float>());
   };
-  step();  // untimed: the first pass pays for first-touch page faults
-  for (auto _ : state) step();
+  time_steps(state, step);
 }
 BENCHMARK(BM_EncoderNoGrad)->Arg(1)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -158,8 +161,7 @@ static void BM_GraphBlocksNodeMajorNoGrad(benchmark::State& state) {
       h = block->as<gm::GraphConvBlock>()->forward_node_major(h, x.adjacency);
     benchmark::DoNotOptimize(h.data_ptr<float>());
   };
-  step();  // untimed: the first pass pays for first-touch page faults
-  for (auto _ : state) step();
+  time_steps(state, step);
 }
 BENCHMARK(BM_GraphBlocksNodeMajorNoGrad)->Arg(1)->Arg(10)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -176,8 +178,7 @@ static void BM_GraphBlocksChannelsLastNoGrad(benchmark::State& state) {
       h = block->as<gm::GraphConvBlock>()->forward_channels_last(h, x.adjacency);
     benchmark::DoNotOptimize(h.data_ptr<float>());
   };
-  step();  // untimed: the first pass pays for first-touch page faults
-  for (auto _ : state) step();
+  time_steps(state, step);
 }
 BENCHMARK(BM_GraphBlocksChannelsLastNoGrad)->Arg(1)->Arg(10)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -193,8 +194,7 @@ static void BM_EncoderGruNoGrad(benchmark::State& state) {
     torch::Tensor h = std::get<1>(p.encoder->social->gru->forward(in));
     benchmark::DoNotOptimize(h.data_ptr<float>());
   };
-  step();  // untimed: the first pass pays for first-touch page faults
-  for (auto _ : state) step();
+  time_steps(state, step);
 }
 BENCHMARK(BM_EncoderGruNoGrad)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -210,8 +210,7 @@ static void BM_GraphBlocksConvFormNoGrad(benchmark::State& state) {
       h = block->as<gm::GraphConvBlock>()->forward(h, x.adjacency);
     benchmark::DoNotOptimize(h.data_ptr<float>());
   };
-  step();  // untimed: the first pass pays for first-touch page faults
-  for (auto _ : state) step();
+  time_steps(state, step);
 }
 BENCHMARK(BM_GraphBlocksConvFormNoGrad)->Arg(1)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -234,8 +233,7 @@ static void BM_PredictionForwardBackward(benchmark::State& state) {
     loss.backward();
     benchmark::DoNotOptimize(loss.data_ptr<float>());
   };
-  step();  // untimed: the first pass pays for first-touch page faults
-  for (auto _ : state) step();
+  time_steps(state, step);
 }
 BENCHMARK(BM_PredictionForwardBackward)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
@@ -254,8 +252,7 @@ static void BM_EncoderForwardBackward(benchmark::State& state) {
     loss.backward();
     benchmark::DoNotOptimize(loss.data_ptr<float>());
   };
-  step();  // untimed: the first pass pays for first-touch page faults
-  for (auto _ : state) step();
+  time_steps(state, step);
 }
 BENCHMARK(BM_EncoderForwardBackward)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
@@ -276,8 +273,7 @@ static void BM_DecoderForwardBackward(benchmark::State& state) {
     loss.backward();
     benchmark::DoNotOptimize(loss.data_ptr<float>());
   };
-  step();  // untimed: the first pass pays for first-touch page faults
-  for (auto _ : state) step();
+  time_steps(state, step);
 }
 BENCHMARK(BM_DecoderForwardBackward)->Arg(500)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
