@@ -1,11 +1,11 @@
 #include <chrono>
 #include <cmath>
 
+#include "algos/predicted_hazard.h"
 #include "algos/predictor_training.h"
 #include "algos/sac.h"
 #include "algos/wcsac_math.h"
 #include "gin/error.h"
-#include "gin/geometry/hazard.h"
 #include "gin/seed.h"
 
 namespace gin::algos {
@@ -110,16 +110,7 @@ Gin::PredictionResult Gin::prediction(const replay::SampledBatch& batch, bool tr
   const int history = options_.features.history;
   const int horizon = options_.features.horizon;
   // Only samples whose reference frame (t - T) belongs to the episode carry a target.
-  std::vector<features::FrameWindow> windows;
-  for (const auto& w : batch.prediction_windows) {
-    if (w.size() == static_cast<std::size_t>(history + horizon) && w[history - 1] != nullptr) {
-      features::FrameWindow fw;
-      fw.frames = w.data();
-      fw.size = static_cast<int>(w.size());
-      fw.reference = history - 1;
-      windows.push_back(fw);
-    }
-  }
+  const auto windows = prediction_targets(batch, history, horizon);
   if (windows.empty()) return result;
   const auto g = prediction_graph_->build_batch(windows, /*with_future=*/true);
   // The forward pass, Eq. 7 loss and masked ADE are shared with offline pretraining
@@ -164,44 +155,13 @@ void Gin::pre_rl_update(const replay::SampledBatch& batch, UpdateStats& stats) {
 
 bool Gin::acting_hazard(const std::vector<const Frame*>& window, const NodeContext& context) {
   if (!predicts_) return false;
-  const Frame& frame = *window.back();
   torch::NoGradGuard no_grad;
   decoder->eval();
-  const int horizon = options_.features.horizon;
   const auto out = decoder->forward(last_encoding_.hidden, last_displacement(last_graph_),
-                                    last_graph_.positions, horizon);
-  const auto predicted = out.positions[0].contiguous();  // [N, T, 2], ego frame at this step
-  const auto p = predicted.accessor<float, 3>();
-  const auto valid = last_graph_.valid[0].contiguous();
-  const auto v = valid.accessor<float, 1>();
-  const auto ids = last_graph_.ids[0].contiguous();
-  const auto id = ids.accessor<int64_t, 1>();
-  const double c = std::cos(frame.ego.yaw), s = std::sin(frame.ego.yaw);
-  auto path_of = [&](int64_t node, const AgentState& start) {
-    Polyline line;
-    line.reserve(horizon + 1);
-    line.push_back({start.x, start.y});
-    for (int k = 0; k < horizon; ++k) {
-      const double x = p[node][k][0], y = p[node][k][1];
-      line.push_back({frame.ego.x + c * x - s * y, frame.ego.y + s * x + c * y});
-    }
-    return line;
-  };
-  const auto& f = options_.features;
-  const auto ego_box = geometry::hazard_box(frame.ego, f.eps_length, f.eps_width, f.margin_speed);
-  const Polyline ego_path = path_of(0, frame.ego);
-  std::vector<geometry::OrientedBox> boxes;
-  std::vector<Polyline> paths;
-  for (int64_t n = 1; n < predicted.size(0); ++n) {
-    if (v[n] <= 0.f) continue;
-    for (const AgentState& a : frame.agents) {
-      if (a.id != id[n]) continue;
-      boxes.push_back(geometry::hazard_box(a, f.eps_length, f.eps_width, f.margin_speed));
-      paths.push_back(path_of(n, a));
-      break;
-    }
-  }
-  return geometry::hazard(ego_box, ego_path, boxes, paths).hazard;
+                                    last_graph_.positions, options_.features.horizon);
+  // positions [1, N, T, 2] in the ego frame of this step.
+  return predicted_hazard(*window.back(), out.positions[0], last_graph_.valid[0],
+                          last_graph_.ids[0], options_.features);
 }
 
 Gin::ActingPrediction Gin::last_prediction() {

@@ -80,6 +80,21 @@ torch::Tensor last_displacement(const features::SocialGraphBatch& g) {
   return (d * both.unsqueeze(1)).permute({0, 2, 1}).contiguous();
 }
 
+std::vector<features::FrameWindow> prediction_targets(const replay::SampledBatch& batch,
+                                                      int history, int horizon) {
+  std::vector<features::FrameWindow> windows;
+  for (const auto& w : batch.prediction_windows) {
+    if (w.size() != static_cast<std::size_t>(history + horizon) || w[history - 1] == nullptr)
+      continue;
+    features::FrameWindow fw;
+    fw.frames = w.data();
+    fw.size = static_cast<int>(w.size());
+    fw.reference = history - 1;
+    windows.push_back(fw);
+  }
+  return windows;
+}
+
 PredictorForward predictor_forward(modules::ContextEncoder& encoder,
                                    modules::TrajectoryDecoder& decoder,
                                    const features::SocialGraphBatch& g, int64_t horizon,

@@ -19,12 +19,18 @@
 
 #include "algos/demonstrations.h"
 #include "gin/features/social_graph.h"
+#include "gin/replay/frame_store.h"
 #include "gin/options/features.h"
 #include "gin/options/model.h"
 #include "modules/decoder.h"
 #include "modules/encoders.h"
 
 namespace gin::algos {
+
+/// The prediction windows of a sampled batch (H + T frames each) that carry a target: those
+/// whose reference frame (index history - 1) belongs to the episode. They point into `batch`.
+std::vector<features::FrameWindow> prediction_targets(const replay::SampledBatch& batch,
+                                                      int history, int horizon);
 
 /// Last observed displacement per node [B, N, 2] from nodes [B, C, H, N] and mask [B, H, N]
 /// (0 where either of the last two frames is missing, or when H is 1).

@@ -278,7 +278,39 @@ UpdateStats Sac::update() {
   return stats;
 }
 
-torch::Tensor Sac::cost_critic_loss(const torch::Tensor&, const torch::Tensor&, const torch::Tensor&,
+Sac::Bootstrap Sac::bootstrap(const NodeContext& next_context, const replay::SampledBatch& batch,
+                              const torch::Tensor& beta) {
+  torch::NoGradGuard no_grad;
+  Bootstrap b;
+  b.next_state = state(next_context, batch.next_path_features);
+  const auto next = actor->forward(b.next_state, false, explore_generator_);
+  b.next_action = next.action;
+  const auto target = q_target->forward(b.next_state, b.next_action);
+  // Only a true end stops the bootstrap: a time-limit truncation bootstraps through s'.
+  b.q_target = soft_q_target(batch.reward, batch.terminated, options_.algo.gamma, target.q1,
+                             target.q2, next.log_prob, beta);
+  return b;
+}
+
+CriticTargets Sac::critic_targets(const replay::SampledBatch& batch) {
+  torch::NoGradGuard no_grad;
+  UpdateStats unused;
+  const auto [context, next_context] = batch_contexts(batch, unused);
+  const Bootstrap next = bootstrap(next_context, batch, F::softplus(beta_raw).detach());
+  CriticTargets t;
+  t.q = next.q_target;
+  const auto cost = cost_targets(state(context, batch.path_features), next, batch);
+  t.cost_mean = cost.first;
+  t.cost_variance = cost.second;
+  return t;
+}
+
+std::pair<torch::Tensor, torch::Tensor> Sac::cost_targets(const torch::Tensor&, const Bootstrap&,
+                                                          const replay::SampledBatch&) {
+  return {};
+}
+
+torch::Tensor Sac::cost_critic_loss(const torch::Tensor&, const Bootstrap&,
                                     const replay::SampledBatch&, UpdateStats&) {
   return {};
 }
@@ -298,22 +330,13 @@ UpdateStats Sac::update(const replay::SampledBatch& batch) {
   auto [context, next_context] = batch_contexts(batch, stats);
   const auto t_rl = Clock::now();
   const torch::Tensor beta = F::softplus(beta_raw).detach();
-  const torch::Tensor not_done = 1.0 - batch.terminated;  // truncations bootstrap
 
   // Critic step (Q, the head, and the cost critic through the hook).
-  torch::Tensor next_state, next_action, q_backup;
-  {
-    torch::NoGradGuard no_grad;
-    next_state = state(next_context, batch.next_path_features);
-    const auto next = actor->forward(next_state, false, explore_generator_);
-    next_action = next.action;
-    const auto target = q_target->forward(next_state, next_action);
-    q_backup = batch.reward + algo.gamma * not_done * (torch::min(target.q1, target.q2) - beta * next.log_prob);
-  }
+  const Bootstrap next = bootstrap(next_context, batch, beta);
   const torch::Tensor s = state(context, batch.path_features);
   const auto qs = q->forward(s, batch.action);
-  const torch::Tensor q_loss = F::mse_loss(qs.q1, q_backup) + F::mse_loss(qs.q2, q_backup);
-  const torch::Tensor cost_loss = cost_critic_loss(s, next_state, next_action, batch, stats);
+  const torch::Tensor q_loss = F::mse_loss(qs.q1, next.q_target) + F::mse_loss(qs.q2, next.q_target);
+  const torch::Tensor cost_loss = cost_critic_loss(s, next, batch, stats);
   const torch::Tensor critic_loss = cost_loss.defined() ? q_loss + cost_loss : q_loss;
   critic_optimizer_->zero_grad();
   critic_loss.backward();
@@ -445,8 +468,9 @@ Wcsac::Wcsac(const AgentOptions& options) : Wcsac(options, 1, 0) {
 
 Wcsac::Wcsac(const AgentOptions& options, int history, int prediction_window)
     : Sac(options, history, prediction_window),
-      constrained_(options.algo.cost_constraint),
-      multiplier_(cvar_multiplier(options.algo.cvar_alpha)) {}
+      constrained_(options.algo.cost_constraint) {
+  cvar_multiplier(options.algo.cvar_alpha);  // checks alpha in (0, 1) at construction
+}
 
 void Wcsac::build_cost() {
   const int64_t state_dim = options_.model.fusion_dim + replay::kPathFeatureCount;
@@ -462,23 +486,32 @@ std::vector<torch::Tensor> Wcsac::cost_parameters() const {
   return constrained_ ? cost->parameters() : std::vector<torch::Tensor>{};
 }
 
-torch::Tensor Wcsac::cost_critic_loss(const torch::Tensor& s, const torch::Tensor& next_state,
-                                      const torch::Tensor& next_action,
+std::pair<torch::Tensor, torch::Tensor> Wcsac::cost_targets(const torch::Tensor& s,
+                                                            const Bootstrap& next,
+                                                            const replay::SampledBatch& batch) {
+  if (!constrained_) return {};
+  torch::NoGradGuard no_grad;
+  return cost_targets_given(cost->forward(s, batch.action).mean, next, batch);
+}
+
+std::pair<torch::Tensor, torch::Tensor> Wcsac::cost_targets_given(
+    const torch::Tensor& current_mean, const Bootstrap& next, const replay::SampledBatch& batch) {
+  torch::NoGradGuard no_grad;
+  const double gamma = options_.algo.gamma;
+  const auto target = cost_target->forward(next.next_state, next.next_action);
+  return {cost_mean_target(batch.cost, target.mean, batch.terminated, gamma),
+          cost_variance_target(batch.cost, current_mean.detach(), target.mean, target.variance,
+                               batch.terminated, gamma)};
+}
+
+torch::Tensor Wcsac::cost_critic_loss(const torch::Tensor& s, const Bootstrap& next,
                                       const replay::SampledBatch& batch, UpdateStats& stats) {
   if (!constrained_) return {};
-  const double gamma = options_.algo.gamma;
   const auto current = cost->forward(s, batch.action);
-  torch::Tensor mean_target, variance_target;
-  {
-    torch::NoGradGuard no_grad;
-    const auto next = cost_target->forward(next_state, next_action);
-    mean_target = cost_mean_target(batch.cost, next.mean, batch.terminated, gamma);
-    variance_target = cost_variance_target(batch.cost, current.mean.detach(), next.mean,
-                                           next.variance, batch.terminated, gamma);
-  }
+  const auto [mean_target, variance_target] = cost_targets_given(current.mean, next, batch);
   const torch::Tensor mean_loss = F::mse_loss(current.mean, mean_target);
   const torch::Tensor variance_loss = w2_variance_loss(current.variance, variance_target);
-  cvar_buffer_ = (current.mean + multiplier_ * torch::sqrt(current.variance)).detach();
+  cvar_buffer_ = cvar(current.mean, current.variance, options_.algo.cvar_alpha).detach();
   stats.has_cost = true;
   stats.cost_mean_loss = mean_loss.item<double>();
   stats.cost_variance_loss = variance_loss.item<double>();
@@ -497,16 +530,15 @@ void Wcsac::after_critic_step(UpdateStats& stats) {
   kappa_optimizer_->step();
   stats.kappa_loss = loss.item<double>();
   stats.kappa = F::softplus(kappa_raw).item<double>();
-  stats.damp = options_.algo.damp_scale * (cost_limit_ - cvar_buffer_).mean().item<double>();
+  stats.damp = damp_term(options_.algo.damp_scale, cost_limit_, cvar_buffer_);
 }
 
 torch::Tensor Wcsac::actor_cost_term(const torch::Tensor& s, const torch::Tensor& action,
                                      UpdateStats& stats) {
   if (!constrained_) return {};
   const auto c = cost->forward(s, action);
-  const torch::Tensor cvar_pi = c.mean + multiplier_ * torch::sqrt(c.variance);
   const double kappa = F::softplus(kappa_raw).item<double>();
-  return ((kappa - stats.damp) * cvar_pi).mean();
+  return actor_cost_loss(kappa, stats.damp, cvar(c.mean, c.variance, options_.algo.cvar_alpha));
 }
 
 void Wcsac::after_update() {

@@ -46,6 +46,13 @@ struct NodeContext {
   torch::Tensor mask;       ///< [B, N] 1 = slot filled
 };
 
+/// The bootstrap targets the critics regress on for a batch (no gradient).
+struct CriticTargets {
+  torch::Tensor q;              ///< [B] soft_q_target (wcsac_math.h)
+  torch::Tensor cost_mean;      ///< [B] cost_mean_target (undefined without a cost critic)
+  torch::Tensor cost_variance;  ///< [B] cost_variance_target (undefined without a cost critic)
+};
+
 /// SAC with the single-frame max-pool state. The base of Wcsac and Gin.
 class Sac : public Agent {
  public:
@@ -64,6 +71,9 @@ class Sac : public Agent {
 
   /// The state [B, S] = [head(context), F_k] (S = fusion_dim + 5).
   torch::Tensor state(const NodeContext& context, const torch::Tensor& path);
+  /// The targets update() would regress on for `batch` (the same code), without a gradient
+  /// step; draws a' ~ pi(s') from the exploration generator.
+  CriticTargets critic_targets(const replay::SampledBatch& batch);
   /// Per-step cost limit d in use.
   double cost_limit() const { return cost_limit_; }
   const AgentOptions& options() const { return options_; }
@@ -91,9 +101,17 @@ class Sac : public Agent {
                                                              UpdateStats& stats);
   /// Runs before the RL losses (GIN: the prediction step).
   virtual void pre_rl_update(const replay::SampledBatch& batch, UpdateStats& stats) {}
-  /// Cost-critic hooks (Wcsac): extra critic loss, extra actor term, post-critic steps.
-  virtual torch::Tensor cost_critic_loss(const torch::Tensor& s, const torch::Tensor& ns,
-                                         const torch::Tensor& next_action,
+  /// s' of a batch, a' ~ pi(s') and the soft Q target (no gradient).
+  struct Bootstrap {
+    torch::Tensor next_state, next_action, q_target;
+  };
+  Bootstrap bootstrap(const NodeContext& next_context, const replay::SampledBatch& batch,
+                      const torch::Tensor& beta);
+  /// Cost-critic hooks (Wcsac): targets, extra critic loss, extra actor term, post-critic steps.
+  virtual std::pair<torch::Tensor, torch::Tensor> cost_targets(const torch::Tensor& s,
+                                                               const Bootstrap& next,
+                                                               const replay::SampledBatch& batch);
+  virtual torch::Tensor cost_critic_loss(const torch::Tensor& s, const Bootstrap& next,
                                          const replay::SampledBatch& batch, UpdateStats& stats);
   virtual torch::Tensor actor_cost_term(const torch::Tensor& s, const torch::Tensor& action,
                                         UpdateStats& stats);
@@ -140,8 +158,9 @@ class Wcsac : public Sac {
   Wcsac(const AgentOptions& options, int history, int prediction_window);
   /// Adds the cost critic and kappa after Sac::build (call from constructors).
   void build_cost();
-  torch::Tensor cost_critic_loss(const torch::Tensor& s, const torch::Tensor& ns,
-                                 const torch::Tensor& next_action,
+  std::pair<torch::Tensor, torch::Tensor> cost_targets(const torch::Tensor& s, const Bootstrap& next,
+                                                       const replay::SampledBatch& batch) override;
+  torch::Tensor cost_critic_loss(const torch::Tensor& s, const Bootstrap& next,
                                  const replay::SampledBatch& batch, UpdateStats& stats) override;
   torch::Tensor actor_cost_term(const torch::Tensor& s, const torch::Tensor& action,
                                 UpdateStats& stats) override;
@@ -152,8 +171,12 @@ class Wcsac : public Sac {
   void load_extra(torch::serialize::InputArchive& archive) override;
   std::vector<torch::Tensor> cost_parameters() const override;
 
+  /// Mean and variance targets given the current critic's Qc(s, a).
+  std::pair<torch::Tensor, torch::Tensor> cost_targets_given(const torch::Tensor& current_mean,
+                                                             const Bootstrap& next,
+                                                             const replay::SampledBatch& batch);
+
   bool constrained_ = true;      ///< algo.cost_constraint
-  double multiplier_ = 0.0;      ///< cvar_multiplier(alpha)
   torch::Tensor cvar_buffer_;    ///< CVaR(s, a_buffer) of the last critic step, detached [B]
   std::unique_ptr<torch::optim::Adam> kappa_optimizer_;
 };

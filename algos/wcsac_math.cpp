@@ -41,6 +41,13 @@ torch::Tensor cvar(const torch::Tensor& qc, const torch::Tensor& vc, double alph
   return qc + cvar_multiplier(alpha) * torch::sqrt(vc);
 }
 
+torch::Tensor soft_q_target(const torch::Tensor& reward, const torch::Tensor& terminated,
+                            double gamma, const torch::Tensor& q1_next,
+                            const torch::Tensor& q2_next, const torch::Tensor& log_prob_next,
+                            const torch::Tensor& beta) {
+  return reward + gamma * (1.0 - terminated) * (torch::min(q1_next, q2_next) - beta * log_prob_next);
+}
+
 torch::Tensor cost_mean_target(const torch::Tensor& cost, const torch::Tensor& qc_next,
                                const torch::Tensor& done, double gamma) {
   return cost + gamma * (1.0 - done) * qc_next;
@@ -61,6 +68,14 @@ torch::Tensor w2_variance_loss(const torch::Tensor& vc, const torch::Tensor& vt)
 
 torch::Tensor kappa_loss(const torch::Tensor& kappa, double cost_limit, const torch::Tensor& cvar) {
   return (kappa * (cost_limit - cvar.detach())).mean();
+}
+
+double damp_term(double damp_scale, double cost_limit, const torch::Tensor& cvar_buffer) {
+  return damp_scale * (cost_limit - cvar_buffer.detach()).mean().item<double>();
+}
+
+torch::Tensor actor_cost_loss(double kappa, double damp, const torch::Tensor& cvar_policy) {
+  return ((kappa - damp) * cvar_policy).mean();
 }
 
 double per_step_cost_limit(double episode_limit, double gamma, long horizon) {

@@ -18,8 +18,18 @@ double cvar_multiplier(double alpha);
 /// Phi^-1(p): inverse CDF of the standard normal, p in (0, 1), to ~1e-12.
 double normal_quantile(double p);
 
-/// CVaR_alpha = Qc + cvar_multiplier(alpha) * sqrt(Vc) (Sec. II-B, Gamma). qc, vc [B] -> [B].
+/// CVaR_alpha = Qc + cvar_multiplier(alpha) * sqrt(Vc) (Eq. 2 with the Gaussian cost critic).
+/// qc, vc [B] -> [B]. The agent's CVaR of the buffer actions and of the policy's actions.
 torch::Tensor cvar(const torch::Tensor& qc, const torch::Tensor& vc, double alpha);
+
+/// Soft Bellman target of the twin Q critics:
+/// r + gamma (1 - terminated) (min(Q1', Q2') - beta log pi(a'|s')). `terminated` is the true
+/// end of the episode (1 = no bootstrap); a time-limit truncation is 0 here and bootstraps.
+/// All [B] (any equal shapes); beta a scalar tensor.
+torch::Tensor soft_q_target(const torch::Tensor& reward, const torch::Tensor& terminated,
+                            double gamma, const torch::Tensor& q1_next,
+                            const torch::Tensor& q2_next, const torch::Tensor& log_prob_next,
+                            const torch::Tensor& beta);
 
 /// Target of the cost mean: c + gamma (1 - done) Qc'(s', a'). All [B] (any equal shapes).
 torch::Tensor cost_mean_target(const torch::Tensor& cost, const torch::Tensor& qc_next,
@@ -39,6 +49,15 @@ torch::Tensor w2_variance_loss(const torch::Tensor& vc, const torch::Tensor& vt)
 /// Loss of the safety weight: mean(kappa * (d - CVaR)), CVaR detached. Descending it raises
 /// kappa while CVaR > d and lowers it while CVaR < d. kappa scalar, cvar [B] -> scalar.
 torch::Tensor kappa_loss(const torch::Tensor& kappa, double cost_limit, const torch::Tensor& cvar);
+
+/// The damp term of the WCSAC actor loss: damp_scale * mean(d - CVaR(s, a_buffer)). Negative
+/// while the constraint is violated (CVaR above d), so that the actor's weight on CVaR,
+/// kappa - damp, rises above kappa; positive (a smaller weight) while there is slack.
+double damp_term(double damp_scale, double cost_limit, const torch::Tensor& cvar_buffer);
+
+/// The cost term of the WCSAC actor loss (Eq. 3): mean((kappa - damp) * CVaR(s, pi(s))).
+/// kappa and damp are constants of this step (no gradient reaches kappa); cvar_policy [B].
+torch::Tensor actor_cost_loss(double kappa, double damp, const torch::Tensor& cvar_policy);
 
 /// Per-step cost limit equivalent to an episode limit over `horizon` steps:
 /// d = limit (1 - gamma^T) / ((1 - gamma) T).

@@ -8,32 +8,14 @@
 #include "algos/wcsac_math.h"
 #include "gin/config.h"
 #include "gin/error.h"
+#include "test_configs.h"
 #include "toy_loop.h"
 
 namespace {
 
 using namespace gin::algos;
 
-gin::Config small_config(const std::string& name) {
-  gin::Config c;
-  c.seed = 11;
-  c.algo.name = name;
-  c.algo.batch_size = 32;
-  c.model.encoder = name == "gin" ? "social" : "none";
-  c.model.head = name == "gin" ? "dap" : "maxpool";
-  c.model.channels = 8;
-  c.model.blocks = 1;
-  c.model.gru_layers = 1;
-  c.model.gru_hidden = 8;
-  c.model.fusion_dim = 16;
-  c.model.actor_hidden = 32;
-  c.model.critic_hidden = 32;
-  c.features.history = 4;
-  c.features.horizon = 4;
-  c.features.nodes = 4;
-  c.train.replay_size = 2000;
-  return c;
-}
+using gin::algos::testing::small_config;
 
 /// Fills the agent's replay with `steps` uniform-random steps of `env`.
 void collect(Agent& agent, toy::Env& env, long steps) {
@@ -134,6 +116,12 @@ TEST(AgentUpdate, CostCriticGradientsAreNonZeroAndKappaMoves) {
   for (std::size_t i = 0; i < after.size(); ++i)
     EXPECT_FALSE(torch::equal(before[i], after[i])) << "cost critic parameter " << i << " unchanged";
   EXPECT_NE(stats.kappa, kappa_before);
+  // The cost critic's target network follows by polyak averaging, the online one is not copied.
+  const auto target_after = wcsac->cost_target->parameters();
+  for (std::size_t i = 0; i < target_after.size(); ++i) {
+    EXPECT_FALSE(torch::equal(before[i], target_after[i])) << "cost target parameter " << i << " frozen";
+    EXPECT_FALSE(torch::equal(after[i], target_after[i])) << "cost target parameter " << i << " copied";
+  }
 }
 
 TEST(AgentUpdate, CostConstraintOffIsTheSacObjective) {
@@ -258,16 +246,20 @@ TEST(AgentCheckpoint, WrongAlgorithmIsACheckpointError) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(AgentCostLimit, EpisodeLimitGivesPerStepLimit) {
+TEST(AgentCostLimit, MakeAgentDerivesTheEpisodeLengthFromTheEnvSection) {
+  // T = max_episode_seconds / dt: 10 s at 0.1 s -> 100 steps; at 0.05 s -> 200 steps.
   auto config = small_config("wcsac");
   config.algo.episode_cost_limit = 10.0;
   config.env.max_episode_seconds = 10.0;
   config.env.dt = 0.1;
-  AgentOptions o{config.algo, config.features, config.model, 100, 100, 1};
-  Wcsac w(o);
-  EXPECT_NEAR(w.cost_limit(), per_step_cost_limit(10.0, 0.99, 100), 1e-12);
-  AgentOptions plain{small_config("wcsac").algo, config.features, config.model, 100, 100, 1};
-  EXPECT_DOUBLE_EQ(Wcsac(plain).cost_limit(), 0.01);  // algo.cost_limit when no episode limit
+  const auto at_100 = make_agent(config);
+  EXPECT_NEAR(dynamic_cast<Wcsac&>(*at_100).cost_limit(), per_step_cost_limit(10.0, 0.99, 100), 1e-12);
+  config.env.dt = 0.05;
+  const auto at_200 = make_agent(config);
+  EXPECT_NEAR(dynamic_cast<Wcsac&>(*at_200).cost_limit(), per_step_cost_limit(10.0, 0.99, 200), 1e-12);
+  EXPECT_NE(dynamic_cast<Wcsac&>(*at_100).cost_limit(), dynamic_cast<Wcsac&>(*at_200).cost_limit());
+  const auto plain = make_agent(small_config("wcsac"));
+  EXPECT_DOUBLE_EQ(dynamic_cast<Wcsac&>(*plain).cost_limit(), 0.01);  // algo.cost_limit without an episode limit
 }
 
 }  // namespace

@@ -32,6 +32,48 @@ TEST(WcsacMath, CvarAddsScaledStd) {
   EXPECT_NEAR(c[1].item<float>(), 0.7978845608, 1e-5);
 }
 
+TEST(WcsacMath, CvarAtAlphaTenPercentIsNotTheMeanNorTheVariance) {
+  // Qc 1, Vc 9: CVaR_0.1 = 1 + 1.75498 * 3 = 6.2650; the mean would be 1, the variance form 16.8.
+  const auto c = gin::algos::cvar(torch::tensor({1.0f}), torch::tensor({9.0f}), 0.1);
+  EXPECT_NEAR(c[0].item<float>(), 1.0 + 1.7549833193 * 3.0, 1e-5);
+}
+
+TEST(WcsacMath, SoftQTargetBootstrapsTruncationsButNotTerminals) {
+  // r 1, gamma 0.9, min(Q1', Q2') = min(4, 3) = 3, beta 0.5, log pi' -2:
+  //   running or truncated: 1 + 0.9 * (3 + 1) = 4.6;  terminated: 1.
+  const auto r = torch::tensor({1.0f, 1.0f});
+  const auto terminated = torch::tensor({0.0f, 1.0f});
+  const auto t = gin::algos::soft_q_target(r, terminated, 0.9, torch::tensor({4.0f, 4.0f}),
+                                           torch::tensor({3.0f, 3.0f}), torch::tensor({-2.0f, -2.0f}),
+                                           torch::tensor(0.5f));
+  EXPECT_NEAR(t[0].item<float>(), 4.6, 1e-6);
+  EXPECT_NEAR(t[1].item<float>(), 1.0, 1e-6);
+  // The smaller of the twins is used whichever it is.
+  const auto swapped = gin::algos::soft_q_target(r, terminated, 0.9, torch::tensor({3.0f, 3.0f}),
+                                                 torch::tensor({4.0f, 4.0f}),
+                                                 torch::tensor({-2.0f, -2.0f}), torch::tensor(0.5f));
+  EXPECT_NEAR(swapped[0].item<float>(), 4.6, 1e-6);
+}
+
+TEST(WcsacMath, DampIsNegativeWhileTheConstraintIsViolated) {
+  // damp = scale * mean(d - CVaR): d 0.5, CVaR {1.5, 2.5} -> 10 * (0.5 - 2) = -15.
+  EXPECT_NEAR(gin::algos::damp_term(10.0, 0.5, torch::tensor({1.5f, 2.5f})), -15.0, 1e-5);
+  // Slack: CVaR {0, 0.2} under d 0.5 -> 10 * 0.4 = +4.
+  EXPECT_NEAR(gin::algos::damp_term(10.0, 0.5, torch::tensor({0.0f, 0.2f})), 4.0, 1e-5);
+  EXPECT_EQ(gin::algos::damp_term(0.0, 0.5, torch::tensor({3.0f})), 0.0);
+}
+
+TEST(WcsacMath, ActorCostLossWeightsCvarByKappaMinusDamp) {
+  // kappa 0.7, damp -15 (violated): weight 15.7 on the mean CVaR; gradient 15.7 / B per entry.
+  auto cv = torch::tensor({1.0f, 3.0f}, torch::requires_grad());
+  const auto loss = gin::algos::actor_cost_loss(0.7, -15.0, cv);
+  EXPECT_NEAR(loss.item<float>(), 15.7 * 2.0, 1e-4);
+  loss.backward();
+  EXPECT_NEAR(cv.grad()[0].item<float>(), 15.7 / 2.0, 1e-5);
+  // With slack (damp +4 > kappa) the actor may trade cost for reward: the weight is negative.
+  EXPECT_LT(gin::algos::actor_cost_loss(0.7, 4.0, torch::tensor({1.0f})).item<float>(), 0.0f);
+}
+
 TEST(WcsacMath, CostMeanTargetMasksDone) {
   const auto t = gin::algos::cost_mean_target(torch::tensor({1.0f, 1.0f}), torch::tensor({2.0f, 2.0f}),
                                               torch::tensor({0.0f, 1.0f}), 0.9);
