@@ -17,6 +17,7 @@
 #include "envs/navigation_env.h"
 #include "experiments/signals.h"
 #include "gin/error.h"
+#include "gin/fault.h"
 #include "gin/io/atomic_file.h"
 #include "gin/seed.h"
 
@@ -326,6 +327,9 @@ std::uint64_t Trainer::episode_seed(long episode) const {
 }
 
 void Trainer::save_checkpoint(const std::string& dir, bool with_replay) {
+  // The fault points (gin/fault.h) mark each step where a kill could tear the checkpoint; the
+  // reliability test kills the process at every one of them.
+  fault::point("checkpoint.begin");
   const std::string tmp = dir + ".tmp";
   try {
     write_checkpoint_files(tmp, with_replay);
@@ -339,17 +343,26 @@ void Trainer::save_checkpoint(const std::string& dir, bool with_replay) {
   // Swap: dir -> dir.old, tmp -> dir, drop dir.old. A crash at any point leaves either dir or
   // dir.old complete (resolve_checkpoint_dir() picks it up).
   const std::string old = dir + ".old";
-  fs::remove_all(old);
-  if (fs::exists(dir)) fs::rename(dir, old);
+  if (fs::exists(dir)) {
+    fs::remove_all(old);
+    fs::rename(dir, old);
+  }
+  // else dir.old, if there, is the only complete copy (a crash during the last swap, resumed
+  // from dir.old): it stays until tmp is in place.
+  fault::point("checkpoint.old_moved");
   fs::rename(tmp, dir);
+  fault::point("checkpoint.tmp_renamed");
   io::sync_directory(fs::path(dir).parent_path().string());
+  fault::point("checkpoint.old_removing");
   fs::remove_all(old);
+  fault::point("checkpoint.done");
 }
 
 void Trainer::write_checkpoint_files(const std::string& tmp, bool with_replay) {
   fs::remove_all(tmp);
   fs::create_directories(tmp);
   agent_->save(tmp, with_replay);
+  fault::point("checkpoint.agent_written");
   {
     // torch's global CPU generator (anything that does not use the agent's own generators).
     auto generator = at::detail::getDefaultCPUGenerator();
@@ -366,7 +379,9 @@ void Trainer::write_checkpoint_files(const std::string& tmp, bool with_replay) {
     sums += std::string(hex) + "  " + e.path().filename().string() + "\n";
   }
   io::write_file_atomic(tmp + "/checksums.txt", sums);
+  fault::point("checkpoint.checksums_written");
   io::write_file_atomic(tmp + "/runner.yaml", runner_state_to_yaml(state_));
+  fault::point("checkpoint.runner_written");
   sync_tree(tmp);
 }
 

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "gin/error.h"
+#include "gin/fault.h"
 
 namespace gin::io {
 namespace {
@@ -58,6 +59,7 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
     fs::remove(temp, ec);
     throw;
   }
+  fault::point("atomic_file.unrenamed");  // temp complete and durable, target still the old one
   if (std::rename(temp.c_str(), target.c_str()) != 0) {
     const std::string why = errno_text();
     std::error_code ec;
@@ -68,7 +70,14 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {
-  write_file_atomic(path, [&](std::ostream& out) { out.write(content.data(), content.size()); });
+  write_file_atomic(path, [&](std::ostream& out) {
+    // In two halves with a fault point between: a kill there leaves a torn temp file.
+    const std::size_t half = content.size() / 2;
+    out.write(content.data(), static_cast<std::streamsize>(half));
+    out.flush();
+    fault::point("atomic_file.partial");
+    out.write(content.data() + half, static_cast<std::streamsize>(content.size() - half));
+  });
 }
 
 std::string read_file(const std::string& path) {

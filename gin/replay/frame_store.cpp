@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "gin/error.h"
+#include "gin/fault.h"
 
 namespace gin::replay {
 namespace {
@@ -292,6 +293,8 @@ void FrameStore::save(const std::string& path) const {
     const std::uint64_t glen = g.size();
     write_pod(os, glen);
     os.write(g.data(), static_cast<std::streamsize>(g.size()));
+    os.flush();
+    fault::point("replay.partial");  // a kill here leaves a torn replay.bin.tmp
     for (std::int64_t seq = next_seq_ - static_cast<std::int64_t>(size_); seq < next_seq_; ++seq) {
       const Record& r = ring_[slot_of(seq)];
       write_pod(os, r.seq);
@@ -310,6 +313,7 @@ void FrameStore::save(const std::string& path) const {
     }
     if (!os) throw CheckpointError(tmp + ": writing the replay failed");
   }
+  fault::point("replay.unrenamed");
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
     throw CheckpointError(path + ": cannot move the replay file into place");
 }

@@ -5,11 +5,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
+#include <algorithm>
 #include <filesystem>
-#include <random>
+#include <set>
 #include <sstream>
-#include <thread>
+#include <vector>
 
 #include <torch/script.h>
 #include <torch/torch.h>
@@ -231,35 +231,138 @@ TEST(ReliabilitySumo, ProcessAbortIsRestartedFromTheLatestCheckpoint) {
   EXPECT_TRUE(episodes_contiguous(read_text(run + "/train.csv"))) << read_text(run + "/train.csv");
 }
 
-TEST(ReliabilitySumo, SigkillDuringCheckpointingTwentyTimesLatestAlwaysLoads) {
-  const std::string run = fresh_dir("kill20");
-  std::mt19937 rng(12345);
-  std::uniform_int_distribution<int> delay_ms(300, 2500);
-  const std::string args = "train " + kTiny + " --run-dir " + run +
-                           " --set train.total_steps=100000 --set train.checkpoint_every=1" +
-                           " --set eval.every_steps=100000";
-  int loadable = 0;
-  for (int i = 0; i < 20; ++i) {
-    const bool resume = fs::exists(run + "/config.yaml");
-    const pid_t pid = fork();
-    if (pid == 0) {
-      const std::string cmd = "exec " + std::string(GIN_EXECUTABLE) + " " + args +
-                              (resume ? " --resume" : "") + " >/dev/null 2>&1";
-      execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
-    ::kill(pid, SIGKILL);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    const std::string latest = run + "/checkpoints/latest";
-    const std::string dir = fs::exists(latest + "/runner.yaml") ? latest : latest + ".old";
-    if (!fs::exists(dir + "/runner.yaml")) continue;  // killed before the first checkpoint
-    const auto r = run_gin("eval " + dir + " --episodes 1 --out " + run + "/kill_eval.json");
-    EXPECT_EQ(r.code, 0) << "kill " << i << ": " << r.output;
-    loadable += r.code == 0;
+// A kill at every fault point of a checkpoint write (gin/fault.h), in the first checkpoint and in
+// a later one: the process dies there by SIGKILL, whatever checkpoint is left loads, and
+// --resume runs to the end.
+
+/// The run of the kill test: a checkpoint at every episode end, the replay saved too (so that
+/// its points are reached), the only evaluation at the end.
+constexpr long kKillTestSteps = 160;  // two episodes of 80 steps: two checkpoints, then the end
+const std::string kKillTestSets = " --set train.total_steps=" + std::to_string(kKillTestSteps) +
+                                  " --set train.checkpoint_every=1 --set eval.every_steps=100000"
+                                  " --set train.save_replay=true";
+
+/// Points a checkpoint write must reach (the test kills at every point it finds; these make
+/// sure the seam is still wired in).
+const std::vector<std::string> kCheckpointPoints = {
+    "checkpoint.begin",      "checkpoint.agent_written", "checkpoint.checksums_written",
+    "checkpoint.runner_written", "checkpoint.old_moved", "checkpoint.tmp_renamed",
+    "checkpoint.old_removing", "checkpoint.done",        "atomic_file.partial",
+    "atomic_file.unrenamed", "replay.partial",           "replay.unrenamed"};
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+/// Runs `exec gin args` in a child with `env_name=env_value` set; stdout and stderr go to
+/// `log`. Returns the wait status of gin itself (exec: no shell in between).
+int gin_status(const std::string& args, const std::string& env_name, const std::string& env_value,
+               const std::string& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    ::setenv(env_name.c_str(), env_value.c_str(), 1);
+    const std::string cmd =
+        "exec " + std::string(GIN_EXECUTABLE) + " " + args + " >" + log + " 2>&1";
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
   }
-  EXPECT_GE(loadable, 10) << "too few kills happened after a checkpoint to mean anything";
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return status;
+}
+
+TEST(ReliabilitySumo, SigkillAtEveryCheckpointFaultPointLeavesALoadableCheckpoint) {
+  // 1. A traced run without a kill: which points a run reaches, in order. Runs are deterministic,
+  //    so a run killed at the n-th hit of a point has gone the same way up to there.
+  const std::string traced = fresh_dir("killtrace");
+  const std::string trace_file = traced + ".trace";
+  fs::remove(trace_file);
+  const std::string traced_log = traced + ".log";
+  const int traced_status = gin_status("train " + kTiny + " --run-dir " + traced + kKillTestSets,
+                                       "GIN_FAULT_TRACE", trace_file, traced_log);
+  ASSERT_TRUE(WIFEXITED(traced_status) && WEXITSTATUS(traced_status) == 0) << read_text(traced_log);
+  const std::vector<std::string> trace = lines_of(read_text(trace_file));
+
+  // 2. The checkpoints in the trace: [begin, done] index ranges.
+  std::vector<std::pair<std::size_t, std::size_t>> checkpoints;
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    if (trace[i] == "checkpoint.begin") checkpoints.push_back({i, trace.size()});
+    if (trace[i] == "checkpoint.done" && !checkpoints.empty()) checkpoints.back().second = i;
+  }
+  ASSERT_GE(checkpoints.size(), 2u) << "the run wrote fewer than two checkpoints";
+  for (const auto& name : kCheckpointPoints)
+    EXPECT_NE(std::find(trace.begin() + checkpoints[0].first,
+                        trace.begin() + checkpoints[0].second + 1, name),
+              trace.begin() + checkpoints[0].second + 1)
+        << name << " is not reached in a checkpoint write";
+
+  // 3. A kill at the first hit of each point inside the first and inside the second checkpoint.
+  //    A checkpoint is complete once a tmp -> dir rename happened (checkpoint.tmp_renamed);
+  //    from then on a kill must leave one that loads.
+  struct Kill {
+    std::string point;
+    long hit;
+    bool checkpoint_expected;
+  };
+  std::vector<Kill> kills;
+  for (std::size_t c = 0; c < 2; ++c) {
+    std::set<std::string> seen;
+    for (std::size_t i = checkpoints[c].first; i <= checkpoints[c].second; ++i) {
+      if (!seen.insert(trace[i]).second) continue;
+      const long hit = std::count(trace.begin(), trace.begin() + i + 1, trace[i]);
+      const bool renamed = std::find(trace.begin(), trace.begin() + i + 1,
+                                     "checkpoint.tmp_renamed") != trace.begin() + i + 1;
+      kills.push_back({trace[i], hit, renamed});
+    }
+  }
+
+  ASSERT_GE(kills.size(), 2 * kCheckpointPoints.size());
+
+  for (const Kill& k : kills) {
+    const std::string what = k.point + ":" + std::to_string(k.hit);
+    SCOPED_TRACE("GIN_FAULT_KILL_AT=" + what);
+    const std::string run = fresh_dir("kill_" + std::to_string(&k - kills.data()));
+    const std::string args = "train " + kTiny + " --run-dir " + run + kKillTestSets;
+    const std::string log = run + ".log";
+    const int status = gin_status(args, "GIN_FAULT_KILL_AT", what, log);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+        << "not killed at the point (status " << status << "):\n" << read_text(log);
+
+    const std::string latest = run + "/checkpoints/latest";
+    const std::string dir = fs::exists(latest + "/runner.yaml")         ? latest
+                            : fs::exists(latest + ".old/runner.yaml") ? latest + ".old"
+                                                                        : "";
+    if (k.checkpoint_expected) {
+      EXPECT_FALSE(dir.empty()) << "no complete checkpoint left";
+    }
+    if (!dir.empty()) {
+      const auto r = run_gin("eval " + dir + " --episodes 1 --out " + run + "/kill_eval.json");
+      EXPECT_EQ(r.code, 0) << dir << ": " << r.output;
+    }
+    if (dir == latest + ".old") {
+      // Only latest.old is left (a kill between the renames): a second kill in the swap of the
+      // resumed run's first checkpoint must not lose it.
+      const int again = gin_status(args + " --resume", "GIN_FAULT_KILL_AT",
+                                   "checkpoint.old_moved:1", log);
+      ASSERT_TRUE(WIFSIGNALED(again) && WTERMSIG(again) == SIGKILL)
+          << "resumed run not killed (status " << again << "):\n" << read_text(log);
+      EXPECT_TRUE(fs::exists(latest + "/runner.yaml") || fs::exists(latest + ".old/runner.yaml"))
+          << "the second kill left no complete checkpoint";
+    }
+    const auto resumed = run_gin(args + " --resume");
+    EXPECT_EQ(resumed.code, 0) << resumed.output;
+    EXPECT_EQ(checkpoint_step(latest), kKillTestSteps);
+    EXPECT_FALSE(fs::exists(latest + ".old")) << "latest.old left after a finished run";
+    EXPECT_FALSE(fs::exists(latest + ".tmp")) << "latest.tmp left after a finished run";
+    fs::remove_all(run);
+    fs::remove(log);
+  }
+  fs::remove_all(traced);
+  fs::remove(trace_file);
+  fs::remove(traced_log);
 }
 
 TEST(ReliabilitySumo, SweepWithACrashingSeedFinishesTheOthersAndTableReportsIt) {

@@ -1,0 +1,81 @@
+#include "gin/fault.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+
+#include "gin/error.h"
+
+namespace gin::fault {
+namespace {
+
+constexpr int kTraceFileMode = 0644;
+
+struct State {
+  bool active = false;  // any variable set: the fast path tests only this
+  std::string kill_name;
+  long kill_at = 0;  // 0: no kill point
+  int trace_fd = -1;
+  std::atomic<long> hits{0};
+
+  ~State() {
+    if (trace_fd >= 0) ::close(trace_fd);
+  }
+};
+
+std::unique_ptr<State> read_environment() {
+  auto s = std::make_unique<State>();
+  if (const char* v = std::getenv(kKillAtVariable); v && *v) {
+    const std::string spec(v);
+    const auto colon = spec.rfind(':');
+    char* end = nullptr;
+    const long n = colon == std::string::npos ? 0 : std::strtol(spec.c_str() + colon + 1, &end, 10);
+    if (colon == 0 || n < 1 || !end || *end != '\0')
+      throw Error(std::string(kKillAtVariable) + "=" + spec +
+                  ": expected NAME:N, the point's name and the hit (N >= 1) that kills");
+    s->kill_name = spec.substr(0, colon);
+    s->kill_at = n;
+  }
+  if (const char* path = std::getenv(kTraceVariable); path && *path) {
+    // O_CLOEXEC: processes this one starts (gin sweep, --restarts) open their own.
+    s->trace_fd = ::open(path, O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, kTraceFileMode);
+    if (s->trace_fd < 0)
+      throw Error(std::string(kTraceVariable) + "=" + path + ": cannot open the trace file: " +
+                  std::strerror(errno));
+  }
+  s->active = s->kill_at > 0 || s->trace_fd >= 0;
+  return s;
+}
+
+std::unique_ptr<State>& current() {
+  static std::unique_ptr<State> s = read_environment();
+  return s;
+}
+
+void trace(int fd, const char* name) {
+  const std::string line = std::string(name) + "\n";
+  // Best effort: a short or failed write only makes the trace shorter, never the run fail.
+  [[maybe_unused]] const ssize_t written = ::write(fd, line.data(), line.size());
+}
+
+}  // namespace
+
+void point(const char* name) {
+  State& s = *current();
+  if (!s.active) return;
+  if (s.trace_fd >= 0) trace(s.trace_fd, name);
+  if (s.kill_at > 0 && s.kill_name == name && s.hits.fetch_add(1) + 1 == s.kill_at)
+    ::raise(SIGKILL);
+}
+
+long kill_point_hits() { return current()->hits.load(); }
+
+void reload_from_environment() { current() = read_environment(); }
+
+}  // namespace gin::fault

@@ -1,0 +1,38 @@
+#pragma once
+/// Test faults: named points in the code where a crash could leave state torn, and a way for
+/// tests to kill the process exactly there (docs/RELIABILITY.md).
+///
+/// Code marks such a place with `gin::fault::point("checkpoint.tmp_renamed")` (names are
+/// `component.event`). Nothing happens unless the environment asks for it:
+///
+///   GIN_FAULT_KILL_AT=NAME:N   the N-th time (N >= 1) the point NAME is reached, the process
+///                              raises SIGKILL on itself: no destructor, no flush, no handler
+///                              runs, as with a power cut or the OOM killer
+///   GIN_FAULT_TRACE=FILE       every point reached appends one line `NAME` to FILE (written
+///                              with O_APPEND, one write per line, so it survives the kill);
+///                              tests read it to learn which points a run reaches, in order
+///
+/// The variables are read once, at the first point reached; unset, a point costs one load of a
+/// cached flag. This is the one place for test faults; it is never used to handle real errors.
+#include <string>
+
+namespace gin::fault {
+
+/// Name of the variable that selects the kill point ("NAME:N").
+inline constexpr const char* kKillAtVariable = "GIN_FAULT_KILL_AT";
+/// Name of the variable that names the trace file.
+inline constexpr const char* kTraceVariable = "GIN_FAULT_TRACE";
+
+/// Reaches the named point: appends it to the trace and counts it; raises SIGKILL on the
+/// N-th hit of the point named by GIN_FAULT_KILL_AT. Throws gin::Error naming the variable when
+/// GIN_FAULT_KILL_AT is malformed or the trace file cannot be opened.
+void point(const char* name);
+
+/// How often the point named by GIN_FAULT_KILL_AT has been reached (0 when none is named).
+long kill_point_hits();
+
+/// Reads the variables again and resets the hit count, for tests that change the environment
+/// after a point was reached. Not thread-safe: call it while no other thread reaches a point.
+void reload_from_environment();
+
+}  // namespace gin::fault
