@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gin/error.h"
+#include "gin/export_format.h"
 
 namespace gin::modules {
 
@@ -52,6 +53,8 @@ torch::jit::Module trace_module(const std::string& class_name, const Inputs& exa
   auto* function = module._ivalue()->compilation_unit()->create_function(
       c10::QualifiedName(*module.type()->name(), "forward"), graph);
   module.type()->addMethod(function);
+  // A reader can tell this input format from an older one without running the graph.
+  module.register_attribute(kExportFormatAttribute, c10::IntType::get(), kExportFormatVersion);
   return module;
 }
 
@@ -62,10 +65,16 @@ double max_abs_diff(const torch::Tensor& a, const torch::Tensor& b) {
 }
 
 /// Random but plausible inputs: non-negative symmetric hop matrices normalised by column sums,
-/// a mask with the ego present, positions within tens of metres.
+/// positions within tens of metres, and a per-frame mask as the social graph builds it: the ego
+/// and about 70 % of the slots present at the last frame, each since a random frame of the
+/// window (so some entered mid-window) and with random gaps before the last frame. Node
+/// features are random in the masked entries too: the exported graphs must ignore them.
 struct CheckInputs {
   torch::Tensor nodes, adjacency, positions, mask, path_features, last_displacement;
 };
+
+constexpr double kPresentSlotProbability = 0.7;
+constexpr double kGapProbability = 0.1;
 
 CheckInputs draw_inputs(const ExportSizes& s, at::Generator& gen) {
   CheckInputs in;
@@ -75,8 +84,15 @@ CheckInputs draw_inputs(const ExportSizes& s, at::Generator& gen) {
   a = a + a.transpose(2, 3);
   in.adjacency = a / a.sum(2, true);
   in.positions = torch::randn({1, s.nodes, 2}, gen) * 10.0;
-  in.mask = torch::empty({1, s.nodes}).bernoulli_(0.7, gen);
-  in.mask.index_put_({0, 0}, 1.0);
+  torch::Tensor valid = torch::empty({1, 1, s.nodes}).bernoulli_(kPresentSlotProbability, gen);
+  valid.index_put_({0, 0, 0}, 1.0);
+  torch::Tensor entry = torch::randint(0, s.history, {1, 1, s.nodes}, gen);
+  entry.index_put_({0, 0, 0}, 0);  // the ego is present in every frame
+  const torch::Tensor frame = torch::arange(s.history).view({1, s.history, 1});
+  torch::Tensor kept =
+      torch::empty({1, s.history, s.nodes}).bernoulli_(1.0 - kGapProbability, gen);
+  kept.select(1, s.history - 1).fill_(1.0);
+  in.mask = (frame >= entry).to(torch::kFloat) * kept * valid;
   in.path_features = torch::randn({1, s.path_features}, gen);
   in.last_displacement = torch::randn({1, s.nodes, 2}, gen) * 0.5;
   return in;
@@ -108,8 +124,8 @@ void write_entries(std::ostream& os, const std::vector<SpecEntry>& entries) {
 }
 
 void write_spec(const std::string& spec_path, const ExportSizes& s, int64_t action_dim,
-                const std::string& encoder_kind, const std::string& head_kind, bool with_predictor, double policy_diff,
-                double predictor_diff) {
+                const std::string& encoder_kind, const std::string& head_kind,
+                bool with_predictor, double policy_diff, double predictor_diff) {
   const int64_t k = s.hops + 1;
   const SpecEntry nodes{"nodes", shape_json({1, s.channels, s.history, s.nodes}),
                         "social-graph node features [batch, channel, frame, node], ego in node 0; "
@@ -120,7 +136,11 @@ void write_spec(const std::string& spec_path, const ExportSizes& s, int64_t acti
                             "node w gathers); dimensionless"};
   const SpecEntry positions{"positions", shape_json({1, s.nodes, 2}),
                             "current (x, y) of each node in the ego frame, m"};
-  const SpecEntry mask{"mask", shape_json({1, s.nodes}), "1 = node present, 0 = empty slot"};
+  const SpecEntry mask{"mask", shape_json({1, s.history, s.nodes}),
+                       "per-frame mask [batch, frame, node] (the social graph's mask, frame H-1 = "
+                       "now): 1 where the node exists in that frame, 0 where it does not (not yet "
+                       "seen, out of range, padding before the episode start) or the slot is "
+                       "empty; the node is present when its last frame is 1"};
   const SpecEntry path{"path_features", shape_json({1, s.path_features}),
                        "F_k: speed m/s, cross-track error m, heading error rad, and the two "
                        "errors at the look-ahead point (m, rad)"};
@@ -128,7 +148,9 @@ void write_spec(const std::string& spec_path, const ExportSizes& s, int64_t acti
                        "last observed displacement per node (x, y), m per frame"};
   std::ofstream os(spec_path);
   GIN_CHECK(os.good(), "export: cannot write " << spec_path);
-  os << "{\n  \"format\": \"gin-cpp TorchScript export\",\n  \"version\": 1,\n"
+  os << "{\n  \"format\": \"gin-cpp TorchScript export\",\n  \"version\": "
+     << kExportFormatVersion << ",\n  \"version_attribute\": \"" << kExportFormatAttribute
+     << "\",\n"
      << "  \"encoder\": \"" << encoder_kind << "\",\n"
      << "  \"head\": \"" << head_kind << "\",\n"
      << "  \"traced\": \"shapes are fixed to the ones below (batch 1); inputs are float32 on CPU\",\n"
@@ -208,14 +230,15 @@ ExportReport export_impl(const std::string& dir, ContextEncoder encoder, Head he
   auto fenc = frozen_clone(encoder);
   auto fhead = frozen_clone(head);
   auto factor = frozen_clone(actor);
+  // As Gin::encode and Sac::state: the encoder reads the per-frame mask, the head `valid`.
   const TensorFn policy_fn = [&](const Inputs& in) {
     const torch::Tensor z = fenc->forward(in[0], in[1], in[3]).z;
-    const torch::Tensor hg = apply_head(fhead, z, in[2], in[3]);
+    const torch::Tensor hg = apply_head(fhead, z, in[2], head_mask(in[3]));
     return factor->act_deterministic(torch::cat({hg, in[4]}, 1));
   };
   auto native_policy = [&](const CheckInputs& c) {
     const torch::Tensor z = encoder->forward(c.nodes, c.adjacency, c.mask).z;
-    const torch::Tensor hg = apply_head(head, z, c.positions, c.mask);
+    const torch::Tensor hg = apply_head(head, z, c.positions, head_mask(c.mask));
     return actor->act_deterministic(torch::cat({hg, c.path_features}, 1));
   };
 
@@ -269,6 +292,11 @@ ExportReport export_impl(const std::string& dir, ContextEncoder encoder, Head he
 }
 
 }  // namespace
+
+torch::Tensor head_mask(const torch::Tensor& mask) {
+  GIN_CHECK(mask.dim() == 3, "export: mask must be [B, H, N], got " << mask.sizes());
+  return mask.select(1, mask.size(1) - 1);
+}
 
 ExportReport export_torchscript(const std::string& dir, ContextEncoder encoder, FusionDapHead head,
                                 SquashedGaussianActor actor, TrajectoryDecoder decoder,

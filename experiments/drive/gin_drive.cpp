@@ -14,6 +14,7 @@
 #include "envs/navigation_env.h"
 #include "gin/config.h"
 #include "gin/error.h"
+#include "gin/export_format.h"
 #include "gin/process.h"
 #include "gin/features/social_graph.h"
 #include "gin/metrics.h"
@@ -29,7 +30,8 @@ struct DriveArgs {
   long long seed = -1;
 };
 
-/// The observation of the last H frames as the policy's five inputs (batch 1).
+/// The observation of the last H frames as the policy's five inputs (batch 1), the mask per
+/// frame [1, H, N] as the trained agent reads it (frames before the episode start are padding).
 std::vector<torch::jit::IValue> policy_inputs(const gin::features::SocialGraphBuilder& builder,
                                               const std::deque<gin::Frame>& history,
                                               const std::array<double, 5>& path) {
@@ -41,7 +43,23 @@ std::vector<torch::jit::IValue> policy_inputs(const gin::features::SocialGraphBu
   auto fk = torch::empty({1, 5});
   for (int i = 0; i < 5; ++i) fk[0][i] = static_cast<float>(path[i]);
   return {g.nodes.unsqueeze(0), g.adjacency.unsqueeze(0), g.positions.unsqueeze(0),
-          g.valid.unsqueeze(0), fk};
+          g.mask.unsqueeze(0), fk};
+}
+
+/// Refuses, in one line naming the file, a policy of another input format than the one built
+/// here (files of format 1 took the mask per node, [1, N], and carry no format attribute).
+void check_input_format(const torch::jit::Module& policy, const std::string& path) {
+  const std::string expected = std::to_string(gin::kExportFormatVersion);
+  const std::string redo = "the input format changed (format " + expected +
+                           ": mask per frame [1, H, N]); re-export it with `gin export`";
+  if (!policy.hasattr(gin::kExportFormatAttribute))
+    throw gin::DataError(path + ": written by an older gin export (format 1, mask [1, N]) or not "
+                         "by gin export; " + redo);
+  const c10::IValue version = policy.attr(gin::kExportFormatAttribute);
+  if (!version.isInt() || version.toInt() != gin::kExportFormatVersion)
+    throw gin::DataError(path + ": input format " +
+                         (version.isInt() ? std::to_string(version.toInt()) : "unknown") +
+                         ", this gin-drive reads format " + expected + "; " + redo);
 }
 
 int drive(const DriveArgs& a) {
@@ -55,6 +73,7 @@ int drive(const DriveArgs& a) {
     throw gin::DataError(a.policy + ": not a loadable TorchScript file: " +
                          std::string(e.what_without_backtrace()));
   }
+  check_input_format(policy, a.policy);
   policy.eval();
   const gin::features::SocialGraphBuilder builder(config.features);
   gin::envs::NavigationEnv env(config.env, config.seed);

@@ -11,12 +11,15 @@
 #include <string>
 
 #include "gin/error.h"
+#include "gin/export_format.h"
 #include "modules/export.h"
 #include "tests/modules/module_checks.h"
 
 namespace gm = gin::modules;
 namespace fs = std::filesystem;
 using gm::testing::max_abs;
+using torch::indexing::None;
+using torch::indexing::Slice;
 
 namespace {
 
@@ -71,16 +74,25 @@ Inputs inputs(const gm::ExportSizes& s) {
   in.nodes = torch::randn({1, s.channels, s.history, s.nodes});
   in.adjacency = gm::testing::random_adjacency(1, s.hops + 1, s.nodes);
   in.positions = torch::randn({1, s.nodes, 2}) * 10;
-  in.mask = torch::tensor({{1.0f, 1.0f, 0.0f, 1.0f, 0.0f}});
+  // Per frame [1, H, N]: the ego and slot 1 throughout, slot 3 entered at frame 5 of 8 and
+  // missed frame 6, slots 2 and 4 empty. Node features stay random where the mask is 0.
+  in.mask = torch::zeros({1, s.history, s.nodes});
+  in.mask.index_put_({0, Slice(), 0}, 1.0f);
+  in.mask.index_put_({0, Slice(), 1}, 1.0f);
+  in.mask.index_put_({0, Slice(5, None), 3}, 1.0f);
+  in.mask.index_put_({0, 6, 3}, 0.0f);
   in.path = torch::randn({1, s.path_features});
   in.last = torch::randn({1, s.nodes, 2}) * 0.5;
   return in;
 }
 
+/// As the GIN agent computes it: the encoder reads the per-frame mask, the head its last frame.
 torch::Tensor native_action(Model& m, const Inputs& in) {
   torch::NoGradGuard g;
   const torch::Tensor z = m.encoder->forward(in.nodes, in.adjacency, in.mask).z;
-  return m.actor->act_deterministic(torch::cat({m.head->forward(z, in.positions, in.mask), in.path}, 1));
+  const torch::Tensor valid = in.mask.select(1, m.sizes.history - 1);
+  return m.actor->act_deterministic(
+      torch::cat({m.head->forward(z, in.positions, valid), in.path}, 1));
 }
 torch::Tensor native_prediction(Model& m, const Inputs& in) {
   torch::NoGradGuard g;
@@ -128,19 +140,43 @@ TEST(Export, RoundTripMatchesNative) {
         predictor.forward({in.nodes, in.adjacency, in.mask, in.last, in.positions}).toTensor();
     EXPECT_EQ(predicted.sizes(), (std::vector<int64_t>{1, 5, 6, 2}));
     EXPECT_LT(max_abs(predicted, native_prediction(m, in)), 1e-5);
-    // The exported policy follows its parameters (no stale copy): change the actor, the
-    // native output moves away from the saved one.
+    for (auto* file : {&policy, &predictor}) {
+      ASSERT_TRUE(file->hasattr(gin::kExportFormatAttribute));
+      EXPECT_EQ(file->attr(gin::kExportFormatAttribute).toInt(), gin::kExportFormatVersion);
+    }
+    // The mask is read per frame: the same slots present at the last frame but slot 3 there
+    // throughout is another input.
+    Inputs whole = in;
+    whole.mask = in.mask.select(1, m.sizes.history - 1).unsqueeze(1).expand_as(in.mask).clone();
+    const torch::Tensor whole_action =
+        policy.forward({whole.nodes, whole.adjacency, whole.positions, whole.mask, whole.path})
+            .toTensor();
+    EXPECT_LT(max_abs(whole_action, native_action(m, whole)), 1e-5);
+    EXPECT_GT(max_abs(whole_action, action), 1e-6);
+
+    // An export holds the parameters of the moment it was made (no stale copy): change the
+    // actor, export again: the new file follows the change, which the old file's action shows
+    // to be material.
     {
       torch::NoGradGuard g;
       m.actor->mean_head->bias.add_(0.5);
     }
-    EXPECT_GT(max_abs(action, native_action(m, in)), 1e-3);
+    const gm::ExportReport again =
+        gm::export_torchscript((dir / "again").string(), m.encoder, m.head, m.actor, m.decoder,
+                               m.sizes, 1);
+    EXPECT_LT(again.policy_max_abs_diff, 1e-5);
+    torch::jit::Module reexported = torch::jit::load(again.policy_path);
+    const torch::Tensor moved =
+        reexported.forward({in.nodes, in.adjacency, in.positions, in.mask, in.path}).toTensor();
+    EXPECT_LT(max_abs(moved, native_action(m, in)), 1e-5);
+    EXPECT_GT(max_abs(moved, action), 1e-3);
 
     const std::string spec = read_all(dir / "spec.json");
     for (const auto* key : {"\"policy\"", "\"predictor\"", "\"nodes\"", "\"adjacency\"",
                             "\"positions\"", "\"mask\"", "\"path_features\"",
                             "\"last_displacement\"", "\"float32\"", "[1, 10, 8, 5]",
-                            "[1, 3, 5, 5]", "[1, 5, 6, 2]", "batch 1"})
+                            "[1, 3, 5, 5]", "[1, 8, 5]", "[1, 5, 6, 2]", "batch 1",
+                            "\"version\": 2", "\"gin_export_format\""})
       EXPECT_NE(spec.find(key), std::string::npos) << key;
     fs::remove_all(dir);
   }
@@ -193,6 +229,8 @@ for i in range(0, 12, 2):
 nodes, adjacency, positions, mask, path, last = ts
 policy = torch.jit.load(d + "/policy.pt")
 predictor = torch.jit.load(d + "/predictor.pt")
+assert mask.shape == (1, 8, 5), mask.shape  # per frame [1, H, N]
+assert policy.gin_export_format == 2 and predictor.gin_export_format == 2
 with torch.no_grad():
     a = policy(nodes, adjacency, positions, mask, path)
     p = predictor(nodes, adjacency, mask, last, positions)
@@ -241,8 +279,8 @@ TEST(Export, MaxPoolHeadOverZ) {
   torch::jit::Module policy = torch::jit::load(r.policy_path);
   torch::NoGradGuard g;
   const torch::Tensor z = m.encoder->forward(in.nodes, in.adjacency, in.mask).z;
-  const torch::Tensor native =
-      m.actor->act_deterministic(torch::cat({head->forward(z, in.mask), in.path}, 1));
+  const torch::Tensor native = m.actor->act_deterministic(
+      torch::cat({head->forward(z, gm::head_mask(in.mask)), in.path}, 1));
   EXPECT_LT(max_abs(policy.forward({in.nodes, in.adjacency, in.positions, in.mask, in.path}).toTensor(),
                     native),
             1e-5);

@@ -1,0 +1,15 @@
+#pragma once
+/// The version of the TorchScript export's input format, shared by the exporter
+/// (modules/export.h) and the deployment runner (gin-drive), which links neither gin::modules nor
+/// gin::algos. Each exported module carries it as an int attribute; spec.json as "version".
+#include <cstdint>
+
+namespace gin {
+
+/// 1: mask [1, N] (per node). 2: mask [1, H, N] (per frame, what the trained agent reads).
+constexpr std::int64_t kExportFormatVersion = 2;
+/// Name of the attribute of policy.pt and predictor.pt that holds kExportFormatVersion (files of
+/// version 1 have none).
+constexpr const char* kExportFormatAttribute = "gin_export_format";
+
+}  // namespace gin
