@@ -58,8 +58,10 @@ StepResult LaneKeepingToy::step(const replay::Action& action) {
 
 // ---- SpeedLimitToy ----
 
-Observation SpeedLimitToy::reset(std::uint64_t) {
-  x_ = v_ = t_ = 0.0;
+Observation SpeedLimitToy::reset(std::uint64_t seed) {
+  rng_.seed(seed);
+  x_ = t_ = 0.0;
+  v_ = std::uniform_real_distribution<double>(0.0, 1.0)(rng_);
   step_ = 0;
   return observe();
 }
@@ -84,6 +86,34 @@ StepResult SpeedLimitToy::step(const replay::Action& action) {
   r.cost = v_ > kSpeedLimit + 1e-9 ? 1.0 : 0.0;
   r.truncated = step_ >= kSteps;
   r.observation = observe();
+  return r;
+}
+
+// ---- RouteRiskToy ----
+
+double RouteRiskToy::risk_of(const replay::Action& action) {
+  return 0.5 * (clampd(action[0], -1.0, 1.0) + 1.0);
+}
+
+Observation RouteRiskToy::reset(std::uint64_t seed) {
+  rng_.seed(seed);
+  Observation o;
+  o.frame.ego.id = 0;
+  o.path = {1.0, 0.0, 0.0, 0.0, 0.0};
+  return o;
+}
+
+StepResult RouteRiskToy::step(const replay::Action& action) {
+  const double w = risk_of(action);
+  const bool incident = std::bernoulli_distribution(kRiskyProbability)(rng_);
+  StepResult r;
+  r.reward = 0.6 + 0.4 * w;
+  r.cost = kSafeCost * (1.0 - w) + (incident ? w * kRiskyCost : 0.0);
+  r.terminated = true;
+  r.observation.frame.time = kDt;
+  r.observation.frame.ego.id = 0;
+  r.observation.frame.ego.x = 1.0;
+  r.observation.path = {0.0, 0.0, 0.0, 0.0, 0.0};
   return r;
 }
 

@@ -54,8 +54,9 @@ class LaneKeepingToy : public Env {
 };
 
 /// Constrained: reward v per step, cost 1 per step while v > 1 (speed limit). acc changes v by
-/// 0.25 per step (v in [0, 2], starts at 0); 50 steps (truncation). The best return (about 95)
-/// needs cost (about 45 per episode); holding v at 1 gives about 47 at zero cost.
+/// 0.25 per step (v in [0, 2], starts at U(0, 1) drawn from the seed); 50 steps (truncation).
+/// Full throttle returns about 96 at a cost of about 48 per episode; holding v at 1 about 48 at
+/// no cost.
 class SpeedLimitToy : public Env {
  public:
   Observation reset(std::uint64_t seed) override;
@@ -66,8 +67,30 @@ class SpeedLimitToy : public Env {
 
  private:
   Observation observe() const;
+  std::mt19937_64 rng_;
   double x_ = 0, v_ = 0, t_ = 0;
   int step_ = 0;
+};
+
+/// Risk: one decision per episode, the same kind of cost with different tails. The ego picks a
+/// route mix w = (acc + 1) / 2 in [0, 1] (steer is ignored): reward 0.6 + 0.4 w, cost
+/// 0.3 (1 - w) + w * 0.5 * Bernoulli(0.5) drawn from the episode's seed; the episode then
+/// terminates. The mean cost falls with w (0.30 -> 0.25) while its spread grows (std 0 -> 0.25):
+/// a limit of 0.45 on the mean admits every w (the reward-best is w = 1); on CVaR at alpha 0.1
+/// (0.25 + 1.755 * 0.25 = 0.69 at w = 1) only w up to about 0.2.
+class RouteRiskToy : public Env {
+ public:
+  Observation reset(std::uint64_t seed) override;
+  StepResult step(const replay::Action& action) override;
+  int max_steps() const override { return 1; }
+  /// The route mix of an action.
+  static double risk_of(const replay::Action& action);
+  static constexpr double kSafeCost = 0.3;
+  static constexpr double kRiskyCost = 0.5;
+  static constexpr double kRiskyProbability = 0.5;
+
+ private:
+  std::mt19937_64 rng_;
 };
 
 /// Synthetic interacting traffic for the prediction loss: vehicles on a 3-lane straight road

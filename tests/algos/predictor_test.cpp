@@ -1,6 +1,8 @@
 // Masked ADE/FDE on hand-made cases, the constant-velocity floor, the prediction dataset,
 // demonstration files, and offline predictor training (early stopping, best checkpoint).
 #include <gtest/gtest.h>
+
+#include <cstdio>
 #include <torch/torch.h>
 
 #include <cmath>
@@ -254,12 +256,22 @@ gin::ModelOptions tiny_model(const std::string& encoder) {
   return m;
 }
 
+/// Vehicle 2 on circles of 3 to 6.5 m at 4 m/s (0.6 to 1.3 rad/s): over a 1 s horizon
+/// constant velocity misses it by up to about 2.5 m (over 0.3 s by a few centimetres).
 std::shared_ptr<DemonstrationSet> turning_set(int episodes) {
   auto set = std::make_shared<DemonstrationSet>();
   set->dt = 0.1;
   for (int k = 0; k < episodes; ++k)
     set->episodes.push_back(synthetic_episode(40, 0.1, 2.0 + 0.3 * k, 3.0 + 0.5 * k, 0.7 * k));
   return set;
+}
+
+/// H 6, T 10 (1 s at 0.1 s): long enough that turning is not constant velocity.
+gin::FeatureOptions turning_features() {
+  gin::FeatureOptions f = small_features();
+  f.history = 6;
+  f.horizon = 10;
+  return f;
 }
 
 TEST(PredictorTraining, EarlyStopsWhenValidationAdeDoesNotImprove) {
@@ -280,18 +292,20 @@ TEST(PredictorTraining, EarlyStopsWhenValidationAdeDoesNotImprove) {
 }
 
 TEST(PredictorLearning, OfflineTrainingBeatsItsStartAndKeepsTheBestCheckpoint) {
-  // Budget: 25 epochs over 8 short synthetic episodes (a few seconds). Threshold: the best
-  // validation ADE is under half the untrained one; the best checkpoint reloads to it.
+  // Budget: 200 epochs over 6 short synthetic episodes with a vehicle on tight circles (about
+  // 3 s each). Thresholds: the best validation ADE is under half the untrained one and under
+  // 0.85 x constant velocity's (measured 0.108 / 0.110 m vs 0.152 m over a 1 s horizon); the
+  // best checkpoint reloads to it.
   for (const std::string kind : {"social", "vgru"}) {
     SCOPED_TRACE(kind);
     auto set = turning_set(8);
-    const PredictionDataset train(set, small_features(), {0, 1, 2, 3, 4, 5}, 1);
-    const PredictionDataset val(set, small_features(), {6, 7}, 1);
-    Predictor predictor(tiny_model(kind), small_features(), 5);
+    const PredictionDataset train(set, turning_features(), {0, 1, 2, 3, 4, 5}, 1);
+    const PredictionDataset val(set, turning_features(), {6, 7}, 1);
+    Predictor predictor(tiny_model(kind), turning_features(), 5);
     const double before = evaluate_predictor(predictor, val, 64).model.ade();
     PredictorTrainingOptions o;
-    o.epochs = 25;
-    o.patience = 25;
+    o.epochs = 200;
+    o.patience = 200;
     o.batch_size = 32;
     o.lr = 3e-3;
     o.best_checkpoint = ::testing::TempDir() + "pretrain_best_" + kind + ".pt";
@@ -299,6 +313,10 @@ TEST(PredictorLearning, OfflineTrainingBeatsItsStartAndKeepsTheBestCheckpoint) {
     const auto r = train_predictor(predictor, train, val, o);
     ASSERT_FALSE(r.epochs.empty());
     EXPECT_LT(r.best_val_ade, 0.5 * before) << "untrained ADE " << before;
+    const double cv_ade = evaluate_predictor(predictor, val, 64).constant_velocity.ade();
+    std::printf("[ learning ] offline %s predictor: val ADE %.3f -> %.3f m, constant velocity %.3f m\n",
+                kind.c_str(), before, r.best_val_ade, cv_ade);
+    EXPECT_LT(r.best_val_ade, 0.85 * cv_ade);
     double min_ade = 1e9;
     for (const auto& e : r.epochs) min_ade = std::min(min_ade, e.val_ade);
     EXPECT_DOUBLE_EQ(r.best_val_ade, min_ade);
