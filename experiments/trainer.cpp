@@ -297,7 +297,9 @@ Trainer::Trainer(const Config& config, const RunDirectory& run_dir, bool resume)
       load_checkpoint(dir);
       truncate_csv_rows(run_.train_csv(), state_.train_rows);
       truncate_csv_rows(run_.eval_csv(), state_.eval_rows);
-      spdlog::info("resumed {} at step {} (episode {})", dir, state_.step, state_.episode);
+      spdlog::info("resumed {} at step {} (episode {}): {} transitions in the replay, {} updates",
+                   dir, state_.step, state_.episode, agent_->replay().transitions(),
+                   agent_->updates());
     }
   }
   train_log_ = CsvLog(run_.train_csv(), kTrainColumns);
@@ -468,7 +470,8 @@ bool Trainer::run() {
     save_checkpoint(run_.latest_checkpoint(), config_.train.save_replay);
     last_checkpoint_step = state_.step;
     last_checkpoint = run_.latest_checkpoint();
-    spdlog::info("checkpoint at step {} -> {}", state_.step, last_checkpoint);
+    spdlog::info("checkpoint at step {} ({} transitions in the replay, {} updates) -> {}",
+                 state_.step, agent_->replay().transitions(), agent_->updates(), last_checkpoint);
   };
 
   bool episode_open = true;
@@ -509,7 +512,9 @@ bool Trainer::run() {
       spdlog::shutdown();
       std::abort();
     }
-    if (!faulted && state_.step > config_.train.update_after) {
+    // Updates wait for stored transitions, not env steps: a run resumed without its replay
+    // (train.save_replay false) refills the buffer first instead of sampling a handful.
+    if (!faulted && agent_->replay().transitions() > config_.train.update_after) {
       for (int u = 0; u < config_.train.updates_per_step; ++u) {
         try {
           stats = agent_->update();

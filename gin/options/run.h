@@ -10,25 +10,34 @@ namespace gin {
 struct TrainOptions {
   long total_steps = 20000;        ///< env steps
   long random_steps = 2000;        ///< uniform-random actions first
-  long update_after = 1000;        ///< first update at this step
+  long update_after = 1000;        ///< first update once the replay holds more transitions
   int updates_per_step = 1;
   long replay_size = 50000;        ///< frames kept
   long checkpoint_every = 5000;    ///< env steps
   int threads = 1;                 ///< torch intra-op threads
-  bool save_replay = false;        ///< store the replay with checkpoints
+  bool save_replay = true;         ///< store the replay with checkpoints (resume keeps it)
 
   template <class V>
   void visit(V& v) {
     v("total_steps", total_steps, "env steps of training", config::at_least(1));
     v("random_steps", random_steps, "uniform-random actions first", config::non_negative());
-    v("update_after", update_after, "first update at this env step", config::non_negative());
+    v("update_after", update_after,
+      "first update once the replay holds more than this many transitions", config::non_negative());
     v("updates_per_step", updates_per_step, "updates per env step", config::closed(0, 100));
     v("replay_size", replay_size, "frames kept in the replay", config::at_least(1));
     v("checkpoint_every", checkpoint_every, "env steps between checkpoints", config::at_least(1));
     v("threads", threads, "torch intra-op threads", config::closed(1, 256));
-    v("save_replay", save_replay, "store the replay with checkpoints");
+    v("save_replay", save_replay,
+      "store the replay with checkpoints, so that --resume and restarts continue with it");
   }
-  std::vector<config::Problem> cross_check() const { return {}; }
+  std::vector<config::Problem> cross_check() const {
+    std::vector<config::Problem> problems;
+    if (update_after >= replay_size)
+      problems.push_back({"update_after", "must be below train.replay_size (" +
+                                              std::to_string(replay_size) +
+                                              "): the replay never holds that many transitions"});
+    return problems;
+  }
 };
 
 struct EvalOptions {

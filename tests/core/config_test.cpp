@@ -138,6 +138,12 @@ TEST(ConfigErrors, CrossFieldRouteLengths) {
             "exp.yaml:2: env.route_length_min: must not exceed env.route_length_max (200.000000)");
 }
 
+TEST(ConfigErrors, UpdateAfterMustFitInTheReplay) {
+  EXPECT_EQ(config_error("train:\n  replay_size: 2000\n  update_after: 2000\n"),
+            "exp.yaml:3: train.update_after: must be below train.replay_size (2000): the replay "
+            "never holds that many transitions");
+}
+
 TEST(ConfigErrors, EvenTemporalKernel) {
   EXPECT_EQ(config_error("model:\n  temporal_kernel: 4\n"),
             "exp.yaml:2: model.temporal_kernel: must be odd (same padding), got 4");

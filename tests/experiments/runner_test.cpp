@@ -1,6 +1,8 @@
 // End-to-end tests of the runner with real SUMO (label sumo): train, eval, export, resume,
 // sweep and table on a tiny configuration (tests/data/tiny_gin.yaml).
 #include <gtest/gtest.h>
+
+#include <cctype>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -134,6 +136,49 @@ TEST(RunnerSumo, SigkillThenResumeEndsAtTheSameStepsWithoutGaps) {
   const auto episodes = episodes_of(run + "/train.csv");
   ASSERT_FALSE(episodes.empty());
   for (std::size_t i = 0; i < episodes.size(); ++i) EXPECT_EQ(episodes[i], static_cast<long>(i));
+}
+
+/// The number before `label` in the last line of `log` that contains `marker`, or -1.
+long number_before(const std::string& log, const std::string& marker, const std::string& label) {
+  const auto line_at = log.rfind(marker);
+  if (line_at == std::string::npos) return -1;
+  const auto end = log.find(label, line_at);
+  if (end == std::string::npos) return -1;
+  auto start = end;
+  while (start > 0 && std::isdigit(static_cast<unsigned char>(log[start - 1]))) --start;
+  return start < end ? std::stol(log.substr(start, end - start)) : -1;
+}
+
+/// Trains the tiny run, killed (SIGKILL, from inside the trainer) right after its first
+/// checkpoint, then resumes it to the end. Returns the run's log.
+std::string killed_after_first_checkpoint_then_resumed(const std::string& run,
+                                                       const std::string& extra) {
+  const std::string args = "train " + kTiny + " --run-dir " + run + extra;
+  const auto killed = run_gin(args, "GIN_FAULT_KILL_AT=checkpoint.done:1");
+  EXPECT_NE(killed.code, 0) << killed.output;
+  EXPECT_GE(checkpoint_step(run), 80);
+  const auto resumed = run_gin(args + " --resume");
+  EXPECT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(checkpoint_step(run), 240);
+  return read_text(run + "/log.txt");
+}
+
+TEST(RunnerSumo, ResumeKeepsTheReplayByDefaultAndUpdatesWaitForStoredTransitions) {
+  // Default: the checkpoint holds the replay, the resumed run continues with all of it.
+  const std::string kept = fresh_dir("replay_kept");
+  const std::string kept_log = killed_after_first_checkpoint_then_resumed(kept, "");
+  const long resumed_with = number_before(kept_log, "resumed ", " transitions in the replay");
+  EXPECT_GE(resumed_with, 80) << kept_log;
+  const long updates_kept = number_before(kept_log, "checkpoint at step 240", " updates");
+  // tiny_gin.yaml: update_after 40, one update per step: steps 41..240.
+  EXPECT_EQ(updates_kept, 200) << kept_log;
+  // Without the replay (train.save_replay false) the resumed run refills update_after
+  // transitions before it updates again, instead of sampling batches from a handful.
+  const std::string lost = fresh_dir("replay_lost");
+  const std::string lost_log =
+      killed_after_first_checkpoint_then_resumed(lost, " --set train.save_replay=false");
+  EXPECT_EQ(number_before(lost_log, "resumed ", " transitions in the replay"), 0) << lost_log;
+  EXPECT_EQ(number_before(lost_log, "checkpoint at step 240", " updates"), 200 - 40) << lost_log;
 }
 
 TEST(RunnerSumo, SigintThenResumeEqualsAnUninterruptedRun) {
