@@ -11,6 +11,8 @@
 #           default suite unless --all is given)
 # Needs a clean work tree for the files the patches touch and a configured build/release
 # (cmake --preset release). The tree is restored after each mutation, also on Ctrl-C.
+# GIN_BUILD_LOCK=FILE: hold flock(FILE) from applying each mutation to restoring the tree, so
+# that others sharing the build directory build and test only between mutations.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -49,6 +51,10 @@ for patch in "${patches[@]}"; do
     survivors=$((survivors + 1))
     continue
   fi
+  if [ -n "${GIN_BUILD_LOCK:-}" ]; then
+    exec 9>"$GIN_BUILD_LOCK"
+    flock 9
+  fi
   git apply "$patch"
   applied="$patch"
   echo "== $name: $what" >&2
@@ -56,6 +62,7 @@ for patch in "${patches[@]}"; do
     rows+=("| $name | $what | (does not build: $log_dir/$name.build) |")
     survivors=$((survivors + 1))
     restore
+    exec 9>&-
     continue
   fi
   filter=()
@@ -69,9 +76,15 @@ for patch in "${patches[@]}"; do
     rows+=("| $name | $what | $failed|")
   fi
   restore
+  exec 9>&- 2>/dev/null || true
 done
 echo "run.sh: rebuilding the unmutated tree" >&2
+if [ -n "${GIN_BUILD_LOCK:-}" ]; then
+  exec 9>"$GIN_BUILD_LOCK"
+  flock 9
+fi
 cmake --build --preset release >"$log_dir/final.build" 2>&1
+exec 9>&- 2>/dev/null || true
 
 echo "| mutation | mistake | tests that failed |"
 echo "| --- | --- | --- |"
