@@ -76,7 +76,7 @@ for patch in "${patches[@]}"; do
     rows+=("| $name | $what | $failed|")
   fi
   restore
-  exec 9>&- 2>/dev/null || true
+  exec 9>&-
 done
 echo "run.sh: rebuilding the unmutated tree" >&2
 if [ -n "${GIN_BUILD_LOCK:-}" ]; then
@@ -84,7 +84,7 @@ if [ -n "${GIN_BUILD_LOCK:-}" ]; then
   flock 9
 fi
 cmake --build --preset release >"$log_dir/final.build" 2>&1
-exec 9>&- 2>/dev/null || true
+exec 9>&-
 
 echo "| mutation | mistake | tests that failed |"
 echo "| --- | --- | --- |"
