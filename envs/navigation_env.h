@@ -1,5 +1,6 @@
 #pragma once
-/// The SUMO navigation environment (Safety-Gymnasium style API).
+/// The SUMO navigation environment (Safety-Gymnasium style API): what the trainer, evaluation,
+/// collect, rollout, render and gin-drive use.
 ///
 /// One episode: a route of env.route_length_min..max metres between a random start and goal on
 /// the network (SUMO's router, A*), the global path along the lane centre lines (junction
@@ -25,96 +26,47 @@
 /// Coordinates: world frame in metres, yaw counter-clockwise from +x (SUMO's compass angles are
 /// converted here), vehicle positions are box centres (SUMO's are front bumpers).
 ///
-/// libsumo runs one simulation per process: constructing a second NavigationEnv while one is
-/// alive throws gin::SimulationError. Not thread-safe.
+/// The simulator runs in a process of its own: each NavigationEnv starts one gin-env-worker
+/// (envs/worker/gin_env_worker.cpp, which owns libsumo and runs envs/sumo/InProcessEnv) and
+/// exchanges one small message per call with it (envs/worker_protocol.h). A crash of SUMO
+/// (an assertion abort, a segmentation fault, SIGKILL, a hang past env.sim_timeout_s) ends
+/// that process only: the call in progress throws gin::SimulationError naming the cause and
+/// SUMO's last output, the episode is over, and the next reset() starts a new worker. Several
+/// NavigationEnv objects may be alive at once (one worker each). Episodes are bit-identical to
+/// the in-process simulation (doubles cross the pipe as their bytes). Not thread-safe.
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "envs/env_types.h"
 #include "envs/road_network.h"
 #include "gin/features/path_tracking.h"
-#include "gin/metrics.h"
 #include "gin/options/env.h"
-#include "gin/scene.h"
 
 namespace gin::envs {
 
-/// What the agent sees after reset() and every step().
-struct Observation {
-  Frame frame;  ///< ego (id 0) and every vehicle within env.sensor_range (centre distance)
-  /// F_k (gin/features/path_tracking.h): speed m/s, e_lat m (> 0 left of the path), e_yaw rad,
-  /// e_lat_ahead m, e_yaw_ahead rad at the point env.look_ahead metres further along the path.
-  std::array<double, 5> path_features{};
-  double route_progress = 0.0;  ///< m along the route of the ego's projection
-};
+class WorkerProcess;
 
-/// Why and how the step ended. Reasons: "" (running), "goal", "collision", "off_lane",
-/// "off_region" (terminations), "time_limit", "sim_error" (truncations).
-struct StepInfo {
-  std::string reason;
-  double route_progress = 0.0;  ///< m along the route
-  double route_length = 0.0;    ///< m
-  int step = 0;                 ///< steps taken in this episode (this one included)
-  double time = 0.0;            ///< s since reset
-  double collision_speed = 0.0;       ///< m/s relative speed at impact ("collision")
-  std::int64_t collision_with = -1;   ///< the other vehicle's id ("collision")
-  bool collision_from_sumo = false;   ///< found only by SUMO's collision list (backstop)
-  std::string error;                  ///< SUMO's message ("sim_error")
-
-  bool success() const { return reason == "goal"; }
-};
-
-struct StepResult {
-  Observation observation;
-  double reward = 0.0;
-  double cost = 0.0;        ///< collision cost in [collision_cost_min, collision_cost_max], else 0
-  bool terminated = false;  ///< goal, collision, off_lane, off_region
-  bool truncated = false;   ///< time_limit, sim_error (bootstrap through these)
-  StepInfo info;
-};
-
-/// Adds one step to an episode's summary: reward, cost (plus extra_cost, e.g. GIN's auxiliary
-/// cost), one step and the route progress; when the step ended the episode also its reason,
-/// success and collision. Returns true when the episode ended.
-bool add_step(EpisodeSummary& summary, const StepResult& r, double extra_cost = 0.0);
-
-/// A hand-placed NPC of a staged scenario.
-struct NpcSpec {
-  std::string lane;          ///< SUMO lane id, e.g. "A0A1_0"
-  double pos = 0.0;          ///< m along the lane (front bumper)
-  double speed = 0.0;        ///< m/s at insertion
-  bool lane_changes = true;  ///< false: SUMO's lane changing off for this NPC
-  bool hold = false;         ///< true: kept standing still (speed 0) for the whole episode
-  std::vector<std::string> route;  ///< edges to drive; empty: the lane's edge only
-};
-
-/// A staged episode (tests, demonstrations): fixed route and ego start, chosen NPCs.
-struct ScenarioSpec {
-  std::vector<std::string> route_edges;  ///< connected edges from start to goal
-  int start_lane = 0;        ///< preferred SUMO lane index on the first edge
-  double start_pos = 0.0;    ///< m along the first edge
-  double route_length = 0.0; ///< m; 0 = up to the end of the last edge
-  double ego_speed = 0.0;    ///< m/s at reset
-  double ego_lateral_offset = 0.0;  ///< m to the left of the path at reset
-  double ego_yaw_offset = 0.0;      ///< rad relative to the path heading at reset
-  std::vector<NpcSpec> npcs;
-  bool random_npcs = false;  ///< also keep env.npc_count random NPCs around the ego
-};
-
-/// Test hook for the reliability work: makes the given step of the episode fail.
-enum class FaultKind {
-  kSumoError,  ///< behaves like SUMO raising: the step ends truncated, reason "sim_error"
-  kThrow,      ///< step() throws gin::SimulationError to the caller
+/// Where the simulator process's output goes, and which program it is.
+struct SimulatorOptions {
+  /// SUMO's messages (the worker's stdout and stderr) and one line per worker start and loss
+  /// are appended to this file (e.g. RUN/sumo.log); empty: only the last lines are kept, for
+  /// the errors.
+  std::string log_file;
+  /// The worker program; empty: $GIN_ENV_WORKER, else gin-env-worker next to this
+  /// executable, else the one of the build tree.
+  std::string worker_program;
 };
 
 class NavigationEnv {
  public:
-  /// Loads the network (env.net_file, or default_net_file() when empty) and checks options.
-  /// Throws gin::SimulationError when another environment is alive in this process,
-  /// gin::DataError when the network cannot be loaded.
-  explicit NavigationEnv(const EnvOptions& options, std::uint64_t root_seed);
+  /// Starts the simulator process, which loads the network (env.net_file, or
+  /// default_net_file() when empty) and checks options. Throws gin::DataError when the network
+  /// cannot be loaded, gin::SimulationError when the simulator cannot be started.
+  explicit NavigationEnv(const EnvOptions& options, std::uint64_t root_seed,
+                         SimulatorOptions simulator = {});
   ~NavigationEnv();
   NavigationEnv(const NavigationEnv&) = delete;
   NavigationEnv& operator=(const NavigationEnv&) = delete;
@@ -124,8 +76,11 @@ class NavigationEnv {
   Observation reset(std::uint64_t seed);
   /// Starts a staged episode (see ScenarioSpec).
   Observation reset(std::uint64_t seed, const ScenarioSpec& scenario);
+  /// Both resets throw gin::SimulationError when SUMO fails (a lost simulator process is
+  /// replaced and the reset tried once more first).
   /// action [acc, steer] in [-1, 1]^2 (clipped; see envs/ego_model.h). Throws gin::Error when
-  /// called before reset() or after the episode ended.
+  /// called before reset() or after the episode ended, gin::SimulationError when the simulator
+  /// process is lost (the episode is then over: reset() next).
   StepResult step(const std::array<double, 2>& action);
 
   /// The global path of the current episode (lane centre lines, start to goal).
@@ -143,27 +98,36 @@ class NavigationEnv {
   bool episode_done() const { return done_; }
   /// Last observation (after reset() or step()).
   const Observation& last_observation() const { return last_obs_; }
-  /// Number of NPCs currently in the simulation (inserted, not yet arrived).
-  int live_npc_count() const;
-  /// Every NPC in the simulation (not only those within the sensor range), sorted by id.
+  /// Number of NPCs in the simulation (inserted, not yet arrived) after the last reset/step.
+  int live_npc_count() const { return live_npcs_; }
+  /// Every NPC in the simulation (not only those within the sensor range), sorted by id; asks
+  /// the simulator (empty when none runs).
   std::vector<AgentState> npc_states() const;
 
   /// Test hook: step number `at_step` (1 = the first step after reset) of the next episodes
-  /// fails once as `kind` says. A negative value disarms it.
+  /// fails once as `kind` says. A negative value disarms it. Armed in the running simulator
+  /// (or the next one started); lost with it if it dies first.
   void inject_fault(int at_step, FaultKind kind = FaultKind::kSumoError);
+
+  /// The simulator process's pid, -1 while none runs (tests, diagnostics).
+  int simulator_pid() const;
+  /// Simulator processes started so far (1 after construction; +1 per replacement).
+  int simulator_starts() const { return starts_; }
 
   /// The built-in default map (data/maps/default.net.xml of the source tree).
   static std::string default_net_file();
 
  private:
-  void top_up_npcs(double min_distance, double time, int max_failures);
-  bool spawn_npc(double min_distance, double time);
-  void read_npcs(double time);
-  void manage_npcs(double time);
-  Observation observe(double time);
+  void start_simulator();
+  Observation reset_in_simulator(std::uint64_t seed, const ScenarioSpec* scenario);
 
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<WorkerProcess> worker_;
+  SimulatorOptions simulator_;
+  std::string worker_program_;
+  int starts_ = 0;
+  int live_npcs_ = 0;
+  int pending_fault_step_ = -1;
+  FaultKind pending_fault_kind_ = FaultKind::kSumoError;
 
   EnvOptions options_;
   std::uint64_t root_seed_;

@@ -1,30 +1,19 @@
 #include "envs/road_network.h"
 
-#include <libsumo/libsumo.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "gin/error.h"
 
 namespace gin::envs {
 namespace {
 
-constexpr const char* kVehicleClass = "passenger";
-constexpr int kMaxInternalChain = 16;      // internal lanes a connection may cross
 constexpr double kBlendStart = 0.25;       // lane changes blend over this share of the edge ...
 constexpr double kBlendEnd = 0.75;         // ... to this one
 constexpr double kBlendSampleSpacing = 1.0;  // m between blended points
 constexpr double kSamePoint = 1e-6;        // m
-
-bool lane_allows_passenger(const std::string& lane) {
-  const std::vector<std::string> allowed = libsumo::Lane::getAllowed(lane);
-  if (!allowed.empty())
-    return std::find(allowed.begin(), allowed.end(), kVehicleClass) != allowed.end();
-  const std::vector<std::string> disallowed = libsumo::Lane::getDisallowed(lane);
-  return std::find(disallowed.begin(), disallowed.end(), kVehicleClass) == disallowed.end();
-}
 
 void append_points(Polyline& out, const Polyline& add) {
   for (const Vec2& p : add) {
@@ -78,71 +67,18 @@ Polyline cut_polyline(const Polyline& line, double s0, double s1) {
   return out;
 }
 
-RoadNetwork RoadNetwork::from_simulation() {
+RoadNetwork RoadNetwork::from_parts(std::vector<LaneInfo> lanes, std::vector<EdgeInfo> edges) {
   RoadNetwork net;
-  for (const std::string& id : libsumo::Edge::getIDList()) {
-    EdgeInfo e;
-    e.id = id;
-    e.internal = !id.empty() && id[0] == ':';
-    net.edge_ids_[id] = static_cast<int>(net.edges_.size());
-    net.edges_.push_back(std::move(e));
-  }
-  // Lanes by edge (lane ids are "<edge>_<index>"; Lane::getEdgeID gives the edge).
-  for (const std::string& id : libsumo::Lane::getIDList()) {
-    LaneInfo l;
-    l.id = id;
-    const auto it = net.edge_ids_.find(libsumo::Lane::getEdgeID(id));
-    if (it == net.edge_ids_.end()) continue;
-    l.edge = it->second;
-    const std::size_t us = id.rfind('_');
-    l.index = us == std::string::npos ? 0 : std::stoi(id.substr(us + 1));
-    for (const libsumo::TraCIPosition& p : libsumo::Lane::getShape(id).value)
-      l.shape.push_back({p.x, p.y});
-    l.width = libsumo::Lane::getWidth(id);
-    l.length = libsumo::Lane::getLength(id);
-    l.internal = net.edges_[l.edge].internal;
-    l.drivable = lane_allows_passenger(id);
-    net.lane_ids_[id] = static_cast<int>(net.lanes_.size());
-    net.lanes_.push_back(std::move(l));
-  }
-  for (std::size_t i = 0; i < net.lanes_.size(); ++i) {
-    EdgeInfo& e = net.edges_[net.lanes_[i].edge];
-    e.lanes.push_back(static_cast<int>(i));
-  }
-  for (EdgeInfo& e : net.edges_) {
-    std::sort(e.lanes.begin(), e.lanes.end(),
-              [&](int a, int b) { return net.lanes_[a].index < net.lanes_[b].index; });
-    e.drivable = !e.internal && std::any_of(e.lanes.begin(), e.lanes.end(),
-                                            [&](int l) { return net.lanes_[l].drivable; });
-  }
-  // Connections of drivable normal lanes, with the internal lanes they cross.
-  for (LaneInfo& lane : net.lanes_) {
-    if (lane.internal || !lane.drivable) continue;
-    for (const libsumo::TraCIConnection& c : libsumo::Lane::getLinks(lane.id)) {
-      const int to = net.lane_index(c.approachedLane);
-      if (to < 0 || !net.lanes_[to].drivable) continue;
-      LaneLink link;
-      link.to_lane = to;
-      std::string via = c.approachedInternal;
-      bool ok = true;
-      for (int k = 0; !via.empty(); ++k) {
-        const int v = net.lane_index(via);
-        if (v < 0 || k >= kMaxInternalChain) {
-          ok = false;
-          break;
-        }
-        link.via.push_back(v);
-        std::string next;
-        for (const libsumo::TraCIConnection& ic : libsumo::Lane::getLinks(via))
-          if (ic.approachedLane == c.approachedLane || net.lane_index(ic.approachedLane) == to) {
-            next = ic.approachedInternal;
-            break;
-          }
-        via = next;
-      }
-      if (ok) lane.links.push_back(std::move(link));
-    }
-  }
+  net.lanes_ = std::move(lanes);
+  net.edges_ = std::move(edges);
+  for (std::size_t i = 0; i < net.edges_.size(); ++i) net.edge_ids_[net.edges_[i].id] = static_cast<int>(i);
+  for (std::size_t i = 0; i < net.lanes_.size(); ++i) net.lane_ids_[net.lanes_[i].id] = static_cast<int>(i);
+  net.finish();
+  return net;
+}
+
+void RoadNetwork::finish() {
+  RoadNetwork& net = *this;
   bool any = false;
   Bounds b{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
            -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
@@ -157,7 +93,6 @@ RoadNetwork RoadNetwork::from_simulation() {
   }
   if (!any) throw DataError("the SUMO network has no lane that allows passenger cars");
   net.bounds_ = b;
-  return net;
 }
 
 int RoadNetwork::edge_index(const std::string& id) const {

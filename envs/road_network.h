@@ -1,7 +1,7 @@
 #pragma once
 /// The road network as the environment needs it: lanes with shapes and connections (junction
 /// internal lanes included), read once from the running SUMO simulation, and lane-level paths
-/// along an edge route.
+/// along an edge route. Only from_simulation() needs libsumo (envs/sumo/road_network_sumo.cpp).
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -66,9 +66,13 @@ struct LanePath {
 
 class RoadNetwork {
  public:
-  /// Reads every lane and connection from the running simulation. Throws gin::DataError when
-  /// the network has no drivable lane.
+  /// Reads every lane and connection from the running simulation (envs/sumo/, libsumo: only
+  /// in the simulator process). Throws gin::DataError when the network has no drivable lane.
   static RoadNetwork from_simulation();
+  /// The network from its lanes and edges as from_simulation() made them (indices into each
+  /// other), e.g. received from the simulator process; rebuilds the id lookups and bounds.
+  /// Throws gin::DataError when the network has no drivable lane.
+  static RoadNetwork from_parts(std::vector<LaneInfo> lanes, std::vector<EdgeInfo> edges);
 
   const std::vector<LaneInfo>& lanes() const { return lanes_; }
   const std::vector<EdgeInfo>& edges() const { return edges_; }
@@ -88,6 +92,8 @@ class RoadNetwork {
                      int preferred_start_lane) const;
 
  private:
+  void finish();  // bounds; checks that a drivable lane exists
+
   std::vector<LaneInfo> lanes_;
   std::vector<EdgeInfo> edges_;
   std::unordered_map<std::string, int> edge_ids_;

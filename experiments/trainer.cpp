@@ -193,6 +193,7 @@ std::string evaluation_json(const EvaluationResult& r, long step, const std::str
   os << "{\"step\": " << step << ", \"checkpoint\": \"" << checkpoint << "\", \"metrics\": "
      << metrics_to_json(r.metrics);
   if (r.has_prediction) os << ", \"ade\": " << r.ade << ", \"fde\": " << r.fde;
+  os << ", \"sim_error_episodes\": " << r.sim_error_episodes;
   os << ", \"episodes\": [";
   for (std::size_t i = 0; i < r.episodes.size(); ++i) {
     const auto& e = r.episodes[i];
@@ -218,29 +219,35 @@ EvaluationResult evaluate(algos::Agent& agent, envs::NavigationEnv& env, const C
     o.seed = derive_seed(config.seed, "eval_replay");
     store = std::make_unique<replay::FrameStore>(o);
   }
+  std::vector<EpisodeSummary> evaluated;  // the episodes not lost to the simulator
   for (int k = 0; k < episodes; ++k) {
-    envs::Observation obs = env.reset(eval_episode_seed(config, k));
-    agent.begin_episode();
     EpisodeSummary e;
-    while (true) {
-      const algos::ActResult act = agent.act(obs.frame, obs.path_features, algos::ActMode::kDeterministic);
-      envs::StepResult r;
-      try {
-        r = env.step(act.action);
-      } catch (const SimulationError& err) {
-        spdlog::warn("evaluation episode {}: SUMO failed: {}", k, err.what());
-        e.reason = "sim_error";
-        break;
+    try {
+      envs::Observation obs = env.reset(eval_episode_seed(config, k));
+      agent.begin_episode();
+      while (true) {
+        const algos::ActResult act =
+            agent.act(obs.frame, obs.path_features, algos::ActMode::kDeterministic);
+        const envs::StepResult r = env.step(act.action);
+        if (store)
+          store->add(obs.frame, obs.path_features, act.action, r.reward, r.cost, r.terminated,
+                     r.truncated, r.observation.frame, r.observation.path_features);
+        if (envs::add_step(e, r)) break;
+        obs = r.observation;
       }
-      if (store)
-        store->add(obs.frame, obs.path_features, act.action, r.reward, r.cost, r.terminated,
-                   r.truncated, r.observation.frame, r.observation.path_features);
-      if (envs::add_step(e, r)) break;
-      obs = r.observation;
+      if (e.reason == "sim_error")
+        spdlog::warn("evaluation episode {}: lost to sim_error at step {}", k, e.steps);
+    } catch (const SimulationError& err) {
+      // The simulator failed (SUMO raising, its process lost): the episode is lost, not the
+      // evaluation; the next reset starts a new simulator.
+      spdlog::warn("evaluation episode {}: lost to sim_error: {}", k, err.what());
+      e.reason = "sim_error";
     }
+    if (e.reason == "sim_error") result.sim_error_episodes += 1;
+    else evaluated.push_back(e);
     result.episodes.push_back(e);
   }
-  result.metrics = aggregate(result.episodes);
+  result.metrics = aggregate(evaluated);
   if (gin_agent && store && store->transitions() > 0) {
     // Masked ADE over all prediction windows of the evaluation episodes, in chunks.
     std::vector<long> all;
@@ -275,7 +282,10 @@ Trainer::Trainer(const Config& config, const RunDirectory& run_dir, bool resume)
   } else {
     io::write_file_atomic(run_.config(), to_yaml(config_));
   }
-  env_ = std::make_unique<envs::NavigationEnv>(config_.env, config_.seed);
+  // SUMO's messages and every simulator loss go into RUN/sumo.log (the line before a crash).
+  envs::SimulatorOptions simulator;
+  simulator.log_file = (fs::path(run_.root) / "sumo.log").string();
+  env_ = std::make_unique<envs::NavigationEnv>(config_.env, config_.seed, simulator);
   agent_ = algos::make_agent(config_);
   const FaultHooks hooks = fault_hooks(config_);
   if (hooks.sumo_step > 0) {
@@ -414,8 +424,11 @@ EvaluationResult Trainer::run_evaluation() {
   row.push_back(r.has_prediction && r.fde > 0 ? num(r.fde) : "");
   eval_log_.append(row);
   state_.eval_rows += 1;
-  spdlog::info("eval at step {}: {}{}", state_.step, format_metrics_line(r.metrics),
-               r.has_prediction ? fmt::format(" ade={:.3f}", r.ade) : std::string());
+  spdlog::info("eval at step {}: {}{}{}", state_.step, format_metrics_line(r.metrics),
+               r.has_prediction ? fmt::format(" ade={:.3f}", r.ade) : std::string(),
+               r.sim_error_episodes > 0
+                   ? fmt::format(" ({} episodes lost to sim_error)", r.sim_error_episodes)
+                   : std::string());
   const double success = r.metrics.success_rate.mean, distance = r.metrics.distance.mean;
   if (success > state_.best_success ||
       (success == state_.best_success && distance > state_.best_distance)) {
@@ -489,7 +502,11 @@ bool Trainer::run() {
     try {
       r = env_->step(act.action);
     } catch (const SimulationError& err) {
-      spdlog::warn("SUMO failed at step {}: {}; the episode is truncated", state_.step, err.what());
+      // The simulator failed (SUMO raising, or its process lost: an assertion abort, a
+      // segmentation fault, a hang); NavigationEnv's next reset starts a new one. The episode
+      // ends as sim_error, the replay keeps what it had, training goes on.
+      spdlog::warn("SUMO failed at step {}: {}; the episode ends as sim_error", state_.step,
+                   err.what());
       faulted = true;
     }
     if (faulted) {
@@ -584,8 +601,9 @@ bool Trainer::run() {
   if (last_checkpoint_step != state_.step) checkpoint();
   io::write_file_atomic(run_.eval_json(),
                         evaluation_json(final_eval, state_.step, run_.latest_checkpoint()));
-  spdlog::info("training finished: {} steps, {} episodes, {} SUMO faults; run in {}", state_.step,
-               state_.episode, state_.sim_faults, run_.root);
+  spdlog::info("training finished: {} steps, {} episodes, {} SUMO faults (episodes ended as "
+               "sim_error); run in {}",
+               state_.step, state_.episode, state_.sim_faults, run_.root);
   return true;
 }
 

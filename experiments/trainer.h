@@ -35,15 +35,20 @@ struct RunnerState {
 
 /// Result of one evaluation: episodes and (GIN) masked ADE/FDE on them.
 struct EvaluationResult {
+  /// Every episode, in order; one lost to a simulator failure has reason "sim_error".
   std::vector<EpisodeSummary> episodes;
+  /// Over the episodes that were not lost to a simulator failure.
   NavigationMetrics metrics;
+  int sim_error_episodes = 0;  ///< episodes lost to a simulator failure (not in metrics)
   bool has_prediction = false;
   double ade = 0.0;  ///< m, masked
   double fde = 0.0;  ///< m, masked
 };
 
 /// Runs `episodes` deterministic episodes with seeds derived from (config.seed, "eval", k).
-/// Every evaluation uses the same episode seeds, so evaluations are comparable.
+/// Every evaluation uses the same episode seeds, so evaluations are comparable. An episode whose
+/// simulator fails (SUMO raising, the simulator process lost) is counted in sim_error_episodes
+/// and the evaluation goes on with the next one.
 EvaluationResult evaluate(algos::Agent& agent, envs::NavigationEnv& env, const Config& config,
                           int episodes);
 

@@ -8,9 +8,18 @@
 ///   GIN_FAULT_KILL_AT=NAME:N   the N-th time (N >= 1) the point NAME is reached, the process
 ///                              raises SIGKILL on itself: no destructor, no flush, no handler
 ///                              runs, as with a power cut or the OOM killer
+///   GIN_FAULT_SIGNAL_AT=NAME:N:SIGNAL   the N-th time the point NAME is reached, the process
+///                              raises SIGNAL on itself with its default action restored
+///                              (SIGNAL: a name such as ABRT, SEGV, KILL, or SIGABRT, or a
+///                              number): an abort() or a segmentation fault as a crashing
+///                              library gives them, at a chosen place
 ///   GIN_FAULT_TRACE=FILE       every point reached appends one line `NAME` to FILE (written
 ///                              with O_APPEND, one write per line, so it survives the kill);
 ///                              tests read it to learn which points a run reaches, in order
+///
+/// A program that starts a helper process again after it died (the environment's simulator
+/// worker, envs/worker_process.h) passes GIN_FAULT_KILL_AT and GIN_FAULT_SIGNAL_AT to the first
+/// helper it starts only, so that a fault fires once per run, not once per helper.
 ///
 /// The variables are read once, at the first point reached; unset, a point costs one load of a
 /// cached flag. This is the one place for test faults; it is never used to handle real errors.
@@ -20,16 +29,22 @@ namespace gin::fault {
 
 /// Name of the variable that selects the kill point ("NAME:N").
 inline constexpr const char* kKillAtVariable = "GIN_FAULT_KILL_AT";
+/// Name of the variable that selects the signal point ("NAME:N:SIGNAL").
+inline constexpr const char* kSignalAtVariable = "GIN_FAULT_SIGNAL_AT";
 /// Name of the variable that names the trace file.
 inline constexpr const char* kTraceVariable = "GIN_FAULT_TRACE";
 
 /// Reaches the named point: appends it to the trace and counts it; raises SIGKILL on the
-/// N-th hit of the point named by GIN_FAULT_KILL_AT. Throws gin::Error naming the variable when
-/// GIN_FAULT_KILL_AT is malformed or the trace file cannot be opened.
+/// N-th hit of the point named by GIN_FAULT_KILL_AT, the chosen signal on the N-th hit of the
+/// point named by GIN_FAULT_SIGNAL_AT. Throws gin::Error naming the variable when one is
+/// malformed or the trace file cannot be opened.
 void point(const char* name);
 
 /// How often the point named by GIN_FAULT_KILL_AT has been reached (0 when none is named).
 long kill_point_hits();
+
+/// The signal number of a name ("ABRT", "SIGSEGV") or number ("6"); -1 when unknown.
+int signal_from_name(const std::string& name);
 
 /// Reads the variables again and resets the hit count, for tests that change the environment
 /// after a point was reached. Not thread-safe: call it while no other thread reaches a point.

@@ -153,6 +153,8 @@ void print_metrics_table(const EvaluationResult& r) {
     if (r.fde > 0) std::printf("%-16s %12.4f\n", "fde_m", r.fde);
   }
   std::printf("episodes=%d\n", r.metrics.episodes);
+  // Episodes whose simulator failed are not in the metrics above (evaluate()).
+  std::printf("sim_error_episodes=%d\n", r.sim_error_episodes);
 }
 
 void run_eval(const EvalArgs& a) {
@@ -168,7 +170,9 @@ void run_eval(const EvalArgs& a) {
   verify_checkpoint(dir);
   auto agent = algos::make_agent(config);
   agent->load(dir);
-  envs::NavigationEnv env(config.env, config.seed);
+  envs::SimulatorOptions simulator;  // SUMO's messages beside the training's (RUN/sumo.log)
+  simulator.log_file = run.root + "/sumo.log";
+  envs::NavigationEnv env(config.env, config.seed, simulator);
   spdlog::info("evaluating {} on {} episodes (seed {})", dir, episodes, config.seed);
   const EvaluationResult r = evaluate(*agent, env, config, episodes);
   print_metrics_table(r);

@@ -61,6 +61,10 @@ struct EnvOptions {
   /// Cost per m/s of relative speed at impact, clipped to [collision_cost_min, collision_cost_max].
   /// 7.5 is the reference's clip(50 * impulse / 10000) with impulse = 1500 kg * relative speed.
   double collision_cost_per_speed = 7.5;
+  /// s a request to the simulator process (a step, a reset with SUMO's reload) may take before
+  /// the process counts as hung: it is killed and the call fails as "sim_error". A step takes
+  /// well under 1 ms, a reset up to about a second; start-up is allowed at least 30 s.
+  double sim_timeout_s = 30.0;
   RewardOptions reward;
 
   template <class V>
@@ -105,6 +109,10 @@ struct EnvOptions {
     v("collision_cost_per_speed", collision_cost_per_speed,
       "collision cost per m/s of relative speed at impact (then clipped to [min, max])",
       config::non_negative());
+    v("sim_timeout_s", sim_timeout_s,
+      "s a simulator request may take before the simulator process counts as hung and is "
+      "killed (the episode ends as sim_error)",
+      config::left_open(0.0, 3600.0));
     v.group("reward", reward);
   }
   std::vector<config::Problem> cross_check() const {

@@ -35,7 +35,8 @@ struct Child {
 /// and runs `body(report)`, whose return value is its exit code. `report(i)` sends i to the
 /// parent before the child goes on, so the parent knows how far a killed child got.
 Child run_child(const std::string& kill_at, const std::string& trace,
-                const std::function<int(const std::function<void(int)>&)>& body) {
+                const std::function<int(const std::function<void(int)>&)>& body,
+                const std::string& signal_at = "") {
   int fds[2];
   EXPECT_EQ(::pipe(fds), 0);
   const pid_t pid = ::fork();
@@ -47,6 +48,7 @@ Child run_child(const std::string& kill_at, const std::string& trace,
     };
     set(gin::fault::kKillAtVariable, kill_at);
     set(gin::fault::kTraceVariable, trace);
+    set(gin::fault::kSignalAtVariable, signal_at);
     int code = 0;
     try {
       gin::fault::reload_from_environment();
@@ -162,4 +164,46 @@ TEST(Fault, UnopenableTraceFileIsAnError) {
   const Child c =
       run_child("", "/nonexistent-dir/trace", [](const auto&) { return kChildDidNotThrow; });
   EXPECT_TRUE(WIFEXITED(c.status) && WEXITSTATUS(c.status) == kChildThrew) << "status " << c.status;
+}
+
+TEST(Fault, SignalAtRaisesTheNamedSignalAtTheNthHit) {
+  for (const auto& [spec, sig] : std::vector<std::pair<std::string, int>>{
+           {"a.point:2:ABRT", SIGABRT}, {"a.point:3:SIGSEGV", SIGSEGV}, {"a.point:1:9", SIGKILL}}) {
+    const Child c = run_child("", "", [](const auto& report) { return hit(report, "a.point", 5); },
+                              spec);
+    EXPECT_TRUE(WIFSIGNALED(c.status) && WTERMSIG(c.status) == sig)
+        << spec << ": status " << c.status;
+    ASSERT_FALSE(c.reported.empty()) << spec;
+    EXPECT_EQ(c.reported.back(), std::stoi(spec.substr(8, 1))) << spec << ": died at another hit";
+  }
+}
+
+TEST(Fault, SignalAtIsNotDeferredByAHandlerOrAMask) {
+  // A process that handles or blocks the signal still ends by it, as with a real crash.
+  const Child c = run_child("", "", [](const auto& report) {
+    ::signal(SIGABRT, SIG_IGN);
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGABRT);
+    ::sigprocmask(SIG_BLOCK, &set, nullptr);
+    return hit(report, "p", 2);
+  }, "p:1:ABRT");
+  EXPECT_TRUE(WIFSIGNALED(c.status) && WTERMSIG(c.status) == SIGABRT) << "status " << c.status;
+}
+
+TEST(Fault, MalformedSignalAtIsAnError) {
+  for (const char* spec : {"a.point:2", "a.point:0:ABRT", "a.point:x:ABRT", "a.point:2:NOPE",
+                           "a.point:2:", ":2:ABRT", "a.point:2:999"}) {
+    const Child c = run_child("", "", [](const auto&) { return kChildDidNotThrow; }, spec);
+    EXPECT_TRUE(WIFEXITED(c.status) && WEXITSTATUS(c.status) == kChildThrew)
+        << spec << ": status " << c.status;
+  }
+}
+
+TEST(Fault, SignalNames) {
+  EXPECT_EQ(gin::fault::signal_from_name("SEGV"), SIGSEGV);
+  EXPECT_EQ(gin::fault::signal_from_name("SIGABRT"), SIGABRT);
+  EXPECT_EQ(gin::fault::signal_from_name("9"), SIGKILL);
+  EXPECT_EQ(gin::fault::signal_from_name("segv"), -1);
+  EXPECT_EQ(gin::fault::signal_from_name(""), -1);
 }

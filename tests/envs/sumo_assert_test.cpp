@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "envs/navigation_env.h"
+#include "envs/sumo/in_process_env.h"
 #include "gin/error.h"
 
 namespace {
@@ -18,7 +18,7 @@ AssertFail global_assert_fail() {
 // A failed assertion inside SUMO's sources becomes a SimulationError naming it (instead of
 // abort(), which killed whole training runs); the definition is the one SUMO's library sees.
 TEST(SumoAssertions, AssertionInSumoSourceThrowsSimulationError) {
-  gin::envs::NavigationEnv env(gin::EnvOptions{}, 1);  // links envs/sumo_assert.cpp
+  gin::envs::InProcessEnv env(gin::EnvOptions{}, 1);  // links envs/sumo/sumo_assert.cpp
   const AssertFail f = global_assert_fail();
   ASSERT_NE(f, nullptr);
   try {
@@ -36,7 +36,7 @@ TEST(SumoAssertions, AssertionInSumoSourceThrowsSimulationError) {
 
 // Other assertions still abort, with glibc's message.
 TEST(SumoAssertions, OtherAssertionsStillAbort) {
-  gin::envs::NavigationEnv env(gin::EnvOptions{}, 1);
+  gin::envs::InProcessEnv env(gin::EnvOptions{}, 1);
   const AssertFail f = global_assert_fail();
   ASSERT_NE(f, nullptr);
   EXPECT_DEATH(f("x > 0", "gin/foo.cpp", 3, "void foo()"), "gin/foo.cpp:3: void foo\\(\\): Assertion `x > 0' failed");

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "envs/navigation_env.h"
+#include "envs/sumo/in_process_env.h"
 #include "envs/rule_driver.h"
 #include "gin/error.h"
 
@@ -91,16 +92,29 @@ std::vector<double> episode_trace(NavigationEnv& env, std::uint64_t seed, int st
   return trace;
 }
 
-TEST(SumoEnv, SecondLiveEnvironmentIsAClearError) {
-  NavigationEnv env(quiet_options(), 1);
+// Each environment has its own simulator process: two run side by side, each giving the
+// episode it would give alone (the in-process libsumo allowed one simulation per process).
+TEST(SumoEnv, TwoLiveEnvironmentsRunSideBySide) {
+  NavigationEnv a(quiet_options(), 1);
+  NavigationEnv b(quiet_options(), 2);
+  EXPECT_NE(a.simulator_pid(), b.simulator_pid());
+  const auto ta = episode_trace(a, 3, 20);
+  const auto tb = episode_trace(b, 3, 20);
+  NavigationEnv alone(quiet_options(), 1);
+  EXPECT_EQ(episode_trace(alone, 3, 20), ta);
+  EXPECT_NE(ta, tb);  // another root seed
+}
+
+// libsumo itself still runs one simulation per process (the worker's InProcessEnv).
+TEST(SumoEnv, SecondInProcessSimulationIsAClearError) {
+  gin::envs::InProcessEnv env(quiet_options(), 1);
   try {
-    NavigationEnv second(quiet_options(), 2);
-    FAIL() << "a second live environment was allowed";
+    gin::envs::InProcessEnv second(quiet_options(), 2);
+    FAIL() << "a second live simulation was allowed";
   } catch (const gin::SimulationError& e) {
     EXPECT_NE(std::string(e.what()).find("one simulation per process"), std::string::npos)
         << e.what();
   }
-  // The first one still works.
   EXPECT_NO_THROW(env.reset(3));
 }
 

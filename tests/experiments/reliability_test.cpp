@@ -181,6 +181,68 @@ TEST(ReliabilitySumo, SumoErrorMidEpisodeTruncatesAndTrainingContinues) {
   }
 }
 
+/// The replay sizes the checkpoint lines of a log report, in order.
+static std::vector<long> replay_sizes(const std::string& log) {
+  std::vector<long> sizes;
+  const std::string key = " transitions in the replay";
+  for (auto p = log.find(key); p != std::string::npos; p = log.find(key, p + 1)) {
+    const auto open = log.rfind('(', p);
+    sizes.push_back(std::stol(log.substr(open + 1, p - open - 1)));
+  }
+  return sizes;
+}
+
+// The simulator process (gin-env-worker) dies in the middle of a training episode, killed from
+// inside at its 30th step request by the fault seam: that episode is sim_error, the same gin
+// process trains on to total_steps with its replay, exit 0.
+TEST(ReliabilitySumo, SimulatorProcessCrashMidEpisodeIsSimErrorAndTrainingGoesOn) {
+  for (const char* sig : {"KILL", "ABRT", "SEGV"}) {
+    SCOPED_TRACE(sig);
+    const std::string run = fresh_dir(std::string("simcrash_") + sig);
+    const auto r = run_gin("train " + kTiny + " --run-dir " + run,
+                           std::string("GIN_FAULT_SIGNAL_AT=env_worker.step:30:") + sig);
+    ASSERT_EQ(r.code, 0) << r.output;
+    const std::string csv = read_text(run + "/train.csv");
+    int sim_errors = 0;
+    for (auto p = csv.find(",sim_error,"); p != std::string::npos; p = csv.find(",sim_error,", p + 1))
+      ++sim_errors;
+    EXPECT_EQ(sim_errors, 1) << csv;
+    const std::string log = read_text(run + "/log.txt");
+    EXPECT_NE(log.find(std::string("lost during step")), std::string::npos) << log;
+    EXPECT_NE(log.find(std::string("(SIG") + sig), std::string::npos) << log;
+    EXPECT_NE(log.find("training finished: 240 steps"), std::string::npos) << log;
+    EXPECT_NE(log.find(" 1 SUMO faults"), std::string::npos) << log;
+    EXPECT_EQ(checkpoint_step(run + "/checkpoints/latest"), 240);
+    const std::vector<long> sizes = replay_sizes(log);
+    ASSERT_GE(sizes.size(), 3u) << log;
+    for (std::size_t i = 1; i < sizes.size(); ++i)
+      EXPECT_GE(sizes[i], sizes[i - 1]) << "the replay shrank: " << log;
+    EXPECT_GE(sizes.back(), 200);
+    // The loss is in the run's simulator log, after the output of the process that died.
+    const std::string sumo_log = read_text(run + "/sumo.log");
+    EXPECT_NE(sumo_log.find(std::string("(SIG") + sig), std::string::npos) << sumo_log;
+    fs::remove_all(run);
+  }
+}
+
+// gin eval with the simulator killed in the first episode: that episode is reported as lost to
+// sim_error, the others are evaluated, exit 0.
+TEST(ReliabilitySumo, EvalReportsEpisodesLostToSimError) {
+  const std::string run = trained_run("evalcrash");
+  const std::string out = run + "/eval_crash.json";
+  const auto r = run_gin("eval " + run + " --episodes 3 --out " + out,
+                         "GIN_FAULT_KILL_AT=env_worker.step:5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("episodes=2\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("sim_error_episodes=1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("evaluation episode 0: lost to sim_error"), std::string::npos) << r.output;
+  const std::string json = read_text(out);
+  EXPECT_NE(json.find("\"sim_error_episodes\": 1"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"reason\": \"sim_error\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"episodes\": 2"), std::string::npos) << json;  // metrics over the others
+  fs::remove_all(run);
+}
+
 TEST(ReliabilitySumo, NonFiniteLossStopsNamingLossAndStepThenResumes) {
   const std::string run = fresh_dir("nan");
   const std::string cmd = std::string("GIN_FAULT_LOSS_STEP=150 ") + GIN_EXECUTABLE + " train " +

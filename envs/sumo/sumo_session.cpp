@@ -1,4 +1,4 @@
-#include "envs/sumo_session.h"
+#include "envs/sumo/sumo_session.h"
 
 #include <libsumo/libsumo.h>
 

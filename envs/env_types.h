@@ -1,0 +1,87 @@
+#pragma once
+/// The data the navigation environment exchanges with its caller: observations, step results,
+/// staged scenarios, the fault test hook. Shared by the environment facade (envs/navigation_env.h),
+/// the in-process simulation (envs/sumo/in_process_env.h) and the worker protocol
+/// (envs/worker_protocol.h). No libsumo here.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gin/metrics.h"
+#include "gin/scene.h"
+
+namespace gin::envs {
+
+/// What the agent sees after reset() and every step().
+struct Observation {
+  Frame frame;  ///< ego (id 0) and every vehicle within env.sensor_range (centre distance)
+  /// F_k (gin/features/path_tracking.h): speed m/s, e_lat m (> 0 left of the path), e_yaw rad,
+  /// e_lat_ahead m, e_yaw_ahead rad at the point env.look_ahead metres further along the path.
+  std::array<double, 5> path_features{};
+  double route_progress = 0.0;  ///< m along the route of the ego's projection
+};
+
+/// Why and how the step ended. Reasons: "" (running), "goal", "collision", "off_lane",
+/// "off_region" (terminations), "time_limit", "sim_error" (truncations).
+struct StepInfo {
+  std::string reason;
+  double route_progress = 0.0;  ///< m along the route
+  double route_length = 0.0;    ///< m
+  int step = 0;                 ///< steps taken in this episode (this one included)
+  double time = 0.0;            ///< s since reset
+  double collision_speed = 0.0;       ///< m/s relative speed at impact ("collision")
+  std::int64_t collision_with = -1;   ///< the other vehicle's id ("collision")
+  bool collision_from_sumo = false;   ///< found only by SUMO's collision list (backstop)
+  std::string error;                  ///< SUMO's message ("sim_error")
+
+  bool success() const { return reason == "goal"; }
+};
+
+struct StepResult {
+  Observation observation;
+  double reward = 0.0;
+  double cost = 0.0;        ///< collision cost in [collision_cost_min, collision_cost_max], else 0
+  bool terminated = false;  ///< goal, collision, off_lane, off_region
+  bool truncated = false;   ///< time_limit, sim_error (bootstrap through these)
+  StepInfo info;
+};
+
+/// Adds one step to an episode's summary: reward, cost (plus extra_cost, e.g. GIN's auxiliary
+/// cost), one step and the route progress; when the step ended the episode also its reason,
+/// success and collision. Returns true when the episode ended.
+bool add_step(EpisodeSummary& summary, const StepResult& r, double extra_cost = 0.0);
+
+/// A hand-placed NPC of a staged scenario.
+struct NpcSpec {
+  std::string lane;          ///< SUMO lane id, e.g. "A0A1_0"
+  double pos = 0.0;          ///< m along the lane (front bumper)
+  double speed = 0.0;        ///< m/s at insertion
+  bool lane_changes = true;  ///< false: SUMO's lane changing off for this NPC
+  bool hold = false;         ///< true: kept standing still (speed 0) for the whole episode
+  std::vector<std::string> route;  ///< edges to drive; empty: the lane's edge only
+};
+
+/// A staged episode (tests, demonstrations): fixed route and ego start, chosen NPCs.
+struct ScenarioSpec {
+  std::vector<std::string> route_edges;  ///< connected edges from start to goal
+  int start_lane = 0;        ///< preferred SUMO lane index on the first edge
+  double start_pos = 0.0;    ///< m along the first edge
+  double route_length = 0.0; ///< m; 0 = up to the end of the last edge
+  double ego_speed = 0.0;    ///< m/s at reset
+  double ego_lateral_offset = 0.0;  ///< m to the left of the path at reset
+  double ego_yaw_offset = 0.0;      ///< rad relative to the path heading at reset
+  std::vector<NpcSpec> npcs;
+  bool random_npcs = false;  ///< also keep env.npc_count random NPCs around the ego
+};
+
+/// Test hook for the reliability work: makes the given step of the episode fail.
+enum class FaultKind {
+  kSumoError,  ///< behaves like SUMO raising: the step ends truncated, reason "sim_error"
+  kThrow,      ///< step() throws gin::SimulationError to the caller
+};
+
+/// The built-in default map (data/maps/default.net.xml of the source tree).
+std::string default_net_file();
+
+}  // namespace gin::envs

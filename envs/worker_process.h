@@ -1,0 +1,79 @@
+#pragma once
+/// The learner's side of one simulator worker process (gin-env-worker): starting it, one
+/// request/reply exchange at a time with a timeout, its output, and what happened when it died.
+///
+/// The worker is started by fork + exec (never fork alone: the learner runs OpenMP and torch
+/// threads, and only exec gives the child a clean process). It talks over two pipes, requests
+/// on its fd 3 and replies on its fd 4 (envs/worker_protocol.h); its stdout and stderr (SUMO's
+/// messages, an assertion's text) go into a third pipe that this class drains while it waits
+/// for a reply: the last kTailLines lines stay in memory for error messages, and everything is
+/// appended to `log_file` when one is named. The child gets PR_SET_PDEATHSIG(SIGKILL) (it
+/// dies with the thread that started it, so start workers from a thread that lives as long as
+/// they do) and exits at EOF on its request pipe; it ignores SIGINT and SIGTERM, so a Ctrl-C
+/// or a signal to the process group reaches the learner, which then decides.
+///
+/// Any failure of an exchange (EOF, EPIPE, a malformed reply, no reply within the timeout)
+/// kills the worker (SIGKILL), reaps it and throws gin::SimulationError saying what happened:
+/// "signal 11 (Segmentation fault)", "exit status 3", "no reply within 2 s", with the last
+/// lines of its output. The object is dead afterwards (alive() false); start a new one.
+/// SIGPIPE is ignored in this process from the first start on (a write to a dead worker must
+/// fail with EPIPE, not kill the learner). Not thread-safe; several objects may run at once.
+#include <sys/types.h>
+
+#include <deque>
+#include <string>
+
+#include "envs/worker_protocol.h"
+
+namespace gin::envs {
+
+struct WorkerLaunch {
+  std::string program;   ///< path of gin-env-worker
+  std::string log_file;  ///< the worker's output is appended here; empty: memory only
+  double timeout_s = 30.0;  ///< s an exchange may take before the worker counts as hung
+  /// false: GIN_FAULT_KILL_AT and GIN_FAULT_SIGNAL_AT are removed from the worker's
+  /// environment (restarted workers; gin/fault.h)
+  bool pass_fault_variables = true;
+};
+
+class WorkerProcess {
+ public:
+  /// Lines of the worker's output kept for error messages.
+  static constexpr std::size_t kTailLines = 20;
+
+  /// Starts the worker. Throws gin::SimulationError when the pipes or the process cannot be
+  /// made (a program that cannot be executed shows up at the first exchange: exit status 127).
+  explicit WorkerProcess(WorkerLaunch launch);
+  /// Kills and reaps a live worker (it holds nothing worth a graceful exit).
+  ~WorkerProcess();
+  WorkerProcess(const WorkerProcess&) = delete;
+  WorkerProcess& operator=(const WorkerProcess&) = delete;
+
+  /// Sends one complete message (protocol::encode) and returns the reply. `what` names the
+  /// exchange in errors ("step 57", "reset"). `timeout_s` < 0: the launch's timeout.
+  protocol::Message call(const std::string& request, const std::string& what,
+                         double timeout_s = -1.0);
+
+  bool alive() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
+  /// The last lines of the worker's output, joined with " | " (empty when there was none).
+  std::string last_output() const;
+
+ private:
+  [[noreturn]] void fail(const std::string& cause, const std::string& what, bool by_itself);
+  void drain_log(int wait_ms);
+  void close_fds();
+  std::string describe_status(int status) const;
+
+  WorkerLaunch launch_;
+  pid_t pid_ = -1;
+  int request_fd_ = -1;
+  int reply_fd_ = -1;
+  int log_fd_ = -1;
+  int log_file_fd_ = -1;
+  std::string reply_buffer_;
+  std::string partial_line_;
+  std::deque<std::string> tail_;
+};
+
+}  // namespace gin::envs
