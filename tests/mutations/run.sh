@@ -13,6 +13,8 @@
 # (cmake --preset release). The tree is restored after each mutation, also on Ctrl-C.
 # GIN_BUILD_LOCK=FILE: hold flock(FILE) from applying each mutation to restoring the tree, so
 # that others sharing the build directory build and test only between mutations.
+# GIN_MUTATION_TARGETS="t1 t2 ...": build only these targets per mutation (e.g. the gin
+# executables and the test binaries, not the benchmarks), which saves minutes each.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -58,7 +60,9 @@ for patch in "${patches[@]}"; do
   git apply "$patch"
   applied="$patch"
   echo "== $name: $what" >&2
-  if ! cmake --build --preset release >"$log_dir/$name.build" 2>&1; then
+  targets=()
+  for t in ${GIN_MUTATION_TARGETS:-}; do targets+=(--target "$t"); done
+  if ! cmake --build --preset release "${targets[@]}" >"$log_dir/$name.build" 2>&1; then
     rows+=("| $name | $what | (does not build: $log_dir/$name.build) |")
     survivors=$((survivors + 1))
     restore
