@@ -253,6 +253,41 @@ TEST(AgentAuxCost, HazardFiresOnCrossingPredictionsOnlyWithBoxesApart) {
   EXPECT_FALSE(predicted_hazard(without.frame, without.predicted, without.valid, without.ids, f));
 }
 
+TEST(AgentAuxCost, ActingHazardIsEq8OnTheAgentsOwnPredictions) {
+  // The hazard act() reports is predicted_hazard() on the trajectories last_prediction() shows
+  // (the decoder rollout of the acting window, in the ego frame), in dense toy traffic where
+  // some steps fire and some do not.
+  auto config = small_config("gin");
+  config.algo.aux_cost_start = 0;
+  auto agent = make_agent(config);
+  auto& gin_agent = dynamic_cast<Gin&>(*agent);
+  toy::InteractingTrafficToy env(16);
+  int fired = 0, quiet = 0;
+  for (std::uint64_t episode = 0; episode < 4; ++episode) {
+    toy::Observation obs = env.reset(40 + episode);
+    agent->begin_episode();
+    for (int t = 0; t < 40; ++t) {
+      const ActResult act = agent->act(obs.frame, obs.path, ActMode::kDeterministic);
+      const Gin::ActingPrediction p = gin_agent.last_prediction();
+      const auto n = static_cast<int64_t>(p.ids.size());
+      torch::Tensor predicted = torch::zeros({n, config.features.horizon, 2});
+      for (int64_t k = 0; k < n; ++k)
+        for (int s = 0; s < config.features.horizon; ++s) {
+          predicted[k][s][0] = p.future[k][s + 1].x;
+          predicted[k][s][1] = p.future[k][s + 1].y;
+        }
+      const bool expected = predicted_hazard(obs.frame, predicted, torch::ones({n}),
+                                             torch::tensor(p.ids), config.features);
+      ASSERT_EQ(act.hazard, expected) << "episode " << episode << " step " << t;
+      (act.hazard ? fired : quiet) += 1;
+      const toy::StepResult r = env.step(act.action);
+      obs = r.observation;
+    }
+  }
+  EXPECT_GT(fired, 0);
+  EXPECT_GT(quiet, 0);
+}
+
 /// A scene whose boxes overlap (the hazard fires whatever is predicted), two steps of it.
 struct OverlapSteps {
   gin::Frame frame, next;

@@ -13,6 +13,7 @@
 #include <deque>
 #include <filesystem>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@
 #include "gin/config.h"
 #include "gin/export_format.h"
 #include "gin/features/social_graph.h"
+#include "tests/algos/test_configs.h"
 #include "tests/algos/toy_loop.h"
 #include "tests/experiments/gin_process.h"
 
@@ -41,26 +43,13 @@ constexpr long kRandomSteps = 100;
 constexpr int kEpisodes = 3;
 constexpr int kStepsPerEpisode = 60;
 
-/// agent_test's small GIN configuration with a longer window and a slot for every vehicle of
+/// The algos tests' small GIN configuration with a longer window and a slot for every vehicle of
 /// the toy within the sensor range, so vehicles enter and leave the graph mid-window.
 gin::Config live_config() {
-  gin::Config c;
-  c.seed = 11;
-  c.algo.name = "gin";
-  c.algo.batch_size = 32;
-  c.model.encoder = "social";
-  c.model.head = "dap";
-  c.model.channels = 8;
-  c.model.blocks = 1;
-  c.model.gru_layers = 1;
-  c.model.gru_hidden = 8;
-  c.model.fusion_dim = 16;
-  c.model.actor_hidden = 32;
-  c.model.critic_hidden = 32;
+  gin::Config c = gin::algos::testing::small_config("gin");
   c.features.history = 8;
   c.features.horizon = 4;
   c.features.nodes = 12;
-  c.train.replay_size = 2000;
   return c;
 }
 
@@ -146,6 +135,10 @@ TEST(ExportLive, FilesMatchTheTrainedAgentOnToyEpisodes) {
   int windows = 0, padded = 0, entering = 0, leaving = 0;
   for (int e = 0; e < kEpisodes; ++e) {
     ga::toy::Observation obs = env.reset(1000 + e);
+    // The ego drives a seeded random sequence, not the policy's actions: the situations covered
+    // (late entries, vehicles leaving) then do not depend on what the training learned.
+    std::mt19937_64 drive(1000 + e);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
     agent->begin_episode();
     std::deque<gin::Frame> history;
     for (int t = 0; t < kStepsPerEpisode; ++t) {
@@ -198,7 +191,7 @@ TEST(ExportLive, FilesMatchTheTrainedAgentOnToyEpisodes) {
         }
       }
 
-      const ga::toy::StepResult r = env.step(act.action);
+      const ga::toy::StepResult r = env.step({uniform(drive), uniform(drive)});
       if (r.terminated || r.truncated) break;
       obs = r.observation;
     }
