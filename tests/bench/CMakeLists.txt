@@ -9,3 +9,5 @@ foreach(source ${BENCH_SOURCES})
   target_link_libraries(bench_${name} PRIVATE gin_project_options gin::experiments benchmark::benchmark)
   gin_use_pch(bench_${name})
 endforeach()
+# bench_env also measures the in-process simulation (the worker's side) against NavigationEnv.
+target_link_libraries(bench_env PRIVATE gin::envs_sumo)

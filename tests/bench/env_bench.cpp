@@ -5,6 +5,10 @@
 // BM_EnvStepRandomWithResets  random policy, resets included (random episodes are short)
 // BM_EnvStepRule        rule driver (long episodes, NPCs re-inserted around the ego)
 // BM_EnvReset           one reset: SUMO reload, route planning, NPC insertion
+// BM_Env*/worker        NavigationEnv: the simulator in its gin-env-worker process (what the
+//                       project runs), one message exchange per step
+// BM_Env*/in_process    InProcessEnv: libsumo in this process (what the worker runs; the
+//                       ceiling, and the figure before the simulator moved out)
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -12,6 +16,7 @@
 
 #include "envs/navigation_env.h"
 #include "envs/rule_driver.h"
+#include "envs/sumo/in_process_env.h"
 #include "gin/options/env.h"
 
 namespace {
@@ -26,9 +31,11 @@ gin::EnvOptions bench_options() {
   return o;
 }
 
-/// One environment per process (libsumo), shared by the benchmarks.
-gin::envs::NavigationEnv& env() {
-  static gin::envs::NavigationEnv instance(bench_options(), 1);
+/// One environment of each kind, shared by the benchmarks (libsumo: one InProcessEnv per
+/// process).
+template <class Env>
+Env& env() {
+  static Env instance(bench_options(), 1);
   return instance;
 }
 
@@ -36,8 +43,9 @@ double uniform(std::mt19937_64& rng) {
   return -1.0 + 2.0 * static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
 }
 
+template <class Env>
 void run_random(benchmark::State& state, bool time_resets) {
-  auto& e = env();
+  auto& e = env<Env>();
   std::mt19937_64 rng(7);
   std::uint64_t seed = 0;
   e.reset(seed++);
@@ -63,11 +71,14 @@ void run_random(benchmark::State& state, bool time_resets) {
   state.counters["live_npcs"] = e.live_npc_count();
 }
 
-void BM_EnvStepRandom(benchmark::State& state) { run_random(state, false); }
-void BM_EnvStepRandomWithResets(benchmark::State& state) { run_random(state, true); }
+template <class Env>
+void BM_EnvStepRandom(benchmark::State& state) { run_random<Env>(state, false); }
+template <class Env>
+void BM_EnvStepRandomWithResets(benchmark::State& state) { run_random<Env>(state, true); }
 
+template <class Env>
 void BM_EnvStepRule(benchmark::State& state) {
-  auto& e = env();
+  auto& e = env<Env>();
   gin::envs::RuleDriver driver(e.options());
   std::uint64_t seed = 1000;
   auto obs = e.reset(seed++);
@@ -91,17 +102,26 @@ void BM_EnvStepRule(benchmark::State& state) {
   state.counters["mean_live_npcs"] = static_cast<double>(npcs) / std::max(1LL, steps);
 }
 
+template <class Env>
 void BM_EnvReset(benchmark::State& state) {
-  auto& e = env();
+  auto& e = env<Env>();
   std::uint64_t seed = 5000;
   for (auto _ : state) benchmark::DoNotOptimize(e.reset(seed++));
   state.counters["live_npcs_after_reset"] = e.live_npc_count();
 }
 
-BENCHMARK(BM_EnvStepRandom)->MinTime(3.0)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_EnvStepRandomWithResets)->MinTime(3.0)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_EnvStepRule)->MinTime(3.0)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_EnvReset)->MinTime(2.0)->Unit(benchmark::kMillisecond);
+using Worker = gin::envs::NavigationEnv;
+using InProcess = gin::envs::InProcessEnv;
+// Interleaved (worker, in-process) so that both see the same machine load; real time, since
+// the worker's CPU time is not this process's.
+BENCHMARK_TEMPLATE(BM_EnvStepRandom, Worker)->Name("BM_EnvStepRandom/worker")->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_EnvStepRandom, InProcess)->Name("BM_EnvStepRandom/in_process")->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_EnvStepRandomWithResets, Worker)->Name("BM_EnvStepRandomWithResets/worker")->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_EnvStepRandomWithResets, InProcess)->Name("BM_EnvStepRandomWithResets/in_process")->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_EnvStepRule, Worker)->Name("BM_EnvStepRule/worker")->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_EnvStepRule, InProcess)->Name("BM_EnvStepRule/in_process")->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_EnvReset, Worker)->Name("BM_EnvReset/worker")->MinTime(2.0)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_EnvReset, InProcess)->Name("BM_EnvReset/in_process")->MinTime(2.0)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
