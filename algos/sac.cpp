@@ -171,7 +171,10 @@ void Sac::build(int64_t context_features) {
                                              .state_dependent_std(m.state_dependent_std));
   q = modules::TwinQ(modules::CriticOptions(state_dim, replay::kActionCount).hidden(m.critic_hidden));
   q_target = clone_frozen(q);
-  beta_raw = torch::full({}, options_.algo.init_entropy_weight, torch::kFloat32).requires_grad_(true);
+  // beta = softplus(beta_raw) starts at init_entropy_weight: raw = softplus^-1(beta) = log(e^beta - 1).
+  const double beta0 = options_.algo.init_entropy_weight;
+  if (!(beta0 > 0.0)) throw ConfigError("algo.init_entropy_weight must be > 0 (got " + std::to_string(beta0) + ")");
+  beta_raw = torch::full({}, std::log(std::expm1(beta0)), torch::kFloat32).requires_grad_(true);
   const double lr = options_.algo.lr;
   actor_optimizer_ = std::make_unique<torch::optim::Adam>(actor->parameters(), torch::optim::AdamOptions(lr));
   beta_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{beta_raw},

@@ -16,7 +16,7 @@ struct AlgoOptions {
   double lr_final = 1e-4;              ///< learning rate after lr_decay_steps
   long lr_decay_steps = 500000;        ///< env steps of linear decay
   double grad_clip = 1.0;              ///< max gradient norm; 0 = off
-  double init_entropy_weight = 0.6931471805599453; ///< start of beta (softplus domain value)
+  double init_entropy_weight = 0.6931471805599453; ///< beta at the start (softplus(0), the authors')
   bool cost_constraint = true;         ///< false: plain SAC objective
   double cost_limit = 0.01;            ///< d per step
   double episode_cost_limit = -1.0;    ///< > 0: derive d from an episode limit
@@ -41,7 +41,8 @@ struct AlgoOptions {
     v("lr_final", lr_final, "learning rate after lr_decay_steps", config::positive());
     v("lr_decay_steps", lr_decay_steps, "env steps of linear decay", config::non_negative());
     v("grad_clip", grad_clip, "max gradient norm, 0 = off", config::non_negative());
-    v("init_entropy_weight", init_entropy_weight, "initial entropy weight beta",
+    v("init_entropy_weight", init_entropy_weight,
+      "entropy weight beta at the start (beta = softplus(raw); raw starts at log(expm1(beta)))",
       config::positive());
     v("cost_constraint", cost_constraint, "constrain the cost (WCSAC); false = SAC objective");
     v("cost_limit", cost_limit, "d: per-step cost limit", config::non_negative());

@@ -353,4 +353,23 @@ TEST(AgentAuxCost, StartStepCountsAcrossAResume) {
   std::filesystem::remove_all(dir);
 }
 
+// algo.init_entropy_weight is beta itself, as its documentation says (it once was the raw
+// parameter, so the default 0.69 started beta at softplus(0.69) = 1.10 instead of the
+// authors' softplus(0) = 0.69).
+TEST(AgentOptions, InitialEntropyWeightIsBetaItself) {
+  for (const std::string name : {"sac", "wcsac", "gin"})
+    for (const double beta0 : {0.05, 0.6931471805599453, 2.0}) {
+      auto config = small_config(name);
+      config.algo.init_entropy_weight = beta0;
+      auto agent = make_agent(config);
+      const auto& sac = dynamic_cast<const Sac&>(*agent);
+      const double beta = torch::softplus(sac.beta_raw).item<double>();
+      EXPECT_NEAR(beta, beta0, 1e-6 * beta0) << name;
+    }
+  auto config = small_config("sac");
+  EXPECT_NEAR(torch::softplus(dynamic_cast<const Sac&>(*make_agent(config)).beta_raw).item<double>(),
+              std::log(2.0), 1e-6)
+      << "the default starts beta at softplus(0)";
+}
+
 }  // namespace

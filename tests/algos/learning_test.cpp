@@ -36,7 +36,7 @@ gin::Config mlp_config(const std::string& name, std::uint64_t seed) {
   c.algo.batch_size = 64;
   c.algo.lr = 1e-3;
   c.algo.lr_final = 1e-3;
-  c.algo.init_entropy_weight = -2.0;  // beta = softplus(-2) = 0.13
+  c.algo.init_entropy_weight = 0.12692801104297263;  // beta = softplus(-2)
   c.model.encoder = "none";
   c.model.head = "maxpool";
   c.model.fusion_dim = 16;
