@@ -1,6 +1,7 @@
 file(GLOB GIN_EXPERIMENTS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/drawing/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/drawing/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
 list(REMOVE_ITEM GIN_EXPERIMENTS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(gin_experiments ${GIN_EXPERIMENTS_SOURCES})
 add_library(gin::experiments ALIAS gin_experiments)

@@ -163,14 +163,8 @@ void draw_polyline(cairo_t* cr, const ChartArea& a, const std::vector<double>& x
   }
 }
 
-void run_plot(const PlotArgs& a) {
-  const auto format = drawing::image_format(a.out, {drawing::ImageFormat::kPng, drawing::ImageFormat::kSvg});
-  (void)format;
-  if (a.smooth < 1) throw UsageError("--smooth must be at least 1 episode");
-  std::vector<const MetricSpec*> metrics;
-  for (const auto& m : a.metrics) metrics.push_back(&find_metric(m));
-  if (metrics.empty()) throw UsageError("--metric: give at least one metric");
-
+/// Reads the metrics' series of every run, grouped by method label (in order of appearance).
+std::vector<MethodData> read_methods(const PlotArgs& a, const std::vector<const MetricSpec*>& metrics) {
   std::vector<MethodData> methods;
   std::vector<std::string> without_eval;
   for (const auto& path : a.runs) {
@@ -200,26 +194,21 @@ void run_plot(const PlotArgs& a) {
   bool anything = false;
   for (const auto& m : methods) anything = anything || !m.eval.empty() || !m.train.empty();
   if (!anything) throw DataError("gin plot: no evaluation or training rows in any of the runs");
+  return methods;
+}
 
-  const int cols = metrics.size() > 1 ? 2 : 1;
-  const int rows = static_cast<int>((metrics.size() + cols - 1) / cols);
-  constexpr double kHeader = 92.0;
-  constexpr double kCellHeight = 360.0;
-  const int width = a.width;
-  const int height = a.height > 0 ? a.height : static_cast<int>(kHeader + rows * kCellHeight);
-  if (width < 300 || height < 200) throw UsageError("--width/--height: the plot needs at least 300x200 pixels");
+int total_runs(const std::vector<MethodData>& methods) {
+  int n = 0;
+  for (const auto& m : methods) n += m.runs;
+  return n;
+}
 
-  drawing::Canvas canvas = drawing::Canvas::for_file(a.out, width, height);
-  cairo_t* cr = canvas.cr();
-  canvas.clear(drawing::hex(0xf7f7f7));
-
-  // Header: title, one swatch per method, then the key to the line styles.
-  int total_runs = 0;
-  for (const auto& m : methods) total_runs += m.runs;
+/// The header: title, one swatch per method, then the key to the line styles.
+void draw_header(cairo_t* cr, const std::vector<MethodData>& methods, const PlotArgs& a) {
+  const int runs = total_runs(methods);
   drawing::draw_text(cr, 20, 22,
-                     "Learning curves (" + std::to_string(total_runs) + " run" +
-                         (total_runs == 1 ? "" : "s") + ", " + std::to_string(methods.size()) +
-                         " method" + (methods.size() == 1 ? "" : "s") + ")",
+                     "Learning curves (" + std::to_string(runs) + " run" + (runs == 1 ? "" : "s") + ", " +
+                         std::to_string(methods.size()) + " method" + (methods.size() == 1 ? "" : "s") + ")",
                      TextStyle{18.0, true, drawing::hex(0x111111)});
   double lx = 20;
   const TextStyle legend{13.0, false, drawing::hex(0x222222)};
@@ -243,133 +232,175 @@ void run_plot(const PlotArgs& a) {
       std::string(a.no_train ? "" : "; thin line: training episodes, moving average of " +
                                         std::to_string(a.smooth));
   drawing::draw_text(cr, 20, 74, key, TextStyle{12.0, false, drawing::hex(0x555555)});
+}
 
+/// The last environment step of any series (the x range shared by every panel).
+double last_step(const std::vector<MethodData>& methods) {
   double x_max = 0.0;
   for (const auto& m : methods)
     for (const auto* source : {&m.eval, &m.train})
       for (const auto& [name, runs] : *source)
         for (const auto& s : runs)
           if (!s.empty()) x_max = std::max(x_max, s.back().first);
-  if (x_max <= 0) x_max = 1;
+  return x_max > 0 ? x_max : 1.0;
+}
 
+/// One metric's curves, aggregated over runs per method, and the y range they span.
+struct PanelData {
+  std::vector<Band> eval, train;  ///< per method
+  double y_lo = INFINITY, y_hi = -INFINITY;
+};
+
+PanelData aggregate_panel(const std::vector<MethodData>& methods, const MetricSpec& spec, double x_max) {
+  PanelData d;
+  d.eval.resize(methods.size());
+  d.train.resize(methods.size());
+  for (std::size_t i = 0; i < methods.size(); ++i) {
+    const auto e = methods[i].eval.find(spec.name);
+    if (e != methods[i].eval.end()) {
+      std::vector<double> grid;
+      for (const auto& s : e->second)
+        for (const auto& p : s) grid.push_back(p.first);
+      std::sort(grid.begin(), grid.end());
+      grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+      d.eval[i] = aggregate_runs(e->second, grid);
+      for (std::size_t j = 0; j < d.eval[i].x.size(); ++j) {
+        d.y_lo = std::min(d.y_lo, d.eval[i].mean[j] - d.eval[i].std[j]);
+        d.y_hi = std::max(d.y_hi, d.eval[i].mean[j] + d.eval[i].std[j]);
+      }
+    }
+    const auto t = methods[i].train.find(spec.name);
+    if (t != methods[i].train.end()) {
+      constexpr int kGridPoints = 240;
+      std::vector<double> grid;
+      for (int j = 0; j <= kGridPoints; ++j) grid.push_back(x_max * j / kGridPoints);
+      d.train[i] = aggregate_runs(t->second, grid);
+      for (double v : d.train[i].mean) {
+        d.y_lo = std::min(d.y_lo, v);
+        d.y_hi = std::max(d.y_hi, v);
+      }
+    }
+  }
+  return d;
+}
+
+/// The y axis range for values in [lo, hi]: [0, 1] for rates, padded otherwise, starting at 0
+/// when zero is close or nothing is negative.
+std::pair<double, double> y_range(const MetricSpec& spec, double lo, double hi) {
+  if (spec.unit_interval || !std::isfinite(lo)) return {0.0, 1.0};
+  const bool non_negative = lo >= 0.0;  // costs, distances: no negative axis
+  const double pad = std::max(1e-6, 0.06 * (hi - lo));
+  if (hi - lo < 1e-9) {
+    lo -= std::max(1.0, std::abs(lo) * 0.1);
+    hi += std::max(1.0, std::abs(hi) * 0.1);
+  } else {
+    lo -= pad;
+    hi += pad;
+  }
+  if (lo > 0 && lo < 0.25 * (hi - lo)) lo = 0.0;  // show zero when it is close
+  if (non_negative) lo = std::max(0.0, lo);
+  return {lo, hi};
+}
+
+/// One method's curves in a panel: the thin training line, the evaluation band, mean and dots.
+void draw_method_curves(cairo_t* cr, const ChartArea& area, const Band& t, const Band& e, drawing::Rgb colour) {
+  if (t.x.size() > 1) {
+    drawing::set_colour(cr, colour, 0.55);
+    cairo_set_line_width(cr, 1.2);
+    draw_polyline(cr, area, t.x, t.mean);
+    cairo_stroke(cr);
+  }
+  if (e.x.empty()) return;
+  if (e.x.size() > 1) {
+    std::vector<double> upper(e.x.size()), lower(e.x.size());
+    for (std::size_t j = 0; j < e.x.size(); ++j) {
+      upper[j] = e.mean[j] + e.std[j];
+      lower[j] = e.mean[j] - e.std[j];
+    }
+    draw_polyline(cr, area, e.x, upper);
+    for (std::size_t j = e.x.size(); j-- > 0;) cairo_line_to(cr, area.px(e.x[j]), area.py(lower[j]));
+    cairo_close_path(cr);
+    drawing::set_colour(cr, colour, 0.2);
+    cairo_fill(cr);
+    drawing::set_colour(cr, colour);
+    cairo_set_line_width(cr, 2.6);
+    draw_polyline(cr, area, e.x, e.mean);
+    cairo_stroke(cr);
+  }
+  for (std::size_t j = 0; j < e.x.size(); ++j) {
+    if (e.x.size() == 1 && e.std[j] > 0) {  // a single evaluation: an error bar
+      drawing::set_colour(cr, colour);
+      cairo_set_line_width(cr, 1.5);
+      cairo_move_to(cr, area.px(e.x[j]), area.py(e.mean[j] - e.std[j]));
+      cairo_line_to(cr, area.px(e.x[j]), area.py(e.mean[j] + e.std[j]));
+      cairo_stroke(cr);
+    }
+    cairo_arc(cr, area.px(e.x[j]), area.py(e.mean[j]), 3.5, 0, 2 * M_PI);
+    drawing::set_colour(cr, colour);
+    cairo_fill_preserve(cr);
+    drawing::set_colour(cr, drawing::hex(0xffffff));
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+  }
+}
+
+/// One metric's panel: axes, then every method's curves clipped to the chart.
+void draw_panel(cairo_t* cr, ChartArea area, const std::vector<MethodData>& methods, const MetricSpec& spec,
+                double x_max) {
+  const PanelData d = aggregate_panel(methods, spec, x_max);
+  const auto [y_lo, y_hi] = y_range(spec, d.y_lo, d.y_hi);
+  const auto y_ticks = drawing::nice_ticks(y_lo, y_hi, 5);
+  const auto x_ticks = drawing::nice_ticks(0.0, x_max, 6);
+  area.x_lo = 0.0;
+  area.x_hi = std::max(x_max, x_ticks.back());
+  area.y_lo = spec.unit_interval ? 0.0 : std::min(y_lo, y_ticks.front());
+  area.y_hi = spec.unit_interval ? 1.0 : std::max(y_hi, y_ticks.back());
+  drawing::draw_axes(cr, area, x_ticks, y_ticks, "environment steps", spec.axis, spec.title);
+  cairo_save(cr);
+  cairo_rectangle(cr, area.x, area.y, area.w, area.h);
+  cairo_clip(cr);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (std::size_t i = 0; i < methods.size(); ++i)
+    draw_method_curves(cr, area, d.train[i], d.eval[i], drawing::category_colour(static_cast<int>(i)));
+  cairo_restore(cr);
+}
+
+void run_plot(const PlotArgs& a) {
+  drawing::image_format(a.out, {drawing::ImageFormat::kPng, drawing::ImageFormat::kSvg});
+  if (a.smooth < 1) throw UsageError("--smooth must be at least 1 episode");
+  std::vector<const MetricSpec*> metrics;
+  for (const auto& m : a.metrics) metrics.push_back(&find_metric(m));
+  if (metrics.empty()) throw UsageError("--metric: give at least one metric");
+  const std::vector<MethodData> methods = read_methods(a, metrics);
+
+  const int cols = metrics.size() > 1 ? 2 : 1;
+  const int rows = static_cast<int>((metrics.size() + cols - 1) / cols);
+  constexpr double kHeader = 92.0;
+  constexpr double kCellHeight = 360.0;
+  const int width = a.width;
+  const int height = a.height > 0 ? a.height : static_cast<int>(kHeader + rows * kCellHeight);
+  if (width < 300 || height < 200) throw UsageError("--width/--height: the plot needs at least 300x200 pixels");
+
+  drawing::Canvas canvas = drawing::Canvas::for_file(a.out, width, height);
+  cairo_t* cr = canvas.cr();
+  canvas.clear(drawing::hex(0xf7f7f7));
+  draw_header(cr, methods, a);
+  const double x_max = last_step(methods);
   const double cell_w = static_cast<double>(width) / cols;
   const double cell_h = (height - kHeader) / rows;
   for (std::size_t k = 0; k < metrics.size(); ++k) {
-    const MetricSpec& spec = *metrics[k];
     ChartArea area;
     area.x = (k % cols) * cell_w + 82;
     area.y = kHeader + (k / cols) * cell_h + 34;
     area.w = cell_w - 82 - 24;
     area.h = cell_h - 34 - 56;
-    // Aggregate first, to find the y range.
-    std::vector<Band> eval_bands(methods.size()), train_bands(methods.size());
-    double y_lo = INFINITY, y_hi = -INFINITY;
-    for (std::size_t i = 0; i < methods.size(); ++i) {
-      const auto e = methods[i].eval.find(spec.name);
-      if (e != methods[i].eval.end()) {
-        std::vector<double> grid;
-        for (const auto& s : e->second)
-          for (const auto& p : s) grid.push_back(p.first);
-        std::sort(grid.begin(), grid.end());
-        grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
-        eval_bands[i] = aggregate_runs(e->second, grid);
-        for (std::size_t j = 0; j < eval_bands[i].x.size(); ++j) {
-          y_lo = std::min(y_lo, eval_bands[i].mean[j] - eval_bands[i].std[j]);
-          y_hi = std::max(y_hi, eval_bands[i].mean[j] + eval_bands[i].std[j]);
-        }
-      }
-      const auto t = methods[i].train.find(spec.name);
-      if (t != methods[i].train.end()) {
-        constexpr int kGridPoints = 240;
-        std::vector<double> grid;
-        for (int j = 0; j <= kGridPoints; ++j) grid.push_back(x_max * j / kGridPoints);
-        train_bands[i] = aggregate_runs(t->second, grid);
-        for (double v : train_bands[i].mean) {
-          y_lo = std::min(y_lo, v);
-          y_hi = std::max(y_hi, v);
-        }
-      }
-    }
-    if (spec.unit_interval) {
-      y_lo = 0.0;
-      y_hi = 1.0;
-    } else if (!std::isfinite(y_lo)) {
-      y_lo = 0.0;
-      y_hi = 1.0;
-    } else {
-      const bool non_negative = y_lo >= 0.0;  // costs, distances: no negative axis
-      const double pad = std::max(1e-6, 0.06 * (y_hi - y_lo));
-      if (y_hi - y_lo < 1e-9) {
-        y_lo -= std::max(1.0, std::abs(y_lo) * 0.1);
-        y_hi += std::max(1.0, std::abs(y_hi) * 0.1);
-      } else {
-        y_lo -= pad;
-        y_hi += pad;
-      }
-      if (y_lo > 0 && y_lo < 0.25 * (y_hi - y_lo)) y_lo = 0.0;  // show zero when it is close
-      if (non_negative) y_lo = std::max(0.0, y_lo);
-    }
-    const auto y_ticks = drawing::nice_ticks(y_lo, y_hi, 5);
-    const auto x_ticks = drawing::nice_ticks(0.0, x_max, 6);
-    area.x_lo = 0.0;
-    area.x_hi = std::max(x_max, x_ticks.back());
-    area.y_lo = spec.unit_interval ? 0.0 : std::min(y_lo, y_ticks.front());
-    area.y_hi = spec.unit_interval ? 1.0 : std::max(y_hi, y_ticks.back());
-    drawing::draw_axes(cr, area, x_ticks, y_ticks, "environment steps", spec.axis, spec.title);
-
-    cairo_save(cr);
-    cairo_rectangle(cr, area.x, area.y, area.w, area.h);
-    cairo_clip(cr);
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-    for (std::size_t i = 0; i < methods.size(); ++i) {
-      const auto colour = drawing::category_colour(static_cast<int>(i));
-      const Band& t = train_bands[i];
-      if (t.x.size() > 1) {
-        drawing::set_colour(cr, colour, 0.55);
-        cairo_set_line_width(cr, 1.2);
-        draw_polyline(cr, area, t.x, t.mean);
-        cairo_stroke(cr);
-      }
-      const Band& e = eval_bands[i];
-      if (e.x.empty()) continue;
-      if (e.x.size() > 1) {
-        std::vector<double> upper(e.x.size()), lower(e.x.size());
-        for (std::size_t j = 0; j < e.x.size(); ++j) {
-          upper[j] = e.mean[j] + e.std[j];
-          lower[j] = e.mean[j] - e.std[j];
-        }
-        draw_polyline(cr, area, e.x, upper);
-        for (std::size_t j = e.x.size(); j-- > 0;) cairo_line_to(cr, area.px(e.x[j]), area.py(lower[j]));
-        cairo_close_path(cr);
-        drawing::set_colour(cr, colour, 0.2);
-        cairo_fill(cr);
-        drawing::set_colour(cr, colour);
-        cairo_set_line_width(cr, 2.6);
-        draw_polyline(cr, area, e.x, e.mean);
-        cairo_stroke(cr);
-      }
-      for (std::size_t j = 0; j < e.x.size(); ++j) {
-        if (e.x.size() == 1 && e.std[j] > 0) {  // a single evaluation: an error bar
-          drawing::set_colour(cr, colour);
-          cairo_set_line_width(cr, 1.5);
-          cairo_move_to(cr, area.px(e.x[j]), area.py(e.mean[j] - e.std[j]));
-          cairo_line_to(cr, area.px(e.x[j]), area.py(e.mean[j] + e.std[j]));
-          cairo_stroke(cr);
-        }
-        cairo_arc(cr, area.px(e.x[j]), area.py(e.mean[j]), 3.5, 0, 2 * M_PI);
-        drawing::set_colour(cr, colour);
-        cairo_fill_preserve(cr);
-        drawing::set_colour(cr, drawing::hex(0xffffff));
-        cairo_set_line_width(cr, 1.0);
-        cairo_stroke(cr);
-      }
-    }
-    cairo_restore(cr);
+    draw_panel(cr, area, methods, *metrics[k], x_max);
   }
   canvas.save(a.out);
+  const int runs = total_runs(methods);
   std::cout << "wrote " << a.out << " (" << width << "x" << height << ", " << methods.size()
-            << " method" << (methods.size() == 1 ? "" : "s") << ", " << total_runs << " run"
-            << (total_runs == 1 ? "" : "s") << ")\n";
+            << " method" << (methods.size() == 1 ? "" : "s") << ", " << runs << " run"
+            << (runs == 1 ? "" : "s") << ")\n";
 }
 
 }  // namespace

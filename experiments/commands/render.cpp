@@ -1,7 +1,7 @@
 // `gin render RUN_OR_CHECKPOINT [--episode K | --seed S] [--steps a:b] --out FILE.png|.svg|.gif`:
 // a deterministic episode of a trained policy drawn from above, centred on the ego (north up):
 // lanes, the global route, the ego (red), other vehicles (grey), hazard boxes with their speed
-// margins (blue), predicted trajectories (green), vehicles for which Eq. 9 fires (orange, with
+// margins (blue), predicted trajectories (green), vehicles for which Eq. 8 fires (orange, with
 // the case), and a caption. A PNG/SVG shows one step, a GIF the steps a..b.
 #include <cairo.h>
 
@@ -167,27 +167,37 @@ struct FrameContext {
   double view = 50.0;
 };
 
-void draw_frame(drawing::Canvas& canvas, const FrameContext& ctx, const drawing::RecordedStep& step) {
-  cairo_t* cr = canvas.cr();
-  const double w = canvas.width(), h = canvas.height();
-  const double scale = w / ctx.view;
-  const AgentState& ego = step.frame.ego;
-  const Vec2 centre{ego.x, ego.y};
-  const double radius = 0.75 * std::max(w, h) / scale;
-  const auto& f = ctx.config->features;
-  canvas.clear(kBackground);
+/// What one frame is drawn in: the cairo context in world metres (after begin_world), the
+/// ego at the centre, and which vehicles are graph nodes or fired the hazard.
+struct FrameView {
+  cairo_t* cr;
+  double w, h;      ///< canvas size, px
+  double scale;     ///< px per metre
+  double px;        ///< one pixel in metres
+  double radius;    ///< what is farther from the ego than this (m) is not drawn
+  const AgentState& ego;
+  const drawing::RecordedStep& step;
 
-  cairo_save(cr);
-  cairo_translate(cr, w / 2, h / 2);
-  cairo_scale(cr, scale, -scale);
-  cairo_translate(cr, -ego.x, -ego.y);
-  const double px = 1.0 / scale;  // one pixel in metres
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  Vec2 centre() const { return {ego.x, ego.y}; }
+  Vec2 to_px(Vec2 p) const { return {w / 2 + (p.x - ego.x) * scale, h / 2 - (p.y - ego.y) * scale}; }
+  bool in_graph(std::int64_t id) const {
+    if (!step.has_prediction) return true;
+    return std::find(step.prediction.ids.begin(), step.prediction.ids.end(), id) != step.prediction.ids.end();
+  }
+  const geometry::VehicleHazard* hazard_of(std::int64_t id) const {
+    for (std::size_t i = 0; i < step.hazard_ids.size() && i < step.hazard.vehicles.size(); ++i)
+      if (step.hazard_ids[i] == id && step.hazard.vehicles[i].any()) return &step.hazard.vehicles[i];
+    return nullptr;
+  }
+};
 
-  // Road: asphalt of each lane's width, then white lane borders (normal lanes only).
+/// Asphalt of each lane's width, then white lane borders (normal lanes only); the global route
+/// and the goal.
+void draw_road(const FrameView& v, const drawing::RecordedEpisode& episode) {
+  cairo_t* cr = v.cr;
   drawing::set_colour(cr, kAsphalt);
-  for (const auto& lane : ctx.episode->lanes) {
-    if (lane.shape.size() < 2 || !near_view(lane.shape, centre, radius)) continue;
+  for (const auto& lane : episode.lanes) {
+    if (lane.shape.size() < 2 || !near_view(lane.shape, v.centre(), v.radius)) continue;
     cairo_set_line_cap(cr, lane.internal ? CAIRO_LINE_CAP_ROUND : CAIRO_LINE_CAP_BUTT);
     cairo_set_line_width(cr, std::max(lane.width, 1.0));
     polyline_path(cr, lane.shape);
@@ -195,107 +205,106 @@ void draw_frame(drawing::Canvas& canvas, const FrameContext& ctx, const drawing:
   }
   drawing::set_colour(cr, kLaneBorder, 0.9);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-  cairo_set_line_width(cr, 1.2 * px);
-  for (const auto& lane : ctx.episode->lanes) {
-    if (lane.internal || lane.shape.size() < 2 || !near_view(lane.shape, centre, radius)) continue;
+  cairo_set_line_width(cr, 1.2 * v.px);
+  for (const auto& lane : episode.lanes) {
+    if (lane.internal || lane.shape.size() < 2 || !near_view(lane.shape, v.centre(), v.radius)) continue;
     for (double side : {-0.5, 0.5}) {
       polyline_path(cr, offset_left(lane.shape, side * lane.width));
       cairo_stroke(cr);
     }
   }
-  // Global route and goal.
-  if (ctx.episode->route.size() > 1) {
+  if (episode.route.size() > 1) {
     drawing::set_colour(cr, kRoute, 0.4);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     cairo_set_line_width(cr, 1.0);
-    polyline_path(cr, ctx.episode->route);
+    polyline_path(cr, episode.route);
     cairo_stroke(cr);
-    const Vec2 goal = ctx.episode->route.back();
+    const Vec2 goal = episode.route.back();
     drawing::set_colour(cr, kRoute);
-    cairo_set_line_width(cr, 3 * px);
+    cairo_set_line_width(cr, 3 * v.px);
     cairo_arc(cr, goal.x, goal.y, 3.5, 0, 2 * M_PI);
     cairo_stroke(cr);
   }
+}
 
-  // Which vehicles are graph nodes, and which fired the hazard.
-  auto in_graph = [&](std::int64_t id) {
-    if (!step.has_prediction) return true;
-    return std::find(step.prediction.ids.begin(), step.prediction.ids.end(), id) !=
-           step.prediction.ids.end();
-  };
-  auto hazard_of = [&](std::int64_t id) -> const geometry::VehicleHazard* {
-    for (std::size_t i = 0; i < step.hazard_ids.size() && i < step.hazard.vehicles.size(); ++i)
-      if (step.hazard_ids[i] == id && step.hazard.vehicles[i].any()) return &step.hazard.vehicles[i];
-    return nullptr;
-  };
-
-  // Hazard boxes with their margins (blue; orange where Eq. 9 fired).
+/// Hazard boxes with their margins (blue; orange where Eq. 8 fired).
+void draw_hazard_boxes(const FrameView& v, const FeatureOptions& f) {
   auto safety_box = [&](const AgentState& a, bool fired) {
-    box_path(cr, geometry::hazard_box(a, f.eps_length, f.eps_width, f.margin_speed));
-    drawing::set_colour(cr, fired ? kHazard : kSafetyBox, 0.95);
-    cairo_set_line_width(cr, (fired ? 3.0 : 1.6) * px);
-    cairo_stroke(cr);
+    box_path(v.cr, geometry::hazard_box(a, f.eps_length, f.eps_width, f.margin_speed));
+    drawing::set_colour(v.cr, fired ? kHazard : kSafetyBox, 0.95);
+    cairo_set_line_width(v.cr, (fired ? 3.0 : 1.6) * v.px);
+    cairo_stroke(v.cr);
   };
-  for (const AgentState& a : step.frame.agents) safety_box(a, hazard_of(a.id) != nullptr);
-  safety_box(ego, step.hazard.hazard);
+  for (const AgentState& a : v.step.frame.agents) safety_box(a, v.hazard_of(a.id) != nullptr);
+  safety_box(v.ego, v.step.hazard.hazard);
+}
 
-  // Predicted trajectories (green), from the current position.
-  if (step.has_prediction) {
-    for (const auto& line : step.prediction.future) {
-      if (line.size() < 2) continue;
-      Polyline world;
-      for (const Vec2& q : line) world.push_back(drawing::ego_to_world(ego, q));
-      drawing::set_colour(cr, kPrediction);
-      cairo_set_line_width(cr, 2.2 * px);
-      cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-      polyline_path(cr, world);
-      cairo_stroke(cr);
-      for (std::size_t k = 1; k < world.size(); ++k) {
-        cairo_arc(cr, world[k].x, world[k].y, 2.2 * px, 0, 2 * M_PI);
-        cairo_fill(cr);
-      }
+/// Predicted trajectories (green), from each vehicle's current position.
+void draw_predictions(const FrameView& v) {
+  if (!v.step.has_prediction) return;
+  cairo_t* cr = v.cr;
+  for (const auto& line : v.step.prediction.future) {
+    if (line.size() < 2) continue;
+    Polyline world;
+    for (const Vec2& q : line) world.push_back(drawing::ego_to_world(v.ego, q));
+    drawing::set_colour(cr, kPrediction);
+    cairo_set_line_width(cr, 2.2 * v.px);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    polyline_path(cr, world);
+    cairo_stroke(cr);
+    for (std::size_t k = 1; k < world.size(); ++k) {
+      cairo_arc(cr, world[k].x, world[k].y, 2.2 * v.px, 0, 2 * M_PI);
+      cairo_fill(cr);
     }
   }
+}
 
-  // Vehicles, with a light triangle at the front showing the heading.
-  auto vehicle = [&](const AgentState& a, Rgb colour) {
-    const auto b = geometry::box_from_agent(a);
-    box_path(cr, b);
-    drawing::set_colour(cr, colour);
-    cairo_fill_preserve(cr);
-    drawing::set_colour(cr, drawing::hex(0x222222));
-    cairo_set_line_width(cr, 1.0 * px);
-    cairo_stroke(cr);
-    const Vec2 u = b.axis_length(), v = b.axis_width();
-    const double l = b.half_length, hw = b.half_width;
-    cairo_move_to(cr, b.center.x + u.x * l * 0.92, b.center.y + u.y * l * 0.92);
-    cairo_line_to(cr, b.center.x + u.x * l * 0.45 + v.x * hw * 0.7, b.center.y + u.y * l * 0.45 + v.y * hw * 0.7);
-    cairo_line_to(cr, b.center.x + u.x * l * 0.45 - v.x * hw * 0.7, b.center.y + u.y * l * 0.45 - v.y * hw * 0.7);
-    cairo_close_path(cr);
-    drawing::set_colour(cr, drawing::hex(0xffffff), 0.75);
-    cairo_fill(cr);
-  };
-  for (const AgentState& a : step.frame.agents)
-    vehicle(a, hazard_of(a.id) ? kHazard : (in_graph(a.id) ? kOther : kOtherOutsideGraph));
-  vehicle(ego, kEgo);
-  cairo_restore(cr);
+/// One vehicle's box, with a light triangle at the front showing the heading.
+void draw_vehicle(const FrameView& v, const AgentState& a, Rgb colour) {
+  cairo_t* cr = v.cr;
+  const auto b = geometry::box_from_agent(a);
+  box_path(cr, b);
+  drawing::set_colour(cr, colour);
+  cairo_fill_preserve(cr);
+  drawing::set_colour(cr, drawing::hex(0x222222));
+  cairo_set_line_width(cr, 1.0 * v.px);
+  cairo_stroke(cr);
+  const Vec2 u = b.axis_length(), s = b.axis_width();
+  const double l = b.half_length, hw = b.half_width;
+  cairo_move_to(cr, b.center.x + u.x * l * 0.92, b.center.y + u.y * l * 0.92);
+  cairo_line_to(cr, b.center.x + u.x * l * 0.45 + s.x * hw * 0.7, b.center.y + u.y * l * 0.45 + s.y * hw * 0.7);
+  cairo_line_to(cr, b.center.x + u.x * l * 0.45 - s.x * hw * 0.7, b.center.y + u.y * l * 0.45 - s.y * hw * 0.7);
+  cairo_close_path(cr);
+  drawing::set_colour(cr, drawing::hex(0xffffff), 0.75);
+  cairo_fill(cr);
+}
 
-  // Pixel-space labels: the Eq. 9 cases beside each vehicle that fired.
-  auto to_px = [&](Vec2 p) { return Vec2{w / 2 + (p.x - ego.x) * scale, h / 2 - (p.y - ego.y) * scale}; };
+void draw_vehicles(const FrameView& v) {
+  for (const AgentState& a : v.step.frame.agents)
+    draw_vehicle(v, a, v.hazard_of(a.id) ? kHazard : (v.in_graph(a.id) ? kOther : kOtherOutsideGraph));
+  draw_vehicle(v, v.ego, kEgo);
+}
+
+/// Pixel space: the Eq. 8 cases beside each vehicle that fired.
+void draw_hazard_labels(const FrameView& v) {
   const TextStyle small{12.0, true, drawing::hex(0xb35400)};
-  for (const AgentState& a : step.frame.agents) {
-    const auto* hz = hazard_of(a.id);
+  for (const AgentState& a : v.step.frame.agents) {
+    const auto* hz = v.hazard_of(a.id);
     if (!hz) continue;
-    const Vec2 p = to_px({a.x, a.y});
+    const Vec2 p = v.to_px({a.x, a.y});
     const std::string label = hazard_cases(*hz);
-    const double tw = drawing::text_width(cr, label, small);
-    drawing::set_colour(cr, drawing::hex(0xffffff), 0.85);
-    cairo_rectangle(cr, p.x + 14, p.y - 22, tw + 8, 17);
-    cairo_fill(cr);
-    drawing::draw_text(cr, p.x + 18, p.y - 13, label, small);
+    const double tw = drawing::text_width(v.cr, label, small);
+    drawing::set_colour(v.cr, drawing::hex(0xffffff), 0.85);
+    cairo_rectangle(v.cr, p.x + 14, p.y - 22, tw + 8, 17);
+    cairo_fill(v.cr);
+    drawing::draw_text(v.cr, p.x + 18, p.y - 13, label, small);
   }
+}
 
-  // Caption (top left).
+/// The caption (top left): step and time, speed, reward, cost, return, route progress, the
+/// hazard and why the episode ended.
+void draw_caption(const FrameView& v, const FrameContext& ctx) {
+  const drawing::RecordedStep& step = v.step;
   const TextStyle bold{15.0, true, kText};
   const TextStyle normal{14.0, false, kText};
   std::vector<std::pair<std::string, TextStyle>> lines;
@@ -310,21 +319,24 @@ void draw_frame(drawing::Canvas& canvas, const FrameContext& ctx, const drawing:
     l2 += fmt("   route %.0f", step.route_progress) + fmt(" / %.0f m", ctx.episode->route_length);
   lines.push_back({l2, normal});
   int fired = 0;
-  for (const auto& v : step.hazard.vehicles) fired += v.any() ? 1 : 0;
-  std::string l3 = step.has_prediction ? "Eq. 9 hazard (boxes + predicted paths): "
-                                       : "Eq. 9 hazard (boxes only, no predictor): ";
+  for (const auto& h : step.hazard.vehicles) fired += h.any() ? 1 : 0;
+  std::string l3 = step.has_prediction ? "Eq. 8 hazard (boxes + predicted paths): "
+                                       : "Eq. 8 hazard (boxes only, no predictor): ";
   l3 += step.hazard.hazard ? std::to_string(fired) + " vehicle" + (fired == 1 ? "" : "s") : "none";
   lines.push_back({l3, TextStyle{14.0, step.hazard.hazard, step.hazard.hazard ? drawing::hex(0xb35400) : kText}});
   if (!step.reason.empty())
     lines.push_back({"episode ended: " + step.reason + fmt("  (cost %.2f in total)", step.episode_cost),
                      TextStyle{15.0, true, kEgo}});
   double panel_w = 0;
-  for (const auto& [text, style] : lines) panel_w = std::max(panel_w, drawing::text_width(cr, text, style));
-  panel(cr, 8, 8, std::min(panel_w + 20, w - 16), 12 + 21.0 * lines.size());
+  for (const auto& [text, style] : lines) panel_w = std::max(panel_w, drawing::text_width(v.cr, text, style));
+  panel(v.cr, 8, 8, std::min(panel_w + 20, v.w - 16), 12 + 21.0 * lines.size());
   for (std::size_t i = 0; i < lines.size(); ++i)
-    drawing::draw_text(cr, 18, 8 + 17 + 21.0 * i, lines[i].first, lines[i].second);
+    drawing::draw_text(v.cr, 18, 8 + 17 + 21.0 * i, lines[i].first, lines[i].second);
+}
 
-  // Legend (bottom) and scale bar (bottom right, above it).
+/// The legend (bottom) and the scale bar (bottom right, above it).
+void draw_legend(const FrameView& v, double view_metres) {
+  cairo_t* cr = v.cr;
   const TextStyle key{12.5, false, kText};
   struct Item {
     std::string label;
@@ -337,25 +349,23 @@ void draw_frame(drawing::Canvas& canvas, const FrameContext& ctx, const drawing:
                                    {"hazard box", kSafetyBox, 1},
                                    {"predicted path", kPrediction, 2},
                                    {"route", kRoute, 2},
-                                   {"Eq. 9 fired", kHazard, 0}};
+                                   {"Eq. 8 fired", kHazard, 0}};
   double legend_w = 12;
   for (const auto& it : items) legend_w += 22 + drawing::text_width(cr, it.label, key) + 14;
-  const double ly = h - 34;
-  panel(cr, 8, ly, std::min(legend_w, w - 16), 26);
+  const double ly = v.h - 34;
+  panel(cr, 8, ly, std::min(legend_w, v.w - 16), 26);
   double x = 18;
   for (const auto& it : items) {
-    if (x > w - 40) break;
+    if (x > v.w - 40) break;
+    drawing::set_colour(cr, it.colour, it.kind == 2 && it.colour.r == kRoute.r ? 0.6 : 1.0);
     if (it.kind == 0) {
-      drawing::set_colour(cr, it.colour);
       cairo_rectangle(cr, x, ly + 7, 16, 12);
       cairo_fill(cr);
     } else if (it.kind == 1) {
-      drawing::set_colour(cr, it.colour);
       cairo_set_line_width(cr, 2.0);
       cairo_rectangle(cr, x + 1, ly + 8, 14, 10);
       cairo_stroke(cr);
     } else {
-      drawing::set_colour(cr, it.colour, it.colour.r == kRoute.r ? 0.6 : 1.0);
       cairo_set_line_width(cr, 3.0);
       cairo_move_to(cr, x, ly + 13);
       cairo_line_to(cr, x + 16, ly + 13);
@@ -364,9 +374,9 @@ void draw_frame(drawing::Canvas& canvas, const FrameContext& ctx, const drawing:
     drawing::draw_text(cr, x + 22, ly + 13, it.label, key);
     x += 22 + drawing::text_width(cr, it.label, key) + 14;
   }
-  const double bar_m = ctx.view >= 40 ? 10.0 : 5.0;
-  const double bar_px = bar_m * scale;
-  const double bx = w - 20 - bar_px, by = ly - 16;
+  const double bar_m = view_metres >= 40 ? 10.0 : 5.0;
+  const double bar_px = bar_m * v.scale;
+  const double bx = v.w - 20 - bar_px, by = ly - 16;
   drawing::set_colour(cr, kText);
   cairo_set_line_width(cr, 3.0);
   cairo_move_to(cr, bx, by);
@@ -374,6 +384,31 @@ void draw_frame(drawing::Canvas& canvas, const FrameContext& ctx, const drawing:
   cairo_stroke(cr);
   drawing::draw_text(cr, bx + bar_px / 2, by - 11, fmt("%.0f m", bar_m), TextStyle{12.0, true, kText},
                      Align::kCenter);
+}
+
+/// One frame: the world around the ego (road, hazard boxes, predictions, vehicles), then the
+/// pixel-space overlays.
+void draw_frame(drawing::Canvas& canvas, const FrameContext& ctx, const drawing::RecordedStep& step) {
+  cairo_t* cr = canvas.cr();
+  const double w = canvas.width(), h = canvas.height();
+  const double scale = w / ctx.view;
+  const FrameView v{cr, w, h, scale, 1.0 / scale, 0.75 * std::max(w, h) / scale, step.frame.ego, step};
+  canvas.clear(kBackground);
+
+  cairo_save(cr);
+  cairo_translate(cr, w / 2, h / 2);
+  cairo_scale(cr, scale, -scale);
+  cairo_translate(cr, -v.ego.x, -v.ego.y);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  draw_road(v, *ctx.episode);
+  draw_hazard_boxes(v, ctx.config->features);
+  draw_predictions(v);
+  draw_vehicles(v);
+  cairo_restore(cr);
+
+  draw_hazard_labels(v);
+  draw_caption(v, ctx);
+  draw_legend(v, ctx.view);
 }
 
 void run_render(const RenderArgs& a) {
