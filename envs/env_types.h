@@ -22,8 +22,10 @@ struct Observation {
   double route_progress = 0.0;  ///< m along the route of the ego's projection
 };
 
-/// Why and how the step ended. Reasons: "" (running), "goal", "collision", "off_lane",
-/// "off_region" (terminations), "time_limit", "sim_error" (truncations).
+/// Why and how the step ended. Reasons: "" (running), "goal", "collision", "off_carriageway"
+/// (the ego left the same-direction carriageway of its route: on a multi-lane road beyond its
+/// outermost lane, on a one-lane road or in a junction more than env.off_lane_threshold from the
+/// route), "off_region" (terminations), "time_limit", "sim_error" (truncations).
 struct StepInfo {
   std::string reason;
   double route_progress = 0.0;  ///< m along the route
@@ -42,7 +44,7 @@ struct StepResult {
   Observation observation;
   double reward = 0.0;
   double cost = 0.0;        ///< collision cost in [collision_cost_min, collision_cost_max], else 0
-  bool terminated = false;  ///< goal, collision, off_lane, off_region
+  bool terminated = false;  ///< goal, collision, off_carriageway, off_region
   bool truncated = false;   ///< time_limit, sim_error (bootstrap through these)
   StepInfo info;
 };

@@ -181,8 +181,10 @@ LanePath RoadNetwork::lane_path(const std::vector<std::string>& route, double st
     const bool last = i + 1 == n;
     const int depart = last ? arrive : choice[i][arrive].first;
     const Polyline& a = lanes_[e.lanes[arrive]].shape;
+    const double edge_begin = polyline_length(path.points);
     if (depart == arrive) {
       append_points(path.points, cut_polyline(a, s0, polyline_length(a)));
+      path.lane_spans.push_back({edge_begin, polyline_length(path.points), e.lanes[arrive]});
     } else {
       // Blend from the arrival lane's centre line to the departure lane's over the middle half
       // of what is left of the edge, sampling both at the same fraction of their lengths.
@@ -203,6 +205,10 @@ LanePath RoadNetwork::lane_path(const std::vector<std::string>& route, double st
         blended.push_back({(1.0 - w) * pa.x + w * pb.x, (1.0 - w) * pa.y + w * pb.y});
       }
       append_points(path.points, blended);
+      const double edge_end = polyline_length(path.points);
+      const double mid = edge_begin + 0.5 * (kBlendStart + kBlendEnd) * (edge_end - edge_begin);
+      path.lane_spans.push_back({edge_begin, mid, e.lanes[arrive]});
+      path.lane_spans.push_back({mid, edge_end, e.lanes[depart]});
     }
     if (last) break;
     const LaneLink& link = lanes_[e.lanes[depart]].links[choice[i][arrive].second];
@@ -210,6 +216,7 @@ LanePath RoadNetwork::lane_path(const std::vector<std::string>& route, double st
       const double begin = polyline_length(path.points);
       append_points(path.points, lanes_[v].shape);
       path.internal_spans.push_back({begin, polyline_length(path.points)});
+      path.lane_spans.push_back({begin, polyline_length(path.points), v});
     }
     const EdgeInfo& next = edges_[edge[i + 1]];
     arrive = static_cast<int>(std::find(next.lanes.begin(), next.lanes.end(), link.to_lane) -
@@ -217,6 +224,13 @@ LanePath RoadNetwork::lane_path(const std::vector<std::string>& route, double st
   }
   path.length = polyline_length(path.points);
   return path;
+}
+
+int LanePath::lane_at(double s) const {
+  if (lane_spans.empty()) return -1;
+  for (const LaneSpan& span : lane_spans)
+    if (s < span.end) return span.lane;
+  return lane_spans.back().lane;
 }
 
 }  // namespace gin::envs

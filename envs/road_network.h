@@ -53,6 +53,13 @@ struct Bounds {
   }
 };
 
+/// The lane a stretch of a LanePath lies on.
+struct LaneSpan {
+  double begin = 0.0;  ///< m of arc length along the path
+  double end = 0.0;    ///< m (exclusive)
+  int lane = -1;       ///< index into RoadNetwork::lanes()
+};
+
 /// A lane-level path along an edge route: the polyline the ego should follow.
 struct LanePath {
   Polyline points;                  ///< centre lines, junction internal lanes included
@@ -62,6 +69,13 @@ struct LanePath {
   int lane_changes = 0;             ///< lane changes the path makes within edges
   /// [begin, end) arc-length spans on junction internal lanes.
   std::vector<std::pair<double, double>> internal_spans;
+  /// The lanes along the path, in order and without gaps: a lane change switches lanes at the
+  /// middle of its blend.
+  std::vector<LaneSpan> lane_spans;
+
+  /// The lane (index into RoadNetwork::lanes()) at arc length s (clamped to the path); -1 for a
+  /// path without lanes.
+  int lane_at(double s) const;
 };
 
 class RoadNetwork {

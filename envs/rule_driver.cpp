@@ -14,15 +14,103 @@ constexpr double kBendWindow = 6.0;       // m over which curvature is measured
 constexpr double kMinCurvature = 1e-4;    // 1/m: straighter than this is straight
 constexpr double kIdmExponent = 4.0;
 constexpr double kCrossingBrakeShare = 0.5;  // of comfort_brake: when braking for crossings starts
+constexpr double kOnPath = 0.05;          // m: an internal lane's points this close lie on the path
+constexpr double kSpanJoin = 0.5;         // m: junction spans closer than this are one junction
+constexpr double kAlignedCos = 0.7;       // cos of the largest heading difference of traffic on
+                                          // the ego's own path (about 45 degrees)
+constexpr double kHoldRoom = 0.3;         // m: this close to the waiting point the ego holds
+constexpr double kMinPlanSpeed = 1.0;     // m/s: lowest top speed of the arrival-time estimate
+constexpr double kMovingSpeed = 0.1;      // m/s: slower vehicles move along their heading
 
 bool same_point(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
 
+double distance(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+/// s to cover `d` m from speed `v` accelerating at `a` up to `v_max` (then constant).
+double travel_time(double d, double v, double a, double v_max) {
+  if (d <= 0.0) return 0.0;
+  v_max = std::max(v_max, v);
+  const double d_acc = (v_max * v_max - v * v) / (2.0 * a);
+  if (d <= d_acc) return (-v + std::sqrt(v * v + 2.0 * a * d)) / a;
+  return (v_max - v) / a + (d - d_acc) / v_max;
+}
+
+/// The centre and the four corners of a vehicle's box around `centre`.
+std::array<Vec2, 5> box_points(const AgentState& other, Vec2 centre) {
+  const double oc = std::cos(other.yaw), os = std::sin(other.yaw);
+  const double hl = 0.5 * other.length, hw = 0.5 * other.width;
+  return {centre,
+          Vec2{centre.x + hl * oc - hw * os, centre.y + hl * os + hw * oc},
+          Vec2{centre.x + hl * oc + hw * os, centre.y + hl * os - hw * oc},
+          Vec2{centre.x - hl * oc - hw * os, centre.y - hl * os + hw * oc},
+          Vec2{centre.x - hl * oc + hw * os, centre.y - hl * os - hw * oc}};
+}
+
+/// A vehicle's box points at its constant-velocity position t s on.
+std::array<Vec2, 5> predicted_box_points(const AgentState& other, double t) {
+  return box_points(other, {other.x + other.vx * t, other.y + other.vy * t});
+}
+
+/// A vehicle's box points t s on, moving along its direction of travel with its current
+/// longitudinal acceleration: a braking vehicle stops (it never reverses), an accelerating one
+/// gains speed up to `v_cap`.
+std::array<Vec2, 5> accelerating_box_points(const AgentState& other, double t, double v_cap) {
+  const double v = std::hypot(other.vx, other.vy);
+  const Vec2 dir = v > kMovingSpeed ? Vec2{other.vx / v, other.vy / v}
+                                    : Vec2{std::cos(other.yaw), std::sin(other.yaw)};
+  const double a = other.ax * dir.x + other.ay * dir.y;
+  double d = 0.0;
+  if (a < 0.0) {
+    const double tt = std::min(t, v / -a);
+    d = v * tt + 0.5 * a * tt * tt;
+  } else {
+    const double top = std::max(v, v_cap);
+    const double t_acc = a > 0.0 ? std::min(t, (top - v) / a) : 0.0;
+    d = v * t_acc + 0.5 * a * t_acc * t_acc + (v + a * t_acc) * (t - t_acc);
+  }
+  return box_points(other, {other.x + dir.x * d, other.y + dir.y * d});
+}
+
+bool in_spans(double s, const std::vector<std::pair<double, double>>& spans) {
+  for (const auto& span : spans)
+    if (s >= span.first && s < span.second) return true;
+  return false;
+}
+
 }  // namespace
 
-RuleDriver::RuleDriver(const EnvOptions& env, RuleDriverOptions options)
-    : env_(env), options_(options) {
+std::vector<std::pair<double, double>> junction_spans(const features::Path& path,
+                                                      const RoadNetwork& network) {
+  std::vector<std::pair<double, double>> spans;
+  if (path.points().size() < 2) return spans;
+  for (const LaneInfo& lane : network.lanes()) {
+    if (!lane.internal || lane.shape.size() < 2) continue;
+    const Vec2 a = lane.shape.front(), b = lane.shape.back();
+    const features::PathProjection pa = path.project(a);
+    if (distance(pa.point, a) > kOnPath) continue;
+    const features::PathProjection pb = path.project(b, pa.s, path.length());
+    if (distance(pb.point, b) > kOnPath || pb.s <= pa.s) continue;
+    const Vec2 mid = point_along(lane.shape, 0.5 * polyline_length(lane.shape));
+    if (distance(path.project(mid, pa.s, pb.s).point, mid) > kOnPath) continue;
+    spans.push_back({pa.s, pb.s});
+  }
+  std::sort(spans.begin(), spans.end());
+  std::vector<std::pair<double, double>> merged;
+  for (const auto& span : spans) {
+    if (!merged.empty() && span.first <= merged.back().second + kSpanJoin)
+      merged.back().second = std::max(merged.back().second, span.second);
+    else
+      merged.push_back(span);
+  }
+  return merged;
+}
+
+RuleDriver::RuleDriver(const EnvOptions& env, const RoadNetwork& network,
+                       RuleDriverOptions options)
+    : env_(env), network_(&network), options_(options) {
   GIN_CHECK(options_.cruise_speed > 0.0, "RuleDriver cruise_speed must be positive");
   GIN_CHECK(options_.comfort_brake > 0.0, "RuleDriver comfort_brake must be positive");
+  GIN_CHECK(options_.prediction_step > 0.0, "RuleDriver prediction_step must be positive");
 }
 
 const features::Path& RuleDriver::path_for(const Polyline& route) {
@@ -30,12 +118,47 @@ const features::Path& RuleDriver::path_for(const Polyline& route) {
   if (route.data() != cached_data_ || route.size() != cached_size_ ||
       !same_point(route.front(), cached_front_) || !same_point(route.back(), cached_back_)) {
     path_ = features::Path(route);
+    junctions_ = junction_spans(path_, *network_);
     cached_data_ = route.data();
     cached_size_ = route.size();
     cached_front_ = route.front();
     cached_back_ = route.back();
   }
   return path_;
+}
+
+bool RuleDriver::junction_conflict(const Observation& obs,
+                                   const std::pair<double, double>& junction, double front,
+                                   double v, double v_des) const {
+  const AgentState& ego = obs.frame.ego;
+  const double s = obs.route_progress;
+  const double a = std::max(env_.max_accel, 1e-3);
+  const double v_max = std::max(v_des, kMinPlanSpeed);
+  const double corridor = 0.5 * ego.width + options_.corridor_margin;
+  const double horizon =
+      std::min(travel_time(junction.second - front + ego.length, v, a, v_max) +
+                   options_.junction_clear_margin,
+               options_.junction_max_horizon);
+  for (const AgentState& other : obs.frame.agents) {
+    // Traffic on the ego's own path now (leaders, followers) is the gap keeping's business.
+    const features::PathProjection now =
+        path_.project({other.x, other.y}, std::max(0.0, s - options_.scan_distance),
+                      std::min(path_.length(), s + options_.scan_distance));
+    if (distance(now.point, {other.x, other.y}) <= corridor &&
+        std::cos(other.yaw - now.heading) > kAlignedCos)
+      continue;
+    for (double t = 0.0; t <= horizon + 1e-9; t += options_.prediction_step) {
+      for (const Vec2& p : accelerating_box_points(other, t, env_.max_speed)) {
+        const features::PathProjection proj = path_.project(p, junction.first, junction.second);
+        if (distance(proj.point, p) > corridor) continue;
+        const double t_in = travel_time(proj.s - front, v, a, v_max);
+        const double t_out = travel_time(proj.s - front + ego.length, v, a, v_max);
+        if (t >= t_in - options_.junction_pass_margin && t <= t_out + options_.junction_clear_margin)
+          return true;
+      }
+    }
+  }
+  return false;
 }
 
 std::array<double, 2> RuleDriver::act(const Observation& obs, const Polyline& route) {
@@ -82,21 +205,16 @@ std::array<double, 2> RuleDriver::act(const Observation& obs, const Polyline& ro
   const double corridor = 0.5 * ego.width + options_.corridor_margin;
   const double half_length = 0.5 * ego.length;
   for (const AgentState& other : obs.frame.agents) {
-    const double oc = std::cos(other.yaw), os = std::sin(other.yaw);
-    const double hl = 0.5 * other.length, hw = 0.5 * other.width;
     for (double t = 0.0; t <= options_.prediction_horizon + 1e-9; t += options_.prediction_step) {
-      const Vec2 centre{other.x + other.vx * t, other.y + other.vy * t};
-      const Vec2 points[5] = {centre,
-                              {centre.x + hl * oc - hw * os, centre.y + hl * os + hw * oc},
-                              {centre.x + hl * oc + hw * os, centre.y + hl * os - hw * oc},
-                              {centre.x - hl * oc - hw * os, centre.y - hl * os + hw * oc},
-                              {centre.x - hl * oc + hw * os, centre.y - hl * os - hw * oc}};
       double nearest = std::numeric_limits<double>::infinity();
-      for (const Vec2& p : points) {
+      for (const Vec2& p : predicted_box_points(other, t)) {
         // Only what is in front of the ego: vehicles behind it never block.
         if ((p.x - ego.x) * c + (p.y - ego.y) * si <= 0.0) continue;
         const features::PathProjection proj = path.project(p, s, s_max);
         if (std::abs(proj.lateral) > corridor || proj.s <= s) continue;
+        // Predicted crossings inside junctions are the junction check's (before entering;
+        // inside, the ego clears the junction).
+        if (t > 0.0 && in_spans(proj.s, junctions_)) continue;
         nearest = std::min(nearest, proj.s - s);
       }
       if (!std::isfinite(nearest)) continue;
@@ -138,6 +256,22 @@ std::array<double, 2> RuleDriver::act(const Observation& obs, const Polyline& ro
     const double needed = v * v / (2.0 * room);
     if (needed >= kCrossingBrakeShare * options_.comfort_brake || crossing_gap < options_.min_gap)
       accel = std::min(accel, crossing_gap < options_.min_gap ? -env_.max_brake : -needed);
+  }
+  // Junctions: wait before the entry while crossing traffic would meet the ego inside; once in,
+  // clear it.
+  const double front = s + half_length;
+  for (const auto& junction : junctions_) {
+    if (junction.second <= front) continue;  // passed (its front has left it)
+    if (front > junction.first || junction.first - front > options_.scan_distance) break;
+    if (!junction_conflict(obs, junction, front, v, v_des)) break;
+    const double room = junction.first - options_.junction_stop_margin - front;
+    const double needed = v * v / (2.0 * std::max(room, 1e-3));
+    if (room < kHoldRoom)
+      accel = std::min(accel, v > 0.0 && room > 0.0 ? -needed : -env_.max_brake);
+    else if (needed <= env_.max_brake && needed >= kCrossingBrakeShare * options_.comfort_brake)
+      accel = std::min(accel, -needed);
+    // else: still far (keep going, the check is renewed every step) or too late to stop there.
+    break;
   }
   const double acc = accel >= 0.0 ? accel / env_.max_accel : accel / env_.max_brake;
   return {std::clamp(acc, -1.0, 1.0), steer};

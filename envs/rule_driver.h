@@ -3,10 +3,23 @@
 /// gap-keeping speed control (leaders on the path ahead, and vehicles whose constant-velocity
 /// prediction enters the path ahead within a short horizon). Used for demonstrations and as a
 /// sanity baseline of the environment.
+///
+/// Junctions (the path's stretches on junction internal lanes, found in the road network): the
+/// driver yields before it enters, never inside. Before a junction it checks whether any vehicle
+/// that is not on its own path (crossing, oncoming or merging traffic) is predicted, at constant
+/// velocity, to be in the corridor over the junction while the ego would be there (from its
+/// arrival minus junction_pass_margin until its rear has left plus junction_clear_margin); if so
+/// it stops at the junction's entry, unless it can no longer stop there with full braking. Once
+/// its front is in the junction it clears it, braking only for vehicles in its corridor now. A
+/// vehicle that stops inside a junction blocks the crossing traffic, whose SUMO drivers do not
+/// expect it there (measured in docs/RESULTS.md, "Scene: rule driver, off-lane, map matching").
 #include <array>
 #include <cstddef>
+#include <utility>
+#include <vector>
 
-#include "envs/navigation_env.h"
+#include "envs/env_types.h"
+#include "envs/road_network.h"
 #include "gin/features/path_tracking.h"
 #include "gin/options/env.h"
 
@@ -27,11 +40,22 @@ struct RuleDriverOptions {
   double arrival_slack = 1.0;       ///< s: a predicted intrusion blocks when the ego could be
                                     ///< there no later than this after it
   double bend_preview = 30.0;       ///< m ahead scanned for bends
+  double junction_pass_margin = 0.5;   ///< s: traffic predicted to pass this long before the ego
+                                       ///< arrives does not make it wait
+  double junction_clear_margin = 0.5;  ///< s kept after the ego's rear has left a point
+  double junction_max_horizon = 8.0;   ///< s of prediction at most for the junction check
+  double junction_stop_margin = 0.5;   ///< m before the junction's entry where the ego waits
 };
+
+/// [begin, end) arc lengths of `path` on junction internal lanes of `network` (consecutive ones
+/// merged), in order.
+std::vector<std::pair<double, double>> junction_spans(const features::Path& path,
+                                                      const RoadNetwork& network);
 
 class RuleDriver {
  public:
-  explicit RuleDriver(const EnvOptions& env, RuleDriverOptions options = {});
+  /// `network` is the environment's (NavigationEnv::network()); it must outlive the driver.
+  RuleDriver(const EnvOptions& env, const RoadNetwork& network, RuleDriverOptions options = {});
 
   /// action [acc, steer] in [-1, 1]^2 for the observation; `route` is the episode's global path
   /// (NavigationEnv::route()).
@@ -39,10 +63,16 @@ class RuleDriver {
 
  private:
   const features::Path& path_for(const Polyline& route);
+  /// Whether traffic off the ego's path is predicted in the junction [begin, end) while the
+  /// ego would be there, the ego's front at `front` m along the path driving at `v` up to `v_des`.
+  bool junction_conflict(const Observation& obs, const std::pair<double, double>& junction,
+                         double front, double v, double v_des) const;
 
   EnvOptions env_;
+  const RoadNetwork* network_;
   RuleDriverOptions options_;
   features::Path path_;
+  std::vector<std::pair<double, double>> junctions_;
   const Vec2* cached_data_ = nullptr;
   std::size_t cached_size_ = 0;
   Vec2 cached_front_, cached_back_;

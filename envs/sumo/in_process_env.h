@@ -64,10 +64,23 @@ class InProcessEnv {
   void inject_fault(int at_step, FaultKind kind = FaultKind::kSumoError);
 
  private:
-  void top_up_npcs(double min_distance, double time, int max_failures);
-  bool spawn_npc(double min_distance, double time);
-  void read_npcs(double time);
-  void manage_npcs(double time);
+  void index_edges();
+  void setup_vehicle_types();
+  /// One random start/goal draw; false when it gives no usable route.
+  bool try_random_route(LanePath* path, double* length);
+  void choose_route(const ScenarioSpec& scenario);
+  void insert_ego(const ScenarioSpec& scenario);
+  /// Hands the ego's pose to SUMO (moveToXY) as env.ego_placement says.
+  void place_ego();
+  /// Moves the ego, steps SUMO, updates the traffic; returns the NPC SUMO saw colliding with
+  /// the ego (-1: none). SUMO's errors pass.
+  std::int64_t advance(const std::array<double, 2>& action, double time);
+  /// The vehicle the ego's box overlaps (nearest), else SUMO's collision partner; nullptr if none.
+  const AgentState* find_collision(const AgentState& ego, std::int64_t sumo_collision_with,
+                                   bool* from_sumo) const;
+  /// Sets the step's end reason, cost, terminated and truncated.
+  void end_reason(StepResult& r, const AgentState* hit) const;
+  double reward(const StepResult& r, const std::array<double, 2>& action);
   Observation observe(double time);
 
   struct Impl;

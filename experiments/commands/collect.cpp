@@ -25,7 +25,7 @@ algos::DemonstrationSet collect_demonstrations(const Config& config, int episode
   if (episodes < 1 && successes_wanted < 1)
     throw UsageError("gin collect: --episodes or --successes must be at least 1");
   envs::NavigationEnv env(config.env, seed);
-  envs::RuleDriver driver(config.env);
+  envs::RuleDriver driver(config.env, env.network());
   const std::uint64_t episode_root = derive_seed(seed, "collect");
   algos::DemonstrationSet set;
   set.dt = config.env.dt;

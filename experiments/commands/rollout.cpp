@@ -38,7 +38,7 @@ RolloutResult run_rollout(const Config& config, const std::string& policy, int e
                      "' (exported policies run with gin-drive)");
   if (episodes < 1) throw UsageError("--episodes must be at least 1");
   envs::NavigationEnv env(config.env, seed);
-  envs::RuleDriver driver(config.env);
+  envs::RuleDriver driver(config.env, env.network());
   std::mt19937_64 rng(derive_seed(seed, "explore"));
   const std::uint64_t episode_root = derive_seed(seed, "rollout");
   RolloutResult result;

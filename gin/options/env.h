@@ -46,7 +46,10 @@ struct EnvOptions {
   double route_length_min = 150.0;     ///< m
   double route_length_max = 250.0;     ///< m
   double goal_radius = 3.5;            ///< m
-  double off_lane_threshold = 1.75;    ///< m of |e_lat| that ends the episode
+  /// m of |e_lat| that ends the episode in junctions and on one-lane roads; on multi-lane
+  /// roads the episode ends only when the ego's centre leaves the same-direction lanes (at
+  /// least this far from the route lane's centre).
+  double off_lane_threshold = 1.75;
   double region_margin = 10.0;         ///< m around the route's bounding box
   double look_ahead = 5.0;             ///< m for the second half of F_k
   double max_accel = 3.0;              ///< m/s^2 at action acc = +1
@@ -65,6 +68,16 @@ struct EnvOptions {
   /// the process counts as hung: it is killed and the call fails as "sim_error". A step takes
   /// well under 1 ms, a reset up to about a second; start-up is allowed at least 30 s.
   double sim_timeout_s = 30.0;
+  /// How the ego's pose is handed to SUMO every step (Vehicle::moveToXY); measured in
+  /// docs/RESULTS.md ("Scene: rule driver, off-lane, map matching"):
+  ///   "sumo": edge "" and lane -1, keepRoute 2 (SUMO matches; the route becomes the matched
+  ///           edge). The default: no simulator fault in the measured runs;
+  ///   "route": the environment's own map matching onto the route (the route's lane at the
+  ///            front bumper, or the lane of that edge beside it), keepRoute 1 (the ego keeps
+  ///            its route); SUMO still matched the ego onto a junction lane off its route and
+  ///            then failed an assertion in its lane-change model (MSLCM_LC2013.cpp:1188);
+  ///   "nearest": the nearest drivable lane (own search), keepRoute 2.
+  std::string ego_placement = "sumo";
   RewardOptions reward;
 
   template <class V>
@@ -90,7 +103,9 @@ struct EnvOptions {
     v("route_length_max", route_length_max, "m", config::positive());
     v("goal_radius", goal_radius, "m: success when the ego is this close to the goal",
       config::positive());
-    v("off_lane_threshold", off_lane_threshold, "m of cross-track error that ends the episode",
+    v("off_lane_threshold", off_lane_threshold,
+      "m of cross-track error that ends the episode (off_carriageway) in junctions and on "
+      "one-lane roads; on multi-lane roads only leaving the same-direction lanes ends it",
       config::positive());
     v("region_margin", region_margin, "m around the route's bounding box", config::non_negative());
     v("look_ahead", look_ahead, "m along the path for the look-ahead errors of F_k",
@@ -113,6 +128,10 @@ struct EnvOptions {
       "s a simulator request may take before the simulator process counts as hung and is "
       "killed (the episode ends as sim_error)",
       config::left_open(0.0, 3600.0));
+    v("ego_placement", ego_placement,
+      "how the ego's pose reaches SUMO: sumo (SUMO matches, keepRoute 2), route (own map "
+      "matching onto the route, keepRoute 1), nearest (own nearest lane, keepRoute 2)",
+      config::one_of({"sumo", "route", "nearest"}));
     v.group("reward", reward);
   }
   std::vector<config::Problem> cross_check() const {

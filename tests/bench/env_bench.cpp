@@ -79,7 +79,7 @@ void BM_EnvStepRandomWithResets(benchmark::State& state) { run_random<Env>(state
 template <class Env>
 void BM_EnvStepRule(benchmark::State& state) {
   auto& e = env<Env>();
-  gin::envs::RuleDriver driver(e.options());
+  gin::envs::RuleDriver driver(e.options(), e.network());
   std::uint64_t seed = 1000;
   auto obs = e.reset(seed++);
   long long steps = 0, agents = 0, npcs = 0;

@@ -6,10 +6,13 @@
 #include <random>
 #include <set>
 
+#include <libsumo/libsumo.h>
+
 #include "envs/navigation_env.h"
 #include "envs/sumo/in_process_env.h"
 #include "envs/rule_driver.h"
 #include "gin/error.h"
+#include "gin/seed.h"
 
 namespace {
 
@@ -226,7 +229,7 @@ TEST(SumoEnvFeatures, PathTrackingSignsBeforeALeftTurn) {
 TEST(SumoEnvTermination, GoalWithTheRuleDriver) {
   NavigationEnv env(quiet_options(), 1);
   const Observation first = env.reset(1, straight_route(5.0, 60.0));
-  RuleDriver driver(env.options());
+  RuleDriver driver(env.options(), env.network());
   Observation obs = first;
   StepResult r;
   for (int k = 0; k < 400; ++k) {
@@ -243,19 +246,39 @@ TEST(SumoEnvTermination, GoalWithTheRuleDriver) {
   EXPECT_THROW(env.step({0, 0}), gin::Error);  // ended: reset first
 }
 
-TEST(SumoEnvTermination, OffLane) {
-  NavigationEnv env(quiet_options(), 1);
+/// Steers the staged ego (right lane of the two-lane straight_route) with `steer` until the
+/// episode ends; the largest |e_lat| seen before the end goes to *max_abs_lateral.
+StepResult steer_until_done(NavigationEnv& env, double steer, double* max_abs_lateral) {
   ScenarioSpec s = straight_route(5.0);
   s.ego_speed = 8.0;
   env.reset(1, s);
   StepResult r;
-  for (int k = 0; k < 100; ++k) {
-    r = env.step({0.0, 1.0});
+  *max_abs_lateral = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    r = env.step({0.0, steer});
     if (r.terminated || r.truncated) break;
+    *max_abs_lateral = std::max(*max_abs_lateral, std::abs(r.observation.path_features[1]));
   }
-  EXPECT_EQ(r.info.reason, "off_lane");
+  return r;
+}
+
+TEST(SumoEnvTermination, OffCarriagewayOnlyBeyondTheSameDirectionLanes) {
+  // Two lanes of 3.2 m: from the right lane's centre the carriageway ends 1.6 m to the right
+  // (the 1.75 m threshold applies) and 3.2 + 1.6 = 4.8 m to the left.
+  NavigationEnv env(quiet_options(), 1);
+  double max_lat = 0.0;
+  StepResult r = steer_until_done(env, 0.15, &max_lat);
+  EXPECT_EQ(r.info.reason, "off_carriageway");
   EXPECT_TRUE(r.terminated);
-  EXPECT_GT(std::abs(r.observation.path_features[1]), env.options().off_lane_threshold);
+  EXPECT_GT(max_lat, 3.2) << "driving in the left lane of the same direction goes on";
+  EXPECT_GT(r.observation.path_features[1], 4.8);
+  EXPECT_LT(r.observation.path_features[1], 5.8);
+
+  r = steer_until_done(env, -0.15, &max_lat);
+  EXPECT_EQ(r.info.reason, "off_carriageway");
+  EXPECT_LT(r.observation.path_features[1], -env.options().off_lane_threshold);
+  EXPECT_GT(r.observation.path_features[1], -env.options().off_lane_threshold - 1.0);
+  EXPECT_LE(max_lat, env.options().off_lane_threshold);
 }
 
 TEST(SumoEnvTermination, OffRegion) {
@@ -398,11 +421,32 @@ TEST(SumoEnvTraffic, NpcBehindAStoppedEgoStopsWithoutCollision) {
   EXPECT_EQ(r.info.reason, "");
 }
 
+TEST(SumoEnvTraffic, AStandingEgoIsNeverTeleported) {
+  // SUMO teleports a vehicle that has stood still for --time-to-teleport seconds; for the ego
+  // that ended episodes as sim_error ("Vehicle 'ego' is not known") or in SUMO's
+  // getBackPositionOnLane assertion. These two episodes of the default scene teleported the
+  // standing ego after 10.1 s and 13.2 s with teleporting on.
+  EnvOptions o;
+  gin::envs::InProcessEnv env(o, 7);
+  const std::uint64_t root = gin::derive_seed(7, "rollout");
+  for (std::uint64_t k : {1, 2}) {
+    env.reset(gin::derive_seed(root, k));
+    StepResult r;
+    for (int step = 0; step < 200; ++step) {
+      r = env.step({-1.0, 0.0});
+      for (const std::string& id : libsumo::Simulation::getStartingTeleportIDList())
+        ASSERT_NE(id, "ego") << "episode " << k << " step " << step + 1;
+      if (r.terminated || r.truncated) break;
+    }
+    EXPECT_NE(r.info.reason, "sim_error") << r.info.error;
+  }
+}
+
 TEST(SumoEnvTraffic, NpcsStayAroundTheEgoAndReenterFarFromIt) {
   EnvOptions o;
   NavigationEnv env(o, 7);
   env.reset(3);
-  RuleDriver driver(o);
+  RuleDriver driver(o, env.network());
   Observation obs = env.last_observation();
   std::set<std::int64_t> initial;
   for (const auto& a : env.npc_states()) initial.insert(a.id);
@@ -451,7 +495,7 @@ TEST(SumoEnvIrregular, RealWorldStyleNetworkWorks) {
   int sidewalks = 0;
   for (const auto& lane : env.network().lanes()) sidewalks += lane.drivable ? 0 : 1;
   EXPECT_GT(sidewalks, 0);
-  RuleDriver driver(o);
+  RuleDriver driver(o, env.network());
   std::map<std::string, int> reasons;
   for (std::uint64_t seed = 0; seed < 6; ++seed) {
     Observation obs = env.reset(seed);

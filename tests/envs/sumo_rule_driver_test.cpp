@@ -20,7 +20,7 @@ constexpr double kMinSuccessRate = 0.6;
 TEST(SumoRuleDriver, SuccessRateOnTheDefaultScenario) {
   gin::EnvOptions o;
   NavigationEnv env(o, 2024);
-  RuleDriver driver(o);
+  RuleDriver driver(o, env.network());
   std::map<std::string, int> reasons;
   long long steps = 0;
   for (int k = 0; k < kEpisodes; ++k) {

@@ -1,0 +1,97 @@
+#pragma once
+/// The NPC traffic of an episode around the ego (libsumo; only in the simulator process):
+/// placement near the route, insertion into SUMO, what SUMO reports about them every step, and
+/// their removal and replacement (far from the ego, not inserted in time, jammed, collided with
+/// each other, arrived). envs/navigation_env.h describes the traffic as the caller sees it.
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "envs/env_types.h"
+#include "envs/road_network.h"
+#include "envs/sumo/sim_util.h"
+#include "gin/options/env.h"
+
+namespace gin::envs {
+
+/// One NPC as the environment keeps it.
+struct Npc {
+  std::string sumo_id;
+  std::int64_t id = -1;
+  double length = 5.0;
+  double width = 1.8;
+  double added_time = 0.0;
+  bool inserted = false;
+  bool managed = true;  ///< removed and re-inserted by the traffic manager
+  bool hold = false;
+  bool have_prev = false;
+  bool collided = false;      ///< with another NPC (SUMO's list): removed and replaced
+  Vec2 anchor;                ///< where it was at anchor_time (jam detection)
+  double anchor_time = -1.0;  ///< s; -1: not yet set
+  AgentState state;           ///< latest, centre based
+};
+
+class TrafficManager {
+ public:
+  /// `network` and `rng` (the episode's random source, shared with the route draw so that an
+  /// episode is one random sequence) must outlive the manager.
+  TrafficManager(const EnvOptions& options, const RoadNetwork& network, Rng& rng);
+
+  /// A new episode in a freshly loaded simulation: forgets every NPC, keeps candidate spawn
+  /// points within env.npc_route_distance of `route` (and of its bounds `region`), keeps
+  /// env.npc_count random NPCs when `random_npcs`.
+  void begin_episode(const Polyline& route, const Bounds& region, double npc_length,
+                     double npc_width, bool random_npcs);
+  /// Inserts a hand-placed NPC. Throws gin::DataError for an unknown lane; SUMO's errors pass.
+  void add_staged(const NpcSpec& spec);
+  /// Places the random NPCs of the episode start, at least env.npc_start_clearance from `ego`.
+  void fill_at_reset(Vec2 ego);
+  /// After the first step: NPCs SUMO could not insert at once are dropped (later ones enter
+  /// far from the ego).
+  void drop_uninserted();
+  /// After every SUMO step: departures, arrivals, teleports, then every NPC's state.
+  void read(double time);
+  /// SUMO's collision list of the last step: NPCs that hit each other are marked for
+  /// replacement; returns the id of the NPC in a collision with `ego_id`, -1 if none.
+  std::int64_t read_collisions(const std::string& ego_id);
+  /// Removes NPCs farther than env.npc_radius from `ego`, not inserted in time, jammed or
+  /// collided, then inserts new ones at least env.npc_min_spawn_distance from the ego.
+  void manage(Vec2 ego, double time);
+
+  const std::vector<Npc>& npcs() const { return npcs_; }  ///< sorted by id
+  int live_count() const;
+  std::vector<AgentState> states() const;  ///< inserted NPCs, sorted by id
+
+ private:
+  struct SpawnPoint {
+    int lane = -1;     // into RoadNetwork::lanes()
+    double pos = 0.0;  // m along the lane
+    Vec2 xy;
+    double heading = 0.0;  // rad, lane direction there
+  };
+
+  bool spawn(Vec2 ego, double min_distance, double time);
+  bool spawn_point_clear(const SpawnPoint& sp, Vec2 ego) const;
+  std::vector<std::string> random_route(int from_edge);
+  void top_up(Vec2 ego, double min_distance, double time, int max_failures);
+  void read_events();
+  void read_states(double time);
+  void erase_marked();  // NPCs whose sumo_id was cleared
+  void rebuild_index();
+
+  EnvOptions options_;
+  const RoadNetwork& network_;
+  Rng& rng_;
+  std::vector<SpawnPoint> all_spawn_points_;
+  std::vector<SpawnPoint> episode_spawn_points_;
+  std::vector<int> destination_edges_;  // drivable edges
+  std::vector<Npc> npcs_;
+  std::unordered_map<std::string, std::size_t> index_;  // sumo id -> position in npcs_
+  std::int64_t next_id_ = 1;
+  bool random_npcs_ = true;
+  double npc_length_ = 5.0;
+  double npc_width_ = 1.8;
+};
+
+}  // namespace gin::envs
