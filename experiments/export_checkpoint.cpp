@@ -3,7 +3,7 @@
 #include <string>
 
 #include "algos/agent.h"
-#include "algos/sac.h"
+#include "algos/wcsac.h"
 #include "gin/error.h"
 #include "gin/features/social_graph.h"
 
@@ -23,8 +23,8 @@ modules::ExportReport export_checkpoint(const Config& config, const std::string&
                                         const std::string& out_dir) {
   auto agent = algos::make_agent(config);
   agent->load(checkpoint_dir);
-  auto* gin_agent = dynamic_cast<algos::Gin*>(agent.get());
-  if (!gin_agent || !gin_agent->dap_head)
+  auto* gin_agent = dynamic_cast<algos::Wcsac*>(agent.get());
+  if (!gin_agent || !gin_agent->encoder || !gin_agent->dap_head)
     throw UsageError("gin export: only GIN policies with the DAP head (algo.name gin, model.head "
                      "dap) can be exported; this run is '" + agent->name() + "' with head '" +
                      config.model.head + "'");

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "algos/agent.h"
-#include "algos/sac.h"
+#include "algos/wcsac.h"
 #include "envs/navigation_env.h"
 #include "experiments/signals.h"
 #include "gin/error.h"
@@ -210,7 +210,9 @@ std::string evaluation_json(const EvaluationResult& r, long step, const std::str
 EvaluationResult evaluate(algos::Agent& agent, envs::NavigationEnv& env, const Config& config,
                           int episodes) {
   EvaluationResult result;
-  auto* gin_agent = dynamic_cast<algos::Gin*>(&agent);
+  // Agents with a predictor also report the masked ADE of their predictions on the episodes.
+  auto* gin_agent = dynamic_cast<algos::Wcsac*>(&agent);
+  if (gin_agent && !gin_agent->has_predictor()) gin_agent = nullptr;
   std::unique_ptr<replay::FrameStore> store;
   if (gin_agent) {
     replay::FrameStoreOptions o = agent.replay().options();

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <type_traits>
+#include <utility>
 
 #include "gin/error.h"
 
@@ -323,6 +324,70 @@ void apply_override(YAML::Node& root, const std::string& text,
   overrides[key] = value;
 }
 
+/// The node at a dotted key ("model.encoder"), or an empty node when the file does not set it.
+YAML::Node node_at(const YAML::Node& map, const std::vector<std::string>& parts, std::size_t i = 0) {
+  if (i == parts.size()) return map;
+  if (!map.IsMap()) return YAML::Node();
+  const YAML::Node next = map[parts[i]];
+  if (!next.IsDefined()) return YAML::Node();
+  return node_at(next, parts, i + 1);
+}
+
+std::vector<std::string> split_key(const std::string& key) {
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  return parts;
+}
+
+/// A broken rule between sections: the keys involved, each with the message reported when it is
+/// the one blamed (the first of them the file or a --set names); a message follows "<where>: <key>: ".
+struct CrossProblem {
+  std::vector<std::pair<std::string, std::string>> keys;
+};
+
+/// The rules that join sections, checked when the configuration is read so that `gin config`
+/// rejects what `gin train` would (make_agent relies on them).
+std::vector<CrossProblem> across_sections(const Config& c) {
+  std::vector<CrossProblem> problems;
+  const std::string& algo = c.algo.name;
+  const std::string& encoder = c.model.encoder;
+  if ((algo == "sac" || algo == "wcsac") && encoder != "none") {
+    const std::string instead = std::string("; for a social context use algo.name gin") +
+                                (algo == "sac" ? " with algo.cost_constraint false" : "");
+    problems.push_back(
+        {{{"model.encoder", "'" + encoder + "' is not allowed with algo.name " + algo +
+                                " (the single-frame state): allowed: none" + instead},
+          {"algo.name", "'" + algo + "' is not allowed with model.encoder " + encoder +
+                            ": the single-frame state needs model.encoder none" + instead}}});
+  }
+  if (algo == "gin" && encoder == "none")
+    problems.push_back(
+        {{{"model.encoder", "'none' is not allowed with algo.name gin: allowed: social, vgru, "
+                            "random_noise, hmm; for the single-frame state use algo.name sac or "
+                            "wcsac"},
+          {"algo.name", "'gin' is not allowed with model.encoder none: gin needs a social "
+                        "context (model.encoder social, vgru, random_noise or hmm); for the "
+                        "single-frame state use algo.name sac or wcsac"}}});
+  return problems;
+}
+
+void check_across_sections(const Config& config, const YAML::Node& root, const Location& where) {
+  for (const auto& problem : across_sections(config)) {
+    auto blamed = problem.keys.front();
+    YAML::Node node;
+    for (const auto& entry : problem.keys) {
+      const YAML::Node at = node_at(root, split_key(entry.first));
+      if (at.IsDefined() && !at.IsNull()) {
+        blamed = entry;
+        node = at;
+        break;
+      }
+    }
+    throw ConfigError(where.at(blamed.first, node) + ": " + blamed.first + ": " + blamed.second);
+  }
+}
+
 }  // namespace
 
 Config parse_config(const std::string& yaml_text, const std::string& source,
@@ -354,6 +419,7 @@ Config parse_config(const std::string& yaml_text, const std::string& source,
   Reader reader{root, "", &where, {}};
   config.visit(reader);
   reader.check_unknown();
+  check_across_sections(config, root, where);
   return config;
 }
 

@@ -16,7 +16,7 @@
 
 #include "algos/agent.h"
 #include "algos/predictor_training.h"
-#include "algos/sac.h"
+#include "algos/wcsac.h"
 #include "experiments/cli.h"
 #include "experiments/commands/commands.h"
 #include "experiments/commands/prediction.h"
@@ -107,9 +107,8 @@ int run_predict_eval(const PredictEvalArgs& a) {
     if (dir.empty()) throw CheckpointError(checkpoint + ": not a complete checkpoint");
     agent = algos::make_agent(config);
     agent->load(dir);
-    auto* gin = dynamic_cast<algos::Gin*>(agent.get());
-    if (gin == nullptr || !config.algo.prediction ||
-        (config.model.encoder != "social" && config.model.encoder != "vgru"))
+    auto* gin = dynamic_cast<algos::Wcsac*>(agent.get());
+    if (gin == nullptr || !gin->has_predictor())
       throw UsageError(a.path + ": this run has no trained predictor (algo.name " +
                        config.algo.name + ", model.encoder " + config.model.encoder + ")");
     predictor = std::make_unique<algos::Predictor>(gin->encoder, gin->decoder);

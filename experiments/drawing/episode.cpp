@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "algos/agent.h"
-#include "algos/sac.h"
 #include "envs/navigation_env.h"
 #include "experiments/run_dir.h"
 #include "experiments/trainer.h"

@@ -1,9 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 
 #include "algos/agent.h"
-#include "algos/sac.h"
+#include "algos/wcsac.h"
 #include "algos/toy_envs.h"
 #include "algos/wcsac_math.h"
 #include "gin/config.h"
@@ -37,6 +38,58 @@ TEST(AgentFactory, BuildsEachAlgorithmAndRejectsBadCombinations) {
   EXPECT_THROW(make_agent(gin_hmm), gin::ConfigError);
 }
 
+TEST(AgentComposition, TheConfigurationNamesTheComponents) {
+  // One algorithm class; SAC, WCSAC and GIN differ only in what it composes.
+  struct Case {
+    const char* label;
+    gin::Config config;
+    const char* name;
+    int history;
+    bool cost_critic, predictor, encoder;
+  };
+  auto with = [](gin::Config c, const std::function<void(gin::Config&)>& f) {
+    f(c);
+    return c;
+  };
+  const std::vector<Case> cases = {
+      {"sac", small_config("sac"), "sac", 1, false, false, false},
+      {"wcsac", small_config("wcsac"), "wcsac", 1, true, false, false},
+      {"wcsac unconstrained",
+       with(small_config("wcsac"), [](gin::Config& c) { c.algo.cost_constraint = false; }), "wcsac",
+       1, false, false, false},
+      {"gin", small_config("gin"), "gin", 4, true, true, true},
+      {"gin vgru", with(small_config("gin"), [](gin::Config& c) { c.model.encoder = "vgru"; }),
+       "gin", 4, true, true, true},
+      {"gin random_noise",
+       with(small_config("gin"), [](gin::Config& c) { c.model.encoder = "random_noise"; }), "gin",
+       4, true, false, true},
+      {"gin prediction false",
+       with(small_config("gin"), [](gin::Config& c) { c.algo.prediction = false; }), "gin", 4,
+       true, false, true},
+      {"gin unconstrained",
+       with(small_config("gin"), [](gin::Config& c) { c.algo.cost_constraint = false; }), "gin",
+       4, false, true, true},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.label);
+    auto agent = make_agent(c.config);
+    auto& w = dynamic_cast<Wcsac&>(*agent);
+    EXPECT_EQ(w.name(), c.name);
+    EXPECT_EQ(w.history(), c.history);
+    EXPECT_EQ(w.has_cost_critic(), c.cost_critic);
+    EXPECT_EQ(static_cast<bool>(w.cost), c.cost_critic);
+    EXPECT_EQ(w.has_predictor(), c.predictor);
+    EXPECT_EQ(static_cast<bool>(w.encoder), c.encoder);
+    EXPECT_EQ(agent->replay().options().prediction_window,
+              c.predictor ? c.config.features.history + c.config.features.horizon : 0);
+    toy::InteractingTrafficToy env(6);
+    collect(*agent, env, 80);
+    const auto stats = agent->update();
+    EXPECT_EQ(stats.has_cost, c.cost_critic);
+    EXPECT_EQ(stats.has_prediction, c.predictor);
+  }
+}
+
 TEST(AgentFactory, ShippedPresetsBuild) {
   for (const char* name : {"sac.yaml", "wcsac.yaml", "gin.yaml"}) {
     const auto config = gin::load_config(std::string(GIN_SOURCE_DIR) + "/experiments/configs/" + name);
@@ -51,7 +104,7 @@ TEST(AgentState, SingleFrameStateIs261AtPaperSizes) {
   c.model.encoder = "none";
   c.model.head = "maxpool";
   AgentOptions o{c.algo, c.features, c.model, 100, 100, 1};
-  Sac sac(o);
+  Wcsac sac(o);
   toy::InteractingTrafficToy env;
   const auto obs = env.reset(1);
   ActingState acting;
@@ -183,7 +236,7 @@ TEST(AgentUpdate, SacStatsAreFiniteAndTargetsMove) {
   auto agent = make_agent(small_config("sac"));
   toy::LaneKeepingToy env;
   collect(*agent, env, 200);
-  auto* sac = dynamic_cast<Sac*>(agent.get());
+  auto* sac = dynamic_cast<Wcsac*>(agent.get());
   ASSERT_NE(sac, nullptr);
   const auto target_before = sac->q_target->parameters()[0].clone();
   const auto stats = agent->update();

@@ -9,7 +9,7 @@
 
 #include "algos/agent.h"
 #include "algos/predicted_hazard.h"
-#include "algos/sac.h"
+#include "algos/wcsac.h"
 #include "algos/toy_envs.h"
 #include "gin/config.h"
 #include "test_configs.h"
@@ -73,7 +73,7 @@ TEST(AgentTargets, TerminalsAreNotBootstrappedTruncationsAre) {
     EXPECT_EQ(batch.terminated.sum().item<float>(), 1.0f);
     EXPECT_EQ(batch.truncated.sum().item<float>(), 1.0f);
     EXPECT_EQ((batch.terminated * batch.truncated).sum().item<float>(), 0.0f);
-    const CriticTargets t = dynamic_cast<Sac&>(*agent).critic_targets(batch);
+    const CriticTargets t = dynamic_cast<Wcsac&>(*agent).critic_targets(batch);
     const bool has_cost = std::string(name) != "sac";
     ASSERT_EQ(t.cost_mean.defined(), has_cost);
     for (int64_t i = 0; i < static_cast<int64_t>(batch.size()); ++i) {
@@ -98,7 +98,7 @@ struct Moved {
 };
 Moved gin_update_moves(const gin::Config& config) {
   auto agent = make_agent(config);
-  auto& gin_agent = dynamic_cast<Gin&>(*agent);
+  auto& gin_agent = dynamic_cast<Wcsac&>(*agent);
   toy::InteractingTrafficToy env(8);
   play_episode(*agent, env, 3, 40, End::kTruncated);
   const auto encoder = snapshot(gin_agent.encoder->parameters());
@@ -364,12 +364,12 @@ TEST(AgentOptions, InitialEntropyWeightIsBetaItself) {
       auto config = small_config(name);
       config.algo.init_entropy_weight = beta0;
       auto agent = make_agent(config);
-      const auto& sac = dynamic_cast<const Sac&>(*agent);
+      const auto& sac = dynamic_cast<const Wcsac&>(*agent);
       const double beta = torch::softplus(sac.beta_raw).item<double>();
       EXPECT_NEAR(beta, beta0, 1e-6 * beta0) << name;
     }
   auto config = small_config("sac");
-  EXPECT_NEAR(torch::softplus(dynamic_cast<const Sac&>(*make_agent(config)).beta_raw).item<double>(),
+  EXPECT_NEAR(torch::softplus(dynamic_cast<const Wcsac&>(*make_agent(config)).beta_raw).item<double>(),
               std::log(2.0), 1e-6)
       << "the default starts beta at softplus(0)";
 }

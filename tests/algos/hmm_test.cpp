@@ -11,7 +11,7 @@
 
 #include "algos/agent.h"
 #include "algos/hmm.h"
-#include "algos/hmm_agent.h"
+#include "algos/wcsac.h"
 #include "gin/config.h"
 #include "gin/io/atomic_file.h"
 #include "gin/error.h"

@@ -9,7 +9,7 @@
 
 #include "algos/agent.h"
 #include "algos/predictor_training.h"
-#include "algos/sac.h"
+#include "algos/wcsac.h"
 #include "algos/toy_envs.h"
 #include "gin/config.h"
 #include "gin/features/social_graph.h"
@@ -193,7 +193,7 @@ TEST(GinLearning, PredictionBeatsConstantVelocityOnHeldOutTraffic) {
   const double cv_ade = constant_velocity_ade(c, held_out, 0.1);
 
   auto agent = make_agent(c);
-  auto& gin_agent = dynamic_cast<Gin&>(*agent);
+  auto& gin_agent = dynamic_cast<Wcsac&>(*agent);
   const auto [loss_before, ade_before] = gin_agent.evaluate_prediction(held_out);
   toy_loop::train(*agent, env, {2500, 1000, 500}, seed(3));
   const auto [loss_after, ade_after] = gin_agent.evaluate_prediction(held_out);

@@ -12,7 +12,7 @@
 
 #include "algos/demonstrations.h"
 #include "algos/predictor_training.h"
-#include "algos/sac.h"
+#include "algos/wcsac.h"
 #include "gin/config.h"
 #include "gin/error.h"
 
@@ -346,7 +346,7 @@ TEST(PredictorTraining, GinStartsFromAPretrainedPredictorFile) {
   c.train.replay_size = 100;
   c.model.pretrained_encoder = file;
   auto agent = make_agent(c);
-  auto* gin = dynamic_cast<Gin*>(agent.get());
+  auto* gin = dynamic_cast<Wcsac*>(agent.get());
   ASSERT_NE(gin, nullptr);
   const auto a = pretrained.encoder->parameters();
   const auto b = gin->encoder->parameters();

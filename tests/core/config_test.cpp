@@ -149,6 +149,36 @@ TEST(ConfigErrors, EvenTemporalKernel) {
             "exp.yaml:2: model.temporal_kernel: must be odd (same padding), got 4");
 }
 
+TEST(ConfigErrors, SingleFrameAlgorithmsTakeNoEncoder) {
+  // Checked when the file is read (gin config), not first when make_agent builds the agent.
+  EXPECT_EQ(config_error("model:\n  encoder: none\nalgo:\n  name: sac\n", {"model.encoder=social"}),
+            "--set model.encoder=social: model.encoder: 'social' is not allowed with algo.name "
+            "sac (the single-frame state): allowed: none; for a social context use algo.name gin "
+            "with algo.cost_constraint false");
+  EXPECT_EQ(config_error("model:\n  encoder: vgru\nalgo:\n  name: wcsac\n"),
+            "exp.yaml:2: model.encoder: 'vgru' is not allowed with algo.name wcsac (the "
+            "single-frame state): allowed: none; for a social context use algo.name gin");
+  // The file does not name the encoder (the default, social): the algorithm it names is blamed.
+  EXPECT_EQ(config_error("algo:\n  name: sac\n"),
+            "exp.yaml:2: algo.name: 'sac' is not allowed with model.encoder social: the "
+            "single-frame state needs model.encoder none; for a social context use algo.name gin "
+            "with algo.cost_constraint false");
+  EXPECT_NO_THROW(gin::parse_config("model:\n  encoder: none\nalgo:\n  name: wcsac\n", "ok.yaml"));
+}
+
+TEST(ConfigErrors, GinNeedsASocialContext) {
+  EXPECT_EQ(config_error("model:\n  encoder: none\n"),
+            "exp.yaml:2: model.encoder: 'none' is not allowed with algo.name gin: allowed: social, "
+            "vgru, random_noise, hmm; for the single-frame state use algo.name sac or wcsac");
+  EXPECT_EQ(config_error("seed: 3\n", {"algo.name=gin", "model.encoder=none"}),
+            "--set model.encoder=none: model.encoder: 'none' is not allowed with algo.name gin: "
+            "allowed: social, vgru, random_noise, hmm; for the single-frame state use algo.name "
+            "sac or wcsac");
+  for (const char* encoder : {"social", "vgru", "random_noise", "hmm"})
+    EXPECT_NO_THROW(gin::parse_config(std::string("model:\n  encoder: ") + encoder + "\n", "ok.yaml"))
+        << encoder;
+}
+
 TEST(ConfigErrors, MalformedYaml) {
   const std::string msg = config_error("env:\n  dt: [0.1\n");
   EXPECT_EQ(msg.rfind("exp.yaml:", 0), 0u) << msg;

@@ -47,6 +47,18 @@ TEST(Cli, BadConfigIsOneLineAndExitTwo) {
   EXPECT_EQ(r.output, "gin: error: " + path + ":2: unknown key 'env.dtt' (did you mean 'env.dt'?)\n");
 }
 
+TEST(Cli, ConfigRejectsWhatTrainWouldReject) {
+  // A rule between sections (algo.name sac takes the single-frame state) is checked when the
+  // file is read: gin config fails as gin train would, in one line naming the --set.
+  const std::string path = std::string(GIN_SOURCE_DIR) + "/experiments/configs/sac.yaml";
+  const Result r = run_gin("config " + path + " --set model.encoder=social");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.output, "gin: error: --set model.encoder=social: model.encoder: 'social' is not "
+                      "allowed with algo.name sac (the single-frame state): allowed: none; for a "
+                      "social context use algo.name gin with algo.cost_constraint false\n");
+  EXPECT_EQ(run_gin("config " + path).code, 0);
+}
+
 TEST(Cli, MissingConfigNamesThePath) {
   const Result r = run_gin("config /no/such/file.yaml");
   EXPECT_EQ(r.code, 2) << r.output;

@@ -19,7 +19,7 @@
 
 #include "algos/agent.h"
 #include "algos/predictor_training.h"
-#include "algos/sac.h"
+#include "algos/wcsac.h"
 #include "algos/toy_envs.h"
 #include "experiments/export_checkpoint.h"
 #include "gin/config.h"
@@ -62,7 +62,7 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 /// Every parameter the exported files hold, by module and name, copied.
-std::map<std::string, torch::Tensor> policy_parameters(ga::Gin& agent) {
+std::map<std::string, torch::Tensor> policy_parameters(ga::Wcsac& agent) {
   std::map<std::string, torch::Tensor> out;
   auto add = [&out](const std::string& module, const torch::nn::Module& m) {
     for (const auto& p : m.named_parameters())
@@ -76,7 +76,7 @@ std::map<std::string, torch::Tensor> policy_parameters(ga::Gin& agent) {
 }
 
 /// What a deployment sees at one step: the last H frames, padded at the front with null frames,
-/// as the agent's own history (Sac::act) and gin-drive keep it.
+/// as ActingState::push (algos/agent.h) and gin-drive keep it.
 std::vector<const gin::Frame*> acting_window(const std::deque<gin::Frame>& history, int h) {
   std::vector<const gin::Frame*> window(h, nullptr);
   const int offset = h - static_cast<int>(history.size());
@@ -107,7 +107,7 @@ bool has_id(const gin::Frame& f, int64_t id) {
 TEST(ExportLive, FilesMatchTheTrainedAgentOnToyEpisodes) {
   const gin::Config config = live_config();
   auto agent = ga::make_agent(config);
-  auto* gin_agent = dynamic_cast<ga::Gin*>(agent.get());
+  auto* gin_agent = dynamic_cast<ga::Wcsac*>(agent.get());
   ASSERT_NE(gin_agent, nullptr);
   const auto initial = policy_parameters(*gin_agent);
   ga::toy::InteractingTrafficToy env;

@@ -1,0 +1,146 @@
+#pragma once
+/// The one algorithm behind algos/agent.h (read that file for the API): WCSAC composed of
+///  * a state encoder (algos/state_encoders.h): single frame, a learned context encoder
+///    (social, vgru, random_noise) or the HMM posterior;
+///  * the pooling head (max pool or fusion + DAP), the actor, twin Q with polyak targets and the
+///    entropy weight beta;
+///  * optionally the Gaussian cost critic with CVaR, kappa and damp (algos/cost_critic.h); absent,
+///    the objective is SAC's;
+///  * optionally the online predictor (algos/online_predictor.h): the encoder and decoder
+///    trained by the prediction loss, the hazard cost from the decoder's trajectories.
+/// SAC, WCSAC and GIN are compositions the configuration chooses (make_agent; the rules between
+/// algo.name and model.encoder are checked when the configuration is read, gin/config.cpp):
+///   algo.name  model.encoder           state encoder  cost critic           predictor
+///   sac        none                    single frame   no                    no
+///   wcsac      none                    single frame   algo.cost_constraint  no
+///   gin        social | vgru           context (H)    algo.cost_constraint  algo.prediction
+///   gin        random_noise            context (H)    algo.cost_constraint  no
+///   gin        hmm                     HMM (H)        algo.cost_constraint  no  ("gin-hmm")
+/// The maths lives in algos/wcsac_math.h.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <ATen/core/Generator.h>
+#include <torch/nn/pimpl.h>
+#include <torch/optim/adam.h>
+#include <torch/types.h>
+
+#include "algos/agent.h"
+#include "gin/features/social_graph.h"
+#include "gin/options/algo.h"
+#include "gin/options/features.h"
+#include "gin/options/model.h"
+#include "modules/actor_critic.h"
+#include "modules/decoder.h"
+#include "modules/encoders.h"
+#include "modules/heads.h"
+
+namespace gin::algos {
+
+class CostCritic;
+class OnlinePredictor;
+class StateEncoder;
+struct NodeContext;
+
+/// Everything the algorithm is built from (make_agent fills it from gin::Config).
+struct AgentOptions {
+  AlgoOptions algo;
+  FeatureOptions features;
+  ModelOptions model;
+  long replay_size = 50000;
+  double episode_steps = 1000;   ///< T of an episode, for algo.episode_cost_limit
+  std::uint64_t seed = 1;        ///< root seed
+};
+
+/// The bootstrap targets the critics regress on for a batch (no gradient).
+struct CriticTargets {
+  torch::Tensor q;              ///< [B] soft_q_target (wcsac_math.h)
+  torch::Tensor cost_mean;      ///< [B] cost_mean_target (undefined without a cost critic)
+  torch::Tensor cost_variance;  ///< [B] cost_variance_target (undefined without a cost critic)
+};
+
+class Wcsac : public Agent {
+ public:
+  /// Composes what `options` names (the table above). Throws ConfigError for a combination the
+  /// table does not have, CheckpointError / DataError for an unreadable pretrained file.
+  explicit Wcsac(const AgentOptions& options);
+  ~Wcsac() override;
+
+  /// "sac", "wcsac", "gin" or "gin-hmm" (checkpoints record it).
+  std::string name() const override { return name_; }
+  using Agent::act;
+  std::vector<ActResult> act(const std::vector<ActInput>& inputs, ActMode mode) override;
+  void observe(const Transition& transition) override;
+  UpdateStats update() override;
+  UpdateStats update(const replay::SampledBatch& batch) override;
+  void save(const std::string& dir, bool with_replay) const override;
+  void load(const std::string& dir) override;
+  long env_steps() const override { return env_steps_; }
+  long updates() const override { return updates_; }
+  replay::FrameStore& replay() override { return *replay_; }
+
+  /// The targets update() would regress on for `batch` (the same code), without a gradient
+  /// step; draws a' ~ pi(s') from the exploration generator.
+  CriticTargets critic_targets(const replay::SampledBatch& batch);
+  /// Prediction loss and ADE of a batch of prediction windows, without a gradient step; throws
+  /// gin::Error without a predictor.
+  std::pair<double, double> evaluate_prediction(const replay::SampledBatch& batch);
+  /// Per-step cost limit d in use.
+  double cost_limit() const { return cost_limit_; }
+  const AgentOptions& options() const { return options_; }
+  bool has_cost_critic() const { return cost_critic_ != nullptr; }
+  bool has_predictor() const { return predictor_ != nullptr; }
+  /// Frames of a state window.
+  int history() const;
+
+  // The networks, public for tests and export. encoder and decoder are set for the learned
+  // context encoders (the decoder is trained only with a predictor); the cost networks with a
+  // cost critic.
+  modules::SquashedGaussianActor actor{nullptr};
+  modules::TwinQ q{nullptr};
+  modules::TwinQ q_target{nullptr};
+  modules::MaxPoolHead maxpool_head{nullptr};       ///< used when model.head is maxpool
+  modules::FusionDapHead dap_head{nullptr};         ///< used when model.head is dap
+  torch::Tensor beta_raw;                           ///< beta = softplus(beta_raw)
+  modules::ContextEncoder encoder{nullptr};
+  modules::TrajectoryDecoder decoder{nullptr};
+  modules::GaussianCostCritic cost{nullptr};
+  modules::GaussianCostCritic cost_target{nullptr};
+  torch::Tensor kappa_raw;                          ///< kappa = softplus(kappa_raw)
+
+ private:
+  struct Bootstrap {
+    torch::Tensor next_state, next_action, q_target;
+  };
+  /// The state [B, S] = [head(context), F_k] (S = fusion_dim + 5).
+  torch::Tensor state(const NodeContext& context, const torch::Tensor& path);
+  /// Contexts of s and s' of a batch (one graph build and one encoder pass over 2B windows).
+  std::pair<NodeContext, NodeContext> batch_contexts(const replay::SampledBatch& batch,
+                                                     UpdateStats& stats);
+  /// s' of a batch, a' ~ pi(s') and the soft Q target (no gradient).
+  Bootstrap bootstrap(const NodeContext& next_context, const replay::SampledBatch& batch,
+                      const torch::Tensor& beta);
+  /// Parameters trained by the critic loss besides the cost critic's: Q, the head, and the
+  /// encoder with algo.rl_grad_to_encoder.
+  std::vector<torch::Tensor> critic_parameters() const;
+  std::vector<torch::Tensor> cost_parameters() const;
+  void set_learning_rates(double lr);
+
+  AgentOptions options_;
+  std::string name_;
+  double cost_limit_ = 0.0;
+  long env_steps_ = 0;
+  long updates_ = 0;
+  std::unique_ptr<StateEncoder> state_encoder_;
+  std::unique_ptr<CostCritic> cost_critic_;
+  std::unique_ptr<OnlinePredictor> predictor_;
+  std::unique_ptr<features::SocialGraphBuilder> state_graph_;  ///< H = state_encoder_->history()
+  std::unique_ptr<replay::FrameStore> replay_;
+  at::Generator explore_generator_;
+  std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, beta_optimizer_;
+};
+
+}  // namespace gin::algos
