@@ -11,7 +11,7 @@
 
 #include "algos/agent.h"
 #include "algos/hmm.h"
-#include "algos/hmm_agent.h"
+#include "algos/wcsac.h"
 #include "gin/config.h"
 #include "gin/io/atomic_file.h"
 #include "gin/error.h"
@@ -227,8 +227,8 @@ TEST(GaussianHmm, AgentActsOnTheHmmContextOfAFittedFile) {
   other.id = 3;
   other.x = 4.0;
   f.agents.push_back(other);
-  agent->begin_episode();
-  const auto r = agent->act(f, {}, gin::algos::ActMode::kDeterministic);
+  gin::algos::ActingState acting;
+  const auto r = agent->act(acting, f, {}, gin::algos::ActMode::kDeterministic);
   EXPECT_TRUE(std::isfinite(r.action[0]) && std::isfinite(r.action[1]));
   EXPECT_LE(std::abs(r.action[0]), 1.0);
   c.model.hmm_states = 2;

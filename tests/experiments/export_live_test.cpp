@@ -1,6 +1,6 @@
 // The exported files against the live trained agent: a small GIN agent trained on the toy traffic,
 // saved, exported through the path `gin export` takes (experiments/export_checkpoint.h), and
-// policy.pt / predictor.pt compared with act() / last_prediction() of the agent that trained.
+// policy.pt / predictor.pt compared with act() (its action and ActResult::prediction) of the agent that trained.
 #include <gtest/gtest.h>
 #include <torch/script.h>
 #include <torch/torch.h>
@@ -19,7 +19,7 @@
 
 #include "algos/agent.h"
 #include "algos/predictor_training.h"
-#include "algos/sac.h"
+#include "algos/wcsac.h"
 #include "algos/toy_envs.h"
 #include "experiments/export_checkpoint.h"
 #include "gin/config.h"
@@ -62,7 +62,7 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 /// Every parameter the exported files hold, by module and name, copied.
-std::map<std::string, torch::Tensor> policy_parameters(ga::Gin& agent) {
+std::map<std::string, torch::Tensor> policy_parameters(ga::Wcsac& agent) {
   std::map<std::string, torch::Tensor> out;
   auto add = [&out](const std::string& module, const torch::nn::Module& m) {
     for (const auto& p : m.named_parameters())
@@ -76,7 +76,7 @@ std::map<std::string, torch::Tensor> policy_parameters(ga::Gin& agent) {
 }
 
 /// What a deployment sees at one step: the last H frames, padded at the front with null frames,
-/// as the agent's own history (Sac::act) and gin-drive keep it.
+/// as ActingState::push (algos/agent.h) and gin-drive keep it.
 std::vector<const gin::Frame*> acting_window(const std::deque<gin::Frame>& history, int h) {
   std::vector<const gin::Frame*> window(h, nullptr);
   const int offset = h - static_cast<int>(history.size());
@@ -107,7 +107,7 @@ bool has_id(const gin::Frame& f, int64_t id) {
 TEST(ExportLive, FilesMatchTheTrainedAgentOnToyEpisodes) {
   const gin::Config config = live_config();
   auto agent = ga::make_agent(config);
-  auto* gin_agent = dynamic_cast<ga::Gin*>(agent.get());
+  auto* gin_agent = dynamic_cast<ga::Wcsac*>(agent.get());
   ASSERT_NE(gin_agent, nullptr);
   const auto initial = policy_parameters(*gin_agent);
   ga::toy::InteractingTrafficToy env;
@@ -139,11 +139,13 @@ TEST(ExportLive, FilesMatchTheTrainedAgentOnToyEpisodes) {
     // (late entries, vehicles leaving) then do not depend on what the training learned.
     std::mt19937_64 drive(1000 + e);
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-    agent->begin_episode();
+    ga::ActingState acting(/*record_prediction=*/true);
     std::deque<gin::Frame> history;
     for (int t = 0; t < kStepsPerEpisode; ++t) {
-      const ga::ActResult act = agent->act(obs.frame, obs.path, ga::ActMode::kDeterministic);
-      const ga::Gin::ActingPrediction live_prediction = gin_agent->last_prediction();
+      const ga::ActResult act =
+          agent->act(acting, obs.frame, obs.path, ga::ActMode::kDeterministic);
+      ASSERT_TRUE(act.prediction.has_value());
+      const ga::ActingPrediction& live_prediction = *act.prediction;
       history.push_back(obs.frame);
       if (static_cast<int>(history.size()) > h) history.pop_front();
       const auto window = acting_window(history, h);
