@@ -1,2 +1,6 @@
 file(GLOB TEST_ALGOS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 gin_add_gtest(test_algos SOURCES ${TEST_ALGOS_SOURCES} LIBS gin::algos)
+# Prints the exact numbers a fixed seed gives for every composition (compare two builds).
+add_executable(agent_digest agent_digest.cpp)
+target_link_libraries(agent_digest PRIVATE gin_project_options gin::algos)
+gin_use_pch(agent_digest)
