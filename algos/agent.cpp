@@ -9,6 +9,21 @@
 
 namespace gin::algos {
 
+std::vector<const Frame*> ActingState::push(const Frame& frame, int keep) {
+  GIN_CHECK(keep >= 1, "ActingState::push: an acting window of at least one frame");
+  frames_.push_back(frame);
+  while (static_cast<int>(frames_.size()) > keep) frames_.pop_front();
+  std::vector<const Frame*> window(keep, nullptr);
+  const int offset = keep - static_cast<int>(frames_.size());
+  for (std::size_t i = 0; i < frames_.size(); ++i) window[offset + i] = &frames_[i];
+  return window;
+}
+
+ActResult Agent::act(ActingState& state, const Frame& frame, const replay::PathFeatures& path,
+                     ActMode mode) {
+  return std::move(act({ActInput{&frame, &path, &state}}, mode).front());
+}
+
 std::unique_ptr<Agent> make_agent(const Config& config) {
   AgentOptions o;
   o.algo = config.algo;

@@ -4,18 +4,23 @@
 /// A training loop, written against this interface only:
 ///
 ///   auto agent = gin::algos::make_agent(config);          // sac | wcsac | gin, ablations
-///   obs = env.reset(seed);  agent->begin_episode();
+///   ActingState acting;                                   // one per environment
+///   obs = env.reset(seed);  acting.reset();
 ///   for (long step = 0; step < total; ++step) {
 ///     const auto mode = step < config.train.random_steps ? ActMode::kUniform : ActMode::kSample;
-///     const ActResult act = agent->act(obs.frame, obs.path_features, mode);
+///     const ActResult act = agent->act(acting, obs.frame, obs.path_features, mode);
 ///     const StepResult r = env.step(act.action);
-///     agent->observe({obs.frame, obs.path_features, act.action, r.reward, r.cost,
+///     agent->observe({obs.frame, obs.path_features, act.action, r.reward, r.cost, act.aux_cost,
 ///                     r.terminated, r.truncated, r.observation.frame,
 ///                     r.observation.path_features});
 ///     if (step >= config.train.update_after) stats = agent->update();
-///     if (r.terminated || r.truncated) { obs = env.reset(next_seed); agent->begin_episode(); }
+///     if (r.terminated || r.truncated) { obs = env.reset(next_seed); acting.reset(); }
 ///     else obs = r.observation;
 ///   }
+///
+/// K environments: one ActingState each, and one batched act() over their observations
+/// (`agent->act({{&f0, &p0, &acting0}, {&f1, &p1, &acting1}}, mode)`); the agent keeps no
+/// per-environment state of its own.
 ///   agent->save(dir); ... agent->load(dir);   // exact: continuing gives the same numbers
 ///
 /// Evaluation: ActMode::kDeterministic (tanh of the mean; no generator is consumed, so
@@ -37,8 +42,12 @@
 /// the state detached from it (the usual shared-encoder SAC convention); the bootstrap targets
 /// use the online head without gradient and the polyak target critics.
 #include <array>
+#include <cstdint>
+#include <deque>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "gin/replay/frame_store.h"
 #include "gin/scene.h"
@@ -56,11 +65,54 @@ enum class ActMode {
   kUniform,        ///< uniform in [-1, 1]^2 from the exploration generator (warm-up steps)
 };
 
-/// What act() returns.
+/// What an agent remembers of one environment's current episode: the frames act() has seen
+/// (the last H are the acting window). One per environment, owned by the caller; reset() after
+/// every env reset. Any agent accepts any ActingState (each keeps the frames its window needs).
+class ActingState {
+ public:
+  /// record_prediction: act() returns what GIN predicted for this environment (ActResult::
+  /// prediction; for pictures: gin render, gin tsne). Off, acting runs no decoder it does not
+  /// need for the hazard.
+  explicit ActingState(bool record_prediction = false) : record_prediction_(record_prediction) {}
+  /// Forgets the episode (call after every env reset).
+  void reset() { frames_.clear(); }
+  bool records_prediction() const { return record_prediction_; }
+  /// Appends the current frame and keeps the last `keep`; the acting window, oldest first,
+  /// nullptr where the episode is shorter than `keep` (as the replay pads).
+  std::vector<const Frame*> push(const Frame& frame, int keep);
+
+ private:
+  std::deque<Frame> frames_;
+  bool record_prediction_ = false;
+};
+
+/// What GIN saw and predicted while acting on one environment: one entry per filled node slot
+/// of the acting window, slot order (the ego, id 0, first). Every polyline is in the ego frame of
+/// the acting step (origin at the ego, +x along its heading), metres.
+struct ActingPrediction {
+  std::vector<std::int64_t> ids;   ///< AgentState::id per filled slot
+  std::vector<Polyline> history;   ///< observed positions, oldest first, ending at the current one
+  std::vector<Polyline> future;    ///< current position then T_f predicted ones (empty polylines
+                                   ///< when the agent has no trained predictor)
+  std::vector<float> z;            ///< [ids.size(), z_dim] social context of those slots, row-major
+  int z_dim = 0;
+};
+
+/// What act() returns for one environment.
 struct ActResult {
   replay::Action action{};   ///< [acc, steer] in [-1, 1]
   bool hazard = false;       ///< Eq. 9 fired for the predicted trajectories (GIN with aux cost)
-  double aux_cost = 0.0;     ///< what observe() will add to this step's cost (0 before the start)
+  double aux_cost = 0.0;     ///< the auxiliary cost of this step: copy it into Transition::aux_cost
+  /// What GIN predicted (set only for an ActingState that records predictions, for agents with a
+  /// social context, on a policy action: not on uniform warm-up steps without the hazard).
+  std::optional<ActingPrediction> prediction;
+};
+
+/// One environment's input to a batched act().
+struct ActInput {
+  const Frame* frame = nullptr;
+  const replay::PathFeatures* path = nullptr;
+  ActingState* state = nullptr;
 };
 
 /// One environment step, as observe() records it.
@@ -69,7 +121,8 @@ struct Transition {
   replay::PathFeatures path{};
   replay::Action action{};
   double reward = 0.0;
-  double cost = 0.0;          ///< environment cost (the agent adds its own auxiliary cost)
+  double cost = 0.0;          ///< environment cost
+  double aux_cost = 0.0;      ///< ActResult::aux_cost of the act() that chose `action`
   bool terminated = false;    ///< true end: no bootstrap
   bool truncated = false;     ///< time limit: bootstrap through it
   Frame next_frame;
@@ -102,11 +155,15 @@ class Agent {
   virtual ~Agent() = default;
   /// "sac", "wcsac" or "gin".
   virtual std::string name() const = 0;
-  /// Clears the acting history (call after every env reset).
-  virtual void begin_episode() = 0;
-  /// Picks the action for the current observation; appends the frame to the acting history.
-  virtual ActResult act(const Frame& frame, const replay::PathFeatures& path, ActMode mode) = 0;
-  /// Records a step in the agent's replay (cost + the auxiliary cost of the last act()).
+  /// Picks the action of each environment for its current observation; appends each frame to
+  /// its ActingState. One batched forward pass over the environments; in kSample / kUniform mode
+  /// the draws from the exploration generator happen in input order, so a fixed input sequence
+  /// gives fixed results. A batch of one gives the numbers of acting on that environment alone.
+  virtual std::vector<ActResult> act(const std::vector<ActInput>& inputs, ActMode mode) = 0;
+  /// A batch of one.
+  ActResult act(ActingState& state, const Frame& frame, const replay::PathFeatures& path,
+                ActMode mode);
+  /// Records a step in the agent's replay with cost + aux_cost.
   /// Counts one environment step (learning-rate schedule and aux-cost start read it).
   virtual void observe(const Transition& transition) = 0;
   /// One gradient step on a batch sampled from the agent's replay.

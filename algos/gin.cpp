@@ -153,42 +153,24 @@ void Gin::pre_rl_update(const replay::SampledBatch& batch, UpdateStats& stats) {
   stats.prediction_ms = ms_since(t0);
 }
 
-bool Gin::acting_hazard(const std::vector<const Frame*>& window, const NodeContext& context) {
-  if (!predicts_) return false;
-  torch::NoGradGuard no_grad;
-  decoder->eval();
-  const auto out = decoder->forward(last_encoding_.hidden, last_displacement(last_graph_),
-                                    last_graph_.positions, options_.features.horizon);
-  // positions [1, N, T, 2] in the ego frame of this step.
-  return predicted_hazard(*window.back(), out.positions[0], last_graph_.valid[0],
-                          last_graph_.ids[0], options_.features);
-}
+namespace {
 
-Gin::ActingPrediction Gin::last_prediction() {
-  GIN_CHECK(last_graph_.nodes.defined() && last_encoding_.z.defined() &&
-                last_graph_.nodes.size(0) == 1 && last_encoding_.z.size(0) == 1,
-            "last_prediction: call it right after act() on a policy action");
-  torch::NoGradGuard no_grad;
-  const int horizon = options_.features.horizon;
-  torch::Tensor predicted;  // [N, T, 2]
-  if (predicts_) {
-    decoder->eval();
-    predicted = decoder
-                    ->forward(last_encoding_.hidden, last_displacement(last_graph_),
-                              last_graph_.positions, horizon)
-                    .positions[0]
-                    .contiguous();
-  }
-  const auto nodes = last_graph_.nodes[0].contiguous();  // [C, H, N]
+/// Row `row` of an acting batch as the pictures read it (ActingPrediction); `predicted`
+/// [B, N, T, 2] or undefined.
+ActingPrediction acting_prediction(const features::SocialGraphBatch& graph, const torch::Tensor& z,
+                                   const torch::Tensor& predicted, int64_t row, int horizon) {
+  const auto nodes = graph.nodes[row].contiguous();  // [C, H, N]
   const auto n_acc = nodes.accessor<float, 3>();
-  const auto mask_tensor = last_graph_.mask[0].contiguous();  // [H, N]
+  const auto mask_tensor = graph.mask[row].contiguous();  // [H, N]
   const auto mask = mask_tensor.accessor<float, 2>();
-  const auto valid = last_graph_.valid[0].contiguous();
+  const auto valid = graph.valid[row].contiguous();
   const auto v = valid.accessor<float, 1>();
-  const auto ids = last_graph_.ids[0].contiguous();
+  const auto ids = graph.ids[row].contiguous();
   const auto id = ids.accessor<int64_t, 1>();
-  const auto pos = last_graph_.positions[0].contiguous();
+  const auto pos = graph.positions[row].contiguous();
   const auto p = pos.accessor<float, 2>();
+  torch::Tensor future_tensor;
+  if (predicted.defined()) future_tensor = predicted[row].contiguous();  // [N, T, 2]
   const int64_t frames = nodes.size(1);
   ActingPrediction out;
   std::vector<int64_t> slots;
@@ -202,15 +184,45 @@ Gin::ActingPrediction Gin::last_prediction() {
         history.push_back({n_acc[features::kChannelX][t][n], n_acc[features::kChannelY][t][n]});
     out.history.push_back(std::move(history));
     Polyline future;
-    if (predicted.defined()) {
-      const auto f = predicted.accessor<float, 3>();
+    if (future_tensor.defined()) {
+      const auto f = future_tensor.accessor<float, 3>();
       future.push_back({p[n][0], p[n][1]});
       for (int k = 0; k < horizon; ++k) future.push_back({f[n][k][0], f[n][k][1]});
     }
     out.future.push_back(std::move(future));
   }
-  out.z = last_encoding_.z[0].index_select(0, torch::tensor(slots, torch::kLong)).clone();
+  const torch::Tensor zs =
+      z[row].index_select(0, torch::tensor(slots, torch::kLong)).to(torch::kFloat).contiguous();
+  out.z_dim = static_cast<int>(zs.size(1));
+  out.z.assign(zs.data_ptr<float>(), zs.data_ptr<float>() + zs.numel());
   return out;
+}
+
+}  // namespace
+
+void Gin::acting_outputs(const std::vector<ActInput>& inputs, bool hazard,
+                         std::vector<ActResult>& results) {
+  bool record = false;
+  for (const ActInput& in : inputs) record = record || in.state->records_prediction();
+  torch::NoGradGuard no_grad;
+  const int horizon = options_.features.horizon;
+  torch::Tensor predicted;  // [B, N, T, 2] in the ego frame of each row's step
+  if (predicts_ && (hazard || record)) {
+    decoder->eval();
+    predicted = decoder
+                    ->forward(last_encoding_.hidden, last_displacement(last_graph_),
+                              last_graph_.positions, horizon)
+                    .positions;
+  }
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const auto row = static_cast<int64_t>(i);
+    if (hazard && predicts_)
+      results[i].hazard = predicted_hazard(*inputs[i].frame, predicted[row], last_graph_.valid[row],
+                                           last_graph_.ids[row], options_.features);
+    if (inputs[i].state->records_prediction())
+      results[i].prediction =
+          acting_prediction(last_graph_, last_encoding_.z, predicted, row, horizon);
+  }
 }
 
 void Gin::save_extra(torch::serialize::OutputArchive& archive) const {

@@ -230,45 +230,51 @@ std::pair<NodeContext, NodeContext> Sac::batch_contexts(const replay::SampledBat
   return {split(0), split(b)};
 }
 
-void Sac::begin_episode() { acting_history_.clear(); }
-
-ActResult Sac::act(const Frame& frame, const replay::PathFeatures& path, ActMode mode) {
-  acting_history_.push_back(frame);
-  while (static_cast<int>(acting_history_.size()) > history_) acting_history_.pop_front();
-  std::vector<const Frame*> window(history_, nullptr);
-  const int offset = history_ - static_cast<int>(acting_history_.size());
-  for (std::size_t i = 0; i < acting_history_.size(); ++i) window[offset + i] = &acting_history_[i];
+std::vector<ActResult> Sac::act(const std::vector<ActInput>& inputs, ActMode mode) {
+  const auto k = static_cast<int64_t>(inputs.size());
+  std::vector<ActResult> results(inputs.size());
+  if (inputs.empty()) return results;
+  std::vector<features::FrameWindow> windows;
+  windows.reserve(inputs.size());
+  for (const ActInput& in : inputs) {
+    GIN_CHECK(in.frame && in.path && in.state, "act: an input without frame, path or state");
+    windows.push_back(features::FrameWindow::of(in.state->push(*in.frame, history_)));
+  }
 
   torch::NoGradGuard no_grad;
-  ActResult result;
   const auto& algo = options_.algo;
   const bool aux_active = algo.aux_cost && env_steps_ >= algo.aux_cost_start;
   NodeContext context;
   if (mode != ActMode::kUniform || aux_active) {
-    context = contexts({features::FrameWindow::of(window)}, false);
-    if (aux_active) result.hazard = acting_hazard(window, context);
+    context = contexts(windows, false);
+    acting_outputs(inputs, aux_active, results);
   }
-  result.aux_cost = result.hazard ? algo.aux_cost_value : 0.0;
-  aux_cost_pending_ = result.aux_cost;
-  torch::Tensor action;
+  for (ActResult& r : results) r.aux_cost = r.hazard ? algo.aux_cost_value : 0.0;
+  torch::Tensor actions;  // [K, A]
   if (mode == ActMode::kUniform) {
-    action = torch::rand({replay::kActionCount}, explore_generator_) * 2.0 - 1.0;
+    std::vector<torch::Tensor> rows;
+    for (int64_t i = 0; i < k; ++i)
+      rows.push_back(torch::rand({replay::kActionCount}, explore_generator_) * 2.0 - 1.0);
+    actions = torch::stack(rows);
   } else {
-    torch::Tensor p = torch::empty({1, replay::kPathFeatureCount});
-    for (int i = 0; i < replay::kPathFeatureCount; ++i) p[0][i] = path[i];
+    torch::Tensor p = torch::empty({k, replay::kPathFeatureCount});
+    auto pa = p.accessor<float, 2>();
+    for (int64_t i = 0; i < k; ++i)
+      for (int j = 0; j < replay::kPathFeatureCount; ++j) pa[i][j] = (*inputs[i].path)[j];
     const torch::Tensor s = state(context, p);
-    action = mode == ActMode::kDeterministic ? actor->act_deterministic(s)[0]
-                                             : actor->forward(s, false, explore_generator_).action[0];
+    actions = mode == ActMode::kDeterministic ? actor->act_deterministic(s)
+                                              : actor->forward(s, false, explore_generator_).action;
   }
-  auto a = action.accessor<float, 1>();
-  for (int i = 0; i < replay::kActionCount; ++i) result.action[i] = a[i];
-  return result;
+  actions = actions.contiguous();
+  const auto a = actions.accessor<float, 2>();
+  for (int64_t i = 0; i < k; ++i)
+    for (int j = 0; j < replay::kActionCount; ++j) results[i].action[j] = a[i][j];
+  return results;
 }
 
 void Sac::observe(const Transition& t) {
-  replay_->add(t.frame, t.path, t.action, t.reward, t.cost + aux_cost_pending_, t.terminated,
+  replay_->add(t.frame, t.path, t.action, t.reward, t.cost + t.aux_cost, t.terminated,
                t.truncated, t.next_frame, t.next_path);
-  aux_cost_pending_ = 0.0;
   ++env_steps_;
 }
 
@@ -402,7 +408,6 @@ void Sac::save(const std::string& dir, bool with_replay) const {
   write_optimizer(archive, "beta_optimizer", *beta_optimizer_);
   write_scalar(archive, "env_steps", static_cast<double>(env_steps_));
   write_scalar(archive, "updates", static_cast<double>(updates_));
-  write_scalar(archive, "aux_cost_pending", aux_cost_pending_);
   archive.write("explore_generator", explore_generator_.get_state());
   save_extra(archive);
   const std::string path = dir + "/agent.pt";
@@ -439,7 +444,6 @@ void Sac::load(const std::string& dir) {
     read_optimizer(archive, "beta_optimizer", *beta_optimizer_);
     env_steps_ = static_cast<long>(read_scalar(archive, "env_steps"));
     updates_ = static_cast<long>(read_scalar(archive, "updates"));
-    aux_cost_pending_ = read_scalar(archive, "aux_cost_pending");
     torch::Tensor generator_state;
     archive.read("explore_generator", generator_state);
     explore_generator_.set_state(generator_state);
@@ -457,7 +461,6 @@ void Sac::load(const std::string& dir) {
   }
   const std::string replay_path = dir + "/replay.bin";
   if (std::filesystem::exists(replay_path)) replay_->load(replay_path);
-  acting_history_.clear();
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -58,8 +58,8 @@ class Sac : public Agent {
  public:
   explicit Sac(const AgentOptions& options);
   std::string name() const override { return "sac"; }
-  void begin_episode() override;
-  ActResult act(const Frame& frame, const replay::PathFeatures& path, ActMode mode) override;
+  using Agent::act;
+  std::vector<ActResult> act(const std::vector<ActInput>& inputs, ActMode mode) override;
   void observe(const Transition& transition) override;
   UpdateStats update() override;
   UpdateStats update(const replay::SampledBatch& batch) override;
@@ -117,10 +117,10 @@ class Sac : public Agent {
                                         UpdateStats& stats);
   virtual void after_critic_step(UpdateStats& stats) {}
   virtual void after_update() {}
-  /// Auxiliary cost of the acting window (Gin); default none.
-  virtual bool acting_hazard(const std::vector<const Frame*>& window, const NodeContext& context) {
-    return false;
-  }
+  /// After contexts() of an acting batch (Gin): the Eq. 8 hazard of each row when `hazard`,
+  /// and the prediction of the rows whose ActingState records one. Default: nothing.
+  virtual void acting_outputs(const std::vector<ActInput>& inputs, bool hazard,
+                              std::vector<ActResult>& results) {}
   virtual void save_extra(torch::serialize::OutputArchive& archive) const {}
   virtual void load_extra(torch::serialize::InputArchive& archive) {}
   /// Parameters trained by the critic loss (Q, head; derived classes add theirs).
@@ -134,12 +134,10 @@ class Sac : public Agent {
   int history_ = 1;             ///< frames of a state window
   int prediction_window_ = 0;   ///< frames of a prediction window (GIN)
   double cost_limit_ = 0.0;
-  double aux_cost_pending_ = 0.0;
   long env_steps_ = 0;
   long updates_ = 0;
   std::unique_ptr<features::SocialGraphBuilder> state_graph_;  ///< H = history_
   std::unique_ptr<replay::FrameStore> replay_;
-  std::deque<Frame> acting_history_;
   at::Generator explore_generator_;
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, beta_optimizer_;
 };
@@ -193,26 +191,13 @@ class Gin : public Wcsac {
   /// Prediction loss and ADE of a batch of prediction windows, without a gradient step.
   std::pair<double, double> evaluate_prediction(const replay::SampledBatch& batch);
 
-  /// What the last act() saw and predicted, for pictures (gin render, gin tsne): one entry per
-  /// filled node slot of the acting window, slot order (the ego, id 0, first). Every polyline is
-  /// in the ego frame of the acting step (origin at the ego, +x along its heading), metres.
-  struct ActingPrediction {
-    std::vector<std::int64_t> ids;   ///< AgentState::id per filled slot
-    std::vector<Polyline> history;   ///< observed positions, oldest first, ending at the current one
-    std::vector<Polyline> future;    ///< current position then T_f predicted ones (empty polylines
-                                     ///< when the agent has no trained predictor)
-    torch::Tensor z;                 ///< [n, Dz] social context of those slots
-  };
-  /// Call right after act() (before any update): throws gin::Error when no acting window was
-  /// encoded (act() not called, or only uniform warm-up actions without the hazard).
-  ActingPrediction last_prediction();
-
  protected:
   NodeContext contexts(const std::vector<features::FrameWindow>& windows, bool grad) override;
   std::pair<NodeContext, NodeContext> batch_contexts(const replay::SampledBatch& batch,
                                                      UpdateStats& stats) override;
   void pre_rl_update(const replay::SampledBatch& batch, UpdateStats& stats) override;
-  bool acting_hazard(const std::vector<const Frame*>& window, const NodeContext& context) override;
+  void acting_outputs(const std::vector<ActInput>& inputs, bool hazard,
+                      std::vector<ActResult>& results) override;
   void save_extra(torch::serialize::OutputArchive& archive) const override;
   void load_extra(torch::serialize::InputArchive& archive) override;
   std::vector<torch::Tensor> critic_parameters() const override;
@@ -228,8 +213,8 @@ class Gin : public Wcsac {
   std::unique_ptr<features::SocialGraphBuilder> prediction_graph_;
   std::unique_ptr<torch::optim::Adam> prediction_optimizer_;
   at::Generator prediction_generator_;
-  features::SocialGraphBatch last_graph_;     ///< graph of the last contexts() call
-  modules::EncoderOutput last_encoding_;      ///< its encoding
+  features::SocialGraphBatch last_graph_;     ///< graph of the last contexts() call (scratch
+  modules::EncoderOutput last_encoding_;      ///< of act(): its encoding, read by acting_outputs)
 };
 
 }  // namespace gin::algos

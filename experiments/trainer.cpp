@@ -224,10 +224,10 @@ EvaluationResult evaluate(algos::Agent& agent, envs::NavigationEnv& env, const C
     EpisodeSummary e;
     try {
       envs::Observation obs = env.reset(eval_episode_seed(config, k));
-      agent.begin_episode();
+      algos::ActingState acting;
       while (true) {
         const algos::ActResult act =
-            agent.act(obs.frame, obs.path_features, algos::ActMode::kDeterministic);
+            agent.act(acting, obs.frame, obs.path_features, algos::ActMode::kDeterministic);
         const envs::StepResult r = env.step(act.action);
         if (store)
           store->add(obs.frame, obs.path_features, act.action, r.reward, r.cost, r.terminated,
@@ -451,7 +451,7 @@ bool Trainer::run() {
                               ? std::move(*first_observation_)
                               : env_->reset(episode_seed(state_.episode));
   first_observation_.reset();
-  agent_->begin_episode();
+  algos::ActingState acting;
   EpisodeSummary episode;
   double episode_aux = 0.0;
   algos::UpdateStats stats;
@@ -496,7 +496,7 @@ bool Trainer::run() {
     }
     const algos::ActMode mode = state_.step < config_.train.random_steps ? algos::ActMode::kUniform
                                                                           : algos::ActMode::kSample;
-    const algos::ActResult act = agent_->act(obs.frame, obs.path_features, mode);
+    const algos::ActResult act = agent_->act(acting, obs.frame, obs.path_features, mode);
     envs::StepResult r;
     bool faulted = false;
     try {
@@ -515,8 +515,8 @@ bool Trainer::run() {
     } else {
       if (nan_reward_step_ >= 0 && state_.step >= nan_reward_step_)
         r.reward = 1e38;  // test hook: the critic loss overflows
-      agent_->observe({obs.frame, obs.path_features, act.action, r.reward, r.cost, r.terminated,
-                       r.truncated, r.observation.frame, r.observation.path_features});
+      agent_->observe({obs.frame, obs.path_features, act.action, r.reward, r.cost, act.aux_cost,
+                       r.terminated, r.truncated, r.observation.frame, r.observation.path_features});
       episode.episode_return += r.reward;
       episode.cost += r.cost + act.aux_cost;
       episode_aux += act.aux_cost;
@@ -570,7 +570,7 @@ bool Trainer::run() {
         return false;
       }
       obs = env_->reset(episode_seed(state_.episode));
-      agent_->begin_episode();
+      acting.reset();
     } else {
       obs = r.observation;
     }

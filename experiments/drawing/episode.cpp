@@ -46,22 +46,22 @@ Vec2 ego_to_world(const AgentState& ego, Vec2 p) {
 
 namespace {
 
-/// Fills the prediction (GIN) and the Eq. 9 view of `step` after the agent acted on its frame.
-void capture(algos::Agent& agent, const Config& config, RecordedStep& step) {
+/// Fills the prediction (GIN) and the Eq. 9 view of `step` from what the agent returned when it
+/// acted on its frame.
+void capture(const algos::ActResult& act, const Config& config, RecordedStep& step) {
   const auto& f = config.features;
   const Frame& frame = step.frame;
   const auto ego_box = geometry::hazard_box(frame.ego, f.eps_length, f.eps_width, f.margin_speed);
   std::vector<geometry::OrientedBox> boxes;
   std::vector<Polyline> paths;
-  if (auto* gin = dynamic_cast<algos::Gin*>(&agent)) {
-    const auto p = gin->last_prediction();
+  if (act.prediction) {
+    const algos::ActingPrediction& p = *act.prediction;
     StepPrediction& out = step.prediction;
     out.ids = p.ids;
     out.history = p.history;
     out.future = p.future;
-    const auto z = p.z.to(torch::kFloat).contiguous();
-    out.z_dim = z.dim() == 2 ? static_cast<int>(z.size(1)) : 0;
-    out.z.assign(z.data_ptr<float>(), z.data_ptr<float>() + z.numel());
+    out.z_dim = p.z_dim;
+    out.z = p.z;
     step.has_prediction = true;
     auto world = [&](const Polyline& line) {
       Polyline w;
@@ -94,7 +94,7 @@ RecordedEpisode record_episode(algos::Agent& agent, envs::NavigationEnv& env, co
   RecordedEpisode e;
   e.seed = seed;
   envs::Observation obs = env.reset(seed);
-  agent.begin_episode();
+  algos::ActingState acting(/*record_prediction=*/true);
   e.route = env.route();
   e.lanes = env.lane_shapes();
   RecordedStep first;
@@ -105,8 +105,8 @@ RecordedEpisode record_episode(algos::Agent& agent, envs::NavigationEnv& env, co
   while (true) {
     RecordedStep& current = e.steps.back();
     const algos::ActResult act =
-        agent.act(obs.frame, obs.path_features, algos::ActMode::kDeterministic);
-    capture(agent, config, current);
+        agent.act(acting, obs.frame, obs.path_features, algos::ActMode::kDeterministic);
+    capture(act, config, current);
     if (!current.reason.empty()) {
       e.complete = true;
       break;

@@ -90,16 +90,16 @@ void digest(const std::string& label, const gin::Config& config, const std::stri
   }
   // Acting on one episode's frames in each mode (the acting window fills over the steps).
   toy::Observation obs = env.reset(123);
-  agent->begin_episode();
+  ActingState acting;
   for (int t = 0; t < 6; ++t) {
-    print_action("deterministic", agent->act(obs.frame, obs.path, ActMode::kDeterministic));
+    print_action("deterministic", agent->act(acting, obs.frame, obs.path, ActMode::kDeterministic));
     obs = env.step({0.2, 0.0}).observation;
   }
   obs = env.reset(124);
-  agent->begin_episode();
+  acting.reset();
   for (int t = 0; t < 6; ++t) {
-    print_action("sample", agent->act(obs.frame, obs.path, ActMode::kSample));
-    print_action("uniform", agent->act(obs.frame, obs.path, ActMode::kUniform));
+    print_action("sample", agent->act(acting, obs.frame, obs.path, ActMode::kSample));
+    print_action("uniform", agent->act(acting, obs.frame, obs.path, ActMode::kUniform));
     obs = env.step({0.2, 0.0}).observation;
   }
 }

@@ -54,7 +54,8 @@ TEST(AgentState, SingleFrameStateIs261AtPaperSizes) {
   Sac sac(o);
   toy::InteractingTrafficToy env;
   const auto obs = env.reset(1);
-  const auto act = sac.act(obs.frame, obs.path, ActMode::kDeterministic);
+  ActingState acting;
+  const auto act = sac.act(acting, obs.frame, obs.path, ActMode::kDeterministic);
   EXPECT_LE(std::abs(act.action[0]), 1.0);
   EXPECT_EQ(sac.actor->options.state_dim(), 261);
 }
@@ -63,19 +64,119 @@ TEST(AgentAct, DeterministicIsRepeatableAndSamplingUsesTheGenerator) {
   auto agent = make_agent(small_config("gin"));
   toy::InteractingTrafficToy env;
   const auto obs = env.reset(3);
-  agent->begin_episode();
-  const auto a = agent->act(obs.frame, obs.path, ActMode::kDeterministic);
-  agent->begin_episode();
-  const auto b = agent->act(obs.frame, obs.path, ActMode::kDeterministic);
+  ActingState acting;
+  const auto a = agent->act(acting, obs.frame, obs.path, ActMode::kDeterministic);
+  acting.reset();
+  const auto b = agent->act(acting, obs.frame, obs.path, ActMode::kDeterministic);
   EXPECT_EQ(a.action, b.action);
-  agent->begin_episode();
-  const auto c = agent->act(obs.frame, obs.path, ActMode::kSample);
-  agent->begin_episode();
-  const auto d = agent->act(obs.frame, obs.path, ActMode::kSample);
+  acting.reset();
+  const auto c = agent->act(acting, obs.frame, obs.path, ActMode::kSample);
+  acting.reset();
+  const auto d = agent->act(acting, obs.frame, obs.path, ActMode::kSample);
   EXPECT_NE(c.action, d.action);
-  const auto u = agent->act(obs.frame, obs.path, ActMode::kUniform);
+  const auto u = agent->act(acting, obs.frame, obs.path, ActMode::kUniform);
   EXPECT_LE(std::abs(u.action[0]), 1.0);
   EXPECT_LE(std::abs(u.action[1]), 1.0);
+}
+
+/// The deterministic actions of acting on `steps` observations of `env` from reset(seed) on, each
+/// step driving the ego with a fixed action (the agent's choices do not steer the sequence).
+std::vector<gin::replay::Action> act_alone(Agent& agent, std::uint64_t seed, int steps) {
+  toy::InteractingTrafficToy env(10);
+  toy::Observation obs = env.reset(seed);
+  ActingState acting;
+  std::vector<gin::replay::Action> out;
+  for (int t = 0; t < steps; ++t) {
+    out.push_back(agent.act(acting, obs.frame, obs.path, ActMode::kDeterministic).action);
+    obs = env.step({0.3, 0.0}).observation;
+  }
+  return out;
+}
+
+TEST(AgentAct, EachEnvironmentKeepsItsOwnActingWindow) {
+  // Two environments interleaved on one agent act as each does alone: the acting window (H 4)
+  // lives in the caller's ActingState, not in the agent. Batched over both, the same numbers up
+  // to float rounding of the batch-2 products.
+  auto agent = make_agent(small_config("gin"));
+  const auto alone_a = act_alone(*agent, 21, 6);
+  const auto alone_b = act_alone(*agent, 22, 6);
+  ASSERT_NE(alone_a, alone_b);
+  toy::InteractingTrafficToy env_a(10), env_b(10);
+  toy::Observation a = env_a.reset(21), b = env_b.reset(22);
+  ActingState state_a, state_b;
+  for (int t = 0; t < 6; ++t) {
+    EXPECT_EQ(agent->act(state_a, a.frame, a.path, ActMode::kDeterministic).action, alone_a[t]) << t;
+    EXPECT_EQ(agent->act(state_b, b.frame, b.path, ActMode::kDeterministic).action, alone_b[t]) << t;
+    a = env_a.step({0.3, 0.0}).observation;
+    b = env_b.step({0.3, 0.0}).observation;
+  }
+  a = env_a.reset(21);
+  b = env_b.reset(22);
+  state_a.reset();
+  state_b.reset();
+  for (int t = 0; t < 6; ++t) {
+    const auto both = agent->act({{&a.frame, &a.path, &state_a}, {&b.frame, &b.path, &state_b}},
+                                 ActMode::kDeterministic);
+    ASSERT_EQ(both.size(), 2u);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR(both[0].action[i], alone_a[t][i], 1e-5) << t;
+      EXPECT_NEAR(both[1].action[i], alone_b[t][i], 1e-5) << t;
+    }
+    a = env_a.step({0.3, 0.0}).observation;
+    b = env_b.step({0.3, 0.0}).observation;
+  }
+}
+
+TEST(AgentAct, BatchedDrawsHappenInInputOrder) {
+  // Uniform warm-up: a batch of two draws what acting on the first, then the second, draws.
+  // Sampling: a fixed sequence of batched inputs gives fixed actions, one draw per environment.
+  for (const char* name : {"sac", "gin"}) {
+    SCOPED_TRACE(name);
+    auto batched = make_agent(small_config(name));
+    auto one_by_one = make_agent(small_config(name));
+    toy::InteractingTrafficToy env_a(10), env_b(10);
+    const toy::Observation a = env_a.reset(31), b = env_b.reset(32);
+    ActingState sa, sb, oa, ob;
+    const auto both = batched->act({{&a.frame, &a.path, &sa}, {&b.frame, &b.path, &sb}},
+                                   ActMode::kUniform);
+    EXPECT_EQ(both[0].action, one_by_one->act(oa, a.frame, a.path, ActMode::kUniform).action);
+    EXPECT_EQ(both[1].action, one_by_one->act(ob, b.frame, b.path, ActMode::kUniform).action);
+    EXPECT_NE(both[0].action, both[1].action);
+    std::vector<std::vector<ActResult>> runs;
+    for (int run = 0; run < 2; ++run) {
+      auto agent = make_agent(small_config(name));
+      ActingState ra, rb;
+      runs.push_back(agent->act({{&a.frame, &a.path, &ra}, {&a.frame, &a.path, &rb}},
+                                ActMode::kSample));
+    }
+    EXPECT_EQ(runs[0][0].action, runs[1][0].action);
+    EXPECT_EQ(runs[0][1].action, runs[1][1].action);
+    EXPECT_NE(runs[0][0].action, runs[0][1].action);  // the same observation, two draws
+  }
+}
+
+TEST(AgentAct, PredictionsOnlyWhereTheActingStateAsksAndTheAgentHasASocialContext) {
+  toy::InteractingTrafficToy env(10);
+  const toy::Observation obs = env.reset(41);
+  auto gin_agent = make_agent(small_config("gin"));
+  ActingState quiet, recording(/*record_prediction=*/true);
+  EXPECT_FALSE(gin_agent->act(quiet, obs.frame, obs.path, ActMode::kDeterministic).prediction);
+  const auto with = gin_agent->act(recording, obs.frame, obs.path, ActMode::kDeterministic);
+  ASSERT_TRUE(with.prediction.has_value());
+  const ActingPrediction& p = *with.prediction;
+  ASSERT_FALSE(p.ids.empty());
+  EXPECT_EQ(p.ids[0], 0);  // the ego first
+  EXPECT_EQ(p.history.size(), p.ids.size());
+  ASSERT_EQ(p.future.size(), p.ids.size());
+  EXPECT_EQ(p.future[0].size(), static_cast<std::size_t>(small_config("gin").features.horizon + 1));
+  EXPECT_EQ(p.z_dim, small_config("gin").model.gru_hidden);
+  EXPECT_EQ(p.z.size(), p.ids.size() * static_cast<std::size_t>(p.z_dim));
+  // Warm-up actions before the hazard starts encode nothing: no prediction.
+  ActingState warm(/*record_prediction=*/true);
+  EXPECT_FALSE(gin_agent->act(warm, obs.frame, obs.path, ActMode::kUniform).prediction);
+  auto sac = make_agent(small_config("sac"));
+  ActingState sac_state(/*record_prediction=*/true);
+  EXPECT_FALSE(sac->act(sac_state, obs.frame, obs.path, ActMode::kDeterministic).prediction);
 }
 
 TEST(AgentUpdate, SacStatsAreFiniteAndTargetsMove) {
@@ -189,16 +290,16 @@ TEST(AgentAuxCost, HazardCostIsAddedAfterTheStart) {
   next.ego.x += 0.5;
   next.agents[0].x += 0.5;
   const gin::replay::PathFeatures path{5, 0, 0, 0, 0};
-  agent->begin_episode();
-  const auto first = agent->act(frame, path, ActMode::kDeterministic);
+  ActingState acting;
+  const auto first = agent->act(acting, frame, path, ActMode::kDeterministic);
   EXPECT_EQ(first.aux_cost, 0.0);  // env step 0 < aux_cost_start
-  agent->observe({frame, path, first.action, 0.0, 2.0, false, false, next, path});
-  const auto second = agent->act(next, path, ActMode::kDeterministic);
+  agent->observe({frame, path, first.action, 0.0, 2.0, first.aux_cost, false, false, next, path});
+  const auto second = agent->act(acting, next, path, ActMode::kDeterministic);
   EXPECT_TRUE(second.hazard);
   EXPECT_DOUBLE_EQ(second.aux_cost, 0.75);
   gin::Frame last = next;
   last.time = 0.2;
-  agent->observe({next, path, second.action, 0.0, 2.0, false, true, last, path});
+  agent->observe({next, path, second.action, 0.0, 2.0, second.aux_cost, false, true, last, path});
   const auto batch = agent->replay().gather({0, 1});
   EXPECT_FLOAT_EQ(batch.cost[0].item<float>(), 2.0f);
   EXPECT_FLOAT_EQ(batch.cost[1].item<float>(), 2.75f);
@@ -228,10 +329,9 @@ TEST(AgentCheckpoint, SaveLoadContinuesExactly) {
       EXPECT_EQ(sa.prediction_loss, sb.prediction_loss);
     }
     const auto obs = env.reset(77);
-    a->begin_episode();
-    b->begin_episode();
-    EXPECT_EQ(a->act(obs.frame, obs.path, ActMode::kSample).action,
-              b->act(obs.frame, obs.path, ActMode::kSample).action);
+    ActingState acting_a, acting_b;
+    EXPECT_EQ(a->act(acting_a, obs.frame, obs.path, ActMode::kSample).action,
+              b->act(acting_b, obs.frame, obs.path, ActMode::kSample).action);
     std::filesystem::remove_all(dir);
   }
 }

@@ -27,12 +27,12 @@ enum class End { kTerminated, kTruncated };
 /// kStepCost; the last step is recorded as a terminal or as a time-limit truncation.
 void play_episode(Agent& agent, toy::Env& env, std::uint64_t seed, int steps, End end) {
   toy::Observation obs = env.reset(seed);
-  agent.begin_episode();
+  ActingState acting;
   for (int t = 0; t < steps; ++t) {
-    const ActResult act = agent.act(obs.frame, obs.path, ActMode::kUniform);
+    const ActResult act = agent.act(acting, obs.frame, obs.path, ActMode::kUniform);
     const toy::StepResult r = env.step(act.action);
     const bool last = t + 1 == steps;
-    agent.observe({obs.frame, obs.path, act.action, r.reward, kStepCost,
+    agent.observe({obs.frame, obs.path, act.action, r.reward, kStepCost, act.aux_cost,
                    last && end == End::kTerminated, last && end == End::kTruncated,
                    r.observation.frame, r.observation.path});
     obs = r.observation;
@@ -135,9 +135,9 @@ TEST(AgentSwitches, WhatEachGinSwitchTrains) {
 /// The deterministic action after acting on `frames` from the start of an episode.
 gin::replay::Action act_on(Agent& agent, const std::vector<gin::Frame>& frames) {
   const gin::replay::PathFeatures path{5.0, 0.0, 0.0, 0.0, 0.0};
-  agent.begin_episode();
+  ActingState acting;
   ActResult last;
-  for (const auto& f : frames) last = agent.act(f, path, ActMode::kDeterministic);
+  for (const auto& f : frames) last = agent.act(acting, f, path, ActMode::kDeterministic);
   return last.action;
 }
 
@@ -254,21 +254,21 @@ TEST(AgentAuxCost, HazardFiresOnCrossingPredictionsOnlyWithBoxesApart) {
 }
 
 TEST(AgentAuxCost, ActingHazardIsEq8OnTheAgentsOwnPredictions) {
-  // The hazard act() reports is predicted_hazard() on the trajectories last_prediction() shows
-  // (the decoder rollout of the acting window, in the ego frame), in dense toy traffic where
-  // some steps fire and some do not.
+  // The hazard act() reports is predicted_hazard() on the trajectories its ActResult::prediction
+  // shows (the decoder rollout of the acting window, in the ego frame), in dense toy traffic
+  // where some steps fire and some do not.
   auto config = small_config("gin");
   config.algo.aux_cost_start = 0;
   auto agent = make_agent(config);
-  auto& gin_agent = dynamic_cast<Gin&>(*agent);
   toy::InteractingTrafficToy env(16);
   int fired = 0, quiet = 0;
   for (std::uint64_t episode = 0; episode < 4; ++episode) {
     toy::Observation obs = env.reset(40 + episode);
-    agent->begin_episode();
+    ActingState acting(/*record_prediction=*/true);
     for (int t = 0; t < 40; ++t) {
-      const ActResult act = agent->act(obs.frame, obs.path, ActMode::kDeterministic);
-      const Gin::ActingPrediction p = gin_agent.last_prediction();
+      const ActResult act = agent->act(acting, obs.frame, obs.path, ActMode::kDeterministic);
+      ASSERT_TRUE(act.prediction.has_value());
+      const ActingPrediction& p = *act.prediction;
       const auto n = static_cast<int64_t>(p.ids.size());
       torch::Tensor predicted = torch::zeros({n, config.features.horizon, 2});
       for (int64_t k = 0; k < n; ++k)
@@ -314,11 +314,11 @@ TEST(AgentAuxCost, AuxCostOffNeverAddsTheHazard) {
   config.algo.aux_cost_start = 0;
   auto agent = make_agent(config);
   const OverlapSteps s = overlap_steps(0.0);
-  agent->begin_episode();
-  const auto act = agent->act(s.frame, s.path, ActMode::kDeterministic);
+  ActingState acting;
+  const auto act = agent->act(acting, s.frame, s.path, ActMode::kDeterministic);
   EXPECT_FALSE(act.hazard);
   EXPECT_EQ(act.aux_cost, 0.0);
-  agent->observe({s.frame, s.path, act.action, 0.0, 2.0, false, true, s.next, s.path});
+  agent->observe({s.frame, s.path, act.action, 0.0, 2.0, act.aux_cost, false, true, s.next, s.path});
   EXPECT_FLOAT_EQ(agent->replay().gather({0}).cost[0].item<float>(), 2.0f);
 }
 
@@ -330,24 +330,26 @@ TEST(AgentAuxCost, StartStepCountsAcrossAResume) {
   config.algo.aux_cost_start = 6;
   config.algo.aux_cost_value = 0.75;
   auto first = make_agent(config);
-  first->begin_episode();
+  ActingState acting;
   for (int t = 0; t < 5; ++t) {
     const OverlapSteps s = overlap_steps(0.1 * t);
-    const auto act = first->act(s.frame, s.path, ActMode::kDeterministic);
+    const auto act = first->act(acting, s.frame, s.path, ActMode::kDeterministic);
     EXPECT_EQ(act.aux_cost, 0.0) << "step " << t;
-    first->observe({s.frame, s.path, act.action, 0.0, 0.0, false, false, s.next, s.path});
+    first->observe({s.frame, s.path, act.action, 0.0, 0.0, act.aux_cost, false, false, s.next,
+                    s.path});
   }
   first->save(dir, /*with_replay=*/true);
   auto resumed = make_agent(config);
   resumed->load(dir);
   ASSERT_EQ(resumed->env_steps(), 5);
-  resumed->begin_episode();
+  acting.reset();
   const OverlapSteps s5 = overlap_steps(0.5);
-  const auto at5 = resumed->act(s5.frame, s5.path, ActMode::kDeterministic);
+  const auto at5 = resumed->act(acting, s5.frame, s5.path, ActMode::kDeterministic);
   EXPECT_EQ(at5.aux_cost, 0.0);  // env step 5 < 6
-  resumed->observe({s5.frame, s5.path, at5.action, 0.0, 0.0, false, false, s5.next, s5.path});
+  resumed->observe({s5.frame, s5.path, at5.action, 0.0, 0.0, at5.aux_cost, false, false, s5.next,
+                    s5.path});
   const OverlapSteps s6 = overlap_steps(0.6);
-  const auto at6 = resumed->act(s6.frame, s6.path, ActMode::kDeterministic);
+  const auto at6 = resumed->act(acting, s6.frame, s6.path, ActMode::kDeterministic);
   EXPECT_TRUE(at6.hazard);
   EXPECT_DOUBLE_EQ(at6.aux_cost, 0.75);
   std::filesystem::remove_all(dir);

@@ -227,8 +227,8 @@ TEST(GaussianHmm, AgentActsOnTheHmmContextOfAFittedFile) {
   other.id = 3;
   other.x = 4.0;
   f.agents.push_back(other);
-  agent->begin_episode();
-  const auto r = agent->act(f, {}, gin::algos::ActMode::kDeterministic);
+  gin::algos::ActingState acting;
+  const auto r = agent->act(acting, f, {}, gin::algos::ActMode::kDeterministic);
   EXPECT_TRUE(std::isfinite(r.action[0]) && std::isfinite(r.action[1]));
   EXPECT_LE(std::abs(r.action[0]), 1.0);
   c.model.hmm_states = 2;

@@ -38,17 +38,17 @@ struct TrainSchedule {
 inline void train(Agent& agent, toy::Env& env, const TrainSchedule& schedule, std::uint64_t seed) {
   std::uint64_t episode = 0;
   toy::Observation obs = env.reset(seed * 1000 + episode);
-  agent.begin_episode();
+  ActingState acting;
   for (long step = 0; step < schedule.steps; ++step) {
     const ActMode mode = step < schedule.random_steps ? ActMode::kUniform : ActMode::kSample;
-    const ActResult act = agent.act(obs.frame, obs.path, mode);
+    const ActResult act = agent.act(acting, obs.frame, obs.path, mode);
     const toy::StepResult r = env.step(act.action);
-    agent.observe({obs.frame, obs.path, act.action, r.reward, r.cost, r.terminated, r.truncated,
-                   r.observation.frame, r.observation.path});
+    agent.observe({obs.frame, obs.path, act.action, r.reward, r.cost, act.aux_cost, r.terminated,
+                   r.truncated, r.observation.frame, r.observation.path});
     if (step >= schedule.update_after) agent.update();
     if (r.terminated || r.truncated) {
       obs = env.reset(seed * 1000 + ++episode);
-      agent.begin_episode();
+      acting.reset();
     } else {
       obs = r.observation;
     }
@@ -87,9 +87,10 @@ EpisodeSummary evaluate_policy(toy::Env& env, int episodes, std::uint64_t seed, 
 
 /// Deterministic episodes of the agent (no learning).
 inline EpisodeSummary evaluate(Agent& agent, toy::Env& env, int episodes, std::uint64_t seed) {
-  return evaluate_policy(env, episodes, seed, [&] { agent.begin_episode(); },
+  ActingState acting;
+  return evaluate_policy(env, episodes, seed, [&] { acting.reset(); },
                          [&](const toy::Observation& o) {
-                           return agent.act(o.frame, o.path, ActMode::kDeterministic).action;
+                           return agent.act(acting, o.frame, o.path, ActMode::kDeterministic).action;
                          });
 }
 

@@ -57,15 +57,15 @@ std::unique_ptr<Agent> filled_agent(const gin::Config& config, long steps) {
   toy::InteractingTrafficToy env(24);
   std::uint64_t episode = 0;
   auto obs = env.reset(episode);
-  agent->begin_episode();
+  gin::algos::ActingState acting;
   for (long t = 0; t < steps; ++t) {
-    const auto act = agent->act(obs.frame, obs.path, ActMode::kUniform);
+    const auto act = agent->act(acting, obs.frame, obs.path, ActMode::kUniform);
     const auto r = env.step(act.action);
-    agent->observe({obs.frame, obs.path, act.action, r.reward, r.cost, r.terminated, r.truncated,
-                    r.observation.frame, r.observation.path});
+    agent->observe({obs.frame, obs.path, act.action, r.reward, r.cost, act.aux_cost, r.terminated,
+                    r.truncated, r.observation.frame, r.observation.path});
     if (r.truncated || r.terminated) {
       obs = env.reset(++episode);
-      agent->begin_episode();
+      acting.reset();
     } else {
       obs = r.observation;
     }

@@ -1,6 +1,6 @@
 // The exported files against the live trained agent: a small GIN agent trained on the toy traffic,
 // saved, exported through the path `gin export` takes (experiments/export_checkpoint.h), and
-// policy.pt / predictor.pt compared with act() / last_prediction() of the agent that trained.
+// policy.pt / predictor.pt compared with act() (its action and ActResult::prediction) of the agent that trained.
 #include <gtest/gtest.h>
 #include <torch/script.h>
 #include <torch/torch.h>
@@ -139,11 +139,13 @@ TEST(ExportLive, FilesMatchTheTrainedAgentOnToyEpisodes) {
     // (late entries, vehicles leaving) then do not depend on what the training learned.
     std::mt19937_64 drive(1000 + e);
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-    agent->begin_episode();
+    ga::ActingState acting(/*record_prediction=*/true);
     std::deque<gin::Frame> history;
     for (int t = 0; t < kStepsPerEpisode; ++t) {
-      const ga::ActResult act = agent->act(obs.frame, obs.path, ga::ActMode::kDeterministic);
-      const ga::Gin::ActingPrediction live_prediction = gin_agent->last_prediction();
+      const ga::ActResult act =
+          agent->act(acting, obs.frame, obs.path, ga::ActMode::kDeterministic);
+      ASSERT_TRUE(act.prediction.has_value());
+      const ga::ActingPrediction& live_prediction = *act.prediction;
       history.push_back(obs.frame);
       if (static_cast<int>(history.size()) > h) history.pop_front();
       const auto window = acting_window(history, h);
