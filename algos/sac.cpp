@@ -234,11 +234,15 @@ std::vector<ActResult> Sac::act(const std::vector<ActInput>& inputs, ActMode mod
   const auto k = static_cast<int64_t>(inputs.size());
   std::vector<ActResult> results(inputs.size());
   if (inputs.empty()) return results;
+  // FrameWindow points into the frame vectors: they live until the graph is built.
+  std::vector<std::vector<const Frame*>> frames;
+  frames.reserve(inputs.size());
   std::vector<features::FrameWindow> windows;
   windows.reserve(inputs.size());
   for (const ActInput& in : inputs) {
     GIN_CHECK(in.frame && in.path && in.state, "act: an input without frame, path or state");
-    windows.push_back(features::FrameWindow::of(in.state->push(*in.frame, history_)));
+    frames.push_back(in.state->push(*in.frame, history_));
+    windows.push_back(features::FrameWindow::of(frames.back()));
   }
 
   torch::NoGradGuard no_grad;
