@@ -3,10 +3,12 @@
 #                    rule driver (no libsumo)
 #   gin_envs_sumo    the simulation on libsumo (envs/sumo/): only the worker links it
 #   gin-env-worker   the simulator process (envs/worker/), one per NavigationEnv
-#   gin_envs         (gin::envs) NavigationEnv, the facade the rest of the project uses; it
+#   gin_envs         (gin::envs) NavigationEnv, the facade the rest of the project uses, and
+#                    EnvPool (several at once); it
 #                    starts gin-env-worker, so building it builds the worker too
 file(GLOB GIN_ENVS_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM GIN_ENVS_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/navigation_env.cpp)
+list(REMOVE_ITEM GIN_ENVS_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/navigation_env.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/env_pool.cpp)
 add_library(gin_envs_common ${GIN_ENVS_COMMON_SOURCES})
 target_include_directories(gin_envs_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gin_envs_common PUBLIC gin::core)
@@ -30,7 +32,7 @@ set_target_properties(gin_env_worker PROPERTIES OUTPUT_NAME gin-env-worker
 target_link_libraries(gin_env_worker PRIVATE gin_project_options gin_envs_sumo)
 gin_use_pch(gin_env_worker)
 
-add_library(gin_envs navigation_env.cpp)
+add_library(gin_envs navigation_env.cpp env_pool.cpp)
 add_library(gin::envs ALIAS gin_envs)
 target_link_libraries(gin_envs PUBLIC gin_envs_common)
 target_compile_definitions(gin_envs PRIVATE GIN_ENV_WORKER_PATH="$<TARGET_FILE:gin_env_worker>")

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 
@@ -27,7 +28,9 @@ constexpr const char* kWorkerName = "gin-env-worker";
 // Start-up (exec, loading the libraries, SUMO's start, reading the network) may take a few
 // seconds on a loaded machine; a short env.sim_timeout_s (tests of hangs) must not cut it.
 constexpr double kMinStartupTimeoutSeconds = 30.0;
-constexpr int kResetTries = 2;  // a reset whose simulator is lost is tried once more
+constexpr int kResetTries = 2;
+// With sumo-gui a user may pause the simulation in its window for as long as they like.
+constexpr double kGuiTimeoutSeconds = 7 * 24 * 3600.0;  // a reset whose simulator is lost is tried once more
 
 bool executable(const std::string& path) {
   return !path.empty() && ::access(path.c_str(), X_OK) == 0 && fs::is_regular_file(path);
@@ -90,8 +93,12 @@ void NavigationEnv::start_simulator() {
   WorkerLaunch launch;
   launch.program = worker_program_;
   launch.log_file = simulator_.log_file;
-  launch.timeout_s = options_.sim_timeout_s;
-  launch.pass_fault_variables = starts_ == 0;  // a test fault fires once per environment
+  launch.timeout_s = simulator_.gui ? kGuiTimeoutSeconds : options_.sim_timeout_s;
+  launch.gui = simulator_.gui;
+  // A test fault (GIN_FAULT_KILL_AT, GIN_FAULT_SIGNAL_AT) fires once per process: only the
+  // first simulator this process starts gets the variables, whichever environment starts it.
+  static std::atomic<bool> fault_variables_passed{false};
+  launch.pass_fault_variables = !fault_variables_passed.exchange(true);
   auto worker = std::make_unique<WorkerProcess>(launch);
   ++starts_;
   protocol::InitRequest init;
@@ -99,7 +106,7 @@ void NavigationEnv::start_simulator() {
   init.root_seed = root_seed_;
   auto ready = expect<protocol::ReadyReply>(
       worker->call(protocol::encode(init), "start-up",
-                   std::max(options_.sim_timeout_s, kMinStartupTimeoutSeconds)));
+                   std::max(launch.timeout_s, kMinStartupTimeoutSeconds)));
   if (!network_) {
     network_ = std::make_unique<RoadNetwork>(
         RoadNetwork::from_parts(std::move(ready.lanes), std::move(ready.edges)));
@@ -109,23 +116,45 @@ void NavigationEnv::start_simulator() {
   if (pending_fault_step_ >= 0) inject_fault(pending_fault_step_, pending_fault_kind_);
 }
 
-Observation NavigationEnv::reset(std::uint64_t seed) { return reset_in_simulator(seed, nullptr); }
-
-Observation NavigationEnv::reset(std::uint64_t seed, const ScenarioSpec& scenario) {
-  return reset_in_simulator(seed, &scenario);
+Observation NavigationEnv::reset(std::uint64_t seed) {
+  send_reset(seed, nullptr);
+  return receive_reset();
 }
 
-Observation NavigationEnv::reset_in_simulator(std::uint64_t seed, const ScenarioSpec* scenario) {
+Observation NavigationEnv::reset(std::uint64_t seed, const ScenarioSpec& scenario) {
+  send_reset(seed, &scenario);
+  return receive_reset();
+}
+
+void NavigationEnv::send_reset(std::uint64_t seed, const ScenarioSpec* scenario) {
   done_ = true;
   protocol::ResetRequest req;
   req.seed = seed;
   req.staged = scenario != nullptr;
   if (scenario) req.scenario = *scenario;
-  const std::string request = protocol::encode(req);
+  pending_reset_ = protocol::encode(req);
   for (int attempt = 1;; ++attempt) {
     try {
       if (!worker_ || !worker_->alive()) start_simulator();
-      const auto reply = expect<protocol::ResetReply>(worker_->call(request, "reset"));
+      worker_->send(pending_reset_, "reset");
+      return;
+    } catch (const SimulationError&) {
+      if ((worker_ && worker_->alive()) || attempt >= kResetTries) throw;
+    }
+  }
+}
+
+Observation NavigationEnv::receive_reset() {
+  GIN_CHECK(!pending_reset_.empty(), "NavigationEnv::receive_reset() without send_reset()");
+  const std::string request = std::move(pending_reset_);
+  pending_reset_.clear();
+  for (int attempt = 1;; ++attempt) {
+    try {
+      if (attempt > 1) {  // the first simulator was lost: a new one gets the request again
+        start_simulator();
+        worker_->send(request, "reset");
+      }
+      const auto reply = expect<protocol::ResetReply>(worker_->receive());
       route_path_ = features::Path(reply.route);
       route_edges_ = reply.route_edges;
       live_npcs_ = reply.live_npcs;
@@ -142,15 +171,30 @@ Observation NavigationEnv::reset_in_simulator(std::uint64_t seed, const Scenario
 }
 
 StepResult NavigationEnv::step(const std::array<double, 2>& action) {
+  send_step(action);
+  return receive_step();
+}
+
+void NavigationEnv::send_step(const std::array<double, 2>& action) {
   GIN_CHECK(!done_, "NavigationEnv::step() after the episode ended (or before reset()): "
                     "call reset() first");
   GIN_CHECK(worker_ && worker_->alive(), "NavigationEnv::step() without a simulator process");
   protocol::StepRequest req;
   req.action = action;
+  try {
+    worker_->send(protocol::encode(req), "step " + std::to_string(step_count_ + 1));
+  } catch (const Error&) {
+    done_ = true;  // whatever failed, this episode cannot go on
+    throw;
+  }
+}
+
+StepResult NavigationEnv::receive_step() {
+  GIN_CHECK(worker_ && worker_->alive() && worker_->awaiting_reply(),
+            "NavigationEnv::receive_step() without send_step()");
   protocol::StepReply reply;
   try {
-    reply = expect<protocol::StepReply>(
-        worker_->call(protocol::encode(req), "step " + std::to_string(step_count_ + 1)));
+    reply = expect<protocol::StepReply>(worker_->receive());
   } catch (const Error&) {
     done_ = true;  // whatever failed, this episode cannot go on
     throw;

@@ -58,6 +58,9 @@ struct SimulatorOptions {
   /// The worker program; empty: $GIN_ENV_WORKER, else gin-env-worker next to this
   /// executable, else the one of the build tree.
   std::string worker_program;
+  /// Show the simulation in SUMO's window (sumo-gui, started by the worker with --start and
+  /// --quit-on-end); needs a display. Steps then wait for the window (no env.sim_timeout_s).
+  bool gui = false;
 };
 
 class NavigationEnv {
@@ -82,6 +85,16 @@ class NavigationEnv {
   /// called before reset() or after the episode ended, gin::SimulationError when the simulator
   /// process is lost (the episode is then over: reset() next).
   StepResult step(const std::array<double, 2>& action);
+
+  /// reset() and step() in two halves, so that several environments compute at once (send to
+  /// each, then receive from each; envs/env_pool.h). Between a send and its receive only the
+  /// matching receive may be called. The receives throw what reset() and step() throw; a
+  /// send throws gin::SimulationError when the simulator is lost already (step) or cannot be
+  /// started (reset), the episode is then over as with step().
+  void send_reset(std::uint64_t seed, const ScenarioSpec* scenario = nullptr);
+  Observation receive_reset();
+  void send_step(const std::array<double, 2>& action);
+  StepResult receive_step();
 
   /// The global path of the current episode (lane centre lines, start to goal).
   const Polyline& route() const { return route_path_.points(); }
@@ -119,7 +132,7 @@ class NavigationEnv {
 
  private:
   void start_simulator();
-  Observation reset_in_simulator(std::uint64_t seed, const ScenarioSpec* scenario);
+  std::string pending_reset_;  ///< the encoded reset request in flight (sent again on a loss)
 
   std::unique_ptr<WorkerProcess> worker_;
   SimulatorOptions simulator_;

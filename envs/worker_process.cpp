@@ -96,6 +96,7 @@ WorkerProcess::WorkerProcess(WorkerLaunch launch) : launch_(std::move(launch)) {
   // Everything the child needs is built before fork: it must not allocate.
   const pid_t parent = ::getpid();
   std::vector<std::string> args{launch_.program, "--parent-pid", std::to_string(parent)};
+  if (launch_.gui) args.push_back("--gui");
   std::vector<std::string> env;
   for (char** e = environ; e != nullptr && *e != nullptr; ++e) {
     const std::string entry(*e);
@@ -233,6 +234,7 @@ void WorkerProcess::fail(const std::string& cause, const std::string& what, bool
     reason = describe_status(status);
   }
   pid_ = -1;
+  awaiting_ = false;
   drain_log(kLogDrainMs);
   const std::string output = last_output();
   const std::string message = "simulator process " + std::to_string(pid) + " lost during " +
@@ -248,39 +250,56 @@ void WorkerProcess::fail(const std::string& cause, const std::string& what, bool
 
 protocol::Message WorkerProcess::call(const std::string& request, const std::string& what,
                                       double timeout_s) {
-  GIN_CHECK(alive(), "WorkerProcess::call on a simulator process that is gone");
-  const double timeout = timeout_s >= 0.0 ? timeout_s : launch_.timeout_s;
-  const auto deadline =
-      Clock::now() + std::chrono::microseconds(static_cast<long long>(std::ceil(timeout * 1e6)));
-  const std::string no_reply = "no reply within " + format_seconds(timeout) + " s (hung)";
+  send(request, what, timeout_s);
+  return receive();
+}
 
-  // Waits until `fd` is ready for `events` or the deadline passes, draining the worker's
-  // output meanwhile (a full output pipe would block the worker and look like a hang).
-  auto wait = [&](int fd, short events) {
-    while (true) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-      if (left.count() < 0) return false;
-      pollfd p[2] = {{fd, events, 0}, {log_fd_, POLLIN, 0}};
-      const int n = ::poll(p, log_fd_ >= 0 ? 2 : 1, static_cast<int>(left.count()) + 1);
-      if (n < 0 && errno != EINTR) return false;
-      if (log_fd_ >= 0 && (p[1].revents & (POLLIN | POLLHUP))) drain_log(0);
-      if (p[0].revents != 0) return true;
-    }
-  };
+std::string WorkerProcess::no_reply_cause() const {
+  return "no reply within " + format_seconds(pending_timeout_s_) + " s (hung)";
+}
 
+bool WorkerProcess::wait_ready(int fd, short events) {
+  // Drains the worker's output meanwhile (a full output pipe would block the worker and look
+  // like a hang).
+  while (true) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline_ - Clock::now());
+    if (left.count() < 0) return false;
+    pollfd p[2] = {{fd, events, 0}, {log_fd_, POLLIN, 0}};
+    const int n = ::poll(p, log_fd_ >= 0 ? 2 : 1, static_cast<int>(left.count()) + 1);
+    if (n < 0 && errno != EINTR) return false;
+    if (log_fd_ >= 0 && (p[1].revents & (POLLIN | POLLHUP))) drain_log(0);
+    if (p[0].revents != 0) return true;
+  }
+}
+
+void WorkerProcess::send(const std::string& request, const std::string& what, double timeout_s) {
+  GIN_CHECK(alive(), "WorkerProcess::send on a simulator process that is gone");
+  GIN_CHECK(!awaiting_, "WorkerProcess::send(" << what << ") while the reply to "
+                                               << pending_what_ << " is awaited");
+  pending_timeout_s_ = timeout_s >= 0.0 ? timeout_s : launch_.timeout_s;
+  pending_what_ = what;
+  deadline_ = Clock::now() +
+              std::chrono::microseconds(static_cast<long long>(std::ceil(pending_timeout_s_ * 1e6)));
   std::size_t sent = 0;
   while (sent < request.size()) {
     const ssize_t n = ::write(request_fd_, request.data() + sent, request.size() - sent);
     if (n > 0) {
       sent += static_cast<std::size_t>(n);
     } else if (errno == EAGAIN) {
-      if (!wait(request_fd_, POLLOUT)) fail(no_reply, what, false);
+      if (!wait_ready(request_fd_, POLLOUT)) fail(no_reply_cause(), what, false);
     } else if (errno != EINTR) {
       fail(std::string("its request pipe failed (") + std::strerror(errno) + ")", what,
            errno == EPIPE);
     }
   }
+  awaiting_ = true;
+}
 
+protocol::Message WorkerProcess::receive() {
+  GIN_CHECK(alive(), "WorkerProcess::receive on a simulator process that is gone");
+  GIN_CHECK(awaiting_, "WorkerProcess::receive without a request sent");
+  awaiting_ = false;
+  const std::string what = pending_what_;
   reply_buffer_.clear();
   std::size_t total = 0;  // header + payload, once the header is in
   char chunk[kReadChunk];
@@ -302,7 +321,7 @@ protocol::Message WorkerProcess::call(const std::string& request, const std::str
     } else if (n == 0) {
       fail("it closed its reply pipe", what, true);
     } else if (errno == EAGAIN) {
-      if (!wait(reply_fd_, POLLIN)) fail(no_reply, what, false);
+      if (!wait_ready(reply_fd_, POLLIN)) fail(no_reply_cause(), what, false);
     } else if (errno != EINTR) {
       fail(std::string("its reply pipe failed (") + std::strerror(errno) + ")", what, false);
     }

@@ -1,6 +1,9 @@
 #pragma once
 /// The learner's side of one simulator worker process (gin-env-worker): starting it, one
 /// request/reply exchange at a time with a timeout, its output, and what happened when it died.
+/// An exchange is send() then receive() (or call(), both at once): between the two the worker
+/// computes while the learner does other work, e.g. sends to the workers of other environments
+/// (envs/env_pool.h steps several at once this way).
 ///
 /// The worker is started by fork + exec (never fork alone: the learner runs OpenMP and torch
 /// threads, and only exec gives the child a clean process). It talks over two pipes, requests
@@ -20,6 +23,7 @@
 /// fail with EPIPE, not kill the learner). Not thread-safe; several objects may run at once.
 #include <sys/types.h>
 
+#include <chrono>
 #include <deque>
 #include <string>
 
@@ -34,6 +38,7 @@ struct WorkerLaunch {
   /// false: GIN_FAULT_KILL_AT and GIN_FAULT_SIGNAL_AT are removed from the worker's
   /// environment (restarted workers; gin/fault.h)
   bool pass_fault_variables = true;
+  bool gui = false;  ///< the worker runs sumo-gui instead of sumo (its --gui flag)
 };
 
 class WorkerProcess {
@@ -53,6 +58,15 @@ class WorkerProcess {
   /// exchange in errors ("step 57", "reset"). `timeout_s` < 0: the launch's timeout.
   protocol::Message call(const std::string& request, const std::string& what,
                          double timeout_s = -1.0);
+  /// The first half of call(): writes the request; the timeout counts from here. Throws
+  /// gin::Error when a reply is still awaited (one exchange at a time), SimulationError as
+  /// call() does.
+  void send(const std::string& request, const std::string& what, double timeout_s = -1.0);
+  /// The second half: waits for the reply to the request sent (until its deadline). Throws
+  /// gin::Error when nothing was sent, SimulationError as call() does.
+  protocol::Message receive();
+  /// True between send() and receive().
+  bool awaiting_reply() const { return awaiting_; }
 
   bool alive() const { return pid_ > 0; }
   pid_t pid() const { return pid_; }
@@ -64,6 +78,9 @@ class WorkerProcess {
   void drain_log(int wait_ms);
   void close_fds();
   std::string describe_status(int status) const;
+  /// Waits until `fd` is ready for `events` or the deadline passes, draining the output.
+  bool wait_ready(int fd, short events);
+  std::string no_reply_cause() const;
 
   WorkerLaunch launch_;
   pid_t pid_ = -1;
@@ -72,6 +89,10 @@ class WorkerProcess {
   int log_fd_ = -1;
   int log_file_fd_ = -1;
   std::string reply_buffer_;
+  bool awaiting_ = false;
+  std::string pending_what_;  ///< the exchange in flight, for errors
+  double pending_timeout_s_ = 0.0;
+  std::chrono::steady_clock::time_point deadline_;
   std::string partial_line_;
   std::deque<std::string> tail_;
 };

@@ -17,6 +17,7 @@
 
 #include "experiments/commands/commands.h"
 #include "experiments/commands/rollout.h"
+#include "experiments/episode_runner.h"
 #include "gin/config.h"
 #include "gin/error.h"
 #include "gin/process.h"
@@ -40,6 +41,31 @@ void add_config_args(CLI::App& command, ConfigArgs& args) {
       ->required();
   command.add_option("--set", args.overrides, "override a key: --set section.key=value")
       ->allow_extra_args(false);
+}
+
+void add_simulation_args(CLI::App& command, SimulationArgs& args, bool with_gui) {
+  command
+      .add_option("--workers", args.workers,
+                  "simulators run at once, one process each (default: the number of cores; "
+                  "results do not depend on it)")
+      ->check(CLI::Range(1, 256));
+  if (with_gui)
+    command.add_flag("--gui", args.gui,
+                     "show the simulation in sumo-gui (needs a display; one worker)");
+}
+
+int resolve_workers(const SimulationArgs& args) {
+  if (args.gui) {
+    const char* display = std::getenv("DISPLAY");
+    if (display == nullptr || *display == '\0')
+      throw UsageError("--gui needs a display, and $DISPLAY is not set: run it in a desktop "
+                       "session (or under xvfb-run), or leave --gui out");
+    if (args.workers > 1)
+      throw UsageError("--gui shows one simulation: use --workers 1 (or leave --workers out), got " +
+                       std::to_string(args.workers));
+    return 1;
+  }
+  return args.workers > 0 ? args.workers : default_workers();
 }
 
 namespace {

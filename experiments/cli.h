@@ -29,4 +29,18 @@ struct ConfigArgs {
 /// Adds CONFIG and --set to a subcommand.
 void add_config_args(CLI::App& command, ConfigArgs& args);
 
+/// Options of commands that run simulations: how many at once, and whether to show them.
+struct SimulationArgs {
+  int workers = 0;   ///< --workers K; 0: the cores this process may use (1 with --gui)
+  bool gui = false;  ///< --gui: SUMO's own window (sumo-gui)
+};
+
+/// Adds --workers and, when `with_gui`, --gui to a subcommand.
+void add_simulation_args(CLI::App& command, SimulationArgs& args, bool with_gui);
+
+/// The number of simulators to run: --workers, else the cores this process may use, else 1
+/// with --gui. Throws UsageError, before anything is started, when --gui is asked for without
+/// a display ($DISPLAY unset) or with more than one worker.
+int resolve_workers(const SimulationArgs& args);
+
 }  // namespace gin::experiments

@@ -119,6 +119,25 @@ int signal_from_name(const std::string& name) {
   return -1;
 }
 
+std::string text_setting(const char* name) {
+  const std::string variable = std::string("GIN_FAULT_") + name;
+  const char* v = std::getenv(variable.c_str());
+  return v ? v : "";
+}
+
+long setting(const char* name) {
+  const std::string text = text_setting(name);
+  if (text.empty()) return -1;
+  char* end = nullptr;
+  errno = 0;
+  const long n = std::strtol(text.c_str(), &end, 10);
+  if (errno != 0 || end == nullptr || *end != '\0' || n < 0 ||
+      text.find_first_not_of("0123456789") != std::string::npos)
+    throw Error(std::string("GIN_FAULT_") + name + "=" + text +
+                ": expected a non-negative integer");
+  return n;
+}
+
 long kill_point_hits() { return current()->hits.load(); }
 
 void reload_from_environment() { current() = read_environment(); }

@@ -23,6 +23,14 @@
 ///
 /// The variables are read once, at the first point reached; unset, a point costs one load of a
 /// cached flag. This is the one place for test faults; it is never used to handle real errors.
+///
+/// Test faults that are not a point (the training runner's, experiments/training_faults.h) are
+/// settings read here too, with setting():
+///   GIN_FAULT_SUMO_STEP=k      episode step k fails like SUMO raising
+///   GIN_FAULT_SUMO_KIND=throw  ... with step() throwing instead (default: "error")
+///   GIN_FAULT_LOSS_STEP=k      from env step k on rewards are 1e38 (the critic loss overflows)
+///   GIN_FAULT_ABORT_STEP=k     the learner aborts at env step k (first attempt only)
+///   GIN_FAULT_SEED=s           the settings above apply only to the run with root seed s
 #include <string>
 
 namespace gin::fault {
@@ -45,6 +53,12 @@ long kill_point_hits();
 
 /// The signal number of a name ("ABRT", "SIGSEGV") or number ("6"); -1 when unknown.
 int signal_from_name(const std::string& name);
+
+/// The test-fault setting GIN_FAULT_<NAME> ("SUMO_STEP", ...) as a number >= 0; -1 when unset
+/// or empty. Throws gin::Error naming the variable when it is not a non-negative integer.
+long setting(const char* name);
+/// The same setting as text ("" when unset).
+std::string text_setting(const char* name);
 
 /// Reads the variables again and resets the hit count, for tests that change the environment
 /// after a point was reached. Not thread-safe: call it while no other thread reaches a point.

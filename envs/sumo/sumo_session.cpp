@@ -24,7 +24,14 @@ SessionSlot& slot() {
   return instance;
 }
 
+bool& gui_wanted() {
+  static bool gui = false;
+  return gui;
+}
+
 }  // namespace
+
+void SumoSession::use_gui(bool on) { gui_wanted() = on; }
 
 void SumoSession::ensure_sumo_home() {
   if (std::getenv("SUMO_HOME") == nullptr) setenv("SUMO_HOME", kDefaultSumoHome, 0);
@@ -63,8 +70,9 @@ void SumoSession::start(const std::vector<std::string>& options) {
   }
   std::vector<std::string> command;
   command.reserve(options.size() + 1);
-  command.push_back("sumo");
+  command.push_back(gui_wanted() ? "sumo-gui" : "sumo");
   command.insert(command.end(), options.begin(), options.end());
+  if (gui_wanted()) command.insert(command.end(), {"--start", "--quit-on-end"});
   try {
     libsumo::Simulation::start(command);
   } catch (const std::exception& e) {

@@ -30,6 +30,9 @@ class SumoSession {
 
   /// Sets SUMO_HOME to /usr/share/sumo when it is unset (SUMO's tools and some data need it).
   static void ensure_sumo_home();
+  /// Process-wide: later start()s run sumo-gui (started at once, closed at the end) instead
+  /// of sumo. Set by gin-env-worker --gui before the first session.
+  static void use_gui(bool on);
 
  private:
   std::string owner_;

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "envs/sumo/in_process_env.h"
+#include "envs/sumo/sumo_session.h"
 #include "envs/worker_protocol.h"
 #include "gin/error.h"
 #include "gin/fault.h"
@@ -139,11 +140,14 @@ std::string serve_one(const protocol::Message& m, std::unique_ptr<gin::envs::InP
 
 int main(int argc, char** argv) {
   long parent = -1;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], "--parent-pid") == 0) parent = std::atol(argv[i + 1]);
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--parent-pid") == 0 && i + 1 < argc) parent = std::atol(argv[i + 1]);
+    if (std::strcmp(argv[i], "--gui") == 0) gin::envs::SumoSession::use_gui(true);
+  }
   if (parent <= 0) {
     std::fprintf(stderr, "gin-env-worker: started by gin (envs/worker_process.cpp) only; "
-                         "usage: gin-env-worker --parent-pid PID (requests on fd 3, replies on fd 4)\n");
+                         "usage: gin-env-worker --parent-pid PID [--gui] (requests on fd 3, replies on fd "
+                         "4; --gui: sumo-gui instead of sumo)\n");
     return kExitUsage;
   }
   // PR_SET_PDEATHSIG was set before exec; a learner that died before it was set is seen here.

@@ -1,15 +1,19 @@
-// `gin collect CONFIG --episodes N --out FILE [--seed S] [--successes K]`: rule-driver
+// `gin collect CONFIG --episodes N --out FILE [--seed S] [--successes K] [--workers W]`: rule-driver
 // demonstrations for the offline prediction baselines, in the format of docs/FORMATS.md.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <map>
+#include <vector>
 #include <memory>
 
 #include "algos/demonstrations.h"
+#include "envs/env_pool.h"
 #include "envs/navigation_env.h"
 #include "envs/rule_driver.h"
 #include "experiments/cli.h"
+#include "experiments/episode_runner.h"
 #include "experiments/commands/collect.h"
 #include "experiments/commands/commands.h"
 #include "gin/config.h"
@@ -18,38 +22,52 @@
 
 namespace gin::experiments {
 
-algos::DemonstrationSet collect_demonstrations(const Config& config, int episodes,
-                                               std::uint64_t seed, int successes_wanted,
-                                               int max_episodes,
-                                                   const std::function<void(int, const algos::DemonstrationEpisode&)>& on_episode) {
+algos::DemonstrationSet collect_demonstrations(
+    const Config& config, int episodes, std::uint64_t seed, int successes_wanted,
+    int max_episodes, const std::function<void(int, const algos::DemonstrationEpisode&)>& on_episode,
+    int workers) {
   if (episodes < 1 && successes_wanted < 1)
     throw UsageError("gin collect: --episodes or --successes must be at least 1");
-  envs::NavigationEnv env(config.env, seed);
-  envs::RuleDriver driver(config.env);
+  const int to_run = successes_wanted > 0 ? max_episodes : episodes;
+  envs::EnvPool pool(config.env, seed, std::max(1, std::min(workers, to_run)));
+  std::vector<envs::RuleDriver> drivers(static_cast<std::size_t>(pool.size()),
+                                        envs::RuleDriver(config.env));
+  std::vector<std::vector<Frame>> frames(static_cast<std::size_t>(pool.size()));  // per env
+  std::map<int, std::vector<Frame>> ended;  // per episode, until its turn
   const std::uint64_t episode_root = derive_seed(seed, "collect");
   algos::DemonstrationSet set;
   set.dt = config.env.dt;
   int successes = 0;
-  for (int k = 0;; ++k) {
-    if (successes_wanted > 0 ? successes >= successes_wanted : k >= episodes) break;
-    if (successes_wanted > 0 && k >= max_episodes)
-      throw DataError("gin collect: only " + std::to_string(successes) + " of " +
-                      std::to_string(successes_wanted) + " successful episodes in " +
-                      std::to_string(max_episodes) + " tries");
+  EpisodeCallbacks cb;
+  cb.seed = [&](int k) { return derive_seed(episode_root, static_cast<std::uint64_t>(k)); };
+  cb.act = [&](int env, int, const envs::Observation& obs, bool first) {
+    auto& f = frames[static_cast<std::size_t>(env)];
+    if (first) f = {obs.frame};
+    return drivers[static_cast<std::size_t>(env)].act(obs, pool.env(env).route());
+  };
+  cb.on_step = [&](int env, int, const envs::Observation&, const std::array<double, 2>&,
+                   const envs::StepResult& r) {
+    frames[static_cast<std::size_t>(env)].push_back(r.observation.frame);
+  };
+  cb.on_end = [&](const EpisodeEnd& end) {
+    ended[end.episode] = std::move(frames[static_cast<std::size_t>(end.env)]);
+  };
+  cb.in_order = [&](const EpisodeEnd& end) {
     algos::DemonstrationEpisode e;
-    e.seed = derive_seed(episode_root, static_cast<std::uint64_t>(k));
-    envs::Observation obs = env.reset(e.seed);
-    e.frames.push_back(obs.frame);
-    for (;;) {
-      const envs::StepResult r = env.step(driver.act(obs, env.route()));
-      e.frames.push_back(r.observation.frame);
-      obs = r.observation;
-      if (envs::add_step(e, r)) break;
-    }
+    static_cast<EpisodeSummary&>(e) = end.summary;
+    e.seed = cb.seed(end.episode);
+    e.frames = std::move(ended[end.episode]);
+    ended.erase(end.episode);
     successes += e.success ? 1 : 0;
-    if (on_episode) on_episode(k, e);
+    if (on_episode) on_episode(end.episode, e);
     set.episodes.push_back(std::move(e));
-  }
+    return successes_wanted <= 0 || successes < successes_wanted;
+  };
+  run_episodes(pool, to_run, cb);
+  if (successes_wanted > 0 && successes < successes_wanted)
+    throw DataError("gin collect: only " + std::to_string(successes) + " of " +
+                    std::to_string(successes_wanted) + " successful episodes in " +
+                    std::to_string(max_episodes) + " tries");
   return set;
 }
 
@@ -61,6 +79,7 @@ void add_collect_command(CLI::App& app) {
     int max_episodes = 0;
     std::string out;
     long long seed = -1;
+    SimulationArgs simulation;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -74,6 +93,7 @@ void add_collect_command(CLI::App& app) {
                   "with --successes: give up after this many episodes (default 3 x successes)");
   cmd->add_option("--out", args->out, "demonstration file to write (docs/FORMATS.md)")->required();
   cmd->add_option("--seed", args->seed, "root seed (default: the config's seed)");
+  add_simulation_args(*cmd, args->simulation, false);
   cmd->callback([args]() {
     if ((args->episodes > 0) == (args->successes > 0))
       throw UsageError("gin collect: give exactly one of --episodes N or --successes K");
@@ -92,7 +112,8 @@ void add_collect_command(CLI::App& app) {
                       k, e.frames.size(), e.episode_return, e.distance, e.success ? 1 : 0,
                       e.collision ? 1 : 0, e.reason.c_str());
           std::fflush(stdout);
-        });
+        },
+        resolve_workers(args->simulation));
     const int tried = static_cast<int>(set.episodes.size());
     if (args->successes > 0) {
       std::vector<algos::DemonstrationEpisode> kept;

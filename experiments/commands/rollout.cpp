@@ -1,14 +1,18 @@
 #include "experiments/commands/rollout.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
 #include <random>
+#include <vector>
 
+#include "envs/env_pool.h"
 #include "envs/navigation_env.h"
 #include "envs/rule_driver.h"
 #include "experiments/cli.h"
+#include "experiments/episode_runner.h"
 #include "gin/error.h"
 #include "gin/seed.h"
 
@@ -32,35 +36,43 @@ void print_episode(int index, const EpisodeSummary& e) {
 
 RolloutResult run_rollout(const Config& config, const std::string& policy, int episodes,
                           std::uint64_t seed,
-                          void (*on_episode)(int index, const EpisodeSummary&)) {
+                          void (*on_episode)(int index, const EpisodeSummary&),
+                          const RolloutOptions& options) {
   if (policy != "random" && policy != "rule")
     throw UsageError("--policy must be 'random' or 'rule', got '" + policy +
                      "' (exported policies run with gin-drive)");
   if (episodes < 1) throw UsageError("--episodes must be at least 1");
-  envs::NavigationEnv env(config.env, seed);
-  envs::RuleDriver driver(config.env);
-  std::mt19937_64 rng(derive_seed(seed, "explore"));
+  envs::SimulatorOptions simulator;
+  simulator.gui = options.gui;
+  envs::EnvPool pool(config.env, seed, std::max(1, std::min(options.workers, episodes)),
+                     simulator);
+  // Per environment: the rule driver and the random generator of the episode it runs.
+  std::vector<envs::RuleDriver> drivers(static_cast<std::size_t>(pool.size()),
+                                        envs::RuleDriver(config.env));
+  std::vector<std::mt19937_64> rngs(static_cast<std::size_t>(pool.size()));
   const std::uint64_t episode_root = derive_seed(seed, "rollout");
+  const std::uint64_t explore_root = derive_seed(seed, "explore");
   RolloutResult result;
+  EpisodeCallbacks cb;
+  cb.seed = [&](int k) { return derive_seed(episode_root, static_cast<std::uint64_t>(k)); };
+  cb.act = [&](int env, int k, const envs::Observation& obs, bool first) {
+    const auto e = static_cast<std::size_t>(env);
+    if (policy == "rule") return drivers[e].act(obs, pool.env(env).route());
+    if (first) rngs[e].seed(derive_seed(explore_root, static_cast<std::uint64_t>(k)));
+    const double acc = uniform_action(rngs[e]);
+    return std::array<double, 2>{acc, uniform_action(rngs[e])};
+  };
+  cb.in_order = [&](const EpisodeEnd& end) {
+    // A simulator failure ends that episode only (reason sim_error); the rollout goes on.
+    if (!end.error.empty())
+      std::fprintf(stderr, "rollout episode %d: lost to sim_error: %s\n", end.episode,
+                   end.error.c_str());
+    result.episodes.push_back(end.summary);
+    if (on_episode != nullptr) on_episode(end.episode, end.summary);
+    return true;
+  };
   const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < episodes; ++k) {
-    envs::Observation obs = env.reset(derive_seed(episode_root, static_cast<std::uint64_t>(k)));
-    EpisodeSummary summary;
-    for (;;) {
-      std::array<double, 2> action;
-      if (policy == "rule") {
-        action = driver.act(obs, env.route());
-      } else {
-        action = {uniform_action(rng), uniform_action(rng)};
-      }
-      const envs::StepResult r = env.step(action);
-      ++result.env_steps;
-      obs = r.observation;
-      if (envs::add_step(summary, r)) break;
-    }
-    result.episodes.push_back(summary);
-    if (on_episode != nullptr) on_episode(k, summary);
-  }
+  result.env_steps = run_episodes(pool, episodes, cb);
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.steps_per_second = result.seconds > 0.0 ? result.env_steps / result.seconds : 0.0;
@@ -74,26 +86,31 @@ void add_rollout_command(CLI::App& app) {
     std::string policy = "rule";
     int episodes = 10;
     long long seed = -1;
+    SimulationArgs simulation;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
       "rollout", "run episodes without training: gin rollout CONFIG --policy random|rule "
-                 "[--episodes N] [--seed S]");
+                 "[--episodes N] [--seed S] [--workers K] [--gui]");
   add_config_args(*cmd, args->config);
   cmd->add_option("--policy", args->policy, "random or rule (pure pursuit + gap keeping)")
       ->capture_default_str();
   cmd->add_option("--episodes", args->episodes, "number of episodes")->capture_default_str();
   cmd->add_option("--seed", args->seed, "root seed (default: the config's seed)");
+  add_simulation_args(*cmd, args->simulation, true);
   cmd->callback([args]() {
+    RolloutOptions options;
+    options.workers = resolve_workers(args->simulation);
+    options.gui = args->simulation.gui;
     const Config config = load_config(args->config.path, args->config.overrides);
     const std::uint64_t seed =
         args->seed >= 0 ? static_cast<std::uint64_t>(args->seed) : config.seed;
     const RolloutResult r =
-        run_rollout(config, args->policy, args->episodes, seed, &print_episode);
+        run_rollout(config, args->policy, args->episodes, seed, &print_episode, options);
     std::printf("summary policy=%s %s\n", args->policy.c_str(),
                 format_metrics_line(r.metrics).c_str());
-    std::printf("env_steps=%lld seconds=%.3f steps_per_second=%.1f\n", r.env_steps, r.seconds,
-                r.steps_per_second);
+    std::printf("env_steps=%lld seconds=%.3f steps_per_second=%.1f workers=%d\n", r.env_steps,
+                r.seconds, r.steps_per_second, options.workers);
   });
 }
 

@@ -9,11 +9,17 @@
 //                       project runs), one message exchange per step
 // BM_Env*/in_process    InProcessEnv: libsumo in this process (what the worker runs; the
 //                       ceiling, and the figure before the simulator moved out)
+// BM_Pool*/K            EnvPool of K environments (K simulator processes) stepped as one
+//                       batch (send to all, then receive from all); steps_per_s is the
+//                       aggregate over the K environments, per_env_steps_per_s its K-th part.
+//                       Resets excluded (paused), as in BM_EnvStepRandom and BM_EnvStepRule
 #include <benchmark/benchmark.h>
 
 #include <memory>
 #include <random>
+#include <vector>
 
+#include "envs/env_pool.h"
 #include "envs/navigation_env.h"
 #include "envs/rule_driver.h"
 #include "envs/sumo/in_process_env.h"
@@ -110,6 +116,59 @@ void BM_EnvReset(benchmark::State& state) {
   state.counters["live_npcs_after_reset"] = e.live_npc_count();
 }
 
+/// K environments stepped together, random or rule policy; `policy_rule` picks.
+void run_pool(benchmark::State& state, bool policy_rule) {
+  const int k = static_cast<int>(state.range(0));
+  gin::envs::EnvPool pool(bench_options(), 1, k);
+  std::vector<gin::envs::RuleDriver> drivers(static_cast<std::size_t>(k),
+                                             gin::envs::RuleDriver(bench_options()));
+  std::vector<std::mt19937_64> rngs;
+  std::vector<gin::envs::Observation> obs(static_cast<std::size_t>(k));
+  std::uint64_t seed = policy_rule ? 1000 : 0;
+  std::vector<gin::envs::EnvPool::ResetRequest> resets;
+  for (int e = 0; e < k; ++e) {
+    rngs.emplace_back(7 + e);
+    resets.push_back({e, seed++});
+  }
+  auto first = pool.reset(resets);
+  for (int e = 0; e < k; ++e) obs[static_cast<std::size_t>(e)] = first[static_cast<std::size_t>(e)].observation;
+  long long steps = 0;
+  std::vector<gin::envs::EnvPool::StepRequest> batch(static_cast<std::size_t>(k));
+  for (auto _ : state) {
+    for (int e = 0; e < k; ++e) {
+      const auto i = static_cast<std::size_t>(e);
+      batch[i].env = e;
+      batch[i].action = policy_rule ? drivers[i].act(obs[i], pool.env(e).route())
+                                    : std::array<double, 2>{uniform(rngs[i]), uniform(rngs[i])};
+    }
+    auto out = pool.step(batch);
+    steps += k;
+    resets.clear();
+    for (int e = 0; e < k; ++e) {
+      const auto i = static_cast<std::size_t>(e);
+      if (!out[i].ok()) state.SkipWithError(out[i].error.c_str());
+      obs[i] = std::move(out[i].result.observation);
+      if (out[i].result.terminated || out[i].result.truncated || !out[i].ok())
+        resets.push_back({e, seed++});
+    }
+    if (!resets.empty()) {
+      state.PauseTiming();
+      const auto again = pool.reset(resets);
+      for (std::size_t j = 0; j < resets.size(); ++j)
+        obs[static_cast<std::size_t>(resets[j].env)] = again[j].observation;
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(steps);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["per_env_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(steps) / k, benchmark::Counter::kIsRate);
+}
+
+void BM_PoolStepRandom(benchmark::State& state) { run_pool(state, false); }
+void BM_PoolStepRule(benchmark::State& state) { run_pool(state, true); }
+
 using Worker = gin::envs::NavigationEnv;
 using InProcess = gin::envs::InProcessEnv;
 // Interleaved (worker, in-process) so that both see the same machine load; real time, since
@@ -122,6 +181,8 @@ BENCHMARK_TEMPLATE(BM_EnvStepRule, Worker)->Name("BM_EnvStepRule/worker")->MinTi
 BENCHMARK_TEMPLATE(BM_EnvStepRule, InProcess)->Name("BM_EnvStepRule/in_process")->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_EnvReset, Worker)->Name("BM_EnvReset/worker")->MinTime(2.0)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_EnvReset, InProcess)->Name("BM_EnvReset/in_process")->MinTime(2.0)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PoolStepRandom)->Name("BM_PoolStepRandom")->Arg(1)->Arg(2)->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PoolStepRule)->Name("BM_PoolStepRule")->Arg(1)->Arg(2)->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

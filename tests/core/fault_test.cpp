@@ -207,3 +207,24 @@ TEST(Fault, SignalNames) {
   EXPECT_EQ(gin::fault::signal_from_name("segv"), -1);
   EXPECT_EQ(gin::fault::signal_from_name(""), -1);
 }
+
+TEST(Fault, SettingsReadTheirVariableAndRefuseWhatIsNotACount) {
+  ::unsetenv("GIN_FAULT_TEST_STEP");
+  EXPECT_EQ(gin::fault::setting("TEST_STEP"), -1);
+  EXPECT_EQ(gin::fault::text_setting("TEST_STEP"), "");
+  ::setenv("GIN_FAULT_TEST_STEP", "30", 1);
+  EXPECT_EQ(gin::fault::setting("TEST_STEP"), 30);
+  EXPECT_EQ(gin::fault::text_setting("TEST_STEP"), "30");
+  for (const char* bad : {"-3", "3x", "x", " 4"}) {
+    ::setenv("GIN_FAULT_TEST_STEP", bad, 1);
+    try {
+      gin::fault::setting("TEST_STEP");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const gin::Error& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("GIN_FAULT_TEST_STEP=") + bad),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  ::unsetenv("GIN_FAULT_TEST_STEP");
+}

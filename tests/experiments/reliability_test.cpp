@@ -482,4 +482,66 @@ TEST(DeterminismSumo, SameSeedSingleThreadIsBitIdenticalDifferentSeedDiffers) {
   EXPECT_GT(differing_tensors(a, c), 0);
 }
 
+/// The episode column of a train.csv, in row order.
+std::vector<long> episode_column(const std::string& csv) {
+  std::vector<long> out;
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);  // header
+  while (std::getline(lines, line)) out.push_back(std::stol(line.substr(0, line.find(','))));
+  return out;
+}
+
+int occurrences(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+// train.envs 2: two simulators stepped together, their observations acted on as one batch. A
+// fixed (seed, envs) run is bit-identical from run to run; killed after a checkpoint (by the
+// fault seam, so at the same place every time) and resumed, it finishes, and two resumes of
+// the same checkpoint are identical too.
+TEST(DeterminismSumo, TwoEnvironmentsAreBitIdenticalRunToRunAndResume) {
+  const std::string a = fresh_dir("det2_a"), b = fresh_dir("det2_b");
+  const std::string common = " --set train.envs=2 --set train.total_steps=400 "
+                             "--set train.threads=1 --set eval.every_steps=200";
+  ASSERT_EQ(run_gin("train " + kTiny + " --run-dir " + a + common).code, 0);
+  ASSERT_EQ(run_gin("train " + kTiny + " --run-dir " + b + common).code, 0);
+  const std::string csv = read_text(a + "/train.csv");
+  EXPECT_EQ(csv, read_text(b + "/train.csv"));
+  EXPECT_EQ(read_text(a + "/eval.csv"), read_text(b + "/eval.csv"));
+  EXPECT_EQ(differing_tensors(a, b), 0) << "parameters differ between identical runs";
+  EXPECT_EQ(checkpoint_step(a + "/checkpoints/latest"), 400);
+  // Two training simulators (and the evaluation's own two) ran; every episode is listed once.
+  EXPECT_GE(occurrences(read_text(a + "/sumo.log"), "[gin] simulator process "), 4);
+  const std::vector<long> episodes = episode_column(csv);
+  ASSERT_GE(episodes.size(), 4u) << csv;
+  EXPECT_EQ(std::set<long>(episodes.begin(), episodes.end()).size(), episodes.size()) << csv;
+  EXPECT_EQ(read_text(a + "/checkpoints/latest/runner.yaml").find("env_episodes: [") !=
+                std::string::npos,
+            true);
+
+  const std::string killed = fresh_dir("det2_killed"), copy = fresh_dir("det2_copy");
+  const auto died = run_gin("train " + kTiny + " --run-dir " + killed + common,
+                            "GIN_FAULT_KILL_AT=checkpoint.done:2");
+  ASSERT_EQ(died.code, 128 + SIGKILL) << died.output;
+  const long at = checkpoint_step(killed + "/checkpoints/latest");
+  ASSERT_GT(at, 0);
+  ASSERT_LT(at, 400);
+  fs::copy(killed, copy, fs::copy_options::recursive);
+  const auto r1 = run_gin("train " + kTiny + " --run-dir " + killed + common + " --resume");
+  const auto r2 = run_gin("train " + kTiny + " --run-dir " + copy + common + " --resume");
+  ASSERT_EQ(r1.code, 0) << r1.output;
+  ASSERT_EQ(r2.code, 0) << r2.output;
+  EXPECT_EQ(checkpoint_step(killed + "/checkpoints/latest"), 400);
+  const std::string resumed = read_text(killed + "/train.csv");
+  EXPECT_EQ(resumed, read_text(copy + "/train.csv"));
+  EXPECT_EQ(read_text(killed + "/eval.csv"), read_text(copy + "/eval.csv"));
+  EXPECT_EQ(differing_tensors(killed, copy), 0);
+  const std::vector<long> after = episode_column(resumed);
+  EXPECT_EQ(std::set<long>(after.begin(), after.end()).size(), after.size()) << resumed;
+  for (const auto& dir : {a, b, killed, copy}) fs::remove_all(dir);
+}
+
 }  // namespace

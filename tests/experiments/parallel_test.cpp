@@ -1,0 +1,91 @@
+// Episodes spread over several simulators (gin rollout/collect/eval --workers K): the
+// per-episode results do not depend on K (real SUMO, label sumo); --gui without a display stops
+// with one line before anything starts (unit).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gin_process.h"
+
+namespace {
+
+using gin_test::Result;
+using gin_test::run_gin;
+
+const std::string kTiny = std::string(GIN_TEST_DATA_DIR) + "/tiny_gin.yaml";
+
+/// The lines of `text` that start with `prefix`, in order.
+std::vector<std::string> lines_starting(const std::string& text, const std::string& prefix) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) out.push_back(line);
+  return out;
+}
+
+std::string fresh_dir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(ParallelSumo, RolloutEpisodesAreTheSameForOneAndTwoWorkers) {
+  for (const char* policy : {"rule", "random"}) {
+    SCOPED_TRACE(policy);
+    const std::string args = "rollout " + kTiny + " --policy " + policy + " --episodes 5";
+    const Result one = run_gin(args + " --workers 1");
+    const Result two = run_gin(args + " --workers 2");
+    ASSERT_EQ(one.code, 0) << one.output;
+    ASSERT_EQ(two.code, 0) << two.output;
+    const auto a = lines_starting(one.output, "episode=");
+    ASSERT_EQ(a.size(), 5u) << one.output;
+    EXPECT_EQ(a, lines_starting(two.output, "episode="));
+    EXPECT_EQ(lines_starting(one.output, "summary "), lines_starting(two.output, "summary "));
+    EXPECT_NE(two.output.find("workers=2"), std::string::npos) << two.output;
+    EXPECT_NE(a[0].substr(a[0].find(' ')), a[1].substr(a[1].find(' ')));  // episodes differ
+  }
+}
+
+TEST(ParallelSumo, CollectWritesTheSameFileForOneAndThreeWorkers) {
+  const std::string dir = fresh_dir("parallel_collect");
+  for (const char* mode : {"--episodes 4", "--successes 1 --max-episodes 6"}) {
+    SCOPED_TRACE(mode);
+    const std::string args = "collect " + kTiny + " " + mode + " --out " + dir;
+    const Result one = run_gin(args + "/one.bin --workers 1");
+    const Result three = run_gin(args + "/three.bin --workers 3");
+    ASSERT_EQ(one.code, 0) << one.output;
+    ASSERT_EQ(three.code, 0) << three.output;
+    EXPECT_EQ(lines_starting(one.output, "episode="), lines_starting(three.output, "episode="));
+    EXPECT_EQ(gin_test::read_text(dir + "/one.bin"), gin_test::read_text(dir + "/three.bin"));
+  }
+}
+
+TEST(Parallel, GuiWithoutADisplayStopsWithOneLineBeforeStartingAnything) {
+  const std::string dir = fresh_dir("gui_no_display");
+  for (const std::string& args :
+       {"rollout " + kTiny + " --policy rule --episodes 1 --gui", "eval " + dir + " --gui"}) {
+    SCOPED_TRACE(args);
+    const Result r = run_gin(args, "env -u DISPLAY GIN_ENV_WORKER=/nonexistent/gin-env-worker");
+    EXPECT_EQ(r.code, 64) << r.output;
+    EXPECT_EQ(r.output,
+              "gin: usage error: --gui needs a display, and $DISPLAY is not set: run it in a "
+              "desktop session (or under xvfb-run), or leave --gui out\n");
+  }
+  const Result many = run_gin("rollout " + kTiny + " --policy rule --gui --workers 2",
+                              "DISPLAY=:99 GIN_ENV_WORKER=/nonexistent/gin-env-worker");
+  EXPECT_EQ(many.code, 64) << many.output;
+  EXPECT_NE(many.output.find("--gui shows one simulation: use --workers 1"), std::string::npos)
+      << many.output;
+}
+
+TEST(Parallel, WorkersMustBePositive) {
+  const Result r = run_gin("rollout " + kTiny + " --policy rule --workers 0");
+  EXPECT_EQ(r.code, 64) << r.output;
+  EXPECT_NE(r.output.find("--workers"), std::string::npos) << r.output;
+}
+
+}  // namespace
