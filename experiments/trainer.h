@@ -1,18 +1,20 @@
 #pragma once
-/// The training loop and the evaluation that `gin train`, `gin eval` and the tests share.
+/// The training loop that `gin train` and the tests run (evaluation: experiments/evaluation.h,
+/// the checkpoint on disk: experiments/checkpoint.h).
 #include <cstdint>
-#include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "experiments/checkpoint.h"
+#include "experiments/evaluation.h"
 #include "experiments/run_dir.h"
 #include "gin/config.h"
 #include "gin/metrics.h"
 
 namespace gin::envs {
-class NavigationEnv;
-struct Observation;
+class EnvPool;
 }
 namespace gin::algos {
 class Agent;
@@ -20,39 +22,8 @@ class Agent;
 
 namespace gin::experiments {
 
-/// The runner's own part of a checkpoint (runner.yaml beside the agent's files).
-struct RunnerState {
-  long step = 0;               ///< env steps done
-  long episode = 0;            ///< training episodes finished (next episode's seed index)
-  long train_rows = 0;         ///< rows of train.csv covered by this checkpoint
-  long eval_rows = 0;          ///< rows of eval.csv covered by this checkpoint
-  long next_eval = 0;          ///< env step at or after which the next evaluation runs
-  long next_checkpoint = 0;    ///< env step at or after which the next checkpoint is written
-  double best_success = -1.0;  ///< best evaluation so far (success rate, then distance)
-  double best_distance = -1.0;
-  long sim_faults = 0;         ///< episodes cut by SUMO errors
-};
-
-/// Result of one evaluation: episodes and (GIN) masked ADE/FDE on them.
-struct EvaluationResult {
-  /// Every episode, in order; one lost to a simulator failure has reason "sim_error".
-  std::vector<EpisodeSummary> episodes;
-  /// Over the episodes that were not lost to a simulator failure.
-  NavigationMetrics metrics;
-  int sim_error_episodes = 0;  ///< episodes lost to a simulator failure (not in metrics)
-  bool has_prediction = false;
-  double ade = 0.0;  ///< m, masked
-  double fde = 0.0;  ///< m, masked
-};
-
-/// Runs `episodes` deterministic episodes with seeds derived from (config.seed, "eval", k).
-/// Every evaluation uses the same episode seeds, so evaluations are comparable. An episode whose
-/// simulator fails (SUMO raising, the simulator process lost) is counted in sim_error_episodes
-/// and the evaluation goes on with the next one.
-EvaluationResult evaluate(algos::Agent& agent, envs::NavigationEnv& env, const Config& config,
-                          int episodes);
-
-/// Training with periodic evaluation and checkpoints into a run directory. See DESIGN.md.
+/// Training with periodic evaluation and checkpoints into a run directory. See DESIGN.md and
+/// docs/ARCHITECTURE.md (the loop over train.envs environments, the seeds).
 class Trainer {
  public:
   /// Fresh run (`resume` false): writes config.yaml into the (new, see RunDirectory::create)
@@ -68,35 +39,42 @@ class Trainer {
   const RunnerState& state() const { return state_; }
 
  private:
-  void save_checkpoint(const std::string& dir, bool with_replay);
-  void write_checkpoint_files(const std::string& tmp, bool with_replay);
-  void load_checkpoint(const std::string& dir);
+  struct Slot;       // one training environment's episode (trainer.cpp)
+  struct Loop;       // what one run() keeps between steps (trainer.cpp)
+  struct TestFaults; // the GIN_FAULT_* settings (gin/fault.h) that apply to this run
+  struct Taken;      // one environment's action and step outcome
+
+  void restore(bool resume);
+  void start_episodes(const std::vector<int>& envs);
+  /// One batch: every environment acts and steps; false when a stop request ended the run.
+  bool step_environments(Loop& loop);
+  /// Records one environment's step (or its loss); false when a stop request ended the run.
+  bool take_step(Loop& loop, Slot& slot, Taken& taken);
+  void update(Loop& loop);
+  /// After an episode's row: the slot's next episode; evaluates and checkpoints when due;
+  /// false when stopping.
+  bool end_episode(Loop& loop, Slot& slot);
+  /// One env step more (and the abort test fault).
+  void count_step();
+  void write_episode_row(Loop& loop, Slot& slot, const std::string& reason);
+  void checkpoint(Loop& loop);
   EvaluationResult run_evaluation();
+  void log_progress(Loop& loop, bool force);
+  void finish(Loop& loop);
+  /// The environment seed of training episode e (see the .cpp for restarts).
+  std::uint64_t episode_seed(long episode) const;
 
   Config config_;
   RunDirectory run_;
   RunnerState state_;
-  std::unique_ptr<envs::NavigationEnv> env_;
+  std::unique_ptr<envs::EnvPool> pool_;       ///< the train.envs training environments
+  std::unique_ptr<envs::EnvPool> eval_pool_;  ///< evaluation's own, started at the first one
   std::unique_ptr<algos::Agent> agent_;
   CsvLog train_log_, eval_log_;
-  std::unique_ptr<envs::Observation> first_observation_;  ///< reset done by the constructor
-  long nan_reward_step_ = -1;  ///< test hook (GIN_FAULT_LOSS_STEP)
-  long abort_step_ = -1;       ///< test hook (GIN_FAULT_ABORT_STEP)
-  long restart_count_ = 0;     ///< GIN_RESTART_COUNT (gin train --restarts), 0 in a first attempt
-  long first_episode_ = 0;     ///< the episode this process started with
-  /// The environment seed of a training episode (see the .cpp for restarts).
-  std::uint64_t episode_seed(long episode) const;
+  std::vector<std::unique_ptr<Slot>> slots_;  ///< per training environment
+  std::unique_ptr<TestFaults> faults_;
+  long restart_count_ = 0;  ///< GIN_RESTART_COUNT (gin train --restarts), 0 in a first attempt
+  std::set<long> first_episodes_;  ///< the episodes this process started with
 };
-
-/// Checks every file of a checkpoint against its checksums.txt; throws CheckpointError naming
-/// the file when one is missing, truncated or corrupted.
-void verify_checkpoint(const std::string& dir);
-/// The folder a checkpoint is in after an interrupted swap (latest or latest.old).
-std::string resolve_checkpoint_dir(const std::string& dir);
-/// Writes the runner state as YAML / reads it back (throws CheckpointError).
-std::string runner_state_to_yaml(const RunnerState& s);
-RunnerState runner_state_from_yaml(const std::string& text, const std::string& source);
-/// eval.json text of an evaluation.
-std::string evaluation_json(const EvaluationResult& r, long step, const std::string& checkpoint);
 
 }  // namespace gin::experiments

@@ -1,5 +1,5 @@
 // `gin train CONFIG [--set k=v]... [--run-dir DIR] [--resume] [--restarts N]` and
-// `gin eval RUN_OR_CHECKPOINT [--episodes N] [--seed S]`.
+// `gin eval RUN_OR_CHECKPOINT [--episodes N] [--seed S] [--workers K] [--gui]`.
 #include <spdlog/spdlog.h>
 #include <torch/torch.h>
 
@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <csignal>
+#include <algorithm>
 #include <fstream>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include <memory>
 
 #include "algos/agent.h"
+#include "envs/env_pool.h"
 #include "envs/navigation_env.h"
 #include "experiments/child_process.h"
 #include "experiments/cli.h"
@@ -142,6 +144,7 @@ struct EvalArgs {
   int episodes = 0;
   long long seed = -1;
   std::string out;
+  SimulationArgs simulation;
 };
 
 void print_metrics_table(const EvaluationResult& r) {
@@ -158,6 +161,7 @@ void print_metrics_table(const EvaluationResult& r) {
 }
 
 void run_eval(const EvalArgs& a) {
+  const int workers = resolve_workers(a.simulation);  // --gui without a display stops here
   std::string checkpoint;
   const RunDirectory run = RunDirectory::from_run_or_checkpoint(a.path, &checkpoint);
   Config config = load_config(run.config());
@@ -172,9 +176,11 @@ void run_eval(const EvalArgs& a) {
   agent->load(dir);
   envs::SimulatorOptions simulator;  // SUMO's messages beside the training's (RUN/sumo.log)
   simulator.log_file = run.root + "/sumo.log";
-  envs::NavigationEnv env(config.env, config.seed, simulator);
-  spdlog::info("evaluating {} on {} episodes (seed {})", dir, episodes, config.seed);
-  const EvaluationResult r = evaluate(*agent, env, config, episodes);
+  simulator.gui = a.simulation.gui;
+  envs::EnvPool pool(config.env, config.seed, std::min(workers, episodes), simulator);
+  spdlog::info("evaluating {} on {} episodes (seed {}, {} simulators)", dir, episodes, config.seed,
+               pool.size());
+  const EvaluationResult r = evaluate(*agent, pool, config, episodes);
   print_metrics_table(r);
   const std::string out = a.out.empty() ? run.eval_json() : a.out;
   io::write_file_atomic(out, evaluation_json(r, agent->env_steps(), dir));
@@ -204,6 +210,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--episodes", args->episodes, "episodes (default eval.episodes of the run)");
   cmd->add_option("--seed", args->seed, "root seed of the evaluation episodes (default the run's)");
   cmd->add_option("--out", args->out, "where to write eval.json (default RUN/eval.json)");
+  add_simulation_args(*cmd, args->simulation, true);
   cmd->callback([args]() { run_eval(*args); });
 }
 

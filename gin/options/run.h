@@ -16,6 +16,7 @@ struct TrainOptions {
   long checkpoint_every = 5000;    ///< env steps
   int threads = 1;                 ///< torch intra-op threads
   bool save_replay = true;         ///< store the replay with checkpoints (resume keeps it)
+  int envs = 1;                    ///< simulators stepped at once (docs/ARCHITECTURE.md)
 
   template <class V>
   void visit(V& v) {
@@ -29,6 +30,14 @@ struct TrainOptions {
     v("threads", threads, "torch intra-op threads", config::closed(1, 256));
     v("save_replay", save_replay,
       "store the replay with checkpoints, so that --resume and restarts continue with it");
+    v("envs", envs,
+      "training environments stepped at once, one simulator process each; their observations "
+      "are acted on as one batch. Episode e (numbered in the order episodes start) has the "
+      "environment seed derive_seed(derive_seed(seed, \"train_episodes\"), e) whichever "
+      "environment runs it; a fixed (seed, envs) run is bit-identical from run to run, 1 is "
+      "the single-environment loop, and another value trains differently (other batches, "
+      "other order)",
+      config::closed(1, 64));
   }
   std::vector<config::Problem> cross_check() const {
     std::vector<config::Problem> problems;
