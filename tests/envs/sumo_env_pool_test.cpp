@@ -81,7 +81,9 @@ TEST(EnvPoolSumo, OneSimulatorLostLeavesTheOthersUndisturbed) {
   std::vector<double> trace0;
   constexpr int kKillAt = 5;
   for (int k = 0; k < kSteps; ++k) {
-    if (k == kKillAt) ASSERT_EQ(::kill(pool.env(1).simulator_pid(), SIGKILL), 0);
+    if (k == kKillAt) {
+      ASSERT_EQ(::kill(pool.env(1).simulator_pid(), SIGKILL), 0);
+    }
     std::vector<EnvPool::StepRequest> batch{{0, action_at(k, 0)}};
     if (k <= kKillAt) batch.push_back({1, action_at(k, 1)});
     const auto out = pool.step(batch);
