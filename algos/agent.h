@@ -35,8 +35,8 @@
 ///           algo.cost_constraint false turns the cost terms off (the SAC objective).
 ///  * Gin    Wcsac on [DAP(Z), F_k] (or MaxPool(Z) with model.head maxpool), Z from the context
 ///           encoder (social | vgru | random_noise) over H frames; encoder + decoder trained by
-///           the masked L1 prediction loss (Eq. 7) on the 2H windows of the replay; Z detached
-///           for the RL losses unless algo.rl_grad_to_encoder; the Eq. 9 hazard of the predicted
+///           the masked L1 prediction loss (Eq. 6) on the 2H windows of the replay; Z detached
+///           for the RL losses unless algo.rl_grad_to_encoder; the Eq. 8 hazard of the predicted
 ///           trajectories adds algo.aux_cost_value to the cost from algo.aux_cost_start.
 /// The pooling head (max pool or fusion + DAP) is trained by the critic losses; the actor reads
 /// the state detached from it (the usual shared-encoder SAC convention); the bootstrap targets
@@ -101,7 +101,7 @@ struct ActingPrediction {
 /// What act() returns for one environment.
 struct ActResult {
   replay::Action action{};   ///< [acc, steer] in [-1, 1]
-  bool hazard = false;       ///< Eq. 9 fired for the predicted trajectories (GIN with aux cost)
+  bool hazard = false;       ///< Eq. 8 fired for the predicted trajectories (GIN with aux cost)
   double aux_cost = 0.0;     ///< the auxiliary cost of this step: copy it into Transition::aux_cost
   /// What GIN predicted (set only for an ActingState that records predictions, for agents with a
   /// social context, on a policy action: not on uniform warm-up steps without the hazard).
@@ -136,7 +136,7 @@ struct UpdateStats {
   bool has_prediction = false;  ///< the encoder and decoder were updated
   double q_loss = 0, actor_loss = 0, entropy_loss = 0;
   double cost_mean_loss = 0, cost_variance_loss = 0, kappa_loss = 0;
-  double prediction_loss = 0;   ///< masked L1 on displacements (Eq. 7), m per frame
+  double prediction_loss = 0;   ///< masked L1 on displacements (Eq. 6), m per frame
   double prediction_ade = 0;    ///< masked ADE of the predicted positions on the batch, m
   double q_mean = 0, qc_mean = 0, vc_mean = 0, cvar_mean = 0;
   double kappa = 0, beta = 0, damp = 0;

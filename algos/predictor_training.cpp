@@ -119,7 +119,7 @@ PredictorForward predictor_forward(modules::ContextEncoder& encoder,
                                     training ? teacher_forcing : 0.0, generator);
   encoder->eval();
   decoder->eval();
-  // Eq. 7 with p = 1: L1 of the displacements over valid steps, divided by their number.
+  // Eq. 6 with p = 1: L1 of the displacements over valid steps, divided by their number.
   const torch::Tensor count = result.step_mask.sum().clamp_min(1.0);
   result.loss = ((out.displacements - truth).abs().sum(-1) * result.step_mask).sum() / count;
   result.positions = out.positions;

@@ -38,7 +38,7 @@ torch::Tensor last_displacement(const features::SocialGraphBatch& graph);
 
 /// What one predictor pass gives.
 struct PredictorForward {
-  torch::Tensor loss;           ///< scalar: Eq. 7 with p = 1 (masked L1 of displacements / count)
+  torch::Tensor loss;           ///< scalar: Eq. 6 with p = 1 (masked L1 of displacements / count)
   torch::Tensor positions;      ///< [B, N, T, 2] predicted, ego frame at the reference, m
   torch::Tensor displacements;  ///< [B, N, T, 2] predicted per-step displacements
   torch::Tensor step_mask;      ///< [B, N, T] 1 where a displacement target exists (both ends)

@@ -1,5 +1,5 @@
 #pragma once
-/// Numeric helpers of SAC / WCSAC (REFERENCE.md, WCSAC section). Each has a unit test against a
+/// Numeric helpers of SAC / WCSAC (paper Eq. 2-3; docs/ARCHITECTURE.md lists the equations). Each has a unit test against a
 /// hand-computed value in tests/algos/wcsac_math_test.cpp.
 #include <vector>
 

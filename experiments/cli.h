@@ -1,5 +1,5 @@
 #pragma once
-/// The `gin` command line: subcommands of DESIGN.md, each registered in cli.cpp.
+/// The `gin` command line: one subcommand per file in commands/, each registered in cli.cpp.
 #include <string>
 #include <vector>
 

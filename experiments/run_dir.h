@@ -1,5 +1,5 @@
 #pragma once
-/// The run directory of DESIGN.md and the small files the runner keeps in it.
+/// The run directory (docs/ARCHITECTURE.md, "Run directory") and the small files the runner keeps in it.
 #include <string>
 #include <vector>
 

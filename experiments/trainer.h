@@ -22,7 +22,7 @@ class Agent;
 
 namespace gin::experiments {
 
-/// Training with periodic evaluation and checkpoints into a run directory. See DESIGN.md and
+/// Training with periodic evaluation and checkpoints into a run directory. See
 /// docs/ARCHITECTURE.md (the loop over train.envs environments, the seeds).
 class Trainer {
  public:

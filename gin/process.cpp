@@ -17,7 +17,7 @@ void limit_blas_threads() {
 
 void tune_allocator() {
   // glibc hands large freed blocks back to the OS and maps them again on the next update:
-  // 150k-420k page faults per update in the reference (REFERENCE.md, Compute), and a fault
+  // 150k-420k page faults per update in the authors' code (measured with it), and a fault
   // costs about 10 us on this kind of virtual machine. Blocks above the largest mmap threshold
   // (32 MiB) are always mmapped, and the paper-size encoder allocates many of those. So never
   // mmap, never trim: the heap grows to the peak of one update and is reused from then on

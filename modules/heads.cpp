@@ -39,7 +39,7 @@ torch::Tensor FusionDapHeadImpl::forward(const torch::Tensor& z, const torch::Te
   const torch::Tensor valid = mask.to(local.scalar_type());
   const torch::Tensor weights =
       options.distance_weighting() ? valid * dap_weights(positions, options.tau()) : valid;
-  // Eq. 8 with the mean over valid nodes: sum_i m_i w_i h_i / max(sum_i m_i, 1).
+  // Eq. 7 with the mean over valid nodes: sum_i m_i w_i h_i / max(sum_i m_i, 1).
   const torch::Tensor pooled = torch::bmm(weights.unsqueeze(1), local).squeeze(1);  // [B, F]
   return pooled / valid.sum(1, true).clamp_min(1.0);
 }

@@ -1,5 +1,5 @@
 #pragma once
-/// Pooling heads: fusion + distance average pooling (GIN, Eq. 8) and the max-pool head of the
+/// Pooling heads: fusion + distance average pooling (GIN, Eq. 7) and the max-pool head of the
 /// single-frame SAC/WCSAC baselines.
 #include <cstdint>
 
@@ -10,7 +10,7 @@
 
 namespace gin::modules {
 
-/// DAP weights exp(-||p_i|| / tau) (Eq. 8): positions [B, N, 2] -> [B, N].
+/// DAP weights exp(-||p_i|| / tau) (Eq. 7): positions [B, N, 2] -> [B, N].
 torch::Tensor dap_weights(const torch::Tensor& positions, double tau);
 
 struct FusionDapHeadOptions {

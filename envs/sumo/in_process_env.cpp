@@ -410,7 +410,7 @@ void InProcessEnv::end_reason(StepResult& r, const AgentState* hit) const {
 }
 
 double InProcessEnv::reward(const StepResult& r, const std::array<double, 2>& action) {
-  // REFERENCE.md: velocities along / across the path.
+  // Paper Eq. 9 in the authors' code's form: velocities along / across the path.
   Impl& m = *impl_;
   const double e_lat = r.observation.path_features[1];
   const double e_yaw = r.observation.path_features[2];

@@ -45,7 +45,7 @@ Vec2 ego_to_world(const AgentState& ego, Vec2 p) {
 
 namespace {
 
-/// Fills the prediction (GIN) and the Eq. 9 view of `step` from what the agent returned when it
+/// Fills the prediction (GIN) and the Eq. 8 view of `step` from what the agent returned when it
 /// acted on its frame.
 void capture(const algos::ActResult& act, const Config& config, RecordedStep& step) {
   const auto& f = config.features;

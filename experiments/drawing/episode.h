@@ -56,7 +56,7 @@ struct RecordedStep {
   std::string reason;           ///< why the episode ended, on its last frame; else ""
   bool has_prediction = false;
   StepPrediction prediction;
-  /// Eq. 9 for the agent's view: the ego against each other vehicle of `hazard_ids` (the graph's
+  /// Eq. 8 for the agent's view: the ego against each other vehicle of `hazard_ids` (the graph's
   /// vehicles with their predicted paths for GIN; every sensed vehicle, boxes only, otherwise).
   geometry::HazardResult hazard;
   std::vector<std::int64_t> hazard_ids;

@@ -1,7 +1,7 @@
 #pragma once
 /// Path tracking (phi_k of the paper): the ego's errors with respect to the global path.
 ///
-/// F_k = [speed, e_lat, e_yaw, e_lat_ahead, e_yaw_ahead] (REFERENCE.md, "Path-tracking feature"):
+/// F_k = [speed, e_lat, e_yaw, e_lat_ahead, e_yaw_ahead] (paper Sec. III-A, as the authors' code computes it):
 ///   speed        m/s, the ego's speed (non-negative)
 ///   e_lat        m, signed cross-track error at the ego's projection onto the path:
 ///                > 0 when the ego is LEFT of the path (right-hand rule, counter-clockwise)

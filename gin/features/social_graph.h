@@ -1,5 +1,5 @@
 #pragma once
-/// Social graph feature F_d (phi_d; paper Sec. IV-A, Eq. 3 and the edge weights of its Eq. 4).
+/// Social graph feature F_d (phi_d; paper Sec. III-A: the edge weights of Eq. 5 for the graph operation of Eq. 4).
 ///
 /// A window of frames becomes a graph of N node slots over H history frames, expressed in the
 /// ego frame at a chosen reference frame of the window:

@@ -104,7 +104,7 @@ OrientedBox box_from_agent(const AgentState& agent, double margin_length, double
 
 double margin_scale(double speed, double full_speed) {
   GIN_CHECK(full_speed > 0.0, "margin full speed must be positive, got " << full_speed);
-  constexpr double kMinSpeed = 0.01;  // m/s: REFERENCE.md's lower clip
+  constexpr double kMinSpeed = 0.01;  // m/s: the lower clip of the authors' code
   return std::clamp(std::abs(speed), std::min(kMinSpeed, full_speed), full_speed) / full_speed;
 }
 

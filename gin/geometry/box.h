@@ -1,5 +1,5 @@
 #pragma once
-/// Planar geometry for collision and hazard checks (paper Eq. 9): oriented boxes, the separating
+/// Planar geometry for collision and hazard checks (paper Eq. 8): oriented boxes, the separating
 /// axis test, orientation (CCW) segment tests, polyline-box and polyline-polyline intersection.
 ///
 /// Every test here is on closed sets: boxes include their boundary and segments their end
@@ -38,10 +38,10 @@ OrientedBox make_box(double x, double y, double yaw, double length, double width
 OrientedBox box_from_agent(const AgentState& agent, double margin_length = 0.0,
                            double margin_width = 0.0);
 
-/// Speed scale of the hazard margins (REFERENCE.md): s = clip(|v|, 0.01, full_speed) / full_speed.
+/// Speed scale of the hazard margins (as in the authors' code): s = clip(|v|, 0.01, full_speed) / full_speed.
 double margin_scale(double speed, double full_speed);
 
-/// The hazard box of Eq. 9: the vehicle's box enlarged by (eps_length s) at each end and
+/// The hazard box of Eq. 8: the vehicle's box enlarged by (eps_length s) at each end and
 /// (eps_width s) at each side, s = margin_scale(hypot(vx, vy), full_speed).
 OrientedBox hazard_box(const AgentState& agent, double eps_length, double eps_width,
                        double full_speed);

@@ -1,5 +1,5 @@
 #pragma once
-/// The auxiliary hazard of paper Eq. 9: the OR, over the other vehicles, of four intersection
+/// The auxiliary hazard of paper Eq. 8: the OR, over the other vehicles, of four intersection
 /// tests between the ego and each other vehicle:
 ///   box_box    G ∩ G_i   ego box (with margins) overlaps the vehicle's box (SAT, all four axes)
 ///   box_path   G ∩ L_i   ego box meets the vehicle's (predicted) polyline
@@ -25,11 +25,11 @@ struct VehicleHazard {
 
 /// The hazard and, for debugging and rendering, the cases per vehicle (same order as the input).
 struct HazardResult {
-  bool hazard = false;                  ///< Eq. 9: OR of every case over every vehicle
+  bool hazard = false;                  ///< Eq. 8: OR of every case over every vehicle
   std::vector<VehicleHazard> vehicles;  ///< one per other vehicle
 };
 
-/// Eq. 9. `paths` must be empty (no polylines: only box_box is tested) or hold one polyline per
+/// Eq. 8. `paths` must be empty (no polylines: only box_box is tested) or hold one polyline per
 /// box (an empty polyline disables the path tests of that vehicle). An empty `ego_path` disables
 /// the ego's path tests. Every case is evaluated for every vehicle (no early exit), so the
 /// per-vehicle report is complete.

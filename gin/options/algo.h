@@ -22,7 +22,7 @@ struct AlgoOptions {
   double episode_cost_limit = -1.0;    ///< > 0: derive d from an episode limit
   double cvar_alpha = 0.1;             ///< risk level
   double damp_scale = 100.0;
-  bool aux_cost = true;                ///< add the Eq. 9 hazard cost
+  bool aux_cost = true;                ///< add the Eq. 8 hazard cost
   long aux_cost_start = 10000;         ///< env step from which the hazard cost is added
   double aux_cost_value = 1.0;         ///< cost of one hazard
   double teacher_forcing = 0.5;        ///< decoder teacher forcing ratio in training
@@ -49,7 +49,7 @@ struct AlgoOptions {
     v("episode_cost_limit", episode_cost_limit, "> 0: derive d from this episode limit");
     v("cvar_alpha", cvar_alpha, "CVaR risk level alpha", config::open(0.0, 1.0));
     v("damp_scale", damp_scale, "damping of the safety weight", config::non_negative());
-    v("aux_cost", aux_cost, "add the Eq. 9 hazard cost from predicted trajectories");
+    v("aux_cost", aux_cost, "add the Eq. 8 hazard cost from predicted trajectories");
     v("aux_cost_start", aux_cost_start, "env step from which the hazard cost is added",
       config::non_negative());
     v("aux_cost_value", aux_cost_value, "cost of one hazard", config::non_negative());

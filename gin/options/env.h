@@ -7,7 +7,7 @@
 
 namespace gin {
 
-/// Reward weights (REFERENCE.md: reference reward formula).
+/// Reward weights (paper Eq. 9 in the authors' code's form).
 struct RewardOptions {
   double success = 10.0;          ///< bonus on reaching the goal
   double speed = 1.0;             ///< per m/s of speed along the path

@@ -1,4 +1,4 @@
-// Scene features per step: the social graph F_d (N 10, H 24) and the Eq. 9 hazard (10 other
+// Scene features per step: the social graph F_d (N 10, H 24) and the Eq. 8 hazard (10 other
 // vehicles, 24-point polylines). Targets (issue 4): graph build under 50 us, hazard under
 // 20 us. Run: ./build/<dir>/tests/bench/bench_features
 #include <benchmark/benchmark.h>

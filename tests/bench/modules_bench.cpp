@@ -62,7 +62,7 @@ void time_steps(benchmark::State& state, const Step& step) {
   for (auto _ : state) step();
 }
 
-/// The masked L1 prediction loss of the benchmarks (Eq. 7's form).
+/// The masked L1 prediction loss of the benchmarks (Eq. 6's form).
 torch::Tensor prediction_loss(const gm::DecoderOutput& out, const Batch& x,
                               const torch::Tensor& valid) {
   return ((out.displacements - x.teacher).abs() * valid).sum() / (valid.sum() * kHorizon * 2);

@@ -1,5 +1,5 @@
 // Hand-computed geometry cases: boxes, SAT, CCW segments (touching, collinear, degenerate),
-// polyline-box, polyline-polyline and the Eq. 9 hazard. The random property tests against Boost.Geometry live in
+// polyline-box, polyline-polyline and the Eq. 8 hazard. The random property tests against Boost.Geometry live in
 // geometry_oracle_test.cpp.
 #include <gtest/gtest.h>
 
@@ -203,7 +203,7 @@ TEST(Geometry, PolylinesEverySegmentTested) {
   EXPECT_FALSE(gg::polylines_intersect(a, gin::Polyline{}));
 }
 
-// ---- Eq. 9 hazard -------------------------------------------------------------------------
+// ---- Eq. 8 hazard -------------------------------------------------------------------------
 
 
 namespace {

@@ -1,4 +1,4 @@
-# GIN with the reference's values (REFERENCE.md): 20 Hz, H 24, T_f 24, batch 500, replay 50 000,
+# GIN with the values of the authors' code: 20 Hz, H 24, T_f 24, batch 500, replay 50 000,
 # 500 000 env steps, 5 000 random steps, hazard cost from step 10 000, alpha 0.1, damp 100.
 seed: 1
 env:
