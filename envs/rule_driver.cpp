@@ -161,15 +161,10 @@ bool RuleDriver::junction_conflict(const Observation& obs,
   return false;
 }
 
-std::array<double, 2> RuleDriver::act(const Observation& obs, const Polyline& route) {
-  const features::Path& path = path_for(route);
-  const AgentState& ego = obs.frame.ego;
-  const double v = std::hypot(ego.vx, ego.vy);
-  const double s = obs.route_progress;
-
-  // Steering: pure pursuit towards the path point one look-ahead distance further on.
+double RuleDriver::steering(const AgentState& ego, double v, double s) const {
+  // Pure pursuit towards the path point one look-ahead distance further on.
   const double ld = options_.look_ahead_min + options_.look_ahead_time * v;
-  const Vec2 target = path.point_at(std::min(s + ld, path.length()));
+  const Vec2 target = path_.point_at(std::min(s + ld, path_.length()));
   const double dx = target.x - ego.x, dy = target.y - ego.y;
   const double c = std::cos(ego.yaw), si = std::sin(ego.yaw);
   const double local_x = c * dx + si * dy;
@@ -177,31 +172,36 @@ std::array<double, 2> RuleDriver::act(const Observation& obs, const Polyline& ro
   const double dist = std::max(std::hypot(local_x, local_y), 1e-3);
   const double alpha = std::atan2(local_y, local_x);
   const double delta = std::atan(2.0 * env_.wheelbase * std::sin(alpha) / dist);
-  const double steer = std::clamp(delta / env_.max_steer, -1.0, 1.0);
+  return std::clamp(delta / env_.max_steer, -1.0, 1.0);
+}
 
-  // Desired speed: cruise, limited by bends ahead (reachable with comfortable braking) and by
-  // the distance left to the goal.
+double RuleDriver::desired_speed(double s) const {
+  // Cruise, limited by bends ahead (reachable with comfortable braking). Full windows only: a
+  // short window at the path's end would turn the small angle between its last segments into
+  // a huge curvature.
   double v_des = std::min(options_.cruise_speed, env_.max_speed);
-  // Full windows only: a short window at the path's end would turn the small angle between its
-  // last segments into a huge curvature.
-  for (double d = 0.0; d <= options_.bend_preview && s + d + kBendWindow <= path.length();
+  for (double d = 0.0; d <= options_.bend_preview && s + d + kBendWindow <= path_.length();
        d += kBendSampleStep) {
     const double a = s + d;
     const double b = a + kBendWindow;
-    const double turn = std::abs(features::wrap_angle(path.heading_at(b) - path.heading_at(a)));
+    const double turn = std::abs(features::wrap_angle(path_.heading_at(b) - path_.heading_at(a)));
     const double curvature = turn / (b - a);
     if (curvature < kMinCurvature) continue;
     const double v_bend = std::sqrt(options_.lateral_accel / curvature);
     v_des = std::min(v_des, std::sqrt(v_bend * v_bend + 2.0 * options_.comfort_brake * d));
   }
+  return v_des;
+}
 
-  // Gap keeping: the nearest point of another vehicle's box that lies in the ego's corridor
-  // ahead, now (an IDM leader with its speed along the path) or, for crossing traffic, at a
-  // constant-velocity predicted time the ego could also be there (a standing obstacle).
-  double gap = std::numeric_limits<double>::infinity();           // to the leader now
-  double crossing_gap = std::numeric_limits<double>::infinity();  // to predicted intrusions
-  double leader_speed = 0.0;
-  const double s_max = std::min(s + options_.scan_distance, path.length());
+RuleDriver::Gaps RuleDriver::scan_traffic(const Observation& obs, double v) const {
+  // The nearest point of another vehicle's box that lies in the ego's corridor ahead, now (an
+  // IDM leader with its speed along the path) or, for crossing traffic, at a constant-velocity
+  // predicted time the ego could also be there (a standing obstacle).
+  const AgentState& ego = obs.frame.ego;
+  const double s = obs.route_progress;
+  const double c = std::cos(ego.yaw), si = std::sin(ego.yaw);
+  Gaps gaps;
+  const double s_max = std::min(s + options_.scan_distance, path_.length());
   const double corridor = 0.5 * ego.width + options_.corridor_margin;
   const double half_length = 0.5 * ego.length;
   for (const AgentState& other : obs.frame.agents) {
@@ -210,7 +210,7 @@ std::array<double, 2> RuleDriver::act(const Observation& obs, const Polyline& ro
       for (const Vec2& p : predicted_box_points(other, t)) {
         // Only what is in front of the ego: vehicles behind it never block.
         if ((p.x - ego.x) * c + (p.y - ego.y) * si <= 0.0) continue;
-        const features::PathProjection proj = path.project(p, s, s_max);
+        const features::PathProjection proj = path_.project(p, s, s_max);
         if (std::abs(proj.lateral) > corridor || proj.s <= s) continue;
         // Predicted crossings inside junctions are the junction check's (before entering;
         // inside, the ego clears the junction).
@@ -227,39 +227,25 @@ std::array<double, 2> RuleDriver::act(const Observation& obs, const Polyline& ro
       }
       const double g = nearest - half_length;
       if (t == 0.0) {
-        if (g < gap) {
-          gap = g;
-          const double heading = path.heading_at(std::min(s + nearest, path.length()));
-          leader_speed = std::max(0.0, other.vx * std::cos(heading) + other.vy * std::sin(heading));
+        if (g < gaps.leader) {
+          gaps.leader = g;
+          const double heading = path_.heading_at(std::min(s + nearest, path_.length()));
+          gaps.leader_speed =
+              std::max(0.0, other.vx * std::cos(heading) + other.vy * std::sin(heading));
         }
       } else {
-        crossing_gap = std::min(crossing_gap, g);
+        gaps.crossing = std::min(gaps.crossing, g);
       }
       break;
     }
   }
-  const double a_max = env_.max_accel;
-  double accel = a_max * (1.0 - std::pow(v / std::max(v_des, 0.1), kIdmExponent));
-  if (std::isfinite(gap)) {
-    const double dv = v - leader_speed;
-    const double s_star = options_.min_gap + std::max(0.0, v * options_.time_headway +
-                                                             v * dv / (2.0 * std::sqrt(
-                                                                 a_max * options_.comfort_brake)));
-    const double g = std::max(gap, 0.1);
-    accel -= a_max * (s_star / g) * (s_star / g);
-  }
-  if (std::isfinite(crossing_gap)) {
-    // Crossing traffic: brake to stop before its predicted path once stopping needs at least
-    // half the comfortable deceleration (earlier, keep going: the prediction is renewed every
-    // step); creep up to it when already slow.
-    const double room = std::max(crossing_gap - options_.min_gap, 0.1);
-    const double needed = v * v / (2.0 * room);
-    if (needed >= kCrossingBrakeShare * options_.comfort_brake || crossing_gap < options_.min_gap)
-      accel = std::min(accel, crossing_gap < options_.min_gap ? -env_.max_brake : -needed);
-  }
-  // Junctions: wait before the entry while crossing traffic would meet the ego inside; once in,
-  // clear it.
-  const double front = s + half_length;
+  return gaps;
+}
+
+double RuleDriver::junction_limit(const Observation& obs, double v, double v_des,
+                                  double accel) const {
+  // Wait before the entry while crossing traffic would meet the ego inside; once in, clear it.
+  const double front = obs.route_progress + 0.5 * obs.frame.ego.length;
   for (const auto& junction : junctions_) {
     if (junction.second <= front) continue;  // passed (its front has left it)
     if (front > junction.first || junction.first - front > options_.scan_distance) break;
@@ -273,6 +259,36 @@ std::array<double, 2> RuleDriver::act(const Observation& obs, const Polyline& ro
     // else: still far (keep going, the check is renewed every step) or too late to stop there.
     break;
   }
+  return accel;
+}
+
+std::array<double, 2> RuleDriver::act(const Observation& obs, const Polyline& route) {
+  path_for(route);
+  const AgentState& ego = obs.frame.ego;
+  const double v = std::hypot(ego.vx, ego.vy);
+  const double steer = steering(ego, v, obs.route_progress);
+  const double v_des = desired_speed(obs.route_progress);
+  const Gaps gaps = scan_traffic(obs, v);
+  const double a_max = env_.max_accel;
+  double accel = a_max * (1.0 - std::pow(v / std::max(v_des, 0.1), kIdmExponent));
+  if (std::isfinite(gaps.leader)) {
+    const double dv = v - gaps.leader_speed;
+    const double s_star = options_.min_gap + std::max(0.0, v * options_.time_headway +
+                                                             v * dv / (2.0 * std::sqrt(
+                                                                 a_max * options_.comfort_brake)));
+    const double g = std::max(gaps.leader, 0.1);
+    accel -= a_max * (s_star / g) * (s_star / g);
+  }
+  if (std::isfinite(gaps.crossing)) {
+    // Crossing traffic: brake to stop before its predicted path once stopping needs at least
+    // half the comfortable deceleration (earlier, keep going: the prediction is renewed every
+    // step); creep up to it when already slow.
+    const double room = std::max(gaps.crossing - options_.min_gap, 0.1);
+    const double needed = v * v / (2.0 * room);
+    if (needed >= kCrossingBrakeShare * options_.comfort_brake || gaps.crossing < options_.min_gap)
+      accel = std::min(accel, gaps.crossing < options_.min_gap ? -env_.max_brake : -needed);
+  }
+  accel = junction_limit(obs, v, v_des, accel);
   const double acc = accel >= 0.0 ? accel / env_.max_accel : accel / env_.max_brake;
   return {std::clamp(acc, -1.0, 1.0), steer};
 }

@@ -15,6 +15,7 @@
 /// expect it there (measured in docs/RESULTS.md, "Scene: rule driver, off-lane, map matching").
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -62,7 +63,19 @@ class RuleDriver {
   std::array<double, 2> act(const Observation& observation, const Polyline& route);
 
  private:
+  /// Distances (m, bumper to the nearest box point) to what blocks the corridor ahead.
+  struct Gaps {
+    double leader = std::numeric_limits<double>::infinity();    ///< a vehicle there now
+    double leader_speed = 0.0;                                  ///< its speed along the path
+    double crossing = std::numeric_limits<double>::infinity();  ///< predicted intrusions
+  };
+
   const features::Path& path_for(const Polyline& route);
+  double steering(const AgentState& ego, double v, double s) const;
+  double desired_speed(double s) const;
+  Gaps scan_traffic(const Observation& obs, double v) const;
+  /// `accel` limited by the junction ahead (waiting at its entry).
+  double junction_limit(const Observation& obs, double v, double v_des, double accel) const;
   /// Whether traffic off the ego's path is predicted in the junction [begin, end) while the
   /// ego would be there, the ego's front at `front` m along the path driving at `v` up to `v_des`.
   bool junction_conflict(const Observation& obs, const std::pair<double, double>& junction,
