@@ -57,10 +57,18 @@ TEST(ParallelSumo, CollectWritesTheSameFileForOneAndThreeWorkers) {
     const std::string args = "collect " + kTiny + " " + mode + " --out " + dir;
     const Result one = run_gin(args + "/one.bin --workers 1");
     const Result three = run_gin(args + "/three.bin --workers 3");
-    ASSERT_EQ(one.code, 0) << one.output;
-    ASSERT_EQ(three.code, 0) << three.output;
-    EXPECT_EQ(lines_starting(one.output, "episode="), lines_starting(three.output, "episode="));
-    EXPECT_EQ(gin_test::read_text(dir + "/one.bin"), gin_test::read_text(dir + "/three.bin"));
+    // The tiny config's 8 s episodes never reach the goal: --successes runs its 6 tries and
+    // fails (exit 2) the same way for any number of workers.
+    const int expected = std::string(mode).find("--successes") == std::string::npos ? 0 : 2;
+    ASSERT_EQ(one.code, expected) << one.output;
+    ASSERT_EQ(three.code, expected) << three.output;
+    const auto episodes = lines_starting(one.output, "episode=");
+    EXPECT_EQ(episodes.size(), expected == 0 ? 4u : 6u) << one.output;
+    EXPECT_EQ(episodes, lines_starting(three.output, "episode="));
+    if (expected == 0)
+      EXPECT_EQ(gin_test::read_text(dir + "/one.bin"), gin_test::read_text(dir + "/three.bin"));
+    else
+      EXPECT_EQ(lines_starting(one.output, "gin: error"), lines_starting(three.output, "gin: error"));
   }
 }
 
