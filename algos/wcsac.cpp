@@ -209,6 +209,34 @@ Wcsac::~Wcsac() = default;
 
 int Wcsac::history() const { return state_encoder_->history(); }
 
+std::string Wcsac::state_kind() const {
+  if (encoder) return encoder->options.kind();
+  return options_.model.encoder == "hmm" ? "hmm" : "single_frame";
+}
+
+torch::Tensor Wcsac::policy_action(const std::vector<torch::Tensor>& in) {
+  GIN_CHECK(in.size() == 5, "policy_action: 5 inputs expected, got " << in.size());
+  if (state_kind() == "hmm")
+    throw Error("the HMM state is filtered in Eigen, outside torch: it cannot be traced");
+  features::SocialGraphBatch graph;
+  graph.nodes = in[0];
+  graph.adjacency = in[1];
+  graph.positions = in[2];
+  graph.mask = in[3];
+  graph.valid = in[3].select(1, in[3].size(1) - 1);  // as SocialGraph::valid
+  const NodeContext context = state_encoder_->encode(graph, false);
+  return actor->act_deterministic(state(context, in[4]));
+}
+
+std::vector<torch::nn::Module*> Wcsac::policy_modules() const {
+  std::vector<torch::nn::Module*> out{actor.ptr().get()};
+  if (maxpool_head) out.push_back(maxpool_head.ptr().get());
+  if (dap_head) out.push_back(dap_head.ptr().get());
+  if (encoder) out.push_back(encoder.ptr().get());
+  if (decoder) out.push_back(decoder.ptr().get());
+  return out;
+}
+
 std::vector<torch::Tensor> Wcsac::critic_parameters() const {
   auto params = concat(q->parameters(), maxpool_head ? maxpool_head->parameters() : dap_head->parameters());
   return concat(params, state_encoder_->critic_parameters());

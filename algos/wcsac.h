@@ -95,6 +95,16 @@ class Wcsac : public Agent {
   bool has_predictor() const { return predictor_ != nullptr; }
   /// Frames of a state window.
   int history() const;
+  /// The deterministic action act() takes, as a function of the five inputs of an exported
+  /// policy (modules/export.h: nodes [B, C, H, N], adjacency [B, L+1, N, N], positions [B, N, 2],
+  /// mask [B, H, N], path_features [B, F_k]; H = history()) -> [B, A]. Torch operators only, so
+  /// the tracer can record it; throws gin::Error for the HMM state (its filter runs in Eigen).
+  torch::Tensor policy_action(const std::vector<torch::Tensor>& inputs);
+  /// Every module policy_action reads, the decoder too where the encoder has one.
+  std::vector<torch::nn::Module*> policy_modules() const;
+  /// What turns the window into the head's context: "single_frame", "hmm", or the context
+  /// encoder's kind (social, vgru, random_noise).
+  std::string state_kind() const;
 
   // The networks, public for tests and export. encoder and decoder are set for the learned
   // context encoders (the decoder is trained only with a predictor); the cost networks with a

@@ -1,6 +1,7 @@
 #include "experiments/export_checkpoint.h"
 
 #include <string>
+#include <vector>
 
 #include "algos/agent.h"
 #include "algos/wcsac.h"
@@ -9,10 +10,10 @@
 
 namespace gin::experiments {
 
-modules::ExportSizes export_sizes(const Config& config) {
+modules::ExportSizes export_sizes(const Config& config, int history) {
   modules::ExportSizes sizes;
   sizes.channels = features::kNodeChannels;
-  sizes.history = config.features.history;
+  sizes.history = history;
   sizes.nodes = config.features.nodes;
   sizes.hops = config.features.hops;
   sizes.horizon = config.features.horizon;
@@ -23,14 +24,33 @@ modules::ExportReport export_checkpoint(const Config& config, const std::string&
                                         const std::string& out_dir) {
   auto agent = algos::make_agent(config);
   agent->load(checkpoint_dir);
-  auto* gin_agent = dynamic_cast<algos::Wcsac*>(agent.get());
-  if (!gin_agent || !gin_agent->encoder || !gin_agent->dap_head)
-    throw UsageError("gin export: only GIN policies with the DAP head (algo.name gin, model.head "
-                     "dap) can be exported; this run is '" + agent->name() + "' with head '" +
-                     config.model.head + "'");
-  return modules::export_torchscript(
-      out_dir, gin_agent->encoder, gin_agent->dap_head, gin_agent->actor, gin_agent->decoder,
-      export_sizes(config), config.seed);
+  auto* w = dynamic_cast<algos::Wcsac*>(agent.get());
+  GIN_CHECK(w != nullptr, "gin export: the agent is not algos::Wcsac");
+  const std::string kind = w->state_kind();
+  if (kind == "hmm" || kind == "random_noise")
+    throw UsageError("gin export: this run's state encoder (model.encoder " + kind + ") cannot be "
+                     "exported: " + (kind == "hmm"
+                         ? "the HMM posterior is filtered in Eigen, outside torch, so there is "
+                           "no graph to trace"
+                         : "it draws new noise at every step, so there is no deterministic "
+                           "policy") +
+                     "; every other composition (sac, wcsac, gin with social or vgru, either "
+                     "head) exports");
+  modules::ExportedModel model;
+  model.policy = [w](const std::vector<torch::Tensor>& in) { return w->policy_action(in); };
+  if (w->has_predictor()) {
+    const int64_t horizon = config.features.horizon;
+    model.predictor = [w, horizon](const std::vector<torch::Tensor>& in) {
+      const torch::Tensor hidden = w->encoder->forward(in[0], in[1], in[2]).hidden;
+      return w->decoder->forward(hidden, in[3], in[4], horizon).positions;
+    };
+  }
+  model.modules = w->policy_modules();
+  model.encoder_kind = kind;
+  model.head_kind = config.model.head;
+  model.action_dim = w->actor->options.action_dim();
+  return modules::export_torchscript(out_dir, model, export_sizes(config, w->history()),
+                                     config.seed);
 }
 
 void check_export_report(const modules::ExportReport& report) {

@@ -11,5 +11,9 @@ constexpr std::int64_t kExportFormatVersion = 2;
 /// Name of the attribute of policy.pt and predictor.pt that holds kExportFormatVersion (files of
 /// version 1 have none).
 constexpr const char* kExportFormatAttribute = "gin_export_format";
+/// Name of the int attribute of policy.pt and predictor.pt that holds H, the frames of the state
+/// window they were traced with (1 for the single-frame state of SAC and WCSAC). Files written
+/// before it existed have none: their H is the configuration's features.history.
+constexpr const char* kExportHistoryAttribute = "gin_history";
 
 }  // namespace gin

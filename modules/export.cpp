@@ -20,23 +20,39 @@ namespace gin::modules {
 namespace {
 
 using Inputs = std::vector<torch::Tensor>;
-using TensorFn = std::function<torch::Tensor(const Inputs&)>;
 
-/// A frozen copy for tracing: eval mode, parameters without gradients (the tracer stores them
-/// as constants of the graph, which it refuses to do for tensors that require grad).
-template <class Holder>
-Holder frozen_clone(const Holder& module) {
-  using Impl = typename Holder::Impl;
-  auto copy = std::dynamic_pointer_cast<Impl>(module->clone());
-  GIN_CHECK(copy != nullptr, "export: clone() returned another module type");
-  copy->eval();
-  for (auto& p : copy->parameters()) p.requires_grad_(false);
-  return Holder(copy);
-}
+/// For the duration of an export: every module in eval mode and no parameter requiring a
+/// gradient (the tracer stores parameters as constants of the graph, which it refuses to do for
+/// tensors that require grad); both restored when it goes out of scope.
+class FrozenForExport {
+ public:
+  explicit FrozenForExport(const std::vector<torch::nn::Module*>& modules) {
+    for (torch::nn::Module* m : modules) {
+      GIN_CHECK(m != nullptr, "export: a null module in ExportedModel::modules");
+      modes_.emplace_back(m, m->is_training());
+      m->eval();
+      for (torch::Tensor& p : m->parameters()) {
+        grads_.emplace_back(p, p.requires_grad());
+        p.requires_grad_(false);
+      }
+    }
+  }
+  ~FrozenForExport() {
+    for (auto& [p, requires] : grads_) p.requires_grad_(requires);
+    for (auto& [m, training] : modes_) m->train(training);
+  }
+  FrozenForExport(const FrozenForExport&) = delete;
+  FrozenForExport& operator=(const FrozenForExport&) = delete;
+
+ private:
+  std::vector<std::pair<torch::nn::Module*, bool>> modes_;
+  std::vector<std::pair<torch::Tensor, bool>> grads_;
+};
 
 /// Traces fn on the example inputs and wraps the graph as `forward` of a fresh module.
 torch::jit::Module trace_module(const std::string& class_name, const Inputs& example,
-                                const std::vector<std::string>& names, const TensorFn& fn) {
+                                const std::vector<std::string>& names, const ExportFn& fn,
+                                int64_t history) {
   torch::jit::Stack stack(example.begin(), example.end());
   auto traced = torch::jit::tracer::trace(
       std::move(stack),
@@ -55,6 +71,7 @@ torch::jit::Module trace_module(const std::string& class_name, const Inputs& exa
   module.type()->addMethod(function);
   // A reader can tell this input format from an older one without running the graph.
   module.register_attribute(kExportFormatAttribute, c10::IntType::get(), kExportFormatVersion);
+  module.register_attribute(kExportHistoryAttribute, c10::IntType::get(), history);
   return module;
 }
 
@@ -173,19 +190,6 @@ void write_spec(const std::string& spec_path, const ExportSizes& s, int64_t acti
   GIN_CHECK(os.good(), "export: failed writing " << spec_path);
 }
 
-/// Restores the train/eval mode of a module when it goes out of scope.
-class ModeGuard {
- public:
-  explicit ModeGuard(torch::nn::Module& m) : module_(m), training_(m.is_training()) { m.eval(); }
-  ~ModeGuard() { module_.train(training_); }
-  ModeGuard(const ModeGuard&) = delete;
-  ModeGuard& operator=(const ModeGuard&) = delete;
-
- private:
-  torch::nn::Module& module_;
-  bool training_;
-};
-
 torch::Tensor apply_head(FusionDapHead& head, const torch::Tensor& z, const torch::Tensor& positions,
                          const torch::Tensor& mask) {
   return head->forward(z, positions, mask);
@@ -197,12 +201,11 @@ torch::Tensor apply_head(MaxPoolHead& head, const torch::Tensor& z, const torch:
 const char* head_name(const FusionDapHead&) { return "dap"; }
 const char* head_name(const MaxPoolHead&) { return "maxpool"; }
 
+/// A context encoder's Z -> head -> actor (and its hidden state -> decoder) as an ExportedModel.
 template <class Head>
-ExportReport export_impl(const std::string& dir, ContextEncoder encoder, Head head,
-                         SquashedGaussianActor actor, TrajectoryDecoder decoder,
-                         const ExportSizes& sizes, uint64_t seed, int checks) {
+ExportedModel encoder_model(ContextEncoder encoder, Head head, SquashedGaussianActor actor,
+                            TrajectoryDecoder decoder, const ExportSizes& sizes) {
   GIN_CHECK(encoder && head && actor, "export: encoder, head and actor are required");
-  GIN_CHECK(checks > 0, "export: checks must be positive, got " << checks);
   if (encoder->options.kind() == "random_noise")
     throw gin::Error("export: the random_noise encoder has no deterministic policy to export");
   GIN_CHECK(encoder->options.in_channels() == sizes.channels,
@@ -212,83 +215,26 @@ ExportReport export_impl(const std::string& dir, ContextEncoder encoder, Head he
             "export: actor state_dim " << actor->options.state_dim() << " != H_g "
                                        << head->options.out_dim() << " + F_k "
                                        << sizes.path_features);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  GIN_CHECK(!ec, "export: cannot create directory " << dir << ": " << ec.message());
-
-  ExportReport report;
-  const std::filesystem::path root(dir);
-  report.policy_path = (root / "policy.pt").string();
-  report.spec_path = (root / "spec.json").string();
-  if (decoder) report.predictor_path = (root / "predictor.pt").string();
-
-  torch::NoGradGuard no_grad;
-  ModeGuard encoder_mode(*encoder), head_mode(*head), actor_mode(*actor);
-  std::unique_ptr<ModeGuard> decoder_mode;
-  if (decoder) decoder_mode = std::make_unique<ModeGuard>(*decoder);
-
-  auto fenc = frozen_clone(encoder);
-  auto fhead = frozen_clone(head);
-  auto factor = frozen_clone(actor);
-  // As Gin::encode and Sac::state: the encoder reads the per-frame mask, the head `valid`.
-  const TensorFn policy_fn = [&](const Inputs& in) {
-    const torch::Tensor z = fenc->forward(in[0], in[1], in[3]).z;
-    const torch::Tensor hg = apply_head(fhead, z, in[2], head_mask(in[3]));
-    return factor->act_deterministic(torch::cat({hg, in[4]}, 1));
+  ExportedModel m;
+  // As the agent acts: the encoder reads the per-frame mask, the head `valid`.
+  m.policy = [encoder, head, actor](const Inputs& in) mutable {
+    const torch::Tensor z = encoder->forward(in[0], in[1], in[3]).z;
+    const torch::Tensor hg = apply_head(head, z, in[2], head_mask(in[3]));
+    return actor->act_deterministic(torch::cat({hg, in[4]}, 1));
   };
-  auto native_policy = [&](const CheckInputs& c) {
-    const torch::Tensor z = encoder->forward(c.nodes, c.adjacency, c.mask).z;
-    const torch::Tensor hg = apply_head(head, z, c.positions, head_mask(c.mask));
-    return actor->act_deterministic(torch::cat({hg, c.path_features}, 1));
-  };
-
-  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(seed);
-  const CheckInputs example = draw_inputs(sizes, gen);
-  trace_module("Policy",
-               {example.nodes, example.adjacency, example.positions, example.mask,
-                example.path_features},
-               {"nodes", "adjacency", "positions", "mask", "path_features"}, policy_fn)
-      .save(report.policy_path);
-
-  TrajectoryDecoder fdec{nullptr};
   if (decoder) {
-    fdec = frozen_clone(decoder);
-    const TensorFn predictor_fn = [&](const Inputs& in) {
-      const torch::Tensor hidden = fenc->forward(in[0], in[1], in[2]).hidden;
-      return fdec->forward(hidden, in[3], in[4], sizes.horizon).positions;
+    const int64_t horizon = sizes.horizon;
+    m.predictor = [encoder, decoder, horizon](const Inputs& in) mutable {
+      const torch::Tensor hidden = encoder->forward(in[0], in[1], in[2]).hidden;
+      return decoder->forward(hidden, in[3], in[4], horizon).positions;
     };
-    trace_module("Predictor",
-                 {example.nodes, example.adjacency, example.mask, example.last_displacement,
-                  example.positions},
-                 {"nodes", "adjacency", "mask", "last_displacement", "positions"}, predictor_fn)
-        .save(report.predictor_path);
+    m.modules.push_back(decoder.get());
   }
-
-  // Reload from disk and compare with the native (not the frozen) modules on fresh inputs.
-  torch::jit::Module policy = torch::jit::load(report.policy_path);
-  torch::jit::Module predictor;
-  if (decoder) predictor = torch::jit::load(report.predictor_path);
-  for (int i = 0; i < checks; ++i) {
-    const CheckInputs c = draw_inputs(sizes, gen);
-    const torch::Tensor jit_action =
-        policy.forward({c.nodes, c.adjacency, c.positions, c.mask, c.path_features}).toTensor();
-    report.policy_max_abs_diff =
-        std::max(report.policy_max_abs_diff, max_abs_diff(jit_action, native_policy(c)));
-    if (decoder) {
-      const torch::Tensor jit_positions =
-          predictor.forward({c.nodes, c.adjacency, c.mask, c.last_displacement, c.positions})
-              .toTensor();
-      const torch::Tensor hidden = encoder->forward(c.nodes, c.adjacency, c.mask).hidden;
-      const torch::Tensor native =
-          decoder->forward(hidden, c.last_displacement, c.positions, sizes.horizon).positions;
-      report.predictor_max_abs_diff =
-          std::max(report.predictor_max_abs_diff, max_abs_diff(jit_positions, native));
-    }
-  }
-  write_spec(report.spec_path, sizes, actor->options.action_dim(), encoder->options.kind(),
-             head_name(head), static_cast<bool>(decoder), report.policy_max_abs_diff,
-             report.predictor_max_abs_diff);
-  return report;
+  m.modules.insert(m.modules.end(), {encoder.get(), head.get(), actor.get()});
+  m.encoder_kind = encoder->options.kind();
+  m.head_kind = head_name(head);
+  m.action_dim = actor->options.action_dim();
+  return m;
 }
 
 }  // namespace
@@ -298,11 +244,71 @@ torch::Tensor head_mask(const torch::Tensor& mask) {
   return mask.select(1, mask.size(1) - 1);
 }
 
+ExportReport export_torchscript(const std::string& dir, const ExportedModel& model,
+                                const ExportSizes& sizes, uint64_t seed, int checks) {
+  GIN_CHECK(model.policy, "export: ExportedModel::policy is required");
+  GIN_CHECK(checks > 0, "export: checks must be positive, got " << checks);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  GIN_CHECK(!ec, "export: cannot create directory " << dir << ": " << ec.message());
+
+  ExportReport report;
+  const std::filesystem::path root(dir);
+  report.policy_path = (root / "policy.pt").string();
+  report.spec_path = (root / "spec.json").string();
+  const bool with_predictor = static_cast<bool>(model.predictor);
+  if (with_predictor) report.predictor_path = (root / "predictor.pt").string();
+
+  torch::NoGradGuard no_grad;
+  const FrozenForExport frozen(model.modules);
+  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(seed);
+  const CheckInputs example = draw_inputs(sizes, gen);
+  trace_module("Policy",
+               {example.nodes, example.adjacency, example.positions, example.mask,
+                example.path_features},
+               {"nodes", "adjacency", "positions", "mask", "path_features"}, model.policy,
+               sizes.history)
+      .save(report.policy_path);
+  if (with_predictor)
+    trace_module("Predictor",
+                 {example.nodes, example.adjacency, example.mask, example.last_displacement,
+                  example.positions},
+                 {"nodes", "adjacency", "mask", "last_displacement", "positions"}, model.predictor,
+                 sizes.history)
+        .save(report.predictor_path);
+
+  // Reload from disk and compare with the same functions run natively on fresh inputs.
+  torch::jit::Module policy = torch::jit::load(report.policy_path);
+  torch::jit::Module predictor;
+  if (with_predictor) predictor = torch::jit::load(report.predictor_path);
+  for (int i = 0; i < checks; ++i) {
+    const CheckInputs c = draw_inputs(sizes, gen);
+    const Inputs policy_in{c.nodes, c.adjacency, c.positions, c.mask, c.path_features};
+    const torch::Tensor jit_action =
+        policy.forward(std::vector<torch::jit::IValue>(policy_in.begin(), policy_in.end()))
+            .toTensor();
+    report.policy_max_abs_diff =
+        std::max(report.policy_max_abs_diff, max_abs_diff(jit_action, model.policy(policy_in)));
+    if (with_predictor) {
+      const Inputs predictor_in{c.nodes, c.adjacency, c.mask, c.last_displacement, c.positions};
+      const torch::Tensor jit_positions =
+          predictor
+              .forward(std::vector<torch::jit::IValue>(predictor_in.begin(), predictor_in.end()))
+              .toTensor();
+      report.predictor_max_abs_diff = std::max(
+          report.predictor_max_abs_diff, max_abs_diff(jit_positions, model.predictor(predictor_in)));
+    }
+  }
+  write_spec(report.spec_path, sizes, model.action_dim, model.encoder_kind, model.head_kind,
+             with_predictor, report.policy_max_abs_diff, report.predictor_max_abs_diff);
+  return report;
+}
+
 ExportReport export_torchscript(const std::string& dir, ContextEncoder encoder, FusionDapHead head,
                                 SquashedGaussianActor actor, TrajectoryDecoder decoder,
                                 const ExportSizes& sizes, uint64_t seed, int checks) {
-  return export_impl(dir, std::move(encoder), std::move(head), std::move(actor),
-                     std::move(decoder), sizes, seed, checks);
+  return export_torchscript(dir, encoder_model(encoder, head, actor, decoder, sizes), sizes, seed,
+                            checks);
 }
 
 ExportReport export_torchscript(const std::string& dir, ContextEncoder encoder, MaxPoolHead head,
@@ -310,8 +316,8 @@ ExportReport export_torchscript(const std::string& dir, ContextEncoder encoder, 
                                 const ExportSizes& sizes, uint64_t seed, int checks) {
   GIN_CHECK(head && encoder && head->options.in_features() == encoder->output_dim(),
             "export: the max-pool head must read Z (in_features = Dz)");
-  return export_impl(dir, std::move(encoder), std::move(head), std::move(actor),
-                     std::move(decoder), sizes, seed, checks);
+  return export_torchscript(dir, encoder_model(encoder, head, actor, decoder, sizes), sizes, seed,
+                            checks);
 }
 
 }  // namespace gin::modules

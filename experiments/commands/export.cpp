@@ -1,5 +1,6 @@
 // `gin export RUN_OR_CHECKPOINT [--out DIR]`: TorchScript policy.pt, predictor.pt and spec.json
-// of a GIN run, checked against the native modules (experiments/export_checkpoint.h).
+// of a trained policy (SAC, WCSAC, GIN and its variants), checked against the native modules
+// (experiments/export_checkpoint.h).
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>

@@ -62,6 +62,17 @@ void check_input_format(const torch::jit::Module& policy, const std::string& pat
                          ", this gin-drive reads format " + expected + "; " + redo);
 }
 
+/// H, the frames of the state window the policy was traced with (1 for SAC and WCSAC); files
+/// without the attribute are GIN exports of the configuration's features.history.
+int policy_history(const torch::jit::Module& policy, const gin::Config& config) {
+  if (!policy.hasattr(gin::kExportHistoryAttribute)) return config.features.history;
+  const c10::IValue h = policy.attr(gin::kExportHistoryAttribute);
+  if (!h.isInt() || h.toInt() < 1)
+    throw gin::DataError(std::string("policy attribute ") + gin::kExportHistoryAttribute +
+                         " is not a positive int");
+  return static_cast<int>(h.toInt());
+}
+
 int drive(const DriveArgs& a) {
   gin::Config config = gin::load_config(a.config, a.overrides);
   if (a.seed >= 0) config.seed = static_cast<std::uint64_t>(a.seed);
@@ -75,7 +86,9 @@ int drive(const DriveArgs& a) {
   }
   check_input_format(policy, a.policy);
   policy.eval();
-  const gin::features::SocialGraphBuilder builder(config.features);
+  gin::FeatureOptions state_features = config.features;
+  state_features.history = policy_history(policy, config);
+  const gin::features::SocialGraphBuilder builder(state_features);
   gin::envs::NavigationEnv env(config.env, config.seed);
   torch::NoGradGuard no_grad;
   std::vector<gin::EpisodeSummary> episodes;
@@ -92,7 +105,7 @@ int drive(const DriveArgs& a) {
         why = why.substr(0, why.find('\n'));
         throw gin::DataError(a.policy + ": the policy does not accept the inputs of " + a.config +
                              " (features.nodes " + std::to_string(config.features.nodes) +
-                             ", history " + std::to_string(config.features.history) + ", hops " +
+                             ", history " + std::to_string(builder.history()) + ", hops " +
                              std::to_string(config.features.hops) +
                              "); see spec.json beside it (" + why + ")");
       }

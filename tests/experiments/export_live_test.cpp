@@ -43,10 +43,21 @@ constexpr long kRandomSteps = 100;
 constexpr int kEpisodes = 3;
 constexpr int kStepsPerEpisode = 60;
 
-/// The algos tests' small GIN configuration with a longer window and a slot for every vehicle of
-/// the toy within the sensor range, so vehicles enter and leave the graph mid-window.
-gin::Config live_config() {
-  gin::Config c = gin::algos::testing::small_config("gin");
+/// A composition the test exports: the algos tests' small configuration of `algo`, with `encoder`
+/// and `head` where given.
+struct Composition {
+  std::string label, algo, encoder, head;
+};
+
+// Test names show the label, not the bytes.
+void PrintTo(const Composition& k, std::ostream* os) { *os << k.label; }
+
+/// The small configuration with a longer window and a slot for every vehicle of the toy within
+/// the sensor range, so vehicles enter and leave the graph mid-window.
+gin::Config live_config(const Composition& k) {
+  gin::Config c = gin::algos::testing::small_config(k.algo);
+  if (!k.encoder.empty()) c.model.encoder = k.encoder;
+  if (!k.head.empty()) c.model.head = k.head;
   c.features.history = 8;
   c.features.horizon = 4;
   c.features.nodes = 12;
@@ -64,14 +75,12 @@ fs::path fresh_dir(const std::string& name) {
 /// Every parameter the exported files hold, by module and name, copied.
 std::map<std::string, torch::Tensor> policy_parameters(ga::Wcsac& agent) {
   std::map<std::string, torch::Tensor> out;
-  auto add = [&out](const std::string& module, const torch::nn::Module& m) {
-    for (const auto& p : m.named_parameters())
+  int i = 0;
+  for (const torch::nn::Module* m : agent.policy_modules()) {
+    const std::string module = std::to_string(i++) + "." + m->name();
+    for (const auto& p : m->named_parameters())
       out[module + "." + p.key()] = p.value().detach().clone();
-  };
-  add("encoder", *agent.encoder);
-  add("decoder", *agent.decoder);
-  add("dap_head", *agent.dap_head);
-  add("actor", *agent.actor);
+  }
   return out;
 }
 
@@ -104,11 +113,23 @@ bool has_id(const gin::Frame& f, int64_t id) {
 
 }  // namespace
 
-TEST(ExportLive, FilesMatchTheTrainedAgentOnToyEpisodes) {
-  const gin::Config config = live_config();
+class ExportLiveComposition : public ::testing::TestWithParam<Composition> {};
+
+// Every composition that exports: GIN (social + DAP, the default), its V-GRU and max-pool
+// variants, and the single-frame SAC and WCSAC policies (H = 1, no predictor).
+INSTANTIATE_TEST_SUITE_P(
+    Compositions, ExportLiveComposition,
+    ::testing::Values(Composition{"gin", "gin", "", ""},
+                      Composition{"gin_vgru_maxpool", "gin", "vgru", "maxpool"},
+                      Composition{"sac", "sac", "", ""}, Composition{"wcsac", "wcsac", "", ""}),
+    [](const ::testing::TestParamInfo<Composition>& info) { return info.param.label; });
+
+TEST_P(ExportLiveComposition, FilesMatchTheTrainedAgentOnToyEpisodes) {
+  const gin::Config config = live_config(GetParam());
   auto agent = ga::make_agent(config);
   auto* gin_agent = dynamic_cast<ga::Wcsac*>(agent.get());
   ASSERT_NE(gin_agent, nullptr);
+  const bool with_predictor = gin_agent->has_predictor();
   const auto initial = policy_parameters(*gin_agent);
   ga::toy::InteractingTrafficToy env;
   ga::toy_loop::train(*agent, env, {kTrainSteps, kRandomSteps, kRandomSteps}, 3);
@@ -117,7 +138,7 @@ TEST(ExportLive, FilesMatchTheTrainedAgentOnToyEpisodes) {
     EXPECT_GT((value - initial.at(name)).abs().max().item<double>(), 0.0)
         << name << " did not move in training";
 
-  const fs::path root = fresh_dir("files");
+  const fs::path root = fresh_dir("files_" + GetParam().label);
   const fs::path checkpoint = root / "checkpoint", out = root / "export";
   fs::create_directories(checkpoint);
   agent->save(checkpoint.string(), /*with_replay=*/false);
@@ -125,12 +146,21 @@ TEST(ExportLive, FilesMatchTheTrainedAgentOnToyEpisodes) {
       gin::experiments::export_checkpoint(config, checkpoint.string(), out.string());
   gin::experiments::check_export_report(report);
   torch::jit::Module policy = torch::jit::load(report.policy_path);
-  torch::jit::Module predictor = torch::jit::load(report.predictor_path);
+  ASSERT_EQ(report.predictor_path.empty(), !with_predictor);
+  torch::jit::Module predictor;
+  if (with_predictor) predictor = torch::jit::load(report.predictor_path);
   ASSERT_TRUE(policy.hasattr(gin::kExportFormatAttribute));
   EXPECT_EQ(policy.attr(gin::kExportFormatAttribute).toInt(), gin::kExportFormatVersion);
+  // H as the agent reads it: 8 frames for GIN, 1 for the single-frame state of SAC and WCSAC.
+  const int h = gin_agent->history();
+  EXPECT_EQ(h, config.algo.name == "gin" ? config.features.history : 1);
+  ASSERT_TRUE(policy.hasattr(gin::kExportHistoryAttribute));
+  EXPECT_EQ(policy.attr(gin::kExportHistoryAttribute).toInt(), h);
 
-  const gf::SocialGraphBuilder builder(config.features);
-  const int h = config.features.history, horizon = config.features.horizon;
+  gin::FeatureOptions state_features = config.features;
+  state_features.history = h;
+  const gf::SocialGraphBuilder builder(state_features);
+  const int horizon = config.features.horizon;
   double policy_diff = 0.0, entering_diff = 0.0, predictor_diff = 0.0;
   int windows = 0, padded = 0, entering = 0, leaving = 0;
   for (int e = 0; e < kEpisodes; ++e) {
@@ -139,13 +169,12 @@ TEST(ExportLive, FilesMatchTheTrainedAgentOnToyEpisodes) {
     // (late entries, vehicles leaving) then do not depend on what the training learned.
     std::mt19937_64 drive(1000 + e);
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-    ga::ActingState acting(/*record_prediction=*/true);
+    ga::ActingState acting(/*record_prediction=*/with_predictor);
     std::deque<gin::Frame> history;
     for (int t = 0; t < kStepsPerEpisode; ++t) {
       const ga::ActResult act =
           agent->act(acting, obs.frame, obs.path, ga::ActMode::kDeterministic);
-      ASSERT_TRUE(act.prediction.has_value());
-      const ga::ActingPrediction& live_prediction = *act.prediction;
+      ASSERT_EQ(act.prediction.has_value(), with_predictor);
       history.push_back(obs.frame);
       if (static_cast<int>(history.size()) > h) history.pop_front();
       const auto window = acting_window(history, h);
@@ -178,6 +207,13 @@ TEST(ExportLive, FilesMatchTheTrainedAgentOnToyEpisodes) {
       leaving += left;
       if (entered) entering_diff = std::max(entering_diff, d);
 
+      if (!with_predictor) {
+        const ga::toy::StepResult r = env.step({uniform(drive), uniform(drive)});
+        if (r.terminated || r.truncated) break;
+        obs = r.observation;
+        continue;
+      }
+      const ga::ActingPrediction& live_prediction = *act.prediction;
       const torch::Tensor predicted =
           predictor.forward({g.nodes, g.adjacency, g.mask, ga::last_displacement(g), g.positions})
               .toTensor();
@@ -204,8 +240,10 @@ TEST(ExportLive, FilesMatchTheTrainedAgentOnToyEpisodes) {
   EXPECT_LT(predictor_diff, kTolerance);
   // The situations the comparison must have covered.
   EXPECT_GE(padded, kEpisodes * (h - 1));
-  EXPECT_GT(entering, 0);
-  EXPECT_GT(leaving, 0);
+  if (h > 1) {  // a single frame has no mid-window entries or departures
+    EXPECT_GT(entering, 0);
+    EXPECT_GT(leaving, 0);
+  }
   std::printf("ExportLive: %d windows (%d padded, %d with a late entry, %d after a vehicle left); "
               "max |policy.pt - agent| = %.3g (late entries %.3g), |predictor.pt - agent| = %.3g\n",
               windows, padded, entering, leaving, policy_diff, entering_diff, predictor_diff);

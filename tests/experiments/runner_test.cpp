@@ -69,6 +69,22 @@ pid_t start_gin(const std::string& args) {
   return pid;
 }
 
+namespace {
+/// gin-drive on RUN/export/policy.pt with RUN/config.yaml, one episode; stdout and stderr.
+gin_test::Result drive_exported(const std::string& run) {
+  const std::string cmd = std::string(GIN_DRIVE_EXECUTABLE) + " " + run +
+                          "/export/policy.pt --config " + run + "/config.yaml --episodes 1 2>&1";
+  gin_test::Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[1024];
+  while (fgets(buf, sizeof buf, pipe)) r.output += buf;
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+}  // namespace
+
 TEST(RunnerSumo, TinyTrainingRunWritesEveryFileThenEvalAndExport) {
   const std::string run = fresh_dir("e2e");
   const auto train = run_gin("train " + kTiny + " --run-dir " + run);
@@ -93,15 +109,31 @@ TEST(RunnerSumo, TinyTrainingRunWritesEveryFileThenEvalAndExport) {
     EXPECT_TRUE(fs::exists(run + "/" + f)) << f;
 
   // The deployment runner drives SUMO with the exported policy alone.
-  const std::string drive_cmd = std::string(GIN_DRIVE_EXECUTABLE) + " " + run +
-                                "/export/policy.pt --config " + run + "/config.yaml --episodes 1 2>&1";
-  FILE* pipe = popen(drive_cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string drive_out;
-  char buf[1024];
-  while (fgets(buf, sizeof buf, pipe)) drive_out += buf;
-  EXPECT_EQ(pclose(pipe), 0) << drive_out;
-  EXPECT_NE(drive_out.find("success_rate="), std::string::npos) << drive_out;
+  const auto drive = drive_exported(run);
+  EXPECT_EQ(drive.code, 0) << drive.output;
+  EXPECT_NE(drive.output.find("success_rate="), std::string::npos) << drive.output;
+}
+
+TEST(RunnerSumo, SacAndWcsacRunsExportAndGinDriveDrivesThem) {
+  // The single-frame baselines deploy as GIN does: policy.pt (H = 1, no predictor.pt) and
+  // spec.json, which gin-drive loads and drives with.
+  for (const std::string algo : {"sac", "wcsac"}) {
+    const std::string run = fresh_dir("export_" + algo);
+    const auto train = run_gin("train " + kTiny + " --run-dir " + run + " --set algo.name=" +
+                               algo + " --set model.encoder=none --set model.head=maxpool" +
+                               " --set train.total_steps=80 --set eval.every_steps=80");
+    ASSERT_EQ(train.code, 0) << train.output;
+    const auto exported = run_gin("export " + run);
+    ASSERT_EQ(exported.code, 0) << exported.output;
+    EXPECT_TRUE(fs::exists(run + "/export/policy.pt")) << algo;
+    EXPECT_FALSE(fs::exists(run + "/export/predictor.pt")) << algo;
+    const std::string spec = read_text(run + "/export/spec.json");
+    EXPECT_NE(spec.find("\"encoder\": \"single_frame\""), std::string::npos) << spec;
+    EXPECT_NE(spec.find("\"head\": \"maxpool\""), std::string::npos) << spec;
+    const auto drive = drive_exported(run);
+    EXPECT_EQ(drive.code, 0) << algo << "\n" << drive.output;
+    EXPECT_NE(drive.output.find("success_rate="), std::string::npos) << drive.output;
+  }
 }
 
 TEST(RunnerSumo, ExistingRunDirectoryWithoutResumeIsRefused) {
