@@ -1,5 +1,7 @@
 #include "envs/env_pool.h"
 
+#include <poll.h>
+
 #include <exception>
 
 #include "gin/error.h"
@@ -9,59 +11,65 @@ namespace gin::envs {
 EnvPool::EnvPool(const EnvOptions& options, std::uint64_t root_seed, int size,
                  const SimulatorOptions& simulator) {
   GIN_CHECK(size >= 1, "an environment pool needs at least one environment, got " << size);
+  // Launched together, then awaited: the simulators load their networks at the same time.
   for (int i = 0; i < size; ++i)
-    envs_.push_back(std::make_unique<NavigationEnv>(options, root_seed, simulator));
+    envs_.push_back(std::make_unique<NavigationEnv>(options, root_seed, simulator,
+                                                    NavigationEnv::Start::kDeferred));
+  for (auto& env : envs_) env->finish_start();
   send_errors_.resize(envs_.size());
 }
 
 EnvPool::~EnvPool() = default;
 
-void EnvPool::send_reset(int i, std::uint64_t seed, const ScenarioSpec* scenario) {
+namespace {
+
+/// A send's simulator failure is kept in `failed` for the matching receive.
+template <class Send>
+void keep_send_error(std::string& failed, Send send) {
   try {
-    env(i).send_reset(seed, scenario);
+    send();
   } catch (const SimulationError& e) {
-    send_errors_.at(static_cast<std::size_t>(i)) = e.what();
+    failed = e.what();
   }
+}
+
+/// The outcome of a receive: a kept send failure, the simulator's failure, or `receive()`'s
+/// value in `Outcome::*field`.
+template <class Outcome, class Value, class Receive>
+Outcome receive_outcome(std::string& failed, Value Outcome::*field, Receive receive) {
+  Outcome out;
+  if (!failed.empty()) {
+    out.error = std::move(failed);
+    failed.clear();
+    return out;
+  }
+  try {
+    out.*field = receive();
+  } catch (const SimulationError& e) {
+    out.error = e.what();
+  }
+  return out;
+}
+
+}  // namespace
+
+void EnvPool::send_reset(int i, std::uint64_t seed, const ScenarioSpec* scenario) {
+  keep_send_error(send_errors_.at(static_cast<std::size_t>(i)),
+                  [&] { env(i).send_reset(seed, scenario); });
 }
 
 EnvPool::ResetOutcome EnvPool::receive_reset(int i) {
-  ResetOutcome out;
-  std::string& failed = send_errors_.at(static_cast<std::size_t>(i));
-  if (!failed.empty()) {
-    out.error = std::move(failed);
-    failed.clear();
-    return out;
-  }
-  try {
-    out.observation = env(i).receive_reset();
-  } catch (const SimulationError& e) {
-    out.error = e.what();
-  }
-  return out;
+  return receive_outcome(send_errors_.at(static_cast<std::size_t>(i)), &ResetOutcome::observation,
+                         [&] { return env(i).receive_reset(); });
 }
 
 void EnvPool::send_step(int i, const std::array<double, 2>& action) {
-  try {
-    env(i).send_step(action);
-  } catch (const SimulationError& e) {
-    send_errors_.at(static_cast<std::size_t>(i)) = e.what();
-  }
+  keep_send_error(send_errors_.at(static_cast<std::size_t>(i)), [&] { env(i).send_step(action); });
 }
 
 EnvPool::StepOutcome EnvPool::receive_step(int i) {
-  StepOutcome out;
-  std::string& failed = send_errors_.at(static_cast<std::size_t>(i));
-  if (!failed.empty()) {
-    out.error = std::move(failed);
-    failed.clear();
-    return out;
-  }
-  try {
-    out.result = env(i).receive_step();
-  } catch (const SimulationError& e) {
-    out.error = e.what();
-  }
-  return out;
+  return receive_outcome(send_errors_.at(static_cast<std::size_t>(i)), &StepOutcome::result,
+                         [&] { return env(i).receive_step(); });
 }
 
 namespace {
@@ -84,6 +92,20 @@ std::vector<Outcome> receive_all(std::size_t n, Receive receive) {
 }
 
 }  // namespace
+
+int EnvPool::ready_env(const std::vector<int>& envs, int max_wait_ms) {
+  GIN_CHECK(!envs.empty(), "EnvPool::ready_env needs at least one environment");
+  std::vector<pollfd> fds;
+  for (int i : envs) {
+    const int fd = env(i).reply_fd();
+    if (!send_errors_.at(static_cast<std::size_t>(i)).empty() || fd < 0) return i;
+    fds.push_back({fd, POLLIN, 0});
+  }
+  if (::poll(fds.data(), fds.size(), max_wait_ms) > 0)
+    for (std::size_t k = 0; k < fds.size(); ++k)
+      if (fds[k].revents != 0) return envs[k];
+  return envs.front();
+}
 
 std::vector<EnvPool::ResetOutcome> EnvPool::reset(const std::vector<ResetRequest>& requests) {
   for (const auto& r : requests) send_reset(r.env, r.seed, r.scenario);

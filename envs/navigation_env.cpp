@@ -74,21 +74,35 @@ T expect(const protocol::Message& m) {
 std::string NavigationEnv::default_net_file() { return envs::default_net_file(); }
 
 NavigationEnv::NavigationEnv(const EnvOptions& options, std::uint64_t root_seed,
-                             SimulatorOptions simulator)
+                             SimulatorOptions simulator, Start start)
     : simulator_(std::move(simulator)), options_(options), root_seed_(root_seed) {
   GIN_CHECK(options_.dt > 0.0, "env.dt must be positive, got " << options_.dt);
   net_file_ = options_.net_file.empty() ? default_net_file() : options_.net_file;
   if (!std::ifstream(net_file_).good())
     throw DataError("env.net_file: cannot read the SUMO network '" + net_file_ + "'");
   worker_program_ = find_worker_program(simulator_.worker_program);
-  start_simulator();
+  send_start();
+  if (start == Start::kWait) receive_start();
 }
 
 NavigationEnv::~NavigationEnv() = default;
 
 int NavigationEnv::simulator_pid() const { return worker_ && worker_->alive() ? worker_->pid() : -1; }
 
+int NavigationEnv::reply_fd() const {
+  return worker_ && worker_->alive() && worker_->awaiting_reply() ? worker_->reply_fd() : -1;
+}
+
+void NavigationEnv::finish_start() {
+  if (starting_) receive_start();
+}
+
 void NavigationEnv::start_simulator() {
+  send_start();
+  receive_start();
+}
+
+void NavigationEnv::send_start() {
   worker_.reset();
   WorkerLaunch launch;
   launch.program = worker_program_;
@@ -99,14 +113,19 @@ void NavigationEnv::start_simulator() {
   // first simulator this process starts gets the variables, whichever environment starts it.
   static std::atomic<bool> fault_variables_passed{false};
   launch.pass_fault_variables = !fault_variables_passed.exchange(true);
-  auto worker = std::make_unique<WorkerProcess>(launch);
+  starting_ = std::make_unique<WorkerProcess>(launch);
   ++starts_;
   protocol::InitRequest init;
   init.options = options_;
   init.root_seed = root_seed_;
-  auto ready = expect<protocol::ReadyReply>(
-      worker->call(protocol::encode(init), "start-up",
-                   std::max(launch.timeout_s, kMinStartupTimeoutSeconds)));
+  starting_->send(protocol::encode(init), "start-up",
+                  std::max(launch.timeout_s, kMinStartupTimeoutSeconds));
+}
+
+void NavigationEnv::receive_start() {
+  GIN_CHECK(starting_ != nullptr, "NavigationEnv: no simulator start-up in progress");
+  std::unique_ptr<WorkerProcess> worker = std::move(starting_);
+  auto ready = expect<protocol::ReadyReply>(worker->receive());
   if (!network_) {
     network_ = std::make_unique<RoadNetwork>(
         RoadNetwork::from_parts(std::move(ready.lanes), std::move(ready.edges)));

@@ -68,8 +68,17 @@ class NavigationEnv {
   /// Starts the simulator process, which loads the network (env.net_file, or
   /// default_net_file() when empty) and checks options. Throws gin::DataError when the network
   /// cannot be loaded, gin::SimulationError when the simulator cannot be started.
+  /// With `start` kDeferred the constructor returns once the simulator process is launched and
+  /// its start-up request sent, and finish_start() waits for it: several environments then
+  /// start at the same time (EnvPool). Call finish_start() before anything else.
+  enum class Start { kWait, kDeferred };
   explicit NavigationEnv(const EnvOptions& options, std::uint64_t root_seed,
-                         SimulatorOptions simulator = {});
+                         SimulatorOptions simulator = {}, Start start = Start::kWait);
+  /// The pipe the awaited reply of a send_reset / send_step arrives on, for poll() (-1 when
+  /// none is awaited or the simulator process is gone: the receive then does not wait).
+  int reply_fd() const;
+  /// The second half of a deferred start (a no-op otherwise); throws as the constructor does.
+  void finish_start();
   ~NavigationEnv();
   NavigationEnv(const NavigationEnv&) = delete;
   NavigationEnv& operator=(const NavigationEnv&) = delete;
@@ -132,9 +141,12 @@ class NavigationEnv {
 
  private:
   void start_simulator();
+  void send_start();     ///< launches the simulator process and sends its start-up request
+  void receive_start();  ///< waits for its ready reply (the road network on the first start)
   std::string pending_reset_;  ///< the encoded reset request in flight (sent again on a loss)
 
   std::unique_ptr<WorkerProcess> worker_;
+  std::unique_ptr<WorkerProcess> starting_;  ///< between send_start() and receive_start()
   SimulatorOptions simulator_;
   std::string worker_program_;
   int starts_ = 0;
