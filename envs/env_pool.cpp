@@ -1,7 +1,5 @@
 #include "envs/env_pool.h"
 
-#include <poll.h>
-
 #include <exception>
 
 #include "gin/error.h"
@@ -92,20 +90,6 @@ std::vector<Outcome> receive_all(std::size_t n, Receive receive) {
 }
 
 }  // namespace
-
-int EnvPool::ready_env(const std::vector<int>& envs, int max_wait_ms) {
-  GIN_CHECK(!envs.empty(), "EnvPool::ready_env needs at least one environment");
-  std::vector<pollfd> fds;
-  for (int i : envs) {
-    const int fd = env(i).reply_fd();
-    if (!send_errors_.at(static_cast<std::size_t>(i)).empty() || fd < 0) return i;
-    fds.push_back({fd, POLLIN, 0});
-  }
-  if (::poll(fds.data(), fds.size(), max_wait_ms) > 0)
-    for (std::size_t k = 0; k < fds.size(); ++k)
-      if (fds[k].revents != 0) return envs[k];
-  return envs.front();
-}
 
 std::vector<EnvPool::ResetOutcome> EnvPool::reset(const std::vector<ResetRequest>& requests) {
   for (const auto& r : requests) send_reset(r.env, r.seed, r.scenario);

@@ -65,12 +65,6 @@ class EnvPool {
   void send_step(int env, const std::array<double, 2>& action);
   StepOutcome receive_step(int env);
 
-  /// One of `envs` (each with a request sent) whose receive does not wait: a kept send
-  /// failure, a lost simulator, or a reply that has begun to arrive, the first in the order
-  /// given. When none is ready within `max_wait_ms`, envs.front() (its receive then waits,
-  /// with its own deadline). `envs` must not be empty.
-  int ready_env(const std::vector<int>& envs, int max_wait_ms = 20);
-
   /// Batches (each environment at most once): every request is sent, then every reply
   /// received; outcomes in the order of the requests.
   std::vector<ResetOutcome> reset(const std::vector<ResetRequest>& requests);

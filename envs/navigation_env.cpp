@@ -89,10 +89,6 @@ NavigationEnv::~NavigationEnv() = default;
 
 int NavigationEnv::simulator_pid() const { return worker_ && worker_->alive() ? worker_->pid() : -1; }
 
-int NavigationEnv::reply_fd() const {
-  return worker_ && worker_->alive() && worker_->awaiting_reply() ? worker_->reply_fd() : -1;
-}
-
 void NavigationEnv::finish_start() {
   if (starting_) receive_start();
 }

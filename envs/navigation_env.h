@@ -74,9 +74,6 @@ class NavigationEnv {
   enum class Start { kWait, kDeferred };
   explicit NavigationEnv(const EnvOptions& options, std::uint64_t root_seed,
                          SimulatorOptions simulator = {}, Start start = Start::kWait);
-  /// The pipe the awaited reply of a send_reset / send_step arrives on, for poll() (-1 when
-  /// none is awaited or the simulator process is gone: the receive then does not wait).
-  int reply_fd() const;
   /// The second half of a deferred start (a no-op otherwise); throws as the constructor does.
   void finish_start();
   ~NavigationEnv();

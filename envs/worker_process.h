@@ -67,8 +67,6 @@ class WorkerProcess {
   protocol::Message receive();
   /// True between send() and receive().
   bool awaiting_reply() const { return awaiting_; }
-  /// The pipe the reply arrives on (for poll(); receive() reads it).
-  int reply_fd() const { return reply_fd_; }
 
   bool alive() const { return pid_ > 0; }
   pid_t pid() const { return pid_; }

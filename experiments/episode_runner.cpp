@@ -71,47 +71,45 @@ long run_episodes(envs::EnvPool& pool, int episodes, const EpisodeCallbacks& cb)
     start(env);
   };
 
-  // Serves one environment: its reply received, its next action (or episode) sent.
-  auto serve = [&](int env) {
-    Slot& s = slots[static_cast<std::size_t>(env)];
-    if (s.awaiting == Awaiting::kReset) {
-      envs::EnvPool::ResetOutcome r = pool.receive_reset(env);
-      if (!r.ok()) return finish(env, std::move(r.error));
-      if (stopped) {  // abandoned
-        s.awaiting = Awaiting::kNothing;
-        return;
-      }
-      s.observation = std::move(r.observation);
-      return act_and_send(env, true);
-    }
-    envs::EnvPool::StepOutcome r = pool.receive_step(env);
-    if (!r.ok()) return finish(env, std::move(r.error));
-    ++steps;
-    if (stopped) {
-      s.awaiting = Awaiting::kNothing;
-      return;
-    }
-    if (cb.on_step) cb.on_step(env, s.episode, s.observation, s.action, r.result);
-    if (envs::add_step(s.summary, r.result)) return finish(env, "");
-    s.observation = std::move(r.result.observation);
-    act_and_send(env, false);
-  };
-
   for (int env = 0; env < pool.size(); ++env) start(env);
-  const int n = pool.size();
-  std::vector<int> waiting;
-  for (int next = 0;; ) {
-    // The environments with a request out, from `next` on cyclically; the first whose reply
-    // is in is served (round robin among those that are ready).
-    waiting.clear();
-    for (int i = 0; i < n; ++i) {
-      const int env = (next + i) % n;
-      if (slots[static_cast<std::size_t>(env)].awaiting != Awaiting::kNothing) waiting.push_back(env);
+  for (bool busy = true; busy;) {
+    busy = false;
+    for (int env = 0; env < pool.size(); ++env) {
+      Slot& s = slots[static_cast<std::size_t>(env)];
+      if (s.awaiting == Awaiting::kNothing) continue;
+      busy = true;
+      if (s.awaiting == Awaiting::kReset) {
+        envs::EnvPool::ResetOutcome r = pool.receive_reset(env);
+        if (!r.ok()) {
+          finish(env, std::move(r.error));
+          continue;
+        }
+        if (stopped) {  // abandoned
+          s.awaiting = Awaiting::kNothing;
+          continue;
+        }
+        s.observation = std::move(r.observation);
+        act_and_send(env, true);
+        continue;
+      }
+      envs::EnvPool::StepOutcome r = pool.receive_step(env);
+      if (!r.ok()) {
+        finish(env, std::move(r.error));
+        continue;
+      }
+      ++steps;
+      if (stopped) {
+        s.awaiting = Awaiting::kNothing;
+        continue;
+      }
+      if (cb.on_step) cb.on_step(env, s.episode, s.observation, s.action, r.result);
+      if (envs::add_step(s.summary, r.result)) {
+        finish(env, "");
+        continue;
+      }
+      s.observation = std::move(r.result.observation);
+      act_and_send(env, false);
     }
-    if (waiting.empty()) break;
-    const int env = waiting.size() == 1 ? waiting.front() : pool.ready_env(waiting);
-    next = (env + 1) % n;
-    serve(env);
   }
   return steps;
 }

@@ -3,12 +3,9 @@
 ///
 /// Episode k (0, 1, ...) runs in whichever environment is free when its turn comes; its seed
 /// and its policy depend on k only (the callbacks get k), so every episode is the same for any
-/// pool size. The environments are served as their replies come in (round robin among those
-/// whose reply is in): an environment's reply is received, its next action chosen and sent,
-/// so the simulators compute while the learner chooses actions for the others. Which
-/// environment runs which episode then depends on timing: the callbacks must keep no state
-/// across episodes of an environment that the episode does not reset (`first`), and must not
-/// draw from a generator shared between environments.
+/// pool size. The environments are served round robin: an environment's reply is received, its
+/// next action chosen and sent before the next environment's reply is awaited, so the
+/// simulators compute while the learner chooses actions for the others.
 #include <array>
 #include <cstdint>
 #include <functional>

@@ -113,29 +113,4 @@ TEST(EnvPoolSumo, OneSimulatorLostLeavesTheOthersUndisturbed) {
   EXPECT_EQ(pool.env(0).simulator_starts(), 1);
 }
 
-TEST(EnvPoolSumo, ReadyEnvIsOneWhoseReceiveDoesNotWait) {
-  // gin rollout / eval / collect serve the environment whose reply is in (ready_env); a
-  // stopped simulator (SIGSTOP) cannot reply, a killed one has closed its pipe.
-  EnvPool pool(options(), kRootSeed, 2);
-  for (const auto& o : pool.reset({{0, 31}, {1, 32}})) ASSERT_TRUE(o.ok()) << o.error;
-  constexpr int kLongWaitMs = 20000;  // far longer than a step, so only readiness decides
-  const pid_t pid0 = pool.env(0).simulator_pid(), pid1 = pool.env(1).simulator_pid();
-  ASSERT_EQ(::kill(pid1, SIGSTOP), 0);
-  pool.send_step(1, action_at(0, 1));
-  pool.send_step(0, action_at(0, 0));
-  EXPECT_EQ(pool.ready_env({1, 0}, kLongWaitMs), 0);
-  EXPECT_TRUE(pool.receive_step(0).ok());
-  ASSERT_EQ(::kill(pid1, SIGCONT), 0);
-  EXPECT_TRUE(pool.receive_step(1).ok());
-
-  ASSERT_EQ(::kill(pid0, SIGSTOP), 0);
-  pool.send_step(0, action_at(1, 0));
-  pool.send_step(1, action_at(1, 1));
-  ASSERT_EQ(::kill(pid1, SIGKILL), 0);
-  EXPECT_EQ(pool.ready_env({0, 1}, kLongWaitMs), 1);
-  EXPECT_FALSE(pool.receive_step(1).ok());
-  ASSERT_EQ(::kill(pid0, SIGCONT), 0);
-  EXPECT_TRUE(pool.receive_step(0).ok());
-}
-
 }  // namespace
