@@ -104,7 +104,7 @@ void NavigationEnv::send_start() {
   launch.program = worker_program_;
   launch.log_file = simulator_.log_file;
   launch.timeout_s = simulator_.gui ? kGuiTimeoutSeconds : options_.sim_timeout_s;
-  launch.gui = simulator_.gui;
+  launch.gui = simulator_.gui && gui_episode_.has_value();
   // A test fault (GIN_FAULT_KILL_AT, GIN_FAULT_SIGNAL_AT) fires once per process: only the
   // first simulator this process starts gets the variables, whichever environment starts it.
   static std::atomic<bool> fault_variables_passed{false};
@@ -114,6 +114,8 @@ void NavigationEnv::send_start() {
   protocol::InitRequest init;
   init.options = options_;
   init.root_seed = root_seed_;
+  init.single_episode = launch.gui;
+  init.episode_seed = gui_episode_.value_or(0);
   starting_->send(protocol::encode(init), "start-up",
                   std::max(launch.timeout_s, kMinStartupTimeoutSeconds));
 }
@@ -148,6 +150,13 @@ void NavigationEnv::send_reset(std::uint64_t seed, const ScenarioSpec* scenario)
   req.staged = scenario != nullptr;
   if (scenario) req.scenario = *scenario;
   pending_reset_ = protocol::encode(req);
+  // sumo-gui runs one simulation per process (envs/sumo/sumo_session.h): every episode of a
+  // --gui run gets a simulator process of its own, started with the episode's options, and
+  // with it a window; the first simulator (plain sumo) only read the road network.
+  if (simulator_.gui) {
+    gui_episode_ = seed;
+    worker_.reset();
+  }
   for (int attempt = 1;; ++attempt) {
     try {
       if (!worker_ || !worker_->alive()) start_simulator();

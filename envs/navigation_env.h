@@ -37,6 +37,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -144,6 +145,7 @@ class NavigationEnv {
 
   std::unique_ptr<WorkerProcess> worker_;
   std::unique_ptr<WorkerProcess> starting_;  ///< between send_start() and receive_start()
+  std::optional<std::uint64_t> gui_episode_;  ///< --gui: the episode the next simulator runs
   SimulatorOptions simulator_;
   std::string worker_program_;
   int starts_ = 0;

@@ -86,6 +86,10 @@ struct InitRequest {
   static constexpr MessageType kType = MessageType::kInit;
   EnvOptions options;
   std::uint64_t root_seed = 0;
+  /// A --gui worker runs one episode (sumo-gui starts once per process): its simulation is
+  /// started with this episode's options, and that episode's reset uses it as it is.
+  bool single_episode = false;
+  std::uint64_t episode_seed = 0;
 };
 /// Worker -> learner: the simulation runs; the road network as the worker read it from SUMO.
 struct ReadyReply {

@@ -73,6 +73,7 @@ struct InProcessEnv::Impl {
   Rng rng;
   std::unique_ptr<TrafficManager> traffic;  // once the network is read; draws from rng
   std::vector<std::string> sumo_options;  // without --seed
+  std::optional<std::uint64_t> fresh_episode;  // the simulation was started for this episode
   std::vector<int> start_edges;         // drivable edges long enough to start on
   std::vector<int> destination_edges;   // drivable edges
   std::vector<Vec2> edge_midpoints;     // per edge
@@ -90,7 +91,8 @@ struct InProcessEnv::Impl {
 
 void link_sumo_assertions();  // envs/sumo/sumo_assert.cpp
 
-InProcessEnv::InProcessEnv(const EnvOptions& options, std::uint64_t root_seed)
+InProcessEnv::InProcessEnv(const EnvOptions& options, std::uint64_t root_seed,
+                           std::optional<std::uint64_t> first_episode)
     : impl_(std::make_unique<Impl>("InProcessEnv")), options_(options), root_seed_(root_seed) {
   link_sumo_assertions();  // keeps SUMO's assertions from aborting the process
   GIN_CHECK(options_.dt > 0.0, "env.dt must be positive, got " << options_.dt);
@@ -116,9 +118,13 @@ InProcessEnv::InProcessEnv(const EnvOptions& options, std::uint64_t root_seed)
       // the run's sumo.log: the lines before a fault name the vehicles and lanes involved.
       "--duration-log.disable", "true"};
   std::vector<std::string> first = sumo_options;
-  first.insert(first.end(), {"--seed", "1"});
+  first.insert(first.end(),
+               {"--seed", first_episode ? sumo_seed(*first_episode) : std::string("1")});
   try {
-    impl_->session.start(first);
+    // Without a first episode plain sumo reads the network (a reset reloads it); with one,
+    // this start is that episode's (sumo-gui in a --gui worker).
+    impl_->session.start(first, /*headless=*/!first_episode);
+    impl_->fresh_episode = first_episode;
     network_ = std::make_unique<RoadNetwork>(RoadNetwork::from_simulation());
   } catch (const SimulationError& e) {
     throw DataError("env.net_file '" + net_file_ + "': " + e.what());
@@ -160,6 +166,11 @@ void InProcessEnv::inject_fault(int at_step, FaultKind kind) {
 }
 
 Observation InProcessEnv::reset(std::uint64_t seed) { return reset(seed, ScenarioSpec{}); }
+
+std::string InProcessEnv::sumo_seed(std::uint64_t seed) const {
+  const std::uint64_t episode_seed = derive_seed(derive_seed(root_seed_, "env"), seed);
+  return std::to_string(derive_seed(episode_seed, "sumo") % kSumoSeedModulus);
+}
 
 void InProcessEnv::setup_vehicle_types() {
   Impl& m = *impl_;
@@ -270,10 +281,11 @@ Observation InProcessEnv::reset(std::uint64_t seed, const ScenarioSpec& scenario
   const std::uint64_t episode_seed = derive_seed(derive_seed(root_seed_, "env"), seed);
   m.rng.engine.seed(derive_seed(episode_seed, "scenario"));
   std::vector<std::string> opts = m.sumo_options;
-  opts.insert(opts.end(),
-              {"--seed", std::to_string(derive_seed(episode_seed, "sumo") % kSumoSeedModulus)});
+  opts.insert(opts.end(), {"--seed", sumo_seed(seed)});
   done_ = true;
-  m.session.start(opts);
+  // A simulation started for this episode (and not stepped yet) is as a reload leaves it.
+  if (m.fresh_episode != seed) m.session.start(opts);
+  m.fresh_episode.reset();
   step_count_ = 0;
   m.max_steps = static_cast<int>(std::llround(options_.max_episode_seconds / options_.dt));
   setup_vehicle_types();

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,11 @@ class InProcessEnv {
   /// Loads the network (env.net_file, or default_net_file() when empty) and checks options.
   /// Throws gin::SimulationError when another environment is alive in this process,
   /// gin::DataError when the network cannot be loaded.
-  explicit InProcessEnv(const EnvOptions& options, std::uint64_t root_seed);
+  /// `first_episode`: start SUMO with that episode's options right away, and let its reset use
+  /// the simulation as it is (a --gui worker: sumo-gui can neither reload nor start twice in
+  /// one process, envs/sumo/sumo_session.h); its episode is the same as after a reload.
+  explicit InProcessEnv(const EnvOptions& options, std::uint64_t root_seed,
+                        std::optional<std::uint64_t> first_episode = std::nullopt);
   ~InProcessEnv();
   InProcessEnv(const InProcessEnv&) = delete;
   InProcessEnv& operator=(const InProcessEnv&) = delete;
@@ -64,6 +69,8 @@ class InProcessEnv {
   void inject_fault(int at_step, FaultKind kind = FaultKind::kSumoError);
 
  private:
+  /// SUMO's --seed for episode `seed`.
+  std::string sumo_seed(std::uint64_t seed) const;
   void index_edges();
   void setup_vehicle_types();
   /// One random start/goal draw; false when it gives no usable route.

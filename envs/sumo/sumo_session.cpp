@@ -24,6 +24,13 @@ SessionSlot& slot() {
   return instance;
 }
 
+/// ms of sumo-gui delay per step: one simulated second per second (the --step-length given).
+std::string real_time_delay_ms(const std::vector<std::string>& options) {
+  for (std::size_t i = 0; i + 1 < options.size(); ++i)
+    if (options[i] == "--step-length") return std::to_string(std::stod(options[i + 1]) * 1000.0);
+  return "100";
+}
+
 bool& gui_wanted() {
   static bool gui = false;
   return gui;
@@ -57,8 +64,13 @@ SumoSession::~SumoSession() {
   s.owner.clear();
 }
 
-void SumoSession::start(const std::vector<std::string>& options) {
-  if (running_ && !broken_) {
+void SumoSession::start(const std::vector<std::string>& options, bool headless) {
+  const bool gui = gui_wanted() && !headless;
+  static bool gui_started = false;  // process-wide: libsumo starts the GUI once per process
+  if (gui && gui_started)
+    throw SimulationError("sumo-gui runs one simulation per process (libsumo cannot reload or "
+                          "restart the GUI): start a new simulator process for the next episode");
+  if (running_ && !broken_ && !gui) {
     try {
       libsumo::Simulation::load(options);
       return;
@@ -69,10 +81,15 @@ void SumoSession::start(const std::vector<std::string>& options) {
     close();
   }
   std::vector<std::string> command;
-  command.reserve(options.size() + 1);
-  command.push_back(gui_wanted() ? "sumo-gui" : "sumo");
+  command.reserve(options.size() + 3);
+  command.push_back(gui ? "sumo-gui" : "sumo");
   command.insert(command.end(), options.begin(), options.end());
-  if (gui_wanted()) command.insert(command.end(), {"--start", "--quit-on-end"});
+  // --start: the GUI runs without waiting for its play button (libsumo's steps drive it);
+  // --delay: one simulated second per second, so that a person can follow the episode.
+  if (gui)
+    command.insert(command.end(),
+                   {"--start", "--quit-on-end", "--delay", real_time_delay_ms(options)});
+  if (gui) gui_started = true;
   try {
     libsumo::Simulation::start(command);
   } catch (const std::exception& e) {
