@@ -95,15 +95,7 @@ std::vector<const gin::Frame*> acting_window(const std::deque<gin::Frame>& histo
 
 /// Runs gin-drive with `args`; stdout and stderr together.
 gin_test::Result run_drive(const std::string& args) {
-  const std::string cmd = std::string(GIN_DRIVE_EXECUTABLE) + " " + args + " 2>&1";
-  gin_test::Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  while (fgets(buf, sizeof buf, pipe)) r.output += buf;
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
+  return gin_test::run_command(std::string(GIN_DRIVE_EXECUTABLE) + " " + args);
 }
 
 bool has_id(const gin::Frame& f, int64_t id) {

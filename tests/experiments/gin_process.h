@@ -15,11 +15,10 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-/// Runs `[env] gin args` through the shell. env: NAME=VALUE assignments for this run only.
-/// code: the exit code, or 128 + the signal that ended the process (as a shell reports it).
-inline Result run_gin(const std::string& args, const std::string& env = "") {
-  const std::string cmd =
-      (env.empty() ? "" : env + " ") + std::string(GIN_EXECUTABLE) + " " + args + " 2>&1";
+/// Runs a command line through the shell, stderr into stdout. code: the exit code, or 128 +
+/// the signal that ended the process (as a shell reports it).
+inline Result run_command(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -28,6 +27,11 @@ inline Result run_gin(const std::string& args, const std::string& env = "") {
   const int status = pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return r;
+}
+
+/// Runs `[env] gin args`. env: NAME=VALUE assignments for this run only.
+inline Result run_gin(const std::string& args, const std::string& env = "") {
+  return run_command((env.empty() ? "" : env + " ") + std::string(GIN_EXECUTABLE) + " " + args);
 }
 
 inline std::string read_text(const std::string& path) {

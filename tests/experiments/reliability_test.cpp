@@ -123,15 +123,11 @@ TEST(ReliabilitySumo, CorruptedCheckpointIsACheckpointError) {
 TEST(ReliabilitySumo, PolicyWithOtherInputShapesThanTheConfig) {
   const std::string run = trained_run("shapes");
   ASSERT_EQ(run_gin("export " + run).code, 0);
-  const std::string cmd = std::string(GIN_DRIVE_EXECUTABLE) + " " + run +
-                          "/export/policy.pt --config " + run +
-                          "/config.yaml --set features.nodes=6 --episodes 1 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[1024];
-  while (fgets(buf, sizeof buf, pipe)) out += buf;
-  const int status = pclose(pipe);
-  EXPECT_EQ(WEXITSTATUS(status), 2) << out;
+  const gin_test::Result drive = gin_test::run_command(
+      std::string(GIN_DRIVE_EXECUTABLE) + " " + run + "/export/policy.pt --config " + run +
+      "/config.yaml --set features.nodes=6 --episodes 1");
+  const std::string& out = drive.output;
+  EXPECT_EQ(drive.code, 2) << out;
   EXPECT_NE(out.find("does not accept"), std::string::npos) << out;
   EXPECT_NE(out.find("features.nodes 6"), std::string::npos) << out;
 }

@@ -72,16 +72,8 @@ pid_t start_gin(const std::string& args) {
 namespace {
 /// gin-drive on RUN/export/policy.pt with RUN/config.yaml, one episode; stdout and stderr.
 gin_test::Result drive_exported(const std::string& run) {
-  const std::string cmd = std::string(GIN_DRIVE_EXECUTABLE) + " " + run +
-                          "/export/policy.pt --config " + run + "/config.yaml --episodes 1 2>&1";
-  gin_test::Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[1024];
-  while (fgets(buf, sizeof buf, pipe)) r.output += buf;
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
+  return gin_test::run_command(std::string(GIN_DRIVE_EXECUTABLE) + " " + run +
+                               "/export/policy.pt --config " + run + "/config.yaml --episodes 1");
 }
 }  // namespace
 
