@@ -72,7 +72,7 @@ for patch in "${patches[@]}"; do
   filter=()
   if ! $all && [ -n "$suites" ]; then filter=(-R "$suites"); fi
   ctest --preset release "${filter[@]}" >"$log_dir/$name.ctest" 2>&1 || true
-  failed=$(sed -n 's/^[[:space:]]*[0-9][0-9]* - \([^ ]*\) (.*/\1/p' "$log_dir/$name.ctest" | tr '\n' ' ')
+  failed=$(sed -n 's/^[[:space:]]*[0-9][0-9]* - \([^ ]*\) .*(.*/\1/p' "$log_dir/$name.ctest" | tr '\n' ' ')
   if [ -z "$failed" ]; then
     survivors=$((survivors + 1))
     rows+=("| $name | $what | **survived** |")
