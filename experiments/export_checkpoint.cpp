@@ -38,13 +38,8 @@ modules::ExportReport export_checkpoint(const Config& config, const std::string&
                      "head) exports");
   modules::ExportedModel model;
   model.policy = [w](const std::vector<torch::Tensor>& in) { return w->policy_action(in); };
-  if (w->has_predictor()) {
-    const int64_t horizon = config.features.horizon;
-    model.predictor = [w, horizon](const std::vector<torch::Tensor>& in) {
-      const torch::Tensor hidden = w->encoder->forward(in[0], in[1], in[2]).hidden;
-      return w->decoder->forward(hidden, in[3], in[4], horizon).positions;
-    };
-  }
+  if (w->has_predictor())
+    model.predictor = modules::predictor_function(w->encoder, w->decoder, config.features.horizon);
   model.modules = w->policy_modules();
   model.encoder_kind = kind;
   model.head_kind = config.model.head;

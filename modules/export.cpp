@@ -223,11 +223,7 @@ ExportedModel encoder_model(ContextEncoder encoder, Head head, SquashedGaussianA
     return actor->act_deterministic(torch::cat({hg, in[4]}, 1));
   };
   if (decoder) {
-    const int64_t horizon = sizes.horizon;
-    m.predictor = [encoder, decoder, horizon](const Inputs& in) mutable {
-      const torch::Tensor hidden = encoder->forward(in[0], in[1], in[2]).hidden;
-      return decoder->forward(hidden, in[3], in[4], horizon).positions;
-    };
+    m.predictor = predictor_function(encoder, decoder, sizes.horizon);
     m.modules.push_back(decoder.get());
   }
   m.modules.insert(m.modules.end(), {encoder.get(), head.get(), actor.get()});
@@ -238,6 +234,13 @@ ExportedModel encoder_model(ContextEncoder encoder, Head head, SquashedGaussianA
 }
 
 }  // namespace
+
+ExportFn predictor_function(ContextEncoder encoder, TrajectoryDecoder decoder, int64_t horizon) {
+  return [encoder, decoder, horizon](const Inputs& in) mutable {
+    const torch::Tensor hidden = encoder->forward(in[0], in[1], in[2]).hidden;
+    return decoder->forward(hidden, in[3], in[4], horizon).positions;
+  };
+}
 
 torch::Tensor head_mask(const torch::Tensor& mask) {
   GIN_CHECK(mask.dim() == 3, "export: mask must be [B, H, N], got " << mask.sizes());

@@ -55,6 +55,10 @@ struct ExportedModel {
   int64_t action_dim = 2;
 };
 
+/// The exported predictor: encoder's hidden state -> decoder rollout of `horizon` frames, as a
+/// function of (nodes, adjacency, mask, last_displacement, positions) (ExportedModel::predictor).
+ExportFn predictor_function(ContextEncoder encoder, TrajectoryDecoder decoder, int64_t horizon);
+
 /// The per-node mask the exported heads read: the last frame of a per-frame mask, [B, H, N] ->
 /// [B, N]. For an acting window (reference = the last frame) it is SocialGraph::valid, what the
 /// agent's head reads; it also equals node_mask() there, since slots are filled from that frame.

@@ -167,9 +167,12 @@ void InProcessEnv::inject_fault(int at_step, FaultKind kind) {
 
 Observation InProcessEnv::reset(std::uint64_t seed) { return reset(seed, ScenarioSpec{}); }
 
+std::uint64_t InProcessEnv::episode_seed(std::uint64_t seed) const {
+  return derive_seed(derive_seed(root_seed_, "env"), seed);
+}
+
 std::string InProcessEnv::sumo_seed(std::uint64_t seed) const {
-  const std::uint64_t episode_seed = derive_seed(derive_seed(root_seed_, "env"), seed);
-  return std::to_string(derive_seed(episode_seed, "sumo") % kSumoSeedModulus);
+  return std::to_string(derive_seed(episode_seed(seed), "sumo") % kSumoSeedModulus);
 }
 
 void InProcessEnv::setup_vehicle_types() {
@@ -278,8 +281,7 @@ void InProcessEnv::insert_ego(const ScenarioSpec& scenario) {
 
 Observation InProcessEnv::reset(std::uint64_t seed, const ScenarioSpec& scenario) {
   Impl& m = *impl_;
-  const std::uint64_t episode_seed = derive_seed(derive_seed(root_seed_, "env"), seed);
-  m.rng.engine.seed(derive_seed(episode_seed, "scenario"));
+  m.rng.engine.seed(derive_seed(episode_seed(seed), "scenario"));
   std::vector<std::string> opts = m.sumo_options;
   opts.insert(opts.end(), {"--seed", sumo_seed(seed)});
   done_ = true;

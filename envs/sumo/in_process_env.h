@@ -69,7 +69,8 @@ class InProcessEnv {
   void inject_fault(int at_step, FaultKind kind = FaultKind::kSumoError);
 
  private:
-  /// SUMO's --seed for episode `seed`.
+  /// derive_seed(derive_seed(root_seed, "env"), seed), and SUMO's --seed from it.
+  std::uint64_t episode_seed(std::uint64_t seed) const;
   std::string sumo_seed(std::uint64_t seed) const;
   void index_edges();
   void setup_vehicle_types();

@@ -86,10 +86,11 @@ void SumoSession::start(const std::vector<std::string>& options, bool headless) 
   command.insert(command.end(), options.begin(), options.end());
   // --start: the GUI runs without waiting for its play button (libsumo's steps drive it);
   // --delay: one simulated second per second, so that a person can follow the episode.
-  if (gui)
+  if (gui) {
     command.insert(command.end(),
                    {"--start", "--quit-on-end", "--delay", real_time_delay_ms(options)});
-  if (gui) gui_started = true;
+    gui_started = true;
+  }
   try {
     libsumo::Simulation::start(command);
   } catch (const std::exception& e) {
