@@ -15,6 +15,9 @@ constexpr int64_t kSingleFrameFeatures = 9;
 
 class SingleFrameEncoder : public StateEncoder {
  public:
+  explicit SingleFrameEncoder(bool scale_inputs) {
+    if (scale_inputs) scales_ = torch::tensor(at::ArrayRef<float>(kSingleFrameScales, kSingleFrameFeatures));
+  }
   int history() const override { return 1; }
   int64_t context_features() const override { return kSingleFrameFeatures; }
   NodeContext encode(const features::SocialGraphBatch& graph, bool) override {
@@ -22,10 +25,14 @@ class SingleFrameEncoder : public StateEncoder {
     NodeContext c;
     c.features =
         graph.nodes.index({Slice(), Slice(0, kSingleFrameFeatures), 0}).permute({0, 2, 1}).contiguous();
+    if (scales_.defined()) c.features = c.features * scales_;
     c.positions = graph.positions;
     c.mask = graph.valid;
     return c;
   }
+
+ private:
+  torch::Tensor scales_;  ///< [9], undefined = raw features
 };
 
 class ContextStateEncoder : public StateEncoder {
@@ -99,7 +106,9 @@ NodeContext NodeContext::rows(int64_t from, int64_t count) const {
   return c;
 }
 
-std::unique_ptr<StateEncoder> single_frame_encoder() { return std::make_unique<SingleFrameEncoder>(); }
+std::unique_ptr<StateEncoder> single_frame_encoder(bool scale_inputs) {
+  return std::make_unique<SingleFrameEncoder>(scale_inputs);
+}
 
 std::unique_ptr<StateEncoder> context_state_encoder(modules::ContextEncoder encoder, int history,
                                                     bool rl_grad_to_encoder) {

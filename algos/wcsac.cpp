@@ -139,7 +139,7 @@ Wcsac::Wcsac(const AgentOptions& options)
 
   // The state encoder (and, for GIN, the predictor sharing its encoder).
   if (single_frame(algo)) {
-    state_encoder_ = single_frame_encoder();
+    state_encoder_ = single_frame_encoder(model.scale_inputs);
   } else if (model.encoder == "hmm") {
     state_encoder_ = hmm_state_encoder(read_hmm(options_), history);
   } else {
@@ -255,7 +255,10 @@ void Wcsac::set_learning_rates(double lr) {
 torch::Tensor Wcsac::state(const NodeContext& context, const torch::Tensor& path) {
   const torch::Tensor pooled = maxpool_head ? maxpool_head->forward(context.features, context.mask)
                                             : dap_head->forward(context.features, context.positions, context.mask);
-  return torch::cat({pooled, path}, 1);
+  if (!options_.model.scale_inputs) return torch::cat({pooled, path}, 1);
+  const torch::Tensor scales =
+      torch::tensor(at::ArrayRef<float>(kPathFeatureScales, replay::kPathFeatureCount));
+  return torch::cat({pooled, path * scales}, 1);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -348,7 +348,11 @@ void Trainer::update(Loop& loop) {
   // Updates wait for stored transitions, not env steps: a run resumed without its replay
   // (train.save_replay false) refills the buffer first instead of sampling a handful.
   if (agent_->replay().transitions() <= config_.train.update_after) return;
-  for (int u = 0; u < config_.train.updates_per_step; ++u) {
+  // A function of the step alone, so a resumed run updates exactly as an uninterrupted one.
+  const double rate = config_.train.updates_per_step;
+  const auto due = static_cast<long>(std::floor(rate * static_cast<double>(state_.step))) -
+                   static_cast<long>(std::floor(rate * static_cast<double>(state_.step - 1)));
+  for (long u = 0; u < due; ++u) {
     try {
       loop.stats = agent_->update();
     } catch (const NumericalError& e) {

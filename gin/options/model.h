@@ -23,6 +23,7 @@ struct ModelOptions {
   bool state_dependent_std = false;   ///< actor log std from the state (else a parameter)
   int hmm_states = 3;                 ///< hidden states of the Gaussian HMM encoder
   std::string pretrained_encoder;     ///< predictor file (gin pretrain) to start encoder + decoder from
+  bool scale_inputs = false;          ///< fixed per-channel scales on the RL inputs (algos/state_encoders.h)
 
   template <class V>
   void visit(V& v) {
@@ -43,6 +44,10 @@ struct ModelOptions {
     v("hmm_states", hmm_states, "hidden states of the Gaussian HMM", config::closed(1, 32));
     v("pretrained_encoder", pretrained_encoder,
       "predictor file from gin pretrain to initialise encoder + decoder, empty = none");
+    v("scale_inputs", scale_inputs,
+      "multiply the RL inputs by fixed scales: the single-frame features (x, y by 1/20 m, vx, "
+      "vy by 1/10 m/s, ax, ay by 1/5 m/s^2) and F_k's speed (by 1/10 m/s); false = raw units "
+      "(the authors')");
   }
   std::vector<config::Problem> cross_check() const {
     std::vector<config::Problem> p;

@@ -11,7 +11,7 @@ struct TrainOptions {
   long total_steps = 20000;        ///< env steps
   long random_steps = 2000;        ///< uniform-random actions first
   long update_after = 1000;        ///< first update once the replay holds more transitions
-  int updates_per_step = 1;
+  double updates_per_step = 1.0;  ///< may be a fraction: 0.5 = one update every second env step
   long replay_size = 50000;        ///< frames kept
   long checkpoint_every = 5000;    ///< env steps
   int threads = 1;                 ///< torch intra-op threads
@@ -24,7 +24,10 @@ struct TrainOptions {
     v("random_steps", random_steps, "uniform-random actions first", config::non_negative());
     v("update_after", update_after,
       "first update once the replay holds more than this many transitions", config::non_negative());
-    v("updates_per_step", updates_per_step, "updates per env step", config::closed(0, 100));
+    v("updates_per_step", updates_per_step,
+      "updates per env step; a fraction spreads them: env step s runs floor(r s) - "
+      "floor(r (s - 1)) updates (0.5: one every second step, e.g. with train.envs 2)",
+      config::closed(0, 100));
     v("replay_size", replay_size, "frames kept in the replay", config::at_least(1));
     v("checkpoint_every", checkpoint_every, "env steps between checkpoints", config::at_least(1));
     v("threads", threads, "torch intra-op threads", config::closed(1, 256));

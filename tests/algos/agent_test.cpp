@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "algos/agent.h"
+#include "algos/state_encoders.h"
 #include "algos/wcsac.h"
 #include "algos/toy_envs.h"
 #include "algos/wcsac_math.h"
@@ -111,6 +112,41 @@ TEST(AgentState, SingleFrameStateIs261AtPaperSizes) {
   const auto act = sac.act(acting, obs.frame, obs.path, ActMode::kDeterministic);
   EXPECT_LE(std::abs(act.action[0]), 1.0);
   EXPECT_EQ(sac.actor->options.state_dim(), 261);
+}
+
+TEST(AgentState, ScaledInputsAreTheRawNetworkOnScaledFeatures) {
+  // model.scale_inputs multiplies the single-frame features and F_k by fixed scales and adds no
+  // parameter: the scaled agent on raw inputs acts as the raw agent (same seed, same weights) on
+  // inputs scaled by hand, for SAC (max pool over the 9 features) and GIN (F_k only).
+  for (const std::string name : {"sac", "gin"}) {
+    gin::Config raw_config = small_config(name);
+    gin::Config scaled_config = raw_config;
+    scaled_config.model.scale_inputs = true;
+    auto raw = make_agent(raw_config);
+    auto scaled = make_agent(scaled_config);
+    auto& r = dynamic_cast<Wcsac&>(*raw);
+    auto& s = dynamic_cast<Wcsac&>(*scaled);
+    const int h = r.history(), n = raw_config.features.nodes, l = raw_config.features.hops;
+    torch::manual_seed(5);
+    const torch::Tensor nodes = torch::randn({1, 10, h, n}) * 20.0;
+    const torch::Tensor adjacency = torch::rand({1, l + 1, n, n});
+    const torch::Tensor positions = torch::randn({1, n, 2}) * 20.0;
+    const torch::Tensor mask = torch::ones({1, h, n});
+    const torch::Tensor path = torch::tensor({{12.0f, 0.4f, 0.1f, 0.5f, 0.2f}});
+    torch::Tensor node_scales = torch::ones({10});
+    for (int k = 0; k < 9; ++k) node_scales[k] = kSingleFrameScales[k];
+    torch::Tensor path_scales = torch::ones({5});
+    for (int k = 0; k < 5; ++k) path_scales[k] = kPathFeatureScales[k];
+    torch::NoGradGuard no_grad;
+    const torch::Tensor a_scaled = s.policy_action({nodes, adjacency, positions, mask, path});
+    // GIN's encoder reads the raw graph either way; only F_k is scaled.
+    const torch::Tensor by_hand_nodes = name == "sac" ? nodes * node_scales.view({1, 10, 1, 1}) : nodes;
+    const torch::Tensor a_by_hand =
+        r.policy_action({by_hand_nodes, adjacency, positions, mask, path * path_scales});
+    const torch::Tensor a_raw = r.policy_action({nodes, adjacency, positions, mask, path});
+    EXPECT_TRUE(torch::allclose(a_scaled, a_by_hand, 1e-5, 1e-6)) << name << a_scaled << a_by_hand;
+    EXPECT_FALSE(torch::allclose(a_scaled, a_raw, 1e-3, 1e-4)) << name << ": scaling had no effect";
+  }
 }
 
 TEST(AgentAct, DeterministicIsRepeatableAndSamplingUsesTheGenerator) {

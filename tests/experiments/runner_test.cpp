@@ -205,6 +205,15 @@ TEST(RunnerSumo, ResumeKeepsTheReplayByDefaultAndUpdatesWaitForStoredTransitions
   EXPECT_EQ(number_before(lost_log, "checkpoint at step 240", " updates"), 200 - 40) << lost_log;
 }
 
+TEST(RunnerSumo, FractionalUpdatesPerStepAreSpreadAndSurviveResume) {
+  // train.updates_per_step 0.5: one update every second env step once the replay holds
+  // update_after (40) transitions: steps 41..240 run 100 updates, killed and resumed or not.
+  const std::string run = fresh_dir("half_updates");
+  const std::string log =
+      killed_after_first_checkpoint_then_resumed(run, " --set train.updates_per_step=0.5");
+  EXPECT_EQ(number_before(log, "checkpoint at step 240", " updates"), 100) << log;
+}
+
 TEST(RunnerSumo, SigintThenResumeEqualsAnUninterruptedRun) {
   const std::string straight = fresh_dir("straight");
   const std::string stopped = fresh_dir("stopped");
