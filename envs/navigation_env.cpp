@@ -17,6 +17,9 @@
 #ifndef GIN_ENV_WORKER_PATH
 #define GIN_ENV_WORKER_PATH ""
 #endif
+#ifndef GIN_ENV_WORKER_TRACI_PATH
+#define GIN_ENV_WORKER_TRACI_PATH ""
+#endif
 
 namespace gin::envs {
 namespace {
@@ -25,6 +28,9 @@ namespace fs = std::filesystem;
 
 constexpr const char* kWorkerVariable = "GIN_ENV_WORKER";
 constexpr const char* kWorkerName = "gin-env-worker";
+// --gui: the worker built on libtraci, whose sumo-gui is a process of its own (envs/sumo/sumo_api.h).
+constexpr const char* kTraciWorkerVariable = "GIN_ENV_WORKER_TRACI";
+constexpr const char* kTraciWorkerName = "gin-env-worker-traci";
 // Start-up (exec, loading the libraries, SUMO's start, reading the network) may take a few
 // seconds on a loaded machine; a short env.sim_timeout_s (tests of hangs) must not cut it.
 constexpr double kMinStartupTimeoutSeconds = 30.0;
@@ -36,18 +42,20 @@ bool executable(const std::string& path) {
   return !path.empty() && ::access(path.c_str(), X_OK) == 0 && fs::is_regular_file(path);
 }
 
-std::string find_worker_program(const std::string& configured) {
+/// The worker program: `configured`, else $GIN_ENV_WORKER, else `name` beside this program,
+/// else the build tree's (`built`).
+std::string find_worker_program(const std::string& configured, const char* variable,
+                                const char* name, const char* built) {
   if (!configured.empty()) return configured;
-  if (const char* v = std::getenv(kWorkerVariable); v && *v) return v;
+  if (const char* v = std::getenv(variable); v && *v) return v;
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  const std::string beside = ec ? std::string() : (self.parent_path() / kWorkerName).string();
+  const std::string beside = ec ? std::string() : (self.parent_path() / name).string();
   if (executable(beside)) return beside;
-  if (executable(GIN_ENV_WORKER_PATH)) return GIN_ENV_WORKER_PATH;
-  throw SimulationError(std::string("cannot find the simulator program ") + kWorkerName +
+  if (executable(built)) return built;
+  throw SimulationError(std::string("cannot find the simulator program ") + name +
                         " (looked beside " + (beside.empty() ? "this program" : beside) +
-                        " and at '" + GIN_ENV_WORKER_PATH + "'): build it (cmake --build) or set " +
-                        kWorkerVariable);
+                        " and at '" + built + "'): build it (cmake --build) or set " + variable);
 }
 
 /// Rethrows a worker's Error reply as the class it was thrown as there.
@@ -80,7 +88,11 @@ NavigationEnv::NavigationEnv(const EnvOptions& options, std::uint64_t root_seed,
   net_file_ = options_.net_file.empty() ? default_net_file() : options_.net_file;
   if (!std::ifstream(net_file_).good())
     throw DataError("env.net_file: cannot read the SUMO network '" + net_file_ + "'");
-  worker_program_ = find_worker_program(simulator_.worker_program);
+  worker_program_ =
+      simulator_.gui ? find_worker_program(simulator_.worker_program, kTraciWorkerVariable,
+                                           kTraciWorkerName, GIN_ENV_WORKER_TRACI_PATH)
+                     : find_worker_program(simulator_.worker_program, kWorkerVariable, kWorkerName,
+                                           GIN_ENV_WORKER_PATH);
   send_start();
   if (start == Start::kWait) receive_start();
 }
@@ -104,7 +116,7 @@ void NavigationEnv::send_start() {
   launch.program = worker_program_;
   launch.log_file = simulator_.log_file;
   launch.timeout_s = simulator_.gui ? kGuiTimeoutSeconds : options_.sim_timeout_s;
-  launch.gui = simulator_.gui && gui_episode_.has_value();
+  launch.gui = simulator_.gui;
   // A test fault (GIN_FAULT_KILL_AT, GIN_FAULT_SIGNAL_AT) fires once per process: only the
   // first simulator this process starts gets the variables, whichever environment starts it.
   static std::atomic<bool> fault_variables_passed{false};
@@ -114,8 +126,6 @@ void NavigationEnv::send_start() {
   protocol::InitRequest init;
   init.options = options_;
   init.root_seed = root_seed_;
-  init.single_episode = launch.gui;
-  init.episode_seed = gui_episode_.value_or(0);
   starting_->send(protocol::encode(init), "start-up",
                   std::max(launch.timeout_s, kMinStartupTimeoutSeconds));
 }
@@ -150,13 +160,6 @@ void NavigationEnv::send_reset(std::uint64_t seed, const ScenarioSpec* scenario)
   req.staged = scenario != nullptr;
   if (scenario) req.scenario = *scenario;
   pending_reset_ = protocol::encode(req);
-  // sumo-gui runs one simulation per process (envs/sumo/sumo_session.h): every episode of a
-  // --gui run gets a simulator process of its own, started with the episode's options, and
-  // with it a window; the first simulator (plain sumo) only read the road network.
-  if (simulator_.gui) {
-    gui_episode_ = seed;
-    worker_.reset();
-  }
   for (int attempt = 1;; ++attempt) {
     try {
       if (!worker_ || !worker_->alive()) start_simulator();

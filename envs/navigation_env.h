@@ -37,7 +37,6 @@
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,10 +56,13 @@ struct SimulatorOptions {
   /// the errors.
   std::string log_file;
   /// The worker program; empty: $GIN_ENV_WORKER, else gin-env-worker next to this
-  /// executable, else the one of the build tree.
+  /// executable, else the one of the build tree (with `gui`: $GIN_ENV_WORKER_TRACI, else
+  /// gin-env-worker-traci, found the same way).
   std::string worker_program;
-  /// Show the simulation in SUMO's window (sumo-gui, started by the worker with --start and
-  /// --quit-on-end); needs a display. Steps then wait for the window (no env.sim_timeout_s).
+  /// Show the simulation in SUMO's window: the simulator is gin-env-worker-traci, whose
+  /// sumo-gui (--start --quit-on-end --delay of one step length: real time) is a process of
+  /// its own that the environment's steps drive over TraCI, so a --gui episode is the headless
+  /// one; needs a display. Steps then wait for the window (no env.sim_timeout_s).
   bool gui = false;
 };
 
@@ -145,7 +147,6 @@ class NavigationEnv {
 
   std::unique_ptr<WorkerProcess> worker_;
   std::unique_ptr<WorkerProcess> starting_;  ///< between send_start() and receive_start()
-  std::optional<std::uint64_t> gui_episode_;  ///< --gui: the episode the next simulator runs
   SimulatorOptions simulator_;
   std::string worker_program_;
   int starts_ = 0;

@@ -247,15 +247,11 @@ void write(Writer& w, const InitRequest& m) {
   OptionsWriter ow{w};
   copy.visit(ow);
   w.u64(m.root_seed);
-  w.boolean(m.single_episode);
-  w.u64(m.episode_seed);
 }
 void read(Reader& r, InitRequest& m) {
   OptionsReader orr{r};
   m.options.visit(orr);
   m.root_seed = r.u64("root_seed");
-  m.single_episode = r.boolean("single_episode");
-  m.episode_seed = r.u64("episode_seed");
 }
 
 void write(Writer& w, const ReadyReply& m) {

@@ -33,7 +33,7 @@
 namespace gin::envs::protocol {
 
 inline constexpr std::uint32_t kMagic = 0x574E4947u;  // bytes 'G' 'I' 'N' 'W' little-endian
-inline constexpr std::uint16_t kVersion = 1;
+inline constexpr std::uint16_t kVersion = 3;  // 2: InitRequest had single_episode (wave 2 session 3)
 inline constexpr std::size_t kHeaderBytes = 12;
 /// Largest payload accepted (the Ready message carries the whole road network: about 0.2 MB
 /// for the default map).
@@ -86,10 +86,6 @@ struct InitRequest {
   static constexpr MessageType kType = MessageType::kInit;
   EnvOptions options;
   std::uint64_t root_seed = 0;
-  /// A --gui worker runs one episode (sumo-gui starts once per process): its simulation is
-  /// started with this episode's options, and that episode's reset uses it as it is.
-  bool single_episode = false;
-  std::uint64_t episode_seed = 0;
 };
 /// Worker -> learner: the simulation runs; the road network as the worker read it from SUMO.
 struct ReadyReply {

@@ -14,6 +14,7 @@ PACKAGES=(
   libgif-dev              # animated GIF of gin render
   sumo sumo-tools         # SUMO 1.15: libsumocpp, netgenerate, duarouter
   python3-torch           # checks that exported TorchScript loads in Python
+  xvfb xauth              # xvfb-run: the --gui test runs sumo-gui on a virtual display
 )
 
 missing=()

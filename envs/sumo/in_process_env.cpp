@@ -1,6 +1,6 @@
 #include "envs/sumo/in_process_env.h"
 
-#include <libsumo/libsumo.h>
+#include "envs/sumo/sumo_api.h"
 
 #include <algorithm>
 #include <cmath>
@@ -73,7 +73,6 @@ struct InProcessEnv::Impl {
   Rng rng;
   std::unique_ptr<TrafficManager> traffic;  // once the network is read; draws from rng
   std::vector<std::string> sumo_options;  // without --seed
-  std::optional<std::uint64_t> fresh_episode;  // the simulation was started for this episode
   std::vector<int> start_edges;         // drivable edges long enough to start on
   std::vector<int> destination_edges;   // drivable edges
   std::vector<Vec2> edge_midpoints;     // per edge
@@ -91,8 +90,7 @@ struct InProcessEnv::Impl {
 
 void link_sumo_assertions();  // envs/sumo/sumo_assert.cpp
 
-InProcessEnv::InProcessEnv(const EnvOptions& options, std::uint64_t root_seed,
-                           std::optional<std::uint64_t> first_episode)
+InProcessEnv::InProcessEnv(const EnvOptions& options, std::uint64_t root_seed)
     : impl_(std::make_unique<Impl>("InProcessEnv")), options_(options), root_seed_(root_seed) {
   link_sumo_assertions();  // keeps SUMO's assertions from aborting the process
   GIN_CHECK(options_.dt > 0.0, "env.dt must be positive, got " << options_.dt);
@@ -118,13 +116,9 @@ InProcessEnv::InProcessEnv(const EnvOptions& options, std::uint64_t root_seed,
       // the run's sumo.log: the lines before a fault name the vehicles and lanes involved.
       "--duration-log.disable", "true"};
   std::vector<std::string> first = sumo_options;
-  first.insert(first.end(),
-               {"--seed", first_episode ? sumo_seed(*first_episode) : std::string("1")});
+  first.insert(first.end(), {"--seed", "1"});
   try {
-    // Without a first episode plain sumo reads the network (a reset reloads it); with one,
-    // this start is that episode's (sumo-gui in a --gui worker).
-    impl_->session.start(first, /*headless=*/!first_episode);
-    impl_->fresh_episode = first_episode;
+    impl_->session.start(first);
     network_ = std::make_unique<RoadNetwork>(RoadNetwork::from_simulation());
   } catch (const SimulationError& e) {
     throw DataError("env.net_file '" + net_file_ + "': " + e.what());
@@ -178,13 +172,13 @@ std::string InProcessEnv::sumo_seed(std::uint64_t seed) const {
 void InProcessEnv::setup_vehicle_types() {
   Impl& m = *impl_;
   try {
-    libsumo::VehicleType::copy("DEFAULT_VEHTYPE", kEgoType);
-    libsumo::VehicleType::setLength(kEgoType, options_.ego_length);
-    libsumo::VehicleType::setWidth(kEgoType, options_.ego_width);
-    libsumo::VehicleType::copy("DEFAULT_VEHTYPE", kNpcType);
-    libsumo::VehicleType::setSpeedDeviation(kNpcType, options_.speed_factor_dev);
-    m.npc_length = libsumo::VehicleType::getLength(kNpcType);
-    m.npc_width = libsumo::VehicleType::getWidth(kNpcType);
+    sumo::VehicleType::copy("DEFAULT_VEHTYPE", kEgoType);
+    sumo::VehicleType::setLength(kEgoType, options_.ego_length);
+    sumo::VehicleType::setWidth(kEgoType, options_.ego_width);
+    sumo::VehicleType::copy("DEFAULT_VEHTYPE", kNpcType);
+    sumo::VehicleType::setSpeedDeviation(kNpcType, options_.speed_factor_dev);
+    m.npc_length = sumo::VehicleType::getLength(kNpcType);
+    m.npc_width = sumo::VehicleType::getWidth(kNpcType);
   } catch (const std::exception& e) {
     m.session.mark_broken();
     throw SimulationError(std::string("SUMO: cannot set up vehicle types: ") + e.what());
@@ -208,7 +202,7 @@ bool InProcessEnv::try_random_route(LanePath* path, double* length) {
   if (distance(m.edge_midpoints[goal], m.edge_midpoints[e0]) > target + lane.length) return false;
   libsumo::TraCIStage r;
   try {
-    r = libsumo::Simulation::findRoute(edge.id, net.edges()[goal].id, kEgoType);
+    r = sumo::Simulation::findRoute(edge.id, net.edges()[goal].id, kEgoType);
   } catch (const std::exception&) {
     return false;
   }
@@ -265,14 +259,14 @@ void InProcessEnv::insert_ego(const ScenarioSpec& scenario) {
   m.ego.speed = std::clamp(scenario.ego_speed, 0.0, options_.max_speed);
   const LaneInfo& start_lane = network_->lanes()[m.lane_path.start_lane];
   try {
-    libsumo::Route::add(kEgoRoute, route_edges_);
-    libsumo::Vehicle::add(kEgoId, kEgoRoute, kEgoType, "now", std::to_string(start_lane.index),
+    sumo::Route::add(kEgoRoute, route_edges_);
+    sumo::Vehicle::add(kEgoId, kEgoRoute, kEgoType, "now", std::to_string(start_lane.index),
                           "0", "0");
-    libsumo::Vehicle::setSpeedMode(kEgoId, kSpeedModeEgo);
-    libsumo::Vehicle::setLaneChangeMode(kEgoId, kLaneChangeModeOff);
+    sumo::Vehicle::setSpeedMode(kEgoId, kSpeedModeEgo);
+    sumo::Vehicle::setLaneChangeMode(kEgoId, kLaneChangeModeOff);
     m.tracker.reset({m.ego.x, m.ego.y});
     place_ego();
-    if (m.ego.speed > 0.0) libsumo::Vehicle::setPreviousSpeed(kEgoId, m.ego.speed);
+    if (m.ego.speed > 0.0) sumo::Vehicle::setPreviousSpeed(kEgoId, m.ego.speed);
   } catch (const std::exception& e) {
     m.session.mark_broken();
     throw SimulationError(std::string("SUMO: cannot insert the ego: ") + e.what());
@@ -285,9 +279,7 @@ Observation InProcessEnv::reset(std::uint64_t seed, const ScenarioSpec& scenario
   std::vector<std::string> opts = m.sumo_options;
   opts.insert(opts.end(), {"--seed", sumo_seed(seed)});
   done_ = true;
-  // A simulation started for this episode (and not stepped yet) is as a reload leaves it.
-  if (m.fresh_episode != seed) m.session.start(opts);
-  m.fresh_episode.reset();
+  m.session.start(opts);
   step_count_ = 0;
   m.max_steps = static_cast<int>(std::llround(options_.max_episode_seconds / options_.dt));
   setup_vehicle_types();
@@ -306,7 +298,7 @@ Observation InProcessEnv::reset(std::uint64_t seed, const ScenarioSpec& scenario
   }
   m.traffic->fill_at_reset({m.ego.x, m.ego.y});
   try {
-    libsumo::Simulation::step();
+    sumo::Simulation::step();
   } catch (const std::exception& e) {
     m.session.mark_broken();
     throw SimulationError(std::string("SUMO failed on the first step: ") + e.what());
@@ -329,7 +321,7 @@ void InProcessEnv::place_ego() {
     at = place_on_route(*network_, m.lane_path, route_path_, m.tracker.last().s, front);
   else if (options_.ego_placement == "nearest")
     at = place_on_nearest_lane(*network_, front, m.ego.yaw);
-  libsumo::Vehicle::moveToXY(kEgoId, at.edge, at.lane, front.x, front.y, yaw_to_deg(m.ego.yaw),
+  sumo::Vehicle::moveToXY(kEgoId, at.edge, at.lane, front.x, front.y, yaw_to_deg(m.ego.yaw),
                              at.keep_route);
 }
 
@@ -361,7 +353,7 @@ std::int64_t InProcessEnv::advance(const std::array<double, 2>& action, double t
                    options_.dt);
   m.tracker.update({m.ego.x, m.ego.y});
   place_ego();
-  libsumo::Simulation::step();
+  sumo::Simulation::step();
   m.traffic->read(time);
   const std::int64_t sumo_collision_with = m.traffic->read_collisions(kEgoId);
   m.traffic->manage({m.ego.x, m.ego.y}, time);

@@ -10,7 +10,6 @@
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,11 +25,7 @@ class InProcessEnv {
   /// Loads the network (env.net_file, or default_net_file() when empty) and checks options.
   /// Throws gin::SimulationError when another environment is alive in this process,
   /// gin::DataError when the network cannot be loaded.
-  /// `first_episode`: start SUMO with that episode's options right away, and let its reset use
-  /// the simulation as it is (a --gui worker: sumo-gui can neither reload nor start twice in
-  /// one process, envs/sumo/sumo_session.h); its episode is the same as after a reload.
-  explicit InProcessEnv(const EnvOptions& options, std::uint64_t root_seed,
-                        std::optional<std::uint64_t> first_episode = std::nullopt);
+  explicit InProcessEnv(const EnvOptions& options, std::uint64_t root_seed);
   ~InProcessEnv();
   InProcessEnv(const InProcessEnv&) = delete;
   InProcessEnv& operator=(const InProcessEnv&) = delete;

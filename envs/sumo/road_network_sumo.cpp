@@ -1,6 +1,6 @@
 // RoadNetwork::from_simulation: the network read from the running libsumo simulation (runs in
 // the simulator worker process; the learner gets the result through the worker protocol).
-#include <libsumo/libsumo.h>
+#include "envs/sumo/sumo_api.h"
 
 #include <algorithm>
 #include <string>
@@ -16,10 +16,10 @@ constexpr const char* kVehicleClass = "passenger";
 constexpr int kMaxInternalChain = 16;  // internal lanes a connection may cross
 
 bool lane_allows_passenger(const std::string& lane) {
-  const std::vector<std::string> allowed = libsumo::Lane::getAllowed(lane);
+  const std::vector<std::string> allowed = sumo::Lane::getAllowed(lane);
   if (!allowed.empty())
     return std::find(allowed.begin(), allowed.end(), kVehicleClass) != allowed.end();
-  const std::vector<std::string> disallowed = libsumo::Lane::getDisallowed(lane);
+  const std::vector<std::string> disallowed = sumo::Lane::getDisallowed(lane);
   return std::find(disallowed.begin(), disallowed.end(), kVehicleClass) == disallowed.end();
 }
 
@@ -27,7 +27,7 @@ bool lane_allows_passenger(const std::string& lane) {
 
 RoadNetwork RoadNetwork::from_simulation() {
   RoadNetwork net;
-  for (const std::string& id : libsumo::Edge::getIDList()) {
+  for (const std::string& id : sumo::Edge::getIDList()) {
     EdgeInfo e;
     e.id = id;
     e.internal = !id.empty() && id[0] == ':';
@@ -35,18 +35,18 @@ RoadNetwork RoadNetwork::from_simulation() {
     net.edges_.push_back(std::move(e));
   }
   // Lanes by edge (lane ids are "<edge>_<index>"; Lane::getEdgeID gives the edge).
-  for (const std::string& id : libsumo::Lane::getIDList()) {
+  for (const std::string& id : sumo::Lane::getIDList()) {
     LaneInfo l;
     l.id = id;
-    const auto it = net.edge_ids_.find(libsumo::Lane::getEdgeID(id));
+    const auto it = net.edge_ids_.find(sumo::Lane::getEdgeID(id));
     if (it == net.edge_ids_.end()) continue;
     l.edge = it->second;
     const std::size_t us = id.rfind('_');
     l.index = us == std::string::npos ? 0 : std::stoi(id.substr(us + 1));
-    for (const libsumo::TraCIPosition& p : libsumo::Lane::getShape(id).value)
+    for (const libsumo::TraCIPosition& p : sumo::Lane::getShape(id).value)
       l.shape.push_back({p.x, p.y});
-    l.width = libsumo::Lane::getWidth(id);
-    l.length = libsumo::Lane::getLength(id);
+    l.width = sumo::Lane::getWidth(id);
+    l.length = sumo::Lane::getLength(id);
     l.internal = net.edges_[l.edge].internal;
     l.drivable = lane_allows_passenger(id);
     net.lane_ids_[id] = static_cast<int>(net.lanes_.size());
@@ -65,7 +65,7 @@ RoadNetwork RoadNetwork::from_simulation() {
   // Connections of drivable normal lanes, with the internal lanes they cross.
   for (LaneInfo& lane : net.lanes_) {
     if (lane.internal || !lane.drivable) continue;
-    for (const libsumo::TraCIConnection& c : libsumo::Lane::getLinks(lane.id)) {
+    for (const libsumo::TraCIConnection& c : sumo::Lane::getLinks(lane.id)) {
       const int to = net.lane_index(c.approachedLane);
       if (to < 0 || !net.lanes_[to].drivable) continue;
       LaneLink link;
@@ -80,7 +80,7 @@ RoadNetwork RoadNetwork::from_simulation() {
         }
         link.via.push_back(v);
         std::string next;
-        for (const libsumo::TraCIConnection& ic : libsumo::Lane::getLinks(via))
+        for (const libsumo::TraCIConnection& ic : sumo::Lane::getLinks(via))
           if (ic.approachedLane == c.approachedLane || net.lane_index(ic.approachedLane) == to) {
             next = ic.approachedInternal;
             break;

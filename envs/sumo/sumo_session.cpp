@@ -1,6 +1,6 @@
 #include "envs/sumo/sumo_session.h"
 
-#include <libsumo/libsumo.h>
+#include "envs/sumo/sumo_api.h"
 
 #include <cstdlib>
 #include <mutex>
@@ -22,13 +22,6 @@ struct SessionSlot {
 SessionSlot& slot() {
   static SessionSlot instance;
   return instance;
-}
-
-/// ms of sumo-gui delay per step: one simulated second per second (the --step-length given).
-std::string real_time_delay_ms(const std::vector<std::string>& options) {
-  for (std::size_t i = 0; i + 1 < options.size(); ++i)
-    if (options[i] == "--step-length") return std::to_string(std::stod(options[i + 1]) * 1000.0);
-  return "100";
 }
 
 bool& gui_wanted() {
@@ -64,15 +57,14 @@ SumoSession::~SumoSession() {
   s.owner.clear();
 }
 
-void SumoSession::start(const std::vector<std::string>& options, bool headless) {
-  const bool gui = gui_wanted() && !headless;
-  static bool gui_started = false;  // process-wide: libsumo starts the GUI once per process
-  if (gui && gui_started)
-    throw SimulationError("sumo-gui runs one simulation per process (libsumo cannot reload or "
-                          "restart the GUI): start a new simulator process for the next episode");
-  if (running_ && !broken_ && !gui) {
+void SumoSession::start(const std::vector<std::string>& options) {
+  const bool gui = gui_wanted();
+  if (gui && !kSumoOverTraci)
+    throw SimulationError("sumo-gui runs only from gin-env-worker-traci: libsumo's built-in GUI "
+                          "cannot be reloaded and steps the simulation on a thread of its own");
+  if (running_ && !broken_) {
     try {
-      libsumo::Simulation::load(options);
+      sumo::Simulation::load(options);
       return;
     } catch (const std::exception&) {
       close();  // fall through to a fresh start
@@ -81,18 +73,16 @@ void SumoSession::start(const std::vector<std::string>& options, bool headless) 
     close();
   }
   std::vector<std::string> command;
-  command.reserve(options.size() + 3);
+  command.reserve(options.size() + 5);
   command.push_back(gui ? "sumo-gui" : "sumo");
   command.insert(command.end(), options.begin(), options.end());
-  // --start: the GUI runs without waiting for its play button (libsumo's steps drive it);
-  // --delay: one simulated second per second, so that a person can follow the episode.
-  if (gui) {
+  // --start: the GUI runs without waiting for its play button (the environment's steps drive
+  // it over TraCI); --delay: one simulated second per second, so that a person can follow it.
+  if (gui)
     command.insert(command.end(),
                    {"--start", "--quit-on-end", "--delay", real_time_delay_ms(options)});
-    gui_started = true;
-  }
   try {
-    libsumo::Simulation::start(command);
+    sumo::Simulation::start(command);
   } catch (const std::exception& e) {
     running_ = false;
     throw SimulationError(std::string("SUMO failed to start: ") + e.what());
@@ -104,7 +94,7 @@ void SumoSession::start(const std::vector<std::string>& options, bool headless) 
 void SumoSession::close() noexcept {
   if (!running_) return;
   try {
-    libsumo::Simulation::close();
+    sumo::Simulation::close();
   } catch (...) {
     // A broken simulation may fail to close; the next start() begins from scratch anyway.
   }

@@ -19,14 +19,8 @@ class SumoSession {
 
   /// Starts the simulation with sumo's command line options (without the program name), or
   /// reloads it with them when one is running. A failed reload is retried once with a fresh
-  /// start. Throws gin::SimulationError with SUMO's message on failure. `headless`: plain
-  /// sumo even when use_gui() is on (the worker reads the road network that way).
-  ///
-  /// sumo-gui (use_gui) runs one simulation per process: libsumo can neither reload the GUI
-  /// ("libsumo.load is not implemented for the GUI") nor start it a second time, so a
-  /// start() after the GUI's first throws SimulationError; NavigationEnv starts a new simulator
-  /// process for every episode of a --gui run.
-  void start(const std::vector<std::string>& options, bool headless = false);
+  /// start. Throws gin::SimulationError with SUMO's message on failure.
+  void start(const std::vector<std::string>& options);
   /// Closes the simulation (no-op when none is running). Never throws.
   void close() noexcept;
   /// True after a successful start() until close() or a failure.

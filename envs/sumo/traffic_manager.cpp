@@ -1,6 +1,6 @@
 #include "envs/sumo/traffic_manager.h"
 
-#include <libsumo/libsumo.h>
+#include "envs/sumo/sumo_api.h"
 
 #include <algorithm>
 #include <cmath>
@@ -85,13 +85,13 @@ void TrafficManager::add_staged(const NpcSpec& spec) {
   npc.state.x = at.x;
   npc.state.y = at.y;
   const std::string route_id = npc.sumo_id + ".route";
-  libsumo::Route::add(route_id, spec.route.empty()
+  sumo::Route::add(route_id, spec.route.empty()
                                     ? std::vector<std::string>{network_.edges()[l.edge].id}
                                     : spec.route);
-  libsumo::Vehicle::add(npc.sumo_id, route_id, kNpcType, "now", std::to_string(l.index),
+  sumo::Vehicle::add(npc.sumo_id, route_id, kNpcType, "now", std::to_string(l.index),
                         std::to_string(spec.pos), std::to_string(spec.speed));
-  if (!spec.lane_changes) libsumo::Vehicle::setLaneChangeMode(npc.sumo_id, kLaneChangeModeOff);
-  if (spec.hold) libsumo::Vehicle::setSpeed(npc.sumo_id, 0.0);
+  if (!spec.lane_changes) sumo::Vehicle::setLaneChangeMode(npc.sumo_id, kLaneChangeModeOff);
+  if (spec.hold) sumo::Vehicle::setSpeed(npc.sumo_id, 0.0);
   index_[npc.sumo_id] = npcs_.size();
   npcs_.push_back(npc);
 }
@@ -103,7 +103,7 @@ void TrafficManager::fill_at_reset(Vec2 ego) {
 void TrafficManager::drop_uninserted() {
   for (Npc& npc : npcs_)
     if (npc.managed && !npc.inserted) {
-      libsumo::Vehicle::remove(npc.sumo_id);
+      sumo::Vehicle::remove(npc.sumo_id);
       npc.sumo_id.clear();
     }
   erase_marked();
@@ -131,7 +131,7 @@ std::vector<std::string> TrafficManager::random_route(int from_edge) {
     const int dest = destination_edges_[rng_.index(destination_edges_.size())];
     if (dest == from_edge) continue;
     const libsumo::TraCIStage r =
-        libsumo::Simulation::findRoute(edge, network_.edges()[dest].id, kNpcType);
+        sumo::Simulation::findRoute(edge, network_.edges()[dest].id, kNpcType);
     if (!r.edges.empty()) return r.edges;
   }
   return {edge};
@@ -158,11 +158,11 @@ bool TrafficManager::spawn(Vec2 ego, double min_distance, double time) {
     npc.state.x = sp.xy.x;
     npc.state.y = sp.xy.y;
     const std::string route_id = npc.sumo_id + ".route";
-    libsumo::Route::add(route_id, route);
-    libsumo::Vehicle::add(npc.sumo_id, route_id, kNpcType, "now", std::to_string(lane.index),
+    sumo::Route::add(route_id, route);
+    sumo::Vehicle::add(npc.sumo_id, route_id, kNpcType, "now", std::to_string(lane.index),
                           std::to_string(sp.pos), "max");
     if (rng_.uniform() < options_.ignore_rules_probability)
-      libsumo::Vehicle::setSpeedMode(npc.sumo_id, kSpeedModeIgnoreRules);
+      sumo::Vehicle::setSpeedMode(npc.sumo_id, kSpeedModeIgnoreRules);
     index_[npc.sumo_id] = npcs_.size();
     npcs_.push_back(std::move(npc));
     return true;
@@ -184,19 +184,19 @@ void TrafficManager::read(double time) {
 }
 
 void TrafficManager::read_events() {
-  for (const std::string& id : libsumo::Simulation::getDepartedIDList()) {
+  for (const std::string& id : sumo::Simulation::getDepartedIDList()) {
     const auto it = index_.find(id);
     if (it != index_.end()) npcs_[it->second].inserted = true;
   }
   bool arrived = false;
-  for (const std::string& id : libsumo::Simulation::getArrivedIDList()) {
+  for (const std::string& id : sumo::Simulation::getArrivedIDList()) {
     const auto it = index_.find(id);
     if (it == index_.end()) continue;
     npcs_[it->second].sumo_id.clear();
     arrived = true;
   }
   if (arrived) erase_marked();
-  for (const std::string& id : libsumo::Simulation::getStartingTeleportIDList()) {
+  for (const std::string& id : sumo::Simulation::getStartingTeleportIDList()) {
     const auto it = index_.find(id);
     if (it == index_.end()) continue;
     Npc& npc = npcs_[it->second];
@@ -204,7 +204,7 @@ void TrafficManager::read_events() {
     npc.have_prev = false;
     npc.collided = true;   // managed ones are removed and replaced by manage()
   }
-  for (const std::string& id : libsumo::Simulation::getEndingTeleportIDList()) {
+  for (const std::string& id : sumo::Simulation::getEndingTeleportIDList()) {
     const auto it = index_.find(id);
     if (it != index_.end()) npcs_[it->second].inserted = true;
   }
@@ -214,9 +214,9 @@ void TrafficManager::read_states(double time) {
   const double dt = options_.dt;
   for (Npc& npc : npcs_) {
     if (!npc.inserted) continue;
-    const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition(npc.sumo_id);
-    const double yaw = deg_to_yaw(libsumo::Vehicle::getAngle(npc.sumo_id));
-    const double speed = libsumo::Vehicle::getSpeed(npc.sumo_id);
+    const libsumo::TraCIPosition front = sumo::Vehicle::getPosition(npc.sumo_id);
+    const double yaw = deg_to_yaw(sumo::Vehicle::getAngle(npc.sumo_id));
+    const double speed = sumo::Vehicle::getSpeed(npc.sumo_id);
     AgentState s;
     s.id = npc.id;
     const double c = std::cos(yaw), si = std::sin(yaw);
@@ -232,7 +232,7 @@ void TrafficManager::read_states(double time) {
       s.ay = (s.vy - npc.state.vy) / dt;
       s.yaw_rate = features::wrap_angle(yaw - npc.state.yaw) / dt;
     } else {
-      const double a = libsumo::Vehicle::getAcceleration(npc.sumo_id);
+      const double a = sumo::Vehicle::getAcceleration(npc.sumo_id);
       s.ax = a * c;
       s.ay = a * si;
     }
@@ -247,7 +247,7 @@ void TrafficManager::read_states(double time) {
 
 std::int64_t TrafficManager::read_collisions(const std::string& ego_id) {
   std::int64_t with_ego = -1;
-  for (const libsumo::TraCICollision& c : libsumo::Simulation::getCollisions()) {
+  for (const libsumo::TraCICollision& c : sumo::Simulation::getCollisions()) {
     const bool ego_collider = c.collider == ego_id, ego_victim = c.victim == ego_id;
     if (ego_collider || ego_victim) {
       const auto it = index_.find(ego_collider ? c.victim : c.collider);
@@ -272,7 +272,7 @@ void TrafficManager::manage(Vec2 ego, double time) {
     const bool jammed =
         npc.inserted && npc.anchor_time >= 0.0 && time - npc.anchor_time > kStuckNpcSeconds;
     if (!far && !stuck && !jammed && !npc.collided) continue;
-    libsumo::Vehicle::remove(npc.sumo_id);
+    sumo::Vehicle::remove(npc.sumo_id);
     npc.sumo_id.clear();
     erased = true;
   }

@@ -17,7 +17,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
-#include <optional>
 #include <string>
 
 #include "envs/sumo/in_process_env.h"
@@ -95,9 +94,7 @@ std::string serve_one(const protocol::Message& m, std::unique_ptr<gin::envs::InP
       const auto init = protocol::decode<protocol::InitRequest>(m);
       gin::fault::point("env_worker.init");
       env.reset();
-      env = std::make_unique<gin::envs::InProcessEnv>(
-          init.options, init.root_seed,
-          init.single_episode ? std::optional<std::uint64_t>(init.episode_seed) : std::nullopt);
+      env = std::make_unique<gin::envs::InProcessEnv>(init.options, init.root_seed);
       protocol::ReadyReply ready;
       ready.lanes = env->network().lanes();
       ready.edges = env->network().edges();

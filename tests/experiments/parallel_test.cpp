@@ -1,6 +1,7 @@
 // Episodes spread over several simulators (gin rollout/collect/eval --workers K): the
-// per-episode results do not depend on K (real SUMO, label sumo); --gui without a display stops
-// with one line before anything starts (unit).
+// per-episode results do not depend on K (real SUMO, label sumo); the libtraci worker and
+// --gui (sumo-gui on a virtual display) give the headless episodes; --gui without a display
+// stops with one line before anything starts (unit).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -70,6 +71,38 @@ TEST(ParallelSumo, CollectWritesTheSameFileForOneAndThreeWorkers) {
     else
       EXPECT_EQ(lines_starting(one.output, "gin: error"), lines_starting(three.output, "gin: error"));
   }
+}
+
+const std::string kTraciWorker =
+    (std::filesystem::path(GIN_EXECUTABLE).parent_path() / "gin-env-worker-traci").string();
+
+TEST(ParallelSumo, TheLibtraciWorkerRunsTheSameEpisodes) {
+  // gin-env-worker-traci (the simulation on libtraci, what --gui runs) with plain sumo behind
+  // it gives the episodes of gin-env-worker (libsumo in the worker), line for line.
+  const std::string args = "rollout " + kTiny + " --policy rule --episodes 3 --workers 1";
+  const Result libsumo = run_gin(args);
+  const Result libtraci = run_gin(args, "GIN_ENV_WORKER=" + kTraciWorker);
+  ASSERT_EQ(libsumo.code, 0) << libsumo.output;
+  ASSERT_EQ(libtraci.code, 0) << libtraci.output;
+  const auto a = lines_starting(libsumo.output, "episode=");
+  ASSERT_EQ(a.size(), 3u) << libsumo.output;
+  EXPECT_EQ(a, lines_starting(libtraci.output, "episode="));
+}
+
+TEST(GuiSumo, GuiEpisodesAreTheHeadlessOnes) {
+  // sumo-gui on a virtual display (xvfb-run, installed by scripts/setup.sh): the same episodes
+  // as headless, the second one after a reload of the same window.
+  if (gin_test::run_command("command -v xvfb-run").code != 0)
+    GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs it)";
+  const std::string args = "rollout " + kTiny + " --policy rule --episodes 2 --workers 1";
+  const Result headless = run_gin(args);
+  const Result gui = gin_test::run_command("xvfb-run -a " + std::string(GIN_EXECUTABLE) + " " +
+                                           args + " --gui");
+  ASSERT_EQ(headless.code, 0) << headless.output;
+  ASSERT_EQ(gui.code, 0) << gui.output;
+  const auto a = lines_starting(headless.output, "episode=");
+  ASSERT_EQ(a.size(), 2u) << headless.output;
+  EXPECT_EQ(a, lines_starting(gui.output, "episode=")) << gui.output;
 }
 
 TEST(Parallel, GuiWithoutADisplayStopsWithOneLineBeforeStartingAnything) {
