@@ -429,7 +429,7 @@ double InProcessEnv::reward(const StepResult& r, const std::array<double, 2>& ac
                        w.lateral_progress * (m.prev_abs_lateral - std::abs(e_lat)) -
                        w.steer * std::abs(steer) * std::abs(v_lon) -
                        w.heading * std::abs(e_yaw) * std::abs(v_lon) +
-                       (r.info.reason == "goal" ? w.success : 0.0);
+                       (r.info.reason == "goal" ? w.success : 0.0) - w.collision * r.cost;
   m.prev_abs_lateral = std::abs(e_lat);
   return value;
 }

@@ -24,6 +24,10 @@ SessionSlot& slot() {
   return instance;
 }
 
+/// sumo-gui's --delay, in ms per simulated second in SUMO 1.15 (measured: with --step-length
+/// 0.1, --delay 100 gave 10 ms a step and 1000 gave 100 ms): 1000 is real time at any dt.
+constexpr const char* kRealTimeDelayMs = "1000";
+
 bool& gui_wanted() {
   static bool gui = false;
   return gui;
@@ -62,9 +66,16 @@ void SumoSession::start(const std::vector<std::string>& options) {
   if (gui && !kSumoOverTraci)
     throw SimulationError("sumo-gui runs only from gin-env-worker-traci: libsumo's built-in GUI "
                           "cannot be reloaded and steps the simulation on a thread of its own");
+  // --start: the GUI runs without waiting for its play button (the environment's steps drive
+  // it over TraCI; a reload without it waits for the button, and the next step for ever);
+  // --delay: one simulated second per second, so that a person can follow it.
+  std::vector<std::string> arguments = options;
+  if (gui)
+    arguments.insert(arguments.end(),
+                     {"--start", "--quit-on-end", "--delay", kRealTimeDelayMs});
   if (running_ && !broken_) {
     try {
-      sumo::Simulation::load(options);
+      sumo::Simulation::load(arguments);
       return;
     } catch (const std::exception&) {
       close();  // fall through to a fresh start
@@ -73,14 +84,9 @@ void SumoSession::start(const std::vector<std::string>& options) {
     close();
   }
   std::vector<std::string> command;
-  command.reserve(options.size() + 5);
+  command.reserve(arguments.size() + 1);
   command.push_back(gui ? "sumo-gui" : "sumo");
-  command.insert(command.end(), options.begin(), options.end());
-  // --start: the GUI runs without waiting for its play button (the environment's steps drive
-  // it over TraCI); --delay: one simulated second per second, so that a person can follow it.
-  if (gui)
-    command.insert(command.end(),
-                   {"--start", "--quit-on-end", "--delay", real_time_delay_ms(options)});
+  command.insert(command.end(), arguments.begin(), arguments.end());
   try {
     sumo::Simulation::start(command);
   } catch (const std::exception& e) {

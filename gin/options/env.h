@@ -16,6 +16,7 @@ struct RewardOptions {
   double lateral_progress = 10.0; ///< reward per m of reduction of |e_lat|
   double steer = 0.5;             ///< penalty per |steer| * |v_lon|
   double heading = 0.5;           ///< penalty per |e_yaw| * |v_lon|
+  double collision = 0.0;         ///< penalty per unit of collision cost (0: the paper's reward)
 
   template <class V>
   void visit(V& v) {
@@ -27,6 +28,10 @@ struct RewardOptions {
       config::non_negative());
     v("steer", steer, "penalty per |steer| * |v_lon|", config::non_negative());
     v("heading", heading, "penalty per |e_yaw| * |v_lon|", config::non_negative());
+    v("collision", collision,
+      "penalty per unit of the collision's cost (env.collision_cost_*, 1-50 by impact speed) "
+      "on the step that collides; 0 = the paper's reward, where a collision only ends the "
+      "episode", config::non_negative());
   }
   std::vector<config::Problem> cross_check() const { return {}; }
 };
@@ -35,7 +40,10 @@ struct EnvOptions {
   std::string net_file;                ///< SUMO .net.xml; empty = the built-in default map
   double dt = 0.1;                     ///< s per step
   double sensor_range = 40.0;          ///< m
-  double max_episode_seconds = 50.0;   ///< truncation
+  /// Truncation. 100 s: the scene's junction waits (SUMO keeps right of way) need it; at 50 s
+  /// (the reference's 1 000 steps of 20 Hz, experiments/configs/paper/) the rule driver ended
+  /// 18-24 % of its episodes at the limit, at 100 s none (docs/RESULTS.md).
+  double max_episode_seconds = 100.0;
   int npc_count = 40;                  ///< NPC vehicles kept near the route
   double npc_radius = 120.0;           ///< m: NPCs farther than this from the ego are re-inserted
   double npc_min_spawn_distance = 50.0;///< m: re-inserted NPCs start at least this far from the ego

@@ -368,6 +368,33 @@ TEST(SumoEnvCollision, StagedCrashCostsByImpactSpeed) {
   EXPECT_LE(r.cost, o.collision_cost_max);
 }
 
+TEST(SumoEnvCollision, RewardCollisionWeightChargesTheCollisionCost) {
+  // env.reward.collision w: the colliding step's reward is w * cost lower, the others equal.
+  auto crash = [](double weight) {
+    gin::EnvOptions o = quiet_options();
+    o.reward.collision = weight;
+    NavigationEnv env(o, 1);
+    ScenarioSpec s = straight_route(5.0);
+    s.ego_speed = 6.0;
+    NpcSpec parked;
+    parked.lane = "B0B1_0";
+    parked.pos = 40.0;
+    parked.hold = true;
+    s.npcs.push_back(parked);
+    env.reset(1, s);
+    std::vector<StepResult> steps;
+    do steps.push_back(env.step({1.0, 0.0}));
+    while (!steps.back().terminated && !steps.back().truncated && steps.size() < 200);
+    return steps;
+  };
+  const auto paper = crash(0.0), charged = crash(2.0);
+  ASSERT_EQ(paper.size(), charged.size());
+  ASSERT_EQ(charged.back().info.reason, "collision");
+  for (std::size_t k = 0; k + 1 < paper.size(); ++k) EXPECT_EQ(paper[k].reward, charged[k].reward);
+  EXPECT_GE(charged.back().cost, 1.0);
+  EXPECT_NEAR(paper.back().reward - charged.back().reward, 2.0 * charged.back().cost, 1e-9);
+}
+
 TEST(SumoEnvCollision, GentleTouchCostsAtLeastTheMinimum) {
   NavigationEnv env(quiet_options(), 1);
   ScenarioSpec s = straight_route(5.0);
