@@ -405,9 +405,11 @@ void InProcessEnv::end_reason(StepResult& r, const AgentState* hit) const {
   } else if (off_carriageway(*network_, m.lane_path, m.tracker.last().s, {m.ego.x, m.ego.y},
                              obs.path_features[1], options_.off_lane_threshold)) {
     r.info.reason = "off_carriageway";
+    r.cost = options_.off_road_cost;
     r.terminated = true;
   } else if (!m.region.contains({m.ego.x, m.ego.y}, options_.region_margin)) {
     r.info.reason = "off_region";
+    r.cost = options_.off_road_cost;
     r.terminated = true;
   } else if (step_count_ >= m.max_steps) {
     r.info.reason = "time_limit";
@@ -429,7 +431,7 @@ double InProcessEnv::reward(const StepResult& r, const std::array<double, 2>& ac
                        w.lateral_progress * (m.prev_abs_lateral - std::abs(e_lat)) -
                        w.steer * std::abs(steer) * std::abs(v_lon) -
                        w.heading * std::abs(e_yaw) * std::abs(v_lon) +
-                       (r.info.reason == "goal" ? w.success : 0.0) - w.collision * r.cost;
+                       (r.info.reason == "goal" ? w.success : 0.0) - w.cost * r.cost;
   m.prev_abs_lateral = std::abs(e_lat);
   return value;
 }

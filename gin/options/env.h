@@ -16,7 +16,7 @@ struct RewardOptions {
   double lateral_progress = 10.0; ///< reward per m of reduction of |e_lat|
   double steer = 0.5;             ///< penalty per |steer| * |v_lon|
   double heading = 0.5;           ///< penalty per |e_yaw| * |v_lon|
-  double collision = 0.0;         ///< penalty per unit of collision cost (0: the paper's reward)
+  double cost = 0.0;              ///< penalty per unit of the step's cost (0: the paper's reward)
 
   template <class V>
   void visit(V& v) {
@@ -28,10 +28,10 @@ struct RewardOptions {
       config::non_negative());
     v("steer", steer, "penalty per |steer| * |v_lon|", config::non_negative());
     v("heading", heading, "penalty per |e_yaw| * |v_lon|", config::non_negative());
-    v("collision", collision,
-      "penalty per unit of the collision's cost (env.collision_cost_*, 1-50 by impact speed) "
-      "on the step that collides; 0 = the paper's reward, where a collision only ends the "
-      "episode", config::non_negative());
+    v("cost", cost,
+      "penalty per unit of the step's cost (a collision's, 1-50 by impact speed, or "
+      "env.off_road_cost); 0 = the paper's reward, where ending the episode is the only loss",
+      config::non_negative());
   }
   std::vector<config::Problem> cross_check() const { return {}; }
 };
@@ -72,6 +72,10 @@ struct EnvOptions {
   /// Cost per m/s of relative speed at impact, clipped to [collision_cost_min, collision_cost_max].
   /// 7.5 is the reference's clip(50 * impulse / 10000) with impulse = 1500 kg * relative speed.
   double collision_cost_per_speed = 7.5;
+  /// Cost of an episode that ends off the carriageway or off the route's region. 0 (the
+  /// authors'): such an end is free, and under a cost constraint leaving the road becomes an
+  /// escape from every later cost (docs/RESULTS.md, wave 2 session 4).
+  double off_road_cost = 0.0;
   /// s a request to the simulator process (a step, a reset with SUMO's reload) may take before
   /// the process counts as hung: it is killed and the call fails as "sim_error". A step takes
   /// well under 1 ms, a reset up to about a second; start-up is allowed at least 30 s.
@@ -131,6 +135,10 @@ struct EnvOptions {
       config::non_negative());
     v("collision_cost_per_speed", collision_cost_per_speed,
       "collision cost per m/s of relative speed at impact (then clipped to [min, max])",
+      config::non_negative());
+    v("off_road_cost", off_road_cost,
+      "cost of ending the episode off the carriageway or off the route's region; 0 = free (the "
+      "authors'), which a cost constraint can use as an escape from later costs",
       config::non_negative());
     v("sim_timeout_s", sim_timeout_s,
       "s a simulator request may take before the simulator process counts as hung and is "

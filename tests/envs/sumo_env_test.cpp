@@ -279,6 +279,24 @@ TEST(SumoEnvTermination, OffCarriagewayOnlyBeyondTheSameDirectionLanes) {
   EXPECT_LT(r.observation.path_features[1], -env.options().off_lane_threshold);
   EXPECT_GT(r.observation.path_features[1], -env.options().off_lane_threshold - 1.0);
   EXPECT_LE(max_lat, env.options().off_lane_threshold);
+  EXPECT_EQ(r.cost, 0.0) << "env.off_road_cost defaults to 0 (the authors')";
+}
+
+TEST(SumoEnvTermination, OffRoadEndsCostEnvOffRoadCostAndTheRewardCostWeightChargesIt) {
+  EnvOptions o = quiet_options();
+  o.off_road_cost = 20.0;
+  o.reward.cost = 0.5;
+  NavigationEnv env(o, 1);
+  double max_lat = 0.0;
+  const StepResult r = steer_until_done(env, -0.15, &max_lat);
+  ASSERT_EQ(r.info.reason, "off_carriageway");
+  EXPECT_EQ(r.cost, 20.0);
+  // The same drive without the charge: the last step's reward is 0.5 * 20 higher.
+  o.reward.cost = 0.0;
+  NavigationEnv plain(o, 1);
+  const StepResult p = steer_until_done(plain, -0.15, &max_lat);
+  ASSERT_EQ(p.info.reason, "off_carriageway");
+  EXPECT_NEAR(p.reward - r.reward, 10.0, 1e-9);
 }
 
 TEST(SumoEnvTermination, OffRegion) {
@@ -368,11 +386,11 @@ TEST(SumoEnvCollision, StagedCrashCostsByImpactSpeed) {
   EXPECT_LE(r.cost, o.collision_cost_max);
 }
 
-TEST(SumoEnvCollision, RewardCollisionWeightChargesTheCollisionCost) {
-  // env.reward.collision w: the colliding step's reward is w * cost lower, the others equal.
+TEST(SumoEnvCollision, RewardCostWeightChargesTheCollisionCost) {
+  // env.reward.cost w: the colliding step's reward is w * cost lower, the others equal.
   auto crash = [](double weight) {
     gin::EnvOptions o = quiet_options();
-    o.reward.collision = weight;
+    o.reward.cost = weight;
     NavigationEnv env(o, 1);
     ScenarioSpec s = straight_route(5.0);
     s.ego_speed = 6.0;

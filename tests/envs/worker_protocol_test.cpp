@@ -270,7 +270,7 @@ TEST(WorkerProtocol, GarbageAndMismatchesAreRefusedSayingWhatWasExpected) {
       << error_of(garbage);
   std::string version = step;
   version[4] = 9;
-  EXPECT_NE(error_of(version).find("protocol version 9, expected 1"), std::string::npos)
+  EXPECT_NE(error_of(version).find("protocol version 9, expected " + std::to_string(gin::envs::protocol::kVersion)), std::string::npos)
       << error_of(version);
   std::string type = step;
   type[6] = 77;
