@@ -8,7 +8,7 @@ steps=${1:-3000}
 seed_args=()
 if [ $# -ge 2 ]; then seed_args=(--set seed="$2"); fi
 gin=./build/release/experiments/gin
-run=runs/quickstart-$(date +%Y%m%d-%H%M%S)
+run=runs/quickstart-$(date +%Y%m%d-%H%M%S)-$$  # the pid: two started in the same second do not collide
 $gin train experiments/configs/gin.yaml --run-dir "$run" \
   --set train.total_steps="$steps" --set train.random_steps=1000 --set train.update_after=1000 \
   --set eval.every_steps=1000 --set eval.episodes=5 --set train.checkpoint_every=1000 \
