@@ -256,7 +256,8 @@ torch::Tensor Wcsac::state(const NodeContext& context, const torch::Tensor& path
   const torch::Tensor pooled = maxpool_head ? maxpool_head->forward(context.features, context.mask)
                                             : dap_head->forward(context.features, context.positions, context.mask);
   if (!options_.model.scale_inputs) return torch::cat({pooled, path}, 1);
-  const torch::Tensor scales =
+  // Built once: state() runs for every act and three times per update.
+  static const torch::Tensor scales =
       torch::tensor(at::ArrayRef<float>(kPathFeatureScales, replay::kPathFeatureCount));
   return torch::cat({pooled, path * scales}, 1);
 }

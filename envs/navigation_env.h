@@ -60,7 +60,7 @@ struct SimulatorOptions {
   /// gin-env-worker-traci, found the same way).
   std::string worker_program;
   /// Show the simulation in SUMO's window: the simulator is gin-env-worker-traci, whose
-  /// sumo-gui (--start --quit-on-end --delay of one step length: real time) is a process of
+  /// sumo-gui (--start --quit-on-end --delay 1000: real time) is a process of
   /// its own that the environment's steps drive over TraCI, so a --gui episode is the headless
   /// one; needs a display. Steps then wait for the window (no env.sim_timeout_s).
   bool gui = false;
