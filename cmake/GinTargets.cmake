@@ -34,10 +34,10 @@ function(gin_add_gtest name)
     string(SUBSTRING ${label} 1 -1 rest)
     set(pattern "*${first}${rest}*")
     gtest_discover_tests(${name} TEST_FILTER "${pattern}.*"
-      DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label} TIMEOUT 900)
+      DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${label} TIMEOUT 900)
     list(APPEND excluded "${pattern}.*")
   endforeach()
   list(JOIN excluded ":" excluded_filter)
   gtest_discover_tests(${name} TEST_FILTER "-${excluded_filter}"
-    DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit TIMEOUT 300)
+    DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit TIMEOUT 300)
 endfunction()

@@ -8,8 +8,10 @@
 #include <spdlog/spdlog.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <random>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -17,6 +19,7 @@
 #include "algos/agent.h"
 #include "envs/env_pool.h"
 #include "envs/navigation_env.h"
+#include "envs/rule_driver.h"
 #include "experiments/signals.h"
 #include "gin/error.h"
 #include "gin/fault.h"
@@ -126,6 +129,7 @@ struct Trainer::Slot {
   envs::Observation observation;
   EpisodeSummary summary;
   double aux_cost = 0.0;
+  std::unique_ptr<envs::RuleDriver> driver;  ///< train.warmup_policy rule: the warm-up's actor
 };
 
 struct Trainer::Taken {
@@ -401,6 +405,25 @@ bool Trainer::take_step(Loop& loop, Slot& slot, Taken& taken) {
   return end_episode(loop, slot);
 }
 
+std::array<double, 2> Trainer::warmup_action(std::size_t env) {
+  Slot& slot = *slots_[env];
+  envs::NavigationEnv& e = pool_->env(static_cast<int>(env));
+  if (!slot.driver) slot.driver = std::make_unique<envs::RuleDriver>(config_.env, e.network());
+  const std::array<double, 2> a = slot.driver->act(slot.observation, e.route());
+  // Noise from (seed, step, environment) alone: nothing to checkpoint, resume is exact.
+  const std::uint64_t key = static_cast<std::uint64_t>(state_.step) * slots_.size() + env;
+  std::mt19937_64 rng(derive_seed(derive_seed(config_.seed, "warmup_noise"), key));
+  auto unit = [&rng] { return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0); };
+  std::array<double, 2> action{};
+  for (std::size_t j = 0; j < action.size(); ++j) {
+    // Box-Muller on our own uniforms: the same noise with every standard library.
+    const double u1 = unit(), u2 = unit();
+    const double z = std::sqrt(-2.0 * std::log1p(-u1)) * std::cos(6.283185307179586 * u2);
+    action[j] = std::clamp(a[j] + config_.train.warmup_noise * z, -1.0, 1.0);
+  }
+  return action;
+}
+
 bool Trainer::step_environments(Loop& loop) {
   if (stop_requested() == StopRequest::kNow) {
     spdlog::warn("stop requested: checkpoint at step {} (mid-episode)", state_.step);
@@ -413,6 +436,10 @@ bool Trainer::step_environments(Loop& loop) {
   for (auto& slot : slots_)
     inputs.push_back({&slot->observation.frame, &slot->observation.path_features, &slot->acting});
   std::vector<algos::ActResult> acts = agent_->act(inputs, mode);
+  // The rule driver replaces the uniform warm-up action; the agent acted all the same, so its
+  // generator, its acting state and GIN's hazard cost are those of a uniform warm-up.
+  if (mode == algos::ActMode::kUniform && config_.train.warmup_policy == "rule")
+    for (std::size_t i = 0; i < slots_.size(); ++i) acts[i].action = warmup_action(i);
   std::vector<envs::EnvPool::StepRequest> requests;
   for (std::size_t i = 0; i < slots_.size(); ++i)
     requests.push_back({static_cast<int>(i), acts[i].action});

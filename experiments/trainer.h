@@ -1,6 +1,8 @@
 #pragma once
 /// The training loop that `gin train` and the tests run (evaluation: experiments/evaluation.h,
 /// the checkpoint on disk: experiments/checkpoint.h).
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <set>
@@ -48,6 +50,8 @@ class Trainer {
   void start_episodes(const std::vector<int>& envs);
   /// One batch: every environment acts and steps; false when a stop request ended the run.
   bool step_environments(Loop& loop);
+  /// train.warmup_policy rule: environment `env`'s warm-up action (rule driver + noise).
+  std::array<double, 2> warmup_action(std::size_t env);
   /// Records one environment's step (or its loss); false when a stop request ended the run.
   bool take_step(Loop& loop, Slot& slot, Taken& taken);
   void update(Loop& loop);

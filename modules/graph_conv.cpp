@@ -39,6 +39,21 @@ void GraphConvBlockImpl::reset() {
 }
 
 namespace {
+/// The block's parameters for detail::graph_block_* (the kernel form of forward_node_major).
+detail::GraphBlockWeights kernel_weights(const GraphConvBlockImpl& block) {
+  detail::GraphBlockWeights w;
+  w.graph_weight = block.graph_weight;
+  w.graph_bias = block.graph_bias;
+  w.temporal_weight = block.temporal_weight;
+  w.temporal_bias = block.temporal_bias;
+  if (block.residual_projection) {
+    w.residual_weight = block.residual_projection->weight;
+    w.residual_bias = block.residual_projection->bias;
+  }
+  w.residual = block.options.residual();
+  return w;
+}
+
 void check_adjacency(const torch::Tensor& adjacency, int64_t b, int64_t k, int64_t n) {
   GIN_CHECK(adjacency.dim() == 4 && adjacency.size(0) == b && adjacency.size(1) == k &&
                 adjacency.size(2) == n && adjacency.size(3) == n,
@@ -81,8 +96,8 @@ torch::Tensor GraphConvBlockImpl::forward_node_major(const torch::Tensor& x,
   // (Without AVX-512 the torch operators below are faster than those products' fallbacks.)
   if (detail::kernels_available(xc)) {
     if (!torch::GradMode::is_enabled())
-      return detail::graph_block_forward(xc, adjacency, kernel_weights());
-    return detail::graph_block_autograd(xc, adjacency.contiguous(), kernel_weights());
+      return detail::graph_block_forward(xc, adjacency, kernel_weights(*this));
+    return detail::graph_block_autograd(xc, adjacency.contiguous(), kernel_weights(*this));
   }
   const torch::Tensor x_nodes = xc.view({b, n, t * cin});
   const torch::Tensor a_t = adjacency.transpose(2, 3);  // [B, K, W, V]
@@ -115,20 +130,6 @@ torch::Tensor GraphConvBlockImpl::forward_node_major(const torch::Tensor& x,
   if (!options.residual()) return torch::relu(temporal_valid).contiguous();
   const torch::Tensor residual = residual_projection ? residual_projection->forward(xc) : xc;
   return torch::relu(temporal_valid + residual).contiguous();
-}
-
-detail::GraphBlockWeights GraphConvBlockImpl::kernel_weights() const {
-  detail::GraphBlockWeights w;
-  w.graph_weight = graph_weight;
-  w.graph_bias = graph_bias;
-  w.temporal_weight = temporal_weight;
-  w.temporal_bias = temporal_bias;
-  if (residual_projection) {
-    w.residual_weight = residual_projection->weight;
-    w.residual_bias = residual_projection->bias;
-  }
-  w.residual = options.residual();
-  return w;
 }
 
 torch::Tensor GraphConvBlockImpl::forward_channels_last(const torch::Tensor& x,

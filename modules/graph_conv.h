@@ -7,8 +7,6 @@
 #include <torch/nn/pimpl.h>
 #include <torch/types.h>
 
-#include "modules/detail/graph_block.h"
-
 namespace gin::modules {
 
 struct GraphConvBlockOptions {
@@ -59,11 +57,6 @@ class GraphConvBlockImpl : public torch::nn::Cloneable<GraphConvBlockImpl> {
   torch::Tensor forward_channels_last(const torch::Tensor& x, const torch::Tensor& adjacency);
 
   GraphConvBlockOptions options;
- private:
-  /// The parameters for detail::graph_block_* (the kernel form of forward_node_major).
-  detail::GraphBlockWeights kernel_weights() const;
-
- public:
   /// Graph 1x1 conv weights, [L+1, C_in, C_out] and bias [L+1, C_out].
   torch::Tensor graph_weight, graph_bias;
   /// Temporal conv weights [kernel, C_out, C_out] (tap j multiplies frame t + j - kernel/2), bias [C_out].

@@ -47,6 +47,13 @@ const std::vector<MetricSpec>& metric_specs() {
       {"success_step", "success_step_mean", "", "Success step", "steps to the goal", false},
       {"ade", "ade", "", "Prediction ADE", "ADE (m)", false},
       {"fde", "fde", "", "Prediction FDE", "FDE (m)", false},
+      // The constraint and entropy terms, logged per training episode (train.csv) only: the
+      // means over the episode's updates.
+      {"kappa", "", "kappa", "kappa (cost multiplier)", "kappa", false},
+      {"cvar", "", "cvar_mean", "CVaR of the cost-to-go", "CVaR", false},
+      {"qc", "", "qc_mean", "Qc (mean cost-to-go)", "Qc", false},
+      {"beta", "", "beta", "beta (entropy weight)", "beta", false},
+      {"entropy", "", "entropy", "Policy entropy", "entropy", false},
   };
   return kSpecs;
 }
@@ -178,17 +185,18 @@ std::vector<MethodData> read_methods(const PlotArgs& a, const std::vector<const 
       it = std::prev(methods.end());
     }
     it->runs += 1;
-    bool any = false;
+    bool any = false, wants_eval = false;
     for (const MetricSpec* m : metrics) {
       Series e = read_series(run.eval_csv(), m->eval_column);
       any = any || !e.empty();
+      wants_eval = wants_eval || !m->eval_column.empty();
       if (!e.empty()) it->eval[m->name].push_back(std::move(e));
       if (!a.no_train) {
         Series t = read_series(run.train_csv(), m->train_column);
         if (!t.empty()) it->train[m->name].push_back(moving_average(t, a.smooth));
       }
     }
-    if (!any) without_eval.push_back(path);
+    if (!any && wants_eval) without_eval.push_back(path);
   }
   for (const auto& p : without_eval) std::cerr << "gin plot: " << p << ": no evaluation rows (eval.csv)\n";
   bool anything = false;
@@ -413,7 +421,8 @@ void add_plot_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "picture to write: FILE.png or FILE.svg")->required();
   cmd->add_option("--metric", args->metrics,
                   "metrics, one panel each (default success_rate distance return cost; also "
-                  "collision_rate survival_step success_step ade fde)");
+                  "collision_rate survival_step success_step ade fde; from the training episodes only: "
+                  "kappa cvar qc beta entropy)");
   cmd->add_option("--smooth", args->smooth, "training curve: moving average over N episodes (default 20)");
   cmd->add_flag("--no-train", args->no_train, "draw the evaluation curves only");
   cmd->add_option("--width", args->width, "pixels (default 1200)");

@@ -9,7 +9,9 @@ namespace gin {
 
 struct TrainOptions {
   long total_steps = 20000;        ///< env steps
-  long random_steps = 2000;        ///< uniform-random actions first
+  long random_steps = 2000;        ///< warm-up actions first (warmup_policy)
+  std::string warmup_policy = "uniform";  ///< uniform | rule: who acts in the warm-up steps
+  double warmup_noise = 0.3;       ///< std of the noise on the rule driver's warm-up actions
   long update_after = 1000;        ///< first update once the replay holds more transitions
   double updates_per_step = 1.0;  ///< may be a fraction: 0.5 = one update every second env step
   long replay_size = 50000;        ///< frames kept
@@ -21,7 +23,18 @@ struct TrainOptions {
   template <class V>
   void visit(V& v) {
     v("total_steps", total_steps, "env steps of training", config::at_least(1));
-    v("random_steps", random_steps, "uniform-random actions first", config::non_negative());
+    v("random_steps", random_steps,
+      "warm-up steps: the first env steps act by train.warmup_policy, not by the policy",
+      config::non_negative());
+    v("warmup_policy", warmup_policy,
+      "who acts in the warm-up steps: uniform (uniform-random actions, the authors') or rule "
+      "(the rule driver of gin rollout --policy rule, plus train.warmup_noise), so that the "
+      "replay starts with episodes that reach the goal",
+      config::one_of({"uniform", "rule"}));
+    v("warmup_noise", warmup_noise,
+      "std of the Gaussian noise added to the rule driver's warm-up actions (then clipped to "
+      "[-1, 1]); a function of (seed, step, environment), so resume is exact",
+      config::closed(0.0, 2.0));
     v("update_after", update_after,
       "first update once the replay holds more than this many transitions", config::non_negative());
     v("updates_per_step", updates_per_step,

@@ -1,4 +1,5 @@
-// Update timings of the agents (ms per update), with where the time goes.
+// Update timings of the agents (ms per update), with where the time goes, and acting at batch 1
+// (us per act(), the learner's own cost of one environment step).
 //   ./build/release/tests/bench/bench_algos       (OpenBLAS at 1 thread, gin's malloc settings)
 //   GIN_BENCH_MALLOPT=0 ./build/release/tests/bench/bench_algos   (glibc's default malloc)
 //   GIN_BENCH_PROFILE=trace.json ./build/release/tests/bench/bench_algos  (one profiled update)
@@ -109,11 +110,54 @@ void run_updates(benchmark::State& state, const gin::Config& config) {
   state.counters["warmup"] = warmup;
 }
 
+/// One act() at batch 1 per iteration, as a training step acts (kSample) or an evaluation
+/// (kDeterministic), on the toy's frames; for GIN with the hazard cost on (aux_cost_start 0:
+/// the predictor's rollout runs at every step, as it does in training after aux_cost_start).
+void run_acting(benchmark::State& state, gin::Config config, ActMode mode) {
+  torch::set_num_threads(1);
+  config.algo.aux_cost_start = 0;
+  auto agent = make_agent(config);
+  toy::InteractingTrafficToy env(24);
+  std::uint64_t episode = 0;
+  auto obs = env.reset(episode);
+  ActingState acting;
+  long steps = 0;
+  for (auto _ : state) {
+    const ActResult act = agent->act(acting, obs.frame, obs.path, mode);
+    state.PauseTiming();
+    const auto r = env.step(act.action);
+    if (r.truncated || r.terminated) {
+      obs = env.reset(++episode);
+      acting.reset();
+    } else {
+      obs = r.observation;
+    }
+    ++steps;
+    state.ResumeTiming();
+  }
+  state.counters["acts"] = static_cast<double>(steps);
+}
+
+void BM_GinActSampleCpuPreset(benchmark::State& state) {
+  run_acting(state, gin_config(false), ActMode::kSample);
+}
+void BM_GinActDeterministicCpuPreset(benchmark::State& state) {
+  run_acting(state, gin_config(false), ActMode::kDeterministic);
+}
+void BM_GinActSamplePaper(benchmark::State& state) {
+  run_acting(state, gin_config(true), ActMode::kSample);
+}
+void BM_SacActSample(benchmark::State& state) { run_acting(state, mlp_config("sac"), ActMode::kSample); }
+
 void BM_GinUpdatePaper(benchmark::State& state) { run_updates(state, gin_config(true)); }
 void BM_GinUpdateCpuPreset(benchmark::State& state) { run_updates(state, gin_config(false)); }
 void BM_SacUpdate256(benchmark::State& state) { run_updates(state, mlp_config("sac")); }
 void BM_WcsacUpdate256(benchmark::State& state) { run_updates(state, mlp_config("wcsac")); }
 
+BENCHMARK(BM_GinActSampleCpuPreset)->Iterations(2000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_GinActDeterministicCpuPreset)->Iterations(2000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_GinActSamplePaper)->Iterations(1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_SacActSample)->Iterations(5000)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_GinUpdatePaper)->Arg(1)->Arg(2)->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GinUpdateCpuPreset)->Arg(1)->Arg(2)->Iterations(20)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SacUpdate256)->Arg(1)->Arg(2)->Iterations(50)->Unit(benchmark::kMillisecond)->UseRealTime();

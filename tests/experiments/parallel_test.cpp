@@ -123,6 +123,22 @@ TEST(Parallel, GuiWithoutADisplayStopsWithOneLineBeforeStartingAnything) {
       << many.output;
 }
 
+TEST(Parallel, TheSimulatorWorkersDoNotLoadLibtorch) {
+  // Their start-up is paid once per simulator (K at once, again after every simulator fault):
+  // libtorch's loading and operator registration were most of it (docs/RESULTS.md, wave 2
+  // session 5). gin itself does load it, which shows that the check can see it.
+  const std::string dir = std::filesystem::path(GIN_EXECUTABLE).parent_path().string();
+  const Result gin = gin_test::run_command("ldd " + std::string(GIN_EXECUTABLE));
+  ASSERT_EQ(gin.code, 0) << gin.output;
+  EXPECT_NE(gin.output.find("libtorch"), std::string::npos) << gin.output;
+  for (const char* worker : {"gin-env-worker", "gin-env-worker-traci"}) {
+    const Result r = gin_test::run_command("ldd " + dir + "/" + worker);
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(r.output.find("libtorch"), std::string::npos) << worker << ":\n" << r.output;
+    EXPECT_EQ(r.output.find("libc10"), std::string::npos) << worker << ":\n" << r.output;
+  }
+}
+
 TEST(Parallel, WorkersMustBePositive) {
   const Result r = run_gin("rollout " + kTiny + " --policy rule --workers 0");
   EXPECT_EQ(r.code, 64) << r.output;

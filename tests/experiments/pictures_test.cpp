@@ -132,6 +132,40 @@ TEST(Pictures, PlotWritesPngOfTheRequestedSizeWithEachMethodInEachPanel) {
   EXPECT_NE(r.output.find("2 methods, 3 runs"), std::string::npos) << r.output;
 }
 
+TEST(Pictures, PlotDrawsTheConstraintTermsOfTheTrainingEpisodes) {
+  // kappa lives in train.csv only: a WCSAC run that logs it is drawn (blue), a run without the
+  // column (orange, as a SAC run's train.csv written before the column existed) is not, and no
+  // run is reported as lacking evaluation rows.
+  const std::string dir = fresh_dir("kappa");
+  write_fake_run(dir + "/w1", "WCSAC", 1, 0.5);
+  write_fake_run(dir + "/s1", "SAC", 1, 0.5);
+  std::ofstream train(dir + "/w1/train.csv");
+  train << "episode,step,return,cost,aux_cost,distance,steps,success,collision,reason,kappa\n";
+  for (int e = 0; e < 60; ++e)
+    train << e << "," << 170 * (e + 1) << ",1,0,0,1,100,0,0,time_limit," << 0.05 * e << "\n";
+  train.close();
+  const std::string out = dir + "/kappa.png";
+  const auto r = run_gin("plot " + dir + "/w1 " + dir + "/s1 --out " + out +
+                         " --metric kappa --smooth 1 --width 600 --height 500");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("no evaluation rows"), std::string::npos) << r.output;
+  // Training curves are thin and drawn at alpha 0.55: count pixels by hue below the header.
+  const Image im = read_png(out);
+  int bluish = 0, orangish = 0;
+  for (int y = 100; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const std::uint32_t c = im.at(x, y);
+      bluish += channel(c, 0) - channel(c, 16) > 40;
+      orangish += channel(c, 16) - channel(c, 0) > 60;
+    }
+  EXPECT_GT(bluish, 100) << "the WCSAC kappa curve is missing";
+  EXPECT_EQ(orangish, 0) << "a curve for a run without kappa";
+  // An unknown metric names the training-only ones among the allowed.
+  const auto bad = run_gin("plot " + dir + "/w1 --out " + out + " --metric kapa");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.output.find("kappa, cvar, qc, beta, entropy"), std::string::npos) << bad.output;
+}
+
 TEST(Pictures, PlotBandIsWiderWhereTheRunsDisagree) {
   // Two GIN runs whose success rates differ by seed: a shaded band (light blue) exists; a single
   // SAC run has no band, only its line.

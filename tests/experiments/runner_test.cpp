@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <set>
@@ -212,6 +213,43 @@ TEST(RunnerSumo, FractionalUpdatesPerStepAreSpreadAndSurviveResume) {
   const std::string log =
       killed_after_first_checkpoint_then_resumed(run, " --set train.updates_per_step=0.5");
   EXPECT_EQ(number_before(log, "checkpoint at step 240", " updates"), 100) << log;
+}
+
+/// Mean of a numeric column of train.csv over its rows.
+double train_column_mean(const std::string& train_csv, const std::string& column) {
+  const auto rows = gin::experiments::read_csv(train_csv);
+  if (rows.size() < 2) return 0.0;
+  const auto it = std::find(rows[0].begin(), rows[0].end(), column);
+  if (it == rows[0].end()) return 0.0;
+  const std::size_t c = static_cast<std::size_t>(it - rows[0].begin());
+  double sum = 0.0;
+  for (std::size_t i = 1; i < rows.size(); ++i) sum += std::stod(rows[i][c]);
+  return sum / static_cast<double>(rows.size() - 1);
+}
+
+TEST(RunnerSumo, RuleDriverWarmUpDrivesAlongTheRouteWhereUniformActionsDoNot) {
+  // 400 warm-up steps and no update: the episodes of train.csv are the warm-up's. The rule
+  // driver's (train.warmup_policy rule) get far along their routes; uniform actions do not;
+  // its noise (train.warmup_noise) changes the actions and so the episodes.
+  const std::string common =
+      " --set train.total_steps=400 --set train.random_steps=400 --set train.update_after=1999"
+      " --set eval.every_steps=100000";
+  double distance[3] = {0, 0, 0};
+  std::string rows[3];
+  const char* variants[3] = {"", " --set train.warmup_policy=rule",
+                             " --set train.warmup_policy=rule --set train.warmup_noise=0"};
+  for (int v = 0; v < 3; ++v) {
+    const std::string run = fresh_dir("warmup" + std::to_string(v));
+    const auto r = run_gin("train " + kTiny + " --run-dir " + run + common + variants[v]);
+    ASSERT_EQ(r.code, 0) << r.output;
+    distance[v] = train_column_mean(run + "/train.csv", "distance");
+    rows[v] = read_text(run + "/train.csv");
+  }
+  EXPECT_GT(distance[1], 2.0 * distance[0] + 10.0)
+      << "rule " << distance[1] << " m vs uniform " << distance[0] << " m";
+  EXPECT_GT(distance[2], 2.0 * distance[0] + 10.0)
+      << "rule without noise " << distance[2] << " m vs uniform " << distance[0] << " m";
+  EXPECT_NE(rows[1], rows[2]) << "train.warmup_noise changed nothing";
 }
 
 TEST(RunnerSumo, SigintThenResumeEqualsAnUninterruptedRun) {
