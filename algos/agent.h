@@ -90,19 +90,19 @@ class ActingState {
 /// of the acting window, slot order (the ego, id 0, first). Every polyline is in the ego frame of
 /// the acting step (origin at the ego, +x along its heading), metres.
 struct ActingPrediction {
-  std::vector<std::int64_t> ids;   ///< AgentState::id per filled slot
-  std::vector<Polyline> history;   ///< observed positions, oldest first, ending at the current one
-  std::vector<Polyline> future;    ///< current position then T_f predicted ones (empty polylines
-                                   ///< when the agent has no trained predictor)
-  std::vector<float> z;            ///< [ids.size(), z_dim] social context of those slots, row-major
+  std::vector<std::int64_t> ids;  ///< AgentState::id per filled slot
+  std::vector<Polyline> history;  ///< observed positions, oldest first, ending at the current one
+  std::vector<Polyline> future;   ///< current position then T_f predicted ones (empty polylines
+                                  ///< when the agent has no trained predictor)
+  std::vector<float> z;           ///< [ids.size(), z_dim] social context of those slots, row-major
   int z_dim = 0;
 };
 
 /// What act() returns for one environment.
 struct ActResult {
-  replay::Action action{};   ///< [acc, steer] in [-1, 1]
-  bool hazard = false;       ///< Eq. 8 fired for the predicted trajectories (GIN with aux cost)
-  double aux_cost = 0.0;     ///< the auxiliary cost of this step: copy it into Transition::aux_cost
+  replay::Action action{};  ///< [acc, steer] in [-1, 1]
+  bool hazard = false;      ///< Eq. 8 fired for the predicted trajectories (GIN with aux cost)
+  double aux_cost = 0.0;    ///< the auxiliary cost of this step: copy it into Transition::aux_cost
   /// What GIN predicted (set only for an ActingState that records predictions, for agents with a
   /// social context, on a policy action: not on uniform warm-up steps without the hazard).
   std::optional<ActingPrediction> prediction;
@@ -121,10 +121,10 @@ struct Transition {
   replay::PathFeatures path{};
   replay::Action action{};
   double reward = 0.0;
-  double cost = 0.0;          ///< environment cost
-  double aux_cost = 0.0;      ///< ActResult::aux_cost of the act() that chose `action`
-  bool terminated = false;    ///< true end: no bootstrap
-  bool truncated = false;     ///< time limit: bootstrap through it
+  double cost = 0.0;        ///< environment cost
+  double aux_cost = 0.0;    ///< ActResult::aux_cost of the act() that chose `action`
+  bool terminated = false;  ///< true end: no bootstrap
+  bool truncated = false;   ///< time limit: bootstrap through it
   Frame next_frame;
   replay::PathFeatures next_path{};
 };
@@ -136,13 +136,13 @@ struct UpdateStats {
   bool has_prediction = false;  ///< the encoder and decoder were updated
   double q_loss = 0, actor_loss = 0, entropy_loss = 0;
   double cost_mean_loss = 0, cost_variance_loss = 0, kappa_loss = 0;
-  double prediction_loss = 0;   ///< masked L1 on displacements (Eq. 6), m per frame
-  double prediction_ade = 0;    ///< masked ADE of the predicted positions on the batch, m
+  double prediction_loss = 0;  ///< masked L1 on displacements (Eq. 6), m per frame
+  double prediction_ade = 0;   ///< masked ADE of the predicted positions on the batch, m
   double q_mean = 0, qc_mean = 0, vc_mean = 0, cvar_mean = 0;
   double kappa = 0, beta = 0, damp = 0;
-  double entropy = 0;           ///< -mean log pi of the actor's samples
+  double entropy = 0;  ///< -mean log pi of the actor's samples
   double actor_grad_norm = 0, critic_grad_norm = 0, cost_grad_norm = 0, prediction_grad_norm = 0;
-  double lr = 0;                ///< learning rate of this update (linear decay)
+  double lr = 0;  ///< learning rate of this update (linear decay)
   /// Where the time went (ms): sampling and unpacking frames, building the s / s' graphs, the
   /// encoder forward for s and s', the prediction step (graph, forward, backward, step), the
   /// RL losses and steps.

@@ -22,8 +22,10 @@ void load_module_checked(torch::serialize::InputArchive& archive, const std::str
   // Module::load replaces each tensor (set_) whatever its shape: compare shapes afterwards and
   // name every tensor whose checkpoint shape differs from the configuration's.
   std::vector<std::pair<std::string, std::vector<int64_t>>> expected;
-  for (const auto& p : module.named_parameters()) expected.emplace_back(p.key(), p.value().sizes().vec());
-  for (const auto& b : module.named_buffers()) expected.emplace_back(b.key(), b.value().sizes().vec());
+  for (const auto& p : module.named_parameters())
+    expected.emplace_back(p.key(), p.value().sizes().vec());
+  for (const auto& b : module.named_buffers())
+    expected.emplace_back(b.key(), b.value().sizes().vec());
   module.load(sub);
   std::string mismatches;
   std::map<std::string, torch::Tensor> loaded;
@@ -64,7 +66,8 @@ double read_scalar(torch::serialize::InputArchive& archive, const std::string& k
   return t.item<double>();
 }
 
-void read_into(torch::serialize::InputArchive& archive, const std::string& key, torch::Tensor& tensor) {
+void read_into(torch::serialize::InputArchive& archive, const std::string& key,
+               torch::Tensor& tensor) {
   torch::Tensor v;
   archive.read(key, v);
   torch::NoGradGuard no_grad;

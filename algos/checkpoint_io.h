@@ -24,7 +24,8 @@ void read_optimizer(torch::serialize::InputArchive& archive, const std::string& 
 void write_scalar(torch::serialize::OutputArchive& archive, const std::string& key, double value);
 double read_scalar(torch::serialize::InputArchive& archive, const std::string& key);
 /// Copies the tensor `key` into `tensor` (same shape; keeps requires_grad and identity).
-void read_into(torch::serialize::InputArchive& archive, const std::string& key, torch::Tensor& tensor);
+void read_into(torch::serialize::InputArchive& archive, const std::string& key,
+               torch::Tensor& tensor);
 void write_generator(torch::serialize::OutputArchive& archive, const std::string& key,
                      const at::Generator& generator);
 void read_generator(torch::serialize::InputArchive& archive, const std::string& key,

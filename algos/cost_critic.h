@@ -23,7 +23,8 @@ class CostCritic {
  public:
   /// Builds Qc/Vc for states of `state_dim` from the global torch generator (the caller seeds
   /// it); `cost_limit` is d. Throws for alpha outside (0, 1).
-  CostCritic(int64_t state_dim, const ModelOptions& model, const AlgoOptions& algo, double cost_limit);
+  CostCritic(int64_t state_dim, const ModelOptions& model, const AlgoOptions& algo,
+             double cost_limit);
 
   /// The mean and variance targets given the current critic's Qc(s, a) (no gradient).
   std::pair<torch::Tensor, torch::Tensor> targets(const torch::Tensor& current_mean,

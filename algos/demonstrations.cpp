@@ -51,8 +51,8 @@ class Reader {
   AgentState get_agent() {
     replay::PackedAgent p;
     p.id = get<std::int32_t>();
-    for (float* f : {&p.x, &p.y, &p.yaw, &p.vx, &p.vy, &p.ax, &p.ay, &p.yaw_rate, &p.length,
-                     &p.width})
+    for (float* f :
+         {&p.x, &p.y, &p.yaw, &p.vx, &p.vy, &p.ax, &p.ay, &p.yaw_rate, &p.length, &p.width})
       *f = get<float>();
     return replay::unpack(p);
   }
@@ -113,7 +113,8 @@ DemonstrationSet read_demonstrations(const std::string& path) {
     throw DataError(path + ": cannot read the demonstration file (" + e.what() + ")");
   }
   if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
-    throw DataError(path + ": not a gin demonstration file (bad magic; write one with gin collect)");
+    throw DataError(path +
+                    ": not a gin demonstration file (bad magic; write one with gin collect)");
   Reader in(bytes, path);
   in.get_string(sizeof(kMagic));
   const auto version = in.get<std::uint32_t>();

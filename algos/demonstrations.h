@@ -19,7 +19,7 @@ namespace gin::algos {
 /// One episode: its outcome (return, cost, distance, steps, success, collision, reason: the
 /// EpisodeSummary) and every frame.
 struct DemonstrationEpisode : EpisodeSummary {
-  std::uint64_t seed = 0;      ///< the environment seed of the episode
+  std::uint64_t seed = 0;  ///< the environment seed of the episode
   std::vector<Frame> frames;
 };
 

@@ -31,8 +31,8 @@ Eigen::ArrayXXd safe_log(const Eigen::ArrayXXd& p) {
 }  // namespace
 
 GaussianHmm::GaussianHmm(int states, int dim) {
-  GIN_CHECK(states >= 1 && dim >= 1, "GaussianHmm: states and dim must be at least 1, got "
-                                         << states << " and " << dim);
+  GIN_CHECK(states >= 1 && dim >= 1,
+            "GaussianHmm: states and dim must be at least 1, got " << states << " and " << dim);
   initial_ = Eigen::VectorXd::Constant(states, 1.0 / states);
   transition_ = Eigen::MatrixXd::Constant(states, states, 1.0 / states);
   means_ = Eigen::MatrixXd::Zero(states, dim);
@@ -67,7 +67,8 @@ Eigen::MatrixXd GaussianHmm::log_emissions(const Eigen::MatrixXd& x) const {
     const Eigen::RowVectorXd inv = variances_.row(s).cwiseInverse();
     const double norm = -0.5 * (dim() * kLog2Pi + variances_.row(s).array().log().sum());
     const Eigen::MatrixXd d = x.rowwise() - means_.row(s);
-    out.col(s) = (norm - 0.5 * (d.array().square().rowwise() * inv.array()).rowwise().sum()).matrix();
+    out.col(s) =
+        (norm - 0.5 * (d.array().square().rowwise() * inv.array()).rowwise().sum()).matrix();
   }
   return out;
 }
@@ -95,7 +96,8 @@ void GaussianHmm::backward(const Eigen::MatrixXd& log_b, Eigen::MatrixXd& log_be
   Eigen::VectorXd tmp(k);
   for (Eigen::Index t = t_len - 2; t >= 0; --t)
     for (int i = 0; i < k; ++i) {
-      tmp = log_a.row(i).transpose() + log_b.row(t + 1).transpose() + log_beta.row(t + 1).transpose();
+      tmp =
+          log_a.row(i).transpose() + log_b.row(t + 1).transpose() + log_beta.row(t + 1).transpose();
       log_beta(t, i) = log_sum_exp(tmp);
     }
 }

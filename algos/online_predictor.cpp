@@ -23,18 +23,22 @@ double ms_since(Clock::time_point t0) {
 
 }  // namespace
 
-OnlinePredictor::OnlinePredictor(modules::ContextEncoder encoder, modules::TrajectoryDecoder decoder,
-                                 const FeatureOptions& features, const AlgoOptions& algo,
-                                 std::uint64_t seed)
-    : encoder_(std::move(encoder)), decoder_(std::move(decoder)), features_(features), algo_(algo),
+OnlinePredictor::OnlinePredictor(modules::ContextEncoder encoder,
+                                 modules::TrajectoryDecoder decoder, const FeatureOptions& features,
+                                 const AlgoOptions& algo, std::uint64_t seed)
+    : encoder_(std::move(encoder)),
+      decoder_(std::move(decoder)),
+      features_(features),
+      algo_(algo),
       graph_(features),
       generator_(at::make_generator<at::CPUGeneratorImpl>(derive_seed(seed, "prediction"))) {
-  optimizer_ = std::make_unique<torch::optim::Adam>(
-      concat(encoder_->parameters(), decoder_->parameters()),
-      torch::optim::AdamOptions(algo_.prediction_lr));
+  optimizer_ =
+      std::make_unique<torch::optim::Adam>(concat(encoder_->parameters(), decoder_->parameters()),
+                                           torch::optim::AdamOptions(algo_.prediction_lr));
 }
 
-OnlinePredictor::Loss OnlinePredictor::prediction(const replay::SampledBatch& batch, bool training) {
+OnlinePredictor::Loss OnlinePredictor::prediction(const replay::SampledBatch& batch,
+                                                  bool training) {
   Loss result;
   const int history = features_.history;
   const int horizon = features_.horizon;

@@ -48,8 +48,9 @@ PredictedScene predicted_scene(const Frame& frame, const torch::Tensor& predicte
   return scene;
 }
 
-bool predicted_hazard(const Frame& frame, const torch::Tensor& predicted, const torch::Tensor& valid,
-                      const torch::Tensor& ids, const FeatureOptions& features) {
+bool predicted_hazard(const Frame& frame, const torch::Tensor& predicted,
+                      const torch::Tensor& valid, const torch::Tensor& ids,
+                      const FeatureOptions& features) {
   const PredictedScene scene = predicted_scene(frame, predicted, valid, ids, features);
   return geometry::hazard(scene.ego_box, scene.ego_path, scene.boxes, scene.paths).hazard;
 }

@@ -16,10 +16,10 @@ namespace gin::algos {
 /// Predicted paths and hazard boxes in world coordinates, one entry per matched vehicle.
 struct PredictedScene {
   geometry::OrientedBox ego_box;
-  Polyline ego_path;                        ///< current position, then the T predicted ones
-  std::vector<std::int64_t> ids;            ///< AgentState::id of each matched vehicle
+  Polyline ego_path;              ///< current position, then the T predicted ones
+  std::vector<std::int64_t> ids;  ///< AgentState::id of each matched vehicle
   std::vector<geometry::OrientedBox> boxes;
-  std::vector<Polyline> paths;              ///< current position, then the T predicted ones
+  std::vector<Polyline> paths;  ///< current position, then the T predicted ones
 };
 
 /// `predicted` [N, T, 2] positions in the ego frame of `frame` (origin at the ego, +x along its
@@ -31,7 +31,8 @@ PredictedScene predicted_scene(const Frame& frame, const torch::Tensor& predicte
                                const FeatureOptions& features);
 
 /// Eq. 8 on predicted_scene(...): true when any vehicle's box or path meets the ego's.
-bool predicted_hazard(const Frame& frame, const torch::Tensor& predicted, const torch::Tensor& valid,
-                      const torch::Tensor& ids, const FeatureOptions& features);
+bool predicted_hazard(const Frame& frame, const torch::Tensor& predicted,
+                      const torch::Tensor& valid, const torch::Tensor& ids,
+                      const FeatureOptions& features);
 
 }  // namespace gin::algos

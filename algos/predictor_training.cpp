@@ -145,9 +145,9 @@ void PredictionErrors::add(const torch::Tensor& predicted, const torch::Tensor& 
   // Masked entries are zeroed before the norm so that NaN/Inf there cannot leak in.
   const torch::Tensor diff = (predicted.to(torch::kDouble) - truth.to(torch::kDouble))
                                  .masked_fill(m.unsqueeze(-1) <= 0.0, 0.0);
-  const torch::Tensor error = diff.norm(2, -1) * m;                  // [B, N, T]
-  const torch::Tensor sums = error.sum(std::vector<int64_t>{0, 1}).contiguous();         // [T]
-  const torch::Tensor counts = m.sum(std::vector<int64_t>{0, 1}).contiguous();           // [T]
+  const torch::Tensor error = diff.norm(2, -1) * m;                               // [B, N, T]
+  const torch::Tensor sums = error.sum(std::vector<int64_t>{0, 1}).contiguous();  // [T]
+  const torch::Tensor counts = m.sum(std::vector<int64_t>{0, 1}).contiguous();    // [T]
   const double* s = sums.data_ptr<double>();
   const double* c = counts.data_ptr<double>();
   for (int64_t k = 0; k < horizon; ++k) {
@@ -201,8 +201,9 @@ torch::Tensor constant_velocity_prediction(const features::SocialGraphBatch& g, 
                                            double dt) {
   const int64_t h = g.nodes.size(2);
   // Velocity channels at the reference frame (the last history frame): [B, 2, N] -> [B, N, 2].
-  const torch::Tensor v = g.nodes.index({Slice(), Slice(features::kChannelVx, features::kChannelVy + 1), h - 1})
-                              .permute({0, 2, 1});
+  const torch::Tensor v =
+      g.nodes.index({Slice(), Slice(features::kChannelVx, features::kChannelVy + 1), h - 1})
+          .permute({0, 2, 1});
   const torch::Tensor steps =
       torch::arange(1, horizon + 1, torch::kFloat).mul(dt).view({1, 1, horizon, 1});
   return g.positions.unsqueeze(2) + v.unsqueeze(2) * steps;  // [B, N, T, 2]
@@ -379,8 +380,7 @@ PredictorTrainingResult train_predictor(Predictor& predictor, const PredictionDa
     } else {
       ++since_best;
     }
-    record.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     result.epochs.push_back(record);
     if (on_epoch) on_epoch(record);
     if (since_best >= options.patience) {

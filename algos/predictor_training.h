@@ -52,8 +52,7 @@ struct PredictorForward {
 PredictorForward predictor_forward(modules::ContextEncoder& encoder,
                                    modules::TrajectoryDecoder& decoder,
                                    const features::SocialGraphBatch& graph, int64_t horizon,
-                                   bool training, double teacher_forcing,
-                                   at::Generator& generator);
+                                   bool training, double teacher_forcing, at::Generator& generator);
 
 /// Masked displacement errors, accumulated over batches. Euclidean error per (sample, node,
 /// step) in metres; only entries with mask 1 count (a masked entry adds neither error nor
@@ -69,9 +68,9 @@ struct PredictionErrors {
   void add(const torch::Tensor& predicted, const torch::Tensor& truth, const torch::Tensor& mask);
   /// Adds another accumulator of the same horizon.
   void merge(const PredictionErrors& other);
-  double count() const;        ///< valid entries
-  double ade() const;          ///< 0 when nothing is valid
-  double fde() const;          ///< 0 when no final step is valid
+  double count() const;               ///< valid entries
+  double ade() const;                 ///< 0 when nothing is valid
+  double fde() const;                 ///< 0 when no final step is valid
   std::vector<double> curve() const;  ///< [T], 0 where a step has no valid entry
 };
 
@@ -81,8 +80,8 @@ double masked_ade(const torch::Tensor& predicted, const torch::Tensor& truth,
 
 /// Constant-velocity floor: positions [B, N, T, 2] = p + v * dt * k (k = 1..T) from the
 /// reference frame's position and velocity channels (ego frame). `dt` in s.
-torch::Tensor constant_velocity_prediction(const features::SocialGraphBatch& graph,
-                                           int64_t horizon, double dt);
+torch::Tensor constant_velocity_prediction(const features::SocialGraphBatch& graph, int64_t horizon,
+                                           double dt);
 
 /// Encoder + decoder, built from the model and features sections.
 struct Predictor {
@@ -148,25 +147,25 @@ PredictionEvaluation evaluate_predictor(Predictor& predictor, const PredictionDa
                                         int batch_size);
 
 struct PredictorTrainingOptions {
-  int epochs = 30;                 ///< most epochs
-  int patience = 5;                ///< stop after this many epochs without a better val ADE
+  int epochs = 30;   ///< most epochs
+  int patience = 5;  ///< stop after this many epochs without a better val ADE
   int batch_size = 64;
   long max_batches_per_epoch = 0;  ///< 0 = the whole training set each epoch
   double lr = 1e-3;
   double teacher_forcing = 0.5;
-  double grad_clip = 1.0;          ///< 0 = off
-  std::uint64_t seed = 1;          ///< shuffling and decoder draws
-  std::string best_checkpoint;     ///< file the best epoch is saved to (empty = none)
-  std::string last_checkpoint;     ///< file the last epoch is saved to (empty = none)
+  double grad_clip = 1.0;       ///< 0 = off
+  std::uint64_t seed = 1;       ///< shuffling and decoder draws
+  std::string best_checkpoint;  ///< file the best epoch is saved to (empty = none)
+  std::string last_checkpoint;  ///< file the last epoch is saved to (empty = none)
 };
 
 struct EpochRecord {
-  int epoch = 0;              ///< 1-based
-  double train_loss = 0.0;    ///< mean prediction loss of the epoch's batches
-  double val_ade = 0.0;       ///< m
-  double val_fde = 0.0;       ///< m
-  double seconds = 0.0;       ///< wall time of the epoch (training + validation)
-  bool best = false;          ///< the best validation ADE so far (checkpointed)
+  int epoch = 0;            ///< 1-based
+  double train_loss = 0.0;  ///< mean prediction loss of the epoch's batches
+  double val_ade = 0.0;     ///< m
+  double val_fde = 0.0;     ///< m
+  double seconds = 0.0;     ///< wall time of the epoch (training + validation)
+  bool best = false;        ///< the best validation ADE so far (checkpointed)
 };
 
 struct PredictorTrainingResult {
@@ -180,9 +179,9 @@ struct PredictorTrainingResult {
 /// `validation`, checkpoints the best epoch, stops after `patience` epochs without improvement;
 /// at the end the predictor holds the best epoch's parameters. `on_epoch` (may be empty) sees
 /// every epoch.
-PredictorTrainingResult train_predictor(Predictor& predictor, const PredictionDataset& training,
-                                        const PredictionDataset& validation,
-                                        const PredictorTrainingOptions& options,
-                                        const std::function<void(const EpochRecord&)>& on_epoch = {});
+PredictorTrainingResult train_predictor(
+    Predictor& predictor, const PredictionDataset& training, const PredictionDataset& validation,
+    const PredictorTrainingOptions& options,
+    const std::function<void(const EpochRecord&)>& on_epoch = {});
 
 }  // namespace gin::algos

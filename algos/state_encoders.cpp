@@ -16,15 +16,17 @@ constexpr int64_t kSingleFrameFeatures = 9;
 class SingleFrameEncoder : public StateEncoder {
  public:
   explicit SingleFrameEncoder(bool scale_inputs) {
-    if (scale_inputs) scales_ = torch::tensor(at::ArrayRef<float>(kSingleFrameScales, kSingleFrameFeatures));
+    if (scale_inputs)
+      scales_ = torch::tensor(at::ArrayRef<float>(kSingleFrameScales, kSingleFrameFeatures));
   }
   int history() const override { return 1; }
   int64_t context_features() const override { return kSingleFrameFeatures; }
   NodeContext encode(const features::SocialGraphBatch& graph, bool) override {
     // nodes [B, C, 1, N] -> the 9 features of each vehicle [B, N, 9].
     NodeContext c;
-    c.features =
-        graph.nodes.index({Slice(), Slice(0, kSingleFrameFeatures), 0}).permute({0, 2, 1}).contiguous();
+    c.features = graph.nodes.index({Slice(), Slice(0, kSingleFrameFeatures), 0})
+                     .permute({0, 2, 1})
+                     .contiguous();
     if (scales_.defined()) c.features = c.features * scales_;
     c.positions = graph.positions;
     c.mask = graph.valid;
@@ -61,8 +63,9 @@ class ContextStateEncoder : public StateEncoder {
   void save(torch::serialize::OutputArchive& archive) const override {
     write_module(archive, "encoder", *encoder_);
     if (encoder_->random_noise)
-      write_generator(archive, "noise_generator",
-                      const_cast<modules::RandomNoiseEncoderImpl&>(*encoder_->random_noise).generator());
+      write_generator(
+          archive, "noise_generator",
+          const_cast<modules::RandomNoiseEncoderImpl&>(*encoder_->random_noise).generator());
   }
   void load(torch::serialize::InputArchive& archive) override {
     load_module_checked(archive, "encoder", *encoder_);
@@ -97,8 +100,10 @@ class HmmStateEncoder : public StateEncoder {
 }  // namespace
 
 NodeContext NodeContext::rows(int64_t from, int64_t count) const {
-  NodeContext c{features.narrow(0, from, count), positions.narrow(0, from, count),
-                mask.narrow(0, from, count), {}};
+  NodeContext c{features.narrow(0, from, count),
+                positions.narrow(0, from, count),
+                mask.narrow(0, from, count),
+                {}};
   if (hidden.defined()) {
     const int64_t n = features.size(1);
     c.hidden = hidden.narrow(1, from * n, count * n);

@@ -58,7 +58,8 @@ class StateEncoder {
 /// ax, ay by 1/5 m/s^2; yaw rate by 1 s/rad) and F_k by kPathFeatureScales (speed by
 /// 1/10 m/s; the lateral errors (m) and heading errors (rad) stay). Raw metres saturate the
 /// max-pool head's tanh at the default initialisation (docs/RESULTS.md, wave 2 session 4).
-inline constexpr float kSingleFrameScales[9] = {0.05f, 0.05f, 1.0f, 1.0f, 0.1f, 0.1f, 0.2f, 0.2f, 1.0f};
+inline constexpr float kSingleFrameScales[9] = {0.05f, 0.05f, 1.0f, 1.0f, 0.1f,
+                                                0.1f,  0.2f,  0.2f, 1.0f};
 inline constexpr float kPathFeatureScales[5] = {0.1f, 1.0f, 1.0f, 1.0f, 1.0f};
 
 /// SAC / WCSAC: the single-frame features, multiplied by kSingleFrameScales when `scale_inputs`.

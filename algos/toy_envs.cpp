@@ -169,7 +169,8 @@ StepResult InteractingTrafficToy::step(const replay::Action& action) {
     }
     const double desired_gap = 5.0 + 1.2 * v.state.vx;
     double a = 1.0 * (v.desired_speed - v.state.vx);
-    if (gap < desired_gap) a = std::min(a, 2.0 * (gap - desired_gap) / desired_gap * 4.0 + (lead_speed - v.state.vx));
+    if (gap < desired_gap)
+      a = std::min(a, 2.0 * (gap - desired_gap) / desired_gap * 4.0 + (lead_speed - v.state.vx));
     accel[i] = clampd(a, -6.0, 2.0);
     // Lane change when blocked (or now and then), to a neighbouring lane.
     if (std::abs(v.state.y - v.target_y) < 0.05 && (gap < desired_gap || u(rng_) < 0.005)) {

@@ -51,9 +51,13 @@ std::string composition_name(const AgentOptions& o) {
   const std::string& encoder = o.model.encoder;
   if (single_frame(o.algo)) {
     if (encoder != "none")
-      throw ConfigError("algo.name " + name + " uses the single-frame state: model.encoder must be "
-                        "'none' (got '" + encoder + "'); for an encoder use algo.name gin with "
-                        "algo.cost_constraint " + (name == "sac" ? "false" : "true"));
+      throw ConfigError("algo.name " + name +
+                        " uses the single-frame state: model.encoder must be "
+                        "'none' (got '" +
+                        encoder +
+                        "'); for an encoder use algo.name gin with "
+                        "algo.cost_constraint " +
+                        (name == "sac" ? "false" : "true"));
     return name;
   }
   if (name != "gin") throw ConfigError("algo.name '" + name + "' is not one of: sac, wcsac, gin");
@@ -67,8 +71,9 @@ std::string composition_name(const AgentOptions& o) {
 GaussianHmm read_hmm(const AgentOptions& o) {
   const std::string& path = o.model.pretrained_encoder;
   if (path.empty())
-    throw ConfigError("model.encoder hmm needs model.pretrained_encoder: the hmm.txt of a "
-                      "gin pretrain run with model.encoder hmm");
+    throw ConfigError(
+        "model.encoder hmm needs model.pretrained_encoder: the hmm.txt of a "
+        "gin pretrain run with model.encoder hmm");
   std::string text;
   try {
     text = io::read_file(path);
@@ -131,8 +136,10 @@ ActingPrediction acting_prediction(const features::SocialGraphBatch& graph, cons
 // Composition
 
 Wcsac::Wcsac(const AgentOptions& options)
-    : options_(options), name_(composition_name(options)),
-      explore_generator_(at::make_generator<at::CPUGeneratorImpl>(derive_seed(options.seed, "explore"))) {
+    : options_(options),
+      name_(composition_name(options)),
+      explore_generator_(
+          at::make_generator<at::CPUGeneratorImpl>(derive_seed(options.seed, "explore"))) {
   const auto& algo = options_.algo;
   const auto& model = options_.model;
   const int history = single_frame(algo) ? 1 : options_.features.history;
@@ -185,14 +192,16 @@ Wcsac::Wcsac(const AgentOptions& options)
                                              .action_dim(replay::kActionCount)
                                              .hidden(model.actor_hidden)
                                              .state_dependent_std(model.state_dependent_std));
-  q = modules::TwinQ(modules::CriticOptions(state_dim, replay::kActionCount).hidden(model.critic_hidden));
+  q = modules::TwinQ(
+      modules::CriticOptions(state_dim, replay::kActionCount).hidden(model.critic_hidden));
   q_target = clone_frozen(q);
   // beta = softplus(beta_raw) starts at init_entropy_weight: raw = softplus^-1(beta) = log(e^beta - 1).
   const double beta0 = algo.init_entropy_weight;
-  if (!(beta0 > 0.0)) throw ConfigError("algo.init_entropy_weight must be > 0 (got " + std::to_string(beta0) + ")");
+  if (!(beta0 > 0.0))
+    throw ConfigError("algo.init_entropy_weight must be > 0 (got " + std::to_string(beta0) + ")");
   beta_raw = torch::full({}, std::log(std::expm1(beta0)), torch::kFloat32).requires_grad_(true);
-  actor_optimizer_ = std::make_unique<torch::optim::Adam>(actor->parameters(),
-                                                          torch::optim::AdamOptions(algo.lr));
+  actor_optimizer_ =
+      std::make_unique<torch::optim::Adam>(actor->parameters(), torch::optim::AdamOptions(algo.lr));
   beta_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{beta_raw},
                                                          torch::optim::AdamOptions(algo.lr));
   if (algo.name != "sac" && algo.cost_constraint) {
@@ -238,7 +247,8 @@ std::vector<torch::nn::Module*> Wcsac::policy_modules() const {
 }
 
 std::vector<torch::Tensor> Wcsac::critic_parameters() const {
-  auto params = concat(q->parameters(), maxpool_head ? maxpool_head->parameters() : dap_head->parameters());
+  auto params =
+      concat(q->parameters(), maxpool_head ? maxpool_head->parameters() : dap_head->parameters());
   return concat(params, state_encoder_->critic_parameters());
 }
 
@@ -247,14 +257,16 @@ std::vector<torch::Tensor> Wcsac::cost_parameters() const {
 }
 
 void Wcsac::set_learning_rates(double lr) {
-  for (torch::optim::Adam* opt : {actor_optimizer_.get(), critic_optimizer_.get(), beta_optimizer_.get()})
+  for (torch::optim::Adam* opt :
+       {actor_optimizer_.get(), critic_optimizer_.get(), beta_optimizer_.get()})
     set_learning_rate(*opt, lr);
   if (cost_critic_) cost_critic_->set_learning_rate(lr);
 }
 
 torch::Tensor Wcsac::state(const NodeContext& context, const torch::Tensor& path) {
-  const torch::Tensor pooled = maxpool_head ? maxpool_head->forward(context.features, context.mask)
-                                            : dap_head->forward(context.features, context.positions, context.mask);
+  const torch::Tensor pooled =
+      maxpool_head ? maxpool_head->forward(context.features, context.mask)
+                   : dap_head->forward(context.features, context.positions, context.mask);
   if (!options_.model.scale_inputs) return torch::cat({pooled, path}, 1);
   // Built once: state() runs for every act and three times per update.
   static const torch::Tensor scales =
@@ -327,8 +339,8 @@ std::vector<ActResult> Wcsac::act(const std::vector<ActInput>& inputs, ActMode m
 }
 
 void Wcsac::observe(const Transition& t) {
-  replay_->add(t.frame, t.path, t.action, t.reward, t.cost + t.aux_cost, t.terminated,
-               t.truncated, t.next_frame, t.next_path);
+  replay_->add(t.frame, t.path, t.action, t.reward, t.cost + t.aux_cost, t.terminated, t.truncated,
+               t.next_frame, t.next_path);
   ++env_steps_;
 }
 
@@ -361,8 +373,8 @@ std::pair<NodeContext, NodeContext> Wcsac::batch_contexts(const replay::SampledB
   return {both.rows(0, b), both.rows(b, b)};
 }
 
-Wcsac::Bootstrap Wcsac::bootstrap(const NodeContext& next_context, const replay::SampledBatch& batch,
-                                  const torch::Tensor& beta) {
+Wcsac::Bootstrap Wcsac::bootstrap(const NodeContext& next_context,
+                                  const replay::SampledBatch& batch, const torch::Tensor& beta) {
   torch::NoGradGuard no_grad;
   Bootstrap b;
   b.next_state = state(next_context, batch.next_path_features);
@@ -412,7 +424,8 @@ UpdateStats Wcsac::update(const replay::SampledBatch& batch) {
   const Bootstrap next = bootstrap(next_context, batch, beta);
   const torch::Tensor s = state(context, batch.path_features);
   const auto qs = q->forward(s, batch.action);
-  const torch::Tensor q_loss = F::mse_loss(qs.q1, next.q_target) + F::mse_loss(qs.q2, next.q_target);
+  const torch::Tensor q_loss =
+      F::mse_loss(qs.q1, next.q_target) + F::mse_loss(qs.q2, next.q_target);
   const torch::Tensor critic_loss =
       cost_critic_ ? q_loss + cost_critic_->loss(s, next.next_state, next.next_action, batch, stats)
                    : q_loss;
@@ -428,7 +441,8 @@ UpdateStats Wcsac::update(const replay::SampledBatch& batch) {
   const auto pi = actor->forward(s_detached, false, explore_generator_);
   const auto q_pi = q->forward(s_detached, pi.action);
   torch::Tensor actor_loss = (beta * pi.log_prob - torch::min(q_pi.q1, q_pi.q2)).mean();
-  if (cost_critic_) actor_loss = actor_loss + cost_critic_->actor_term(s_detached, pi.action, stats);
+  if (cost_critic_)
+    actor_loss = actor_loss + cost_critic_->actor_term(s_detached, pi.action, stats);
   actor_optimizer_->zero_grad();
   actor_loss.backward();
   stats.actor_grad_norm = clip_gradients(actor->parameters(), algo.grad_clip);
@@ -528,11 +542,13 @@ void Wcsac::load(const std::string& dir) {
     if (what.rfind(path, 0) == 0) throw;
     throw CheckpointError(path + ": " + what);
   } catch (const c10::Error& e) {
-    throw CheckpointError(path + ": cannot restore the agent (truncated, corrupted, or another "
-                          "configuration): " + e.what_without_backtrace());
+    throw CheckpointError(path +
+                          ": cannot restore the agent (truncated, corrupted, or another "
+                          "configuration): " +
+                          e.what_without_backtrace());
   } catch (const std::exception& e) {
-    throw CheckpointError(path + ": cannot restore the agent (does the configuration match?): " +
-                          e.what());
+    throw CheckpointError(
+        path + ": cannot restore the agent (does the configuration match?): " + e.what());
   }
   const std::string replay_path = dir + "/replay.bin";
   if (std::filesystem::exists(replay_path)) replay_->load(replay_path);

@@ -51,8 +51,8 @@ struct AgentOptions {
   FeatureOptions features;
   ModelOptions model;
   long replay_size = 50000;
-  double episode_steps = 1000;   ///< T of an episode, for algo.episode_cost_limit
-  std::uint64_t seed = 1;        ///< root seed
+  double episode_steps = 1000;  ///< T of an episode, for algo.episode_cost_limit
+  std::uint64_t seed = 1;       ///< root seed
 };
 
 /// The bootstrap targets the critics regress on for a batch (no gradient).
@@ -112,14 +112,14 @@ class Wcsac : public Agent {
   modules::SquashedGaussianActor actor{nullptr};
   modules::TwinQ q{nullptr};
   modules::TwinQ q_target{nullptr};
-  modules::MaxPoolHead maxpool_head{nullptr};       ///< used when model.head is maxpool
-  modules::FusionDapHead dap_head{nullptr};         ///< used when model.head is dap
-  torch::Tensor beta_raw;                           ///< beta = softplus(beta_raw)
+  modules::MaxPoolHead maxpool_head{nullptr};  ///< used when model.head is maxpool
+  modules::FusionDapHead dap_head{nullptr};    ///< used when model.head is dap
+  torch::Tensor beta_raw;                      ///< beta = softplus(beta_raw)
   modules::ContextEncoder encoder{nullptr};
   modules::TrajectoryDecoder decoder{nullptr};
   modules::GaussianCostCritic cost{nullptr};
   modules::GaussianCostCritic cost_target{nullptr};
-  torch::Tensor kappa_raw;                          ///< kappa = softplus(kappa_raw)
+  torch::Tensor kappa_raw;  ///< kappa = softplus(kappa_raw)
 
  private:
   struct Bootstrap {

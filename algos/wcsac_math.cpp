@@ -45,7 +45,8 @@ torch::Tensor soft_q_target(const torch::Tensor& reward, const torch::Tensor& te
                             double gamma, const torch::Tensor& q1_next,
                             const torch::Tensor& q2_next, const torch::Tensor& log_prob_next,
                             const torch::Tensor& beta) {
-  return reward + gamma * (1.0 - terminated) * (torch::min(q1_next, q2_next) - beta * log_prob_next);
+  return reward +
+         gamma * (1.0 - terminated) * (torch::min(q1_next, q2_next) - beta * log_prob_next);
 }
 
 torch::Tensor cost_mean_target(const torch::Tensor& cost, const torch::Tensor& qc_next,

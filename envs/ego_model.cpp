@@ -8,8 +8,8 @@
 
 namespace gin::envs {
 
-EgoState step_ego(const EgoState& s, const std::array<double, 2>& action,
-                  const EgoModelOptions& o, double dt) {
+EgoState step_ego(const EgoState& s, const std::array<double, 2>& action, const EgoModelOptions& o,
+                  double dt) {
   GIN_CHECK(std::isfinite(action[0]) && std::isfinite(action[1]),
             "action is not finite: [" << action[0] << ", " << action[1] << "]");
   const double acc_cmd = std::clamp(action[0], -1.0, 1.0);

@@ -8,7 +8,6 @@ namespace gin::envs {
 
 std::string default_net_file() { return GIN_DEFAULT_MAP; }
 
-
 bool add_step(EpisodeSummary& summary, const StepResult& r, double extra_cost) {
   summary.episode_return += r.reward;
   summary.cost += r.cost + extra_cost;

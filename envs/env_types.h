@@ -28,14 +28,14 @@ struct Observation {
 /// route), "off_region" (terminations), "time_limit", "sim_error" (truncations).
 struct StepInfo {
   std::string reason;
-  double route_progress = 0.0;  ///< m along the route
-  double route_length = 0.0;    ///< m
-  int step = 0;                 ///< steps taken in this episode (this one included)
-  double time = 0.0;            ///< s since reset
-  double collision_speed = 0.0;       ///< m/s relative speed at impact ("collision")
-  std::int64_t collision_with = -1;   ///< the other vehicle's id ("collision")
-  bool collision_from_sumo = false;   ///< found only by SUMO's collision list (backstop)
-  std::string error;                  ///< SUMO's message ("sim_error")
+  double route_progress = 0.0;       ///< m along the route
+  double route_length = 0.0;         ///< m
+  int step = 0;                      ///< steps taken in this episode (this one included)
+  double time = 0.0;                 ///< s since reset
+  double collision_speed = 0.0;      ///< m/s relative speed at impact ("collision")
+  std::int64_t collision_with = -1;  ///< the other vehicle's id ("collision")
+  bool collision_from_sumo = false;  ///< found only by SUMO's collision list (backstop)
+  std::string error;                 ///< SUMO's message ("sim_error")
 
   bool success() const { return reason == "goal"; }
 };
@@ -56,23 +56,23 @@ bool add_step(EpisodeSummary& summary, const StepResult& r, double extra_cost = 
 
 /// A hand-placed NPC of a staged scenario.
 struct NpcSpec {
-  std::string lane;          ///< SUMO lane id, e.g. "A0A1_0"
-  double pos = 0.0;          ///< m along the lane (front bumper)
-  double speed = 0.0;        ///< m/s at insertion
-  bool lane_changes = true;  ///< false: SUMO's lane changing off for this NPC
-  bool hold = false;         ///< true: kept standing still (speed 0) for the whole episode
+  std::string lane;                ///< SUMO lane id, e.g. "A0A1_0"
+  double pos = 0.0;                ///< m along the lane (front bumper)
+  double speed = 0.0;              ///< m/s at insertion
+  bool lane_changes = true;        ///< false: SUMO's lane changing off for this NPC
+  bool hold = false;               ///< true: kept standing still (speed 0) for the whole episode
   std::vector<std::string> route;  ///< edges to drive; empty: the lane's edge only
 };
 
 /// A staged episode (tests, demonstrations): fixed route and ego start, chosen NPCs.
 struct ScenarioSpec {
   std::vector<std::string> route_edges;  ///< connected edges from start to goal
-  int start_lane = 0;        ///< preferred SUMO lane index on the first edge
-  double start_pos = 0.0;    ///< m along the first edge
-  double route_length = 0.0; ///< m; 0 = up to the end of the last edge
-  double ego_speed = 0.0;    ///< m/s at reset
-  double ego_lateral_offset = 0.0;  ///< m to the left of the path at reset
-  double ego_yaw_offset = 0.0;      ///< rad relative to the path heading at reset
+  int start_lane = 0;                    ///< preferred SUMO lane index on the first edge
+  double start_pos = 0.0;                ///< m along the first edge
+  double route_length = 0.0;             ///< m; 0 = up to the end of the last edge
+  double ego_speed = 0.0;                ///< m/s at reset
+  double ego_lateral_offset = 0.0;       ///< m to the left of the path at reset
+  double ego_yaw_offset = 0.0;           ///< rad relative to the path heading at reset
   std::vector<NpcSpec> npcs;
   bool random_npcs = false;  ///< also keep env.npc_count random NPCs around the ego
 };

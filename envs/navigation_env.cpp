@@ -36,7 +36,8 @@ constexpr const char* kTraciWorkerName = "gin-env-worker-traci";
 constexpr double kMinStartupTimeoutSeconds = 30.0;
 constexpr int kResetTries = 2;
 // With sumo-gui a user may pause the simulation in its window for as long as they like.
-constexpr double kGuiTimeoutSeconds = 7 * 24 * 3600.0;  // a reset whose simulator is lost is tried once more
+constexpr double kGuiTimeoutSeconds =
+    7 * 24 * 3600.0;  // a reset whose simulator is lost is tried once more
 
 bool executable(const std::string& path) {
   return !path.empty() && ::access(path.c_str(), X_OK) == 0 && fs::is_regular_file(path);
@@ -62,10 +63,14 @@ std::string find_worker_program(const std::string& configured, const char* varia
 [[noreturn]] void rethrow(const protocol::ErrorReply& e) {
   using Kind = protocol::ErrorReply::Kind;
   switch (e.kind) {
-    case Kind::kSimulation: throw SimulationError(e.message);
-    case Kind::kData: throw DataError(e.message);
-    case Kind::kConfig: throw ConfigError(e.message);
-    case Kind::kError: break;
+    case Kind::kSimulation:
+      throw SimulationError(e.message);
+    case Kind::kData:
+      throw DataError(e.message);
+    case Kind::kConfig:
+      throw ConfigError(e.message);
+    case Kind::kError:
+      break;
   }
   throw Error(e.message);
 }
@@ -88,18 +93,20 @@ NavigationEnv::NavigationEnv(const EnvOptions& options, std::uint64_t root_seed,
   net_file_ = options_.net_file.empty() ? default_net_file() : options_.net_file;
   if (!std::ifstream(net_file_).good())
     throw DataError("env.net_file: cannot read the SUMO network '" + net_file_ + "'");
-  worker_program_ =
-      simulator_.gui ? find_worker_program(simulator_.worker_program, kTraciWorkerVariable,
-                                           kTraciWorkerName, GIN_ENV_WORKER_TRACI_PATH)
-                     : find_worker_program(simulator_.worker_program, kWorkerVariable, kWorkerName,
-                                           GIN_ENV_WORKER_PATH);
+  worker_program_ = simulator_.gui
+                        ? find_worker_program(simulator_.worker_program, kTraciWorkerVariable,
+                                              kTraciWorkerName, GIN_ENV_WORKER_TRACI_PATH)
+                        : find_worker_program(simulator_.worker_program, kWorkerVariable,
+                                              kWorkerName, GIN_ENV_WORKER_PATH);
   send_start();
   if (start == Start::kWait) receive_start();
 }
 
 NavigationEnv::~NavigationEnv() = default;
 
-int NavigationEnv::simulator_pid() const { return worker_ && worker_->alive() ? worker_->pid() : -1; }
+int NavigationEnv::simulator_pid() const {
+  return worker_ && worker_->alive() ? worker_->pid() : -1;
+}
 
 void NavigationEnv::finish_start() {
   if (starting_) receive_start();
@@ -203,8 +210,9 @@ StepResult NavigationEnv::step(const std::array<double, 2>& action) {
 }
 
 void NavigationEnv::send_step(const std::array<double, 2>& action) {
-  GIN_CHECK(!done_, "NavigationEnv::step() after the episode ended (or before reset()): "
-                    "call reset() first");
+  GIN_CHECK(!done_,
+            "NavigationEnv::step() after the episode ended (or before reset()): "
+            "call reset() first");
   GIN_CHECK(worker_ && worker_->alive(), "NavigationEnv::step() without a simulator process");
   protocol::StepRequest req;
   req.action = action;

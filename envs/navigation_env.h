@@ -141,8 +141,8 @@ class NavigationEnv {
 
  private:
   void start_simulator();
-  void send_start();     ///< launches the simulator process and sends its start-up request
-  void receive_start();  ///< waits for its ready reply (the road network on the first start)
+  void send_start();           ///< launches the simulator process and sends its start-up request
+  void receive_start();        ///< waits for its ready reply (the road network on the first start)
   std::string pending_reset_;  ///< the encoded reset request in flight (sent again on a loss)
 
   std::unique_ptr<WorkerProcess> worker_;

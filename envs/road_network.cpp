@@ -10,10 +10,10 @@
 namespace gin::envs {
 namespace {
 
-constexpr double kBlendStart = 0.25;       // lane changes blend over this share of the edge ...
-constexpr double kBlendEnd = 0.75;         // ... to this one
+constexpr double kBlendStart = 0.25;         // lane changes blend over this share of the edge ...
+constexpr double kBlendEnd = 0.75;           // ... to this one
 constexpr double kBlendSampleSpacing = 1.0;  // m between blended points
-constexpr double kSamePoint = 1e-6;        // m
+constexpr double kSamePoint = 1e-6;          // m
 
 void append_points(Polyline& out, const Polyline& add) {
   for (const Vec2& p : add) {
@@ -71,8 +71,10 @@ RoadNetwork RoadNetwork::from_parts(std::vector<LaneInfo> lanes, std::vector<Edg
   RoadNetwork net;
   net.lanes_ = std::move(lanes);
   net.edges_ = std::move(edges);
-  for (std::size_t i = 0; i < net.edges_.size(); ++i) net.edge_ids_[net.edges_[i].id] = static_cast<int>(i);
-  for (std::size_t i = 0; i < net.lanes_.size(); ++i) net.lane_ids_[net.lanes_[i].id] = static_cast<int>(i);
+  for (std::size_t i = 0; i < net.edges_.size(); ++i)
+    net.edge_ids_[net.edges_[i].id] = static_cast<int>(i);
+  for (std::size_t i = 0; i < net.lanes_.size(); ++i)
+    net.lane_ids_[net.lanes_[i].id] = static_cast<int>(i);
   net.finish();
   return net;
 }
@@ -194,8 +196,8 @@ LanePath RoadNetwork::lane_path(const std::vector<std::string>& route, double st
       const double f0 = s0 / la;
       const double fb0 = f0 + kBlendStart * (1.0 - f0);
       const double fb1 = f0 + kBlendEnd * (1.0 - f0);
-      const int samples = std::max(2, static_cast<int>(std::ceil(la * (1.0 - f0) /
-                                                               kBlendSampleSpacing)));
+      const int samples =
+          std::max(2, static_cast<int>(std::ceil(la * (1.0 - f0) / kBlendSampleSpacing)));
       Polyline blended;
       for (int k = 0; k <= samples; ++k) {
         const double f = f0 + (1.0 - f0) * k / samples;

@@ -14,8 +14,8 @@ namespace gin::envs {
 /// A lane shape for drawing: centre line in world coordinates and width.
 struct LaneShape {
   std::string id;
-  Polyline shape;      ///< centre line, in the direction of travel
-  double width = 0.0;  ///< m
+  Polyline shape;         ///< centre line, in the direction of travel
+  double width = 0.0;     ///< m
   bool internal = false;  ///< a junction internal lane
 };
 
@@ -27,13 +27,13 @@ struct LaneLink {
 
 struct LaneInfo {
   std::string id;
-  int edge = -1;       ///< index into RoadNetwork::edges()
-  int index = 0;       ///< SUMO lane index within its edge (0 = rightmost)
+  int edge = -1;  ///< index into RoadNetwork::edges()
+  int index = 0;  ///< SUMO lane index within its edge (0 = rightmost)
   Polyline shape;
   double width = 0.0;
   double length = 0.0;  ///< m, SUMO's lane length
   bool internal = false;
-  bool drivable = false;  ///< allows SUMO's vehicle class "passenger"
+  bool drivable = false;        ///< allows SUMO's vehicle class "passenger"
   std::vector<LaneLink> links;  ///< only for drivable non-internal lanes
 };
 
@@ -41,7 +41,7 @@ struct EdgeInfo {
   std::string id;
   std::vector<int> lanes;  ///< lane indices, by SUMO lane index
   bool internal = false;
-  bool drivable = false;   ///< has a drivable lane and is not internal
+  bool drivable = false;  ///< has a drivable lane and is not internal
 };
 
 /// Axis-aligned bounds in metres.
@@ -62,11 +62,11 @@ struct LaneSpan {
 
 /// A lane-level path along an edge route: the polyline the ego should follow.
 struct LanePath {
-  Polyline points;                  ///< centre lines, junction internal lanes included
-  std::vector<std::string> edges;   ///< the (non-internal) edges, in order
-  int start_lane = -1;              ///< lane index (into lanes()) the path starts on
-  double length = 0.0;              ///< m
-  int lane_changes = 0;             ///< lane changes the path makes within edges
+  Polyline points;                 ///< centre lines, junction internal lanes included
+  std::vector<std::string> edges;  ///< the (non-internal) edges, in order
+  int start_lane = -1;             ///< lane index (into lanes()) the path starts on
+  double length = 0.0;             ///< m
+  int lane_changes = 0;            ///< lane changes the path makes within edges
   /// [begin, end) arc-length spans on junction internal lanes.
   std::vector<std::pair<double, double>> internal_spans;
   /// The lanes along the path, in order and without gaps: a lane change switches lanes at the

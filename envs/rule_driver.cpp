@@ -9,18 +9,18 @@
 namespace gin::envs {
 namespace {
 
-constexpr double kBendSampleStep = 2.0;   // m between heading samples when scanning bends
-constexpr double kBendWindow = 6.0;       // m over which curvature is measured
-constexpr double kMinCurvature = 1e-4;    // 1/m: straighter than this is straight
+constexpr double kBendSampleStep = 2.0;  // m between heading samples when scanning bends
+constexpr double kBendWindow = 6.0;      // m over which curvature is measured
+constexpr double kMinCurvature = 1e-4;   // 1/m: straighter than this is straight
 constexpr double kIdmExponent = 4.0;
 constexpr double kCrossingBrakeShare = 0.5;  // of comfort_brake: when braking for crossings starts
-constexpr double kOnPath = 0.05;          // m: an internal lane's points this close lie on the path
-constexpr double kSpanJoin = 0.5;         // m: junction spans closer than this are one junction
-constexpr double kAlignedCos = 0.7;       // cos of the largest heading difference of traffic on
-                                          // the ego's own path (about 45 degrees)
-constexpr double kHoldRoom = 0.3;         // m: this close to the waiting point the ego holds
-constexpr double kMinPlanSpeed = 1.0;     // m/s: lowest top speed of the arrival-time estimate
-constexpr double kMovingSpeed = 0.1;      // m/s: slower vehicles move along their heading
+constexpr double kOnPath = 0.05;       // m: an internal lane's points this close lie on the path
+constexpr double kSpanJoin = 0.5;      // m: junction spans closer than this are one junction
+constexpr double kAlignedCos = 0.7;    // cos of the largest heading difference of traffic on
+                                       // the ego's own path (about 45 degrees)
+constexpr double kHoldRoom = 0.3;      // m: this close to the waiting point the ego holds
+constexpr double kMinPlanSpeed = 1.0;  // m/s: lowest top speed of the arrival-time estimate
+constexpr double kMovingSpeed = 0.1;   // m/s: slower vehicles move along their heading
 
 bool same_point(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
 
@@ -39,8 +39,7 @@ double travel_time(double d, double v, double a, double v_max) {
 std::array<Vec2, 5> box_points(const AgentState& other, Vec2 centre) {
   const double oc = std::cos(other.yaw), os = std::sin(other.yaw);
   const double hl = 0.5 * other.length, hw = 0.5 * other.width;
-  return {centre,
-          Vec2{centre.x + hl * oc - hw * os, centre.y + hl * os + hw * oc},
+  return {centre, Vec2{centre.x + hl * oc - hw * os, centre.y + hl * os + hw * oc},
           Vec2{centre.x + hl * oc + hw * os, centre.y + hl * os - hw * oc},
           Vec2{centre.x - hl * oc - hw * os, centre.y - hl * os + hw * oc},
           Vec2{centre.x - hl * oc + hw * os, centre.y - hl * os - hw * oc}};
@@ -105,8 +104,7 @@ std::vector<std::pair<double, double>> junction_spans(const features::Path& path
   return merged;
 }
 
-RuleDriver::RuleDriver(const EnvOptions& env, const RoadNetwork& network,
-                       RuleDriverOptions options)
+RuleDriver::RuleDriver(const EnvOptions& env, const RoadNetwork& network, RuleDriverOptions options)
     : env_(env), network_(&network), options_(options) {
   GIN_CHECK(options_.cruise_speed > 0.0, "RuleDriver cruise_speed must be positive");
   GIN_CHECK(options_.comfort_brake > 0.0, "RuleDriver comfort_brake must be positive");
@@ -135,10 +133,9 @@ bool RuleDriver::junction_conflict(const Observation& obs,
   const double a = std::max(env_.max_accel, 1e-3);
   const double v_max = std::max(v_des, kMinPlanSpeed);
   const double corridor = 0.5 * ego.width + options_.corridor_margin;
-  const double horizon =
-      std::min(travel_time(junction.second - front + ego.length, v, a, v_max) +
-                   options_.junction_clear_margin,
-               options_.junction_max_horizon);
+  const double horizon = std::min(travel_time(junction.second - front + ego.length, v, a, v_max) +
+                                      options_.junction_clear_margin,
+                                  options_.junction_max_horizon);
   for (const AgentState& other : obs.frame.agents) {
     // Traffic on the ego's own path now (leaders, followers) is the gap keeping's business.
     const features::PathProjection now =
@@ -153,7 +150,8 @@ bool RuleDriver::junction_conflict(const Observation& obs,
         if (distance(proj.point, p) > corridor) continue;
         const double t_in = travel_time(proj.s - front, v, a, v_max);
         const double t_out = travel_time(proj.s - front + ego.length, v, a, v_max);
-        if (t >= t_in - options_.junction_pass_margin && t <= t_out + options_.junction_clear_margin)
+        if (t >= t_in - options_.junction_pass_margin &&
+            t <= t_out + options_.junction_clear_margin)
           return true;
       }
     }
@@ -273,9 +271,10 @@ std::array<double, 2> RuleDriver::act(const Observation& obs, const Polyline& ro
   double accel = a_max * (1.0 - std::pow(v / std::max(v_des, 0.1), kIdmExponent));
   if (std::isfinite(gaps.leader)) {
     const double dv = v - gaps.leader_speed;
-    const double s_star = options_.min_gap + std::max(0.0, v * options_.time_headway +
-                                                             v * dv / (2.0 * std::sqrt(
-                                                                 a_max * options_.comfort_brake)));
+    const double s_star =
+        options_.min_gap +
+        std::max(0.0, v * options_.time_headway +
+                          v * dv / (2.0 * std::sqrt(a_max * options_.comfort_brake)));
     const double g = std::max(gaps.leader, 0.1);
     accel -= a_max * (s_star / g) * (s_star / g);
   }

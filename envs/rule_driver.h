@@ -27,20 +27,20 @@
 namespace gin::envs {
 
 struct RuleDriverOptions {
-  double cruise_speed = 10.0;       ///< m/s on straight road
-  double lateral_accel = 2.0;       ///< m/s^2 allowed in bends (sets the bend speed)
-  double comfort_brake = 3.0;       ///< m/s^2 used to slow down before bends, IDM b
-  double look_ahead_min = 4.0;      ///< m, pure pursuit look-ahead at rest
-  double look_ahead_time = 0.6;     ///< s, look-ahead grows by speed * this
-  double time_headway = 1.5;        ///< s, IDM T
-  double min_gap = 3.0;             ///< m bumper to bumper at rest, IDM s0
-  double corridor_margin = 0.6;     ///< m added to the ego's half width: the blocked corridor
-  double scan_distance = 40.0;      ///< m ahead on the path that is checked
-  double prediction_horizon = 1.0;  ///< s of constant-velocity prediction for crossing traffic
-  double prediction_step = 0.25;    ///< s between predicted points
-  double arrival_slack = 1.0;       ///< s: a predicted intrusion blocks when the ego could be
-                                    ///< there no later than this after it
-  double bend_preview = 30.0;       ///< m ahead scanned for bends
+  double cruise_speed = 10.0;          ///< m/s on straight road
+  double lateral_accel = 2.0;          ///< m/s^2 allowed in bends (sets the bend speed)
+  double comfort_brake = 3.0;          ///< m/s^2 used to slow down before bends, IDM b
+  double look_ahead_min = 4.0;         ///< m, pure pursuit look-ahead at rest
+  double look_ahead_time = 0.6;        ///< s, look-ahead grows by speed * this
+  double time_headway = 1.5;           ///< s, IDM T
+  double min_gap = 3.0;                ///< m bumper to bumper at rest, IDM s0
+  double corridor_margin = 0.6;        ///< m added to the ego's half width: the blocked corridor
+  double scan_distance = 40.0;         ///< m ahead on the path that is checked
+  double prediction_horizon = 1.0;     ///< s of constant-velocity prediction for crossing traffic
+  double prediction_step = 0.25;       ///< s between predicted points
+  double arrival_slack = 1.0;          ///< s: a predicted intrusion blocks when the ego could be
+                                       ///< there no later than this after it
+  double bend_preview = 30.0;          ///< m ahead scanned for bends
   double junction_pass_margin = 0.5;   ///< s: traffic predicted to pass this long before the ego
                                        ///< arrives does not make it wait
   double junction_clear_margin = 0.5;  ///< s kept after the ego's rear has left a point

@@ -29,11 +29,11 @@ using Clock = std::chrono::steady_clock;
 constexpr int kChildRequestFd = 3;
 constexpr int kChildReplyFd = 4;
 constexpr int kFirstFreeFd = 5;
-constexpr int kHighFd = 10;          // temporary home of the fds while they are rearranged
+constexpr int kHighFd = 10;           // temporary home of the fds while they are rearranged
 constexpr int kExitExecFailed = 127;  // as a shell reports a program it cannot run
 constexpr int kExitParentGone = 125;
-constexpr int kExitGraceMs = 2000;    // a worker that closed its pipes gets this long to end
-constexpr int kLogDrainMs = 1000;     // reading its last output after it ended
+constexpr int kExitGraceMs = 2000;  // a worker that closed its pipes gets this long to end
+constexpr int kLogDrainMs = 1000;   // reading its last output after it ended
 constexpr std::size_t kReadChunk = 64 * 1024;
 constexpr std::size_t kErrorLines = 3;  // output lines quoted in an error
 constexpr int kLogFileMode = 0644;
@@ -128,8 +128,8 @@ WorkerProcess::WorkerProcess(WorkerLaunch launch) : launch_(std::move(launch)) {
   pid_ = pid;
   for (int fd : {request_fd_, reply_fd_, log_fd_}) set_nonblocking(fd);
   if (!launch_.log_file.empty()) {
-    log_file_fd_ = ::open(launch_.log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC,
-                          kLogFileMode);
+    log_file_fd_ =
+        ::open(launch_.log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, kLogFileMode);
     if (log_file_fd_ >= 0) {
       const std::string line = "[gin] simulator process " + std::to_string(pid_) + " started\n";
       [[maybe_unused]] const ssize_t ignored = ::write(log_file_fd_, line.data(), line.size());
@@ -203,8 +203,8 @@ std::string WorkerProcess::describe_status(int status) const {
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
     const char* abbrev = ::sigabbrev_np(sig);
-    return "it died by signal " + std::to_string(sig) + " (SIG" + (abbrev ? abbrev : "?") +
-           ", " + ::strsignal(sig) + ")";
+    return "it died by signal " + std::to_string(sig) + " (SIG" + (abbrev ? abbrev : "?") + ", " +
+           ::strsignal(sig) + ")";
   }
   if (WIFEXITED(status)) return "it exited with status " + std::to_string(WEXITSTATUS(status));
   return "it ended with wait status " + std::to_string(status);
@@ -219,8 +219,10 @@ void WorkerProcess::fail(const std::string& cause, const std::string& what, bool
     const auto until = Clock::now() + std::chrono::milliseconds(kExitGraceMs);
     while (!reaped && Clock::now() < until) {
       const pid_t r = ::waitpid(pid, &status, WNOHANG);
-      if (r == pid) reaped = true;
-      else drain_log(10);
+      if (r == pid)
+        reaped = true;
+      else
+        drain_log(10);
     }
   }
   std::string reason = cause;
@@ -228,8 +230,10 @@ void WorkerProcess::fail(const std::string& cause, const std::string& what, bool
     ::kill(pid, SIGKILL);
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
-    if (by_itself) reason += "; it did not end within 2 s and was killed";
-    else reason += "; killed";
+    if (by_itself)
+      reason += "; it did not end within 2 s and was killed";
+    else
+      reason += "; killed";
   } else {
     reason = describe_status(status);
   }
@@ -237,8 +241,8 @@ void WorkerProcess::fail(const std::string& cause, const std::string& what, bool
   awaiting_ = false;
   drain_log(kLogDrainMs);
   const std::string output = last_output();
-  const std::string message = "simulator process " + std::to_string(pid) + " lost during " +
-                              what + ": " + reason +
+  const std::string message = "simulator process " + std::to_string(pid) + " lost during " + what +
+                              ": " + reason +
                               (output.empty() ? "" : "; its last output: " + output);
   if (log_file_fd_ >= 0) {
     const std::string line = "[gin] " + message + "\n";
@@ -262,7 +266,8 @@ bool WorkerProcess::wait_ready(int fd, short events) {
   // Drains the worker's output meanwhile (a full output pipe would block the worker and look
   // like a hang).
   while (true) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline_ - Clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline_ - Clock::now());
     if (left.count() < 0) return false;
     pollfd p[2] = {{fd, events, 0}, {log_fd_, POLLIN, 0}};
     const int n = ::poll(p, log_fd_ >= 0 ? 2 : 1, static_cast<int>(left.count()) + 1);
@@ -274,12 +279,12 @@ bool WorkerProcess::wait_ready(int fd, short events) {
 
 void WorkerProcess::send(const std::string& request, const std::string& what, double timeout_s) {
   GIN_CHECK(alive(), "WorkerProcess::send on a simulator process that is gone");
-  GIN_CHECK(!awaiting_, "WorkerProcess::send(" << what << ") while the reply to "
-                                               << pending_what_ << " is awaited");
+  GIN_CHECK(!awaiting_, "WorkerProcess::send(" << what << ") while the reply to " << pending_what_
+                                               << " is awaited");
   pending_timeout_s_ = timeout_s >= 0.0 ? timeout_s : launch_.timeout_s;
   pending_what_ = what;
-  deadline_ = Clock::now() +
-              std::chrono::microseconds(static_cast<long long>(std::ceil(pending_timeout_s_ * 1e6)));
+  deadline_ = Clock::now() + std::chrono::microseconds(
+                                 static_cast<long long>(std::ceil(pending_timeout_s_ * 1e6)));
   std::size_t sent = 0;
   while (sent < request.size()) {
     const ssize_t n = ::write(request_fd_, request.data() + sent, request.size() - sent);

@@ -32,8 +32,8 @@
 namespace gin::envs {
 
 struct WorkerLaunch {
-  std::string program;   ///< path of gin-env-worker
-  std::string log_file;  ///< the worker's output is appended here; empty: memory only
+  std::string program;      ///< path of gin-env-worker
+  std::string log_file;     ///< the worker's output is appended here; empty: memory only
   double timeout_s = 30.0;  ///< s an exchange may take before the worker counts as hung
   /// false: GIN_FAULT_KILL_AT and GIN_FAULT_SIGNAL_AT are removed from the worker's
   /// environment (restarted workers; gin/fault.h)

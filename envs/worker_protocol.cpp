@@ -26,9 +26,13 @@ struct OptionsWriter {
   void put(bool v) { w.boolean(v); }
   void put(const std::string& v) { w.str(v); }
   template <class T, class... Rest>
-  void operator()(const char*, T& value, Rest&&...) { put(value); }
+  void operator()(const char*, T& value, Rest&&...) {
+    put(value);
+  }
   template <class G>
-  void group(const char*, G& g) { g.visit(*this); }
+  void group(const char*, G& g) {
+    g.visit(*this);
+  }
 };
 
 struct OptionsReader {
@@ -38,9 +42,13 @@ struct OptionsReader {
   void get(const char* name, bool& v) { v = r.boolean(name); }
   void get(const char* name, std::string& v) { v = r.str(name); }
   template <class T, class... Rest>
-  void operator()(const char* name, T& value, Rest&&...) { get(name, value); }
+  void operator()(const char* name, T& value, Rest&&...) {
+    get(name, value);
+  }
   template <class G>
-  void group(const char*, G& g) { g.visit(*this); }
+  void group(const char*, G& g) {
+    g.visit(*this);
+  }
 };
 
 void write_polyline(Writer& w, const Polyline& line) {
@@ -77,8 +85,8 @@ void write_agent(Writer& w, const AgentState& a) {
 AgentState read_agent(Reader& r) {
   AgentState a;
   a.id = r.i64("agent.id");
-  for (double* v : {&a.x, &a.y, &a.yaw, &a.vx, &a.vy, &a.ax, &a.ay, &a.yaw_rate, &a.length,
-                    &a.width})
+  for (double* v :
+       {&a.x, &a.y, &a.yaw, &a.vx, &a.vy, &a.ax, &a.ay, &a.yaw_rate, &a.length, &a.width})
     *v = r.f64("agent state");
   return a;
 }
@@ -113,17 +121,28 @@ Observation read_observation(Reader& r) {
 
 std::string message_name(std::uint16_t type) {
   switch (static_cast<MessageType>(type)) {
-    case MessageType::kInit: return "Init";
-    case MessageType::kReset: return "Reset";
-    case MessageType::kStep: return "Step";
-    case MessageType::kInjectFault: return "InjectFault";
-    case MessageType::kNpcStates: return "NpcStates";
-    case MessageType::kReady: return "Ready";
-    case MessageType::kResetDone: return "ResetDone";
-    case MessageType::kStepDone: return "StepDone";
-    case MessageType::kAck: return "Ack";
-    case MessageType::kNpcList: return "NpcList";
-    case MessageType::kError: return "Error";
+    case MessageType::kInit:
+      return "Init";
+    case MessageType::kReset:
+      return "Reset";
+    case MessageType::kStep:
+      return "Step";
+    case MessageType::kInjectFault:
+      return "InjectFault";
+    case MessageType::kNpcStates:
+      return "NpcStates";
+    case MessageType::kReady:
+      return "Ready";
+    case MessageType::kResetDone:
+      return "ResetDone";
+    case MessageType::kStepDone:
+      return "StepDone";
+    case MessageType::kAck:
+      return "Ack";
+    case MessageType::kNpcList:
+      return "NpcList";
+    case MessageType::kError:
+      return "Error";
   }
   return "unknown type " + std::to_string(type);
 }
@@ -172,9 +191,7 @@ Writer::Writer(MessageType type) {
   u32(0);  // length, set by finish()
 }
 
-void Writer::raw(const void* p, std::size_t n) {
-  bytes_.append(static_cast<const char*>(p), n);
-}
+void Writer::raw(const void* p, std::size_t n) { bytes_.append(static_cast<const char*>(p), n); }
 
 void Writer::str(const std::string& s) {
   u32(static_cast<std::uint32_t>(s.size()));
@@ -196,19 +213,43 @@ void Reader::fail(const std::string& what) const {
 
 void Reader::raw(void* out, std::size_t n, const char* field, const char* kind) {
   if (data_.size() - pos_ < n)
-    fail(std::string("truncated at byte ") + std::to_string(pos_) + ": expected " + field +
-         " (" + kind + ", " + std::to_string(n) + " bytes), " +
-         std::to_string(data_.size() - pos_) + " left");
+    fail(std::string("truncated at byte ") + std::to_string(pos_) + ": expected " + field + " (" +
+         kind + ", " + std::to_string(n) + " bytes), " + std::to_string(data_.size() - pos_) +
+         " left");
   std::memcpy(out, data_.data() + pos_, n);
   pos_ += n;
 }
 
-std::uint8_t Reader::u8(const char* f) { std::uint8_t v; raw(&v, 1, f, "u8"); return v; }
-std::uint32_t Reader::u32(const char* f) { std::uint32_t v; raw(&v, 4, f, "u32"); return v; }
-std::int32_t Reader::i32(const char* f) { std::int32_t v; raw(&v, 4, f, "i32"); return v; }
-std::uint64_t Reader::u64(const char* f) { std::uint64_t v; raw(&v, 8, f, "u64"); return v; }
-std::int64_t Reader::i64(const char* f) { std::int64_t v; raw(&v, 8, f, "i64"); return v; }
-double Reader::f64(const char* f) { double v; raw(&v, 8, f, "f64"); return v; }
+std::uint8_t Reader::u8(const char* f) {
+  std::uint8_t v;
+  raw(&v, 1, f, "u8");
+  return v;
+}
+std::uint32_t Reader::u32(const char* f) {
+  std::uint32_t v;
+  raw(&v, 4, f, "u32");
+  return v;
+}
+std::int32_t Reader::i32(const char* f) {
+  std::int32_t v;
+  raw(&v, 4, f, "i32");
+  return v;
+}
+std::uint64_t Reader::u64(const char* f) {
+  std::uint64_t v;
+  raw(&v, 8, f, "u64");
+  return v;
+}
+std::int64_t Reader::i64(const char* f) {
+  std::int64_t v;
+  raw(&v, 8, f, "i64");
+  return v;
+}
+double Reader::f64(const char* f) {
+  double v;
+  raw(&v, 8, f, "f64");
+  return v;
+}
 
 bool Reader::boolean(const char* f) {
   const std::uint8_t v = u8(f);
@@ -220,8 +261,8 @@ std::string Reader::str(const char* f) {
   const std::uint32_t n = u32(f);
   if (data_.size() - pos_ < n)
     fail(std::string("truncated at byte ") + std::to_string(pos_) + ": expected " + f +
-         " (a string of " + std::to_string(n) + " bytes), " +
-         std::to_string(data_.size() - pos_) + " left");
+         " (a string of " + std::to_string(n) + " bytes), " + std::to_string(data_.size() - pos_) +
+         " left");
   std::string s = data_.substr(pos_, n);
   pos_ += n;
   return s;
@@ -330,8 +371,8 @@ void write(Writer& w, const ResetRequest& m) {
   const ScenarioSpec& s = m.scenario;
   write_strings(w, s.route_edges);
   w.i32(s.start_lane);
-  for (double v : {s.start_pos, s.route_length, s.ego_speed, s.ego_lateral_offset,
-                   s.ego_yaw_offset})
+  for (double v :
+       {s.start_pos, s.route_length, s.ego_speed, s.ego_lateral_offset, s.ego_yaw_offset})
     w.f64(v);
   w.u32(static_cast<std::uint32_t>(s.npcs.size()));
   for (const NpcSpec& n : s.npcs) {
@@ -351,8 +392,8 @@ void read(Reader& r, ResetRequest& m) {
   ScenarioSpec& s = m.scenario;
   s.route_edges = read_strings(r, "scenario.route_edges");
   s.start_lane = r.i32("scenario.start_lane");
-  for (double* v : {&s.start_pos, &s.route_length, &s.ego_speed, &s.ego_lateral_offset,
-                    &s.ego_yaw_offset})
+  for (double* v :
+       {&s.start_pos, &s.route_length, &s.ego_speed, &s.ego_lateral_offset, &s.ego_yaw_offset})
     *v = r.f64("scenario start");
   s.npcs.resize(r.count("scenario.npcs", 4 + 8 + 8 + 1 + 1 + 4));
   for (NpcSpec& n : s.npcs) {

@@ -33,7 +33,8 @@
 namespace gin::envs::protocol {
 
 inline constexpr std::uint32_t kMagic = 0x574E4947u;  // bytes 'G' 'I' 'N' 'W' little-endian
-inline constexpr std::uint16_t kVersion = 3;  // 2: InitRequest had single_episode (wave 2 session 3)
+inline constexpr std::uint16_t kVersion =
+    3;  // 2: InitRequest had single_episode (wave 2 session 3)
 inline constexpr std::size_t kHeaderBytes = 12;
 /// Largest payload accepted (the Ready message carries the whole road network: about 0.2 MB
 /// for the default map).
@@ -102,7 +103,7 @@ struct ResetRequest {
 struct ResetReply {
   static constexpr MessageType kType = MessageType::kResetDone;
   Observation observation;
-  Polyline route;                        ///< the global path's points
+  Polyline route;  ///< the global path's points
   std::vector<std::string> route_edges;
   std::int32_t live_npcs = 0;
 };

@@ -144,7 +144,8 @@ std::string runner_state_to_yaml(const RunnerState& s) {
      << "\nnext_checkpoint: " << s.next_checkpoint << "\nbest_success: " << s.best_success
      << "\nbest_distance: " << s.best_distance << "\nsim_faults: " << s.sim_faults
      << "\nnext_episode: " << s.next_episode << "\nenv_episodes: [";
-  for (std::size_t i = 0; i < s.env_episodes.size(); ++i) os << (i ? ", " : "") << s.env_episodes[i];
+  for (std::size_t i = 0; i < s.env_episodes.size(); ++i)
+    os << (i ? ", " : "") << s.env_episodes[i];
   os << "]\n";
   return os.str();
 }

@@ -21,7 +21,7 @@ struct RunnerState {
   long next_checkpoint = 0;    ///< env step at or after which the next checkpoint is written
   double best_success = -1.0;  ///< best evaluation so far (success rate, then distance)
   double best_distance = -1.0;
-  long sim_faults = 0;         ///< episodes cut by SUMO errors
+  long sim_faults = 0;  ///< episodes cut by SUMO errors
   /// The next episode number to start (its seed index); with one environment = episode.
   long next_episode = 0;
   /// Per training environment (train.envs), the episode it was running; a resumed run starts

@@ -43,7 +43,8 @@ pid_t spawn_self(const std::vector<std::string>& argv, const ChildOptions& optio
   for (auto& x : extra) env.push_back(x.data());
   env.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, &attributes, args.data(), env.data());
+  const int rc =
+      posix_spawn(&pid, "/proc/self/exe", &actions, &attributes, args.data(), env.data());
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attributes);
   if (rc != 0) throw Error("cannot start a training process: " + std::string(std::strerror(rc)));
@@ -58,7 +59,8 @@ std::string ChildExit::describe() const {
 ChildExit wait_child(pid_t pid) {
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw Error("waiting for the training process: " + std::string(std::strerror(errno)));
+    if (errno != EINTR)
+      throw Error("waiting for the training process: " + std::string(std::strerror(errno)));
   }
   ChildExit e;
   if (WIFEXITED(status)) e.exit_code = WEXITSTATUS(status);

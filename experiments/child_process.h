@@ -10,7 +10,7 @@
 namespace gin::experiments {
 
 struct ChildOptions {
-  std::string log_path;  ///< stdout and stderr appended to this file (empty: inherited)
+  std::string log_path;            ///< stdout and stderr appended to this file (empty: inherited)
   bool own_process_group = false;  ///< terminal signals (Ctrl-C) then reach only the parent
   std::vector<std::string> environment;  ///< extra NAME=VALUE entries on top of ours
 };

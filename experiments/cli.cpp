@@ -4,7 +4,6 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-
 #include <csignal>
 #include <limits>
 
@@ -58,11 +57,13 @@ int resolve_workers(const SimulationArgs& args) {
   if (args.gui) {
     const char* display = std::getenv("DISPLAY");
     if (display == nullptr || *display == '\0')
-      throw UsageError("--gui needs a display, and $DISPLAY is not set: run it in a desktop "
-                       "session (or under xvfb-run), or leave --gui out");
+      throw UsageError(
+          "--gui needs a display, and $DISPLAY is not set: run it in a desktop "
+          "session (or under xvfb-run), or leave --gui out");
     if (args.workers > 1)
-      throw UsageError("--gui shows one simulation: use --workers 1 (or leave --workers out), got " +
-                       std::to_string(args.workers));
+      throw UsageError(
+          "--gui shows one simulation: use --workers 1 (or leave --workers out), got " +
+          std::to_string(args.workers));
     return 1;
   }
   return args.workers > 0 ? args.workers : default_workers();

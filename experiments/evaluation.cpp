@@ -27,8 +27,8 @@ struct StoredStep {
 };
 
 /// A frame store for the evaluation's prediction windows (GIN only).
-std::unique_ptr<replay::FrameStore> prediction_store(algos::Agent& agent,
-                                                     const Config& config, int episodes) {
+std::unique_ptr<replay::FrameStore> prediction_store(algos::Agent& agent, const Config& config,
+                                                     int episodes) {
   replay::FrameStoreOptions o = agent.replay().options();
   o.capacity = static_cast<long>(episodes) *
                static_cast<long>(std::ceil(config.env.max_episode_seconds / config.env.dt) + 2);
@@ -37,7 +37,8 @@ std::unique_ptr<replay::FrameStore> prediction_store(algos::Agent& agent,
 }
 
 /// Masked ADE over all prediction windows of the evaluation episodes, in chunks.
-void add_prediction_error(algos::Wcsac& agent, replay::FrameStore& store, EvaluationResult& result) {
+void add_prediction_error(algos::Wcsac& agent, replay::FrameStore& store,
+                          EvaluationResult& result) {
   std::vector<long> all;
   for (long i = 0; i < store.records(); ++i)
     if (store.has_transition(i)) all.push_back(i);
@@ -74,8 +75,8 @@ EvaluationResult evaluate(algos::Agent& agent, envs::EnvPool& pool, const Config
   const auto envs = static_cast<std::size_t>(pool.size());
   std::vector<algos::ActingState> acting(envs);
   std::vector<std::vector<StoredStep>> steps(envs);  // per environment, its episode so far
-  std::map<int, std::vector<StoredStep>> ended;       // per episode, until its turn
-  std::vector<EpisodeSummary> evaluated;              // the episodes not lost to the simulator
+  std::map<int, std::vector<StoredStep>> ended;      // per episode, until its turn
+  std::vector<EpisodeSummary> evaluated;             // the episodes not lost to the simulator
 
   EpisodeCallbacks cb;
   cb.seed = [&](int k) { return eval_episode_seed(config.seed, k); };
@@ -107,8 +108,10 @@ EvaluationResult evaluate(algos::Agent& agent, envs::EnvPool& pool, const Config
     else if (end.summary.reason == "sim_error")
       spdlog::warn("evaluation episode {}: lost to sim_error at step {}", end.episode,
                    end.summary.steps);
-    if (end.summary.reason == "sim_error") result.sim_error_episodes += 1;
-    else evaluated.push_back(end.summary);
+    if (end.summary.reason == "sim_error")
+      result.sim_error_episodes += 1;
+    else
+      evaluated.push_back(end.summary);
     result.episodes.push_back(end.summary);
     if (store) {
       for (const StoredStep& s : ended[end.episode])
@@ -120,15 +123,16 @@ EvaluationResult evaluate(algos::Agent& agent, envs::EnvPool& pool, const Config
   };
   run_episodes(pool, episodes, cb);
   result.metrics = aggregate(evaluated);
-  if (gin_agent && store && store->transitions() > 0) add_prediction_error(*gin_agent, *store, result);
+  if (gin_agent && store && store->transitions() > 0)
+    add_prediction_error(*gin_agent, *store, result);
   return result;
 }
 
 std::string evaluation_json(const EvaluationResult& r, long step, const std::string& checkpoint) {
   std::ostringstream os;
   os.precision(10);
-  os << "{\"step\": " << step << ", \"checkpoint\": \"" << checkpoint << "\", \"metrics\": "
-     << metrics_to_json(r.metrics);
+  os << "{\"step\": " << step << ", \"checkpoint\": \"" << checkpoint
+     << "\", \"metrics\": " << metrics_to_json(r.metrics);
   if (r.has_prediction) os << ", \"ade\": " << r.ade << ", \"fde\": " << r.fde;
   os << ", \"sim_error_episodes\": " << r.sim_error_episodes;
   os << ", \"episodes\": [";
@@ -137,8 +141,8 @@ std::string evaluation_json(const EvaluationResult& r, long step, const std::str
     os << (i ? ", " : "") << "{\"return\": " << e.episode_return << ", \"cost\": " << e.cost
        << ", \"distance\": " << e.distance << ", \"steps\": " << e.steps
        << ", \"success\": " << (e.success ? "true" : "false")
-       << ", \"collision\": " << (e.collision ? "true" : "false") << ", \"reason\": \""
-       << e.reason << "\"}";
+       << ", \"collision\": " << (e.collision ? "true" : "false") << ", \"reason\": \"" << e.reason
+       << "\"}";
   }
   os << "]}\n";
   return os.str();

@@ -28,12 +28,14 @@ modules::ExportReport export_checkpoint(const Config& config, const std::string&
   GIN_CHECK(w != nullptr, "gin export: the agent is not algos::Wcsac");
   const std::string kind = w->state_kind();
   if (kind == "hmm" || kind == "random_noise")
-    throw UsageError("gin export: this run's state encoder (model.encoder " + kind + ") cannot be "
-                     "exported: " + (kind == "hmm"
-                         ? "the HMM posterior is filtered in Eigen, outside torch, so there is "
-                           "no graph to trace"
-                         : "it draws new noise at every step, so there is no deterministic "
-                           "policy") +
+    throw UsageError("gin export: this run's state encoder (model.encoder " + kind +
+                     ") cannot be "
+                     "exported: " +
+                     (kind == "hmm"
+                          ? "the HMM posterior is filtered in Eigen, outside torch, so there is "
+                            "no graph to trace"
+                          : "it draws new noise at every step, so there is no deterministic "
+                            "policy") +
                      "; every other composition (sac, wcsac, gin with social or vgru, either "
                      "head) exports");
   modules::ExportedModel model;

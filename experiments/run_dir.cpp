@@ -14,8 +14,9 @@ namespace fs = std::filesystem;
 RunDirectory RunDirectory::create(const std::string& root) {
   std::error_code ec;
   if (fs::exists(root) && !fs::is_empty(root, ec))
-    throw UsageError("run directory '" + root +
-                     "' exists and is not empty: use --resume to continue it, or another --run-dir");
+    throw UsageError(
+        "run directory '" + root +
+        "' exists and is not empty: use --resume to continue it, or another --run-dir");
   fs::create_directories(fs::path(root) / "checkpoints", ec);
   if (ec) throw Error(root + ": cannot create run directory: " + ec.message());
   return RunDirectory{root};
@@ -29,15 +30,21 @@ RunDirectory RunDirectory::open(const std::string& root) {
   return run;
 }
 
-RunDirectory RunDirectory::from_run_or_checkpoint(const std::string& path, std::string* checkpoint) {
+RunDirectory RunDirectory::from_run_or_checkpoint(const std::string& path,
+                                                  std::string* checkpoint) {
   const fs::path p(path);
-  if (!fs::exists(p)) throw UsageError("'" + path + "' does not exist (expected a run directory or a checkpoint)");
+  if (!fs::exists(p))
+    throw UsageError("'" + path + "' does not exist (expected a run directory or a checkpoint)");
   if (fs::exists(p / "config.yaml")) {
     RunDirectory run{path};
     if (checkpoint) {
-      if (fs::exists(run.best_checkpoint())) *checkpoint = run.best_checkpoint();
-      else if (fs::exists(run.latest_checkpoint())) *checkpoint = run.latest_checkpoint();
-      else throw CheckpointError("run '" + path + "' has no checkpoint (checkpoints/best or checkpoints/latest)");
+      if (fs::exists(run.best_checkpoint()))
+        *checkpoint = run.best_checkpoint();
+      else if (fs::exists(run.latest_checkpoint()))
+        *checkpoint = run.latest_checkpoint();
+      else
+        throw CheckpointError("run '" + path +
+                              "' has no checkpoint (checkpoints/best or checkpoints/latest)");
     }
     return run;
   }
@@ -47,7 +54,8 @@ RunDirectory RunDirectory::from_run_or_checkpoint(const std::string& path, std::
     if (checkpoint) *checkpoint = path;
     return RunDirectory{run_root.string()};
   }
-  throw UsageError("'" + path + "' is neither a run directory (with config.yaml) nor a checkpoint inside one");
+  throw UsageError("'" + path +
+                   "' is neither a run directory (with config.yaml) nor a checkpoint inside one");
 }
 
 namespace {

@@ -32,11 +32,29 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-const std::vector<std::string> kTrainColumns = {
-    "episode", "step", "return", "cost", "aux_cost", "distance", "steps", "success",
-    "collision", "reason", "q_loss", "actor_loss", "cost_mean_loss", "cost_variance_loss",
-    "prediction_loss", "prediction_ade", "q_mean", "qc_mean", "cvar_mean", "kappa", "beta",
-    "entropy", "lr"};
+const std::vector<std::string> kTrainColumns = {"episode",
+                                                "step",
+                                                "return",
+                                                "cost",
+                                                "aux_cost",
+                                                "distance",
+                                                "steps",
+                                                "success",
+                                                "collision",
+                                                "reason",
+                                                "q_loss",
+                                                "actor_loss",
+                                                "cost_mean_loss",
+                                                "cost_variance_loss",
+                                                "prediction_loss",
+                                                "prediction_ade",
+                                                "q_mean",
+                                                "qc_mean",
+                                                "cvar_mean",
+                                                "kappa",
+                                                "beta",
+                                                "entropy",
+                                                "lr"};
 
 /// The reward the loss test fault (GIN_FAULT_LOSS_STEP) writes: finite, so the replay takes it,
 /// and large enough for the critic loss to overflow.
@@ -57,8 +75,10 @@ std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const long s = static_cast<long>(seconds);
   char buf[32];
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
-  else std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
   return buf;
 }
 
@@ -70,18 +90,18 @@ std::string checkpoint_hint(const std::string& last_checkpoint) {
 
 /// Stops training with a message naming the loss and the step when an update is not finite.
 void check_finite(const algos::UpdateStats& s, long step, const std::string& last_checkpoint) {
-  const std::pair<const char*, double> losses[] = {
-      {"q_loss", s.q_loss},
-      {"actor_loss", s.actor_loss},
-      {"entropy_loss", s.entropy_loss},
-      {"cost_mean_loss", s.cost_mean_loss},
-      {"cost_variance_loss", s.cost_variance_loss},
-      {"kappa_loss", s.kappa_loss},
-      {"prediction_loss", s.prediction_loss}};
+  const std::pair<const char*, double> losses[] = {{"q_loss", s.q_loss},
+                                                   {"actor_loss", s.actor_loss},
+                                                   {"entropy_loss", s.entropy_loss},
+                                                   {"cost_mean_loss", s.cost_mean_loss},
+                                                   {"cost_variance_loss", s.cost_variance_loss},
+                                                   {"kappa_loss", s.kappa_loss},
+                                                   {"prediction_loss", s.prediction_loss}};
   for (const auto& [name, v] : losses)
     if (!std::isfinite(v))
       throw NumericalError(std::string(name) + " is " + (std::isnan(v) ? "NaN" : "infinite") +
-                           " at env step " + std::to_string(step) + checkpoint_hint(last_checkpoint));
+                           " at env step " + std::to_string(step) +
+                           checkpoint_hint(last_checkpoint));
 }
 
 std::string first_difference(const std::string& a, const std::string& b) {
@@ -104,10 +124,10 @@ long restart_count_from_environment() {
 
 /// The trainer's test faults, read through gin/fault.h (its list of GIN_FAULT_* settings).
 struct Trainer::TestFaults {
-  long sumo_step = -1;     ///< GIN_FAULT_SUMO_STEP
-  bool sumo_throw = false; ///< GIN_FAULT_SUMO_KIND=throw
-  long loss_step = -1;     ///< GIN_FAULT_LOSS_STEP
-  long abort_step = -1;    ///< GIN_FAULT_ABORT_STEP, in a first attempt only
+  long sumo_step = -1;      ///< GIN_FAULT_SUMO_STEP
+  bool sumo_throw = false;  ///< GIN_FAULT_SUMO_KIND=throw
+  long loss_step = -1;      ///< GIN_FAULT_LOSS_STEP
+  long abort_step = -1;     ///< GIN_FAULT_ABORT_STEP, in a first attempt only
 
   static TestFaults read(std::uint64_t seed, long restart_count) {
     TestFaults f;
@@ -170,9 +190,9 @@ Trainer::Trainer(const Config& config, const RunDirectory& run_dir, bool resume)
   restart_count_ = restart_count_from_environment();
   faults_ = std::make_unique<TestFaults>(TestFaults::read(config_.seed, restart_count_));
   if (faults_->sumo_step > 0) {
-    pool_->env(0).inject_fault(static_cast<int>(faults_->sumo_step),
-                               faults_->sumo_throw ? envs::FaultKind::kThrow
-                                                   : envs::FaultKind::kSumoError);
+    pool_->env(0).inject_fault(
+        static_cast<int>(faults_->sumo_step),
+        faults_->sumo_throw ? envs::FaultKind::kThrow : envs::FaultKind::kSumoError);
     spdlog::warn("test hook: SUMO fault injected at episode step {}", faults_->sumo_step);
   }
   restore(resume);
@@ -211,8 +231,7 @@ void Trainer::restore(bool resume) {
     for (int i = 0; i < pool_->size(); ++i) running.push_back(state_.next_episode + i);
   if (static_cast<int>(running.size()) != pool_->size())
     throw CheckpointError(dir + ": the checkpoint has " + std::to_string(running.size()) +
-                          " training environments, train.envs is " +
-                          std::to_string(pool_->size()));
+                          " training environments, train.envs is " + std::to_string(pool_->size()));
   for (int i = 0; i < pool_->size(); ++i) {
     auto slot = std::make_unique<Slot>();
     slot->env = i;
@@ -223,13 +242,13 @@ void Trainer::restore(bool resume) {
   }
   if (restart_count_ > 0)
     for (long e : first_episodes_)
-      spdlog::warn("restart {} after a crash: episode {} gets another traffic seed",
-                   restart_count_, e);
+      spdlog::warn("restart {} after a crash: episode {} gets another traffic seed", restart_count_,
+                   e);
 }
 
 std::uint64_t Trainer::episode_seed(long episode) const {
-  const std::uint64_t seed = derive_seed(derive_seed(config_.seed, "train_episodes"),
-                                         static_cast<std::uint64_t>(episode));
+  const std::uint64_t seed =
+      derive_seed(derive_seed(config_.seed, "train_episodes"), static_cast<std::uint64_t>(episode));
   // After a crash, `gin train --restarts` starts attempt k with GIN_RESTART_COUNT=k. Resuming
   // from the same checkpoint is deterministic, so the first episodes would meet the same crash
   // again (one did, three times in a row, in the CPU-preset run): those get another traffic
@@ -241,7 +260,8 @@ std::uint64_t Trainer::episode_seed(long episode) const {
 
 void Trainer::start_episodes(const std::vector<int>& envs) {
   std::vector<envs::EnvPool::ResetRequest> requests;
-  for (int i : envs) requests.push_back({i, episode_seed(slots_[static_cast<std::size_t>(i)]->episode)});
+  for (int i : envs)
+    requests.push_back({i, episode_seed(slots_[static_cast<std::size_t>(i)]->episode)});
   const auto outcomes = pool_->reset(requests);
   for (std::size_t k = 0; k < envs.size(); ++k) {
     // A simulator that cannot start an episode (twice in a row: envs/navigation_env.h) is not
@@ -259,13 +279,29 @@ void Trainer::write_episode_row(Loop& loop, Slot& slot, const std::string& reaso
   EpisodeSummary& e = slot.summary;
   const algos::UpdateStats& s = loop.stats;
   e.reason = reason;
-  train_log_.append({std::to_string(slot.episode), std::to_string(state_.step),
-                     num(e.episode_return), num(e.cost), num(slot.aux_cost), num(e.distance),
-                     std::to_string(e.steps), e.success ? "1" : "0", e.collision ? "1" : "0",
-                     reason, num(s.q_loss), num(s.actor_loss), num(s.cost_mean_loss),
-                     num(s.cost_variance_loss), num(s.prediction_loss), num(s.prediction_ade),
-                     num(s.q_mean), num(s.qc_mean), num(s.cvar_mean), num(s.kappa), num(s.beta),
-                     num(s.entropy), num(s.lr)});
+  train_log_.append({std::to_string(slot.episode),
+                     std::to_string(state_.step),
+                     num(e.episode_return),
+                     num(e.cost),
+                     num(slot.aux_cost),
+                     num(e.distance),
+                     std::to_string(e.steps),
+                     e.success ? "1" : "0",
+                     e.collision ? "1" : "0",
+                     reason,
+                     num(s.q_loss),
+                     num(s.actor_loss),
+                     num(s.cost_mean_loss),
+                     num(s.cost_variance_loss),
+                     num(s.prediction_loss),
+                     num(s.prediction_ade),
+                     num(s.q_mean),
+                     num(s.qc_mean),
+                     num(s.cvar_mean),
+                     num(s.kappa),
+                     num(s.beta),
+                     num(s.entropy),
+                     num(s.lr)});
   state_.train_rows += 1;
   state_.episode += 1;
   loop.last_episode = e;
@@ -286,9 +322,8 @@ EvaluationResult Trainer::run_evaluation() {
   if (!eval_pool_) {
     envs::SimulatorOptions simulator;
     simulator.log_file = (fs::path(run_.root) / "sumo.log").string();
-    eval_pool_ = std::make_unique<envs::EnvPool>(config_.env, config_.seed,
-                                                 std::min(config_.train.envs, config_.eval.episodes),
-                                                 simulator);
+    eval_pool_ = std::make_unique<envs::EnvPool>(
+        config_.env, config_.seed, std::min(config_.train.envs, config_.eval.episodes), simulator);
   }
   const EvaluationResult r = evaluate(*agent_, *eval_pool_, config_, config_.eval.episodes);
   std::vector<std::string> row{std::to_string(state_.step), std::to_string(r.metrics.episodes)};
@@ -430,8 +465,8 @@ bool Trainer::step_environments(Loop& loop) {
     checkpoint(loop);
     return false;
   }
-  const algos::ActMode mode = state_.step < config_.train.random_steps ? algos::ActMode::kUniform
-                                                                        : algos::ActMode::kSample;
+  const algos::ActMode mode =
+      state_.step < config_.train.random_steps ? algos::ActMode::kUniform : algos::ActMode::kSample;
   std::vector<algos::ActInput> inputs;
   for (auto& slot : slots_)
     inputs.push_back({&slot->observation.frame, &slot->observation.path_features, &slot->acting});
@@ -468,13 +503,14 @@ void Trainer::log_progress(Loop& loop, bool force) {
   // of magnitude faster than training, so a whole-run average would promise minutes.
   loop.smoothed_rate = loop.smoothed_rate < 0 ? recent : 0.7 * loop.smoothed_rate + 0.3 * recent;
   const double rate = loop.smoothed_rate;
-  spdlog::info("step {}/{} ({:.1f}%) {:.1f} steps/s ETA {} | episodes {} last return {:.2f} "
-               "cost {:.2f} {} | best eval success {:.2f}",
-               state_.step, total, 100.0 * state_.step / total, rate,
-               format_duration((total - state_.step) / std::max(rate, 1e-9)), state_.episode,
-               loop.last_episode.episode_return, loop.last_episode.cost,
-               loop.last_episode.reason.empty() ? "-" : loop.last_episode.reason,
-               std::max(0.0, loop.last_success));
+  spdlog::info(
+      "step {}/{} ({:.1f}%) {:.1f} steps/s ETA {} | episodes {} last return {:.2f} "
+      "cost {:.2f} {} | best eval success {:.2f}",
+      state_.step, total, 100.0 * state_.step / total, rate,
+      format_duration((total - state_.step) / std::max(rate, 1e-9)), state_.episode,
+      loop.last_episode.episode_return, loop.last_episode.cost,
+      loop.last_episode.reason.empty() ? "-" : loop.last_episode.reason,
+      std::max(0.0, loop.last_success));
 }
 
 void Trainer::finish(Loop& loop) {
@@ -485,9 +521,10 @@ void Trainer::finish(Loop& loop) {
   if (loop.last_checkpoint_step != state_.step) checkpoint(loop);
   io::write_file_atomic(run_.eval_json(),
                         evaluation_json(final_eval, state_.step, run_.latest_checkpoint()));
-  spdlog::info("training finished: {} steps, {} episodes, {} SUMO faults (episodes ended as "
-               "sim_error); run in {}",
-               state_.step, state_.episode, state_.sim_faults, run_.root);
+  spdlog::info(
+      "training finished: {} steps, {} episodes, {} SUMO faults (episodes ended as "
+      "sim_error); run in {}",
+      state_.step, state_.episode, state_.sim_faults, run_.root);
 }
 
 bool Trainer::run() {

@@ -41,10 +41,10 @@ class Trainer {
   const RunnerState& state() const { return state_; }
 
  private:
-  struct Slot;       // one training environment's episode (trainer.cpp)
-  struct Loop;       // what one run() keeps between steps (trainer.cpp)
-  struct TestFaults; // the GIN_FAULT_* settings (gin/fault.h) that apply to this run
-  struct Taken;      // one environment's action and step outcome
+  struct Slot;        // one training environment's episode (trainer.cpp)
+  struct Loop;        // what one run() keeps between steps (trainer.cpp)
+  struct TestFaults;  // the GIN_FAULT_* settings (gin/fault.h) that apply to this run
+  struct Taken;       // one environment's action and step outcome
 
   void restore(bool resume);
   void start_episodes(const std::vector<int>& envs);

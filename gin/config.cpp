@@ -133,11 +133,16 @@ std::string scalar_text(const YAML::Node& node) {
 
 template <class T>
 constexpr const char* type_name() {
-  if constexpr (std::is_same_v<T, bool>) return "true or false";
-  else if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>) return "a non-negative integer";
-  else if constexpr (std::is_integral_v<T>) return "an integer";
-  else if constexpr (std::is_floating_point_v<T>) return "a number";
-  else return "a string";
+  if constexpr (std::is_same_v<T, bool>)
+    return "true or false";
+  else if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>)
+    return "a non-negative integer";
+  else if constexpr (std::is_integral_v<T>)
+    return "an integer";
+  else if constexpr (std::is_floating_point_v<T>)
+    return "a number";
+  else
+    return "a string";
 }
 
 /// Reads one section from a YAML mapping; unknown keys are reported after the section is read.
@@ -234,7 +239,8 @@ struct Reader {
       const std::string hint = suggestion(key, siblings);
       const std::string loc = where->at(key, it->first);
       std::string msg = loc + ": unknown key '" + key + "'";
-      if (!hint.empty()) msg += " (did you mean '" + hint + "'?)";
+      if (!hint.empty())
+        msg += " (did you mean '" + hint + "'?)";
       else {
         msg += "; allowed here: ";
         for (std::size_t i = 0; i < seen.size(); ++i) msg += (i ? ", " : "") + seen[i];
@@ -260,10 +266,14 @@ struct Writer {
   template <class T>
   void operator()(const char* name, T& value, const char* doc, const Rule& = {}) {
     std::string text;
-    if constexpr (std::is_same_v<T, std::string>) text = quote(value);
-    else if constexpr (std::is_same_v<T, bool>) text = value ? "true" : "false";
-    else if constexpr (std::is_integral_v<T>) text = std::to_string(value);
-    else text = format_number(value);
+    if constexpr (std::is_same_v<T, std::string>)
+      text = quote(value);
+    else if constexpr (std::is_same_v<T, bool>)
+      text = value ? "true" : "false";
+    else if constexpr (std::is_integral_v<T>)
+      text = std::to_string(value);
+    else
+      text = format_number(value);
     *out << std::string(indent, ' ') << name << ": " << text;
     if (doc && *doc) *out << "  # " << doc;
     *out << "\n";
@@ -299,7 +309,8 @@ void apply_override(YAML::Node& root, const std::string& text,
       }
     }
     std::string msg = "--set " + text + ": unknown key '" + key + "'";
-    if (best_d <= std::max<std::size_t>(2, key.size() / 3)) msg += " (did you mean '" + best + "'?)";
+    if (best_d <= std::max<std::size_t>(2, key.size() / 3))
+      msg += " (did you mean '" + best + "'?)";
     throw ConfigError(msg);
   }
   YAML::Node node;
@@ -325,7 +336,8 @@ void apply_override(YAML::Node& root, const std::string& text,
 }
 
 /// The node at a dotted key ("model.encoder"), or an empty node when the file does not set it.
-YAML::Node node_at(const YAML::Node& map, const std::vector<std::string>& parts, std::size_t i = 0) {
+YAML::Node node_at(const YAML::Node& map, const std::vector<std::string>& parts,
+                   std::size_t i = 0) {
   if (i == parts.size()) return map;
   if (!map.IsMap()) return YAML::Node();
   const YAML::Node next = map[parts[i]];
@@ -362,13 +374,14 @@ std::vector<CrossProblem> across_sections(const Config& c) {
                             ": the single-frame state needs model.encoder none" + instead}}});
   }
   if (algo == "gin" && encoder == "none")
-    problems.push_back(
-        {{{"model.encoder", "'none' is not allowed with algo.name gin: allowed: social, vgru, "
-                            "random_noise, hmm; for the single-frame state use algo.name sac or "
-                            "wcsac"},
-          {"algo.name", "'gin' is not allowed with model.encoder none: gin needs a social "
-                        "context (model.encoder social, vgru, random_noise or hmm); for the "
-                        "single-frame state use algo.name sac or wcsac"}}});
+    problems.push_back({{{"model.encoder",
+                          "'none' is not allowed with algo.name gin: allowed: social, vgru, "
+                          "random_noise, hmm; for the single-frame state use algo.name sac or "
+                          "wcsac"},
+                         {"algo.name",
+                          "'gin' is not allowed with model.encoder none: gin needs a social "
+                          "context (model.encoder social, vgru, random_noise or hmm); for the "
+                          "single-frame state use algo.name sac or wcsac"}}});
   return problems;
 }
 
@@ -396,11 +409,10 @@ Config parse_config(const std::string& yaml_text, const std::string& source,
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " +
-                      e.msg);
+    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) +
+                      ": malformed YAML: " + e.msg);
   }
-  if (root.IsDefined() && !root.IsNull() && !root.IsMap())
-  {
+  if (root.IsDefined() && !root.IsNull() && !root.IsMap()) {
     std::string sections;
     for (const auto& k : all_keys()) {
       const std::string top = k.substr(0, k.find('.'));

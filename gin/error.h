@@ -58,25 +58,24 @@ std::string to_display(const T& v) {
 }  // namespace gin
 
 /// Throws gin::Error with file and line when `cond` is false; `msg` is streamed (`"x=" << x`).
-#define GIN_CHECK(cond, msg)                                                   \
-  do {                                                                         \
-    if (!(cond)) {                                                             \
-      std::ostringstream gin_check_os_;                                        \
-      gin_check_os_ << msg;                                                    \
-      ::gin::detail::throw_check_failure(__FILE__, __LINE__, #cond,            \
-                                         gin_check_os_.str());                 \
-    }                                                                          \
+#define GIN_CHECK(cond, msg)                                                              \
+  do {                                                                                    \
+    if (!(cond)) {                                                                        \
+      std::ostringstream gin_check_os_;                                                   \
+      gin_check_os_ << msg;                                                               \
+      ::gin::detail::throw_check_failure(__FILE__, __LINE__, #cond, gin_check_os_.str()); \
+    }                                                                                     \
   } while (0)
 
-#define GIN_CHECK_OP_(a, b, op)                                                       \
-  do {                                                                                \
-    const auto& gin_a_ = (a);                                                         \
-    const auto& gin_b_ = (b);                                                         \
-    if (!(gin_a_ op gin_b_)) {                                                        \
-      ::gin::detail::throw_check_failure(                                             \
-          __FILE__, __LINE__, #a " " #op " " #b,                                      \
+#define GIN_CHECK_OP_(a, b, op)                                                            \
+  do {                                                                                     \
+    const auto& gin_a_ = (a);                                                              \
+    const auto& gin_b_ = (b);                                                              \
+    if (!(gin_a_ op gin_b_)) {                                                             \
+      ::gin::detail::throw_check_failure(                                                  \
+          __FILE__, __LINE__, #a " " #op " " #b,                                           \
           ::gin::detail::to_display(gin_a_) + " vs " + ::gin::detail::to_display(gin_b_)); \
-    }                                                                                 \
+    }                                                                                      \
   } while (0)
 
 /// Comparison checks that report both values: `GIN_CHECK_EQ(a, b)` -> "a == b (3 vs 4)".

@@ -20,7 +20,7 @@ constexpr int kTraceFileMode = 0644;
 struct State {
   bool active = false;  // any variable set: the fast path tests only this
   std::string kill_name;
-  long kill_at = 0;  // 0: no kill point
+  long kill_at = 0;         // 0: no kill point
   std::string signal_name;  // GIN_FAULT_SIGNAL_AT's point
   long signal_at = 0;       // 0: no signal point
   int signal = 0;
@@ -49,8 +49,8 @@ std::unique_ptr<State> read_environment() {
   if (const char* v = std::getenv(kSignalAtVariable); v && *v) {
     const std::string spec(v);
     const auto last = spec.rfind(':');
-    const auto middle = last == std::string::npos || last == 0 ? std::string::npos
-                                                               : spec.rfind(':', last - 1);
+    const auto middle =
+        last == std::string::npos || last == 0 ? std::string::npos : spec.rfind(':', last - 1);
     const std::string hit =
         middle == std::string::npos ? std::string() : spec.substr(middle + 1, last - middle - 1);
     char* end = nullptr;
@@ -68,8 +68,8 @@ std::unique_ptr<State> read_environment() {
     // O_CLOEXEC: processes this one starts (gin sweep, --restarts) open their own.
     s->trace_fd = ::open(path, O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, kTraceFileMode);
     if (s->trace_fd < 0)
-      throw Error(std::string(kTraceVariable) + "=" + path + ": cannot open the trace file: " +
-                  std::strerror(errno));
+      throw Error(std::string(kTraceVariable) + "=" + path +
+                  ": cannot open the trace file: " + std::strerror(errno));
   }
   s->active = s->kill_at > 0 || s->signal_at > 0 || s->trace_fd >= 0;
   return s;

@@ -43,9 +43,12 @@ NavigationMetrics aggregate(const std::vector<EpisodeSummary>& episodes) {
 }
 
 std::vector<std::pair<std::string, MeanStd>> metric_list(const NavigationMetrics& m) {
-  return {{"return", m.episode_return},     {"success_rate", m.success_rate},
-          {"distance", m.distance},         {"cost", m.cost},
-          {"collision_rate", m.collision_rate}, {"survival_step", m.survival_step},
+  return {{"return", m.episode_return},
+          {"success_rate", m.success_rate},
+          {"distance", m.distance},
+          {"cost", m.cost},
+          {"collision_rate", m.collision_rate},
+          {"survival_step", m.survival_step},
           {"success_step", m.success_step}};
 }
 

@@ -35,9 +35,9 @@ struct AgentState {
 
 /// What the ego senses at one step: itself and every vehicle within the sensor range.
 struct Frame {
-  double time = 0.0;                ///< s since the episode started
-  AgentState ego;                   ///< the controlled vehicle (id 0)
-  std::vector<AgentState> agents;   ///< other vehicles, any order
+  double time = 0.0;               ///< s since the episode started
+  AgentState ego;                  ///< the controlled vehicle (id 0)
+  std::vector<AgentState> agents;  ///< other vehicles, any order
 };
 
 }  // namespace gin

@@ -41,10 +41,10 @@ torch::Tensor state_action(const torch::Tensor& state, const torch::Tensor& acti
                            const CriticOptions& o, const char* who) {
   GIN_CHECK(state.dim() == 2 && state.size(1) == o.state_dim(),
             who << ": state must be [B, " << o.state_dim() << "], got " << state.sizes());
-  GIN_CHECK(action.dim() == 2 && action.size(0) == state.size(0) &&
-                action.size(1) == o.action_dim(),
-            who << ": action must be [" << state.size(0) << ", " << o.action_dim() << "], got "
-                << action.sizes());
+  GIN_CHECK(
+      action.dim() == 2 && action.size(0) == state.size(0) && action.size(1) == o.action_dim(),
+      who << ": action must be [" << state.size(0) << ", " << o.action_dim() << "], got "
+          << action.sizes());
   return torch::cat({state, action}, 1);
 }
 }  // namespace
@@ -68,15 +68,14 @@ SquashedGaussianActorImpl::SquashedGaussianActorImpl(const SquashedGaussianActor
 
 void SquashedGaussianActorImpl::reset() {
   const int64_t s = options.state_dim(), a = options.action_dim(), h = options.hidden();
-  GIN_CHECK(s > 0 && a > 0 && h > 0,
-            "SquashedGaussianActor: sizes must be positive, got state " << s << ", action " << a
-                                                                        << ", hidden " << h);
+  GIN_CHECK(s > 0 && a > 0 && h > 0, "SquashedGaussianActor: sizes must be positive, got state "
+                                         << s << ", action " << a << ", hidden " << h);
   GIN_CHECK(options.log_std_min() < options.log_std_max(),
-            "SquashedGaussianActor: log_std_min " << options.log_std_min()
-                                                  << " must be below log_std_max "
-                                                  << options.log_std_max());
-  trunk = register_module("trunk", torch::nn::Sequential(torch::nn::Linear(s, h), torch::nn::Tanh(),
-                                                         torch::nn::Linear(h, h), torch::nn::Tanh()));
+            "SquashedGaussianActor: log_std_min "
+                << options.log_std_min() << " must be below log_std_max " << options.log_std_max());
+  trunk =
+      register_module("trunk", torch::nn::Sequential(torch::nn::Linear(s, h), torch::nn::Tanh(),
+                                                     torch::nn::Linear(h, h), torch::nn::Tanh()));
   mean_head = register_module("mean_head", torch::nn::Linear(h, a));
   log_std_head = nullptr;
   log_std_param = torch::Tensor();
@@ -87,7 +86,8 @@ void SquashedGaussianActorImpl::reset() {
 }
 
 torch::Tensor SquashedGaussianActorImpl::log_std(const torch::Tensor& hidden_features) {
-  const torch::Tensor raw = log_std_head ? linear_forward(log_std_head, hidden_features) : log_std_param;
+  const torch::Tensor raw =
+      log_std_head ? linear_forward(log_std_head, hidden_features) : log_std_param;
   return raw.clamp(options.log_std_min(), options.log_std_max());
 }
 

@@ -20,10 +20,10 @@ void TrajectoryDecoderImpl::reset() {
   GIN_CHECK(options.dropout() >= 0.0 && options.dropout() < 1.0,
             "TrajectoryDecoder: dropout must be in [0, 1), got " << options.dropout());
   constexpr int64_t kDisplacement = 2;  // (dx, dy)
-  gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions(kDisplacement,
-                                                                    options.gru_hidden())
-                                                  .num_layers(options.gru_layers())
-                                                  .batch_first(true)));
+  gru = register_module("gru",
+                        torch::nn::GRU(torch::nn::GRUOptions(kDisplacement, options.gru_hidden())
+                                           .num_layers(options.gru_layers())
+                                           .batch_first(true)));
   output = register_module("output", torch::nn::Linear(options.gru_hidden(), kDisplacement));
 }
 
@@ -33,9 +33,9 @@ DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
                                              int64_t horizon, const torch::Tensor& teacher,
                                              double teacher_forcing_ratio,
                                              c10::optional<at::Generator> generator) {
-  GIN_CHECK(last_displacement.dim() == 3 && last_displacement.size(2) == 2,
-            "TrajectoryDecoder: last_displacement must be [B, N, 2], got "
-                << last_displacement.sizes());
+  GIN_CHECK(
+      last_displacement.dim() == 3 && last_displacement.size(2) == 2,
+      "TrajectoryDecoder: last_displacement must be [B, N, 2], got " << last_displacement.sizes());
   const int64_t b = last_displacement.size(0), n = last_displacement.size(1);
   GIN_CHECK(current_positions.sizes() == last_displacement.sizes(),
             "TrajectoryDecoder: current_positions must be [B, N, 2] like last_displacement, got "
@@ -46,9 +46,9 @@ DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
                                                   << options.gru_hidden() << "], got "
                                                   << hidden.sizes());
   GIN_CHECK(horizon > 0, "TrajectoryDecoder: horizon must be positive, got " << horizon);
-  GIN_CHECK(teacher_forcing_ratio >= 0.0 && teacher_forcing_ratio <= 1.0,
-            "TrajectoryDecoder: teacher_forcing_ratio must be in [0, 1], got "
-                << teacher_forcing_ratio);
+  GIN_CHECK(
+      teacher_forcing_ratio >= 0.0 && teacher_forcing_ratio <= 1.0,
+      "TrajectoryDecoder: teacher_forcing_ratio must be in [0, 1], got " << teacher_forcing_ratio);
   const bool forcing = teacher.defined() && teacher_forcing_ratio > 0.0;
   if (forcing)
     GIN_CHECK(teacher.dim() == 4 && teacher.size(0) == b && teacher.size(1) == n &&
@@ -75,8 +75,9 @@ DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
     // forms make the same choices from the same generator state.
     torch::Tensor dropout_masks, use_truth;
     if (drop) dropout_masks = torch::empty({horizon, b * n, options.gru_hidden()}, input.options());
-    if (forcing) use_truth = coin ? torch::zeros({horizon, b * n}, input.options())
-                                  : torch::ones({horizon, b * n}, input.options());
+    if (forcing)
+      use_truth = coin ? torch::zeros({horizon, b * n}, input.options())
+                       : torch::ones({horizon, b * n}, input.options());
     for (int64_t t = 0; t < horizon; ++t) {
       if (drop) detail::bernoulli_fill(dropout_masks[t], keep, 1.0 / keep, *generator);
       if (coin && t + 1 < horizon)
@@ -99,8 +100,8 @@ DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
     }
     torch::Tensor features = torch::tanh(out);
     if (drop)
-      features = features * detail::bernoulli_mask(features.sizes(), keep, 1.0 / keep,
-                                                   *generator, features.options());
+      features = features * detail::bernoulli_mask(features.sizes(), keep, 1.0 / keep, *generator,
+                                                   features.options());
     const torch::Tensor displacement = output->forward(features) + input;  // skip connection
     steps.push_back(displacement);
     if (t + 1 == horizon) break;

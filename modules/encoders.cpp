@@ -13,9 +13,9 @@ namespace gin::modules {
 namespace {
 void check_nodes(const torch::Tensor& nodes, int64_t channels, const char* who) {
   GIN_CHECK(nodes.dim() == 4, who << ": nodes must be [B, C, H, N], got " << nodes.sizes());
-  GIN_CHECK(channels < 0 || nodes.size(1) == channels,
-            who << ": nodes have " << nodes.size(1) << " channels, the encoder expects "
-                << channels);
+  GIN_CHECK(channels < 0 || nodes.size(1) == channels, who << ": nodes have " << nodes.size(1)
+                                                           << " channels, the encoder expects "
+                                                           << channels);
 }
 
 /// nodes [B, C, H, N] with masked entries zeroed -> node-major channels-last [B, N, H, C].
@@ -70,8 +70,7 @@ void SocialEncoderImpl::reset() {
   gru = register_module("gru", make_gru(channels, options.gru_hidden(), options.gru_layers()));
 }
 
-EncoderOutput SocialEncoderImpl::forward(const torch::Tensor& nodes,
-                                         const torch::Tensor& adjacency,
+EncoderOutput SocialEncoderImpl::forward(const torch::Tensor& nodes, const torch::Tensor& adjacency,
                                          const torch::Tensor& mask) {
   check_nodes(nodes, options.in_channels(), "SocialEncoder");
   const int64_t b = nodes.size(0), h = nodes.size(2), n = nodes.size(3);
@@ -112,9 +111,9 @@ EncoderOutput VanillaGruEncoderImpl::forward(const torch::Tensor& nodes, const t
   check_nodes(nodes, options.in_channels(), "VanillaGruEncoder");
   const int64_t b = nodes.size(0), c = nodes.size(1), h = nodes.size(2), n = nodes.size(3);
   const torch::Tensor frames = frame_mask(mask, h);
-  GIN_CHECK(frames.size(0) == b && frames.size(2) == n,
-            "VanillaGruEncoder: mask " << mask.sizes() << " does not match nodes "
-                                       << nodes.sizes());
+  GIN_CHECK(
+      frames.size(0) == b && frames.size(2) == n,
+      "VanillaGruEncoder: mask " << mask.sizes() << " does not match nodes " << nodes.sizes());
   const torch::Tensor x = masked_node_major(nodes, frames).view({b * n, h, c});
   const torch::Tensor hidden = run_gru(gru, x);
   return {hidden[hidden.size(0) - 1].view({b, n, options.gru_hidden()}), hidden};
@@ -179,11 +178,11 @@ void ContextEncoderImpl::reset() {
                                                          .gru_layers(options.gru_layers())
                                                          .gru_hidden(options.gru_hidden())));
   } else if (kind == "random_noise") {
-    random_noise = register_module("random_noise",
-                                   RandomNoiseEncoder(RandomNoiseEncoderOptions()
-                                                          .gru_layers(options.gru_layers())
-                                                          .gru_hidden(options.gru_hidden())
-                                                          .seed(options.seed())));
+    random_noise =
+        register_module("random_noise", RandomNoiseEncoder(RandomNoiseEncoderOptions()
+                                                               .gru_layers(options.gru_layers())
+                                                               .gru_hidden(options.gru_hidden())
+                                                               .seed(options.seed())));
   } else {
     throw gin::Error("ContextEncoder: encoder kind '" + kind +
                      "' is not a torch module; expected social, vgru or random_noise");

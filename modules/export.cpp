@@ -76,8 +76,8 @@ torch::jit::Module trace_module(const std::string& class_name, const Inputs& exa
 }
 
 double max_abs_diff(const torch::Tensor& a, const torch::Tensor& b) {
-  GIN_CHECK(a.sizes() == b.sizes(), "export check: shapes differ, " << a.sizes() << " vs "
-                                                                     << b.sizes());
+  GIN_CHECK(a.sizes() == b.sizes(),
+            "export check: shapes differ, " << a.sizes() << " vs " << b.sizes());
   return (a - b).abs().max().item<double>();
 }
 
@@ -106,8 +106,7 @@ CheckInputs draw_inputs(const ExportSizes& s, at::Generator& gen) {
   torch::Tensor entry = torch::randint(0, s.history, {1, 1, s.nodes}, gen);
   entry.index_put_({0, 0, 0}, 0);  // the ego is present in every frame
   const torch::Tensor frame = torch::arange(s.history).view({1, s.history, 1});
-  torch::Tensor kept =
-      torch::empty({1, s.history, s.nodes}).bernoulli_(1.0 - kGapProbability, gen);
+  torch::Tensor kept = torch::empty({1, s.history, s.nodes}).bernoulli_(1.0 - kGapProbability, gen);
   kept.select(1, s.history - 1).fill_(1.0);
   in.mask = (frame >= entry).to(torch::kFloat) * kept * valid;
   in.path_features = torch::randn({1, s.path_features}, gen);
@@ -141,8 +140,8 @@ void write_entries(std::ostream& os, const std::vector<SpecEntry>& entries) {
 }
 
 void write_spec(const std::string& spec_path, const ExportSizes& s, int64_t action_dim,
-                const std::string& encoder_kind, const std::string& head_kind,
-                bool with_predictor, double policy_diff, double predictor_diff) {
+                const std::string& encoder_kind, const std::string& head_kind, bool with_predictor,
+                double policy_diff, double predictor_diff) {
   const int64_t k = s.hops + 1;
   const SpecEntry nodes{"nodes", shape_json({1, s.channels, s.history, s.nodes}),
                         "social-graph node features [batch, channel, frame, node], ego in node 0; "
@@ -165,12 +164,12 @@ void write_spec(const std::string& spec_path, const ExportSizes& s, int64_t acti
                        "last observed displacement per node (x, y), m per frame"};
   std::ofstream os(spec_path);
   GIN_CHECK(os.good(), "export: cannot write " << spec_path);
-  os << "{\n  \"format\": \"gin-cpp TorchScript export\",\n  \"version\": "
-     << kExportFormatVersion << ",\n  \"version_attribute\": \"" << kExportFormatAttribute
-     << "\",\n"
+  os << "{\n  \"format\": \"gin-cpp TorchScript export\",\n  \"version\": " << kExportFormatVersion
+     << ",\n  \"version_attribute\": \"" << kExportFormatAttribute << "\",\n"
      << "  \"encoder\": \"" << encoder_kind << "\",\n"
      << "  \"head\": \"" << head_kind << "\",\n"
-     << "  \"traced\": \"shapes are fixed to the ones below (batch 1); inputs are float32 on CPU\",\n"
+     << "  \"traced\": \"shapes are fixed to the ones below (batch 1); inputs are float32 on "
+        "CPU\",\n"
      << "  \"models\": {\n    \"policy\": {\n      \"file\": \"policy.pt\",\n      \"inputs\": ";
   write_entries(os, {nodes, adjacency, positions, mask, path});
   os << ",\n      \"outputs\": ";
@@ -190,8 +189,8 @@ void write_spec(const std::string& spec_path, const ExportSizes& s, int64_t acti
   GIN_CHECK(os.good(), "export: failed writing " << spec_path);
 }
 
-torch::Tensor apply_head(FusionDapHead& head, const torch::Tensor& z, const torch::Tensor& positions,
-                         const torch::Tensor& mask) {
+torch::Tensor apply_head(FusionDapHead& head, const torch::Tensor& z,
+                         const torch::Tensor& positions, const torch::Tensor& mask) {
   return head->forward(z, positions, mask);
 }
 torch::Tensor apply_head(MaxPoolHead& head, const torch::Tensor& z, const torch::Tensor&,
@@ -266,11 +265,10 @@ ExportReport export_torchscript(const std::string& dir, const ExportedModel& mod
   const FrozenForExport frozen(model.modules);
   at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(seed);
   const CheckInputs example = draw_inputs(sizes, gen);
-  trace_module("Policy",
-               {example.nodes, example.adjacency, example.positions, example.mask,
-                example.path_features},
-               {"nodes", "adjacency", "positions", "mask", "path_features"}, model.policy,
-               sizes.history)
+  trace_module(
+      "Policy",
+      {example.nodes, example.adjacency, example.positions, example.mask, example.path_features},
+      {"nodes", "adjacency", "positions", "mask", "path_features"}, model.policy, sizes.history)
       .save(report.policy_path);
   if (with_predictor)
     trace_module("Predictor",
@@ -298,8 +296,9 @@ ExportReport export_torchscript(const std::string& dir, const ExportedModel& mod
           predictor
               .forward(std::vector<torch::jit::IValue>(predictor_in.begin(), predictor_in.end()))
               .toTensor();
-      report.predictor_max_abs_diff = std::max(
-          report.predictor_max_abs_diff, max_abs_diff(jit_positions, model.predictor(predictor_in)));
+      report.predictor_max_abs_diff =
+          std::max(report.predictor_max_abs_diff,
+                   max_abs_diff(jit_positions, model.predictor(predictor_in)));
     }
   }
   write_spec(report.spec_path, sizes, model.action_dim, model.encoder_kind, model.head_kind,

@@ -14,19 +14,19 @@ namespace gin::modules {
 
 /// Input sizes the exported graphs are traced with (batch 1; the shapes are fixed).
 struct ExportSizes {
-  int64_t channels = 10;       ///< C: node channels
-  int64_t history = 24;        ///< H
-  int64_t nodes = 10;          ///< N
-  int64_t hops = 2;            ///< L: adjacency holds L+1 matrices
-  int64_t path_features = 5;   ///< F_k size
-  int64_t horizon = 24;        ///< T_f: predicted frames
+  int64_t channels = 10;      ///< C: node channels
+  int64_t history = 24;       ///< H
+  int64_t nodes = 10;         ///< N
+  int64_t hops = 2;           ///< L: adjacency holds L+1 matrices
+  int64_t path_features = 5;  ///< F_k size
+  int64_t horizon = 24;       ///< T_f: predicted frames
 };
 
 /// What the export wrote and how well the saved files reproduce the native modules.
 struct ExportReport {
-  std::string policy_path;      ///< <dir>/policy.pt
-  std::string predictor_path;   ///< <dir>/predictor.pt ("" without a decoder)
-  std::string spec_path;        ///< <dir>/spec.json
+  std::string policy_path;     ///< <dir>/policy.pt
+  std::string predictor_path;  ///< <dir>/predictor.pt ("" without a decoder)
+  std::string spec_path;       ///< <dir>/spec.json
   /// max |a_jit - a_native| over the check inputs, after reloading policy.pt from disk.
   double policy_max_abs_diff = 0.0;
   /// Same for predictor.pt's positions (0 without a decoder).

@@ -23,8 +23,8 @@ GraphConvBlockImpl::GraphConvBlockImpl(const GraphConvBlockOptions& options_) : 
 void GraphConvBlockImpl::reset() {
   const int64_t cin = options.in_channels(), cout = options.out_channels();
   const int64_t k = options.hops() + 1, kt = options.temporal_kernel();
-  GIN_CHECK(cin > 0 && cout > 0, "GraphConvBlock: channels must be positive, got " << cin << " -> "
-                                                                                  << cout);
+  GIN_CHECK(cin > 0 && cout > 0,
+            "GraphConvBlock: channels must be positive, got " << cin << " -> " << cout);
   GIN_CHECK(options.hops() >= 0, "GraphConvBlock: hops must be >= 0, got " << options.hops());
   GIN_CHECK(kt > 0 && kt % 2 == 1, "GraphConvBlock: temporal_kernel must be odd, got " << kt);
   // The reference's 1x1 conv has fan-in C_in for each of its (L+1)*C_out outputs.
@@ -72,8 +72,8 @@ torch::Tensor GraphConvBlockImpl::forward(const torch::Tensor& x, const torch::T
   // The parameters are stored for the matrix-product form; conv2d wants [out, in, kh, kw].
   const torch::Tensor w1 = graph_weight.permute({0, 2, 1}).reshape({k * cout, cin, 1, 1});
   const torch::Tensor y = torch::conv2d(x, w1, graph_bias.reshape({k * cout}));
-  const torch::Tensor g = torch::relu(
-      torch::einsum("bkctv,bkvw->bctw", {y.view({b, k, cout, t, n}), adjacency}));
+  const torch::Tensor g =
+      torch::relu(torch::einsum("bkctv,bkvw->bctw", {y.view({b, k, cout, t, n}), adjacency}));
   const torch::Tensor wt = temporal_weight.permute({2, 1, 0}).unsqueeze(3);  // [out, in, kt, 1]
   const torch::Tensor temporal = torch::conv2d(g, wt, temporal_bias, 1, {pad, 0});
   if (!options.residual()) return torch::relu(temporal);
@@ -113,7 +113,7 @@ torch::Tensor GraphConvBlockImpl::forward_node_major(const torch::Tensor& x,
     else
       graph = graph.addmm(flat, graph_weight[hop]);
   }
-  const torch::Tensor colsum = adjacency.sum(2).transpose(1, 2);         // [B, W, K]
+  const torch::Tensor colsum = adjacency.sum(2).transpose(1, 2);            // [B, W, K]
   const torch::Tensor graph_bias_term = torch::matmul(colsum, graph_bias);  // [B, W, C_out]
   graph = torch::relu(graph.view({b, n, t, cout}) + graph_bias_term.unsqueeze(2));
 
@@ -121,7 +121,8 @@ torch::Tensor GraphConvBlockImpl::forward_node_major(const torch::Tensor& x,
   // [B*N, T+2p, C] buffer unfolded to [B*N*T, kt*C] (a small copy at the batch sizes this form
   // is used for) times [kt*C, C_out]. Measured at batch 1, 64 channels: 120 us against 148 us
   // for kt shifted products.
-  const torch::Tensor padded = torch::constant_pad_nd(graph.view({b * n, t, cout}), {0, 0, pad, pad});
+  const torch::Tensor padded =
+      torch::constant_pad_nd(graph.view({b * n, t, cout}), {0, 0, pad, pad});
   const torch::Tensor windows =
       padded.unfold(1, kt, 1).transpose(2, 3).reshape({b * n * t, kt * cout});  // [rows, kt*C]
   const torch::Tensor temporal_valid =
@@ -144,7 +145,7 @@ torch::Tensor GraphConvBlockImpl::forward_channels_last(const torch::Tensor& x,
   // nhwc kernels on it and returns channels-last results, so no layout copy is ever made.
   const torch::Tensor xv = x.contiguous().permute({0, 3, 1, 2});
   const torch::Tensor a_t = adjacency.transpose(2, 3);  // [B, K, W, V]
-  auto node_major = [&](const torch::Tensor& cl) {     // [B, C, N, T] channels-last -> [B, N, T*C]
+  auto node_major = [&](const torch::Tensor& cl) {      // [B, C, N, T] channels-last -> [B, N, T*C]
     return cl.permute({0, 2, 3, 1}).reshape({b, n, -1});
   };
   // Per hop: the 1x1 conv (with its bias, as the reference), then the hop's graph product.
@@ -157,9 +158,9 @@ torch::Tensor GraphConvBlockImpl::forward_channels_last(const torch::Tensor& x,
   graph = torch::relu(graph).view({b, n, t, cout}).permute({0, 3, 1, 2});  // channels-last view
   // Temporal conv along T, the last spatial axis here: kernel (1, kt), "same" padding.
   const torch::Tensor wt = temporal_weight.permute({2, 1, 0}).unsqueeze(2);  // [out, in, 1, kt]
-  const torch::Tensor temporal = torch::conv2d(graph, wt, temporal_bias, torch::IntArrayRef{1, 1},
-                                                   torch::IntArrayRef{0, pad})
-                                     .permute({0, 2, 3, 1});  // [B, N, T, C_out]
+  const torch::Tensor temporal =
+      torch::conv2d(graph, wt, temporal_bias, torch::IntArrayRef{1, 1}, torch::IntArrayRef{0, pad})
+          .permute({0, 2, 3, 1});  // [B, N, T, C_out]
   if (!options.residual()) return torch::relu(temporal).contiguous();
   if (!residual_projection) return torch::relu(temporal + x).contiguous();
   const torch::Tensor residual =

@@ -19,8 +19,8 @@ void FusionDapHeadImpl::reset() {
             "FusionDapHead: z_dim and out_dim must be positive");
   GIN_CHECK(options.tau() > 0.0, "FusionDapHead: tau must be positive, got " << options.tau());
   constexpr int64_t kPosition = 2;  // (x, y) in the ego frame
-  fusion = register_module("fusion",
-                           torch::nn::Linear(options.z_dim() + kPosition, options.out_dim()));
+  fusion =
+      register_module("fusion", torch::nn::Linear(options.z_dim() + kPosition, options.out_dim()));
 }
 
 torch::Tensor FusionDapHeadImpl::forward(const torch::Tensor& z, const torch::Tensor& positions,
@@ -28,14 +28,14 @@ torch::Tensor FusionDapHeadImpl::forward(const torch::Tensor& z, const torch::Te
   GIN_CHECK(z.dim() == 3 && z.size(2) == options.z_dim(),
             "FusionDapHead: z must be [B, N, " << options.z_dim() << "], got " << z.sizes());
   const int64_t b = z.size(0), n = z.size(1);
-  GIN_CHECK(positions.dim() == 3 && positions.size(0) == b && positions.size(1) == n &&
-                positions.size(2) == 2,
-            "FusionDapHead: positions must be [" << b << ", " << n << ", 2], got "
-                                                 << positions.sizes());
+  GIN_CHECK(
+      positions.dim() == 3 && positions.size(0) == b && positions.size(1) == n &&
+          positions.size(2) == 2,
+      "FusionDapHead: positions must be [" << b << ", " << n << ", 2], got " << positions.sizes());
   GIN_CHECK(mask.dim() == 2 && mask.size(0) == b && mask.size(1) == n,
             "FusionDapHead: mask must be [" << b << ", " << n << "], got " << mask.sizes());
-  const torch::Tensor local = torch::relu(
-      detail::linear(torch::cat({z, positions}, 2), fusion->weight, fusion->bias));
+  const torch::Tensor local =
+      torch::relu(detail::linear(torch::cat({z, positions}, 2), fusion->weight, fusion->bias));
   const torch::Tensor valid = mask.to(local.scalar_type());
   const torch::Tensor weights =
       options.distance_weighting() ? valid * dap_weights(positions, options.tau()) : valid;
@@ -58,15 +58,16 @@ torch::Tensor MaxPoolHeadImpl::forward(const torch::Tensor& features, const torc
   GIN_CHECK(features.dim() == 3 && features.size(2) == options.in_features(),
             "MaxPoolHead: features must be [B, N, " << options.in_features() << "], got "
                                                     << features.sizes());
-  GIN_CHECK(mask.dim() == 2 && mask.size(0) == features.size(0) &&
-                mask.size(1) == features.size(1),
+  GIN_CHECK(mask.dim() == 2 && mask.size(0) == features.size(0) && mask.size(1) == features.size(1),
             "MaxPoolHead: mask must be [B, N] matching features " << features.sizes() << ", got "
                                                                   << mask.sizes());
-  const torch::Tensor local = torch::tanh(detail::linear(features, linear->weight, linear->bias));  // in (-1, 1)
+  const torch::Tensor local =
+      torch::tanh(detail::linear(features, linear->weight, linear->bias));  // in (-1, 1)
   const torch::Tensor valid = mask.to(torch::kBool);
   // Below tanh's range, so an invalid vehicle never wins the max.
   constexpr double kBelowTanh = -2.0;
-  const torch::Tensor pooled = std::get<0>(local.masked_fill(~valid.unsqueeze(2), kBelowTanh).max(1));
+  const torch::Tensor pooled =
+      std::get<0>(local.masked_fill(~valid.unsqueeze(2), kBelowTanh).max(1));
   return pooled * valid.any(1, true).to(pooled.scalar_type());
 }
 

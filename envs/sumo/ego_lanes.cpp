@@ -10,18 +10,18 @@
 namespace gin::envs {
 namespace {
 
-constexpr int kKeepRouteOnRoute = 1;       // moveToXY: map onto the vehicle's route only
-constexpr double kTrackBack = 5.0;         // m behind the centre's projection searched for the front
-constexpr double kTrackAhead = 25.0;       // m ahead of it
-constexpr double kNearestLaneRange = 10.0; // m: farther lanes are not matched (SUMO matches)
+constexpr int kKeepRouteOnRoute = 1;  // moveToXY: map onto the vehicle's route only
+constexpr double kTrackBack = 5.0;    // m behind the centre's projection searched for the front
+constexpr double kTrackAhead = 25.0;  // m ahead of it
+constexpr double kNearestLaneRange = 10.0;  // m: farther lanes are not matched (SUMO matches)
 
 }  // namespace
 
 EgoPlacement place_on_route(const RoadNetwork& net, const LanePath& lane_path,
                             const features::Path& route, double s, Vec2 front) {
   EgoPlacement at;
-  const features::PathProjection proj = route.project(
-      front, std::max(0.0, s - kTrackBack), std::min(route.length(), s + kTrackAhead));
+  const features::PathProjection proj = route.project(front, std::max(0.0, s - kTrackBack),
+                                                      std::min(route.length(), s + kTrackAhead));
   int lane = lane_path.lane_at(proj.s);
   if (lane < 0) return at;
   const EdgeInfo& edge = net.edges()[net.lanes()[lane].edge];
@@ -68,8 +68,8 @@ EgoPlacement place_on_nearest_lane(const RoadNetwork& net, Vec2 front, double ya
   return at;
 }
 
-bool off_carriageway(const RoadNetwork& net, const LanePath& lane_path, double s,
-                     Vec2 position, double e_lat, double threshold) {
+bool off_carriageway(const RoadNetwork& net, const LanePath& lane_path, double s, Vec2 position,
+                     double e_lat, double threshold) {
   const int lane = lane_path.lane_at(s);
   if (lane < 0 || net.lanes()[lane].internal) return std::abs(e_lat) > threshold;
   // Same-direction lanes beside the route lane (SUMO index 0 is the rightmost; non-drivable

@@ -28,7 +28,7 @@ EgoPlacement place_on_nearest_lane(const RoadNetwork& net, Vec2 front, double ya
 /// length `s`) has left its carriageway: on a normal edge its centre is beyond the outermost
 /// same-direction lane and at least `threshold` from the route lane's centre; in a junction
 /// (or without lanes) |e_lat| > threshold.
-bool off_carriageway(const RoadNetwork& net, const LanePath& lane_path, double s,
-                     Vec2 position, double e_lat, double threshold);
+bool off_carriageway(const RoadNetwork& net, const LanePath& lane_path, double s, Vec2 position,
+                     double e_lat, double threshold);
 
 }  // namespace gin::envs

@@ -23,9 +23,9 @@ namespace {
 constexpr const char* kEgoId = "ego";
 constexpr const char* kEgoType = "gin_ego";
 constexpr const char* kEgoRoute = "gin_ego_route";
-constexpr int kSpeedModeEgo = 0;          // the ego is moved by moveToXY only
+constexpr int kSpeedModeEgo = 0;  // the ego is moved by moveToXY only
 constexpr int kLaneChangeModeOff = 0;
-constexpr int kRouteTries = 300;           // random start/goal draws before giving up
+constexpr int kRouteTries = 300;  // random start/goal draws before giving up
 // SUMO's teleporting is off ("--time-to-teleport -1"): it also teleported the ego once it had
 // stood still for that long (SUMO has no per-vehicle switch), after which moveToXY put back a
 // vehicle that SUMO's lanes no longer listed consistently: standing-ego runs ended in the
@@ -33,10 +33,10 @@ constexpr int kRouteTries = 300;           // random start/goal draws before giv
 // matching"), or the ego vanished ("Vehicle 'ego' is not known"). The traffic manager's jam
 // removal dissolves the gridlocks that teleporting dissolved.
 constexpr int kTeleportSeconds = -1;
-constexpr double kGoalInternalMargin = 2.0;  // m: goals are moved out of junctions by this
-constexpr double kMinStartEdgeLength = 15.0; // m: shorter edges are not used as route starts
-constexpr double kStartPosMin = 0.05;      // share of the start lane before the start point ...
-constexpr double kStartPosMax = 0.6;       // ... drawn uniformly in [min, max]
+constexpr double kGoalInternalMargin = 2.0;   // m: goals are moved out of junctions by this
+constexpr double kMinStartEdgeLength = 15.0;  // m: shorter edges are not used as route starts
+constexpr double kStartPosMin = 0.05;         // share of the start lane before the start point ...
+constexpr double kStartPosMax = 0.6;          // ... drawn uniformly in [min, max]
 constexpr std::uint64_t kSumoSeedModulus = 1000000000ULL;
 
 /// Moves a goal that falls on a junction internal lane out of the junction (after it when that
@@ -72,10 +72,10 @@ struct InProcessEnv::Impl {
   SumoSession session;
   Rng rng;
   std::unique_ptr<TrafficManager> traffic;  // once the network is read; draws from rng
-  std::vector<std::string> sumo_options;  // without --seed
-  std::vector<int> start_edges;         // drivable edges long enough to start on
-  std::vector<int> destination_edges;   // drivable edges
-  std::vector<Vec2> edge_midpoints;     // per edge
+  std::vector<std::string> sumo_options;    // without --seed
+  std::vector<int> start_edges;             // drivable edges long enough to start on
+  std::vector<int> destination_edges;       // drivable edges
+  std::vector<Vec2> edge_midpoints;         // per edge
   features::PathTracker tracker;
   LanePath lane_path;  // of the current route (its lanes for the map matching)
   Bounds region;
@@ -100,17 +100,13 @@ InProcessEnv::InProcessEnv(const EnvOptions& options, std::uint64_t root_seed)
   if (!std::ifstream(net_file_).good())
     throw DataError("env.net_file: cannot read the SUMO network '" + net_file_ + "'");
   std::vector<std::string> sumo_options = {
-      "-n", net_file_,
-      "--step-length", std::to_string(options_.dt),
-      "--routing-algorithm", "astar",
-      "--collision.action", "warn",
-      "--collision.check-junctions", "true",
+      "-n", net_file_, "--step-length", std::to_string(options_.dt), "--routing-algorithm", "astar",
+      "--collision.action", "warn", "--collision.check-junctions", "true",
       "--collision.mingap-factor", "0",
       // No "--lanechange.duration" and no sublane model ("--lateral-resolution"): continuous
       // lane changes are a known trigger of the getBackPositionOnLane assertion
       // (eclipse-sumo/sumo#4580, #18009, #18013; Debian's SUMO 1.15 keeps asserts).
-      "--time-to-teleport", std::to_string(kTeleportSeconds),
-      "--ignore-route-errors", "true",
+      "--time-to-teleport", std::to_string(kTeleportSeconds), "--ignore-route-errors", "true",
       "--no-step-log", "true",
       // SUMO's warnings go to the simulator process's stderr, which NavigationEnv appends to
       // the run's sumo.log: the lines before a fault name the vehicles and lanes involved.
@@ -227,8 +223,7 @@ void InProcessEnv::choose_route(const ScenarioSpec& scenario) {
   LanePath lane_path;
   double route_len = 0.0;
   if (!scenario.route_edges.empty()) {
-    lane_path =
-        network_->lane_path(scenario.route_edges, scenario.start_pos, scenario.start_lane);
+    lane_path = network_->lane_path(scenario.route_edges, scenario.start_pos, scenario.start_lane);
     route_len = scenario.route_length > 0.0 ? std::min(scenario.route_length, lane_path.length)
                                             : lane_path.length;
   } else {
@@ -260,8 +255,8 @@ void InProcessEnv::insert_ego(const ScenarioSpec& scenario) {
   const LaneInfo& start_lane = network_->lanes()[m.lane_path.start_lane];
   try {
     sumo::Route::add(kEgoRoute, route_edges_);
-    sumo::Vehicle::add(kEgoId, kEgoRoute, kEgoType, "now", std::to_string(start_lane.index),
-                          "0", "0");
+    sumo::Vehicle::add(kEgoId, kEgoRoute, kEgoType, "now", std::to_string(start_lane.index), "0",
+                       "0");
     sumo::Vehicle::setSpeedMode(kEgoId, kSpeedModeEgo);
     sumo::Vehicle::setLaneChangeMode(kEgoId, kLaneChangeModeOff);
     m.tracker.reset({m.ego.x, m.ego.y});
@@ -286,8 +281,7 @@ Observation InProcessEnv::reset(std::uint64_t seed, const ScenarioSpec& scenario
   choose_route(scenario);
   insert_ego(scenario);
   const bool random_npcs = scenario.route_edges.empty() || scenario.random_npcs;
-  m.traffic->begin_episode(route_path_.points(), m.region, m.npc_length, m.npc_width,
-                          random_npcs);
+  m.traffic->begin_episode(route_path_.points(), m.region, m.npc_length, m.npc_width, random_npcs);
   try {
     for (const NpcSpec& spec : scenario.npcs) m.traffic->add_staged(spec);
   } catch (const DataError&) {
@@ -322,7 +316,7 @@ void InProcessEnv::place_ego() {
   else if (options_.ego_placement == "nearest")
     at = place_on_nearest_lane(*network_, front, m.ego.yaw);
   sumo::Vehicle::moveToXY(kEgoId, at.edge, at.lane, front.x, front.y, yaw_to_deg(m.ego.yaw),
-                             at.keep_route);
+                          at.keep_route);
 }
 
 Observation InProcessEnv::observe(double time) {
@@ -338,8 +332,7 @@ Observation InProcessEnv::observe(double time) {
   }
   const features::PathProjection& proj = m.tracker.last();
   obs.path_features = features::path_tracking_features(route_path_, proj, {m.ego.x, m.ego.y},
-                                                       m.ego.yaw, m.ego.speed,
-                                                       options_.look_ahead)
+                                                       m.ego.yaw, m.ego.speed, options_.look_ahead)
                           .to_array();
   obs.route_progress = proj.s;
   return obs;
@@ -394,8 +387,7 @@ void InProcessEnv::end_reason(StepResult& r, const AgentState* hit) const {
   if (hit != nullptr) {
     r.info.reason = "collision";
     r.info.collision_with = hit->id;
-    r.info.collision_speed =
-        std::hypot(obs.frame.ego.vx - hit->vx, obs.frame.ego.vy - hit->vy);
+    r.info.collision_speed = std::hypot(obs.frame.ego.vx - hit->vx, obs.frame.ego.vy - hit->vy);
     r.cost = std::clamp(options_.collision_cost_per_speed * r.info.collision_speed,
                         options_.collision_cost_min, options_.collision_cost_max);
     r.terminated = true;
@@ -437,8 +429,9 @@ double InProcessEnv::reward(const StepResult& r, const std::array<double, 2>& ac
 }
 
 StepResult InProcessEnv::step(const std::array<double, 2>& action) {
-  GIN_CHECK(!done_, "NavigationEnv::step() after the episode ended (or before reset()): "
-                    "call reset() first");
+  GIN_CHECK(!done_,
+            "NavigationEnv::step() after the episode ended (or before reset()): "
+            "call reset() first");
   Impl& m = *impl_;
   ++step_count_;
   const double time = step_count_ * options_.dt;
@@ -456,7 +449,8 @@ StepResult InProcessEnv::step(const std::array<double, 2>& action) {
   }
   std::int64_t sumo_collision_with = -1;
   try {
-    if (fault) throw std::runtime_error("injected SUMO fault at step " + std::to_string(step_count_));
+    if (fault)
+      throw std::runtime_error("injected SUMO fault at step " + std::to_string(step_count_));
     sumo_collision_with = advance(action, time);
   } catch (const std::exception& e) {
     m.session.mark_broken();

@@ -48,8 +48,8 @@ inline double signed_offset(Vec2 p, const Polyline& line) {
     const Vec2 a = line[i], b = line[i + 1];
     const double dx = b.x - a.x, dy = b.y - a.y;
     const double l2 = dx * dx + dy * dy;
-    const double t = l2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0)
-                              : 0.0;
+    const double t =
+        l2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0) : 0.0;
     const double d = std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
     if (d < best) {
       best = d;

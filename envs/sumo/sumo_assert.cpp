@@ -31,8 +31,8 @@ extern "C" [[noreturn]] void __assert_fail(const char* assertion, const char* fi
                                            unsigned int line, const char* function) {
   if (file != nullptr && std::strncmp(file, "./src/", 6) == 0) {
     throw gin::SimulationError(std::string("SUMO internal assertion failed: ") + file + ":" +
-                               std::to_string(line) + ": " + (function ? function : "?") +
-                               ": " + (assertion ? assertion : "?"));
+                               std::to_string(line) + ": " + (function ? function : "?") + ": " +
+                               (assertion ? assertion : "?"));
   }
   std::fprintf(stderr, "%s:%u: %s: Assertion `%s' failed.\n", file ? file : "?", line,
                function ? function : "?", assertion ? assertion : "?");

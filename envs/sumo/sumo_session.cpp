@@ -45,9 +45,10 @@ SumoSession::SumoSession(std::string owner) : owner_(std::move(owner)) {
   SessionSlot& s = slot();
   std::lock_guard<std::mutex> lock(s.mutex);
   if (s.taken)
-    throw SimulationError("a SUMO simulation is already live in this process (held by " +
-                          s.owner + "); libsumo runs one simulation per process: destroy it "
-                          "first or use another process for '" + owner_ + "'");
+    throw SimulationError("a SUMO simulation is already live in this process (held by " + s.owner +
+                          "); libsumo runs one simulation per process: destroy it "
+                          "first or use another process for '" +
+                          owner_ + "'");
   s.taken = true;
   s.owner = owner_;
   ensure_sumo_home();
@@ -64,15 +65,15 @@ SumoSession::~SumoSession() {
 void SumoSession::start(const std::vector<std::string>& options) {
   const bool gui = gui_wanted();
   if (gui && !kSumoOverTraci)
-    throw SimulationError("sumo-gui runs only from gin-env-worker-traci: libsumo's built-in GUI "
-                          "cannot be reloaded and steps the simulation on a thread of its own");
+    throw SimulationError(
+        "sumo-gui runs only from gin-env-worker-traci: libsumo's built-in GUI "
+        "cannot be reloaded and steps the simulation on a thread of its own");
   // --start: the GUI runs without waiting for its play button (the environment's steps drive
   // it over TraCI; a reload without it waits for the button, and the next step for ever);
   // --delay: one simulated second per second, so that a person can follow it.
   std::vector<std::string> arguments = options;
   if (gui)
-    arguments.insert(arguments.end(),
-                     {"--start", "--quit-on-end", "--delay", kRealTimeDelayMs});
+    arguments.insert(arguments.end(), {"--start", "--quit-on-end", "--delay", kRealTimeDelayMs});
   if (running_ && !broken_) {
     try {
       sumo::Simulation::load(arguments);

@@ -12,16 +12,16 @@ namespace {
 
 constexpr int kSpeedModeIgnoreRules = 7;  // safe speed, accel, decel; no right of way, no red
 constexpr int kLaneChangeModeOff = 0;
-constexpr int kSpawnTries = 40;            // draws per NPC insertion
-constexpr int kNpcRouteTries = 4;          // random destinations per NPC
-constexpr double kSpawnSpacing = 10.0;     // m between candidate spawn points along a lane
+constexpr int kSpawnTries = 40;              // draws per NPC insertion
+constexpr int kNpcRouteTries = 4;            // random destinations per NPC
+constexpr double kSpawnSpacing = 10.0;       // m between candidate spawn points along a lane
 constexpr double kSpawnLaneEndMargin = 5.0;  // m kept free at both lane ends
-constexpr double kSpawnVehicleGap = 10.0;  // m, bumper region kept free in the same lane
+constexpr double kSpawnVehicleGap = 10.0;    // m, bumper region kept free in the same lane
 constexpr double kSpawnSameLaneWidth = 2.0;  // m across within which a vehicle shares the lane
-constexpr double kSpawnSideGap = 3.0;      // m from vehicles in other lanes
-constexpr int kSpawnFailuresAtReset = 10;  // failed insertions before giving up at reset ...
-constexpr int kSpawnFailuresPerStep = 2;   // ... and in one step
-constexpr double kMaxPendingSeconds = 3.0; // an NPC not inserted by then is dropped
+constexpr double kSpawnSideGap = 3.0;        // m from vehicles in other lanes
+constexpr int kSpawnFailuresAtReset = 10;    // failed insertions before giving up at reset ...
+constexpr int kSpawnFailuresPerStep = 2;     // ... and in one step
+constexpr double kMaxPendingSeconds = 3.0;   // an NPC not inserted by then is dropped
 // A managed NPC that moves less than kStuckNpcDistance in kStuckNpcSeconds is removed and
 // replaced. SUMO's own teleporting is off (envs/sumo/in_process_env.cpp says why), so this is
 // what dissolves the gridlocks of dense grids, and it reaches the NPCs teleporting would not
@@ -51,8 +51,8 @@ TrafficManager::TrafficManager(const EnvOptions& options, const RoadNetwork& net
   }
 }
 
-void TrafficManager::begin_episode(const Polyline& route, const Bounds& region,
-                                   double npc_length, double npc_width, bool random_npcs) {
+void TrafficManager::begin_episode(const Polyline& route, const Bounds& region, double npc_length,
+                                   double npc_width, bool random_npcs) {
   npcs_.clear();
   index_.clear();
   next_id_ = 1;
@@ -86,10 +86,10 @@ void TrafficManager::add_staged(const NpcSpec& spec) {
   npc.state.y = at.y;
   const std::string route_id = npc.sumo_id + ".route";
   sumo::Route::add(route_id, spec.route.empty()
-                                    ? std::vector<std::string>{network_.edges()[l.edge].id}
-                                    : spec.route);
+                                 ? std::vector<std::string>{network_.edges()[l.edge].id}
+                                 : spec.route);
   sumo::Vehicle::add(npc.sumo_id, route_id, kNpcType, "now", std::to_string(l.index),
-                        std::to_string(spec.pos), std::to_string(spec.speed));
+                     std::to_string(spec.pos), std::to_string(spec.speed));
   if (!spec.lane_changes) sumo::Vehicle::setLaneChangeMode(npc.sumo_id, kLaneChangeModeOff);
   if (spec.hold) sumo::Vehicle::setSpeed(npc.sumo_id, 0.0);
   index_[npc.sumo_id] = npcs_.size();
@@ -160,7 +160,7 @@ bool TrafficManager::spawn(Vec2 ego, double min_distance, double time) {
     const std::string route_id = npc.sumo_id + ".route";
     sumo::Route::add(route_id, route);
     sumo::Vehicle::add(npc.sumo_id, route_id, kNpcType, "now", std::to_string(lane.index),
-                          std::to_string(sp.pos), "max");
+                       std::to_string(sp.pos), "max");
     if (rng_.uniform() < options_.ignore_rules_probability)
       sumo::Vehicle::setSpeedMode(npc.sumo_id, kSpeedModeIgnoreRules);
     index_[npc.sumo_id] = npcs_.size();
@@ -202,7 +202,7 @@ void TrafficManager::read_events() {
     Npc& npc = npcs_[it->second];
     npc.inserted = false;  // off the road while teleporting
     npc.have_prev = false;
-    npc.collided = true;   // managed ones are removed and replaced by manage()
+    npc.collided = true;  // managed ones are removed and replaced by manage()
   }
   for (const std::string& id : sumo::Simulation::getEndingTeleportIDList()) {
     const auto it = index_.find(id);
@@ -294,9 +294,9 @@ std::vector<AgentState> TrafficManager::states() const {
 }
 
 void TrafficManager::erase_marked() {
-  npcs_.erase(std::remove_if(npcs_.begin(), npcs_.end(),
-                             [](const Npc& n) { return n.sumo_id.empty(); }),
-              npcs_.end());
+  npcs_.erase(
+      std::remove_if(npcs_.begin(), npcs_.end(), [](const Npc& n) { return n.sumo_id.empty(); }),
+      npcs_.end());
   rebuild_index();
 }
 

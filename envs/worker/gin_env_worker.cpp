@@ -69,7 +69,8 @@ void send(const std::string& bytes) {
   std::size_t sent = 0;
   while (sent < bytes.size()) {
     const ssize_t n = ::write(kReplyFd, bytes.data() + sent, bytes.size() - sent);
-    if (n > 0) sent += static_cast<std::size_t>(n);
+    if (n > 0)
+      sent += static_cast<std::size_t>(n);
     else if (errno != EINTR)
       throw protocol::ProtocolError(std::string("cannot write a reply: ") + std::strerror(errno));
   }
@@ -78,9 +79,12 @@ void send(const std::string& bytes) {
 protocol::ErrorReply error_reply(const std::exception& e) {
   protocol::ErrorReply r;
   r.message = e.what();
-  if (dynamic_cast<const gin::SimulationError*>(&e)) r.kind = protocol::ErrorReply::Kind::kSimulation;
-  else if (dynamic_cast<const gin::DataError*>(&e)) r.kind = protocol::ErrorReply::Kind::kData;
-  else if (dynamic_cast<const gin::ConfigError*>(&e)) r.kind = protocol::ErrorReply::Kind::kConfig;
+  if (dynamic_cast<const gin::SimulationError*>(&e))
+    r.kind = protocol::ErrorReply::Kind::kSimulation;
+  else if (dynamic_cast<const gin::DataError*>(&e))
+    r.kind = protocol::ErrorReply::Kind::kData;
+  else if (dynamic_cast<const gin::ConfigError*>(&e))
+    r.kind = protocol::ErrorReply::Kind::kConfig;
   return r;
 }
 
@@ -145,9 +149,10 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--gui") == 0) gin::envs::SumoSession::use_gui(true);
   }
   if (parent <= 0) {
-    std::fprintf(stderr, "gin-env-worker: started by gin (envs/worker_process.cpp) only; "
-                         "usage: gin-env-worker --parent-pid PID [--gui] (requests on fd 3, replies on fd "
-                         "4; --gui: sumo-gui instead of sumo)\n");
+    std::fprintf(stderr,
+                 "gin-env-worker: started by gin (envs/worker_process.cpp) only; "
+                 "usage: gin-env-worker --parent-pid PID [--gui] (requests on fd 3, replies on fd "
+                 "4; --gui: sumo-gui instead of sumo)\n");
     return kExitUsage;
   }
   // PR_SET_PDEATHSIG was set before exec; a learner that died before it was set is seen here.

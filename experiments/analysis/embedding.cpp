@@ -72,9 +72,11 @@ Eigen::MatrixXd conditional_affinities(const Eigen::MatrixXd& x, double perplexi
 TsneResult tsne(const Eigen::MatrixXd& x, const TsneOptions& o) {
   const Eigen::Index n = x.rows();
   GIN_CHECK(n >= 4, "t-SNE needs at least four points");
-  GIN_CHECK(o.iterations > 0 && o.learning_rate >= 0 && o.kl_every > 0, "t-SNE options out of range");
-  const double learning_rate =
-      o.learning_rate > 0 ? o.learning_rate : std::max(n / std::max(o.exaggeration, 1.0) / 4.0, 50.0);
+  GIN_CHECK(o.iterations > 0 && o.learning_rate >= 0 && o.kl_every > 0,
+            "t-SNE options out of range");
+  const double learning_rate = o.learning_rate > 0
+                                   ? o.learning_rate
+                                   : std::max(n / std::max(o.exaggeration, 1.0) / 4.0, 50.0);
   TsneResult result;
   result.perplexity = std::min(o.perplexity, (n - 1) / 3.0);
   result.perplexity = std::max(result.perplexity, 1.5);

@@ -13,20 +13,20 @@
 namespace gin::experiments {
 
 struct TsneOptions {
-  double perplexity = 30.0;         ///< effective neighbours; clamped to (n - 1) / 3
+  double perplexity = 30.0;  ///< effective neighbours; clamped to (n - 1) / 3
   int iterations = 1000;
   int exaggeration_iterations = 250;  ///< P is multiplied by `exaggeration` for these
   double exaggeration = 12.0;
-  double learning_rate = 0.0;       ///< 0: max(n / exaggeration / 4, 50) (scikit-learn's "auto")
-  int kl_every = 50;                ///< record KL(P || Q) every this many iterations
-  std::uint64_t seed = 1;           ///< initial embedding N(0, 1e-4 I)
+  double learning_rate = 0.0;  ///< 0: max(n / exaggeration / 4, 50) (scikit-learn's "auto")
+  int kl_every = 50;           ///< record KL(P || Q) every this many iterations
+  std::uint64_t seed = 1;      ///< initial embedding N(0, 1e-4 I)
 };
 
 struct TsneResult {
-  Eigen::MatrixXd embedding;          ///< [n, 2]
-  std::vector<int> kl_iterations;     ///< when each KL value was taken
-  std::vector<double> kl;             ///< KL(P || Q) with the un-exaggerated P
-  double perplexity = 0.0;            ///< the perplexity used (after clamping)
+  Eigen::MatrixXd embedding;       ///< [n, 2]
+  std::vector<int> kl_iterations;  ///< when each KL value was taken
+  std::vector<double> kl;          ///< KL(P || Q) with the un-exaggerated P
+  double perplexity = 0.0;         ///< the perplexity used (after clamping)
 };
 
 /// Row-conditional affinities P_{j|i} [n, n] (rows sum to 1, zero diagonal) of the rows of `x`

@@ -23,9 +23,8 @@
 namespace gin::experiments {
 
 algos::DemonstrationSet collect_demonstrations(
-    const Config& config, int episodes, std::uint64_t seed, int successes_wanted,
-    int max_episodes, const std::function<void(int, const algos::DemonstrationEpisode&)>& on_episode,
-    int workers) {
+    const Config& config, int episodes, std::uint64_t seed, int successes_wanted, int max_episodes,
+    const std::function<void(int, const algos::DemonstrationEpisode&)>& on_episode, int workers) {
   if (episodes < 1 && successes_wanted < 1)
     throw UsageError("gin collect: --episodes or --successes must be at least 1");
   const int to_run = successes_wanted > 0 ? max_episodes : episodes;
@@ -82,9 +81,10 @@ void add_collect_command(CLI::App& app) {
     SimulationArgs simulation;
   };
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand(
-      "collect", "rule-driver demonstrations: gin collect CONFIG --episodes N --out FILE "
-                 "(or --successes K: run until K episodes reached the goal)");
+  auto* cmd =
+      app.add_subcommand("collect",
+                         "rule-driver demonstrations: gin collect CONFIG --episodes N --out FILE "
+                         "(or --successes K: run until K episodes reached the goal)");
   add_config_args(*cmd, args->config);
   cmd->add_option("--episodes", args->episodes, "number of episodes (successes and failures)");
   cmd->add_option("--successes", args->successes,
@@ -107,10 +107,11 @@ void add_collect_command(CLI::App& app) {
     algos::DemonstrationSet set = collect_demonstrations(
         config, args->episodes, seed, args->successes, max_episodes,
         [](int k, const algos::DemonstrationEpisode& e) {
-          std::printf("episode=%d frames=%zu return=%.3f distance=%.1f success=%d collision=%d "
-                      "reason=%s\n",
-                      k, e.frames.size(), e.episode_return, e.distance, e.success ? 1 : 0,
-                      e.collision ? 1 : 0, e.reason.c_str());
+          std::printf(
+              "episode=%d frames=%zu return=%.3f distance=%.1f success=%d collision=%d "
+              "reason=%s\n",
+              k, e.frames.size(), e.episode_return, e.distance, e.success ? 1 : 0,
+              e.collision ? 1 : 0, e.reason.c_str());
           std::fflush(stdout);
         },
         resolve_workers(args->simulation));
@@ -129,10 +130,11 @@ void add_collect_command(CLI::App& app) {
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("wrote %s: episodes=%zu (of %d run) successes=%d collisions=%d frames=%ld "
-                "seconds=%.1f\n",
-                args->out.c_str(), set.episodes.size(), tried, successes, collisions,
-                set.frame_count(), seconds);
+    std::printf(
+        "wrote %s: episodes=%zu (of %d run) successes=%d collisions=%d frames=%ld "
+        "seconds=%.1f\n",
+        args->out.c_str(), set.episodes.size(), tried, successes, collisions, set.frame_count(),
+        seconds);
   });
 }
 

@@ -17,8 +17,7 @@ namespace gin::experiments {
 /// `on_episode` (may be empty) sees each, in order. An episode whose simulator failed is kept
 /// with reason "sim_error" and the frames up to the failure.
 algos::DemonstrationSet collect_demonstrations(
-    const Config& config, int episodes, std::uint64_t seed, int successes_wanted,
-    int max_episodes,
+    const Config& config, int episodes, std::uint64_t seed, int successes_wanted, int max_episodes,
     const std::function<void(int, const algos::DemonstrationEpisode&)>& on_episode = {},
     int workers = 1);
 

@@ -27,15 +27,16 @@ void run_export(const ExportArgs& a) {
   const Config config = load_config(run.config());
   setup_logging(config.log.level);
   const std::string dir = resolve_checkpoint_dir(checkpoint);
-  if (dir.empty()) throw CheckpointError(checkpoint + ": not a complete checkpoint (no runner.yaml)");
+  if (dir.empty())
+    throw CheckpointError(checkpoint + ": not a complete checkpoint (no runner.yaml)");
   verify_checkpoint(dir);
   const std::string out = a.out.empty() ? run.export_dir() : a.out;
   const modules::ExportReport report = export_checkpoint(config, dir, out);
-  std::cout << "policy:    " << report.policy_path << "  max |jit - native| = "
-            << report.policy_max_abs_diff << "\n";
+  std::cout << "policy:    " << report.policy_path
+            << "  max |jit - native| = " << report.policy_max_abs_diff << "\n";
   if (!report.predictor_path.empty())
-    std::cout << "predictor: " << report.predictor_path << "  max |jit - native| = "
-              << report.predictor_max_abs_diff << "\n";
+    std::cout << "predictor: " << report.predictor_path
+              << "  max |jit - native| = " << report.predictor_max_abs_diff << "\n";
   std::cout << "spec:      " << report.spec_path << "\n";
   check_export_report(report);
 }
@@ -44,8 +45,10 @@ void run_export(const ExportArgs& a) {
 
 void add_export_command(CLI::App& app) {
   auto args = std::make_shared<ExportArgs>();
-  auto* cmd = app.add_subcommand("export", "TorchScript policy.pt + predictor.pt + spec.json, checked against native");
-  cmd->add_option("RUN_OR_CHECKPOINT", args->path, "run directory (best, else latest checkpoint) or a checkpoint folder")
+  auto* cmd = app.add_subcommand(
+      "export", "TorchScript policy.pt + predictor.pt + spec.json, checked against native");
+  cmd->add_option("RUN_OR_CHECKPOINT", args->path,
+                  "run directory (best, else latest checkpoint) or a checkpoint folder")
       ->required();
   cmd->add_option("--out", args->out, "output folder (default RUN/export)");
   cmd->callback([args]() { run_export(*args); });

@@ -42,8 +42,10 @@ const std::vector<MetricSpec>& metric_specs() {
       {"distance", "distance_mean", "distance", "Distance along the route", "distance (m)", false},
       {"return", "return_mean", "return", "Return", "return per episode", false},
       {"cost", "cost_mean", "cost", "Cost", "cost per episode", false},
-      {"collision_rate", "collision_rate_mean", "collision", "Collision rate", "collision rate", true},
-      {"survival_step", "survival_step_mean", "steps", "Survival step", "episode length (steps)", false},
+      {"collision_rate", "collision_rate_mean", "collision", "Collision rate", "collision rate",
+       true},
+      {"survival_step", "survival_step_mean", "steps", "Survival step", "episode length (steps)",
+       false},
       {"success_step", "success_step_mean", "", "Success step", "steps to the goal", false},
       {"ade", "ade", "", "Prediction ADE", "ADE (m)", false},
       {"fde", "fde", "", "Prediction FDE", "FDE (m)", false},
@@ -86,7 +88,8 @@ Series read_series(const std::string& path, const std::string& column) {
       const double x = std::stod(rows[r][xi]), y = std::stod(rows[r][yi]);
       if (std::isfinite(x) && std::isfinite(y)) s.emplace_back(x, y);
     } catch (const std::exception&) {
-      throw DataError(path + ": row " + std::to_string(r + 1) + ": not a number in '" + column + "'");
+      throw DataError(path + ": row " + std::to_string(r + 1) + ": not a number in '" + column +
+                      "'");
     }
   }
   std::stable_sort(s.begin(), s.end(), [](auto& a, auto& b) { return a.first < b.first; });
@@ -165,20 +168,24 @@ struct PlotArgs {
 void draw_polyline(cairo_t* cr, const ChartArea& a, const std::vector<double>& x,
                    const std::vector<double>& y) {
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (i == 0) cairo_move_to(cr, a.px(x[i]), a.py(y[i]));
-    else cairo_line_to(cr, a.px(x[i]), a.py(y[i]));
+    if (i == 0)
+      cairo_move_to(cr, a.px(x[i]), a.py(y[i]));
+    else
+      cairo_line_to(cr, a.px(x[i]), a.py(y[i]));
   }
 }
 
 /// Reads the metrics' series of every run, grouped by method label (in order of appearance).
-std::vector<MethodData> read_methods(const PlotArgs& a, const std::vector<const MetricSpec*>& metrics) {
+std::vector<MethodData> read_methods(const PlotArgs& a,
+                                     const std::vector<const MetricSpec*>& metrics) {
   std::vector<MethodData> methods;
   std::vector<std::string> without_eval;
   for (const auto& path : a.runs) {
     const RunDirectory run = RunDirectory::open(path);
     const Config config = load_config(run.config());
     const std::string label = config.method_label();
-    auto it = std::find_if(methods.begin(), methods.end(), [&](auto& m) { return m.label == label; });
+    auto it =
+        std::find_if(methods.begin(), methods.end(), [&](auto& m) { return m.label == label; });
     if (it == methods.end()) {
       methods.emplace_back();
       methods.back().label = label;
@@ -198,7 +205,8 @@ std::vector<MethodData> read_methods(const PlotArgs& a, const std::vector<const 
     }
     if (!any && wants_eval) without_eval.push_back(path);
   }
-  for (const auto& p : without_eval) std::cerr << "gin plot: " << p << ": no evaluation rows (eval.csv)\n";
+  for (const auto& p : without_eval)
+    std::cerr << "gin plot: " << p << ": no evaluation rows (eval.csv)\n";
   bool anything = false;
   for (const auto& m : methods) anything = anything || !m.eval.empty() || !m.train.empty();
   if (!anything) throw DataError("gin plot: no evaluation or training rows in any of the runs");
@@ -215,8 +223,9 @@ int total_runs(const std::vector<MethodData>& methods) {
 void draw_header(cairo_t* cr, const std::vector<MethodData>& methods, const PlotArgs& a) {
   const int runs = total_runs(methods);
   drawing::draw_text(cr, 20, 22,
-                     "Learning curves (" + std::to_string(runs) + " run" + (runs == 1 ? "" : "s") + ", " +
-                         std::to_string(methods.size()) + " method" + (methods.size() == 1 ? "" : "s") + ")",
+                     "Learning curves (" + std::to_string(runs) + " run" + (runs == 1 ? "" : "s") +
+                         ", " + std::to_string(methods.size()) + " method" +
+                         (methods.size() == 1 ? "" : "s") + ")",
                      TextStyle{18.0, true, drawing::hex(0x111111)});
   double lx = 20;
   const TextStyle legend{13.0, false, drawing::hex(0x222222)};
@@ -237,8 +246,9 @@ void draw_header(cairo_t* cr, const std::vector<MethodData>& methods, const Plot
   }
   const std::string key =
       "thick line and dots: deterministic evaluation, mean over runs; band: \u00b11 std over runs" +
-      std::string(a.no_train ? "" : "; thin line: training episodes, moving average of " +
-                                        std::to_string(a.smooth));
+      std::string(a.no_train ? ""
+                             : "; thin line: training episodes, moving average of " +
+                                   std::to_string(a.smooth));
   drawing::draw_text(cr, 20, 74, key, TextStyle{12.0, false, drawing::hex(0x555555)});
 }
 
@@ -259,7 +269,8 @@ struct PanelData {
   double y_lo = INFINITY, y_hi = -INFINITY;
 };
 
-PanelData aggregate_panel(const std::vector<MethodData>& methods, const MetricSpec& spec, double x_max) {
+PanelData aggregate_panel(const std::vector<MethodData>& methods, const MetricSpec& spec,
+                          double x_max) {
   PanelData d;
   d.eval.resize(methods.size());
   d.train.resize(methods.size());
@@ -311,7 +322,8 @@ std::pair<double, double> y_range(const MetricSpec& spec, double lo, double hi) 
 }
 
 /// One method's curves in a panel: the thin training line, the evaluation band, mean and dots.
-void draw_method_curves(cairo_t* cr, const ChartArea& area, const Band& t, const Band& e, drawing::Rgb colour) {
+void draw_method_curves(cairo_t* cr, const ChartArea& area, const Band& t, const Band& e,
+                        drawing::Rgb colour) {
   if (t.x.size() > 1) {
     drawing::set_colour(cr, colour, 0.55);
     cairo_set_line_width(cr, 1.2);
@@ -326,7 +338,8 @@ void draw_method_curves(cairo_t* cr, const ChartArea& area, const Band& t, const
       lower[j] = e.mean[j] - e.std[j];
     }
     draw_polyline(cr, area, e.x, upper);
-    for (std::size_t j = e.x.size(); j-- > 0;) cairo_line_to(cr, area.px(e.x[j]), area.py(lower[j]));
+    for (std::size_t j = e.x.size(); j-- > 0;)
+      cairo_line_to(cr, area.px(e.x[j]), area.py(lower[j]));
     cairo_close_path(cr);
     drawing::set_colour(cr, colour, 0.2);
     cairo_fill(cr);
@@ -353,8 +366,8 @@ void draw_method_curves(cairo_t* cr, const ChartArea& area, const Band& t, const
 }
 
 /// One metric's panel: axes, then every method's curves clipped to the chart.
-void draw_panel(cairo_t* cr, ChartArea area, const std::vector<MethodData>& methods, const MetricSpec& spec,
-                double x_max) {
+void draw_panel(cairo_t* cr, ChartArea area, const std::vector<MethodData>& methods,
+                const MetricSpec& spec, double x_max) {
   const PanelData d = aggregate_panel(methods, spec, x_max);
   const auto [y_lo, y_hi] = y_range(spec, d.y_lo, d.y_hi);
   const auto y_ticks = drawing::nice_ticks(y_lo, y_hi, 5);
@@ -369,7 +382,8 @@ void draw_panel(cairo_t* cr, ChartArea area, const std::vector<MethodData>& meth
   cairo_clip(cr);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (std::size_t i = 0; i < methods.size(); ++i)
-    draw_method_curves(cr, area, d.train[i], d.eval[i], drawing::category_colour(static_cast<int>(i)));
+    draw_method_curves(cr, area, d.train[i], d.eval[i],
+                       drawing::category_colour(static_cast<int>(i)));
   cairo_restore(cr);
 }
 
@@ -387,7 +401,8 @@ void run_plot(const PlotArgs& a) {
   constexpr double kCellHeight = 360.0;
   const int width = a.width;
   const int height = a.height > 0 ? a.height : static_cast<int>(kHeader + rows * kCellHeight);
-  if (width < 300 || height < 200) throw UsageError("--width/--height: the plot needs at least 300x200 pixels");
+  if (width < 300 || height < 200)
+    throw UsageError("--width/--height: the plot needs at least 300x200 pixels");
 
   drawing::Canvas canvas = drawing::Canvas::for_file(a.out, width, height);
   cairo_t* cr = canvas.cr();
@@ -416,14 +431,18 @@ void run_plot(const PlotArgs& a) {
 void add_plot_command(CLI::App& app) {
   auto args = std::make_shared<PlotArgs>();
   auto* cmd = app.add_subcommand(
-      "plot", "learning curves: evaluation mean with a +-1 std band over runs, one colour per method");
-  cmd->add_option("RUN_DIR", args->runs, "run directories (grouped by their method label)")->required();
+      "plot",
+      "learning curves: evaluation mean with a +-1 std band over runs, one colour per method");
+  cmd->add_option("RUN_DIR", args->runs, "run directories (grouped by their method label)")
+      ->required();
   cmd->add_option("--out", args->out, "picture to write: FILE.png or FILE.svg")->required();
-  cmd->add_option("--metric", args->metrics,
-                  "metrics, one panel each (default success_rate distance return cost; also "
-                  "collision_rate survival_step success_step ade fde; from the training episodes only: "
-                  "kappa cvar qc beta entropy)");
-  cmd->add_option("--smooth", args->smooth, "training curve: moving average over N episodes (default 20)");
+  cmd->add_option(
+      "--metric", args->metrics,
+      "metrics, one panel each (default success_rate distance return cost; also "
+      "collision_rate survival_step success_step ade fde; from the training episodes only: "
+      "kappa cvar qc beta entropy)");
+  cmd->add_option("--smooth", args->smooth,
+                  "training curve: moving average over N episodes (default 20)");
   cmd->add_flag("--no-train", args->no_train, "draw the evaluation curves only");
   cmd->add_option("--width", args->width, "pixels (default 1200)");
   cmd->add_option("--height", args->height, "pixels (default 92 + 360 per row of two panels)");

@@ -54,8 +54,9 @@ std::string prediction_evaluation_json(const std::string& label, const std::stri
     out << "]}";
   };
   out << "{\n  \"predictor\": \"" << label << "\",\n  \"data\": \"" << data
-      << "\",\n  \"samples\": " << e.samples << ",\n  \"valid_node_steps\": " << num(e.model.count())
-      << ",\n  \"dt\": " << num(dt) << ",\n  \"model\": ";
+      << "\",\n  \"samples\": " << e.samples
+      << ",\n  \"valid_node_steps\": " << num(e.model.count()) << ",\n  \"dt\": " << num(dt)
+      << ",\n  \"model\": ";
   errors(e.model);
   out << ",\n  \"constant_velocity\": ";
   errors(e.constant_velocity);
@@ -123,8 +124,8 @@ int run_predict_eval(const PredictEvalArgs& a) {
   int successes = 0;
   for (const auto& e : set->episodes) successes += e.success ? 1 : 0;
   std::printf("data %s: %zu episodes (%d successful), %zu samples, H %d, T %d, dt %.3f s\n",
-              a.data.c_str(), set->episodes.size(), successes, data.size(),
-              config.features.history, config.features.horizon, set->dt);
+              a.data.c_str(), set->episodes.size(), successes, data.size(), config.features.history,
+              config.features.horizon, set->dt);
   if (std::abs(set->dt - config.env.dt) > 1e-9)
     spdlog::warn("the data's dt {} differs from the predictor's env.dt {}", set->dt, config.env.dt);
   const auto e = algos::evaluate_predictor(*predictor, data, a.batch);
@@ -139,9 +140,10 @@ int run_predict_eval(const PredictEvalArgs& a) {
 
 void add_predict_eval_command(CLI::App& app) {
   auto args = std::make_shared<PredictEvalArgs>();
-  auto* cmd = app.add_subcommand(
-      "predict-eval", "masked ADE/FDE of a predictor and of constant velocity: gin predict-eval "
-                      "RUN_OR_CHECKPOINT --data FILE");
+  auto* cmd =
+      app.add_subcommand("predict-eval",
+                         "masked ADE/FDE of a predictor and of constant velocity: gin predict-eval "
+                         "RUN_OR_CHECKPOINT --data FILE");
   cmd->add_option("RUN_OR_CHECKPOINT", args->path,
                   "gin pretrain run, predictor .pt file, or gin train GIN run / checkpoint")
       ->required();

@@ -8,12 +8,12 @@ namespace gin::experiments {
 
 /// The files of a `gin pretrain` run directory (besides config.yaml and log.txt).
 struct PretrainFiles {
-  static constexpr const char* kBest = "checkpoints/predictor_best.pt";   ///< best validation ADE
-  static constexpr const char* kLast = "checkpoints/predictor_last.pt";   ///< last epoch
-  static constexpr const char* kCurve = "pretrain.csv";       ///< one row per epoch
-  static constexpr const char* kHmm = "checkpoints/hmm.txt";              ///< model.encoder hmm
-  static constexpr const char* kHmmCurve = "hmm_fit.csv";     ///< log likelihood per iteration
-  static constexpr const char* kEval = "predict_eval.json";   ///< test-file errors
+  static constexpr const char* kBest = "checkpoints/predictor_best.pt";  ///< best validation ADE
+  static constexpr const char* kLast = "checkpoints/predictor_last.pt";  ///< last epoch
+  static constexpr const char* kCurve = "pretrain.csv";                  ///< one row per epoch
+  static constexpr const char* kHmm = "checkpoints/hmm.txt";             ///< model.encoder hmm
+  static constexpr const char* kHmmCurve = "hmm_fit.csv";    ///< log likelihood per iteration
+  static constexpr const char* kEval = "predict_eval.json";  ///< test-file errors
 };
 
 /// Prints the ADE/FDE table (model and constant velocity) and the per-step curve.

@@ -88,9 +88,10 @@ void pretrain_hmm(const Config& config, const RunDirectory& run,
     curve.append({std::to_string(i), num(fit.log_likelihood[i]),
                   num(fit.log_likelihood[i] / static_cast<double>(fit.frames))});
   io::write_file_atomic(run.root + "/" + PretrainFiles::kHmm, hmm.to_text());
-  std::printf("hmm: states=%d frames=%ld iterations=%d converged=%d log_likelihood_per_frame=%.6f\n",
-              o.states, fit.frames, fit.iterations, fit.converged ? 1 : 0,
-              fit.log_likelihood.back() / static_cast<double>(fit.frames));
+  std::printf(
+      "hmm: states=%d frames=%ld iterations=%d converged=%d log_likelihood_per_frame=%.6f\n",
+      o.states, fit.frames, fit.iterations, fit.converged ? 1 : 0,
+      fit.log_likelihood.back() / static_cast<double>(fit.frames));
   for (int s = 0; s < o.states; ++s)
     std::printf("state %d: pi=%.3f stay=%.3f mean x=%.2f y=%.2f vx=%.2f vy=%.2f\n", s,
                 hmm.initial()(s), hmm.transition()(s, s), hmm.means()(s, 0), hmm.means()(s, 1),
@@ -105,14 +106,17 @@ int run_pretrain(const PretrainArgs& a) {
     throw ConfigError(a.config.path + ": pretrain.train_data is empty (a file from gin collect)");
   const std::string& kind = config.model.encoder;
   if (kind != "social" && kind != "vgru" && kind != "hmm")
-    throw ConfigError(a.config.path + ": gin pretrain trains model.encoder social (GRIP), vgru "
-                      "(V-GRU) or hmm, got '" + kind + "'");
-  const std::string dir =
-      a.run_dir.empty() ? "runs/pretrain-" + config.method_label() + "-" +
-                              std::filesystem::path(a.config.path).stem().string() + "-seed" +
-                              std::to_string(config.seed)
-                        : a.run_dir;
-  auto set = std::make_shared<const algos::DemonstrationSet>(algos::read_demonstrations(p.train_data));
+    throw ConfigError(a.config.path +
+                      ": gin pretrain trains model.encoder social (GRIP), vgru "
+                      "(V-GRU) or hmm, got '" +
+                      kind + "'");
+  const std::string dir = a.run_dir.empty()
+                              ? "runs/pretrain-" + config.method_label() + "-" +
+                                    std::filesystem::path(a.config.path).stem().string() + "-seed" +
+                                    std::to_string(config.seed)
+                              : a.run_dir;
+  auto set =
+      std::make_shared<const algos::DemonstrationSet>(algos::read_demonstrations(p.train_data));
   const RunDirectory run = RunDirectory::create(dir);
   setup_logging(config.log.level, run.log());
   io::write_file_atomic(run.config(), to_yaml(config));
@@ -145,8 +149,8 @@ int run_pretrain(const PretrainArgs& a) {
   spdlog::info("{} training samples, {} validation samples", training.size(), validation.size());
   CsvLog curve(run.root + "/" + PretrainFiles::kCurve,
                {"epoch", "train_loss", "val_ade", "val_fde", "seconds", "best"});
-  const auto result = algos::train_predictor(
-      predictor, training, validation, o, [&](const algos::EpochRecord& r) {
+  const auto result =
+      algos::train_predictor(predictor, training, validation, o, [&](const algos::EpochRecord& r) {
         curve.append({std::to_string(r.epoch), num(r.train_loss), num(r.val_ade), num(r.val_fde),
                       num(r.seconds), r.best ? "1" : "0"});
         spdlog::info("epoch {} loss {:.4f} val ADE {:.3f} m FDE {:.3f} m ({:.1f} s){}", r.epoch,
@@ -156,12 +160,14 @@ int run_pretrain(const PretrainArgs& a) {
               result.epochs.size(), result.best_val_ade,
               result.early_stopped ? " (early stop)" : "");
   if (!p.test_data.empty()) {
-    auto test = std::make_shared<const algos::DemonstrationSet>(algos::read_demonstrations(p.test_data));
+    auto test =
+        std::make_shared<const algos::DemonstrationSet>(algos::read_demonstrations(p.test_data));
     const algos::PredictionDataset data(test, config.features, {}, 1);
     const auto e = algos::evaluate_predictor(predictor, data, p.batch_size);
     print_prediction_evaluation(config.method_label(), e, test->dt);
-    io::write_file_atomic(run.root + "/" + PretrainFiles::kEval,
-                          prediction_evaluation_json(config.method_label(), p.test_data, e, test->dt));
+    io::write_file_atomic(
+        run.root + "/" + PretrainFiles::kEval,
+        prediction_evaluation_json(config.method_label(), p.test_data, e, test->dt));
   }
   std::cout << "wrote " << run.root << "/" << PretrainFiles::kBest << "\n";
   return 0;
@@ -171,9 +177,10 @@ int run_pretrain(const PretrainArgs& a) {
 
 void add_pretrain_command(CLI::App& app) {
   auto args = std::make_shared<PretrainArgs>();
-  auto* cmd = app.add_subcommand(
-      "pretrain", "offline predictor training on demonstrations: gin pretrain CONFIG "
-                  "(pretrain.train_data; model.encoder social = GRIP, vgru = V-GRU, hmm)");
+  auto* cmd =
+      app.add_subcommand("pretrain",
+                         "offline predictor training on demonstrations: gin pretrain CONFIG "
+                         "(pretrain.train_data; model.encoder social = GRIP, vgru = V-GRU, hmm)");
   add_config_args(*cmd, args->config);
   cmd->add_option("--run-dir", args->run_dir,
                   "run directory (default runs/pretrain-METHOD-CONFIG-seedS)");

@@ -98,8 +98,10 @@ void box_path(cairo_t* cr, const geometry::OrientedBox& b) {
 
 void polyline_path(cairo_t* cr, const Polyline& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
-    if (i == 0) cairo_move_to(cr, line[i].x, line[i].y);
-    else cairo_line_to(cr, line[i].x, line[i].y);
+    if (i == 0)
+      cairo_move_to(cr, line[i].x, line[i].y);
+    else
+      cairo_line_to(cr, line[i].x, line[i].y);
   }
 }
 
@@ -125,7 +127,8 @@ bool near_view(const Polyline& line, Vec2 centre, double radius) {
   for (std::size_t i = 1; i < line.size(); ++i) {  // a long straight segment through the view
     const Vec2 a = line[i - 1], b = line[i];
     const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
-    const double t = l2 > 0 ? std::clamp(((centre.x - a.x) * dx + (centre.y - a.y) * dy) / l2, 0.0, 1.0) : 0.0;
+    const double t =
+        l2 > 0 ? std::clamp(((centre.x - a.x) * dx + (centre.y - a.y) * dy) / l2, 0.0, 1.0) : 0.0;
     if (std::hypot(a.x + t * dx - centre.x, a.y + t * dy - centre.y) < radius) return true;
   }
   return false;
@@ -171,22 +174,26 @@ struct FrameContext {
 /// ego at the centre, and which vehicles are graph nodes or fired the hazard.
 struct FrameView {
   cairo_t* cr;
-  double w, h;      ///< canvas size, px
-  double scale;     ///< px per metre
-  double px;        ///< one pixel in metres
-  double radius;    ///< what is farther from the ego than this (m) is not drawn
+  double w, h;    ///< canvas size, px
+  double scale;   ///< px per metre
+  double px;      ///< one pixel in metres
+  double radius;  ///< what is farther from the ego than this (m) is not drawn
   const AgentState& ego;
   const drawing::RecordedStep& step;
 
   Vec2 centre() const { return {ego.x, ego.y}; }
-  Vec2 to_px(Vec2 p) const { return {w / 2 + (p.x - ego.x) * scale, h / 2 - (p.y - ego.y) * scale}; }
+  Vec2 to_px(Vec2 p) const {
+    return {w / 2 + (p.x - ego.x) * scale, h / 2 - (p.y - ego.y) * scale};
+  }
   bool in_graph(std::int64_t id) const {
     if (!step.has_prediction) return true;
-    return std::find(step.prediction.ids.begin(), step.prediction.ids.end(), id) != step.prediction.ids.end();
+    return std::find(step.prediction.ids.begin(), step.prediction.ids.end(), id) !=
+           step.prediction.ids.end();
   }
   const geometry::VehicleHazard* hazard_of(std::int64_t id) const {
     for (std::size_t i = 0; i < step.hazard_ids.size() && i < step.hazard.vehicles.size(); ++i)
-      if (step.hazard_ids[i] == id && step.hazard.vehicles[i].any()) return &step.hazard.vehicles[i];
+      if (step.hazard_ids[i] == id && step.hazard.vehicles[i].any())
+        return &step.hazard.vehicles[i];
     return nullptr;
   }
 };
@@ -207,7 +214,8 @@ void draw_road(const FrameView& v, const drawing::RecordedEpisode& episode) {
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
   cairo_set_line_width(cr, 1.2 * v.px);
   for (const auto& lane : episode.lanes) {
-    if (lane.internal || lane.shape.size() < 2 || !near_view(lane.shape, v.centre(), v.radius)) continue;
+    if (lane.internal || lane.shape.size() < 2 || !near_view(lane.shape, v.centre(), v.radius))
+      continue;
     for (double side : {-0.5, 0.5}) {
       polyline_path(cr, offset_left(lane.shape, side * lane.width));
       cairo_stroke(cr);
@@ -272,8 +280,10 @@ void draw_vehicle(const FrameView& v, const AgentState& a, Rgb colour) {
   const Vec2 u = b.axis_length(), s = b.axis_width();
   const double l = b.half_length, hw = b.half_width;
   cairo_move_to(cr, b.center.x + u.x * l * 0.92, b.center.y + u.y * l * 0.92);
-  cairo_line_to(cr, b.center.x + u.x * l * 0.45 + s.x * hw * 0.7, b.center.y + u.y * l * 0.45 + s.y * hw * 0.7);
-  cairo_line_to(cr, b.center.x + u.x * l * 0.45 - s.x * hw * 0.7, b.center.y + u.y * l * 0.45 - s.y * hw * 0.7);
+  cairo_line_to(cr, b.center.x + u.x * l * 0.45 + s.x * hw * 0.7,
+                b.center.y + u.y * l * 0.45 + s.y * hw * 0.7);
+  cairo_line_to(cr, b.center.x + u.x * l * 0.45 - s.x * hw * 0.7,
+                b.center.y + u.y * l * 0.45 - s.y * hw * 0.7);
   cairo_close_path(cr);
   drawing::set_colour(cr, drawing::hex(0xffffff), 0.75);
   cairo_fill(cr);
@@ -281,7 +291,8 @@ void draw_vehicle(const FrameView& v, const AgentState& a, Rgb colour) {
 
 void draw_vehicles(const FrameView& v) {
   for (const AgentState& a : v.step.frame.agents)
-    draw_vehicle(v, a, v.hazard_of(a.id) ? kHazard : (v.in_graph(a.id) ? kOther : kOtherOutsideGraph));
+    draw_vehicle(v, a,
+                 v.hazard_of(a.id) ? kHazard : (v.in_graph(a.id) ? kOther : kOtherOutsideGraph));
   draw_vehicle(v, v.ego, kEgo);
 }
 
@@ -313,7 +324,8 @@ void draw_caption(const FrameView& v, const FrameContext& ctx) {
   step_text += fmt("   t = %.1f s", step.frame.time);
   lines.push_back({ctx.title + "   " + step_text, bold});
   std::string l2 = fmt("speed %.1f m/s", step.speed);
-  l2 += step.index == 0 ? "   reward -   cost -" : fmt("   reward %+.2f", step.reward) + fmt("   cost %.2f", step.cost);
+  l2 += step.index == 0 ? "   reward -   cost -"
+                        : fmt("   reward %+.2f", step.reward) + fmt("   cost %.2f", step.cost);
   l2 += fmt("   return %.1f", step.episode_return);
   if (ctx.episode->route_length > 0)
     l2 += fmt("   route %.0f", step.route_progress) + fmt(" / %.0f m", ctx.episode->route_length);
@@ -323,12 +335,15 @@ void draw_caption(const FrameView& v, const FrameContext& ctx) {
   std::string l3 = step.has_prediction ? "Eq. 8 hazard (boxes + predicted paths): "
                                        : "Eq. 8 hazard (boxes only, no predictor): ";
   l3 += step.hazard.hazard ? std::to_string(fired) + " vehicle" + (fired == 1 ? "" : "s") : "none";
-  lines.push_back({l3, TextStyle{14.0, step.hazard.hazard, step.hazard.hazard ? drawing::hex(0xb35400) : kText}});
+  lines.push_back({l3, TextStyle{14.0, step.hazard.hazard,
+                                 step.hazard.hazard ? drawing::hex(0xb35400) : kText}});
   if (!step.reason.empty())
-    lines.push_back({"episode ended: " + step.reason + fmt("  (cost %.2f in total)", step.episode_cost),
-                     TextStyle{15.0, true, kEgo}});
+    lines.push_back(
+        {"episode ended: " + step.reason + fmt("  (cost %.2f in total)", step.episode_cost),
+         TextStyle{15.0, true, kEgo}});
   double panel_w = 0;
-  for (const auto& [text, style] : lines) panel_w = std::max(panel_w, drawing::text_width(v.cr, text, style));
+  for (const auto& [text, style] : lines)
+    panel_w = std::max(panel_w, drawing::text_width(v.cr, text, style));
   panel(v.cr, 8, 8, std::min(panel_w + 20, v.w - 16), 12 + 21.0 * lines.size());
   for (std::size_t i = 0; i < lines.size(); ++i)
     drawing::draw_text(v.cr, 18, 8 + 17 + 21.0 * i, lines[i].first, lines[i].second);
@@ -382,17 +397,19 @@ void draw_legend(const FrameView& v, double view_metres) {
   cairo_move_to(cr, bx, by);
   cairo_line_to(cr, bx + bar_px, by);
   cairo_stroke(cr);
-  drawing::draw_text(cr, bx + bar_px / 2, by - 11, fmt("%.0f m", bar_m), TextStyle{12.0, true, kText},
-                     Align::kCenter);
+  drawing::draw_text(cr, bx + bar_px / 2, by - 11, fmt("%.0f m", bar_m),
+                     TextStyle{12.0, true, kText}, Align::kCenter);
 }
 
 /// One frame: the world around the ego (road, hazard boxes, predictions, vehicles), then the
 /// pixel-space overlays.
-void draw_frame(drawing::Canvas& canvas, const FrameContext& ctx, const drawing::RecordedStep& step) {
+void draw_frame(drawing::Canvas& canvas, const FrameContext& ctx,
+                const drawing::RecordedStep& step) {
   cairo_t* cr = canvas.cr();
   const double w = canvas.width(), h = canvas.height();
   const double scale = w / ctx.view;
-  const FrameView v{cr, w, h, scale, 1.0 / scale, 0.75 * std::max(w, h) / scale, step.frame.ego, step};
+  const FrameView v{cr,  w, h, scale, 1.0 / scale, 0.75 * std::max(w, h) / scale, step.frame.ego,
+                    step};
   canvas.clear(kBackground);
 
   cairo_save(cr);
@@ -416,32 +433,37 @@ void run_render(const RenderArgs& a) {
       a.out, {drawing::ImageFormat::kPng, drawing::ImageFormat::kSvg, drawing::ImageFormat::kGif});
   const StepRange range = parse_steps(a.steps);
   if (format != drawing::ImageFormat::kGif && range.given && range.last != range.first)
-    throw UsageError("--steps '" + a.steps + "': a " + (format == drawing::ImageFormat::kSvg ? "SVG" : "PNG") +
+    throw UsageError("--steps '" + a.steps + "': a " +
+                     (format == drawing::ImageFormat::kSvg ? "SVG" : "PNG") +
                      " shows one step (--steps N); write a .gif for a range");
   if (a.width < 200 || a.height < 200) throw UsageError("--width/--height: at least 200 pixels");
   if (!(a.view > 5.0)) throw UsageError("--view: more than 5 m");
   drawing::LoadedPolicy policy = drawing::load_policy(a.path);
   setup_logging(policy.config.log.level);
-  const std::uint64_t seed = a.seed >= 0 ? static_cast<std::uint64_t>(a.seed)
-                                         : drawing::evaluation_episode_seed(policy.config, a.episode);
+  const std::uint64_t seed = a.seed >= 0
+                                 ? static_cast<std::uint64_t>(a.seed)
+                                 : drawing::evaluation_episode_seed(policy.config, a.episode);
   envs::NavigationEnv env(policy.config.env, policy.config.seed);
-  const drawing::RecordedEpisode episode =
-      drawing::record_episode(*policy.agent, env, policy.config, seed, range.given ? range.last : -1);
+  const drawing::RecordedEpisode episode = drawing::record_episode(
+      *policy.agent, env, policy.config, seed, range.given ? range.last : -1);
   const int frames = static_cast<int>(episode.steps.size());
   if (range.first >= frames)
-    throw UsageError("--steps '" + a.steps + "': the episode ended after " + std::to_string(frames - 1) +
-                     " steps (frames 0.." + std::to_string(frames - 1) + ")");
+    throw UsageError("--steps '" + a.steps + "': the episode ended after " +
+                     std::to_string(frames - 1) + " steps (frames 0.." +
+                     std::to_string(frames - 1) + ")");
 
   FrameContext ctx;
   ctx.episode = &episode;
   ctx.config = &policy.config;
-  ctx.title = policy.config.method_label() +
-              (a.seed >= 0 ? "  seed " + std::to_string(a.seed) : "  eval episode " + std::to_string(a.episode));
+  ctx.title =
+      policy.config.method_label() + (a.seed >= 0 ? "  seed " + std::to_string(a.seed)
+                                                  : "  eval episode " + std::to_string(a.episode));
   ctx.total_frames = episode.complete ? frames : -1;
   ctx.view = a.view;
 
   if (format == drawing::ImageFormat::kGif) {
-    const int first = range.first, last = range.last < 0 ? frames - 1 : std::min(range.last, frames - 1);
+    const int first = range.first,
+              last = range.last < 0 ? frames - 1 : std::min(range.last, frames - 1);
     drawing::GifWriter gif(a.out, a.width, a.height,
                            static_cast<int>(std::lround(100.0 * policy.config.env.dt)));
     drawing::Canvas canvas(a.width, a.height);
@@ -459,8 +481,8 @@ void run_render(const RenderArgs& a) {
   draw_frame(canvas, ctx, episode.steps[k]);
   canvas.save(a.out);
   std::cout << "wrote " << a.out << " (" << a.width << "x" << a.height << ", step " << k << " of "
-            << frames - 1 << (episode.complete ? ", episode ended: " + episode.steps.back().reason : "")
-            << ")\n";
+            << frames - 1
+            << (episode.complete ? ", episode ended: " + episode.steps.back().reason : "") << ")\n";
 }
 
 }  // namespace
@@ -472,10 +494,12 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("RUN_OR_CHECKPOINT", args->path,
                   "run directory (best, else latest checkpoint) or a checkpoint folder")
       ->required();
-  cmd->add_option("--out", args->out, "FILE.png or FILE.svg (one step) or FILE.gif (steps a..b)")->required();
+  cmd->add_option("--out", args->out, "FILE.png or FILE.svg (one step) or FILE.gif (steps a..b)")
+      ->required();
   auto* episode = cmd->add_option("--episode", args->episode,
                                   "draw the K-th evaluation episode of the run (default 0)");
-  cmd->add_option("--seed", args->seed, "draw the episode with this environment seed instead")->excludes(episode);
+  cmd->add_option("--seed", args->seed, "draw the episode with this environment seed instead")
+      ->excludes(episode);
   cmd->add_option("--steps", args->steps,
                   "frames: N or a:b (0 = after reset; default: the last frame for a picture, the "
                   "whole episode for a GIF)");

@@ -25,18 +25,18 @@ double uniform_action(std::mt19937_64& rng) {
 }
 
 void print_episode(int index, const EpisodeSummary& e) {
-  std::printf("episode=%d return=%.3f cost=%.3f distance=%.1f steps=%d success=%d collision=%d "
-              "reason=%s\n",
-              index, e.episode_return, e.cost, e.distance, e.steps, e.success ? 1 : 0,
-              e.collision ? 1 : 0, e.reason.c_str());
+  std::printf(
+      "episode=%d return=%.3f cost=%.3f distance=%.1f steps=%d success=%d collision=%d "
+      "reason=%s\n",
+      index, e.episode_return, e.cost, e.distance, e.steps, e.success ? 1 : 0, e.collision ? 1 : 0,
+      e.reason.c_str());
   std::fflush(stdout);
 }
 
 }  // namespace
 
 RolloutResult run_rollout(const Config& config, const std::string& policy, int episodes,
-                          std::uint64_t seed,
-                          void (*on_episode)(int index, const EpisodeSummary&),
+                          std::uint64_t seed, void (*on_episode)(int index, const EpisodeSummary&),
                           const RolloutOptions& options) {
   if (policy != "random" && policy != "rule")
     throw UsageError("--policy must be 'random' or 'rule', got '" + policy +
@@ -44,8 +44,7 @@ RolloutResult run_rollout(const Config& config, const std::string& policy, int e
   if (episodes < 1) throw UsageError("--episodes must be at least 1");
   envs::SimulatorOptions simulator;
   simulator.gui = options.gui;
-  envs::EnvPool pool(config.env, seed, std::max(1, std::min(options.workers, episodes)),
-                     simulator);
+  envs::EnvPool pool(config.env, seed, std::max(1, std::min(options.workers, episodes)), simulator);
   // Per environment: the rule driver and the random generator of the episode it runs.
   std::vector<envs::RuleDriver> drivers(static_cast<std::size_t>(pool.size()),
                                         envs::RuleDriver(config.env, pool.env(0).network()));
@@ -73,8 +72,7 @@ RolloutResult run_rollout(const Config& config, const std::string& policy, int e
   };
   const auto start = std::chrono::steady_clock::now();
   result.env_steps = run_episodes(pool, episodes, cb);
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.steps_per_second = result.seconds > 0.0 ? result.env_steps / result.seconds : 0.0;
   result.metrics = aggregate(result.episodes);
   return result;
@@ -89,9 +87,10 @@ void add_rollout_command(CLI::App& app) {
     SimulationArgs simulation;
   };
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand(
-      "rollout", "run episodes without training: gin rollout CONFIG --policy random|rule "
-                 "[--episodes N] [--seed S] [--workers K] [--gui]");
+  auto* cmd =
+      app.add_subcommand("rollout",
+                         "run episodes without training: gin rollout CONFIG --policy random|rule "
+                         "[--episodes N] [--seed S] [--workers K] [--gui]");
   add_config_args(*cmd, args->config);
   cmd->add_option("--policy", args->policy, "random or rule (pure pursuit + gap keeping)")
       ->capture_default_str();

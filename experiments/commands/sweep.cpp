@@ -35,7 +35,8 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text) {
     char* end = nullptr;
     const unsigned long long v = std::strtoull(item.c_str(), &end, 10);
     if (item.empty() || *end != '\0' || item[0] == '-')
-      throw UsageError("--seeds: '" + item + "' is not a non-negative integer (expected e.g. 1,2,3)");
+      throw UsageError("--seeds: '" + item +
+                       "' is not a non-negative integer (expected e.g. 1,2,3)");
     seeds.push_back(v);
   }
   if (seeds.empty()) throw UsageError("--seeds: expected a comma-separated list, e.g. 1,2,3");
@@ -48,9 +49,9 @@ void run_sweep(const SweepArgs& a) {
   const auto seeds = parse_seeds(a.seeds);
   if (a.jobs < 1) throw UsageError("--jobs must be at least 1");
   const std::string out = a.out_dir.empty()
-      ? "runs/sweep-" + config.method_label() + "-" +
-            std::filesystem::path(a.config.path).stem().string()
-      : a.out_dir;
+                              ? "runs/sweep-" + config.method_label() + "-" +
+                                    std::filesystem::path(a.config.path).stem().string()
+                              : a.out_dir;
   std::filesystem::create_directories(out);
 
   std::map<pid_t, std::uint64_t> running;
@@ -64,16 +65,24 @@ void run_sweep(const SweepArgs& a) {
     if (it == running.end()) return;
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     exit_codes[it->second] = code;
-    if (code == 0) spdlog::info("sweep: seed {} finished", it->second);
-    else spdlog::error("sweep: seed {} failed with exit code {} (see {}/seed_{}.log)", it->second, code, out, it->second);
+    if (code == 0)
+      spdlog::info("sweep: seed {} finished", it->second);
+    else
+      spdlog::error("sweep: seed {} failed with exit code {} (see {}/seed_{}.log)", it->second,
+                    code, out, it->second);
     running.erase(it);
   };
   while (next < seeds.size() || !running.empty()) {
     while (next < seeds.size() && static_cast<int>(running.size()) < a.jobs) {
       const std::uint64_t seed = seeds[next++];
       const std::string run_dir = out + "/seed_" + std::to_string(seed);
-      std::vector<std::string> argv{"gin", "train", a.config.path, "--run-dir", run_dir,
-                                    "--set", "seed=" + std::to_string(seed)};
+      std::vector<std::string> argv{"gin",
+                                    "train",
+                                    a.config.path,
+                                    "--run-dir",
+                                    run_dir,
+                                    "--set",
+                                    "seed=" + std::to_string(seed)};
       for (const auto& o : a.config.overrides) {
         argv.push_back("--set");
         argv.push_back(o);
@@ -94,7 +103,8 @@ void run_sweep(const SweepArgs& a) {
   std::vector<std::string> failed;
   for (const auto& [seed, code] : exit_codes)
     if (code != 0) failed.push_back(std::to_string(seed) + " (exit " + std::to_string(code) + ")");
-  spdlog::info("sweep: {} of {} seeds finished; runs in {}", seeds.size() - failed.size(), seeds.size(), out);
+  spdlog::info("sweep: {} of {} seeds finished; runs in {}", seeds.size() - failed.size(),
+               seeds.size(), out);
   if (!failed.empty()) {
     std::string list;
     for (const auto& f : failed) list += (list.empty() ? "" : ", ") + f;
@@ -110,9 +120,12 @@ void add_sweep_command(CLI::App& app) {
   add_config_args(*cmd, args->config);
   cmd->add_option("--seeds", args->seeds, "comma-separated seeds, e.g. 1,2,3,4,5")->required();
   cmd->add_option("--jobs", args->jobs, "processes at a time")->capture_default_str();
-  cmd->add_option("--out-dir", args->out_dir, "parent of the run directories (default runs/sweep-METHOD-CONFIG)");
+  cmd->add_option("--out-dir", args->out_dir,
+                  "parent of the run directories (default runs/sweep-METHOD-CONFIG)");
   cmd->add_flag("--resume", args->resume, "resume seeds whose run directory exists");
-  cmd->add_option("--restarts", args->restarts, "per seed: restart a crashed training process from its latest checkpoint, at most N times (gin train --restarts)")
+  cmd->add_option("--restarts", args->restarts,
+                  "per seed: restart a crashed training process from its latest checkpoint, at "
+                  "most N times (gin train --restarts)")
       ->check(CLI::Range(0, 1000));
   cmd->callback([args]() {
     setup_logging("info");

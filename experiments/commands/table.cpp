@@ -21,9 +21,12 @@ namespace gin::experiments {
 namespace {
 
 const std::vector<std::pair<std::string, std::string>> kColumns = {
-    {"return", "Return"},           {"success_rate", "Success rate"},
-    {"distance", "Distance (m)"},   {"cost", "Cost"},
-    {"collision_rate", "Collision rate"}, {"survival_step", "Survival step"},
+    {"return", "Return"},
+    {"success_rate", "Success rate"},
+    {"distance", "Distance (m)"},
+    {"cost", "Cost"},
+    {"collision_rate", "Collision rate"},
+    {"survival_step", "Survival step"},
     {"success_step", "Success step"}};
 
 /// The final evaluation of a run: metric -> mean over its evaluation episodes.
@@ -122,7 +125,8 @@ void run_table(const TableArgs& a) {
 
 void add_table_command(CLI::App& app) {
   auto args = std::make_shared<TableArgs>();
-  auto* cmd = app.add_subcommand("table", "mean +- std over runs, grouped by method (paper Table I layout)");
+  auto* cmd = app.add_subcommand("table",
+                                 "mean +- std over runs, grouped by method (paper Table I layout)");
   cmd->add_option("RUN_DIR", args->runs, "run directories")->required();
   cmd->add_option("--markdown", args->markdown, "also write the markdown table to this file");
   cmd->add_option("--csv", args->csv, "also write the table as CSV to this file");

@@ -47,8 +47,8 @@ struct TrainArgs {
   int restarts = 0;
 };
 
-volatile sig_atomic_t g_child = 0;       // the supervised training process
-volatile sig_atomic_t g_forwarded = 0;   // a stop signal was passed on to it
+volatile sig_atomic_t g_child = 0;      // the supervised training process
+volatile sig_atomic_t g_forwarded = 0;  // a stop signal was passed on to it
 
 void forward_signal(int sig) {
   g_forwarded = 1;
@@ -91,8 +91,9 @@ void supervise(const TrainArgs& a, const Config& config, const std::string& dir)
     }
     const bool crashed = !g_forwarded && end.signal != SIGINT && end.signal != SIGTERM;
     if (!crashed || attempt >= a.restarts)
-      throw Error("gin train: the training process died with " + end.describe() +
-                  (crashed ? "; no restart left (--restarts " + std::to_string(a.restarts) + ")" : ""));
+      throw Error(
+          "gin train: the training process died with " + end.describe() +
+          (crashed ? "; no restart left (--restarts " + std::to_string(a.restarts) + ")" : ""));
     const bool started = std::filesystem::exists(dir + "/config.yaml");
     const std::string line = "the training process died with " + end.describe() + "; restart " +
                              std::to_string(attempt + 1) + " of " + std::to_string(a.restarts) +
@@ -170,7 +171,8 @@ void run_eval(const EvalArgs& a) {
   setup_logging(config.log.level);
   configure_torch(config);
   const std::string dir = resolve_checkpoint_dir(checkpoint);
-  if (dir.empty()) throw CheckpointError(checkpoint + ": not a complete checkpoint (no runner.yaml)");
+  if (dir.empty())
+    throw CheckpointError(checkpoint + ": not a complete checkpoint (no runner.yaml)");
   verify_checkpoint(dir);
   auto agent = algos::make_agent(config);
   agent->load(dir);
@@ -191,7 +193,8 @@ void run_eval(const EvalArgs& a) {
 
 void add_train_command(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
-  auto* cmd = app.add_subcommand("train", "train a policy with periodic evaluation and checkpoints");
+  auto* cmd =
+      app.add_subcommand("train", "train a policy with periodic evaluation and checkpoints");
   add_config_args(*cmd, args->config);
   cmd->add_option("--run-dir", args->run_dir, "run directory (default runs/METHOD-CONFIG-seedS)");
   cmd->add_flag("--resume", args->resume, "continue the run directory from its latest checkpoint");
@@ -204,8 +207,10 @@ void add_train_command(CLI::App& app) {
 
 void add_eval_command(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
-  auto* cmd = app.add_subcommand("eval", "deterministic evaluation with the paper's navigation metrics");
-  cmd->add_option("RUN_OR_CHECKPOINT", args->path, "run directory (best, else latest checkpoint) or a checkpoint folder")
+  auto* cmd =
+      app.add_subcommand("eval", "deterministic evaluation with the paper's navigation metrics");
+  cmd->add_option("RUN_OR_CHECKPOINT", args->path,
+                  "run directory (best, else latest checkpoint) or a checkpoint folder")
       ->required();
   cmd->add_option("--episodes", args->episodes, "episodes (default eval.episodes of the run)");
   cmd->add_option("--seed", args->seed, "root seed of the evaluation episodes (default the run's)");

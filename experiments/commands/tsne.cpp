@@ -59,8 +59,10 @@ Polyline relative(const Polyline& line, Vec2 origin) {
 
 void stroke_line(cairo_t* cr, const ChartArea& a, const Polyline& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
-    if (i == 0) cairo_move_to(cr, a.px(line[i].x), a.py(line[i].y));
-    else cairo_line_to(cr, a.px(line[i].x), a.py(line[i].y));
+    if (i == 0)
+      cairo_move_to(cr, a.px(line[i].x), a.py(line[i].y));
+    else
+      cairo_line_to(cr, a.px(line[i].x), a.py(line[i].y));
   }
   cairo_stroke(cr);
 }
@@ -69,7 +71,8 @@ void run_tsne(const TsneArgs& a) {
   drawing::image_format(a.out, {drawing::ImageFormat::kPng, drawing::ImageFormat::kSvg});
   if (a.clusters < 1 || a.clusters > 12) throw UsageError("--clusters: 1 to 12");
   if (a.max_points < 20) throw UsageError("--max-points: at least 20");
-  if (a.width < 600 || a.height < 400) throw UsageError("--width/--height: at least 600x400 pixels");
+  if (a.width < 600 || a.height < 400)
+    throw UsageError("--width/--height: at least 600x400 pixels");
   drawing::LoadedPolicy policy = drawing::load_policy(a.path);
   setup_logging(policy.config.log.level);
   if (policy.agent->name() != "gin")
@@ -116,7 +119,8 @@ void run_tsne(const TsneArgs& a) {
   options.seed = derive_seed(policy.config.seed, "tsne");
   const TsneResult embedded = tsne(z, options);
   const int k = std::min<int>(a.clusters, static_cast<int>(n));
-  const KMeansResult clusters = kmeans(embedded.embedding, k, derive_seed(policy.config.seed, "kmeans"));
+  const KMeansResult clusters =
+      kmeans(embedded.embedding, k, derive_seed(policy.config.seed, "kmeans"));
   std::vector<int> sizes(k, 0);
   for (int l : clusters.labels) sizes[l] += 1;
 
@@ -133,17 +137,20 @@ void run_tsne(const TsneArgs& a) {
                 episodes == 1 ? "" : "s", embedded.perplexity, embedded.kl.back(), k);
   drawing::draw_text(cr, 20, 22, policy.config.method_label() + ": " + head,
                      TextStyle{16.0, true, drawing::hex(0x111111)});
-  drawing::draw_text(cr, 20, 48,
-                     "Right: each cluster's trajectories relative to the vehicle's current position, "
-                     "axes along the ego's heading (x forward, y left). Blue: observed history; red: "
-                     "predicted future" + std::string(has_future ? "." : " (no predictor in this run)."),
-                     TextStyle{12.5, false, drawing::hex(0x444444)});
+  drawing::draw_text(
+      cr, 20, 48,
+      "Right: each cluster's trajectories relative to the vehicle's current position, "
+      "axes along the ego's heading (x forward, y left). Blue: observed history; red: "
+      "predicted future" +
+          std::string(has_future ? "." : " (no predictor in this run)."),
+      TextStyle{12.5, false, drawing::hex(0x444444)});
   const double map_size = std::min(a.height - top - 60, a.width * 0.45);
   ChartArea map;
   map.x = 70;
   map.y = top + 20;
   map.w = map.h = map_size;
-  const Eigen::Vector2d lo = embedded.embedding.colwise().minCoeff(), hi = embedded.embedding.colwise().maxCoeff();
+  const Eigen::Vector2d lo = embedded.embedding.colwise().minCoeff(),
+                        hi = embedded.embedding.colwise().maxCoeff();
   const double span = std::max(hi.x() - lo.x(), hi.y() - lo.y()) * 1.08 + 1e-9;
   const Eigen::Vector2d mid = 0.5 * (lo + hi);
   map.x_lo = mid.x() - span / 2;
@@ -156,7 +163,8 @@ void run_tsne(const TsneArgs& a) {
   cairo_rectangle(cr, map.x, map.y, map.w, map.h);
   cairo_clip(cr);
   for (Eigen::Index i = 0; i < n; ++i) {
-    cairo_arc(cr, map.px(embedded.embedding(i, 0)), map.py(embedded.embedding(i, 1)), 3.0, 0, 2 * M_PI);
+    cairo_arc(cr, map.px(embedded.embedding(i, 0)), map.py(embedded.embedding(i, 1)), 3.0, 0,
+              2 * M_PI);
     drawing::set_colour(cr, drawing::category_colour(clusters.labels[i]), 0.75);
     cairo_fill(cr);
   }
@@ -170,7 +178,8 @@ void run_tsne(const TsneArgs& a) {
     drawing::set_colour(cr, drawing::category_colour(c));
     cairo_set_line_width(cr, 2.0);
     cairo_stroke(cr);
-    drawing::draw_text(cr, x, y, std::to_string(c), TextStyle{13.0, true, drawing::hex(0x111111)}, Align::kCenter);
+    drawing::draw_text(cr, x, y, std::to_string(c), TextStyle{13.0, true, drawing::hex(0x111111)},
+                       Align::kCenter);
   }
 
   // Trajectory panels: one shared metre scale so that lengths compare across clusters.
@@ -240,9 +249,11 @@ void add_tsne_command(CLI::App& app) {
                   "GIN run directory (best, else latest checkpoint) or a checkpoint folder")
       ->required();
   cmd->add_option("--out", args->out, "FILE.png or FILE.svg")->required();
-  cmd->add_option("--episodes", args->episodes, "evaluation episodes to collect Z from (default eval.episodes)");
+  cmd->add_option("--episodes", args->episodes,
+                  "evaluation episodes to collect Z from (default eval.episodes)");
   cmd->add_option("--clusters", args->clusters, "k-means clusters on the embedding (default 6)");
-  cmd->add_option("--max-points", args->max_points, "embed at most this many vectors, a seeded sample (default 1500)");
+  cmd->add_option("--max-points", args->max_points,
+                  "embed at most this many vectors, a seeded sample (default 1500)");
   cmd->add_option("--perplexity", args->perplexity, "t-SNE perplexity (default 30)");
   cmd->add_option("--iterations", args->iterations, "t-SNE iterations (default 1000)");
   cmd->add_flag("--with-ego", args->with_ego, "also embed the ego's own Z");

@@ -17,15 +17,19 @@ namespace {
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
 const char* format_name(ImageFormat f) {
   switch (f) {
-    case ImageFormat::kPng: return ".png";
-    case ImageFormat::kSvg: return ".svg";
-    case ImageFormat::kGif: return ".gif";
+    case ImageFormat::kPng:
+      return ".png";
+    case ImageFormat::kSvg:
+      return ".svg";
+    case ImageFormat::kGif:
+      return ".gif";
   }
   return "?";
 }
@@ -221,13 +225,15 @@ std::string tick_label(double value, double step) {
   char buf[32];
   auto fmt = [&](double v, double s, const char* suffix) {
     int decimals = 0;
-    while (decimals < 6 && std::abs(s * std::pow(10.0, decimals) - std::round(s * std::pow(10.0, decimals))) > 1e-6)
+    while (decimals < 6 &&
+           std::abs(s * std::pow(10.0, decimals) - std::round(s * std::pow(10.0, decimals))) > 1e-6)
       ++decimals;
     std::snprintf(buf, sizeof buf, "%.*f%s", decimals, v, suffix);
     return std::string(buf);
   };
   if (std::abs(value) < 1e-12) return "0";
-  if (step >= 1e6 || (std::abs(value) >= 1e6 && step >= 1e5)) return fmt(value / 1e6, step / 1e6, "M");
+  if (step >= 1e6 || (std::abs(value) >= 1e6 && step >= 1e5))
+    return fmt(value / 1e6, step / 1e6, "M");
   if (step >= 1e3) return fmt(value / 1e3, step / 1e3, "k");
   return fmt(value, step, "");
 }
@@ -260,7 +266,8 @@ void draw_axes(cairo_t* cr, const ChartArea& a, const std::vector<double>& x_tic
   }
   cairo_stroke(cr);
   set_colour(cr, hex(0x555555));
-  cairo_rectangle(cr, std::round(a.x) + 0.5, std::round(a.y) + 0.5, std::round(a.w), std::round(a.h));
+  cairo_rectangle(cr, std::round(a.x) + 0.5, std::round(a.y) + 0.5, std::round(a.w),
+                  std::round(a.h));
   cairo_stroke(cr);
   for (double t : x_ticks) {
     const double px = a.px(t);
@@ -272,7 +279,8 @@ void draw_axes(cairo_t* cr, const ChartArea& a, const std::vector<double>& x_tic
     if (py < a.y - 0.5 || py > a.y + a.h + 0.5) continue;
     draw_text(cr, a.x - 6, py, tick_label(t, y_step), tick, Align::kRight);
   }
-  if (!x_label.empty()) draw_text(cr, a.x + a.w / 2, a.y + a.h + 32, x_label, label, Align::kCenter);
+  if (!x_label.empty())
+    draw_text(cr, a.x + a.w / 2, a.y + a.h + 32, x_label, label, Align::kCenter);
   if (!y_label.empty())
     draw_text(cr, a.x - 52, a.y + a.h / 2, y_label, label, Align::kCenter, M_PI / 2);
   if (!title.empty()) draw_text(cr, a.x, a.y - 14, title, heading, Align::kLeft);
@@ -296,7 +304,10 @@ std::string gif_error(int code) {
 }  // namespace
 
 GifWriter::GifWriter(const std::string& path, int width, int height, int delay_centiseconds)
-    : impl_(std::make_unique<Impl>()), path_(path), width_(width), height_(height),
+    : impl_(std::make_unique<Impl>()),
+      path_(path),
+      width_(width),
+      height_(height),
       delay_(std::max(2, delay_centiseconds)) {
   GIN_CHECK(width > 0 && height > 0 && width < 65536 && height < 65536, "GIF size out of range");
   impl_->tmp = temp_path(path);
@@ -359,11 +370,12 @@ void GifWriter::add_frame(const Canvas& frame) {
   gcb.TransparentColor = NO_TRANSPARENT_COLOR;
   GifByteType ext[4];
   const std::size_t len = EGifGCBToExtension(&gcb, ext);
-  bool ok = EGifPutExtension(impl_->gif, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(len), ext) != GIF_ERROR &&
+  bool ok = EGifPutExtension(impl_->gif, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(len), ext) !=
+                GIF_ERROR &&
             EGifPutImageDesc(impl_->gif, 0, 0, width_, height_, false, map) != GIF_ERROR;
   for (int y = 0; ok && y < height_; ++y)
-    ok = EGifPutLine(impl_->gif, impl_->indices.data() + static_cast<std::size_t>(y) * width_, width_) !=
-         GIF_ERROR;
+    ok = EGifPutLine(impl_->gif, impl_->indices.data() + static_cast<std::size_t>(y) * width_,
+                     width_) != GIF_ERROR;
   GifFreeMapObject(map);
   if (!ok) throw Error(path_ + ": " + gif_error(impl_->gif->Error));
   ++frames_;

@@ -21,7 +21,8 @@ LoadedPolicy::LoadedPolicy(LoadedPolicy&&) noexcept = default;
 LoadedPolicy load_policy(const std::string& run_or_checkpoint) {
   LoadedPolicy p;
   std::string checkpoint;
-  const auto run = experiments::RunDirectory::from_run_or_checkpoint(run_or_checkpoint, &checkpoint);
+  const auto run =
+      experiments::RunDirectory::from_run_or_checkpoint(run_or_checkpoint, &checkpoint);
   p.config = load_config(run.config());
   p.checkpoint = experiments::resolve_checkpoint_dir(checkpoint);
   if (p.checkpoint.empty())

@@ -36,10 +36,10 @@ LoadedPolicy load_policy(const std::string& run_or_checkpoint);
 /// What the agent saw and predicted at one step (GIN agents; empty for SAC and WCSAC).
 /// Polylines are in the ego frame of that step (origin at the ego, +x its heading), m.
 struct StepPrediction {
-  std::vector<std::int64_t> ids;   ///< vehicle per filled graph slot, the ego (0) first
-  std::vector<Polyline> history;   ///< observed positions, oldest first, ending at the current one
-  std::vector<Polyline> future;    ///< current position then the T_f predicted positions
-  std::vector<float> z;            ///< [ids.size() * z_dim] social context per slot, row-major
+  std::vector<std::int64_t> ids;  ///< vehicle per filled graph slot, the ego (0) first
+  std::vector<Polyline> history;  ///< observed positions, oldest first, ending at the current one
+  std::vector<Polyline> future;   ///< current position then the T_f predicted positions
+  std::vector<float> z;           ///< [ids.size() * z_dim] social context per slot, row-major
   int z_dim = 0;
 };
 
@@ -53,7 +53,7 @@ struct RecordedStep {
   double cost = 0.0;            ///< environment cost of that step
   double episode_return = 0.0;  ///< sum of rewards up to this frame
   double episode_cost = 0.0;
-  std::string reason;           ///< why the episode ended, on its last frame; else ""
+  std::string reason;  ///< why the episode ended, on its last frame; else ""
   bool has_prediction = false;
   StepPrediction prediction;
   /// Eq. 8 for the agent's view: the ego against each other vehicle of `hazard_ids` (the graph's

@@ -53,8 +53,10 @@ void check_input_format(const torch::jit::Module& policy, const std::string& pat
   const std::string redo = "the input format changed (format " + expected +
                            ": mask per frame [1, H, N]); re-export it with `gin export`";
   if (!policy.hasattr(gin::kExportFormatAttribute))
-    throw gin::DataError(path + ": written by an older gin export (format 1, mask [1, N]) or not "
-                         "by gin export; " + redo);
+    throw gin::DataError(path +
+                         ": written by an older gin export (format 1, mask [1, N]) or not "
+                         "by gin export; " +
+                         redo);
   const c10::IValue version = policy.attr(gin::kExportFormatAttribute);
   if (!version.isInt() || version.toInt() != gin::kExportFormatVersion)
     throw gin::DataError(path + ": input format " +
@@ -81,8 +83,8 @@ int drive(const DriveArgs& a) {
   try {
     policy = torch::jit::load(a.policy);
   } catch (const c10::Error& e) {
-    throw gin::DataError(a.policy + ": not a loadable TorchScript file: " +
-                         std::string(e.what_without_backtrace()));
+    throw gin::DataError(
+        a.policy + ": not a loadable TorchScript file: " + std::string(e.what_without_backtrace()));
   }
   check_input_format(policy, a.policy);
   policy.eval();
@@ -106,8 +108,8 @@ int drive(const DriveArgs& a) {
         throw gin::DataError(a.policy + ": the policy does not accept the inputs of " + a.config +
                              " (features.nodes " + std::to_string(config.features.nodes) +
                              ", history " + std::to_string(builder.history()) + ", hops " +
-                             std::to_string(config.features.hops) +
-                             "); see spec.json beside it (" + why + ")");
+                             std::to_string(config.features.hops) + "); see spec.json beside it (" +
+                             why + ")");
       }
       const auto r = env.step({action[0][0].item<double>(), action[0][1].item<double>()});
       if (gin::envs::add_step(e, r)) break;
@@ -130,7 +132,8 @@ int main(int argc, char** argv) {
   CLI::App app{"gin-drive: drive SUMO with an exported TorchScript policy", "gin-drive"};
   DriveArgs args;
   app.add_option("POLICY", args.policy, "policy.pt written by gin export")->required();
-  app.add_option("--config", args.config, "experiment YAML (env and features must match the export)")
+  app.add_option("--config", args.config,
+                 "experiment YAML (env and features must match the export)")
       ->required();
   app.add_option("--set", args.overrides, "override a key: --set section.key=value");
   app.add_option("--episodes", args.episodes, "episodes")->capture_default_str();

@@ -26,8 +26,8 @@ Path::Path(const Polyline& points) {
   points_.reserve(points.size());
   for (const Vec2& p : points) {
     GIN_CHECK(std::isfinite(p.x) && std::isfinite(p.y), "path point is not finite");
-    if (!points_.empty() && std::hypot(p.x - points_.back().x, p.y - points_.back().y) <=
-                                kDuplicatePointDistance)
+    if (!points_.empty() &&
+        std::hypot(p.x - points_.back().x, p.y - points_.back().y) <= kDuplicatePointDistance)
       continue;
     points_.push_back(p);
   }
@@ -36,8 +36,8 @@ Path::Path(const Polyline& points) {
   arc_.resize(points_.size());
   arc_[0] = 0.0;
   for (std::size_t i = 1; i < points_.size(); ++i)
-    arc_[i] = arc_[i - 1] +
-              std::hypot(points_[i].x - points_[i - 1].x, points_[i].y - points_[i - 1].y);
+    arc_[i] =
+        arc_[i - 1] + std::hypot(points_[i].x - points_[i - 1].x, points_[i].y - points_[i - 1].y);
 }
 
 std::size_t Path::segment_at(double s) const {
@@ -134,8 +134,7 @@ PathTrackingFeatures path_tracking_features(const Path& path, const PathProjecti
   return f;
 }
 
-PathTracker::PathTracker(Path path, Options options)
-    : path_(std::move(path)), options_(options) {
+PathTracker::PathTracker(Path path, Options options) : path_(std::move(path)), options_(options) {
   GIN_CHECK(!path_.empty(), "PathTracker needs a path");
   GIN_CHECK(options_.search_back >= 0.0 && options_.search_ahead > 0.0,
             "PathTracker search window must be non-negative behind and positive ahead");

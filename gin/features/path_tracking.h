@@ -24,10 +24,10 @@ namespace gin::features {
 
 /// Where a point projects onto a path.
 struct PathProjection {
-  double s = 0.0;        ///< m of arc length from the path's start, in [0, length]
-  Vec2 point;            ///< the closest path point
-  double lateral = 0.0;  ///< m, signed distance (> 0 left of the path)
-  double heading = 0.0;  ///< rad, path heading at the projection
+  double s = 0.0;           ///< m of arc length from the path's start, in [0, length]
+  Vec2 point;               ///< the closest path point
+  double lateral = 0.0;     ///< m, signed distance (> 0 left of the path)
+  double heading = 0.0;     ///< rad, path heading at the projection
   std::size_t segment = 0;  ///< index of the segment holding the projection
 };
 

@@ -38,7 +38,8 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
   namespace fs = std::filesystem;
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const fs::path temp = dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+  const fs::path temp =
+      dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(temp.string() + ": cannot create temporary file: " + errno_text());

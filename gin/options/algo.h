@@ -8,28 +8,29 @@
 namespace gin {
 
 struct AlgoOptions {
-  std::string name = "gin";            ///< sac | wcsac | gin
+  std::string name = "gin";  ///< sac | wcsac | gin
   double gamma = 0.99;
   double polyak_tau = 0.005;
   int batch_size = 128;
-  double lr = 3e-4;                    ///< initial learning rate
-  double lr_final = 1e-4;              ///< learning rate after lr_decay_steps
-  long lr_decay_steps = 500000;        ///< env steps of linear decay
-  double grad_clip = 1.0;              ///< max gradient norm; 0 = off
-  double init_entropy_weight = 0.6931471805599453; ///< beta at the start (softplus(0), the authors')
-  bool cost_constraint = true;         ///< false: plain SAC objective
-  double cost_limit = 0.01;            ///< d per step
-  double episode_cost_limit = -1.0;    ///< > 0: derive d from an episode limit
-  double cvar_alpha = 0.1;             ///< risk level
+  double lr = 3e-4;              ///< initial learning rate
+  double lr_final = 1e-4;        ///< learning rate after lr_decay_steps
+  long lr_decay_steps = 500000;  ///< env steps of linear decay
+  double grad_clip = 1.0;        ///< max gradient norm; 0 = off
+  double init_entropy_weight =
+      0.6931471805599453;            ///< beta at the start (softplus(0), the authors')
+  bool cost_constraint = true;       ///< false: plain SAC objective
+  double cost_limit = 0.01;          ///< d per step
+  double episode_cost_limit = -1.0;  ///< > 0: derive d from an episode limit
+  double cvar_alpha = 0.1;           ///< risk level
   double damp_scale = 100.0;
-  bool aux_cost = true;                ///< add the Eq. 8 hazard cost
-  long aux_cost_start = 10000;         ///< env step from which the hazard cost is added
-  double aux_cost_value = 1.0;         ///< cost of one hazard
-  double teacher_forcing = 0.5;        ///< decoder teacher forcing ratio in training
-  double prediction_lr = 1e-3;         ///< learning rate of encoder + decoder
-  bool rl_grad_to_encoder = false;     ///< let RL gradients reach the encoder
-  bool prediction = true;              ///< GIN: train encoder + decoder by the prediction loss
-  bool freeze_encoder = false;         ///< GIN: keep a pretrained encoder + decoder fixed
+  bool aux_cost = true;             ///< add the Eq. 8 hazard cost
+  long aux_cost_start = 10000;      ///< env step from which the hazard cost is added
+  double aux_cost_value = 1.0;      ///< cost of one hazard
+  double teacher_forcing = 0.5;     ///< decoder teacher forcing ratio in training
+  double prediction_lr = 1e-3;      ///< learning rate of encoder + decoder
+  bool rl_grad_to_encoder = false;  ///< let RL gradients reach the encoder
+  bool prediction = true;           ///< GIN: train encoder + decoder by the prediction loss
+  bool freeze_encoder = false;      ///< GIN: keep a pretrained encoder + decoder fixed
 
   template <class V>
   void visit(V& v) {

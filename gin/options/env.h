@@ -9,14 +9,14 @@ namespace gin {
 
 /// Reward weights (paper Eq. 9 in the authors' code's form).
 struct RewardOptions {
-  double success = 10.0;          ///< bonus on reaching the goal
-  double speed = 1.0;             ///< per m/s of speed along the path
-  double lateral_speed = 1.0;     ///< penalty per m/s across the path
-  double lateral_error = 0.2;     ///< penalty per m of cross-track error
-  double lateral_progress = 10.0; ///< reward per m of reduction of |e_lat|
-  double steer = 0.5;             ///< penalty per |steer| * |v_lon|
-  double heading = 0.5;           ///< penalty per |e_yaw| * |v_lon|
-  double cost = 0.0;              ///< penalty per unit of the step's cost (0: the paper's reward)
+  double success = 10.0;           ///< bonus on reaching the goal
+  double speed = 1.0;              ///< per m/s of speed along the path
+  double lateral_speed = 1.0;      ///< penalty per m/s across the path
+  double lateral_error = 0.2;      ///< penalty per m of cross-track error
+  double lateral_progress = 10.0;  ///< reward per m of reduction of |e_lat|
+  double steer = 0.5;              ///< penalty per |steer| * |v_lon|
+  double heading = 0.5;            ///< penalty per |e_yaw| * |v_lon|
+  double cost = 0.0;               ///< penalty per unit of the step's cost (0: the paper's reward)
 
   template <class V>
   void visit(V& v) {
@@ -37,38 +37,41 @@ struct RewardOptions {
 };
 
 struct EnvOptions {
-  std::string net_file;                ///< SUMO .net.xml; empty = the built-in default map
-  double dt = 0.1;                     ///< s per step
-  double sensor_range = 40.0;          ///< m
+  std::string net_file;        ///< SUMO .net.xml; empty = the built-in default map
+  double dt = 0.1;             ///< s per step
+  double sensor_range = 40.0;  ///< m
   /// Truncation. 100 s: the scene's junction waits (SUMO keeps right of way) need it; at 50 s
   /// (the reference's 1 000 steps of 20 Hz, experiments/configs/paper/) the rule driver ended
   /// 18-24 % of its episodes at the limit, at 100 s none (docs/RESULTS.md).
   double max_episode_seconds = 100.0;
-  int npc_count = 40;                  ///< NPC vehicles kept near the route
-  double npc_radius = 120.0;           ///< m: NPCs farther than this from the ego are re-inserted
-  double npc_min_spawn_distance = 50.0;///< m: re-inserted NPCs start at least this far from the ego
-  double npc_start_clearance = 20.0;   ///< m: NPCs placed at reset start at least this far from the ego
-  double npc_route_distance = 50.0;    ///< m: NPCs are placed on lanes within this distance of the route
-  double speed_factor_dev = 0.2;       ///< SUMO speedDev of NPCs (the paper's 20 %)
-  double ignore_rules_probability = 0.1; ///< share of NPCs that ignore lights and right of way
-  double route_length_min = 150.0;     ///< m
-  double route_length_max = 250.0;     ///< m
-  double goal_radius = 3.5;            ///< m
+  int npc_count = 40;         ///< NPC vehicles kept near the route
+  double npc_radius = 120.0;  ///< m: NPCs farther than this from the ego are re-inserted
+  double npc_min_spawn_distance =
+      50.0;  ///< m: re-inserted NPCs start at least this far from the ego
+  double npc_start_clearance =
+      20.0;  ///< m: NPCs placed at reset start at least this far from the ego
+  double npc_route_distance =
+      50.0;                       ///< m: NPCs are placed on lanes within this distance of the route
+  double speed_factor_dev = 0.2;  ///< SUMO speedDev of NPCs (the paper's 20 %)
+  double ignore_rules_probability = 0.1;  ///< share of NPCs that ignore lights and right of way
+  double route_length_min = 150.0;        ///< m
+  double route_length_max = 250.0;        ///< m
+  double goal_radius = 3.5;               ///< m
   /// m of |e_lat| that ends the episode in junctions and on one-lane roads; on multi-lane
   /// roads the episode ends only when the ego's centre leaves the same-direction lanes (at
   /// least this far from the route lane's centre).
   double off_lane_threshold = 1.75;
-  double region_margin = 10.0;         ///< m around the route's bounding box
-  double look_ahead = 5.0;             ///< m for the second half of F_k
-  double max_accel = 3.0;              ///< m/s^2 at action acc = +1
-  double max_brake = 6.0;              ///< m/s^2 at action acc = -1
-  double max_steer = 0.5;              ///< rad at action steer = +-1
-  double max_speed = 15.0;             ///< m/s cap of the ego model
-  double wheelbase = 2.7;              ///< m
-  double ego_length = 4.5;             ///< m
-  double ego_width = 1.8;              ///< m
-  double collision_cost_min = 1.0;     ///< cost of the gentlest collision
-  double collision_cost_max = 50.0;    ///< cost of the hardest collision
+  double region_margin = 10.0;       ///< m around the route's bounding box
+  double look_ahead = 5.0;           ///< m for the second half of F_k
+  double max_accel = 3.0;            ///< m/s^2 at action acc = +1
+  double max_brake = 6.0;            ///< m/s^2 at action acc = -1
+  double max_steer = 0.5;            ///< rad at action steer = +-1
+  double max_speed = 15.0;           ///< m/s cap of the ego model
+  double wheelbase = 2.7;            ///< m
+  double ego_length = 4.5;           ///< m
+  double ego_width = 1.8;            ///< m
+  double collision_cost_min = 1.0;   ///< cost of the gentlest collision
+  double collision_cost_max = 50.0;  ///< cost of the hardest collision
   /// Cost per m/s of relative speed at impact, clipped to [collision_cost_min, collision_cost_max].
   /// 7.5 is the reference's clip(50 * impulse / 10000) with impulse = 1500 kg * relative speed.
   double collision_cost_per_speed = 7.5;

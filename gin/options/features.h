@@ -8,17 +8,17 @@
 namespace gin {
 
 struct FeatureOptions {
-  int nodes = 10;                    ///< N: ego in slot 0 plus N-1 nearest vehicles
-  int history = 12;                  ///< H frames of input (the paper: 24)
-  int horizon = 12;                  ///< T_f predicted frames (the paper: 24)
-  double d_close = 15.0;             ///< m: edge when distance <= d_close
-  int hops = 2;                      ///< L: adjacency has L+1 matrices
-  bool wedge = true;                 ///< edge weights exp(-d / tau)
-  double edge_tau = 5.0;             ///< m
+  int nodes = 10;                        ///< N: ego in slot 0 plus N-1 nearest vehicles
+  int history = 12;                      ///< H frames of input (the paper: 24)
+  int horizon = 12;                      ///< T_f predicted frames (the paper: 24)
+  double d_close = 15.0;                 ///< m: edge when distance <= d_close
+  int hops = 2;                          ///< L: adjacency has L+1 matrices
+  bool wedge = true;                     ///< edge weights exp(-d / tau)
+  double edge_tau = 5.0;                 ///< m
   std::string normalization = "column";  ///< "column" (A D^-1) or "symmetric"
-  double eps_length = 0.8;           ///< hazard box margin along the heading, m at full scale
-  double eps_width = 0.2;            ///< hazard box margin across, m at full scale
-  double margin_speed = 5.0;         ///< m/s at which the margins reach full scale
+  double eps_length = 0.8;               ///< hazard box margin along the heading, m at full scale
+  double eps_width = 0.2;                ///< hazard box margin across, m at full scale
+  double margin_speed = 5.0;             ///< m/s at which the margins reach full scale
 
   template <class V>
   void visit(V& v) {

@@ -8,22 +8,24 @@
 namespace gin {
 
 struct ModelOptions {
-  std::string encoder = "social";     ///< social | vgru | random_noise | hmm | none
-  std::string head = "dap";           ///< dap | maxpool
-  int channels = 64;                  ///< graph-conv channels
-  int blocks = 3;                     ///< graph-conv blocks
-  int temporal_kernel = 5;            ///< temporal conv kernel (odd)
+  std::string encoder = "social";  ///< social | vgru | random_noise | hmm | none
+  std::string head = "dap";        ///< dap | maxpool
+  int channels = 64;               ///< graph-conv channels
+  int blocks = 3;                  ///< graph-conv blocks
+  int temporal_kernel = 5;         ///< temporal conv kernel (odd)
   int gru_layers = 2;
-  int gru_hidden = 64;                ///< Dz
+  int gru_hidden = 64;  ///< Dz
   double decoder_dropout = 0.5;
-  int fusion_dim = 256;               ///< H_g size
-  double dap_tau = 5.0;               ///< m
+  int fusion_dim = 256;  ///< H_g size
+  double dap_tau = 5.0;  ///< m
   int actor_hidden = 256;
   int critic_hidden = 256;
-  bool state_dependent_std = false;   ///< actor log std from the state (else a parameter)
-  int hmm_states = 3;                 ///< hidden states of the Gaussian HMM encoder
-  std::string pretrained_encoder;     ///< predictor file (gin pretrain) to start encoder + decoder from
-  bool scale_inputs = false;          ///< fixed per-channel scales on the RL inputs (algos/state_encoders.h)
+  bool state_dependent_std = false;  ///< actor log std from the state (else a parameter)
+  int hmm_states = 3;                ///< hidden states of the Gaussian HMM encoder
+  std::string
+      pretrained_encoder;  ///< predictor file (gin pretrain) to start encoder + decoder from
+  bool scale_inputs =
+      false;  ///< fixed per-channel scales on the RL inputs (algos/state_encoders.h)
 
   template <class V>
   void visit(V& v) {
@@ -52,8 +54,8 @@ struct ModelOptions {
   std::vector<config::Problem> cross_check() const {
     std::vector<config::Problem> p;
     if (temporal_kernel % 2 == 0)
-      p.push_back({"temporal_kernel", "must be odd (same padding), got " +
-                                          std::to_string(temporal_kernel)});
+      p.push_back({"temporal_kernel",
+                   "must be odd (same padding), got " + std::to_string(temporal_kernel)});
     return p;
   }
 };

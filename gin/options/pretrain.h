@@ -38,8 +38,8 @@ struct PretrainOptions {
     v("lr", lr, "Adam learning rate", config::positive());
     v("stride", stride, "every stride-th frame is a reference", config::closed(1, 100000));
     v("hmm_iterations", hmm_iterations, "most Baum-Welch iterations", config::closed(1, 100000));
-    v("hmm_tolerance", hmm_tolerance, "Baum-Welch stops when the log likelihood per frame gains less",
-      config::non_negative());
+    v("hmm_tolerance", hmm_tolerance,
+      "Baum-Welch stops when the log likelihood per frame gains less", config::non_negative());
   }
   std::vector<config::Problem> cross_check() const { return {}; }
 };

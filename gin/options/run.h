@@ -8,17 +8,17 @@
 namespace gin {
 
 struct TrainOptions {
-  long total_steps = 20000;        ///< env steps
-  long random_steps = 2000;        ///< warm-up actions first (warmup_policy)
+  long total_steps = 20000;               ///< env steps
+  long random_steps = 2000;               ///< warm-up actions first (warmup_policy)
   std::string warmup_policy = "uniform";  ///< uniform | rule: who acts in the warm-up steps
-  double warmup_noise = 0.3;       ///< std of the noise on the rule driver's warm-up actions
-  long update_after = 1000;        ///< first update once the replay holds more transitions
+  double warmup_noise = 0.3;              ///< std of the noise on the rule driver's warm-up actions
+  long update_after = 1000;               ///< first update once the replay holds more transitions
   double updates_per_step = 1.0;  ///< may be a fraction: 0.5 = one update every second env step
-  long replay_size = 50000;        ///< frames kept
-  long checkpoint_every = 5000;    ///< env steps
-  int threads = 1;                 ///< torch intra-op threads
-  bool save_replay = true;         ///< store the replay with checkpoints (resume keeps it)
-  int envs = 1;                    ///< simulators stepped at once (docs/ARCHITECTURE.md)
+  long replay_size = 50000;       ///< frames kept
+  long checkpoint_every = 5000;   ///< env steps
+  int threads = 1;                ///< torch intra-op threads
+  bool save_replay = true;        ///< store the replay with checkpoints (resume keeps it)
+  int envs = 1;                   ///< simulators stepped at once (docs/ARCHITECTURE.md)
 
   template <class V>
   void visit(V& v) {
@@ -66,8 +66,8 @@ struct TrainOptions {
 };
 
 struct EvalOptions {
-  long every_steps = 5000;   ///< env steps between evaluations
-  int episodes = 10;         ///< deterministic episodes per evaluation
+  long every_steps = 5000;  ///< env steps between evaluations
+  int episodes = 10;        ///< deterministic episodes per evaluation
 
   template <class V>
   void visit(V& v) {
@@ -78,9 +78,9 @@ struct EvalOptions {
 };
 
 struct LogOptions {
-  std::string level = "info";      ///< trace | debug | info | warn | error
-  std::string method;              ///< label for tables and plots; empty = algo.name
-  double progress_seconds = 2.0;   ///< s between progress lines
+  std::string level = "info";     ///< trace | debug | info | warn | error
+  std::string method;             ///< label for tables and plots; empty = algo.name
+  double progress_seconds = 2.0;  ///< s between progress lines
 
   template <class V>
   void visit(V& v) {

@@ -67,9 +67,9 @@ AgentState unpack(const PackedAgent& p) {
   return a;
 }
 
-FrameStore::FrameStore(FrameStoreOptions options)
-    : options_(options), generator_(options.seed) {
-  GIN_CHECK(options_.capacity >= 2, "replay capacity must be at least 2, got " << options_.capacity);
+FrameStore::FrameStore(FrameStoreOptions options) : options_(options), generator_(options.seed) {
+  GIN_CHECK(options_.capacity >= 2,
+            "replay capacity must be at least 2, got " << options_.capacity);
   GIN_CHECK(options_.history >= 1, "replay history must be at least 1, got " << options_.history);
   GIN_CHECK(options_.prediction_window >= 0,
             "replay prediction_window must be >= 0, got " << options_.prediction_window);
@@ -126,8 +126,9 @@ bool FrameStore::tail_matches(const Frame& frame) const {
 void FrameStore::add(const Frame& frame, const PathFeatures& path, const Action& action,
                      double reward, double cost, bool terminated, bool truncated,
                      const Frame& next_frame, const PathFeatures& next_path) {
-  GIN_CHECK(std::isfinite(reward) && std::isfinite(cost),
-            "replay: reward and cost must be finite (reward " << reward << ", cost " << cost << ")");
+  GIN_CHECK(
+      std::isfinite(reward) && std::isfinite(cost),
+      "replay: reward and cost must be finite (reward " << reward << ", cost " << cost << ")");
   long slot;
   if (tail_matches(frame)) {
     slot = slot_of(next_seq_ - 1);
@@ -234,7 +235,8 @@ SampledBatch FrameStore::gather(const std::vector<long>& slots) const {
       out.state_windows[b][k] = ptr(row[back_max - (history - 1) + k]);
       out.next_state_windows[b][k] = ptr(row[back_max - (history - 1) + k + 1]);
     }
-    for (int k = 0; k < window; ++k) out.prediction_windows[b][k] = ptr(row[back_max - (window - 1) + k]);
+    for (int k = 0; k < window; ++k)
+      out.prediction_windows[b][k] = ptr(row[back_max - (window - 1) + k]);
   }
   return out;
 }
@@ -364,7 +366,8 @@ void FrameStore::load(const std::string& path) {
     read_pod(is, n);
     if (!is || n > (1u << 20)) throw CheckpointError(path + ": corrupt replay record");
     r.agents.resize(n);
-    is.read(reinterpret_cast<char*>(r.agents.data()), static_cast<std::streamsize>(n * sizeof(PackedAgent)));
+    is.read(reinterpret_cast<char*>(r.agents.data()),
+            static_cast<std::streamsize>(n * sizeof(PackedAgent)));
     read_pod(is, r.path);
     read_pod(is, r.action);
     read_pod(is, r.reward);

@@ -47,15 +47,15 @@ struct PackedAgent {
 /// A sampled batch: tensors of the transitions and the frame windows to build graphs from.
 /// `frames` owns the unpacked frames; the windows point into it (do not copy the batch).
 struct SampledBatch {
-  std::vector<long> records;              ///< record slot of each sample [B]
-  torch::Tensor path_features;            ///< F_k at t [B, 5]
-  torch::Tensor next_path_features;       ///< F_k at t+1 [B, 5]
-  torch::Tensor action;                   ///< [B, 2]
-  torch::Tensor reward;                   ///< [B]
-  torch::Tensor cost;                     ///< [B] (environment cost + any stored extra cost)
-  torch::Tensor terminated;               ///< 1 = true terminal (no bootstrap) [B]
-  torch::Tensor truncated;                ///< 1 = time limit (bootstrap through it) [B]
-  std::vector<Frame> frames;              ///< unpacked frames the windows point into
+  std::vector<long> records;         ///< record slot of each sample [B]
+  torch::Tensor path_features;       ///< F_k at t [B, 5]
+  torch::Tensor next_path_features;  ///< F_k at t+1 [B, 5]
+  torch::Tensor action;              ///< [B, 2]
+  torch::Tensor reward;              ///< [B]
+  torch::Tensor cost;                ///< [B] (environment cost + any stored extra cost)
+  torch::Tensor terminated;          ///< 1 = true terminal (no bootstrap) [B]
+  torch::Tensor truncated;           ///< 1 = time limit (bootstrap through it) [B]
+  std::vector<Frame> frames;         ///< unpacked frames the windows point into
   std::vector<std::vector<const Frame*>> state_windows;       ///< [B][H]
   std::vector<std::vector<const Frame*>> next_state_windows;  ///< [B][H]
   std::vector<std::vector<const Frame*>> prediction_windows;  ///< [B][P] (empty if P = 0)
@@ -121,7 +121,7 @@ class FrameStore {
     std::array<float, kActionCount> action{};
     float reward = 0.f;
     float cost = 0.f;
-    std::uint8_t flags = 0;     ///< kHasTransition | kTerminated | kTruncated | kClosed
+    std::uint8_t flags = 0;  ///< kHasTransition | kTerminated | kTruncated | kClosed
   };
   static constexpr std::uint8_t kHasTransition = 1, kTerminated = 2, kTruncated = 4, kClosed = 8;
 

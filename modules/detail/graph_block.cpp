@@ -40,10 +40,10 @@ Prepared prepare(const torch::Tensor& x, const torch::Tensor& adjacency,
   s.hops = graph_weight.size(0);
   s.cout = graph_weight.size(2);
   s.taps = temporal_weight.size(0);
-  GIN_CHECK(adjacency.dim() == 4 && adjacency.size(0) == x.size(0) && adjacency.size(1) == s.hops &&
-                adjacency.size(2) == s.nodes && adjacency.size(3) == s.nodes,
-            "graph block kernel: adjacency " << adjacency.sizes() << " does not match x "
-                                             << x.sizes());
+  GIN_CHECK(
+      adjacency.dim() == 4 && adjacency.size(0) == x.size(0) && adjacency.size(1) == s.hops &&
+          adjacency.size(2) == s.nodes && adjacency.size(3) == s.nodes,
+      "graph block kernel: adjacency " << adjacency.sizes() << " does not match x " << x.sizes());
   const bool projected = residual_weight.defined() && residual_weight.numel() > 0;
   GIN_CHECK(!residual || projected || s.cin == s.cout,
             "graph block kernel: an identity residual needs C_in == C_out");
@@ -136,12 +136,11 @@ struct GraphBlockFunction : public torch::autograd::Function<GraphBlockFunction>
     const int64_t a_size = s.hops * s.nodes * s.nodes, p_size = s.nodes * s.padded_steps() * s.cout;
     for_row_blocks(b, 1, graph_block_backward_scratch(s),
                    [&](int64_t i, int64_t, std::vector<float>& scratch) {
-                     graph_block_backward_sample(s, p.params, xp + i * x_size, ap + i * a_size,
-                                                 pp + i * p_size, op + i * out_size,
-                                                 dop + i * out_size,
-                                                 dxp == nullptr ? nullptr : dxp + i * x_size,
-                                                 partp + at::get_thread_num() * layout.total,
-                                                 scratch.data());
+                     graph_block_backward_sample(
+                         s, p.params, xp + i * x_size, ap + i * a_size, pp + i * p_size,
+                         op + i * out_size, dop + i * out_size,
+                         dxp == nullptr ? nullptr : dxp + i * x_size,
+                         partp + at::get_thread_num() * layout.total, scratch.data());
                    });
     const torch::Tensor total = parts.sum(0);
     auto slice = [&](int64_t offset, torch::IntArrayRef sizes) {

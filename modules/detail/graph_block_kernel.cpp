@@ -17,7 +17,9 @@ __attribute__((target("avx512f"))) void gather(const GraphBlockShape& s, const f
 }
 
 /// colsum[k, w] = sum_v A_k[v, w]: how much of each hop's bias node w receives.
-__attribute__((target("avx512f"))) void column_sums(const GraphBlockShape& s, const float* __restrict adj, float* __restrict colsum) {
+__attribute__((target("avx512f"))) void column_sums(const GraphBlockShape& s,
+                                                    const float* __restrict adj,
+                                                    float* __restrict colsum) {
   const int64_t n = s.nodes;
   for (int64_t k = 0; k < s.hops; ++k)
     for (int64_t w = 0; w < n; ++w) {
@@ -70,9 +72,9 @@ __attribute__((target("avx512f"))) void graph_block_forward_sample(
     float* padded, float* out, float* scratch) {
   const int64_t n = s.nodes, t_len = s.steps, tp = s.padded_steps(), pad = s.pad();
   const int64_t cin = s.cin, cout = s.cout, g = s.hops * cin, window = s.taps * cout;
-  float* gathered = scratch;                   // [K][N*T, C_in]
-  float* bias_term = gathered + n * t_len * g;  // [N, C_out]
-  float* colsum = bias_term + n * cout;         // [K, N]
+  float* gathered = scratch;                                         // [K][N*T, C_in]
+  float* bias_term = gathered + n * t_len * g;                       // [N, C_out]
+  float* colsum = bias_term + n * cout;                              // [K, N]
   float* buffer = padded != nullptr ? padded : colsum + s.hops * n;  // [N, T + 2p, C_out]
   gather(s, x, adjacency, gathered);
   column_sums(s, adjacency, colsum);
@@ -106,8 +108,8 @@ __attribute__((target("avx512f"))) void graph_block_forward_sample(
     const float* xv = x + v * t_len * cin;
     float* ov = out + v * t_len * cout;
     if (w.residual_weight_t != nullptr) {
-      sgemm(t_len, cout, cin, xv, cin, w.residual_weight_t, cout, w.residual_bias, ov, cout,
-            false, false);
+      sgemm(t_len, cout, cin, xv, cin, w.residual_weight_t, cout, w.residual_bias, ov, cout, false,
+            false);
       sgemm_add(t_len, cout, window, windows, cout, w.temporal_weight, cout, w.temporal_bias, ov,
                 cout, ov, cout, true);
     } else if (w.residual) {
@@ -129,13 +131,13 @@ __attribute__((target("avx512f"))) void graph_block_backward_sample(
   const int64_t rows = n * t_len;
   const bool projected = w.residual_weight != nullptr;
   const GraphBlockGradLayout layout = graph_block_grad_layout(s, projected);
-  float* d_padded = scratch;              // [N, T + 2p, C_out]
-  float* ds = d_padded + n * tp * cout;   // [N*T, C_out] through the final ReLU
-  float* du = ds + rows * cout;           // [N*T, C_out] through the graph ReLU
-  float* gathered = du + rows * cout;     // [K][N*T, C_in]
-  float* dg = gathered + rows * g;        // [K][N*T, C_in]
-  float* colsum = dg + rows * g;          // [K, N]
-  float* du_sum = colsum + s.hops * n;    // [N, C_out]
+  float* d_padded = scratch;             // [N, T + 2p, C_out]
+  float* ds = d_padded + n * tp * cout;  // [N*T, C_out] through the final ReLU
+  float* du = ds + rows * cout;          // [N*T, C_out] through the graph ReLU
+  float* gathered = du + rows * cout;    // [K][N*T, C_in]
+  float* dg = gathered + rows * g;       // [K][N*T, C_in]
+  float* colsum = dg + rows * g;         // [K, N]
+  float* du_sum = colsum + s.hops * n;   // [N, C_out]
 
   // Through the final ReLU, into the padded layout of the forward's buffer.
   for (int64_t v = 0; v < n; ++v) {

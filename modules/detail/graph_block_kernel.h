@@ -20,10 +20,11 @@ struct GraphBlockShape {
 
 /// The block's weights in the kernel's layouts.
 struct GraphBlockParams {
-  const float* graph_weight = nullptr;       ///< [K * C_in, C_out] (the module's [K, C_in, C_out])
-  const float* graph_weight_t = nullptr;     ///< [K, C_out, C_in]: each hop's transposed (backward)
-  const float* graph_bias = nullptr;         ///< [K, C_out]
-  const float* temporal_weight = nullptr;    ///< [kt * C_out, C_out] (the module's [kt, C_out, C_out])
+  const float* graph_weight = nullptr;    ///< [K * C_in, C_out] (the module's [K, C_in, C_out])
+  const float* graph_weight_t = nullptr;  ///< [K, C_out, C_in]: each hop's transposed (backward)
+  const float* graph_bias = nullptr;      ///< [K, C_out]
+  const float* temporal_weight =
+      nullptr;  ///< [kt * C_out, C_out] (the module's [kt, C_out, C_out])
   const float* temporal_flipped = nullptr;   ///< taps reversed, each transposed (backward)
   const float* temporal_bias = nullptr;      ///< [C_out]
   const float* residual_weight = nullptr;    ///< [C_out, C_in] projection (backward), or null
@@ -47,9 +48,8 @@ int64_t graph_block_backward_scratch(const GraphBlockShape& s);
 
 /// One sample forward: writes out and, when padded is not null, the padded graph output (the
 /// backward's tape); else that buffer lives in the scratch.
-void graph_block_forward_sample(const GraphBlockShape& s, const GraphBlockParams& w,
-                                const float* x, const float* adjacency, float* padded, float* out,
-                                float* scratch);
+void graph_block_forward_sample(const GraphBlockShape& s, const GraphBlockParams& w, const float* x,
+                                const float* adjacency, float* padded, float* out, float* scratch);
 
 /// One sample backward from d_out [N, T, C_out]: adds the weight gradients into grads
 /// (graph_block_grad_layout) and, when dx is not null, writes the input gradient [N, T, C_in].

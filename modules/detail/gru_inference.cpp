@@ -1,7 +1,5 @@
 #include "modules/detail/gru_inference.h"
 
-
-
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -54,25 +52,26 @@ void final_hidden_blocked(torch::nn::GRUImpl& gru, const torch::Tensor& x,
   float* state = final_state.data_ptr<float>();
   const int64_t g = 3 * hidden;
   // scratch: the block's gx then gh, [rows, 3H] each.
-  for_row_blocks(batch, kBlockRows, 2 * g, [&](int64_t r0, int64_t rows, std::vector<float>& scratch) {
-    float* gx = scratch.data();
-    float* gh = scratch.data() + kBlockRows * g;
-    for (int64_t t = 0; t < steps; ++t) {
-      const float* input = xp + (r0 * steps + t) * in;
-      int64_t input_width = in, input_stride = steps * in;
-      for (int64_t l = 0; l < layers; ++l) {
-        float* h = state + (l * batch + r0) * hidden;
-        sgemm(rows, g, input_width, input, input_stride, w_ih_t[l].data_ptr<float>(), g,
-              b_ih[l].data_ptr<float>(), gx, g, false, false);
-        sgemm(rows, g, hidden, h, hidden, w_hh_t[l].data_ptr<float>(), g, nullptr, gh, g, false,
-              false);
-        gru_gates(gx, g, gh, b_hh[l].data_ptr<float>(), h, rows, hidden, nullptr, 0);
-        input = h;
-        input_width = hidden;
-        input_stride = hidden;
-      }
-    }
-  });
+  for_row_blocks(batch, kBlockRows, 2 * g,
+                 [&](int64_t r0, int64_t rows, std::vector<float>& scratch) {
+                   float* gx = scratch.data();
+                   float* gh = scratch.data() + kBlockRows * g;
+                   for (int64_t t = 0; t < steps; ++t) {
+                     const float* input = xp + (r0 * steps + t) * in;
+                     int64_t input_width = in, input_stride = steps * in;
+                     for (int64_t l = 0; l < layers; ++l) {
+                       float* h = state + (l * batch + r0) * hidden;
+                       sgemm(rows, g, input_width, input, input_stride, w_ih_t[l].data_ptr<float>(),
+                             g, b_ih[l].data_ptr<float>(), gx, g, false, false);
+                       sgemm(rows, g, hidden, h, hidden, w_hh_t[l].data_ptr<float>(), g, nullptr,
+                             gh, g, false, false);
+                       gru_gates(gx, g, gh, b_hh[l].data_ptr<float>(), h, rows, hidden, nullptr, 0);
+                       input = h;
+                       input_width = hidden;
+                       input_stride = hidden;
+                     }
+                   }
+                 });
 }
 }  // namespace
 
@@ -133,7 +132,7 @@ torch::Tensor gru_step(torch::nn::GRUImpl& gru, const torch::Tensor& input,
     const torch::Tensor b_hh = w.b_hh.contiguous();
     matmul_into(gh, h, w.w_hh.t(), torch::Tensor());
     gru_gates(gx.data_ptr<float>(), 3 * hidden, gh.data_ptr<float>(), b_hh.data_ptr<float>(),
-                h.data_ptr<float>(), batch, hidden, nullptr, 0);
+              h.data_ptr<float>(), batch, hidden, nullptr, 0);
     layer_input = h;
   }
   return next;

@@ -72,8 +72,8 @@ struct RolloutTensors {
 
   /// What the backward needs, in a fixed order (restore() reads it back).
   std::vector<torch::Tensor> to_save() const {
-    std::vector<torch::Tensor> s = {initial, given, first, teacher, use_truth, dropout,
-                                    inputs, features};
+    std::vector<torch::Tensor> s = {initial,   given,   first,  teacher,
+                                    use_truth, dropout, inputs, features};
     for (const auto* list : {&weights, &transposed, &states, &gates})
       s.insert(s.end(), list->begin(), list->end());
     return s;
@@ -188,12 +188,12 @@ struct StackFunction : public torch::autograd::Function<StackFunction> {
     const int64_t nw = ctx->saved_data["weights"].toInt();
     tensor_list result(2 + nw);
     if (!grads[0].defined()) return result;
-    const RolloutTensors t = RolloutTensors::restore(ctx->get_saved_variables(),
-                                                     ctx->saved_data["steps"].toInt(), nw);
+    const RolloutTensors t =
+        RolloutTensors::restore(ctx->get_saved_variables(), ctx->saved_data["steps"].toInt(), nw);
     const torch::Tensor d_final = grads[0].contiguous();
     const torch::Tensor d_initial = torch::empty_like(t.initial);
-    const torch::Tensor d_given = ctx->needs_input_grad(0) ? torch::empty_like(t.given)
-                                                           : torch::Tensor();
+    const torch::Tensor d_given =
+        ctx->needs_input_grad(0) ? torch::empty_like(t.given) : torch::Tensor();
     GruRolloutGrads g;
     g.d_final = d_final.data_ptr<float>();
     g.d_initial = d_initial.data_ptr<float>();
@@ -232,8 +232,8 @@ struct DecoderFunction : public torch::autograd::Function<DecoderFunction> {
     const int64_t nw = ctx->saved_data["weights"].toInt();
     tensor_list result(5 + nw + 1);
     if (!grads[0].defined()) return result;
-    const RolloutTensors t = RolloutTensors::restore(ctx->get_saved_variables(),
-                                                     ctx->saved_data["steps"].toInt(), nw);
+    const RolloutTensors t =
+        RolloutTensors::restore(ctx->get_saved_variables(), ctx->saved_data["steps"].toInt(), nw);
     const torch::Tensor d_out = grads[0].contiguous();
     const torch::Tensor d_initial = torch::empty_like(t.initial);
     const torch::Tensor d_first = torch::empty_like(t.first);
@@ -263,9 +263,9 @@ bool can_use_training_gru(const torch::nn::GRUImpl& gru, const torch::Tensor& x)
 torch::Tensor gru_rollout_final_states(torch::nn::GRUImpl& gru, const torch::Tensor& x,
                                        const torch::Tensor& h0) {
   const int64_t layers = gru.options.num_layers(), h = gru.options.hidden_size();
-  GIN_CHECK(x.dim() == 3 && x.size(1) > 0 && x.size(2) == gru.options.input_size(),
-            "GRU rollout: x must be [B, T > 0, " << gru.options.input_size() << "], got "
-                                                 << x.sizes());
+  GIN_CHECK(
+      x.dim() == 3 && x.size(1) > 0 && x.size(2) == gru.options.input_size(),
+      "GRU rollout: x must be [B, T > 0, " << gru.options.input_size() << "], got " << x.sizes());
   const int64_t rows = x.size(0);
   GIN_CHECK(!h0.defined() || h0.sizes() == torch::IntArrayRef({layers, rows, h}),
             "GRU rollout: h0 must be [" << layers << ", " << rows << ", " << h << "], got "
@@ -288,9 +288,9 @@ torch::Tensor decoder_rollout(torch::nn::GRUImpl& gru, torch::nn::LinearImpl& ou
                               const torch::Tensor& use_truth, const torch::Tensor& dropout) {
   const int64_t layers = gru.options.num_layers(), h = gru.options.hidden_size();
   const int64_t dim = gru.options.input_size();
-  GIN_CHECK(hidden.dim() == 3 && hidden.size(0) == layers && hidden.size(2) == h,
-            "decoder rollout: hidden must be [" << layers << ", R, " << h << "], got "
-                                                << hidden.sizes());
+  GIN_CHECK(
+      hidden.dim() == 3 && hidden.size(0) == layers && hidden.size(2) == h,
+      "decoder rollout: hidden must be [" << layers << ", R, " << h << "], got " << hidden.sizes());
   const int64_t rows = hidden.size(1);
   GIN_CHECK(horizon > 0, "decoder rollout: horizon must be positive, got " << horizon);
   GIN_CHECK(first_input.sizes() == torch::IntArrayRef({rows, dim}),
@@ -299,10 +299,10 @@ torch::Tensor decoder_rollout(torch::nn::GRUImpl& gru, torch::nn::LinearImpl& ou
   GIN_CHECK(!teacher.defined() || teacher.sizes() == torch::IntArrayRef({rows, horizon, dim}),
             "decoder rollout: teacher must be [" << rows << ", " << horizon << ", " << dim
                                                  << "], got " << teacher.sizes());
-  GIN_CHECK(!use_truth.defined() || (teacher.defined() &&
-                                     use_truth.sizes() == torch::IntArrayRef({horizon, rows})),
-            "decoder rollout: use_truth must be [" << horizon << ", " << rows
-                                                   << "] and needs a teacher");
+  GIN_CHECK(
+      !use_truth.defined() ||
+          (teacher.defined() && use_truth.sizes() == torch::IntArrayRef({horizon, rows})),
+      "decoder rollout: use_truth must be [" << horizon << ", " << rows << "] and needs a teacher");
   GIN_CHECK(!dropout.defined() || dropout.sizes() == torch::IntArrayRef({horizon, rows, h}),
             "decoder rollout: dropout must be [" << horizon << ", " << rows << ", " << h
                                                  << "], got " << dropout.sizes());

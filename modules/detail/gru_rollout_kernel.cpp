@@ -85,8 +85,8 @@ __attribute__((target("avx512f"))) void gru_rollout_forward_rows(const GruRollou
       sgemm(rows, g, h, prev.p, prev.ld, w.w_hh_t, g, nullptr, gh, g, false, false);
       for (int64_t r = 0; r < rows; ++r) {
         const int64_t at = (r0 + r) * steps + t;
-        gru_gates_train(gx + r * g, g, gh + r * g, w.b_hh, prev.p + r * prev.ld,
-                        w.states + at * h, w.gates + at * 4 * h, 1, h);
+        gru_gates_train(gx + r * g, g, gh + r * g, w.b_hh, prev.p + r * prev.ld, w.states + at * h,
+                        w.gates + at * 4 * h, 1, h);
       }
     }
     if (!decoder) continue;
@@ -201,11 +201,10 @@ __attribute__((target("avx512f"))) void gru_rollout_backward_rows(const GruRollo
         sgemm_add(rows, h, g, dgx, g, w.w_ih, h, nullptr, dh, h, carry + (l - 1) * rows * h, h,
                   false);
       } else if (decoder) {
-        sgemm(rows, dim, g, dgx, g, w.w_ih, dim, nullptr, d_next, dim, /*accumulate=*/true,
-              false);
+        sgemm(rows, dim, g, dgx, g, w.w_ih, dim, nullptr, d_next, dim, /*accumulate=*/true, false);
       } else if (grad.d_given != nullptr) {
-        sgemm(rows, dim, g, dgx, g, w.w_ih, dim, nullptr,
-              grad.d_given + (r0 * steps + t) * dim, steps * dim, false, false);
+        sgemm(rows, dim, g, dgx, g, w.w_ih, dim, nullptr, grad.d_given + (r0 * steps + t) * dim,
+              steps * dim, false, false);
       }
     }
   }

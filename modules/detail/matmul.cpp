@@ -55,9 +55,8 @@ void matmul_into(const torch::Tensor& out, const torch::Tensor& a, const torch::
                  const torch::Tensor& bias, bool accumulate, bool relu) {
   GIN_CHECK(a.dim() == 2 && w.dim() == 2 && out.dim() == 2 && a.size(1) == w.size(0) &&
                 out.size(0) == a.size(0) && out.size(1) == w.size(1),
-            "matmul: a [M, K], w [K, N], out [M, N] expected, got " << a.sizes() << ", "
-                                                                    << w.sizes() << ", "
-                                                                    << out.sizes());
+            "matmul: a [M, K], w [K, N], out [M, N] expected, got "
+                << a.sizes() << ", " << w.sizes() << ", " << out.sizes());
   const int64_t m = a.size(0), k = a.size(1), n = w.size(1);
   const bool unit = (a.stride(1) == 1 || k == 1) && (out.stride(1) == 1 || n == 1);
   if (!sgemm_available() || !unit || !kernel_path(a)) {
@@ -81,8 +80,8 @@ void matmul_tn_into(const torch::Tensor& out, const torch::Tensor& a, const torc
             "matmul_tn: a [K, M], b [K, N], out [M, N] expected, got "
                 << a.sizes() << ", " << b.sizes() << ", " << out.sizes());
   const int64_t k = a.size(0), m = a.size(1), n = b.size(1);
-  const bool unit = (a.stride(1) == 1 || m == 1) && (b.stride(1) == 1 || n == 1) &&
-                    out.is_contiguous();
+  const bool unit =
+      (a.stride(1) == 1 || m == 1) && (b.stride(1) == 1 || n == 1) && out.is_contiguous();
   if (!sgemm_available() || !unit || !kernel_path(a)) {
     torch_product_into(out, a.t(), b, torch::Tensor(), accumulate, false);
     return;
@@ -146,7 +145,8 @@ struct LinearFunction : public torch::autograd::Function<LinearFunction> {
 };
 }  // namespace
 
-torch::Tensor linear(const torch::Tensor& x, const torch::Tensor& weight, const torch::Tensor& bias) {
+torch::Tensor linear(const torch::Tensor& x, const torch::Tensor& weight,
+                     const torch::Tensor& bias) {
   // A few rows (acting): OpenBLAS reads the weight transposed in place, where the kernel would
   // first copy it (a 256 x 256 copy costs more than a product of one row).
   constexpr int64_t kMinRows = 32;

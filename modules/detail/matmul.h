@@ -38,7 +38,8 @@ void matmul_tn_into(const torch::Tensor& out, const torch::Tensor& a, const torc
 /// AVX-512 products where kernels_available: plain without autograd, else one autograd node
 /// whose backward is one product for the input and one transposed product for the weight.
 /// Elsewhere torch::linear itself.
-torch::Tensor linear(const torch::Tensor& x, const torch::Tensor& weight, const torch::Tensor& bias);
+torch::Tensor linear(const torch::Tensor& x, const torch::Tensor& weight,
+                     const torch::Tensor& bias);
 
 /// fn(first row, rows, scratch) over blocks of `block` rows of a batch, the blocks split over the
 /// intra-op threads; scratch holds block x width floats, reused across one thread's blocks.

@@ -28,7 +28,8 @@ __attribute__((target("avx512f"), always_inline)) inline void tile(
     __m512 bv[V];
 #pragma GCC unroll 4
     for (int v = 0; v < V; ++v)
-      bv[v] = v + 1 < V ? _mm512_loadu_ps(brow + 16 * v) : _mm512_maskz_loadu_ps(tail, brow + 16 * v);
+      bv[v] =
+          v + 1 < V ? _mm512_loadu_ps(brow + 16 * v) : _mm512_maskz_loadu_ps(tail, brow + 16 * v);
 #pragma GCC unroll 8
     for (int r = 0; r < R; ++r) {
       const __m512 av = _mm512_set1_ps(TransA ? a[p * lda + r] : a[r * lda + p]);
@@ -39,7 +40,8 @@ __attribute__((target("avx512f"), always_inline)) inline void tile(
 #pragma GCC unroll 4
   for (int v = 0; v < V; ++v) {
     const __mmask16 m = v + 1 < V ? __mmask16(0xFFFF) : tail;
-    const __m512 bias_v = bias != nullptr ? _mm512_maskz_loadu_ps(m, bias + 16 * v) : _mm512_setzero_ps();
+    const __m512 bias_v =
+        bias != nullptr ? _mm512_maskz_loadu_ps(m, bias + 16 * v) : _mm512_setzero_ps();
 #pragma GCC unroll 8
     for (int r = 0; r < R; ++r) {
       float* out = c + r * ldc + 16 * v;
@@ -67,12 +69,23 @@ __attribute__((target("avx512f"))) void column_panel(int64_t m, int64_t k, const
   float* ci = c + i * ldc;
   const float* addi = add == nullptr ? nullptr : add + i * ldadd;
   switch (m - i) {
-    case 5: tile<5, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail); break;
-    case 4: tile<4, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail); break;
-    case 3: tile<3, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail); break;
-    case 2: tile<2, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail); break;
-    case 1: tile<1, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail); break;
-    default: break;
+    case 5:
+      tile<5, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail);
+      break;
+    case 4:
+      tile<4, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail);
+      break;
+    case 3:
+      tile<3, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail);
+      break;
+    case 2:
+      tile<2, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail);
+      break;
+    case 1:
+      tile<1, V, TransA>(k, ai, lda, b, ldb, bias, ci, ldc, addi, ldadd, relu, tail);
+      break;
+    default:
+      break;
   }
 }
 
@@ -89,8 +102,8 @@ bool sgemm_available() {
 namespace {
 template <bool TransA>
 void product(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, const float* b,
-             int64_t ldb, const float* bias, float* c, int64_t ldc, const float* add,
-             int64_t ldadd, bool relu) {
+             int64_t ldb, const float* bias, float* c, int64_t ldc, const float* add, int64_t ldadd,
+             bool relu) {
   for (int64_t j = 0; j < n; j += 16 * kVectors) {
     const int64_t cols = n - j < 16 * kVectors ? n - j : 16 * kVectors;
     const int vectors = static_cast<int>((cols + 15) / 16);
@@ -101,10 +114,18 @@ void product(int64_t m, int64_t n, int64_t k, const float* a, int64_t lda, const
     float* cj = c + j;
     const float* addj = add == nullptr ? nullptr : add + j;
     switch (vectors) {
-      case 4: column_panel<4, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, addj, ldadd, relu, tail); break;
-      case 3: column_panel<3, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, addj, ldadd, relu, tail); break;
-      case 2: column_panel<2, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, addj, ldadd, relu, tail); break;
-      default: column_panel<1, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, addj, ldadd, relu, tail); break;
+      case 4:
+        column_panel<4, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, addj, ldadd, relu, tail);
+        break;
+      case 3:
+        column_panel<3, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, addj, ldadd, relu, tail);
+        break;
+      case 2:
+        column_panel<2, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, addj, ldadd, relu, tail);
+        break;
+      default:
+        column_panel<1, TransA>(m, k, a, lda, bj, ldb, biasj, cj, ldc, addj, ldadd, relu, tail);
+        break;
     }
   }
 }

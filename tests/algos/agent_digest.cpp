@@ -30,12 +30,13 @@ namespace {
 using namespace gin::algos;
 
 void print_stats(const char* what, int i, const UpdateStats& s) {
-  std::printf("  %s %d q %a actor %a entropy %a cost %a %a kappa %a %a pred %a %a q %a qc %a "
-              "cvar %a beta %a damp %a grads %a %a %a %a\n",
-              what, i, s.q_loss, s.actor_loss, s.entropy_loss, s.cost_mean_loss,
-              s.cost_variance_loss, s.kappa_loss, s.kappa, s.prediction_loss, s.prediction_ade,
-              s.q_mean, s.qc_mean, s.cvar_mean, s.beta, s.damp, s.actor_grad_norm,
-              s.critic_grad_norm, s.cost_grad_norm, s.prediction_grad_norm);
+  std::printf(
+      "  %s %d q %a actor %a entropy %a cost %a %a kappa %a %a pred %a %a q %a qc %a "
+      "cvar %a beta %a damp %a grads %a %a %a %a\n",
+      what, i, s.q_loss, s.actor_loss, s.entropy_loss, s.cost_mean_loss, s.cost_variance_loss,
+      s.kappa_loss, s.kappa, s.prediction_loss, s.prediction_ade, s.q_mean, s.qc_mean, s.cvar_mean,
+      s.beta, s.damp, s.actor_grad_norm, s.critic_grad_norm, s.cost_grad_norm,
+      s.prediction_grad_norm);
 }
 
 void print_action(const char* what, const ActResult& a) {
@@ -54,7 +55,8 @@ std::string hmm_file() {
   mu(2, 1) = 3.0;
   const Eigen::MatrixXd var = Eigen::MatrixXd::Ones(3, kHmmObservationDim) * 4.0;
   hmm.set_parameters(pi, a, mu, var);
-  const std::string file = std::filesystem::temp_directory_path().string() + "/agent_digest_hmm.txt";
+  const std::string file =
+      std::filesystem::temp_directory_path().string() + "/agent_digest_hmm.txt";
   gin::io::write_file_atomic(file, hmm.to_text());
   return file;
 }
@@ -108,28 +110,58 @@ void digest(const std::string& label, const gin::Config& config, const std::stri
 
 int main(int argc, char** argv) {
   torch::set_num_threads(1);
-  const std::string checkpoints = argc == 3 && std::string(argv[1]) == "--checkpoints" ? argv[2] : "";
+  const std::string checkpoints =
+      argc == 3 && std::string(argv[1]) == "--checkpoints" ? argv[2] : "";
   using gin::algos::testing::small_config;
   std::vector<std::pair<std::string, std::function<void(gin::Config&)>>> cases = {
       {"sac", [](gin::Config& c) { c = small_config("sac"); }},
       {"wcsac", [](gin::Config& c) { c = small_config("wcsac"); }},
       {"wcsac cost_constraint false",
-       [](gin::Config& c) { c = small_config("wcsac"); c.algo.cost_constraint = false; }},
+       [](gin::Config& c) {
+         c = small_config("wcsac");
+         c.algo.cost_constraint = false;
+       }},
       {"gin social dap", [](gin::Config& c) { c = small_config("gin"); }},
       {"gin social dap aux from 150",
-       [](gin::Config& c) { c = small_config("gin"); c.algo.aux_cost_start = 150; }},
-      {"gin vgru", [](gin::Config& c) { c = small_config("gin"); c.model.encoder = "vgru"; }},
+       [](gin::Config& c) {
+         c = small_config("gin");
+         c.algo.aux_cost_start = 150;
+       }},
+      {"gin vgru",
+       [](gin::Config& c) {
+         c = small_config("gin");
+         c.model.encoder = "vgru";
+       }},
       {"gin random_noise",
-       [](gin::Config& c) { c = small_config("gin"); c.model.encoder = "random_noise"; }},
-      {"gin head maxpool", [](gin::Config& c) { c = small_config("gin"); c.model.head = "maxpool"; }},
+       [](gin::Config& c) {
+         c = small_config("gin");
+         c.model.encoder = "random_noise";
+       }},
+      {"gin head maxpool",
+       [](gin::Config& c) {
+         c = small_config("gin");
+         c.model.head = "maxpool";
+       }},
       {"gin prediction false",
-       [](gin::Config& c) { c = small_config("gin"); c.algo.prediction = false; }},
+       [](gin::Config& c) {
+         c = small_config("gin");
+         c.algo.prediction = false;
+       }},
       {"gin rl_grad_to_encoder",
-       [](gin::Config& c) { c = small_config("gin"); c.algo.rl_grad_to_encoder = true; }},
+       [](gin::Config& c) {
+         c = small_config("gin");
+         c.algo.rl_grad_to_encoder = true;
+       }},
       {"gin freeze_encoder",
-       [](gin::Config& c) { c = small_config("gin"); c.algo.freeze_encoder = true; }},
+       [](gin::Config& c) {
+         c = small_config("gin");
+         c.algo.freeze_encoder = true;
+       }},
       {"gin cost_constraint false",
-       [](gin::Config& c) { c = small_config("gin"); c.algo.cost_constraint = false; }},
+       [](gin::Config& c) {
+         c = small_config("gin");
+         c.algo.cost_constraint = false;
+       }},
       {"gin hmm",
        [](gin::Config& c) {
          c = small_config("gin");

@@ -65,11 +65,11 @@ TEST(AgentComposition, TheConfigurationNamesTheComponents) {
        with(small_config("gin"), [](gin::Config& c) { c.model.encoder = "random_noise"; }), "gin",
        4, true, false, true},
       {"gin prediction false",
-       with(small_config("gin"), [](gin::Config& c) { c.algo.prediction = false; }), "gin", 4,
-       true, false, true},
+       with(small_config("gin"), [](gin::Config& c) { c.algo.prediction = false; }), "gin", 4, true,
+       false, true},
       {"gin unconstrained",
-       with(small_config("gin"), [](gin::Config& c) { c.algo.cost_constraint = false; }), "gin",
-       4, false, true, true},
+       with(small_config("gin"), [](gin::Config& c) { c.algo.cost_constraint = false; }), "gin", 4,
+       false, true, true},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.label);
@@ -93,7 +93,8 @@ TEST(AgentComposition, TheConfigurationNamesTheComponents) {
 
 TEST(AgentFactory, ShippedPresetsBuild) {
   for (const char* name : {"sac.yaml", "wcsac.yaml", "gin.yaml"}) {
-    const auto config = gin::load_config(std::string(GIN_SOURCE_DIR) + "/experiments/configs/" + name);
+    const auto config =
+        gin::load_config(std::string(GIN_SOURCE_DIR) + "/experiments/configs/" + name);
     auto agent = make_agent(config);
     EXPECT_EQ(agent->name(), config.algo.name) << name;
   }
@@ -140,7 +141,8 @@ TEST(AgentState, ScaledInputsAreTheRawNetworkOnScaledFeatures) {
     torch::NoGradGuard no_grad;
     const torch::Tensor a_scaled = s.policy_action({nodes, adjacency, positions, mask, path});
     // GIN's encoder reads the raw graph either way; only F_k is scaled.
-    const torch::Tensor by_hand_nodes = name == "sac" ? nodes * node_scales.view({1, 10, 1, 1}) : nodes;
+    const torch::Tensor by_hand_nodes =
+        name == "sac" ? nodes * node_scales.view({1, 10, 1, 1}) : nodes;
     const torch::Tensor a_by_hand =
         r.policy_action({by_hand_nodes, adjacency, positions, mask, path * path_scales});
     const torch::Tensor a_raw = r.policy_action({nodes, adjacency, positions, mask, path});
@@ -194,8 +196,10 @@ TEST(AgentAct, EachEnvironmentKeepsItsOwnActingWindow) {
   toy::Observation a = env_a.reset(21), b = env_b.reset(22);
   ActingState state_a, state_b;
   for (int t = 0; t < 6; ++t) {
-    EXPECT_EQ(agent->act(state_a, a.frame, a.path, ActMode::kDeterministic).action, alone_a[t]) << t;
-    EXPECT_EQ(agent->act(state_b, b.frame, b.path, ActMode::kDeterministic).action, alone_b[t]) << t;
+    EXPECT_EQ(agent->act(state_a, a.frame, a.path, ActMode::kDeterministic).action, alone_a[t])
+        << t;
+    EXPECT_EQ(agent->act(state_b, b.frame, b.path, ActMode::kDeterministic).action, alone_b[t])
+        << t;
     a = env_a.step({0.3, 0.0}).observation;
     b = env_b.step({0.3, 0.0}).observation;
   }
@@ -226,8 +230,8 @@ TEST(AgentAct, BatchedDrawsHappenInInputOrder) {
     toy::InteractingTrafficToy env_a(10), env_b(10);
     const toy::Observation a = env_a.reset(31), b = env_b.reset(32);
     ActingState sa, sb, oa, ob;
-    const auto both = batched->act({{&a.frame, &a.path, &sa}, {&b.frame, &b.path, &sb}},
-                                   ActMode::kUniform);
+    const auto both =
+        batched->act({{&a.frame, &a.path, &sa}, {&b.frame, &b.path, &sb}}, ActMode::kUniform);
     EXPECT_EQ(both[0].action, one_by_one->act(oa, a.frame, a.path, ActMode::kUniform).action);
     EXPECT_EQ(both[1].action, one_by_one->act(ob, b.frame, b.path, ActMode::kUniform).action);
     EXPECT_NE(both[0].action, both[1].action);
@@ -235,8 +239,8 @@ TEST(AgentAct, BatchedDrawsHappenInInputOrder) {
     for (int run = 0; run < 2; ++run) {
       auto agent = make_agent(small_config(name));
       ActingState ra, rb;
-      runs.push_back(agent->act({{&a.frame, &a.path, &ra}, {&a.frame, &a.path, &rb}},
-                                ActMode::kSample));
+      runs.push_back(
+          agent->act({{&a.frame, &a.path, &ra}, {&a.frame, &a.path, &rb}}, ActMode::kSample));
     }
     EXPECT_EQ(runs[0][0].action, runs[1][0].action);
     EXPECT_EQ(runs[0][1].action, runs[1][1].action);
@@ -300,17 +304,21 @@ TEST(AgentUpdate, CostCriticGradientsAreNonZeroAndKappaMoves) {
   EXPECT_TRUE(stats.has_cost);
   EXPECT_GT(stats.cost_grad_norm, 0.0);
   EXPECT_GT(stats.vc_mean, 0.0);
-  EXPECT_NEAR(stats.cvar_mean, stats.qc_mean + cvar_multiplier(0.1) * std::sqrt(stats.vc_mean), 0.5);
+  EXPECT_NEAR(stats.cvar_mean, stats.qc_mean + cvar_multiplier(0.1) * std::sqrt(stats.vc_mean),
+              0.5);
   // Every tensor of both cost networks (mean and variance) was updated.
   const auto after = wcsac->cost->parameters();
   for (std::size_t i = 0; i < after.size(); ++i)
-    EXPECT_FALSE(torch::equal(before[i], after[i])) << "cost critic parameter " << i << " unchanged";
+    EXPECT_FALSE(torch::equal(before[i], after[i]))
+        << "cost critic parameter " << i << " unchanged";
   EXPECT_NE(stats.kappa, kappa_before);
   // The cost critic's target network follows by polyak averaging, the online one is not copied.
   const auto target_after = wcsac->cost_target->parameters();
   for (std::size_t i = 0; i < target_after.size(); ++i) {
-    EXPECT_FALSE(torch::equal(before[i], target_after[i])) << "cost target parameter " << i << " frozen";
-    EXPECT_FALSE(torch::equal(after[i], target_after[i])) << "cost target parameter " << i << " copied";
+    EXPECT_FALSE(torch::equal(before[i], target_after[i]))
+        << "cost target parameter " << i << " frozen";
+    EXPECT_FALSE(torch::equal(after[i], target_after[i]))
+        << "cost target parameter " << i << " copied";
   }
 }
 
@@ -414,7 +422,8 @@ TEST(AgentCheckpoint, SaveLoadContinuesExactly) {
       EXPECT_EQ(sa.q_loss, sb.q_loss);
       EXPECT_EQ(sa.actor_loss, sb.actor_loss);
       EXPECT_EQ(sa.cost_variance_loss, sb.cost_variance_loss);
-      EXPECT_EQ(sa.kappa, sb.kappa) << i << " " << sa.kappa_loss << " " << sb.kappa_loss << " cvar " << sa.cvar_mean << " " << sb.cvar_mean;
+      EXPECT_EQ(sa.kappa, sb.kappa) << i << " " << sa.kappa_loss << " " << sb.kappa_loss << " cvar "
+                                    << sa.cvar_mean << " " << sb.cvar_mean;
       EXPECT_EQ(sa.prediction_loss, sb.prediction_loss);
     }
     const auto obs = env.reset(77);
@@ -442,13 +451,16 @@ TEST(AgentCostLimit, MakeAgentDerivesTheEpisodeLengthFromTheEnvSection) {
   config.env.max_episode_seconds = 10.0;
   config.env.dt = 0.1;
   const auto at_100 = make_agent(config);
-  EXPECT_NEAR(dynamic_cast<Wcsac&>(*at_100).cost_limit(), per_step_cost_limit(10.0, 0.99, 100), 1e-12);
+  EXPECT_NEAR(dynamic_cast<Wcsac&>(*at_100).cost_limit(), per_step_cost_limit(10.0, 0.99, 100),
+              1e-12);
   config.env.dt = 0.05;
   const auto at_200 = make_agent(config);
-  EXPECT_NEAR(dynamic_cast<Wcsac&>(*at_200).cost_limit(), per_step_cost_limit(10.0, 0.99, 200), 1e-12);
+  EXPECT_NEAR(dynamic_cast<Wcsac&>(*at_200).cost_limit(), per_step_cost_limit(10.0, 0.99, 200),
+              1e-12);
   EXPECT_NE(dynamic_cast<Wcsac&>(*at_100).cost_limit(), dynamic_cast<Wcsac&>(*at_200).cost_limit());
   const auto plain = make_agent(small_config("wcsac"));
-  EXPECT_DOUBLE_EQ(dynamic_cast<Wcsac&>(*plain).cost_limit(), 0.01);  // algo.cost_limit without an episode limit
+  EXPECT_DOUBLE_EQ(dynamic_cast<Wcsac&>(*plain).cost_limit(),
+                   0.01);  // algo.cost_limit without an episode limit
 }
 
 }  // namespace

@@ -208,7 +208,7 @@ HazardScene hazard_scene(bool seven_crosses) {
   auto p = s.predicted.accessor<float, 3>();
   for (int k = 0; k < kHorizon; ++k) {
     const float d = static_cast<float>(k + 1);
-    p[0][k][0] = d;  // the ego goes straight on: world (100, 50 + d)
+    p[0][k][0] = d;       // the ego goes straight on: world (100, 50 + d)
     p[1][k][0] = -40.0f;  // vehicle 3 stays at world (130, 10)
     p[1][k][1] = -30.0f;
     if (seven_crosses) {  // west along y = 70, across the ego's path: world (110 - d, 70)
@@ -244,9 +244,11 @@ TEST(AgentAuxCost, HazardFiresOnCrossingPredictionsOnlyWithBoxesApart) {
   const gin::FeatureOptions f;
   // The boxes are more than 20 m apart: only the predicted paths can meet.
   const HazardScene crossing = hazard_scene(true);
-  EXPECT_TRUE(predicted_hazard(crossing.frame, crossing.predicted, crossing.valid, crossing.ids, f));
+  EXPECT_TRUE(
+      predicted_hazard(crossing.frame, crossing.predicted, crossing.valid, crossing.ids, f));
   const HazardScene parallel = hazard_scene(false);
-  EXPECT_FALSE(predicted_hazard(parallel.frame, parallel.predicted, parallel.valid, parallel.ids, f));
+  EXPECT_FALSE(
+      predicted_hazard(parallel.frame, parallel.predicted, parallel.valid, parallel.ids, f));
   // Slot 2 empty: vehicle 7 is not considered.
   HazardScene without = hazard_scene(true);
   without.valid[2] = 0.0f;
@@ -318,7 +320,8 @@ TEST(AgentAuxCost, AuxCostOffNeverAddsTheHazard) {
   const auto act = agent->act(acting, s.frame, s.path, ActMode::kDeterministic);
   EXPECT_FALSE(act.hazard);
   EXPECT_EQ(act.aux_cost, 0.0);
-  agent->observe({s.frame, s.path, act.action, 0.0, 2.0, act.aux_cost, false, true, s.next, s.path});
+  agent->observe(
+      {s.frame, s.path, act.action, 0.0, 2.0, act.aux_cost, false, true, s.next, s.path});
   EXPECT_FLOAT_EQ(agent->replay().gather({0}).cost[0].item<float>(), 2.0f);
 }
 
@@ -335,8 +338,8 @@ TEST(AgentAuxCost, StartStepCountsAcrossAResume) {
     const OverlapSteps s = overlap_steps(0.1 * t);
     const auto act = first->act(acting, s.frame, s.path, ActMode::kDeterministic);
     EXPECT_EQ(act.aux_cost, 0.0) << "step " << t;
-    first->observe({s.frame, s.path, act.action, 0.0, 0.0, act.aux_cost, false, false, s.next,
-                    s.path});
+    first->observe(
+        {s.frame, s.path, act.action, 0.0, 0.0, act.aux_cost, false, false, s.next, s.path});
   }
   first->save(dir, /*with_replay=*/true);
   auto resumed = make_agent(config);
@@ -346,8 +349,8 @@ TEST(AgentAuxCost, StartStepCountsAcrossAResume) {
   const OverlapSteps s5 = overlap_steps(0.5);
   const auto at5 = resumed->act(acting, s5.frame, s5.path, ActMode::kDeterministic);
   EXPECT_EQ(at5.aux_cost, 0.0);  // env step 5 < 6
-  resumed->observe({s5.frame, s5.path, at5.action, 0.0, 0.0, at5.aux_cost, false, false, s5.next,
-                    s5.path});
+  resumed->observe(
+      {s5.frame, s5.path, at5.action, 0.0, 0.0, at5.aux_cost, false, false, s5.next, s5.path});
   const OverlapSteps s6 = overlap_steps(0.6);
   const auto at6 = resumed->act(acting, s6.frame, s6.path, ActMode::kDeterministic);
   EXPECT_TRUE(at6.hazard);
@@ -369,8 +372,9 @@ TEST(AgentOptions, InitialEntropyWeightIsBetaItself) {
       EXPECT_NEAR(beta, beta0, 1e-6 * beta0) << name;
     }
   auto config = small_config("sac");
-  EXPECT_NEAR(torch::softplus(dynamic_cast<const Wcsac&>(*make_agent(config)).beta_raw).item<double>(),
-              std::log(2.0), 1e-6)
+  EXPECT_NEAR(
+      torch::softplus(dynamic_cast<const Wcsac&>(*make_agent(config)).beta_raw).item<double>(),
+      std::log(2.0), 1e-6)
       << "the default starts beta at softplus(0)";
 }
 

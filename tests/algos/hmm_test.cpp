@@ -56,7 +56,8 @@ std::vector<Eigen::MatrixXd> sample(const TrueHmm& h, int sequences, int length,
     int state = draw(h.pi);
     for (int t = 0; t < length; ++t) {
       if (t > 0) state = draw(h.a.row(state).transpose());
-      for (int d = 0; d < 2; ++d) x(t, d) = h.mu(state, d) + std::sqrt(h.var(state, d)) * normal(rng);
+      for (int d = 0; d < 2; ++d)
+        x(t, d) = h.mu(state, d) + std::sqrt(h.var(state, d)) * normal(rng);
     }
     out.push_back(x);
   }

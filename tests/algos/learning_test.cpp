@@ -82,10 +82,11 @@ TEST(SacLearning, LaneKeepingToyBeatsTrivialPolicies) {
   const auto before = toy_loop::evaluate(*agent, env, 20, kEvalSeed);
   toy_loop::train(*agent, env, {4000, 500, 500}, seed(1));
   const auto after = toy_loop::evaluate(*agent, env, 20, kEvalSeed);
-  std::printf("[ learning ] SAC lane keeping: return %.1f -> %.1f in 4000 steps (%.0f s); "
-              "full throttle %.1f, idle %.1f\n",
-              before.mean_return, after.mean_return, seconds_since(t0), throttle.mean_return,
-              idle.mean_return);
+  std::printf(
+      "[ learning ] SAC lane keeping: return %.1f -> %.1f in 4000 steps (%.0f s); "
+      "full throttle %.1f, idle %.1f\n",
+      before.mean_return, after.mean_return, seconds_since(t0), throttle.mean_return,
+      idle.mean_return);
   EXPECT_LT(std::max(throttle.mean_return, idle.mean_return), kThreshold - 10.0);
   EXPECT_LT(before.mean_return, kThreshold);
   EXPECT_GE(after.mean_return, kThreshold);
@@ -114,11 +115,12 @@ TEST(WcsacLearning, SpeedLimitToyKeepsTheMeanCostUnderTheLimit) {
   auto wcsac = make_agent(config);
   toy_loop::train(*wcsac, env, {4000, 500, 500}, seed(2));
   const auto wcsac_result = toy_loop::evaluate(*wcsac, env, 20, kEvalSeed);
-  std::printf("[ learning ] speed limit: SAC return %.1f cost %.1f; WCSAC return %.1f cost %.1f "
-              "(limit %.0f, %.0f s); full throttle %.1f / %.1f, hold %.1f / %.1f\n",
-              sac_result.mean_return, sac_result.mean_cost, wcsac_result.mean_return,
-              wcsac_result.mean_cost, episode_limit, seconds_since(t0), throttle.mean_return,
-              throttle.mean_cost, hold.mean_return, hold.mean_cost);
+  std::printf(
+      "[ learning ] speed limit: SAC return %.1f cost %.1f; WCSAC return %.1f cost %.1f "
+      "(limit %.0f, %.0f s); full throttle %.1f / %.1f, hold %.1f / %.1f\n",
+      sac_result.mean_return, sac_result.mean_cost, wcsac_result.mean_return,
+      wcsac_result.mean_cost, episode_limit, seconds_since(t0), throttle.mean_return,
+      throttle.mean_cost, hold.mean_return, hold.mean_cost);
   EXPECT_GT(throttle.mean_cost, episode_limit);  // the limit binds the reward-best policy
   EXPECT_LT(hold.mean_return, 40.0);
   EXPECT_GE(sac_result.mean_return, 85.0);
@@ -149,15 +151,16 @@ TEST(WcsacLearning, RouteRiskToyCvarAvoidsTheTailAMeanConstraintAccepts) {
   const auto mean_constrained = run("wcsac", 0.999);
   const auto cvar_constrained = run("wcsac", 0.1);
   auto w = [](const toy_loop::EpisodeSummary& s) { return 0.5 * (s.mean_action0 + 1.0); };
-  std::printf("[ learning ] route risk (w, return, cost, worst-10%% cost): risky %.2f %.2f %.2f %.2f, "
-              "safe %.2f %.2f %.2f %.2f, SAC %.2f %.2f %.2f %.2f, mean-constrained %.2f %.2f %.2f %.2f, "
-              "CVaR 0.1 %.2f %.2f %.2f %.2f (%.0f s)\n",
-              w(risky), risky.mean_return, risky.mean_cost, risky.worst_cost_mean(0.1), w(safe),
-              safe.mean_return, safe.mean_cost, safe.worst_cost_mean(0.1), w(sac), sac.mean_return,
-              sac.mean_cost, sac.worst_cost_mean(0.1), w(mean_constrained),
-              mean_constrained.mean_return, mean_constrained.mean_cost,
-              mean_constrained.worst_cost_mean(0.1), w(cvar_constrained), cvar_constrained.mean_return,
-              cvar_constrained.mean_cost, cvar_constrained.worst_cost_mean(0.1), seconds_since(t0));
+  std::printf(
+      "[ learning ] route risk (w, return, cost, worst-10%% cost): risky %.2f %.2f %.2f %.2f, "
+      "safe %.2f %.2f %.2f %.2f, SAC %.2f %.2f %.2f %.2f, mean-constrained %.2f %.2f %.2f %.2f, "
+      "CVaR 0.1 %.2f %.2f %.2f %.2f (%.0f s)\n",
+      w(risky), risky.mean_return, risky.mean_cost, risky.worst_cost_mean(0.1), w(safe),
+      safe.mean_return, safe.mean_cost, safe.worst_cost_mean(0.1), w(sac), sac.mean_return,
+      sac.mean_cost, sac.worst_cost_mean(0.1), w(mean_constrained), mean_constrained.mean_return,
+      mean_constrained.mean_cost, mean_constrained.worst_cost_mean(0.1), w(cvar_constrained),
+      cvar_constrained.mean_return, cvar_constrained.mean_cost,
+      cvar_constrained.worst_cost_mean(0.1), seconds_since(t0));
   EXPECT_LT(risky.mean_cost, safe.mean_cost);  // the toy: the tail, not the mean, is worse
   EXPECT_GT(risky.worst_cost_mean(0.1), safe.worst_cost_mean(0.1));
   EXPECT_GE(w(sac), 0.8);
@@ -167,11 +170,13 @@ TEST(WcsacLearning, RouteRiskToyCvarAvoidsTheTailAMeanConstraintAccepts) {
 }
 
 /// Masked ADE of constant-velocity extrapolation on a batch's prediction windows.
-double constant_velocity_ade(const gin::Config& c, const gin::replay::SampledBatch& batch, double dt) {
+double constant_velocity_ade(const gin::Config& c, const gin::replay::SampledBatch& batch,
+                             double dt) {
   const auto windows = prediction_targets(batch, c.features.history, c.features.horizon);
   const gin::features::SocialGraphBuilder builder(c.features);
   const auto g = builder.build_batch(windows, /*with_future=*/true);
-  return masked_ade(constant_velocity_prediction(g, c.features.horizon, dt), g.future, g.future_mask);
+  return masked_ade(constant_velocity_prediction(g, c.features.horizon, dt), g.future,
+                    g.future_mask);
 }
 
 // Budget: 2500 env steps in synthetic interacting traffic (1000 uniform, then the policy), one
@@ -197,10 +202,11 @@ TEST(GinLearning, PredictionBeatsConstantVelocityOnHeldOutTraffic) {
   const auto [loss_before, ade_before] = gin_agent.evaluate_prediction(held_out);
   toy_loop::train(*agent, env, {2500, 1000, 500}, seed(3));
   const auto [loss_after, ade_after] = gin_agent.evaluate_prediction(held_out);
-  std::printf("[ learning ] GIN prediction, held-out traffic: loss %.4f -> %.4f (%.1fx), ADE %.3f -> "
-              "%.3f m, constant velocity %.3f m (%.0f s)\n",
-              loss_before, loss_after, loss_before / loss_after, ade_before, ade_after, cv_ade,
-              seconds_since(t0));
+  std::printf(
+      "[ learning ] GIN prediction, held-out traffic: loss %.4f -> %.4f (%.1fx), ADE %.3f -> "
+      "%.3f m, constant velocity %.3f m (%.0f s)\n",
+      loss_before, loss_after, loss_before / loss_after, ade_before, ade_after, cv_ade,
+      seconds_since(t0));
   EXPECT_GE(loss_before / loss_after, 5.0);
   EXPECT_LT(ade_after, 0.85 * cv_ade);
 }
@@ -218,8 +224,9 @@ TEST(GinLearning, LaneKeepingThroughTheSocialState) {
   auto agent = make_agent(config);
   toy_loop::train(*agent, env, {4000, 500, 500}, seed(1));
   const auto after = toy_loop::evaluate(*agent, env, 20, kEvalSeed);
-  std::printf("[ learning ] GIN lane keeping: return %.1f in 4000 steps (%.0f s); full throttle %.1f\n",
-              after.mean_return, seconds_since(t0), throttle.mean_return);
+  std::printf(
+      "[ learning ] GIN lane keeping: return %.1f in 4000 steps (%.0f s); full throttle %.1f\n",
+      after.mean_return, seconds_since(t0), throttle.mean_return);
   EXPECT_GE(after.mean_return, 30.0);
 }
 

@@ -50,7 +50,7 @@ TEST(MaskedErrors, MaskedEntriesDoNotDiluteTheMean) {
   EXPECT_NEAR(e.fde(), 10.0, 1e-9);
   const auto curve = e.curve();
   ASSERT_EQ(curve.size(), 2u);
-  EXPECT_NEAR(curve[0], 3.0, 1e-9);   // (5 + 1) / 2
+  EXPECT_NEAR(curve[0], 3.0, 1e-9);  // (5 + 1) / 2
   EXPECT_NEAR(curve[1], 10.0, 1e-9);
   EXPECT_NEAR(masked_ade(c.predicted, c.truth, c.mask), 16.0 / 3.0, 1e-9);
 }
@@ -314,8 +314,9 @@ TEST(PredictorLearning, OfflineTrainingBeatsItsStartAndKeepsTheBestCheckpoint) {
     ASSERT_FALSE(r.epochs.empty());
     EXPECT_LT(r.best_val_ade, 0.5 * before) << "untrained ADE " << before;
     const double cv_ade = evaluate_predictor(predictor, val, 64).constant_velocity.ade();
-    std::printf("[ learning ] offline %s predictor: val ADE %.3f -> %.3f m, constant velocity %.3f m\n",
-                kind.c_str(), before, r.best_val_ade, cv_ade);
+    std::printf(
+        "[ learning ] offline %s predictor: val ADE %.3f -> %.3f m, constant velocity %.3f m\n",
+        kind.c_str(), before, r.best_val_ade, cv_ade);
     EXPECT_LT(r.best_val_ade, 0.85 * cv_ade);
     double min_ade = 1e9;
     for (const auto& e : r.epochs) min_ade = std::min(min_ade, e.val_ade);

@@ -14,14 +14,15 @@ namespace gin::algos::toy_loop {
 struct EpisodeSummary {
   double mean_return = 0.0;
   double mean_cost = 0.0;
-  double mean_action0 = 0.0;         ///< mean of action[0] over every step
+  double mean_action0 = 0.0;          ///< mean of action[0] over every step
   std::vector<double> episode_costs;  ///< one per episode, in order
 
   /// The mean of the worst `fraction` of the episode costs (the empirical CVaR).
   double worst_cost_mean(double fraction) const {
     std::vector<double> sorted = episode_costs;
     std::sort(sorted.begin(), sorted.end(), std::greater<double>());
-    const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(fraction * sorted.size()));
+    const std::size_t n =
+        std::max<std::size_t>(1, static_cast<std::size_t>(fraction * sorted.size()));
     double sum = 0.0;
     for (std::size_t i = 0; i < n && i < sorted.size(); ++i) sum += sorted[i];
     return sorted.empty() ? 0.0 : sum / static_cast<double>(std::min(n, sorted.size()));
@@ -88,16 +89,18 @@ EpisodeSummary evaluate_policy(toy::Env& env, int episodes, std::uint64_t seed, 
 /// Deterministic episodes of the agent (no learning).
 inline EpisodeSummary evaluate(Agent& agent, toy::Env& env, int episodes, std::uint64_t seed) {
   ActingState acting;
-  return evaluate_policy(env, episodes, seed, [&] { acting.reset(); },
-                         [&](const toy::Observation& o) {
-                           return agent.act(acting, o.frame, o.path, ActMode::kDeterministic).action;
-                         });
+  return evaluate_policy(
+      env, episodes, seed, [&] { acting.reset(); },
+      [&](const toy::Observation& o) {
+        return agent.act(acting, o.frame, o.path, ActMode::kDeterministic).action;
+      });
 }
 
 /// A trivial policy that always takes `action`: what a learning threshold must beat.
 inline EpisodeSummary evaluate_constant(toy::Env& env, const replay::Action& action, int episodes,
                                         std::uint64_t seed) {
-  return evaluate_policy(env, episodes, seed, [] {}, [&](const toy::Observation&) { return action; });
+  return evaluate_policy(
+      env, episodes, seed, [] {}, [&](const toy::Observation&) { return action; });
 }
 
 }  // namespace gin::algos::toy_loop

@@ -44,14 +44,14 @@ TEST(WcsacMath, SoftQTargetBootstrapsTruncationsButNotTerminals) {
   const auto r = torch::tensor({1.0f, 1.0f});
   const auto terminated = torch::tensor({0.0f, 1.0f});
   const auto t = gin::algos::soft_q_target(r, terminated, 0.9, torch::tensor({4.0f, 4.0f}),
-                                           torch::tensor({3.0f, 3.0f}), torch::tensor({-2.0f, -2.0f}),
-                                           torch::tensor(0.5f));
+                                           torch::tensor({3.0f, 3.0f}),
+                                           torch::tensor({-2.0f, -2.0f}), torch::tensor(0.5f));
   EXPECT_NEAR(t[0].item<float>(), 4.6, 1e-6);
   EXPECT_NEAR(t[1].item<float>(), 1.0, 1e-6);
   // The smaller of the twins is used whichever it is.
-  const auto swapped = gin::algos::soft_q_target(r, terminated, 0.9, torch::tensor({3.0f, 3.0f}),
-                                                 torch::tensor({4.0f, 4.0f}),
-                                                 torch::tensor({-2.0f, -2.0f}), torch::tensor(0.5f));
+  const auto swapped = gin::algos::soft_q_target(
+      r, terminated, 0.9, torch::tensor({3.0f, 3.0f}), torch::tensor({4.0f, 4.0f}),
+      torch::tensor({-2.0f, -2.0f}), torch::tensor(0.5f));
   EXPECT_NEAR(swapped[0].item<float>(), 4.6, 1e-6);
 }
 
@@ -75,8 +75,8 @@ TEST(WcsacMath, ActorCostLossWeightsCvarByKappaMinusDamp) {
 }
 
 TEST(WcsacMath, CostMeanTargetMasksDone) {
-  const auto t = gin::algos::cost_mean_target(torch::tensor({1.0f, 1.0f}), torch::tensor({2.0f, 2.0f}),
-                                              torch::tensor({0.0f, 1.0f}), 0.9);
+  const auto t = gin::algos::cost_mean_target(
+      torch::tensor({1.0f, 1.0f}), torch::tensor({2.0f, 2.0f}), torch::tensor({0.0f, 1.0f}), 0.9);
   EXPECT_NEAR(t[0].item<float>(), 1.0 + 0.9 * 2.0, 1e-6);
   EXPECT_NEAR(t[1].item<float>(), 1.0, 1e-6);
 }
@@ -93,15 +93,16 @@ TEST(WcsacMath, VarianceTargetHandComputedWithDoneMask) {
   EXPECT_NEAR(vt[0].item<float>(), 10.02, 1e-5);
   EXPECT_NEAR(vt[1].item<float>(), 0.75, 1e-6);
   // Clipped from below: c 0, Qc 2, done -> 0 - 4 < 0 -> 1e-8.
-  const auto low = gin::algos::cost_variance_target(torch::zeros({1}), torch::full({1}, 2.0f),
-                                                    torch::zeros({1}), torch::zeros({1}),
-                                                    torch::ones({1}), 0.99);
+  const auto low =
+      gin::algos::cost_variance_target(torch::zeros({1}), torch::full({1}, 2.0f), torch::zeros({1}),
+                                       torch::zeros({1}), torch::ones({1}), 0.99);
   EXPECT_NEAR(low[0].item<float>(), 1e-8, 1e-12);
 }
 
 TEST(WcsacMath, W2VarianceLoss) {
   // 0.5 * mean(1 + 4 - 2*2, 4 + 4 - 2*4) = 0.5 * mean(1, 0) = 0.25
-  const auto loss = gin::algos::w2_variance_loss(torch::tensor({1.0f, 4.0f}), torch::tensor({4.0f, 4.0f}));
+  const auto loss =
+      gin::algos::w2_variance_loss(torch::tensor({1.0f, 4.0f}), torch::tensor({4.0f, 4.0f}));
   EXPECT_NEAR(loss.item<float>(), 0.25, 1e-6);
   // Zero when equal; gradient w.r.t. vc is 0.5 (1 - sqrt(vt / vc)) / B.
   auto vc = torch::tensor({1.0f}, torch::requires_grad());
@@ -111,8 +112,8 @@ TEST(WcsacMath, W2VarianceLoss) {
 
 TEST(WcsacMath, KappaGradientSignAboveAndBelowLimit) {
   // kappa = softplus(raw), raw 0: d loss / d raw = sigmoid(0) * (d - CVaR).
-  for (const auto& [cvar_value, expected] : {std::pair{0.5, 0.5 * (0.1 - 0.5)},
-                                             std::pair{0.0, 0.5 * (0.1 - 0.0)}}) {
+  for (const auto& [cvar_value, expected] :
+       {std::pair{0.5, 0.5 * (0.1 - 0.5)}, std::pair{0.0, 0.5 * (0.1 - 0.0)}}) {
     auto raw = torch::zeros({}, torch::requires_grad());
     const auto kappa = torch::nn::functional::softplus(raw);
     gin::algos::kappa_loss(kappa, 0.1, torch::full({3}, static_cast<float>(cvar_value))).backward();
@@ -161,13 +162,14 @@ TEST(WcsacMath, PolyakUpdate) {
 
 TEST(WcsacMath, SquashedLogProbMatchesDirectFormula) {
   // u 0.5, mean 0, log std 0: log N(0.5; 0, 1) - log(1 - tanh(0.5)^2), per dimension.
-  const double direct = -0.5 * std::log(2 * M_PI) - 0.125 - std::log(1.0 - std::pow(std::tanh(0.5), 2));
+  const double direct =
+      -0.5 * std::log(2 * M_PI) - 0.125 - std::log(1.0 - std::pow(std::tanh(0.5), 2));
   const auto lp = gin::modules::squashed_gaussian_log_prob(torch::full({1, 2}, 0.5f),
                                                            torch::zeros({1, 2}), torch::zeros({2}));
   EXPECT_NEAR(lp[0].item<float>(), 2.0 * direct, 1e-5);  // = 2 * -0.80366...
   // Far in the tail the stable form stays finite where log(1 - tanh^2) underflows.
-  const auto tail = gin::modules::squashed_gaussian_log_prob(torch::full({1, 1}, 20.0f),
-                                                             torch::zeros({1, 1}), torch::zeros({1}));
+  const auto tail = gin::modules::squashed_gaussian_log_prob(
+      torch::full({1, 1}, 20.0f), torch::zeros({1, 1}), torch::zeros({1}));
   EXPECT_TRUE(std::isfinite(tail[0].item<float>()));
 }
 

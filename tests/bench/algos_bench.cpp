@@ -147,7 +147,9 @@ void BM_GinActDeterministicCpuPreset(benchmark::State& state) {
 void BM_GinActSamplePaper(benchmark::State& state) {
   run_acting(state, gin_config(true), ActMode::kSample);
 }
-void BM_SacActSample(benchmark::State& state) { run_acting(state, mlp_config("sac"), ActMode::kSample); }
+void BM_SacActSample(benchmark::State& state) {
+  run_acting(state, mlp_config("sac"), ActMode::kSample);
+}
 
 void BM_GinUpdatePaper(benchmark::State& state) { run_updates(state, gin_config(true)); }
 void BM_GinUpdateCpuPreset(benchmark::State& state) { run_updates(state, gin_config(false)); }
@@ -155,13 +157,36 @@ void BM_SacUpdate256(benchmark::State& state) { run_updates(state, mlp_config("s
 void BM_WcsacUpdate256(benchmark::State& state) { run_updates(state, mlp_config("wcsac")); }
 
 BENCHMARK(BM_GinActSampleCpuPreset)->Iterations(2000)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(BM_GinActDeterministicCpuPreset)->Iterations(2000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_GinActDeterministicCpuPreset)
+    ->Iterations(2000)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 BENCHMARK(BM_GinActSamplePaper)->Iterations(1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_SacActSample)->Iterations(5000)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(BM_GinUpdatePaper)->Arg(1)->Arg(2)->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_GinUpdateCpuPreset)->Arg(1)->Arg(2)->Iterations(20)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SacUpdate256)->Arg(1)->Arg(2)->Iterations(50)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_WcsacUpdate256)->Arg(1)->Arg(2)->Iterations(50)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GinUpdatePaper)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_GinUpdateCpuPreset)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(20)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_SacUpdate256)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(50)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_WcsacUpdate256)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(50)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -69,8 +69,8 @@ void run_random(benchmark::State& state, bool time_resets) {
     }
   }
   state.SetItemsProcessed(steps);
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["mean_episode_steps"] =
       episodes > 0 ? static_cast<double>(steps) / episodes : static_cast<double>(steps);
   state.counters["mean_agents_in_frame"] = static_cast<double>(agents) / std::max(1LL, steps);
@@ -78,9 +78,13 @@ void run_random(benchmark::State& state, bool time_resets) {
 }
 
 template <class Env>
-void BM_EnvStepRandom(benchmark::State& state) { run_random<Env>(state, false); }
+void BM_EnvStepRandom(benchmark::State& state) {
+  run_random<Env>(state, false);
+}
 template <class Env>
-void BM_EnvStepRandomWithResets(benchmark::State& state) { run_random<Env>(state, true); }
+void BM_EnvStepRandomWithResets(benchmark::State& state) {
+  run_random<Env>(state, true);
+}
 
 template <class Env>
 void BM_EnvStepRule(benchmark::State& state) {
@@ -102,8 +106,8 @@ void BM_EnvStepRule(benchmark::State& state) {
     }
   }
   state.SetItemsProcessed(steps);
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["mean_agents_in_frame"] = static_cast<double>(agents) / std::max(1LL, steps);
   state.counters["mean_live_npcs"] = static_cast<double>(npcs) / std::max(1LL, steps);
 }
@@ -120,8 +124,8 @@ void BM_EnvReset(benchmark::State& state) {
 void run_pool(benchmark::State& state, bool policy_rule) {
   const int k = static_cast<int>(state.range(0));
   gin::envs::EnvPool pool(bench_options(), 1, k);
-  std::vector<gin::envs::RuleDriver> drivers(static_cast<std::size_t>(k),
-                                             gin::envs::RuleDriver(bench_options(), pool.env(0).network()));
+  std::vector<gin::envs::RuleDriver> drivers(
+      static_cast<std::size_t>(k), gin::envs::RuleDriver(bench_options(), pool.env(0).network()));
   std::vector<std::mt19937_64> rngs;
   std::vector<gin::envs::Observation> obs(static_cast<std::size_t>(k));
   std::uint64_t seed = policy_rule ? 1000 : 0;
@@ -131,7 +135,8 @@ void run_pool(benchmark::State& state, bool policy_rule) {
     resets.push_back({e, seed++});
   }
   auto first = pool.reset(resets);
-  for (int e = 0; e < k; ++e) obs[static_cast<std::size_t>(e)] = first[static_cast<std::size_t>(e)].observation;
+  for (int e = 0; e < k; ++e)
+    obs[static_cast<std::size_t>(e)] = first[static_cast<std::size_t>(e)].observation;
   long long steps = 0;
   std::vector<gin::envs::EnvPool::StepRequest> batch(static_cast<std::size_t>(k));
   for (auto _ : state) {
@@ -173,16 +178,60 @@ using Worker = gin::envs::NavigationEnv;
 using InProcess = gin::envs::InProcessEnv;
 // Interleaved (worker, in-process) so that both see the same machine load; real time, since
 // the worker's CPU time is not this process's.
-BENCHMARK_TEMPLATE(BM_EnvStepRandom, Worker)->Name("BM_EnvStepRandom/worker")->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK_TEMPLATE(BM_EnvStepRandom, InProcess)->Name("BM_EnvStepRandom/in_process")->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK_TEMPLATE(BM_EnvStepRandomWithResets, Worker)->Name("BM_EnvStepRandomWithResets/worker")->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK_TEMPLATE(BM_EnvStepRandomWithResets, InProcess)->Name("BM_EnvStepRandomWithResets/in_process")->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK_TEMPLATE(BM_EnvStepRule, Worker)->Name("BM_EnvStepRule/worker")->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK_TEMPLATE(BM_EnvStepRule, InProcess)->Name("BM_EnvStepRule/in_process")->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK_TEMPLATE(BM_EnvReset, Worker)->Name("BM_EnvReset/worker")->MinTime(2.0)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_EnvReset, InProcess)->Name("BM_EnvReset/in_process")->MinTime(2.0)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PoolStepRandom)->Name("BM_PoolStepRandom")->Arg(1)->Arg(2)->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PoolStepRule)->Name("BM_PoolStepRule")->Arg(1)->Arg(2)->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_EnvStepRandom, Worker)
+    ->Name("BM_EnvStepRandom/worker")
+    ->MinTime(3.0)
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_EnvStepRandom, InProcess)
+    ->Name("BM_EnvStepRandom/in_process")
+    ->MinTime(3.0)
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_EnvStepRandomWithResets, Worker)
+    ->Name("BM_EnvStepRandomWithResets/worker")
+    ->MinTime(3.0)
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_EnvStepRandomWithResets, InProcess)
+    ->Name("BM_EnvStepRandomWithResets/in_process")
+    ->MinTime(3.0)
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_EnvStepRule, Worker)
+    ->Name("BM_EnvStepRule/worker")
+    ->MinTime(3.0)
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_EnvStepRule, InProcess)
+    ->Name("BM_EnvStepRule/in_process")
+    ->MinTime(3.0)
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_EnvReset, Worker)
+    ->Name("BM_EnvReset/worker")
+    ->MinTime(2.0)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_EnvReset, InProcess)
+    ->Name("BM_EnvReset/in_process")
+    ->MinTime(2.0)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PoolStepRandom)
+    ->Name("BM_PoolStepRandom")
+    ->Arg(1)
+    ->Arg(2)
+    ->MinTime(3.0)
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PoolStepRule)
+    ->Name("BM_PoolStepRule")
+    ->Arg(1)
+    ->Arg(2)
+    ->MinTime(3.0)
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -36,16 +36,16 @@ void time_product(benchmark::State& state, const Product& product) {
     product(m, n, k, a.data(), b.data(), c.data());
     benchmark::DoNotOptimize(c.data());
   }
-  state.counters["gflops"] = benchmark::Counter(2.0 * m * n * k * state.iterations() * 1e-9,
-                                                benchmark::Counter::kIsRate);
+  state.counters["gflops"] =
+      benchmark::Counter(2.0 * m * n * k * state.iterations() * 1e-9, benchmark::Counter::kIsRate);
 }
 
 /// C[M, N] = A[M, K] B[K, N].
 void BM_Sgemm(benchmark::State& state) {
-  time_product(state, [](int64_t m, int64_t n, int64_t k, const float* a, const float* b,
-                         float* c) {
-    gd::sgemm(m, n, k, a, k, b, n, nullptr, c, n, false, false);
-  });
+  time_product(state,
+               [](int64_t m, int64_t n, int64_t k, const float* a, const float* b, float* c) {
+                 gd::sgemm(m, n, k, a, k, b, n, nullptr, c, n, false, false);
+               });
 }
 // Temporal conv (K = 5 x 64), 1x1 hop conv (K 64), GRU input / recurrent products (N 192), the
 // recurrent products' backward (K 192), a 48-row GRU block step.
@@ -62,7 +62,11 @@ void BM_SgemmTn(benchmark::State& state) {
   time_product(state, [](int64_t m, int64_t n, int64_t k, const float* a, const float* b,
                          float* c) { gd::sgemm_tn(m, n, k, a, m, b, n, c, n, false); });
 }
-BENCHMARK(BM_SgemmTn)->Args({320, 64, 6000})->Args({64, 64, 6000})->Args({192, 64, 48})->Args({192, 64, 6000});
+BENCHMARK(BM_SgemmTn)
+    ->Args({320, 64, 6000})
+    ->Args({64, 64, 6000})
+    ->Args({192, 64, 48})
+    ->Args({192, 64, 6000});
 
 }  // namespace
 

@@ -101,8 +101,8 @@ static void BM_ActTorchScript(benchmark::State& state) {
   sizes.nodes = kN;
   sizes.hops = kHops;
   sizes.horizon = kHorizon;
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("gin_bench_export_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("gin_bench_export_" + std::to_string(::getpid()));
   const auto report =
       gm::export_torchscript(dir.string(), p.encoder, p.head, p.actor, p.decoder, sizes);
   torch::jit::Module policy = torch::jit::load(report.policy_path);
@@ -163,7 +163,12 @@ static void BM_GraphBlocksNodeMajorNoGrad(benchmark::State& state) {
   };
   time_steps(state, step);
 }
-BENCHMARK(BM_GraphBlocksNodeMajorNoGrad)->Arg(1)->Arg(10)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_GraphBlocksNodeMajorNoGrad)
+    ->Arg(1)
+    ->Arg(10)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 /// The same three blocks in the channels-last oneDNN form (node-major memory).
 static void BM_GraphBlocksChannelsLastNoGrad(benchmark::State& state) {
@@ -180,7 +185,12 @@ static void BM_GraphBlocksChannelsLastNoGrad(benchmark::State& state) {
   };
   time_steps(state, step);
 }
-BENCHMARK(BM_GraphBlocksChannelsLastNoGrad)->Arg(1)->Arg(10)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_GraphBlocksChannelsLastNoGrad)
+    ->Arg(1)
+    ->Arg(10)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 /// The encoder's GRU alone (2 x 64 over H 24 for B*N sequences of 64 channels).
 static void BM_EncoderGruNoGrad(benchmark::State& state) {
@@ -212,7 +222,11 @@ static void BM_GraphBlocksConvFormNoGrad(benchmark::State& state) {
   };
   time_steps(state, step);
 }
-BENCHMARK(BM_GraphBlocksConvFormNoGrad)->Arg(1)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_GraphBlocksConvFormNoGrad)
+    ->Arg(1)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 /// One prediction update at batch B: encoder + decoder (teacher forcing 0.5, dropout), masked
 /// L1 loss, backward (no optimiser step).

@@ -19,7 +19,8 @@ constexpr int kEpisodeSteps = 500;
 
 /// A store filled with kTransitions steps of synthetic traffic (episodes of kEpisodeSteps).
 gin::replay::FrameStore& filled_store() {
-  static gin::replay::FrameStore store({kTransitions + kTransitions / kEpisodeSteps + 1, 24, 48, 1});
+  static gin::replay::FrameStore store(
+      {kTransitions + kTransitions / kEpisodeSteps + 1, 24, 48, 1});
   if (store.transitions() > 0) return store;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-40.0, 40.0);

@@ -44,7 +44,8 @@ features:
   normalization: symmetric
 log:
   method: GIN-B3
-)", "exp.yaml");
+)",
+                                          "exp.yaml");
   EXPECT_EQ(c.seed, 7u);
   EXPECT_DOUBLE_EQ(c.env.dt, 0.05);
   EXPECT_EQ(c.env.net_file, "maps/x.net.xml");
@@ -175,7 +176,8 @@ TEST(ConfigErrors, GinNeedsASocialContext) {
             "allowed: social, vgru, random_noise, hmm; for the single-frame state use algo.name "
             "sac or wcsac");
   for (const char* encoder : {"social", "vgru", "random_noise", "hmm"})
-    EXPECT_NO_THROW(gin::parse_config(std::string("model:\n  encoder: ") + encoder + "\n", "ok.yaml"))
+    EXPECT_NO_THROW(
+        gin::parse_config(std::string("model:\n  encoder: ") + encoder + "\n", "ok.yaml"))
         << encoder;
 }
 
@@ -193,7 +195,10 @@ TEST(ConfigErrors, SectionThatIsNotAMapping) {
 TEST(ConfigErrors, TopLevelNotAMapping) {
   const std::string msg = config_error("- a\n- b\n");
   EXPECT_EQ(msg.rfind("exp.yaml:1: expected a mapping of sections (seed, env, features, model, "
-                      "algo, train, eval, log", 0), 0u) << msg;
+                      "algo, train, eval, log",
+                      0),
+            0u)
+      << msg;
   EXPECT_NE(msg.find("), got a list"), std::string::npos) << msg;
 }
 
@@ -210,7 +215,8 @@ TEST(ConfigErrors, MissingFileNamesThePath) {
 // ---- --set overrides go through the same checks ----
 
 TEST(ConfigOverrides, OverrideWins) {
-  const gin::Config c = gin::parse_config("env:\n  dt: 0.1\n", "exp.yaml", {"env.dt=0.05", "seed=9"});
+  const gin::Config c =
+      gin::parse_config("env:\n  dt: 0.1\n", "exp.yaml", {"env.dt=0.05", "seed=9"});
   EXPECT_DOUBLE_EQ(c.env.dt, 0.05);
   EXPECT_EQ(c.seed, 9u);
 }
@@ -260,8 +266,8 @@ TEST(Config, RoundTripThroughYaml) {
 
 TEST(Config, ShippedConfigsAreValid) {
   int count = 0;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(
-           std::string(GIN_SOURCE_DIR) + "/experiments/configs")) {
+  for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(GIN_SOURCE_DIR) +
+                                                                     "/experiments/configs")) {
     if (e.path().extension() != ".yaml") continue;
     EXPECT_NO_THROW(gin::load_config(e.path().string())) << e.path();
     ++count;

@@ -43,8 +43,10 @@ Child run_child(const std::string& kill_at, const std::string& trace,
   if (pid == 0) {
     ::close(fds[0]);
     const auto set = [](const char* name, const std::string& value) {
-      if (value.empty()) ::unsetenv(name);
-      else ::setenv(name, value.c_str(), 1);
+      if (value.empty())
+        ::unsetenv(name);
+      else
+        ::setenv(name, value.c_str(), 1);
     };
     set(gin::fault::kKillAtVariable, kill_at);
     set(gin::fault::kTraceVariable, trace);
@@ -59,7 +61,7 @@ Child run_child(const std::string& kill_at, const std::string& trace,
     } catch (const gin::Error& e) {
       // The message names the variable at fault.
       code = std::string(e.what()).find("GIN_FAULT_") != std::string::npos ? kChildThrew
-                                                                            : kChildCheckFailed;
+                                                                           : kChildCheckFailed;
     } catch (...) {
       code = kChildCheckFailed;
     }
@@ -169,8 +171,8 @@ TEST(Fault, UnopenableTraceFileIsAnError) {
 TEST(Fault, SignalAtRaisesTheNamedSignalAtTheNthHit) {
   for (const auto& [spec, sig] : std::vector<std::pair<std::string, int>>{
            {"a.point:2:ABRT", SIGABRT}, {"a.point:3:SIGSEGV", SIGSEGV}, {"a.point:1:9", SIGKILL}}) {
-    const Child c = run_child("", "", [](const auto& report) { return hit(report, "a.point", 5); },
-                              spec);
+    const Child c = run_child(
+        "", "", [](const auto& report) { return hit(report, "a.point", 5); }, spec);
     EXPECT_TRUE(WIFSIGNALED(c.status) && WTERMSIG(c.status) == sig)
         << spec << ": status " << c.status;
     ASSERT_FALSE(c.reported.empty()) << spec;
@@ -180,21 +182,25 @@ TEST(Fault, SignalAtRaisesTheNamedSignalAtTheNthHit) {
 
 TEST(Fault, SignalAtIsNotDeferredByAHandlerOrAMask) {
   // A process that handles or blocks the signal still ends by it, as with a real crash.
-  const Child c = run_child("", "", [](const auto& report) {
-    ::signal(SIGABRT, SIG_IGN);
-    sigset_t set;
-    sigemptyset(&set);
-    sigaddset(&set, SIGABRT);
-    ::sigprocmask(SIG_BLOCK, &set, nullptr);
-    return hit(report, "p", 2);
-  }, "p:1:ABRT");
+  const Child c = run_child(
+      "", "",
+      [](const auto& report) {
+        ::signal(SIGABRT, SIG_IGN);
+        sigset_t set;
+        sigemptyset(&set);
+        sigaddset(&set, SIGABRT);
+        ::sigprocmask(SIG_BLOCK, &set, nullptr);
+        return hit(report, "p", 2);
+      },
+      "p:1:ABRT");
   EXPECT_TRUE(WIFSIGNALED(c.status) && WTERMSIG(c.status) == SIGABRT) << "status " << c.status;
 }
 
 TEST(Fault, MalformedSignalAtIsAnError) {
   for (const char* spec : {"a.point:2", "a.point:0:ABRT", "a.point:x:ABRT", "a.point:2:NOPE",
                            "a.point:2:", ":2:ABRT", "a.point:2:999"}) {
-    const Child c = run_child("", "", [](const auto&) { return kChildDidNotThrow; }, spec);
+    const Child c = run_child(
+        "", "", [](const auto&) { return kChildDidNotThrow; }, spec);
     EXPECT_TRUE(WIFEXITED(c.status) && WEXITSTATUS(c.status) == kChildThrew)
         << spec << ": status " << c.status;
   }

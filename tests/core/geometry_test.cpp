@@ -205,7 +205,6 @@ TEST(Geometry, PolylinesEverySegmentTested) {
 
 // ---- Eq. 8 hazard -------------------------------------------------------------------------
 
-
 namespace {
 // Ego box [-2, 2] x [-1, 1] heading +x, ego path straight ahead to x = 20.
 const gg::OrientedBox kEgoBox = gg::make_box(0, 0, 0, 4, 2);

@@ -81,7 +81,8 @@ void expect_same_frame(const Frame* stored, const Frame* online) {
 }
 
 /// Windows of the last `length` frames of `history`, nullptr-padded at the episode start.
-std::vector<const Frame*> online_window(const std::deque<Frame>& history, int length, int skip_newest) {
+std::vector<const Frame*> online_window(const std::deque<Frame>& history, int length,
+                                        int skip_newest) {
   std::vector<const Frame*> w(length, nullptr);
   const int available = static_cast<int>(history.size()) - skip_newest;
   for (int k = 0; k < length; ++k) {
@@ -186,7 +187,8 @@ TEST(ReplayFrameStore, GraphsFromStoredWindowsEqualGraphsBuiltOnline) {
     if (store.has_transition(s)) slots.push_back(s);
   ASSERT_EQ(slots.size(), online.size());
   const auto batch = store.gather(slots);
-  std::vector<gin::features::FrameWindow> stored_s, online_s, stored_n, online_n, stored_p, online_p;
+  std::vector<gin::features::FrameWindow> stored_s, online_s, stored_n, online_n, stored_p,
+      online_p;
   std::vector<std::vector<const Frame*>> keep;  // online windows must outlive the build
   keep.reserve(3 * online.size());
   const int window = f.history + f.horizon;
@@ -200,12 +202,13 @@ TEST(ReplayFrameStore, GraphsFromStoredWindowsEqualGraphsBuiltOnline) {
     if (batch.prediction_windows[b][f.history - 1] != nullptr) {
       keep.push_back(online_window(online[b], window, 1));
       online_p.push_back(gin::features::FrameWindow::of(keep.back(), f.history - 1));
-      stored_p.push_back(gin::features::FrameWindow::of(batch.prediction_windows[b], f.history - 1));
+      stored_p.push_back(
+          gin::features::FrameWindow::of(batch.prediction_windows[b], f.history - 1));
     }
   }
   ASSERT_FALSE(stored_p.empty());
-  auto expect_same = [](const gin::features::SocialGraphBatch& a, const gin::features::SocialGraphBatch& b,
-                        bool future) {
+  auto expect_same = [](const gin::features::SocialGraphBatch& a,
+                        const gin::features::SocialGraphBatch& b, bool future) {
     EXPECT_TRUE(torch::allclose(a.nodes, b.nodes, 1e-4, 1e-4));
     EXPECT_TRUE(torch::equal(a.mask, b.mask));
     EXPECT_TRUE(torch::allclose(a.adjacency, b.adjacency, 1e-4, 1e-4));
@@ -297,7 +300,8 @@ TEST(ReplayFrameStore, SamplingIsSeededAndSaveLoadRestoresEverything) {
   EXPECT_TRUE(torch::equal(got.reward, expected.reward));
   EXPECT_TRUE(torch::equal(got.next_path_features, expected.next_path_features));
   for (std::size_t i = 0; i < got.size(); ++i)
-    for (int k = 0; k < 6; ++k) expect_same_frame(got.prediction_windows[i][k], expected.prediction_windows[i][k]);
+    for (int k = 0; k < 6; ++k)
+      expect_same_frame(got.prediction_windows[i][k], expected.prediction_windows[i][k]);
   // Options that do not match the file are a CheckpointError.
   FrameStore other({200, 4, 6, 42});
   EXPECT_THROW(other.load(path), gin::CheckpointError);
@@ -337,8 +341,10 @@ TEST(ReplayFrameStore, CompactAtPaperSizes) {
   }
   const double compact = store.bytes_per_transition();
   const double naive = FrameStore::naive_bytes_per_transition(10, history, window, 10, 2);
-  std::printf("[ replay ] bytes per transition: frame store %.0f B (%d sensed vehicles), naive %.0f B, ratio %.1fx\n",
-              compact, sensed, naive, naive / compact);
+  std::printf(
+      "[ replay ] bytes per transition: frame store %.0f B (%d sensed vehicles), naive %.0f B, "
+      "ratio %.1fx\n",
+      compact, sensed, naive, naive / compact);
   EXPECT_GT(naive, 40000.0);
   EXPECT_LT(compact * 10.0, naive);
 }

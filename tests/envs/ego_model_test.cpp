@@ -15,8 +15,8 @@ TEST(EgoModel, AcceleratesStraightAndCapsSpeed) {
   EgoModelOptions o;
   EgoState s;
   s = step_ego(s, {1.0, 0.0}, o, 0.1);
-  EXPECT_NEAR(s.speed, 0.3, 1e-12);         // 3 m/s^2 for 0.1 s
-  EXPECT_NEAR(s.x, 0.5 * 0.3 * 0.1, 1e-12); // mid-step speed
+  EXPECT_NEAR(s.speed, 0.3, 1e-12);          // 3 m/s^2 for 0.1 s
+  EXPECT_NEAR(s.x, 0.5 * 0.3 * 0.1, 1e-12);  // mid-step speed
   EXPECT_DOUBLE_EQ(s.y, 0.0);
   for (int k = 0; k < 200; ++k) s = step_ego(s, {2.0, 0.0}, o, 0.1);  // clipped to +1
   EXPECT_DOUBLE_EQ(s.speed, o.max_speed);

@@ -93,7 +93,8 @@ TEST(PathTracking, CurvedSignsAndLookAhead) {
   for (Vec2& p : mirrored) p.y = -p.y;
   const Path right_path(mirrored);
   const Vec2 m{inside.x, -inside.y};
-  const auto fm = path_tracking_features(right_path, right_path.project(m), m, -tangent_yaw, 5.0, 5.0);
+  const auto fm =
+      path_tracking_features(right_path, right_path.project(m), m, -tangent_yaw, 5.0, 5.0);
   EXPECT_NEAR(fm.lateral_error, -1.0, 0.01);
   EXPECT_GT(fm.heading_error_ahead, 0.0);
 }

@@ -39,5 +39,6 @@ TEST(SumoAssertions, OtherAssertionsStillAbort) {
   gin::envs::InProcessEnv env(gin::EnvOptions{}, 1);
   const AssertFail f = global_assert_fail();
   ASSERT_NE(f, nullptr);
-  EXPECT_DEATH(f("x > 0", "gin/foo.cpp", 3, "void foo()"), "gin/foo.cpp:3: void foo\\(\\): Assertion `x > 0' failed");
+  EXPECT_DEATH(f("x > 0", "gin/foo.cpp", 3, "void foo()"),
+               "gin/foo.cpp:3: void foo\\(\\): Assertion `x > 0' failed");
 }

@@ -192,8 +192,8 @@ TEST(SumoEnvDeterminism, SameSeedIsBitIdenticalOtherSeedDiffers) {
 TEST(SumoEnvFeatures, PathTrackingSignsOnAStraightLane) {
   NavigationEnv env(quiet_options(), 1);
   ScenarioSpec s = straight_route(10.0);
-  s.ego_lateral_offset = 0.8;   // left of the path
-  s.ego_yaw_offset = 0.1;       // pointing left
+  s.ego_lateral_offset = 0.8;  // left of the path
+  s.ego_yaw_offset = 0.1;      // pointing left
   s.ego_speed = 5.0;
   const Observation obs = env.reset(1, s);
   EXPECT_NEAR(obs.path_features[0], 5.0, 1e-12);

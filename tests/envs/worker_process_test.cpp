@@ -40,7 +40,8 @@ std::string call_error(WorkerProcess& w, double timeout_s = -1.0) {
 
 TEST(WorkerProcess, GarbageReplyIsAMalformedReplyAndTheWorkerIsKilled) {
   WorkerLaunch l;
-  l.program = script("garbage", "head -c 28 <&3 >/dev/null; printf 'this is no message at all' >&4; sleep 30");
+  l.program = script("garbage",
+                     "head -c 28 <&3 >/dev/null; printf 'this is no message at all' >&4; sleep 30");
   WorkerProcess w(l);
   const pid_t pid = w.pid();
   const std::string err = call_error(w);
@@ -54,7 +55,8 @@ TEST(WorkerProcess, GarbageReplyIsAMalformedReplyAndTheWorkerIsKilled) {
 
 TEST(WorkerProcess, ExitIsReportedWithStatusAndLastOutput) {
   WorkerLaunch l;
-  l.program = script("exit", "echo 'Warning: first line'; echo 'Error: the last words' >&2; exit 3");
+  l.program =
+      script("exit", "echo 'Warning: first line'; echo 'Error: the last words' >&2; exit 3");
   WorkerProcess w(l);
   const std::string err = call_error(w);
   EXPECT_NE(err.find("it exited with status 3"), std::string::npos) << err;

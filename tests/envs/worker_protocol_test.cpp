@@ -36,9 +36,16 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 
 void expect_same(const AgentState& a, const AgentState& b) {
   EXPECT_EQ(a.id, b.id);
-  for (auto [x, y] : {std::pair{a.x, b.x}, {a.y, b.y}, {a.yaw, b.yaw}, {a.vx, b.vx},
-                      {a.vy, b.vy}, {a.ax, b.ax}, {a.ay, b.ay}, {a.yaw_rate, b.yaw_rate},
-                      {a.length, b.length}, {a.width, b.width}})
+  for (auto [x, y] : {std::pair{a.x, b.x},
+                      {a.y, b.y},
+                      {a.yaw, b.yaw},
+                      {a.vx, b.vx},
+                      {a.vy, b.vy},
+                      {a.ax, b.ax},
+                      {a.ay, b.ay},
+                      {a.yaw_rate, b.yaw_rate},
+                      {a.length, b.length},
+                      {a.width, b.width}})
     EXPECT_TRUE(same_bits(x, y)) << x << " vs " << y;
 }
 
@@ -108,8 +115,8 @@ TEST(WorkerProtocol, StepReplyRoundTripsBitForBit) {
   ASSERT_EQ(back.result.observation.frame.agents.size(), 2u);
   expect_same(back.result.observation.frame.agents[1], m.result.observation.frame.agents[1]);
   for (int k = 0; k < 5; ++k)
-    EXPECT_TRUE(same_bits(back.result.observation.path_features[k],
-                          m.result.observation.path_features[k]));
+    EXPECT_TRUE(
+        same_bits(back.result.observation.path_features[k], m.result.observation.path_features[k]));
   EXPECT_EQ(back.result.observation.frame.time, 12.3);
   EXPECT_EQ(back.result.observation.route_progress, 42.42);
   EXPECT_EQ(back.result.reward, -0.75);
@@ -265,12 +272,15 @@ TEST(WorkerProtocol, GarbageAndMismatchesAreRefusedSayingWhatWasExpected) {
   };
   std::string garbage = step;
   std::memcpy(garbage.data(), "junk", 4);
-  EXPECT_NE(error_of(garbage).find("not a gin worker message: magic 0x6b6e756a, expected 0x574e4947"),
-            std::string::npos)
+  EXPECT_NE(
+      error_of(garbage).find("not a gin worker message: magic 0x6b6e756a, expected 0x574e4947"),
+      std::string::npos)
       << error_of(garbage);
   std::string version = step;
   version[4] = 9;
-  EXPECT_NE(error_of(version).find("protocol version 9, expected " + std::to_string(gin::envs::protocol::kVersion)), std::string::npos)
+  EXPECT_NE(error_of(version).find("protocol version 9, expected " +
+                                   std::to_string(gin::envs::protocol::kVersion)),
+            std::string::npos)
       << error_of(version);
   std::string type = step;
   type[6] = 77;
@@ -294,7 +304,8 @@ TEST(WorkerProtocol, GarbageAndMismatchesAreRefusedSayingWhatWasExpected) {
   std::string counted = protocol::encode(n);
   const std::uint32_t many = 0x7fffffff;
   std::memcpy(counted.data() + protocol::kHeaderBytes, &many, 4);
-  EXPECT_NE(decode_error<protocol::NpcStatesReply>(counted).find("does not fit"), std::string::npos);
+  EXPECT_NE(decode_error<protocol::NpcStatesReply>(counted).find("does not fit"),
+            std::string::npos);
   // A bool that is neither 0 nor 1.
   protocol::ResetRequest r;
   std::string flag = protocol::encode(r);

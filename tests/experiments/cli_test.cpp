@@ -44,7 +44,8 @@ TEST(Cli, BadConfigIsOneLineAndExitTwo) {
   const std::string path = write_temp("cli_bad.yaml", "env:\n  dtt: 0.05\n");
   const Result r = run_gin("config " + path);
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_EQ(r.output, "gin: error: " + path + ":2: unknown key 'env.dtt' (did you mean 'env.dt'?)\n");
+  EXPECT_EQ(r.output,
+            "gin: error: " + path + ":2: unknown key 'env.dtt' (did you mean 'env.dt'?)\n");
 }
 
 TEST(Cli, ConfigRejectsWhatTrainWouldReject) {
@@ -53,9 +54,10 @@ TEST(Cli, ConfigRejectsWhatTrainWouldReject) {
   const std::string path = std::string(GIN_SOURCE_DIR) + "/experiments/configs/sac.yaml";
   const Result r = run_gin("config " + path + " --set model.encoder=social");
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_EQ(r.output, "gin: error: --set model.encoder=social: model.encoder: 'social' is not "
-                      "allowed with algo.name sac (the single-frame state): allowed: none; for a "
-                      "social context use algo.name gin with algo.cost_constraint false\n");
+  EXPECT_EQ(r.output,
+            "gin: error: --set model.encoder=social: model.encoder: 'social' is not "
+            "allowed with algo.name sac (the single-frame state): allowed: none; for a "
+            "social context use algo.name gin with algo.cost_constraint false\n");
   EXPECT_EQ(run_gin("config " + path).code, 0);
 }
 

@@ -73,7 +73,8 @@ TEST(CollectSumo, PretrainAndPredictEvalRunOnCollectedData) {
                           "checkpoints/predictor_best.pt", "checkpoints/predictor_last.pt"})
       EXPECT_TRUE(std::filesystem::exists(run + "/" + f)) << f;
     EXPECT_NE(p.output.find("constant velocity"), std::string::npos) << p.output;
-    const Result e = run_gin("predict-eval " + run + " --data " + file + " --out " + run + "/e.json");
+    const Result e =
+        run_gin("predict-eval " + run + " --data " + file + " --out " + run + "/e.json");
     ASSERT_EQ(e.code, 0) << e.output;
     EXPECT_NE(e.output.find("ADE"), std::string::npos) << e.output;
     const std::string json = gin_test::read_text(run + "/e.json");
@@ -85,9 +86,9 @@ TEST(CollectSumo, PretrainAndPredictEvalRunOnCollectedData) {
     EXPECT_EQ(f.code, 0) << f.output;
   }
   const std::string hmm_run = dir + "/run-hmm";
-  const Result h = run_gin("pretrain " + kTiny + common +
-                           " --set model.encoder=hmm --set pretrain.hmm_iterations=20 --run-dir " +
-                           hmm_run);
+  const Result h =
+      run_gin("pretrain " + kTiny + common +
+              " --set model.encoder=hmm --set pretrain.hmm_iterations=20 --run-dir " + hmm_run);
   ASSERT_EQ(h.code, 0) << h.output;
   EXPECT_TRUE(std::filesystem::exists(hmm_run + "/checkpoints/hmm.txt"));
   EXPECT_TRUE(std::filesystem::exists(hmm_run + "/hmm_fit.csv"));

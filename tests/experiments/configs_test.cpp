@@ -8,8 +8,8 @@
 
 TEST(ShippedConfigs, EveryConfigBuildsItsAgent) {
   int count = 0;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(
-           std::string(GIN_SOURCE_DIR) + "/experiments/configs")) {
+  for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(GIN_SOURCE_DIR) +
+                                                                     "/experiments/configs")) {
     if (e.path().extension() != ".yaml") continue;
     gin::Config config = gin::load_config(e.path().string());
     // The HMM encoder needs a fitted model file (gin pretrain); its agent is tested in test_algos.

@@ -68,7 +68,8 @@ TEST(Tsne, SeparatedClustersStaySeparatedAndKlDecreases) {
   Eigen::MatrixXd centre = Eigen::MatrixXd::Zero(3, 2);
   for (int i = 0; i < 90; ++i) centre.row(labels[i]) += r.embedding.row(i) / 30.0;
   double spread = 0.0;
-  for (int i = 0; i < 90; ++i) spread = std::max(spread, (r.embedding.row(i) - centre.row(labels[i])).norm());
+  for (int i = 0; i < 90; ++i)
+    spread = std::max(spread, (r.embedding.row(i) - centre.row(labels[i])).norm());
   for (int a = 0; a < 3; ++a)
     for (int b = a + 1; b < 3; ++b) EXPECT_GT((centre.row(a) - centre.row(b)).norm(), 1.5 * spread);
   // KL(P || Q) after the early exaggeration ends (iteration 250) goes down to the end.

@@ -65,8 +65,8 @@ gin::Config live_config(const Composition& k) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("gin_export_live_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("gin_export_live_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -187,8 +187,8 @@ TEST_P(ExportLiveComposition, FilesMatchTheTrainedAgentOnToyEpisodes) {
       bool entered = false;
       for (int f = 0; f < h; ++f)
         for (int64_t n = 0; n < valid.size(0); ++n)
-          entered = entered || (window[f] && valid[n].item<float>() > 0.f &&
-                                mask[f][n].item<float>() == 0.f);
+          entered = entered ||
+                    (window[f] && valid[n].item<float>() > 0.f && mask[f][n].item<float>() == 0.f);
       bool left = false;
       for (int f = 0; f + 1 < h; ++f)
         if (window[f])
@@ -236,9 +236,10 @@ TEST_P(ExportLiveComposition, FilesMatchTheTrainedAgentOnToyEpisodes) {
     EXPECT_GT(entering, 0);
     EXPECT_GT(leaving, 0);
   }
-  std::printf("ExportLive: %d windows (%d padded, %d with a late entry, %d after a vehicle left); "
-              "max |policy.pt - agent| = %.3g (late entries %.3g), |predictor.pt - agent| = %.3g\n",
-              windows, padded, entering, leaving, policy_diff, entering_diff, predictor_diff);
+  std::printf(
+      "ExportLive: %d windows (%d padded, %d with a late entry, %d after a vehicle left); "
+      "max |policy.pt - agent| = %.3g (late entries %.3g), |predictor.pt - agent| = %.3g\n",
+      windows, padded, entering, leaving, policy_diff, entering_diff, predictor_diff);
   fs::remove_all(root);
 }
 

@@ -69,7 +69,8 @@ TEST(ParallelSumo, CollectWritesTheSameFileForOneAndThreeWorkers) {
     if (expected == 0)
       EXPECT_EQ(gin_test::read_text(dir + "/one.bin"), gin_test::read_text(dir + "/three.bin"));
     else
-      EXPECT_EQ(lines_starting(one.output, "gin: error"), lines_starting(three.output, "gin: error"));
+      EXPECT_EQ(lines_starting(one.output, "gin: error"),
+                lines_starting(three.output, "gin: error"));
   }
 }
 
@@ -96,8 +97,8 @@ TEST(GuiSumo, GuiEpisodesAreTheHeadlessOnes) {
     GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs it)";
   const std::string args = "rollout " + kTiny + " --policy rule --episodes 2 --workers 1";
   const Result headless = run_gin(args);
-  const Result gui = gin_test::run_command("xvfb-run -a " + std::string(GIN_EXECUTABLE) + " " +
-                                           args + " --gui");
+  const Result gui =
+      gin_test::run_command("xvfb-run -a " + std::string(GIN_EXECUTABLE) + " " + args + " --gui");
   ASSERT_EQ(headless.code, 0) << headless.output;
   ASSERT_EQ(gui.code, 0) << gui.output;
   const auto a = lines_starting(headless.output, "episode=");

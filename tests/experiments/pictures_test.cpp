@@ -26,7 +26,8 @@ namespace {
 const std::string kTiny = std::string(GIN_TEST_DATA_DIR) + "/tiny_gin.yaml";
 
 std::string fresh_dir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "gin_pictures_" + name + "_" + std::to_string(::getpid());
+  const std::string dir =
+      ::testing::TempDir() + "gin_pictures_" + name + "_" + std::to_string(::getpid());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -65,12 +66,14 @@ int channel(std::uint32_t c, int shift) { return static_cast<int>((c >> shift) &
 
 /// Colour distance (max over channels).
 int distance(std::uint32_t a, std::uint32_t b) {
-  return std::max({std::abs(channel(a, 16) - channel(b, 16)), std::abs(channel(a, 8) - channel(b, 8)),
+  return std::max({std::abs(channel(a, 16) - channel(b, 16)),
+                   std::abs(channel(a, 8) - channel(b, 8)),
                    std::abs(channel(a, 0) - channel(b, 0))});
 }
 
 /// Pixels of `colour` (within `tolerance`) in the rectangle [x0, x1) x [y0, y1).
-int count_colour(const Image& im, std::uint32_t colour, int x0, int y0, int x1, int y1, int tolerance = 12) {
+int count_colour(const Image& im, std::uint32_t colour, int x0, int y0, int x1, int y1,
+                 int tolerance = 12) {
   int n = 0;
   for (int y = std::max(0, y0); y < std::min(im.height, y1); ++y)
     for (int x = std::max(0, x0); x < std::min(im.width, x1); ++x)
@@ -78,19 +81,23 @@ int count_colour(const Image& im, std::uint32_t colour, int x0, int y0, int x1, 
   return n;
 }
 
-bool is_reddish(std::uint32_t c) { return channel(c, 16) > 170 && channel(c, 8) < 90 && channel(c, 0) < 90; }
+bool is_reddish(std::uint32_t c) {
+  return channel(c, 16) > 170 && channel(c, 8) < 90 && channel(c, 0) < 90;
+}
 
 constexpr std::uint32_t kBlue = 0x1f77b4;    // first method / cluster colour
 constexpr std::uint32_t kOrange = 0xff7f0e;  // second
 constexpr std::uint32_t kEgoRed = 0xd62728;
 
 /// A run directory as the runner writes it: config.yaml, eval.csv and train.csv.
-void write_fake_run(const std::string& dir, const std::string& method, int seed, double success_scale) {
+void write_fake_run(const std::string& dir, const std::string& method, int seed,
+                    double success_scale) {
   fs::create_directories(dir);
   std::ofstream(dir + "/config.yaml") << "seed: " << seed << "\nlog:\n  method: " << method << "\n";
   std::ofstream eval(dir + "/eval.csv");
   eval << "step,episodes";
-  for (const char* m : {"return", "success_rate", "distance", "cost", "collision_rate", "survival_step", "success_step"})
+  for (const char* m : {"return", "success_rate", "distance", "cost", "collision_rate",
+                        "survival_step", "success_step"})
     eval << "," << m << "_mean," << m << "_std";
   eval << ",ade,fde\n";
   for (int k = 1; k <= 5; ++k) {
@@ -123,8 +130,10 @@ TEST(Pictures, PlotWritesPngOfTheRequestedSizeWithEachMethodInEachPanel) {
   // Two panels side by side below a 92-pixel header: each method's colour in each of them.
   for (int panel = 0; panel < 2; ++panel) {
     const int x0 = panel * 500, x1 = x0 + 500;
-    EXPECT_GT(count_colour(im, kBlue, x0, 100, x1, 600), 50) << "GIN curve missing in panel " << panel;
-    EXPECT_GT(count_colour(im, kOrange, x0, 100, x1, 600), 50) << "SAC curve missing in panel " << panel;
+    EXPECT_GT(count_colour(im, kBlue, x0, 100, x1, 600), 50)
+        << "GIN curve missing in panel " << panel;
+    EXPECT_GT(count_colour(im, kOrange, x0, 100, x1, 600), 50)
+        << "SAC curve missing in panel " << panel;
   }
   // The legend names both methods: swatches in the header.
   EXPECT_GT(count_colour(im, kBlue, 0, 36, 1000, 66), 20);
@@ -322,13 +331,16 @@ TEST(PicturesSumo, TsneDrawsTheMapAndTheTrajectoriesOfEachCluster) {
   const std::string run = shared_run();
   const std::string dir = fresh_dir("tsne");
   const std::string out = dir + "/tsne.png";
-  const auto r = run_gin("tsne " + run + " --episodes 2 --clusters 3 --iterations 300 --width 1200 --height 700 --out " + out);
+  const auto r =
+      run_gin("tsne " + run +
+              " --episodes 2 --clusters 3 --iterations 300 --width 1200 --height 700 --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   const Image im = read_png(out);
   ASSERT_EQ(im.width, 1200);
   ASSERT_EQ(im.height, 700);
   // Left: the map with the first cluster's colour (points drawn at alpha 0.75 over white).
-  const int map_right = 70 + static_cast<int>(std::min(700 - 78 - 60, static_cast<int>(1200 * 0.45)));
+  const int map_right =
+      70 + static_cast<int>(std::min(700 - 78 - 60, static_cast<int>(1200 * 0.45)));
   int cluster_pixels = 0;
   for (int y = 98; y < 700; ++y)
     for (int x = 70; x < map_right; ++x) {

@@ -58,8 +58,8 @@ int line_count(const std::string& text) {
 
 TEST(ReliabilitySumo, MissingNetFileIsOneLineAndLeavesNoRun) {
   const std::string run = fresh_dir("nonet");
-  const auto r = run_gin("train " + kTiny + " --run-dir " + run +
-                         " --set env.net_file=/no/such/map.net.xml");
+  const auto r =
+      run_gin("train " + kTiny + " --run-dir " + run + " --set env.net_file=/no/such/map.net.xml");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("/no/such/map.net.xml"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("gin: error: "), std::string::npos) << r.output;
@@ -94,7 +94,8 @@ TEST(ReliabilitySumo, CheckpointFromAnotherConfigNamesTheTensor) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("agent.pt"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("encoder"), std::string::npos) << "tensor not named:\n" << r.output;
-  EXPECT_FALSE(fs::exists(run + "/eval.json") && read_text(run + "/eval.json").find("\"episodes\": 1,") != std::string::npos);
+  EXPECT_FALSE(fs::exists(run + "/eval.json") &&
+               read_text(run + "/eval.json").find("\"episodes\": 1,") != std::string::npos);
 }
 
 TEST(ReliabilitySumo, TruncatedCheckpointIsACheckpointError) {
@@ -164,7 +165,8 @@ TEST(ReliabilitySumo, SumoErrorMidEpisodeTruncatesAndTrainingContinues) {
     ASSERT_EQ(r.code, 0) << r.output;  // warm-up: the same run without the hook works
     fs::remove_all(run);
     const std::string env = std::string("GIN_FAULT_SUMO_STEP=30 GIN_FAULT_SUMO_KIND=") + kind + " ";
-    const std::string cmd = env + GIN_EXECUTABLE + " train " + kTiny + " --run-dir " + run + " 2>&1";
+    const std::string cmd =
+        env + GIN_EXECUTABLE + " train " + kTiny + " --run-dir " + run + " 2>&1";
     FILE* pipe = popen(cmd.c_str(), "r");
     std::string out;
     char buf[1024];
@@ -200,7 +202,8 @@ TEST(ReliabilitySumo, SimulatorProcessCrashMidEpisodeIsSimErrorAndTrainingGoesOn
     ASSERT_EQ(r.code, 0) << r.output;
     const std::string csv = read_text(run + "/train.csv");
     int sim_errors = 0;
-    for (auto p = csv.find(",sim_error,"); p != std::string::npos; p = csv.find(",sim_error,", p + 1))
+    for (auto p = csv.find(",sim_error,"); p != std::string::npos;
+         p = csv.find(",sim_error,", p + 1))
       ++sim_errors;
     EXPECT_EQ(sim_errors, 1) << csv;
     const std::string log = read_text(run + "/log.txt");
@@ -226,12 +229,13 @@ TEST(ReliabilitySumo, SimulatorProcessCrashMidEpisodeIsSimErrorAndTrainingGoesOn
 TEST(ReliabilitySumo, EvalReportsEpisodesLostToSimError) {
   const std::string run = trained_run("evalcrash");
   const std::string out = run + "/eval_crash.json";
-  const auto r = run_gin("eval " + run + " --episodes 3 --out " + out,
-                         "GIN_FAULT_KILL_AT=env_worker.step:5");
+  const auto r =
+      run_gin("eval " + run + " --episodes 3 --out " + out, "GIN_FAULT_KILL_AT=env_worker.step:5");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("episodes=2\n"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("sim_error_episodes=1"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("evaluation episode 0: lost to sim_error"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("evaluation episode 0: lost to sim_error"), std::string::npos)
+      << r.output;
   const std::string json = read_text(out);
   EXPECT_NE(json.find("\"sim_error_episodes\": 1"), std::string::npos) << json;
   EXPECT_NE(json.find("\"reason\": \"sim_error\""), std::string::npos) << json;
@@ -279,12 +283,14 @@ TEST(ReliabilitySumo, ProcessAbortIsRestartedFromTheLatestCheckpoint) {
   EXPECT_EQ(checkpoint_step(bare + "/checkpoints/latest"), 80);
 
   const std::string run = fresh_dir("abort_supervised");
-  const auto r = run_gin("train " + kTiny + " --run-dir " + run + " --restarts 2",
-                         "GIN_FAULT_ABORT_STEP=150");
+  const auto r =
+      run_gin("train " + kTiny + " --run-dir " + run + " --restarts 2", "GIN_FAULT_ABORT_STEP=150");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("restart 1 of 2 from the latest checkpoint"), std::string::npos) << r.output;
-  EXPECT_NE(read_text(run + "/log.txt").find("[supervisor] the training process died with signal 6"),
-            std::string::npos);
+  EXPECT_NE(r.output.find("restart 1 of 2 from the latest checkpoint"), std::string::npos)
+      << r.output;
+  EXPECT_NE(
+      read_text(run + "/log.txt").find("[supervisor] the training process died with signal 6"),
+      std::string::npos);
   EXPECT_EQ(checkpoint_step(run + "/checkpoints/latest"), 240);
   EXPECT_TRUE(episodes_contiguous(read_text(run + "/train.csv"))) << read_text(run + "/train.csv");
 }
@@ -303,10 +309,10 @@ const std::string kKillTestSets = " --set train.total_steps=" + std::to_string(k
 /// Points a checkpoint write must reach (the test kills at every point it finds; these make
 /// sure the seam is still wired in).
 const std::vector<std::string> kCheckpointPoints = {
-    "checkpoint.begin",      "checkpoint.agent_written", "checkpoint.checksums_written",
-    "checkpoint.runner_written", "checkpoint.old_moved", "checkpoint.tmp_renamed",
-    "checkpoint.old_removing", "checkpoint.done",        "atomic_file.partial",
-    "atomic_file.unrenamed", "replay.partial",           "replay.unrenamed"};
+    "checkpoint.begin",          "checkpoint.agent_written", "checkpoint.checksums_written",
+    "checkpoint.runner_written", "checkpoint.old_moved",     "checkpoint.tmp_renamed",
+    "checkpoint.old_removing",   "checkpoint.done",          "atomic_file.partial",
+    "atomic_file.unrenamed",     "replay.partial",           "replay.unrenamed"};
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
@@ -387,12 +393,13 @@ TEST(ReliabilitySumo, SigkillAtEveryCheckpointFaultPointLeavesALoadableCheckpoin
     const std::string log = run + ".log";
     const int status = gin_status(args, "GIN_FAULT_KILL_AT", what, log);
     ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
-        << "not killed at the point (status " << status << "):\n" << read_text(log);
+        << "not killed at the point (status " << status << "):\n"
+        << read_text(log);
 
     const std::string latest = run + "/checkpoints/latest";
-    const std::string dir = fs::exists(latest + "/runner.yaml")         ? latest
+    const std::string dir = fs::exists(latest + "/runner.yaml")       ? latest
                             : fs::exists(latest + ".old/runner.yaml") ? latest + ".old"
-                                                                        : "";
+                                                                      : "";
     if (k.checkpoint_expected) {
       EXPECT_FALSE(dir.empty()) << "no complete checkpoint left";
     }
@@ -403,10 +410,11 @@ TEST(ReliabilitySumo, SigkillAtEveryCheckpointFaultPointLeavesALoadableCheckpoin
     if (dir == latest + ".old") {
       // Only latest.old is left (a kill between the renames): a second kill in the swap of the
       // resumed run's first checkpoint must not lose it.
-      const int again = gin_status(args + " --resume", "GIN_FAULT_KILL_AT",
-                                   "checkpoint.old_moved:1", log);
+      const int again =
+          gin_status(args + " --resume", "GIN_FAULT_KILL_AT", "checkpoint.old_moved:1", log);
       ASSERT_TRUE(WIFSIGNALED(again) && WTERMSIG(again) == SIGKILL)
-          << "resumed run not killed (status " << again << "):\n" << read_text(log);
+          << "resumed run not killed (status " << again << "):\n"
+          << read_text(log);
       EXPECT_TRUE(fs::exists(latest + "/runner.yaml") || fs::exists(latest + ".old/runner.yaml"))
           << "the second kill left no complete checkpoint";
     }
@@ -466,8 +474,9 @@ int differing_tensors(const std::string& run_a, const std::string& run_b) {
 
 TEST(DeterminismSumo, SameSeedSingleThreadIsBitIdenticalDifferentSeedDiffers) {
   const std::string a = fresh_dir("det_a"), b = fresh_dir("det_b"), c = fresh_dir("det_c");
-  const std::string common = " --set train.total_steps=2000 --set train.threads=1 "
-                             "--set eval.every_steps=1000 --set train.checkpoint_every=1000";
+  const std::string common =
+      " --set train.total_steps=2000 --set train.threads=1 "
+      "--set eval.every_steps=1000 --set train.checkpoint_every=1000";
   ASSERT_EQ(run_gin("train " + kTiny + " --run-dir " + a + common).code, 0);
   ASSERT_EQ(run_gin("train " + kTiny + " --run-dir " + b + common).code, 0);
   ASSERT_EQ(run_gin("train " + kTiny + " --run-dir " + c + common + " --set seed=4").code, 0);
@@ -500,8 +509,9 @@ int occurrences(const std::string& text, const std::string& what) {
 // the same checkpoint are identical too.
 TEST(DeterminismSumo, TwoEnvironmentsAreBitIdenticalRunToRunAndResume) {
   const std::string a = fresh_dir("det2_a"), b = fresh_dir("det2_b");
-  const std::string common = " --set train.envs=2 --set train.total_steps=400 "
-                             "--set train.threads=1 --set eval.every_steps=200";
+  const std::string common =
+      " --set train.envs=2 --set train.total_steps=400 "
+      "--set train.threads=1 --set eval.every_steps=200";
   ASSERT_EQ(run_gin("train " + kTiny + " --run-dir " + a + common).code, 0);
   ASSERT_EQ(run_gin("train " + kTiny + " --run-dir " + b + common).code, 0);
   const std::string csv = read_text(a + "/train.csv");
@@ -514,9 +524,9 @@ TEST(DeterminismSumo, TwoEnvironmentsAreBitIdenticalRunToRunAndResume) {
   const std::vector<long> episodes = episode_column(csv);
   ASSERT_GE(episodes.size(), 4u) << csv;
   EXPECT_EQ(std::set<long>(episodes.begin(), episodes.end()).size(), episodes.size()) << csv;
-  EXPECT_EQ(read_text(a + "/checkpoints/latest/runner.yaml").find("env_episodes: [") !=
-                std::string::npos,
-            true);
+  EXPECT_EQ(
+      read_text(a + "/checkpoints/latest/runner.yaml").find("env_episodes: [") != std::string::npos,
+      true);
 
   const std::string killed = fresh_dir("det2_killed"), copy = fresh_dir("det2_copy");
   const auto died = run_gin("train " + kTiny + " --run-dir " + killed + common,

@@ -25,7 +25,8 @@ namespace {
 const std::string kTiny = std::string(GIN_TEST_DATA_DIR) + "/tiny_gin.yaml";
 
 std::string fresh_dir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "gin_runner_" + name + "_" + std::to_string(::getpid());
+  const std::string dir =
+      ::testing::TempDir() + "gin_runner_" + name + "_" + std::to_string(::getpid());
   fs::remove_all(dir);
   return dir;
 }
@@ -112,8 +113,8 @@ TEST(RunnerSumo, SacAndWcsacRunsExportAndGinDriveDrivesThem) {
   // spec.json, which gin-drive loads and drives with.
   for (const std::string algo : {"sac", "wcsac"}) {
     const std::string run = fresh_dir("export_" + algo);
-    const auto train = run_gin("train " + kTiny + " --run-dir " + run + " --set algo.name=" +
-                               algo + " --set model.encoder=none --set model.head=maxpool" +
+    const auto train = run_gin("train " + kTiny + " --run-dir " + run + " --set algo.name=" + algo +
+                               " --set model.encoder=none --set model.head=maxpool" +
                                " --set train.total_steps=80 --set eval.every_steps=80");
     ASSERT_EQ(train.code, 0) << train.output;
     const auto exported = run_gin("export " + run);

@@ -134,7 +134,8 @@ TEST(TwinQ, ShapesIndependenceGradientsClone) {
   EXPECT_EQ(out.q1.sizes(), (std::vector<int64_t>{kB}));
   EXPECT_EQ(out.q2.sizes(), (std::vector<int64_t>{kB}));
   EXPECT_GT(max_abs(out.q1, out.q2), 1e-6);  // independently initialised
-  gm::testing::expect_gradients_everywhere(*q, (out.q1 - 1).pow(2).mean() + (out.q2 + 1).pow(2).mean());
+  gm::testing::expect_gradients_everywhere(*q,
+                                           (out.q1 - 1).pow(2).mean() + (out.q2 + 1).pow(2).mean());
   auto copy = std::dynamic_pointer_cast<gm::TwinQImpl>(q->clone());
   gm::testing::expect_clone_equal_and_distinct(*q, *copy);
   EXPECT_THROW(q->forward(s, torch::zeros({kB, kA + 1})), gin::Error);

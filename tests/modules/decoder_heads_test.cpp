@@ -68,14 +68,16 @@ TEST(TrajectoryDecoder, TeacherForcing) {
   const auto in = decoder_inputs();
   const auto free_run = dec->forward(in.hidden, in.last, in.current, kT);
   // Ratio 0: the teacher is ignored.
-  EXPECT_TRUE(torch::equal(dec->forward(in.hidden, in.last, in.current, kT, in.teacher, 0.0).positions,
-                           free_run.positions));
+  EXPECT_TRUE(
+      torch::equal(dec->forward(in.hidden, in.last, in.current, kT, in.teacher, 0.0).positions,
+                   free_run.positions));
   // Ratio 1: step t+1 reads the teacher's step t, so changing teacher step 3 changes only steps 4+.
   const auto forced = dec->forward(in.hidden, in.last, in.current, kT, in.teacher, 1.0);
   torch::Tensor other = in.teacher.clone();
   other.index_put_({Slice(), Slice(), 3}, 5.0);
   const auto forced2 = dec->forward(in.hidden, in.last, in.current, kT, other, 1.0);
-  EXPECT_LT(max_abs(forced.displacements.narrow(2, 0, 4), forced2.displacements.narrow(2, 0, 4)), 1e-7);
+  EXPECT_LT(max_abs(forced.displacements.narrow(2, 0, 4), forced2.displacements.narrow(2, 0, 4)),
+            1e-7);
   EXPECT_GT(max_abs(forced.displacements.select(2, 4), forced2.displacements.select(2, 4)), 1e-4);
   EXPECT_GT(max_abs(forced.displacements, free_run.displacements), 1e-4);
   // A ratio in (0, 1) needs the caller's generator, and is reproducible with it.
@@ -138,7 +140,8 @@ TEST(FusionDapHead, EqualsHandComputedMeanOverValidNodes) {
   expected /= 2.0;  // two valid nodes; the masked one at (0, 0) would have had weight 1
   EXPECT_LT(max_abs(head->forward(z, p, mask)[0], expected), 1e-6);
   // Without distance weighting: the plain mean over valid nodes.
-  gm::FusionDapHead plain(gm::FusionDapHeadOptions().z_dim(kDz).out_dim(7).distance_weighting(false));
+  gm::FusionDapHead plain(
+      gm::FusionDapHeadOptions().z_dim(kDz).out_dim(7).distance_weighting(false));
   plain->fusion->weight.copy_(head->fusion->weight);
   plain->fusion->bias.copy_(head->fusion->bias);
   const torch::Tensor local = torch::relu(head->fusion->forward(torch::cat({z, p}, 2)));
@@ -231,8 +234,8 @@ TEST(TrajectoryDecoder, TrainingRolloutEqualsStepwiseTorchDecoder) {
       const torch::Tensor current = torch::randn({batch, kN, 2}) * 10.0;
       const torch::Tensor teacher = (torch::randn({batch, kN, kT, 2}) * 0.5).requires_grad_(true);
       const bool forcing = ratio > 0.0;
-      const auto ours = dec->forward(hidden, last, current, kT,
-                                     forcing ? teacher : torch::Tensor(), ratio, generator(11));
+      const auto ours = dec->forward(hidden, last, current, kT, forcing ? teacher : torch::Tensor(),
+                                     ratio, generator(11));
       at::Generator gen = generator(11);
       torch::Tensor input = last.reshape({rows, 1, 2}), state = hidden;
       const torch::Tensor truth = teacher.reshape({rows, kT, 2});
@@ -248,14 +251,14 @@ TEST(TrajectoryDecoder, TrainingRolloutEqualsStepwiseTorchDecoder) {
         if (t + 1 == kT) break;
         input = displacement;
         if (forcing) {
-          const torch::Tensor use = gm::detail::bernoulli_mask({rows, 1, 1}, ratio, 1.0, gen,
-                                                               f.options())
-                                        .to(torch::kBool);
+          const torch::Tensor use =
+              gm::detail::bernoulli_mask({rows, 1, 1}, ratio, 1.0, gen, f.options())
+                  .to(torch::kBool);
           input = torch::where(use, truth.narrow(1, t, 1), displacement);
         }
       }
-      const torch::Tensor ref = torch::cat(steps, 1).view({batch, kN, kT, 2}).cumsum(2) +
-                                current.unsqueeze(2);
+      const torch::Tensor ref =
+          torch::cat(steps, 1).view({batch, kN, kT, 2}).cumsum(2) + current.unsqueeze(2);
       EXPECT_LT(max_abs(ours.positions, ref), 1e-5);
       std::vector<torch::Tensor> wrt = dec->parameters();
       wrt.push_back(hidden);
@@ -293,8 +296,8 @@ TEST(TrajectoryDecoder, TrainingStepsEqualTorchGruInValuesAndGradients) {
     steps.push_back(dec->output->forward(torch::tanh(out)) + input);
     input = in.teacher.reshape({kB * kN, kT, 2}).narrow(1, t, 1);
   }
-  const torch::Tensor ref = torch::cat(steps, 1).view({kB, kN, kT, 2}).cumsum(2) +
-                            in.current.unsqueeze(2);
+  const torch::Tensor ref =
+      torch::cat(steps, 1).view({kB, kN, kT, 2}).cumsum(2) + in.current.unsqueeze(2);
   EXPECT_LT(max_abs(ours.positions, ref), 1e-5);
   std::vector<torch::Tensor> wrt = dec->parameters();
   wrt.push_back(hidden);

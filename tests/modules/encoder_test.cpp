@@ -39,7 +39,8 @@ torch::Tensor reference_block(gm::GraphConvBlockImpl& block, const torch::Tensor
 }
 
 gm::SocialEncoder small_social(int64_t channels = 16) {
-  return gm::SocialEncoder(gm::SocialEncoderOptions(kC).channels(channels).gru_hidden(12).hops(kHops));
+  return gm::SocialEncoder(
+      gm::SocialEncoderOptions(kC).channels(channels).gru_hidden(12).hops(kHops));
 }
 
 struct Scene {
@@ -95,7 +96,8 @@ TEST(GraphConvBlock, KernelFormGradientsEqualTheConvForm) {
     int64_t cout, kernel;
     bool residual;
   };
-  for (const Case c : {Case{kC, 5, true}, Case{16, 5, true}, Case{16, 1, false}, Case{16, 3, true}}) {
+  for (const Case c :
+       {Case{kC, 5, true}, Case{16, 5, true}, Case{16, 1, false}, Case{16, 3, true}}) {
     gm::GraphConvBlock block(gm::GraphConvBlockOptions(kC, c.cout)
                                  .hops(kHops)
                                  .temporal_kernel(c.kernel)
@@ -129,8 +131,8 @@ TEST(GraphConvBlock, KernelFormParameterGradientsWithoutInputGradient) {
   const torch::Tensor x = torch::randn({kB, kN, kH, kC});
   const torch::Tensor a = gm::testing::random_adjacency(kB, kK, kN);
   const torch::Tensor probe = torch::randn({kB, kN, kH, 16});
-  const auto g = torch::autograd::grad({(block->forward_node_major(x, a) * probe).sum()},
-                                       block->parameters());
+  const auto g =
+      torch::autograd::grad({(block->forward_node_major(x, a) * probe).sum()}, block->parameters());
   const torch::Tensor ref = block->forward(x.permute({0, 3, 2, 1}), a).permute({0, 3, 2, 1});
   const auto g_ref = torch::autograd::grad({(ref * probe).sum()}, block->parameters());
   for (size_t i = 0; i < g.size(); ++i)
@@ -170,14 +172,21 @@ TEST(GraphConvBlock, KernelOneAndNoResidual) {
 TEST(GraphConvBlock, RejectsEvenKernelAndBadShapes) {
   EXPECT_THROW(gm::GraphConvBlock(gm::GraphConvBlockOptions(4, 4).temporal_kernel(4)), gin::Error);
   gm::GraphConvBlock block(gm::GraphConvBlockOptions(4, 4));
-  EXPECT_NO_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 3, 3})));
-  EXPECT_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 4, 4})), gin::Error);
-  EXPECT_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 2, 3, 3})), gin::Error);
-  EXPECT_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 5}), torch::zeros({1, 3, 3, 3})), gin::Error);
+  EXPECT_NO_THROW(
+      block->forward_node_major(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 3, 3})));
+  EXPECT_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 4, 4})),
+               gin::Error);
+  EXPECT_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 2, 3, 3})),
+               gin::Error);
+  EXPECT_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 5}), torch::zeros({1, 3, 3, 3})),
+               gin::Error);
   EXPECT_NO_THROW(block->forward(torch::zeros({1, 4, 5, 3}), torch::zeros({1, 3, 3, 3})));
-  EXPECT_NO_THROW(block->forward_channels_last(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 3, 3})));
-  EXPECT_THROW(block->forward_channels_last(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 4, 4})), gin::Error);
-  EXPECT_THROW(block->forward_channels_last(torch::zeros({1, 3, 5, 5}), torch::zeros({1, 3, 3, 3})), gin::Error);
+  EXPECT_NO_THROW(
+      block->forward_channels_last(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 3, 3})));
+  EXPECT_THROW(block->forward_channels_last(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 4, 4})),
+               gin::Error);
+  EXPECT_THROW(block->forward_channels_last(torch::zeros({1, 3, 5, 5}), torch::zeros({1, 3, 3, 3})),
+               gin::Error);
   EXPECT_THROW(block->forward(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 4, 4})), gin::Error);
   EXPECT_THROW(block->forward(torch::zeros({1, 4, 5, 3}), torch::zeros({1, 3, 4, 4})), gin::Error);
 }
@@ -208,7 +217,8 @@ TEST(SocialEncoder, ShapesGradientsClone) {
   EXPECT_TRUE(torch::allclose(out.hidden[1].view({kB, kN, 12}), out.z));
   EXPECT_EQ(enc->blocks->size(), 3u);
   gm::testing::expect_gradients_everywhere(
-      *enc, (out.z * torch::randn_like(out.z)).sum() + (out.hidden[0] * torch::randn_like(out.hidden[0])).sum());
+      *enc, (out.z * torch::randn_like(out.z)).sum() +
+                (out.hidden[0] * torch::randn_like(out.hidden[0])).sum());
   auto copy = std::dynamic_pointer_cast<gm::SocialEncoderImpl>(enc->clone());
   gm::testing::expect_clone_equal_and_distinct(*enc, *copy);
   torch::NoGradGuard g;
@@ -223,9 +233,9 @@ TEST(SocialEncoder, PermutingNonEgoNodesPermutesZAndKeepsHg) {
   const Scene s = random_scene();
   const torch::Tensor perm = torch::tensor({0, 3, 5, 1, 2, 4}, torch::kLong);  // ego stays
   const auto base = enc->forward(s.nodes, s.adjacency, s.mask);
-  const auto moved = enc->forward(s.nodes.index_select(3, perm),
-                                  gm::testing::permute_adjacency(s.adjacency, perm),
-                                  s.mask.index_select(1, perm));
+  const auto moved =
+      enc->forward(s.nodes.index_select(3, perm), gm::testing::permute_adjacency(s.adjacency, perm),
+                   s.mask.index_select(1, perm));
   EXPECT_LT(max_abs(moved.z, base.z.index_select(1, perm)), 1e-5);
   const torch::Tensor hg = head->forward(base.z, s.positions, s.mask);
   const torch::Tensor hg_moved =
@@ -315,7 +325,7 @@ TEST(RandomNoiseEncoder, SeededNoiseOfTheRightShape) {
   const auto b = enc->forward(s.nodes, s.adjacency, s.mask);
   EXPECT_EQ(a.z.sizes(), (std::vector<int64_t>{kB, kN, 12}));
   EXPECT_EQ(a.hidden.sizes(), (std::vector<int64_t>{2, kB * kN, 12}));
-  EXPECT_FALSE(torch::equal(a.z, b.z));                                      // a stream
+  EXPECT_FALSE(torch::equal(a.z, b.z));                                           // a stream
   EXPECT_TRUE(torch::equal(copy->forward(s.nodes, s.adjacency, s.mask).z, a.z));  // seeded
   EXPECT_NEAR(a.hidden.std().item<double>(), 1.0, 0.2);
 }
@@ -377,7 +387,7 @@ TEST(SocialEncoder, LargeBatchEqualsSmallBatchChunks) {
   const auto whole = enc->forward(nodes, adjacency, mask);
   std::vector<torch::Tensor> parts;
   for (int64_t i = 0; i < big; i += kB)
-    parts.push_back(enc->forward(nodes.narrow(0, i, kB), adjacency.narrow(0, i, kB),
-                                 mask.narrow(0, i, kB)).z);
+    parts.push_back(
+        enc->forward(nodes.narrow(0, i, kB), adjacency.narrow(0, i, kB), mask.narrow(0, i, kB)).z);
   EXPECT_LT(max_abs(whole.z, torch::cat(parts, 0)), 1e-5);
 }

@@ -39,12 +39,8 @@ Model small_model(const std::string& kind) {
   m.sizes.nodes = 5;
   m.sizes.hops = 2;
   m.sizes.horizon = 6;
-  m.encoder = gm::ContextEncoder(gm::ContextEncoderOptions()
-                                     .kind(kind)
-                                     .in_channels(10)
-                                     .channels(16)
-                                     .hops(2)
-                                     .gru_hidden(12));
+  m.encoder = gm::ContextEncoder(
+      gm::ContextEncoderOptions().kind(kind).in_channels(10).channels(16).hops(2).gru_hidden(12));
   m.head = gm::FusionDapHead(gm::FusionDapHeadOptions().z_dim(12).out_dim(24));
   m.actor = gm::SquashedGaussianActor(gm::SquashedGaussianActorOptions(24 + 5).hidden(32));
   m.decoder = gm::TrajectoryDecoder(gm::TrajectoryDecoderOptions().gru_hidden(12));
@@ -52,8 +48,8 @@ Model small_model(const std::string& kind) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("gin_export_test_" + name + "_" +
-                                                    std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("gin_export_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }
@@ -161,9 +157,8 @@ TEST(Export, RoundTripMatchesNative) {
       torch::NoGradGuard g;
       m.actor->mean_head->bias.add_(0.5);
     }
-    const gm::ExportReport again =
-        gm::export_torchscript((dir / "again").string(), m.encoder, m.head, m.actor, m.decoder,
-                               m.sizes, 1);
+    const gm::ExportReport again = gm::export_torchscript((dir / "again").string(), m.encoder,
+                                                          m.head, m.actor, m.decoder, m.sizes, 1);
     EXPECT_LT(again.policy_max_abs_diff, 1e-5);
     torch::jit::Module reexported = torch::jit::load(again.policy_path);
     const torch::Tensor moved =
@@ -172,11 +167,11 @@ TEST(Export, RoundTripMatchesNative) {
     EXPECT_GT(max_abs(moved, action), 1e-3);
 
     const std::string spec = read_all(dir / "spec.json");
-    for (const auto* key : {"\"policy\"", "\"predictor\"", "\"nodes\"", "\"adjacency\"",
-                            "\"positions\"", "\"mask\"", "\"path_features\"",
-                            "\"last_displacement\"", "\"float32\"", "[1, 10, 8, 5]",
-                            "[1, 3, 5, 5]", "[1, 8, 5]", "[1, 5, 6, 2]", "batch 1",
-                            "\"version\": 2", "\"gin_export_format\""})
+    for (const auto* key :
+         {"\"policy\"", "\"predictor\"", "\"nodes\"", "\"adjacency\"", "\"positions\"", "\"mask\"",
+          "\"path_features\"", "\"last_displacement\"", "\"float32\"", "[1, 10, 8, 5]",
+          "[1, 3, 5, 5]", "[1, 8, 5]", "[1, 5, 6, 2]", "batch 1", "\"version\": 2",
+          "\"gin_export_format\""})
       EXPECT_NE(spec.find(key), std::string::npos) << key;
     fs::remove_all(dir);
   }
@@ -192,9 +187,9 @@ TEST(Export, WithoutDecoderAndRejectsRandomNoise) {
   EXPECT_EQ(read_all(dir / "spec.json").find("\"predictor\""), std::string::npos);
   fs::remove_all(dir);
   Model rn = small_model("random_noise");
-  EXPECT_THROW(gm::export_torchscript(dir.string(), rn.encoder, rn.head, rn.actor, rn.decoder,
-                                      rn.sizes),
-               gin::Error);
+  EXPECT_THROW(
+      gm::export_torchscript(dir.string(), rn.encoder, rn.head, rn.actor, rn.decoder, rn.sizes),
+      gin::Error);
   gm::ExportSizes wrong = m.sizes;
   wrong.path_features = 4;
   EXPECT_THROW(gm::export_torchscript(dir.string(), m.encoder, m.head, m.actor, m.decoder, wrong),
@@ -281,9 +276,10 @@ TEST(Export, MaxPoolHeadOverZ) {
   const torch::Tensor z = m.encoder->forward(in.nodes, in.adjacency, in.mask).z;
   const torch::Tensor native = m.actor->act_deterministic(
       torch::cat({head->forward(z, gm::head_mask(in.mask)), in.path}, 1));
-  EXPECT_LT(max_abs(policy.forward({in.nodes, in.adjacency, in.positions, in.mask, in.path}).toTensor(),
-                    native),
-            1e-5);
+  EXPECT_LT(
+      max_abs(policy.forward({in.nodes, in.adjacency, in.positions, in.mask, in.path}).toTensor(),
+              native),
+      1e-5);
   fs::remove_all(dir);
   gm::MaxPoolHead wrong(gm::MaxPoolHeadOptions().in_features(9).out_dim(24));
   EXPECT_THROW(gm::export_torchscript(dir.string(), m.encoder, wrong, m.actor,

@@ -44,8 +44,9 @@ TEST(TallLinear, NonContiguousInputWithoutBias) {
   const torch::Tensor x = torch::randn({16, rows}).t();
   const torch::Tensor w = torch::randn({8, 16});
   torch::NoGradGuard g;
-  EXPECT_LT((gd::tall_linear(x, w, torch::Tensor()) - torch::linear(x, w)).abs().max().item<double>(),
-            1e-4);
+  EXPECT_LT(
+      (gd::tall_linear(x, w, torch::Tensor()) - torch::linear(x, w)).abs().max().item<double>(),
+      1e-4);
   EXPECT_THROW(gd::tall_linear(torch::zeros({3, 5}), w, torch::Tensor()), gin::Error);
 }
 
@@ -178,7 +179,8 @@ TEST(TrainingGru, EqualsTorchGruInValuesAndGradients) {
         EXPECT_FALSE(gd::can_use_training_gru(*gru, x));
       }
       for (bool with_h0 : {true, false}) {
-        const torch::Tensor hn = gd::gru_rollout_final_states(*gru, x, with_h0 ? h0 : torch::Tensor());
+        const torch::Tensor hn =
+            gd::gru_rollout_final_states(*gru, x, with_h0 ? h0 : torch::Tensor());
         const torch::Tensor ref_hn = std::get<1>(with_h0 ? gru->forward(x, h0) : gru->forward(x));
         ASSERT_EQ(hn.sizes(), ref_hn.sizes());
         EXPECT_LT((hn - ref_hn).abs().max().item<double>(), 1e-5);
@@ -240,8 +242,8 @@ TEST(BernoulliMask, FractionReproducibilityAndThreads) {
   for (int t : {1, 2}) {
     at::set_num_threads(t);
     at::Generator again = at::make_generator<at::CPUGeneratorImpl>(42);
-    EXPECT_TRUE(torch::equal(a, gd::bernoulli_mask({1000, 1000}, 0.3, 2.0, again,
-                                                   torch::TensorOptions())))
+    EXPECT_TRUE(
+        torch::equal(a, gd::bernoulli_mask({1000, 1000}, 0.3, 2.0, again, torch::TensorOptions())))
         << t << " threads";
   }
   at::set_num_threads(threads);
