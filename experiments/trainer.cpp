@@ -24,6 +24,7 @@
 #include "gin/error.h"
 #include "gin/fault.h"
 #include "gin/io/atomic_file.h"
+#include "gin/random.h"
 #include "gin/seed.h"
 
 namespace gin::experiments {
@@ -448,11 +449,10 @@ std::array<double, 2> Trainer::warmup_action(std::size_t env) {
   // Noise from (seed, step, environment) alone: nothing to checkpoint, resume is exact.
   const std::uint64_t key = static_cast<std::uint64_t>(state_.step) * slots_.size() + env;
   std::mt19937_64 rng(derive_seed(derive_seed(config_.seed, "warmup_noise"), key));
-  auto unit = [&rng] { return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0); };
   std::array<double, 2> action{};
   for (std::size_t j = 0; j < action.size(); ++j) {
     // Box-Muller on our own uniforms: the same noise with every standard library.
-    const double u1 = unit(), u2 = unit();
+    const double u1 = unit_uniform(rng), u2 = unit_uniform(rng);
     const double z = std::sqrt(-2.0 * std::log1p(-u1)) * std::cos(6.283185307179586 * u2);
     action[j] = std::clamp(a[j] + config_.train.warmup_noise * z, -1.0, 1.0);
   }

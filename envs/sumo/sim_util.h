@@ -8,6 +8,7 @@
 #include <random>
 
 #include "gin/features/path_tracking.h"
+#include "gin/random.h"
 #include "gin/scene.h"
 
 namespace gin::envs {
@@ -29,11 +30,10 @@ inline double yaw_to_deg(double yaw) {
   return deg;
 }
 
-/// Uniform doubles and integers from a 64-bit engine, independent of the standard library's
-/// distribution implementations (so sequences are the same on every platform).
+/// Uniform doubles (gin/random.h) and integers from a 64-bit engine.
 struct Rng {
   std::mt19937_64 engine;
-  double uniform() { return static_cast<double>(engine() >> 11) * (1.0 / 9007199254740992.0); }
+  double uniform() { return unit_uniform(engine); }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   std::size_t index(std::size_t n) { return static_cast<std::size_t>(engine() % n); }
 };

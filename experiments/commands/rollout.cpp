@@ -14,15 +14,14 @@
 #include "experiments/cli.h"
 #include "experiments/episode_runner.h"
 #include "gin/error.h"
+#include "gin/random.h"
 #include "gin/seed.h"
 
 namespace gin::experiments {
 namespace {
 
 /// Uniform in [-1, 1] from a 64-bit engine (same sequence on every platform).
-double uniform_action(std::mt19937_64& rng) {
-  return -1.0 + 2.0 * static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
-}
+double uniform_action(std::mt19937_64& rng) { return -1.0 + 2.0 * unit_uniform(rng); }
 
 void print_episode(int index, const EpisodeSummary& e) {
   std::printf(

@@ -24,6 +24,7 @@
 #include "envs/rule_driver.h"
 #include "envs/sumo/in_process_env.h"
 #include "gin/options/env.h"
+#include "gin/random.h"
 
 namespace {
 
@@ -45,9 +46,7 @@ Env& env() {
   return instance;
 }
 
-double uniform(std::mt19937_64& rng) {
-  return -1.0 + 2.0 * static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
-}
+double uniform(std::mt19937_64& rng) { return -1.0 + 2.0 * gin::unit_uniform(rng); }
 
 template <class Env>
 void run_random(benchmark::State& state, bool time_resets) {
