@@ -180,8 +180,10 @@ Wcsac::Wcsac(const AgentOptions& options)
   const int64_t context_features = state_encoder_->context_features();
   const int64_t state_dim = model.fusion_dim + replay::kPathFeatureCount;
   if (model.head == "maxpool") {
-    maxpool_head = modules::MaxPoolHead(
-        modules::MaxPoolHeadOptions().in_features(context_features).out_dim(model.fusion_dim));
+    maxpool_head = modules::MaxPoolHead(modules::MaxPoolHeadOptions()
+                                            .in_features(context_features)
+                                            .out_dim(model.fusion_dim)
+                                            .hidden(model.maxpool_hidden));
   } else {
     dap_head = modules::FusionDapHead(modules::FusionDapHeadOptions()
                                           .z_dim(context_features)

@@ -1,5 +1,9 @@
 #include "envs/env_types.h"
 
+#include <cmath>
+
+#include "gin/features/path_tracking.h"
+
 #ifndef GIN_DEFAULT_MAP
 #define GIN_DEFAULT_MAP "data/maps/default.net.xml"
 #endif
@@ -17,6 +21,23 @@ bool add_step(EpisodeSummary& summary, const StepResult& r, double extra_cost) {
   summary.reason = r.info.reason;
   summary.success = r.info.success();
   summary.collision = r.info.reason == "collision";
+  if (summary.collision) {
+    const Frame& f = r.observation.frame;
+    CollisionDetail& d = summary.collision_detail;
+    d.ego_speed = std::hypot(f.ego.vx, f.ego.vy);
+    d.in_junction = r.info.in_junction;
+    for (const AgentState& a : f.agents) {
+      if (a.id != r.info.collision_with) continue;
+      const double dx = a.x - f.ego.x, dy = a.y - f.ego.y;
+      const double c = std::cos(f.ego.yaw), s = std::sin(f.ego.yaw);
+      d.x = c * dx + s * dy;
+      d.y = -s * dx + c * dy;
+      d.other_speed = std::hypot(a.vx, a.vy);
+      d.heading = features::wrap_angle(a.yaw - f.ego.yaw);
+      d.side = collision_side(d.x, d.y);
+      break;
+    }
+  }
   return true;
 }
 

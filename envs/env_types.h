@@ -35,6 +35,7 @@ struct StepInfo {
   double collision_speed = 0.0;      ///< m/s relative speed at impact ("collision")
   std::int64_t collision_with = -1;  ///< the other vehicle's id ("collision")
   bool collision_from_sumo = false;  ///< found only by SUMO's collision list (backstop)
+  bool in_junction = false;          ///< the ego's route position is on a junction internal lane
   std::string error;                 ///< SUMO's message ("sim_error")
 
   bool success() const { return reason == "goal"; }
@@ -51,7 +52,8 @@ struct StepResult {
 
 /// Adds one step to an episode's summary: reward, cost (plus extra_cost, e.g. GIN's auxiliary
 /// cost), one step and the route progress; when the step ended the episode also its reason,
-/// success and collision. Returns true when the episode ended.
+/// success and collision, and for a collision where the other vehicle was (CollisionDetail,
+/// from the step's frame). Returns true when the episode ended.
 bool add_step(EpisodeSummary& summary, const StepResult& r, double extra_cost = 0.0);
 
 /// A hand-placed NPC of a staged scenario.

@@ -444,6 +444,7 @@ void write(Writer& w, const StepReply& m) {
   w.f64(s.info.collision_speed);
   w.i64(s.info.collision_with);
   w.boolean(s.info.collision_from_sumo);
+  w.boolean(s.info.in_junction);
   w.str(s.info.error);
   w.i32(m.live_npcs);
 }
@@ -462,6 +463,7 @@ void read(Reader& r, StepReply& m) {
   s.info.collision_speed = r.f64("info.collision_speed");
   s.info.collision_with = r.i64("info.collision_with");
   s.info.collision_from_sumo = r.boolean("info.collision_from_sumo");
+  s.info.in_junction = r.boolean("info.in_junction");
   s.info.error = r.str("info.error");
   m.live_npcs = r.i32("live_npcs");
 }

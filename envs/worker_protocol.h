@@ -34,7 +34,7 @@ namespace gin::envs::protocol {
 
 inline constexpr std::uint32_t kMagic = 0x574E4947u;  // bytes 'G' 'I' 'N' 'W' little-endian
 inline constexpr std::uint16_t kVersion =
-    3;  // 2: InitRequest had single_episode (wave 2 session 3)
+    4;  // 2: InitRequest had single_episode (wave 2 session 3); 3: StepInfo had no in_junction
 inline constexpr std::size_t kHeaderBytes = 12;
 /// Largest payload accepted (the Ready message carries the whole road network: about 0.2 MB
 /// for the default map).

@@ -142,7 +142,15 @@ std::string evaluation_json(const EvaluationResult& r, long step, const std::str
        << ", \"distance\": " << e.distance << ", \"steps\": " << e.steps
        << ", \"success\": " << (e.success ? "true" : "false")
        << ", \"collision\": " << (e.collision ? "true" : "false") << ", \"reason\": \"" << e.reason
-       << "\"}";
+       << "\"";
+    if (e.collision) {
+      const CollisionDetail& d = e.collision_detail;
+      os << ", \"collision_detail\": {\"side\": \"" << d.side
+         << "\", \"ego_speed\": " << d.ego_speed << ", \"other_speed\": " << d.other_speed
+         << ", \"x\": " << d.x << ", \"y\": " << d.y << ", \"heading\": " << d.heading
+         << ", \"in_junction\": " << (d.in_junction ? "true" : "false") << "}";
+    }
+    os << "}";
   }
   os << "]}\n";
   return os.str();

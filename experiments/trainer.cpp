@@ -336,11 +336,12 @@ EvaluationResult Trainer::run_evaluation() {
   row.push_back(r.has_prediction && r.fde > 0 ? num(r.fde) : "");
   eval_log_.append(row);
   state_.eval_rows += 1;
-  spdlog::info("eval at step {}: {}{}{}", state_.step, format_metrics_line(r.metrics),
+  spdlog::info("eval at step {}: {}{}{}; {}", state_.step, format_metrics_line(r.metrics),
                r.has_prediction ? fmt::format(" ade={:.3f}", r.ade) : std::string(),
                r.sim_error_episodes > 0
                    ? fmt::format(" ({} episodes lost to sim_error)", r.sim_error_episodes)
-                   : std::string());
+                   : std::string(),
+               format_collision_counts(count_collisions(r.episodes)));
   const double success = r.metrics.success_rate.mean, distance = r.metrics.distance.mean;
   if (success > state_.best_success ||
       (success == state_.best_success && distance > state_.best_distance)) {

@@ -42,6 +42,46 @@ NavigationMetrics aggregate(const std::vector<EpisodeSummary>& episodes) {
   return m;
 }
 
+std::string collision_side(double x, double y) {
+  if (x >= std::abs(y)) return "front";
+  if (-x >= std::abs(y)) return "rear";
+  return y > 0.0 ? "left" : "right";
+}
+
+CollisionCounts count_collisions(const std::vector<EpisodeSummary>& episodes) {
+  CollisionCounts c;
+  for (const EpisodeSummary& e : episodes) {
+    if (!e.collision) continue;
+    const CollisionDetail& d = e.collision_detail;
+    ++c.total;
+    if (d.side == "front") {
+      ++c.front;
+      if (d.ego_speed > d.other_speed) ++c.ego_faster_into_front;
+    } else if (d.side == "rear") {
+      ++c.rear;
+    } else if (d.side == "left") {
+      ++c.left;
+    } else if (d.side == "right") {
+      ++c.right;
+    } else {
+      ++c.unobserved;
+    }
+    if (d.ego_speed < kStandingSpeed) ++c.ego_standing;
+    if (d.in_junction) ++c.in_junction;
+  }
+  return c;
+}
+
+std::string format_collision_counts(const CollisionCounts& c) {
+  std::ostringstream os;
+  os << "collisions=" << c.total << " front=" << c.front << " (ego faster "
+     << c.ego_faster_into_front << ") rear=" << c.rear << " left=" << c.left
+     << " right=" << c.right;
+  if (c.unobserved > 0) os << " unobserved=" << c.unobserved;
+  os << " ego_standing=" << c.ego_standing << " in_junction=" << c.in_junction;
+  return os.str();
+}
+
 std::vector<std::pair<std::string, MeanStd>> metric_list(const NavigationMetrics& m) {
   return {{"return", m.episode_return},
           {"success_rate", m.success_rate},

@@ -5,6 +5,25 @@
 
 namespace gin {
 
+/// How an episode's collision happened, seen from the ego at the step it was detected.
+struct CollisionDetail {
+  double ego_speed = 0.0;    ///< m/s
+  double other_speed = 0.0;  ///< m/s
+  double x = 0.0;            ///< m, the other vehicle's centre in the ego frame (+x ahead)
+  double y = 0.0;            ///< m (+y to the ego's left)
+  double heading = 0.0;      ///< rad in (-pi, pi], the other's yaw minus the ego's
+  bool in_junction = false;  ///< the ego's route position was on a junction internal lane
+  /// Where the other vehicle's centre lay: "front" (within 45 degrees of the ego's heading),
+  /// "rear" (within 45 degrees of its back), "left", "right"; "" when it was not observed.
+  std::string side;
+};
+
+/// The side of a point (x, y) in the ego frame, as CollisionDetail::side defines it.
+std::string collision_side(double x, double y);
+
+/// Below this speed (m/s) the ego counts as standing in collision counts.
+constexpr double kStandingSpeed = 0.5;
+
 /// One finished episode.
 struct EpisodeSummary {
   double episode_return = 0.0;  ///< sum of rewards
@@ -14,7 +33,20 @@ struct EpisodeSummary {
   bool success = false;         ///< reached the goal
   bool collision = false;       ///< ended by a collision
   std::string reason;           ///< termination reason ("goal", "collision", "time_limit", ...)
+  CollisionDetail collision_detail;  ///< filled when collision
 };
+
+/// Collisions of a set of episodes, by where the other vehicle was and what the ego did.
+struct CollisionCounts {
+  int total = 0;
+  int front = 0, rear = 0, left = 0, right = 0, unobserved = 0;
+  int ego_standing = 0;  ///< ego slower than kStandingSpeed
+  int in_junction = 0;
+  int ego_faster_into_front = 0;  ///< front and the ego faster than the other (running into it)
+};
+CollisionCounts count_collisions(const std::vector<EpisodeSummary>& episodes);
+/// "collisions=62 front=50 (ego faster 47) rear=3 left=5 right=4 ego_standing=6 in_junction=20".
+std::string format_collision_counts(const CollisionCounts& c);
 
 /// Mean and (population) standard deviation of one metric.
 struct MeanStd {

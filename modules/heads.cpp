@@ -51,7 +51,14 @@ MaxPoolHeadImpl::MaxPoolHeadImpl(const MaxPoolHeadOptions& options_) : options(o
 void MaxPoolHeadImpl::reset() {
   GIN_CHECK(options.in_features() > 0 && options.out_dim() > 0,
             "MaxPoolHead: in_features and out_dim must be positive");
-  linear = register_module("linear", torch::nn::Linear(options.in_features(), options.out_dim()));
+  GIN_CHECK(options.hidden() >= 0, "MaxPoolHead: hidden must be non-negative");
+  if (options.hidden() > 0) {
+    hidden =
+        register_module("hidden", torch::nn::Linear(2 * options.in_features(), options.hidden()));
+    linear = register_module("linear", torch::nn::Linear(options.hidden(), options.out_dim()));
+  } else {
+    linear = register_module("linear", torch::nn::Linear(options.in_features(), options.out_dim()));
+  }
 }
 
 torch::Tensor MaxPoolHeadImpl::forward(const torch::Tensor& features, const torch::Tensor& mask) {
@@ -61,8 +68,15 @@ torch::Tensor MaxPoolHeadImpl::forward(const torch::Tensor& features, const torc
   GIN_CHECK(mask.dim() == 2 && mask.size(0) == features.size(0) && mask.size(1) == features.size(1),
             "MaxPoolHead: mask must be [B, N] matching features " << features.sizes() << ", got "
                                                                   << mask.sizes());
+  torch::Tensor input = features;
+  if (options.hidden() > 0) {
+    // Each vehicle beside the ego (slot 0): relations such as the closing speed become linear.
+    const torch::Tensor ego = features.narrow(1, 0, 1).expand_as(features);
+    input =
+        torch::relu(detail::linear(torch::cat({features, ego}, 2), hidden->weight, hidden->bias));
+  }
   const torch::Tensor local =
-      torch::tanh(detail::linear(features, linear->weight, linear->bias));  // in (-1, 1)
+      torch::tanh(detail::linear(input, linear->weight, linear->bias));  // in (-1, 1)
   const torch::Tensor valid = mask.to(torch::kBool);
   // Below tanh's range, so an invalid vehicle never wins the max.
   constexpr double kBelowTanh = -2.0;

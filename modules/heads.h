@@ -45,9 +45,13 @@ struct MaxPoolHeadOptions {
   TORCH_ARG(int64_t, in_features) = 9;
   /// F: output size.
   TORCH_ARG(int64_t, out_dim) = 256;
+  /// 0: the reference's per-vehicle Linear + tanh. > 0: a per-vehicle layer of this many ReLU
+  /// units that reads the vehicle's features beside the ego's (slot 0), then Linear + tanh.
+  TORCH_ARG(int64_t, hidden) = 0;
 };
 
-/// Per-vehicle Linear + tanh, then the maximum over valid vehicles (0 when none is valid).
+/// Per-vehicle Linear + tanh (with `hidden`: [f_i, f_0] -> Linear -> ReLU -> Linear -> tanh),
+/// then the maximum over valid vehicles (0 when none is valid).
 class MaxPoolHeadImpl : public torch::nn::Cloneable<MaxPoolHeadImpl> {
  public:
   explicit MaxPoolHeadImpl(const MaxPoolHeadOptions& options = {});
@@ -56,6 +60,7 @@ class MaxPoolHeadImpl : public torch::nn::Cloneable<MaxPoolHeadImpl> {
   torch::Tensor forward(const torch::Tensor& features, const torch::Tensor& mask);
 
   MaxPoolHeadOptions options;
+  torch::nn::Linear hidden{nullptr};  ///< only when options.hidden() > 0
   torch::nn::Linear linear{nullptr};
 };
 TORCH_MODULE(MaxPoolHead);

@@ -464,6 +464,9 @@ StepResult InProcessEnv::step(const std::array<double, 2>& action) {
   }
   r.observation = observe(time);
   r.info.route_progress = r.observation.route_progress;
+  const double s_ego = m.tracker.last().s;
+  for (const auto& span : m.lane_path.internal_spans)
+    r.info.in_junction = r.info.in_junction || (s_ego >= span.first && s_ego < span.second);
   const AgentState* hit =
       find_collision(r.observation.frame.ego, sumo_collision_with, &r.info.collision_from_sumo);
   end_reason(r, hit);

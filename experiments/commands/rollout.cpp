@@ -29,6 +29,12 @@ void print_episode(int index, const EpisodeSummary& e) {
       "reason=%s\n",
       index, e.episode_return, e.cost, e.distance, e.steps, e.success ? 1 : 0, e.collision ? 1 : 0,
       e.reason.c_str());
+  if (e.collision)
+    std::printf(
+        "  collision side=%s ego_speed=%.1f other_speed=%.1f x=%.1f y=%.1f in_junction=%d\n",
+        e.collision_detail.side.c_str(), e.collision_detail.ego_speed,
+        e.collision_detail.other_speed, e.collision_detail.x, e.collision_detail.y,
+        e.collision_detail.in_junction ? 1 : 0);
   std::fflush(stdout);
 }
 
@@ -107,6 +113,7 @@ void add_rollout_command(CLI::App& app) {
         run_rollout(config, args->policy, args->episodes, seed, &print_episode, options);
     std::printf("summary policy=%s %s\n", args->policy.c_str(),
                 format_metrics_line(r.metrics).c_str());
+    std::printf("%s\n", format_collision_counts(count_collisions(r.episodes)).c_str());
     std::printf("env_steps=%lld seconds=%.3f steps_per_second=%.1f workers=%d\n", r.env_steps,
                 r.seconds, r.steps_per_second, options.workers);
   });

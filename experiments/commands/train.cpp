@@ -157,6 +157,7 @@ void print_metrics_table(const EvaluationResult& r) {
     if (r.fde > 0) std::printf("%-16s %12.4f\n", "fde_m", r.fde);
   }
   std::printf("episodes=%d\n", r.metrics.episodes);
+  std::printf("%s\n", format_collision_counts(count_collisions(r.episodes)).c_str());
   // Episodes whose simulator failed are not in the metrics above (evaluate()).
   std::printf("sim_error_episodes=%d\n", r.sim_error_episodes);
 }

@@ -16,8 +16,9 @@ struct ModelOptions {
   int gru_layers = 2;
   int gru_hidden = 64;  ///< Dz
   double decoder_dropout = 0.5;
-  int fusion_dim = 256;  ///< H_g size
-  double dap_tau = 5.0;  ///< m
+  int fusion_dim = 256;    ///< H_g size
+  int maxpool_hidden = 0;  ///< max-pool head: per-vehicle hidden layer beside the ego (0 = none)
+  double dap_tau = 5.0;    ///< m
   int actor_hidden = 256;
   int critic_hidden = 256;
   bool state_dependent_std = false;  ///< actor log std from the state (else a parameter)
@@ -39,6 +40,10 @@ struct ModelOptions {
     v("gru_hidden", gru_hidden, "GRU hidden size = Dz", config::closed(1, 1024));
     v("decoder_dropout", decoder_dropout, "decoder dropout", config::closed(0.0, 0.95));
     v("fusion_dim", fusion_dim, "H_g size", config::closed(1, 4096));
+    v("maxpool_hidden", maxpool_hidden,
+      "max-pool head: ReLU units of a per-vehicle layer that reads each vehicle's features "
+      "beside the ego's before the Linear + tanh and the max; 0 = the reference's single Linear",
+      config::closed(0, 4096));
     v("dap_tau", dap_tau, "m: DAP weight scale", config::positive());
     v("actor_hidden", actor_hidden, "actor hidden units", config::closed(1, 4096));
     v("critic_hidden", critic_hidden, "critic hidden units", config::closed(1, 4096));
@@ -53,6 +58,8 @@ struct ModelOptions {
   }
   std::vector<config::Problem> cross_check() const {
     std::vector<config::Problem> p;
+    if (maxpool_hidden > 0 && head != "maxpool")
+      p.push_back({"maxpool_hidden", "is for model.head maxpool, the head is '" + head + "'"});
     if (temporal_kernel % 2 == 0)
       p.push_back({"temporal_kernel",
                    "must be odd (same padding), got " + std::to_string(temporal_kernel)});

@@ -150,6 +150,11 @@ TEST(ConfigErrors, EvenTemporalKernel) {
             "exp.yaml:2: model.temporal_kernel: must be odd (same padding), got 4");
 }
 
+TEST(ConfigErrors, MaxPoolHiddenNeedsTheMaxPoolHead) {
+  EXPECT_EQ(config_error("model:\n  head: dap\n  maxpool_hidden: 64\n"),
+            "exp.yaml:3: model.maxpool_hidden: is for model.head maxpool, the head is 'dap'");
+}
+
 TEST(ConfigErrors, SingleFrameAlgorithmsTakeNoEncoder) {
   // Checked when the file is read (gin config), not first when make_agent builds the agent.
   EXPECT_EQ(config_error("model:\n  encoder: none\nalgo:\n  name: sac\n", {"model.encoder=social"}),

@@ -24,6 +24,41 @@ TEST(Metrics, AggregateByHand) {
   EXPECT_EQ(m.success_step.count, 1);
 }
 
+TEST(Metrics, CollisionsAreCountedByWhereTheOtherVehicleWas) {
+  EXPECT_EQ(gin::collision_side(5.0, 1.0), "front");
+  EXPECT_EQ(gin::collision_side(-5.0, -1.0), "rear");
+  EXPECT_EQ(gin::collision_side(1.0, 3.0), "left");
+  EXPECT_EQ(gin::collision_side(-1.0, -3.0), "right");
+  std::vector<gin::EpisodeSummary> eps(5);
+  eps[0].collision = true;
+  eps[0].collision_detail.side = "front";
+  eps[0].collision_detail.ego_speed = 9.0;
+  eps[0].collision_detail.other_speed = 1.0;
+  eps[1].collision = true;
+  eps[1].collision_detail.side = "front";
+  eps[1].collision_detail.ego_speed = 2.0;
+  eps[1].collision_detail.other_speed = 5.0;
+  eps[1].collision_detail.in_junction = true;
+  eps[2].collision = true;
+  eps[2].collision_detail.side = "rear";
+  eps[2].collision_detail.ego_speed = 0.1;
+  eps[3].collision = true;  // the other vehicle not observed
+  eps[4].success = true;
+  eps[4].collision_detail.side = "left";  // not a collision: not counted
+  const gin::CollisionCounts c = gin::count_collisions(eps);
+  EXPECT_EQ(c.total, 4);
+  EXPECT_EQ(c.front, 2);
+  EXPECT_EQ(c.ego_faster_into_front, 1);
+  EXPECT_EQ(c.rear, 1);
+  EXPECT_EQ(c.left, 0);
+  EXPECT_EQ(c.unobserved, 1);
+  EXPECT_EQ(c.ego_standing, 2);  // episodes 2 and 3 (speed 0)
+  EXPECT_EQ(c.in_junction, 1);
+  EXPECT_EQ(gin::format_collision_counts(c),
+            "collisions=4 front=2 (ego faster 1) rear=1 left=0 right=0 unobserved=1 "
+            "ego_standing=2 in_junction=1");
+}
+
 TEST(Metrics, EmptyAndJson) {
   const auto m = gin::aggregate({});
   EXPECT_EQ(m.episodes, 0);

@@ -370,13 +370,25 @@ TEST(SumoEnvCollision, StagedCrashCostsByImpactSpeed) {
   s.npcs.push_back(parked);
   env.reset(1, s);
   StepResult r;
+  gin::EpisodeSummary summary;
   for (int k = 0; k < 200; ++k) {
     r = env.step({1.0, 0.0});
-    if (r.terminated || r.truncated) break;
+    if (gin::envs::add_step(summary, r)) break;
   }
   ASSERT_EQ(r.info.reason, "collision");
   EXPECT_TRUE(r.terminated);
   EXPECT_FALSE(r.info.collision_from_sumo) << "the project's own box test must find it";
+  // The episode's summary says how: into the parked car ahead, on the road.
+  const gin::CollisionDetail& d = summary.collision_detail;
+  EXPECT_TRUE(summary.collision);
+  EXPECT_EQ(d.side, "front");
+  EXPECT_GT(d.x, 2.0);
+  EXPECT_LT(d.x, 6.0);  // centres about a car length apart at contact
+  EXPECT_LT(std::abs(d.y), 0.5);
+  EXPECT_GT(d.ego_speed, 6.0);
+  EXPECT_LT(d.other_speed, 0.1);
+  EXPECT_LT(std::abs(d.heading), 0.1);
+  EXPECT_FALSE(d.in_junction);
   EXPECT_EQ(r.info.collision_with, 1);
   EXPECT_GT(r.info.collision_speed, 6.0);  // it accelerated from 6 m/s into a parked car
   const auto& o = env.options();

@@ -47,6 +47,7 @@ constexpr int kStepsPerEpisode = 60;
 /// and `head` where given.
 struct Composition {
   std::string label, algo, encoder, head;
+  int maxpool_hidden = 0;
 };
 
 // Test names show the label, not the bytes.
@@ -58,6 +59,7 @@ gin::Config live_config(const Composition& k) {
   gin::Config c = gin::algos::testing::small_config(k.algo);
   if (!k.encoder.empty()) c.model.encoder = k.encoder;
   if (!k.head.empty()) c.model.head = k.head;
+  c.model.maxpool_hidden = k.maxpool_hidden;
   c.features.history = 8;
   c.features.horizon = 4;
   c.features.nodes = 12;
@@ -108,12 +110,14 @@ bool has_id(const gin::Frame& f, int64_t id) {
 class ExportLiveComposition : public ::testing::TestWithParam<Composition> {};
 
 // Every composition that exports: GIN (social + DAP, the default), its V-GRU and max-pool
-// variants, and the single-frame SAC and WCSAC policies (H = 1, no predictor).
+// variants, and the single-frame SAC and WCSAC policies (H = 1, no predictor), SAC also with the
+// max-pool head's per-vehicle hidden layer (model.maxpool_hidden).
 INSTANTIATE_TEST_SUITE_P(
     Compositions, ExportLiveComposition,
     ::testing::Values(Composition{"gin", "gin", "", ""},
                       Composition{"gin_vgru_maxpool", "gin", "vgru", "maxpool"},
-                      Composition{"sac", "sac", "", ""}, Composition{"wcsac", "wcsac", "", ""}),
+                      Composition{"sac", "sac", "", ""}, Composition{"wcsac", "wcsac", "", ""},
+                      Composition{"sac_maxpool_hidden", "sac", "", "", 16}),
     [](const ::testing::TestParamInfo<Composition>& info) { return info.param.label; });
 
 TEST_P(ExportLiveComposition, FilesMatchTheTrainedAgentOnToyEpisodes) {

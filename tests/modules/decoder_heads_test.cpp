@@ -200,6 +200,47 @@ TEST(MaxPoolHead, MaxOverValidVehicles) {
   gm::testing::expect_clone_equal_and_distinct(*head, *copy);
 }
 
+// model.maxpool_hidden: each vehicle's features beside the ego's (slot 0) through a ReLU layer,
+// then Linear + tanh and the max over valid vehicles.
+TEST(MaxPoolHead, HiddenLayerReadsEachVehicleBesideTheEgo) {
+  torch::manual_seed(9);
+  gm::MaxPoolHead head(gm::MaxPoolHeadOptions().in_features(9).out_dim(5).hidden(7));
+  ASSERT_TRUE(head->hidden);
+  EXPECT_EQ(head->hidden->weight.sizes(), (std::vector<int64_t>{7, 18}));
+  const torch::Tensor x = torch::randn({kB, kN, 9});
+  torch::Tensor mask = torch::ones({kB, kN});
+  mask.index_put_({0, 2}, 0.0);
+  const torch::Tensor out = head->forward(x, mask);
+  EXPECT_EQ(out.sizes(), (std::vector<int64_t>{kB, 5}));
+  {
+    torch::NoGradGuard g;
+    for (int64_t b = 0; b < kB; ++b) {
+      torch::Tensor best = torch::full({5}, -2.0);
+      for (int64_t n = 0; n < kN; ++n) {
+        if (mask[b][n].item<float>() == 0.0f) continue;
+        const torch::Tensor in = torch::cat({x[b][n], x[b][0]}).unsqueeze(0);
+        const torch::Tensor local =
+            torch::tanh(head->linear->forward(torch::relu(head->hidden->forward(in))))[0];
+        best = torch::maximum(best, local);
+      }
+      EXPECT_LT(max_abs(out[b], best), 1e-6) << "batch element " << b;
+    }
+    // The ego's row reaches every vehicle's term: changing it changes the output beyond what the
+    // ego's own term could (the other vehicles' terms move too).
+    torch::Tensor x2 = x.clone();
+    x2.index_put_({torch::indexing::Slice(), 0}, x[0][0] * 3.0 + 1.0);
+    torch::Tensor only_ego = torch::zeros({kB, kN});
+    only_ego.index_put_({torch::indexing::Slice(), 1}, 1.0);
+    EXPECT_GT(max_abs(head->forward(x2, only_ego), head->forward(x, only_ego)), 1e-4);
+    torch::Tensor x3 = x.clone();
+    x3.index_put_({0, 2}, 100.0);  // masked
+    EXPECT_TRUE(torch::equal(head->forward(x3, mask), out));
+  }
+  gm::testing::expect_gradients_everywhere(*head, (out * torch::randn_like(out)).sum());
+  auto copy = std::dynamic_pointer_cast<gm::MaxPoolHeadImpl>(head->clone());
+  gm::testing::expect_clone_equal_and_distinct(*head, *copy);
+}
+
 TEST(TrajectoryDecoder, FusedInferenceStepMatchesNativeGru) {
   auto dec = small_decoder();
   dec->eval();
