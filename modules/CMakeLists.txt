@@ -10,7 +10,7 @@ gin_use_pch(gin_modules)
 # if-convert the clamps), and it includes no torch header, so it skips the precompiled header.
 set_source_files_properties(detail/gru_gates.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math"
                                                              SKIP_PRECOMPILE_HEADERS ON)
-# The AVX-512 product kernel: -O3 for its unrolled register tiles, no torch header.
+# The product kernel (AVX-512 and AVX2 forms): -O3 for its unrolled register tiles, no torch header.
 set_source_files_properties(detail/sgemm.cpp PROPERTIES COMPILE_OPTIONS "-O3;-Wno-maybe-uninitialized"
                                                          SKIP_PRECOMPILE_HEADERS ON)
 # The dropout-mask hash loop: -O3 to vectorise it (no torch header).

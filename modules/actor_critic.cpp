@@ -18,7 +18,7 @@ torch::nn::Sequential relu_mlp(int64_t in, int64_t hidden) {
 }
 
 /// A Sequential of Linear / ReLU / Tanh layers, its products through detail::linear (the
-/// AVX-512 kernel where available, torch::linear elsewhere and while tracing).
+/// product kernel where it runs, torch::linear elsewhere and while tracing).
 torch::Tensor mlp_forward(torch::nn::Sequential& mlp, torch::Tensor x) {
   for (const auto& layer : mlp->children()) {
     if (const auto* l = dynamic_cast<torch::nn::LinearImpl*>(layer.get()))

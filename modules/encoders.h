@@ -53,7 +53,7 @@ struct SocialEncoderOptions {
 };
 
 /// GIN's social encoder: graph-conv blocks, then a GRU over time for each node. The blocks
-/// take their node-major form (on the AVX-512 products where the processor has them, see
+/// take their node-major form (on the product kernels where they run, see
 /// GraphConvBlock) for small inputs (B*N*H <= kNodeMajorMaxRows) and wherever those products
 /// are available; else larger inputs take the channels-last oneDNN form.
 /// Masked entries (mask 0) are zeroed at the input and masked nodes' rows of every hop matrix

@@ -92,8 +92,8 @@ torch::Tensor GraphConvBlockImpl::forward_node_major(const torch::Tensor& x,
   const int64_t b = x.size(0), n = x.size(1), t = x.size(2);
   check_adjacency(adjacency, b, k, n);
   const torch::Tensor xc = x.contiguous();
-  // The same form on the AVX-512 products: plain without autograd, else as one autograd node.
-  // (Without AVX-512 the torch operators below are faster than those products' fallbacks.)
+  // The same form on the kernel products: plain without autograd, else as one autograd node.
+  // (Without the kernels the torch operators below are faster than those products' fallbacks.)
   if (detail::kernels_available(xc)) {
     if (!torch::GradMode::is_enabled())
       return detail::graph_block_forward(xc, adjacency, kernel_weights(*this));

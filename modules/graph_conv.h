@@ -38,7 +38,7 @@ struct GraphConvBlockOptions {
 ///    products several times faster than OpenBLAS and the NCHW path;
 ///  - forward_node_major: the same layout with every step a matrix product; the graph product
 ///    comes before the 1x1 conv (both linear, they commute), and the temporal conv is one
-///    product over the temporal windows. Where the processor has AVX-512 it runs as
+///    product over the temporal windows. Where the product kernels run (sgemm.h) it runs as
 ///    detail::graph_block (our own products; one autograd node with its own backward when
 ///    training), the fastest form at every batch size; elsewhere on torch's operators, the
 ///    fastest at batch 1.

@@ -31,7 +31,8 @@ Prepared prepare(const torch::Tensor& x, const torch::Tensor& adjacency,
                  const torch::Tensor& temporal_weight, const torch::Tensor& temporal_bias,
                  const torch::Tensor& residual_weight, const torch::Tensor& residual_bias,
                  bool residual, bool backward) {
-  GIN_CHECK(sgemm_available(), "graph block kernel: needs AVX-512 (see kernels_available)");
+  GIN_CHECK(sgemm_available(),
+            "graph block kernel: the product kernels are off here (see kernels_available)");
   Prepared p;
   auto& s = p.shape;
   s.nodes = x.size(1);

@@ -1,5 +1,5 @@
 #pragma once
-/// The graph-conv block (graph_conv.h) in node-major layout on the AVX-512 product kernel, with
+/// The graph-conv block (graph_conv.h) in node-major layout on the product kernel (sgemm.h), with
 /// its own backward: the form the encoder takes wherever that kernel is available.
 ///
 /// Each sample runs through the whole block in a per-thread scratch that stays in cache

@@ -9,17 +9,16 @@ namespace gin::modules::detail {
 namespace {
 
 /// gathered[k] = A_k^T X for each hop: [K][N*T, C_in], one product [W, V] x [V, T*C_in] each.
-__attribute__((target("avx512f"))) void gather(const GraphBlockShape& s, const float* x,
-                                               const float* adj, float* gathered) {
+__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void gather(
+    const GraphBlockShape& s, const float* x, const float* adj, float* gathered) {
   const int64_t n = s.nodes, width = s.steps * s.cin;
   for (int64_t k = 0; k < s.hops; ++k)
     sgemm_tn(n, width, n, adj + k * n * n, n, x, width, gathered + k * n * width, width, false);
 }
 
 /// colsum[k, w] = sum_v A_k[v, w]: how much of each hop's bias node w receives.
-__attribute__((target("avx512f"))) void column_sums(const GraphBlockShape& s,
-                                                    const float* __restrict adj,
-                                                    float* __restrict colsum) {
+__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void column_sums(
+    const GraphBlockShape& s, const float* __restrict adj, float* __restrict colsum) {
   const int64_t n = s.nodes;
   for (int64_t k = 0; k < s.hops; ++k)
     for (int64_t w = 0; w < n; ++w) {
@@ -29,7 +28,8 @@ __attribute__((target("avx512f"))) void column_sums(const GraphBlockShape& s,
     }
 }
 
-__attribute__((target("avx512f"))) void zero_pad_rows(const GraphBlockShape& s, float* node_rows) {
+__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void zero_pad_rows(
+    const GraphBlockShape& s, float* node_rows) {
   const int64_t pad = s.pad(), c = s.cout;
   std::fill(node_rows, node_rows + pad * c, 0.0f);
   std::fill(node_rows + (pad + s.steps) * c, node_rows + s.padded_steps() * c, 0.0f);
@@ -67,9 +67,9 @@ int64_t graph_block_backward_scratch(const GraphBlockShape& s) {
          s.hops * n + n * s.cout;
 }
 
-__attribute__((target("avx512f"))) void graph_block_forward_sample(
-    const GraphBlockShape& s, const GraphBlockParams& w, const float* x, const float* adjacency,
-    float* padded, float* out, float* scratch) {
+__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void
+graph_block_forward_sample(const GraphBlockShape& s, const GraphBlockParams& w, const float* x,
+                           const float* adjacency, float* padded, float* out, float* scratch) {
   const int64_t n = s.nodes, t_len = s.steps, tp = s.padded_steps(), pad = s.pad();
   const int64_t cin = s.cin, cout = s.cout, g = s.hops * cin, window = s.taps * cout;
   float* gathered = scratch;                                         // [K][N*T, C_in]
@@ -122,10 +122,10 @@ __attribute__((target("avx512f"))) void graph_block_forward_sample(
   }
 }
 
-__attribute__((target("avx512f"))) void graph_block_backward_sample(
-    const GraphBlockShape& s, const GraphBlockParams& w, const float* x, const float* adjacency,
-    const float* padded, const float* out, const float* d_out, float* dx, float* grads,
-    float* scratch) {
+__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void
+graph_block_backward_sample(const GraphBlockShape& s, const GraphBlockParams& w, const float* x,
+                            const float* adjacency, const float* padded, const float* out,
+                            const float* d_out, float* dx, float* grads, float* scratch) {
   const int64_t n = s.nodes, t_len = s.steps, tp = s.padded_steps(), pad = s.pad();
   const int64_t cin = s.cin, cout = s.cout, g = s.hops * cin, window = s.taps * cout;
   const int64_t rows = n * t_len;

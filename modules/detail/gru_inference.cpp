@@ -31,7 +31,7 @@ GruLayerWeights gru_layer_weights(torch::nn::GRUImpl& gru, int64_t layer) {
 bool can_use_inference_gru(const torch::Tensor& input) { return kernel_path(input); }
 
 namespace {
-/// The AVX-512 form: rows are independent sequences, so blocks of kBlockRows rows run through
+/// The kernel form (sgemm.h, AVX-512 or AVX2): rows are independent sequences, so blocks of kBlockRows rows run through
 /// every step and every layer in turn, the input projection computed step by step. Each
 /// block's states and gate buffers stay in the first-level caches, no [B*T, 3H] projection is
 /// ever stored, and there is one parallel region for the whole GRU.
@@ -87,7 +87,7 @@ torch::Tensor gru_final_hidden(torch::nn::GRUImpl& gru, const torch::Tensor& x) 
   torch::Tensor sequence = x.contiguous();
   for (int64_t l = 0; l < layers; ++l) {
     const GruLayerWeights w = gru_layer_weights(gru, l);
-    // Without AVX-512: the input projections of every step in one product ([B*T, 3H]), through
+    // Without the kernels: the input projections of every step in one product ([B*T, 3H]), through
     // oneDNN for tall inputs (tall_linear.h).
     const torch::Tensor gx =
         tall_linear(sequence.view({batch * steps, sequence.size(2)}), w.w_ih, w.b_ih);

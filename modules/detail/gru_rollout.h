@@ -13,7 +13,7 @@
 namespace gin::modules::detail {
 
 /// True when the rollout may replace gru.forward for x: grad mode on, not tracing, float32
-/// CPU, AVX-512 present, and a batch-first GRU with biases, one direction and no inter-layer
+/// CPU, the product kernels on (sgemm_available), and a batch-first GRU with biases, one direction and no inter-layer
 /// dropout.
 bool can_use_training_gru(const torch::nn::GRUImpl& gru, const torch::Tensor& x);
 

@@ -64,8 +64,8 @@ int64_t gru_rollout_scratch_floats(const GruRollout& r, int64_t rows) {
   return rows * (2 * r.dim + 9 * h + layers * h);
 }
 
-__attribute__((target("avx512f"))) void gru_rollout_forward_rows(const GruRollout& d, int64_t r0,
-                                                                 int64_t rows, float* scratch) {
+__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void gru_rollout_forward_rows(
+    const GruRollout& d, int64_t r0, int64_t rows, float* scratch) {
   const int64_t steps = d.steps, h = d.hidden, dim = d.dim, g = 3 * h;
   const int64_t layers = static_cast<int64_t>(d.layers.size());
   const bool decoder = d.given == nullptr;
@@ -111,10 +111,8 @@ __attribute__((target("avx512f"))) void gru_rollout_forward_rows(const GruRollou
   }
 }
 
-__attribute__((target("avx512f"))) void gru_rollout_backward_rows(const GruRollout& d,
-                                                                  const GruRolloutGrads& grad,
-                                                                  int64_t r0, int64_t rows,
-                                                                  float* scratch) {
+__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void gru_rollout_backward_rows(
+    const GruRollout& d, const GruRolloutGrads& grad, int64_t r0, int64_t rows, float* scratch) {
   const int64_t steps = d.steps, h = d.hidden, dim = d.dim, g = 3 * h;
   const int64_t layers = static_cast<int64_t>(d.layers.size());
   const bool decoder = d.given == nullptr;

@@ -1,6 +1,6 @@
 #pragma once
-/// Matrix products for the encoder's inference paths: the AVX-512 kernel (sgemm.h) where the
-/// processor has it, torch's products otherwise. Not differentiable: callers use them only
+/// Matrix products for the encoder's inference paths: the product kernel (sgemm.h, AVX-512 or
+/// AVX2) where it runs, torch's products otherwise. Not differentiable: callers use them only
 /// when kernel_path() says so (grad mode off, no TorchScript trace, float32 on the CPU).
 #include <ATen/Parallel.h>
 #include <torch/types.h>
@@ -11,10 +11,10 @@
 namespace gin::modules::detail {
 
 /// True when these products may replace torch's for x: no autograd, no trace, float32 CPU.
-/// (The AVX-512 check is inside: without it they fall back to torch and stay correct.)
+/// (The kernel check is inside: without the kernels they fall back to torch and stay correct.)
 bool kernel_path(const torch::Tensor& x);
 
-/// True when the AVX-512 kernel serves x: present on this processor, float32 CPU, no trace.
+/// True when the product kernel serves x: it runs here (sgemm_available), float32 CPU, no trace.
 bool kernels_available(const torch::Tensor& x);
 
 /// True when a custom autograd node built on these products may stand in for torch's operators
@@ -35,7 +35,7 @@ void matmul_tn_into(const torch::Tensor& out, const torch::Tensor& a, const torc
                     bool accumulate = false);
 
 /// torch::linear (x [..., In], weight [Out, In], bias [Out] or undefined -> [..., Out]) on the
-/// AVX-512 products where kernels_available: plain without autograd, else one autograd node
+/// kernel products where kernels_available: plain without autograd, else one autograd node
 /// whose backward is one product for the input and one transposed product for the weight.
 /// Elsewhere torch::linear itself.
 torch::Tensor linear(const torch::Tensor& x, const torch::Tensor& weight,

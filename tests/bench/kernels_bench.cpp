@@ -1,7 +1,8 @@
-// The AVX-512 product kernel (modules/detail/sgemm.h) on the shapes the encoder, the GRUs and
-// their backward passes use, one thread, in GFLOP/s (counter gflops):
+// The product kernel (modules/detail/sgemm.h) on the shapes the encoder, the GRUs and their
+// backward passes use, one thread, in GFLOP/s (counter gflops), in the instruction set
+// kernel_isa() picks (GIN_KERNELS=avx2 runs the AVX2 form on an AVX-512 processor):
 //   ./build/release/tests/bench/bench_kernels
-// Prints figures only; without AVX-512 it reports that and skips.
+// Prints figures only; where the kernels are off it reports that and skips.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -26,7 +27,8 @@ std::vector<float> random_floats(int64_t n) {
 template <class Product>
 void time_product(benchmark::State& state, const Product& product) {
   if (!gd::sgemm_available()) {
-    state.SkipWithError("no AVX-512 on this processor");
+    state.SkipWithError(
+        "the product kernels are off here (GIN_KERNELS, or neither AVX-512F nor AVX2)");
     return;
   }
   const int64_t m = state.range(0), n = state.range(1), k = state.range(2);
@@ -36,6 +38,7 @@ void time_product(benchmark::State& state, const Product& product) {
     product(m, n, k, a.data(), b.data(), c.data());
     benchmark::DoNotOptimize(c.data());
   }
+  state.SetLabel(gd::kernel_isa_name(gd::kernel_isa()));
   state.counters["gflops"] =
       benchmark::Counter(2.0 * m * n * k * state.iterations() * 1e-9, benchmark::Counter::kIsRate);
 }

@@ -35,7 +35,7 @@ namespace gf = gin::features;
 
 namespace {
 
-/// Largest |policy.pt - agent| accepted (the agent runs the AVX-512 kernels where the processor
+/// Largest |policy.pt - agent| accepted (the agent runs the product kernels where the processor
 /// has them, the files the traced torch operators).
 constexpr double kTolerance = 1e-5;
 constexpr long kTrainSteps = 300;

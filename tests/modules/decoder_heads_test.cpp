@@ -253,8 +253,8 @@ TEST(TrajectoryDecoder, FusedInferenceStepMatchesNativeGru) {
   EXPECT_GT(max_abs(native.displacements, in.last.unsqueeze(2)), 1e-4);
 }
 
-// In training with autograd the whole rollout is one node where the processor has AVX-512
-// (detail/gru_rollout.h; elsewhere the step-wise form runs and this checks that one). Both
+// In training with autograd the whole rollout is one node where the product kernels run
+// (AVX-512 or AVX2, detail/gru_rollout.h; elsewhere the step-wise form runs and this checks that one). Both
 // must equal the decoder written out step by step with torch::nn::GRU's forward and the same
 // random draws (per step: the dropout mask, then the teacher-forcing coin): values, and the
 // gradients of every parameter, the initial state, the last displacement and the teacher.
@@ -319,7 +319,7 @@ TEST(TrajectoryDecoder, TrainingRolloutEqualsStepwiseTorchDecoder) {
 }
 
 // With autograd the decoder runs on the training rollout (detail/gru_rollout.h) where the
-// processor has AVX-512: its positions and every gradient equal a decoder written out with
+// product kernels run (AVX-512 or AVX2): its positions and every gradient equal a decoder written out with
 // torch::nn::GRU's own forward (teacher forcing 1, no dropout: deterministic).
 TEST(TrajectoryDecoder, TrainingStepsEqualTorchGruInValuesAndGradients) {
   gm::TrajectoryDecoder dec(

@@ -70,7 +70,7 @@ TEST(GraphConvBlock, MatchesConv2dReference) {
     ASSERT_EQ(ours.sizes(), (std::vector<int64_t>{kB, kN, kH, cout}));
     const torch::Tensor ref = reference_block(*block, x, a);
     EXPECT_LT(max_abs(ours, ref.permute({0, 3, 2, 1})), 1e-4) << "C_out " << cout;
-    {  // without autograd the same form runs on detail::matmul (AVX-512 where available)
+    {  // without autograd the same form runs on detail::matmul (the product kernels where they run)
       torch::NoGradGuard no_grad;
       const torch::Tensor kernels =
           block->forward_node_major(x.permute({0, 3, 2, 1}).contiguous(), a);
@@ -373,8 +373,8 @@ TEST(SocialEncoder, FusedInferenceGruMatchesNativeGru) {
 }
 
 TEST(SocialEncoder, LargeBatchEqualsSmallBatchChunks) {
-  // 60 x 6 x 8 rows take the large-batch form (channels-last, or the AVX-512 node-major form
-  // where available); chunks of 3 take the small-batch node-major form.
+  // 60 x 6 x 8 rows take the large-batch form (channels-last, or the node-major kernel form
+  // where the product kernels run); chunks of 3 take the small-batch node-major form.
   torch::NoGradGuard g;
   auto enc = small_social();
   torch::manual_seed(12);

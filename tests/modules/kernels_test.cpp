@@ -15,6 +15,16 @@
 
 namespace gd = gin::modules::detail;
 
+namespace {
+/// The instruction sets of the product kernel this processor runs (none, avx2, or both).
+std::vector<gd::KernelIsa> kernel_isas_here() {
+  std::vector<gd::KernelIsa> out;
+  for (gd::KernelIsa isa : {gd::KernelIsa::avx2, gd::KernelIsa::avx512})
+    if (static_cast<int>(isa) <= static_cast<int>(gd::processor_kernel_isa())) out.push_back(isa);
+  return out;
+}
+}  // namespace
+
 // The oneDNN path (many rows) and the small path both equal torch::linear, values and gradients.
 TEST(TallLinear, EqualsLinearInValuesAndGradients) {
   torch::manual_seed(5);
@@ -86,32 +96,53 @@ TEST(GruGates, MatchTorchCellFormula) {
   EXPECT_EQ(out.narrow(1, hidden, hidden).abs().sum().item<double>(), 0.0);
 }
 
-// The AVX-512 product equals torch's over tile edges (rows 1..13, columns 1..130), overlapping
-// row strides, bias, accumulation and ReLU.
+// The product equals torch's, in every instruction set this processor runs, over the tile
+// edges of both (rows 1..13; columns 1..130 around the 8- and 16-float vectors and the 16- and
+// 64-column panels), the AVX2 form's row blocks (300 rows of K 64 are two), overlapping row
+// strides, bias, accumulation and ReLU.
 TEST(Sgemm, EqualsTorchProductOverShapesAndOptions) {
-  if (!gd::sgemm_available()) GTEST_SKIP() << "this processor has no AVX-512F";
-  torch::manual_seed(7);
-  for (int64_t m : {1, 5, 6, 7, 13, 61})
-    for (int64_t n : {1, 15, 16, 17, 64, 65, 130, 192})
-      for (int64_t k : {1, 10, 64}) {
-        const torch::Tensor a = torch::randn({m, k + 3}).narrow(1, 1, k);  // row stride k + 3
-        const torch::Tensor b = torch::randn({k, n});
-        const torch::Tensor bias = torch::randn({n});
-        const torch::Tensor old = torch::randn({m, n});
-        for (int variant = 0; variant < 4; ++variant) {
-          const bool accumulate = variant & 1, relu = variant & 2;
-          torch::Tensor c = old.clone();
-          gd::sgemm(m, n, k, a.data_ptr<float>(), a.stride(0), b.data_ptr<float>(), n,
-                    variant == 0 ? nullptr : bias.data_ptr<float>(), c.data_ptr<float>(), n,
-                    accumulate, relu);
-          torch::Tensor ref = torch::mm(a, b);
-          if (variant != 0) ref += bias;
-          if (accumulate) ref += old;
-          if (relu) ref = ref.relu();
-          ASSERT_LT((c - ref).abs().max().item<double>(), 1e-4)
-              << m << "x" << k << "x" << n << " variant " << variant;
+  if (kernel_isas_here().empty()) GTEST_SKIP() << "this processor has neither AVX-512F nor AVX2";
+  for (gd::KernelIsa isa : kernel_isas_here()) {
+    SCOPED_TRACE(gd::kernel_isa_name(isa));
+    const gd::ScopedKernelIsa use(isa);
+    torch::manual_seed(7);
+    for (int64_t m : {1, 5, 6, 7, 13, 61, 300})
+      for (int64_t n : {1, 7, 8, 9, 15, 16, 17, 33, 64, 65, 130, 192})
+        for (int64_t k : {1, 10, 64}) {
+          const torch::Tensor a = torch::randn({m, k + 3}).narrow(1, 1, k);  // row stride k + 3
+          const torch::Tensor b = torch::randn({k, n});
+          const torch::Tensor bias = torch::randn({n});
+          const torch::Tensor old = torch::randn({m, n});
+          for (int variant = 0; variant < 4; ++variant) {
+            const bool accumulate = variant & 1, relu = variant & 2;
+            torch::Tensor c = old.clone();
+            gd::sgemm(m, n, k, a.data_ptr<float>(), a.stride(0), b.data_ptr<float>(), n,
+                      variant == 0 ? nullptr : bias.data_ptr<float>(), c.data_ptr<float>(), n,
+                      accumulate, relu);
+            torch::Tensor ref = torch::mm(a, b);
+            if (variant != 0) ref += bias;
+            if (accumulate) ref += old;
+            if (relu) ref = ref.relu();
+            ASSERT_LT((c - ref).abs().max().item<double>(), 1e-4)
+                << m << "x" << k << "x" << n << " variant " << variant;
+          }
         }
-      }
+  }
+}
+
+// Asking for an instruction set this processor lacks is an error that names it.
+TEST(Sgemm, RefusesAnInstructionSetThisProcessorLacks) {
+  if (gd::processor_kernel_isa() == gd::KernelIsa::avx512)
+    GTEST_SKIP() << "this processor runs every form";
+  const gd::KernelIsa before = gd::kernel_isa();
+  try {
+    const gd::ScopedKernelIsa use(gd::KernelIsa::avx512);
+    FAIL() << "avx512 accepted on a processor without it";
+  } catch (const gin::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("avx512: this processor has"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(gd::kernel_isa(), before);  // unchanged by the refusal
 }
 
 // The tensor wrappers: overlapping windows of a padded sequence (rows of a that overlap), and
@@ -142,24 +173,28 @@ TEST(Sgemm, WrappersEqualTorchWithOverlappingWindows) {
 
 // The transposed-A form (weight gradients): a reduction over K rows, across its cache chunks.
 TEST(Sgemm, TransposedFormEqualsTorchOverLongReductions) {
-  if (!gd::sgemm_available()) GTEST_SKIP() << "this processor has no AVX-512F";
-  torch::manual_seed(9);
-  for (int64_t k : {1, 255, 256, 257, 1000})
-    for (int64_t m : {5, 64, 192})
-      for (int64_t n : {7, 64, 192}) {
-        const torch::Tensor a = torch::randn({k, m + 2}).narrow(1, 0, m);  // [K, M], lda M + 2
-        const torch::Tensor b = torch::randn({k, n});
-        const torch::Tensor old = torch::randn({m, n});
-        for (bool accumulate : {false, true}) {
-          torch::Tensor c = old.clone();
-          gd::sgemm_tn(m, n, k, a.data_ptr<float>(), a.stride(0), b.data_ptr<float>(), n,
-                       c.data_ptr<float>(), n, accumulate);
-          torch::Tensor ref = torch::mm(a.t(), b);
-          if (accumulate) ref += old;
-          ASSERT_LT((c - ref).abs().max().item<double>(), 1e-3 * std::sqrt(double(k)))
-              << k << " rows, " << m << "x" << n << (accumulate ? " accumulated" : "");
+  if (kernel_isas_here().empty()) GTEST_SKIP() << "this processor has neither AVX-512F nor AVX2";
+  for (gd::KernelIsa isa : kernel_isas_here()) {
+    SCOPED_TRACE(gd::kernel_isa_name(isa));
+    const gd::ScopedKernelIsa use(isa);
+    torch::manual_seed(9);
+    for (int64_t k : {1, 255, 256, 257, 1000})
+      for (int64_t m : {5, 64, 192})
+        for (int64_t n : {7, 64, 192}) {
+          const torch::Tensor a = torch::randn({k, m + 2}).narrow(1, 0, m);  // [K, M], lda M + 2
+          const torch::Tensor b = torch::randn({k, n});
+          const torch::Tensor old = torch::randn({m, n});
+          for (bool accumulate : {false, true}) {
+            torch::Tensor c = old.clone();
+            gd::sgemm_tn(m, n, k, a.data_ptr<float>(), a.stride(0), b.data_ptr<float>(), n,
+                         c.data_ptr<float>(), n, accumulate);
+            torch::Tensor ref = torch::mm(a.t(), b);
+            if (accumulate) ref += old;
+            ASSERT_LT((c - ref).abs().max().item<double>(), 1e-3 * std::sqrt(double(k)))
+                << k << " rows, " << m << "x" << n << (accumulate ? " accumulated" : "");
+          }
         }
-      }
+  }
 }
 
 // The encoders' training GRU (detail::gru_rollout_final_states, one autograd node over every
@@ -173,7 +208,7 @@ TEST(TrainingGru, EqualsTorchGruInValuesAndGradients) {
       torch::nn::GRU gru(torch::nn::GRUOptions(5, hidden).num_layers(2).batch_first(true));
       const torch::Tensor x = torch::randn({rows, 6, 5}, torch::requires_grad());
       const torch::Tensor h0 = torch::randn({2, rows, hidden}, torch::requires_grad());
-      if (!gd::can_use_training_gru(*gru, x)) GTEST_SKIP() << "no AVX-512F: torch's GRU is used";
+      if (!gd::can_use_training_gru(*gru, x)) GTEST_SKIP() << "kernels off: torch's GRU is used";
       {
         torch::NoGradGuard no_grad;
         EXPECT_FALSE(gd::can_use_training_gru(*gru, x));
