@@ -8,9 +8,9 @@
 
 TEST(Metrics, AggregateByHand) {
   std::vector<gin::EpisodeSummary> eps(3);
-  eps[0] = {10.0, 0.0, 200.0, 100, true, false, "goal"};
-  eps[1] = {-2.0, 30.0, 50.0, 40, false, true, "collision"};
-  eps[2] = {4.0, 0.0, 120.0, 300, false, false, "time_limit"};
+  eps[0] = {10.0, 0.0, 200.0, 100, true, false, "goal", {}};
+  eps[1] = {-2.0, 30.0, 50.0, 40, false, true, "collision", {}};
+  eps[2] = {4.0, 0.0, 120.0, 300, false, false, "time_limit", {}};
   const auto m = gin::aggregate(eps);
   EXPECT_EQ(m.episodes, 3);
   EXPECT_DOUBLE_EQ(m.episode_return.mean, 4.0);
