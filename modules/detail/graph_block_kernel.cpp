@@ -9,8 +9,7 @@ namespace gin::modules::detail {
 namespace {
 
 /// gathered[k] = A_k^T X for each hop: [K][N*T, C_in], one product [W, V] x [V, T*C_in] each.
-__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void gather(
-    const GraphBlockShape& s, const float* x, const float* adj, float* gathered) {
+void gather(const GraphBlockShape& s, const float* x, const float* adj, float* gathered) {
   const int64_t n = s.nodes, width = s.steps * s.cin;
   for (int64_t k = 0; k < s.hops; ++k)
     sgemm_tn(n, width, n, adj + k * n * n, n, x, width, gathered + k * n * width, width, false);

@@ -299,30 +299,6 @@ __attribute__((target("avx2,fma"))) void product_rows(int64_t m, int64_t n, int6
                                                       const float* a, int64_t lda, const float* b,
                                                       int64_t ldb, const float* bias, float* c,
                                                       int64_t ldc, const float* add, int64_t ldadd,
-                                                      bool relu);
-
-template <bool TransA>
-__attribute__((target("avx2,fma"))) void product(int64_t m, int64_t n, int64_t k, const float* a,
-                                                 int64_t lda, const float* b, int64_t ldb,
-                                                 const float* bias, float* c, int64_t ldc,
-                                                 const float* add, int64_t ldadd, bool relu) {
-  // Blocks of rows whose A (about 64 KB) stays in cache while every column panel passes over
-  // them: with 16-column panels, a wide N would otherwise stream all of A once per panel.
-  const int64_t row_block =
-      std::max<int64_t>(kRows, 16384 / std::max<int64_t>(1, k) / kRows * kRows);
-  const int64_t row_step = TransA ? 1 : lda;
-  for (int64_t i0 = 0; i0 < m; i0 += row_block) {
-    const int64_t rows = std::min(row_block, m - i0);
-    product_rows<TransA>(rows, n, k, a + i0 * row_step, lda, b, ldb, bias, c + i0 * ldc, ldc,
-                         add == nullptr ? nullptr : add + i0 * ldadd, ldadd, relu);
-  }
-}
-
-template <bool TransA>
-__attribute__((target("avx2,fma"))) void product_rows(int64_t m, int64_t n, int64_t k,
-                                                      const float* a, int64_t lda, const float* b,
-                                                      int64_t ldb, const float* bias, float* c,
-                                                      int64_t ldc, const float* add, int64_t ldadd,
                                                       bool relu) {
   for (int64_t j = 0; j < n; j += 8 * kVectors) {
     const int64_t cols = n - j < 8 * kVectors ? n - j : 8 * kVectors;
@@ -349,6 +325,23 @@ __attribute__((target("avx2,fma"))) void product_rows(int64_t m, int64_t n, int6
       column_panel<1, TransA, false>(m, k, a, lda, bj, ldb, biasj, cj, ldc, addj, ldadd, relu,
                                      tail);
     }
+  }
+}
+
+template <bool TransA>
+__attribute__((target("avx2,fma"))) void product(int64_t m, int64_t n, int64_t k, const float* a,
+                                                 int64_t lda, const float* b, int64_t ldb,
+                                                 const float* bias, float* c, int64_t ldc,
+                                                 const float* add, int64_t ldadd, bool relu) {
+  // Blocks of rows whose A (about 64 KB) stays in cache while every column panel passes over
+  // them: with 16-column panels, a wide N would otherwise stream all of A once per panel.
+  const int64_t row_block =
+      std::max<int64_t>(kRows, 16384 / std::max<int64_t>(1, k) / kRows * kRows);
+  const int64_t row_step = TransA ? 1 : lda;
+  for (int64_t i0 = 0; i0 < m; i0 += row_block) {
+    const int64_t rows = std::min(row_block, m - i0);
+    product_rows<TransA>(rows, n, k, a + i0 * row_step, lda, b, ldb, bias, c + i0 * ldc, ldc,
+                         add == nullptr ? nullptr : add + i0 * ldadd, ldadd, relu);
   }
 }
 
