@@ -30,16 +30,16 @@ void save_modules(const modules::ContextEncoder& encoder, const modules::Traject
   decoder->save(dec);
   archive.write("encoder", enc);
   archive.write("decoder", dec);
-  archive.write("encoder_kind", c10::IValue(encoder->options.kind()));
+  archive.write("encoder_kind", c10::IValue(std::string(config::name_of(encoder->options.kind()))));
 }
 
 void load_modules(torch::serialize::InputArchive& archive, modules::ContextEncoder& encoder,
                   modules::TrajectoryDecoder& decoder, const std::string& source) {
   c10::IValue kind;
-  if (archive.try_read("encoder_kind", kind) && kind.isString() &&
-      kind.toStringRef() != encoder->options.kind())
+  const std::string built = config::name_of(encoder->options.kind());
+  if (archive.try_read("encoder_kind", kind) && kind.isString() && kind.toStringRef() != built)
     throw CheckpointError(source + ": holds a '" + kind.toStringRef() +
-                          "' encoder, the configuration builds '" + encoder->options.kind() + "'");
+                          "' encoder, the configuration builds '" + built + "'");
   torch::serialize::InputArchive enc, dec;
   archive.read("encoder", enc);
   archive.read("decoder", dec);

@@ -42,29 +42,27 @@ torch::Tensor name_tensor(const std::string& name) {
   return torch::tensor(chars);
 }
 
-bool single_frame(const AlgoOptions& algo) { return algo.name == "sac" || algo.name == "wcsac"; }
+bool single_frame(const AlgoOptions& algo) {
+  return algo.name == AlgoKind::sac || algo.name == AlgoKind::wcsac;
+}
 
 /// The composition's name; throws ConfigError for what the table in wcsac.h does not have
 /// (gin/config.cpp rejects these when a file is read; options built in code land here).
 std::string composition_name(const AgentOptions& o) {
-  const std::string& name = o.algo.name;
-  const std::string& encoder = o.model.encoder;
+  const EncoderKind encoder = o.model.encoder;
   if (single_frame(o.algo)) {
-    if (encoder != "none")
-      throw ConfigError("algo.name " + name +
-                        " uses the single-frame state: model.encoder must be "
-                        "'none' (got '" +
-                        encoder +
-                        "'); for an encoder use algo.name gin with "
-                        "algo.cost_constraint " +
-                        (name == "sac" ? "false" : "true"));
-    return name;
+    if (encoder != EncoderKind::none)
+      throw ConfigError(std::string("algo.name ") + config::name_of(o.algo.name) +
+                        " uses the single-frame state: model.encoder must be 'none' (got '" +
+                        config::name_of(encoder) +
+                        "'); for an encoder use algo.name gin with algo.cost_constraint " +
+                        (o.algo.name == AlgoKind::sac ? "false" : "true"));
+    return config::name_of(o.algo.name);
   }
-  if (name != "gin") throw ConfigError("algo.name '" + name + "' is not one of: sac, wcsac, gin");
-  if (encoder == "hmm") return "gin-hmm";
-  if (encoder != "social" && encoder != "vgru" && encoder != "random_noise")
-    throw ConfigError("algo.name gin needs model.encoder social, vgru, random_noise or hmm (got '" +
-                      encoder + "')");
+  if (encoder == EncoderKind::hmm) return "gin-hmm";
+  if (encoder == EncoderKind::none)
+    throw ConfigError(
+        "algo.name gin needs model.encoder social, vgru, random_noise or hmm (got 'none')");
   return "gin";
 }
 
@@ -147,7 +145,7 @@ Wcsac::Wcsac(const AgentOptions& options)
   // The state encoder (and, for GIN, the predictor sharing its encoder).
   if (single_frame(algo)) {
     state_encoder_ = single_frame_encoder(model.scale_inputs);
-  } else if (model.encoder == "hmm") {
+  } else if (model.encoder == EncoderKind::hmm) {
     state_encoder_ = hmm_state_encoder(read_hmm(options_), history);
   } else {
     // Built as offline pretraining builds them (seeds "torch-encoder", "noise").
@@ -156,7 +154,8 @@ Wcsac::Wcsac(const AgentOptions& options)
     encoder = built.encoder;
     decoder = built.decoder;
     state_encoder_ = context_state_encoder(encoder, history, algo.rl_grad_to_encoder);
-    if (algo.prediction && (model.encoder == "social" || model.encoder == "vgru"))
+    if (algo.prediction &&
+        (model.encoder == EncoderKind::social || model.encoder == EncoderKind::vgru))
       predictor_ = std::make_unique<OnlinePredictor>(encoder, decoder, options_.features, algo,
                                                      options_.seed);
   }
@@ -179,7 +178,7 @@ Wcsac::Wcsac(const AgentOptions& options)
   torch::manual_seed(derive_seed(options_.seed, "torch"));
   const int64_t context_features = state_encoder_->context_features();
   const int64_t state_dim = model.fusion_dim + replay::kPathFeatureCount;
-  if (model.head == "maxpool") {
+  if (model.head == HeadKind::maxpool) {
     maxpool_head = modules::MaxPoolHead(modules::MaxPoolHeadOptions()
                                             .in_features(context_features)
                                             .out_dim(model.fusion_dim)
@@ -206,7 +205,7 @@ Wcsac::Wcsac(const AgentOptions& options)
       std::make_unique<torch::optim::Adam>(actor->parameters(), torch::optim::AdamOptions(algo.lr));
   beta_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{beta_raw},
                                                          torch::optim::AdamOptions(algo.lr));
-  if (algo.name != "sac" && algo.cost_constraint) {
+  if (algo.name != AlgoKind::sac && algo.cost_constraint) {
     cost_critic_ = std::make_unique<CostCritic>(state_dim, model, algo, cost_limit_);
     cost = cost_critic_->cost;
     cost_target = cost_critic_->cost_target;
@@ -221,13 +220,13 @@ Wcsac::~Wcsac() = default;
 int Wcsac::history() const { return state_encoder_->history(); }
 
 std::string Wcsac::state_kind() const {
-  if (encoder) return encoder->options.kind();
-  return options_.model.encoder == "hmm" ? "hmm" : "single_frame";
+  if (encoder) return config::name_of(encoder->options.kind());
+  return options_.model.encoder == EncoderKind::hmm ? "hmm" : "single_frame";
 }
 
 torch::Tensor Wcsac::policy_action(const std::vector<torch::Tensor>& in) {
   GIN_CHECK(in.size() == 5, "policy_action: 5 inputs expected, got " << in.size());
-  if (state_kind() == "hmm")
+  if (options_.model.encoder == EncoderKind::hmm)
     throw Error("the HMM state is filtered in Eigen, outside torch: it cannot be traced");
   features::SocialGraphBatch graph;
   graph.nodes = in[0];

@@ -26,12 +26,11 @@ modules::ExportReport export_checkpoint(const Config& config, const std::string&
   agent->load(checkpoint_dir);
   auto* w = dynamic_cast<algos::Wcsac*>(agent.get());
   GIN_CHECK(w != nullptr, "gin export: the agent is not algos::Wcsac");
-  const std::string kind = w->state_kind();
-  if (kind == "hmm" || kind == "random_noise")
-    throw UsageError("gin export: this run's state encoder (model.encoder " + kind +
-                     ") cannot be "
-                     "exported: " +
-                     (kind == "hmm"
+  const EncoderKind encoder = config.model.encoder;
+  if (encoder == EncoderKind::hmm || encoder == EncoderKind::random_noise)
+    throw UsageError(std::string("gin export: this run's state encoder (model.encoder ") +
+                     config::name_of(encoder) + ") cannot be exported: " +
+                     (encoder == EncoderKind::hmm
                           ? "the HMM posterior is filtered in Eigen, outside torch, so there is "
                             "no graph to trace"
                           : "it draws new noise at every step, so there is no deterministic "
@@ -43,8 +42,8 @@ modules::ExportReport export_checkpoint(const Config& config, const std::string&
   if (w->has_predictor())
     model.predictor = modules::predictor_function(w->encoder, w->decoder, config.features.horizon);
   model.modules = w->policy_modules();
-  model.encoder_kind = kind;
-  model.head_kind = config.model.head;
+  model.encoder_kind = w->state_kind();
+  model.head_kind = config::name_of(config.model.head);
   model.action_dim = w->actor->options.action_dim();
   return modules::export_torchscript(out_dir, model, export_sizes(config, w->history()),
                                      config.seed);

@@ -133,7 +133,9 @@ std::string scalar_text(const YAML::Node& node) {
 
 template <class T>
 constexpr const char* type_name() {
-  if constexpr (std::is_same_v<T, bool>)
+  if constexpr (std::is_enum_v<T>)
+    return "a name";
+  else if constexpr (std::is_same_v<T, bool>)
     return "true or false";
   else if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>)
     return "a non-negative integer";
@@ -199,12 +201,19 @@ struct Reader {
     const YAML::Node node = map[name];
     if (!node.IsDefined() || node.IsNull()) return;  // keep the default
     const std::string key = prefix + name;
-    value = convert<T>(key, node);
+    if constexpr (std::is_enum_v<T>) {
+      const std::string text = convert<std::string>(key, node);
+      if (!config::parse_name(text, value))
+        fail(key, node, "'" + text + "' is not allowed: " + config::names_rule<T>().describe());
+      return;
+    } else {
+      value = convert<T>(key, node);
+    }
     if constexpr (std::is_same_v<T, std::string>) {
       if (!rule.choices.empty() &&
           std::find(rule.choices.begin(), rule.choices.end(), value) == rule.choices.end())
         fail(key, node, "'" + value + "' is not allowed: " + rule.describe());
-    } else if constexpr (!std::is_same_v<T, bool>) {
+    } else if constexpr (!std::is_same_v<T, bool> && !std::is_enum_v<T>) {
       if (rule.has_interval() && !rule.allows(static_cast<double>(value)))
         fail(key, node, node.Scalar() + " is out of range: allowed " + rule.describe());
     }
@@ -266,7 +275,9 @@ struct Writer {
   template <class T>
   void operator()(const char* name, T& value, const char* doc, const Rule& = {}) {
     std::string text;
-    if constexpr (std::is_same_v<T, std::string>)
+    if constexpr (std::is_enum_v<T>)
+      text = quote(config::name_of(value));
+    else if constexpr (std::is_same_v<T, std::string>)
       text = quote(value);
     else if constexpr (std::is_same_v<T, bool>)
       text = value ? "true" : "false";
@@ -362,18 +373,20 @@ struct CrossProblem {
 /// rejects what `gin train` would (make_agent relies on them).
 std::vector<CrossProblem> across_sections(const Config& c) {
   std::vector<CrossProblem> problems;
-  const std::string& algo = c.algo.name;
-  const std::string& encoder = c.model.encoder;
-  if ((algo == "sac" || algo == "wcsac") && encoder != "none") {
+  const AlgoKind algo = c.algo.name;
+  const std::string algo_name = config::name_of(algo);
+  const std::string encoder = config::name_of(c.model.encoder);
+  const bool single_frame = algo == AlgoKind::sac || algo == AlgoKind::wcsac;
+  if (single_frame && c.model.encoder != EncoderKind::none) {
     const std::string instead = std::string("; for a social context use algo.name gin") +
-                                (algo == "sac" ? " with algo.cost_constraint false" : "");
+                                (algo == AlgoKind::sac ? " with algo.cost_constraint false" : "");
     problems.push_back(
-        {{{"model.encoder", "'" + encoder + "' is not allowed with algo.name " + algo +
+        {{{"model.encoder", "'" + encoder + "' is not allowed with algo.name " + algo_name +
                                 " (the single-frame state): allowed: none" + instead},
-          {"algo.name", "'" + algo + "' is not allowed with model.encoder " + encoder +
+          {"algo.name", "'" + algo_name + "' is not allowed with model.encoder " + encoder +
                             ": the single-frame state needs model.encoder none" + instead}}});
   }
-  if (algo == "gin" && encoder == "none")
+  if (algo == AlgoKind::gin && c.model.encoder == EncoderKind::none)
     problems.push_back({{{"model.encoder",
                           "'none' is not allowed with algo.name gin: allowed: social, vgru, "
                           "random_noise, hmm; for the single-frame state use algo.name sac or "

@@ -40,7 +40,9 @@ struct Config {
   }
 
   /// The label runs are grouped by in tables and plots (log.method, else algo.name).
-  std::string method_label() const { return log.method.empty() ? algo.name : log.method; }
+  std::string method_label() const {
+    return log.method.empty() ? config::name_of(algo.name) : log.method;
+  }
 };
 
 /// Reads a YAML file, applies `--set` overrides ("section.key=value"), validates.

@@ -1,7 +1,11 @@
 #pragma once
 /// Rules that a configuration value must satisfy, used by the options structs' visit().
+#include <array>
+#include <cstddef>
 #include <limits>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gin::config {
@@ -73,6 +77,52 @@ inline Rule one_of(std::vector<std::string> choices) {
   Rule r;
   r.choices = std::move(choices);
   return r;
+}
+
+/// A key whose value is one of a fixed set of names, read once into the enum E. Specialise for E:
+///   template <> struct Names<E> { static constexpr std::array<std::pair<E, const char*>, 2>
+///   entries{{{E::a, "a"}, {E::b, "b"}}}; };
+/// The config reader then accepts exactly those names (an error lists them), the writer and
+/// name_of give them back, and the code compares enum values instead of strings.
+template <class E>
+struct Names;
+
+/// The configuration name of an enum value ("?" for a value outside the table).
+template <class E>
+const char* name_of(E value) {
+  for (const auto& entry : Names<E>::entries)
+    if (entry.first == value) return entry.second;
+  return "?";
+}
+
+/// The enum value named `text`; false (value untouched) when no entry has that name.
+template <class E>
+bool parse_name(const std::string& text, E& value) {
+  for (const auto& entry : Names<E>::entries)
+    if (text == entry.second) {
+      value = entry.first;
+      return true;
+    }
+  return false;
+}
+
+/// The rule an enum key obeys: one of its names, in table order.
+template <class E>
+Rule names_rule() {
+  std::vector<std::string> names;
+  for (const auto& entry : Names<E>::entries) names.emplace_back(entry.second);
+  return one_of(std::move(names));
+}
+
+/// The enum value named `text`, for code that holds a name (tests, tools); throws
+/// std::invalid_argument naming the allowed names otherwise. Configuration files go through the
+/// reader, whose errors also name the file, line and key.
+template <class E>
+E named(const std::string& text) {
+  E value{};
+  if (!parse_name(text, value))
+    throw std::invalid_argument("'" + text + "' is not allowed: " + names_rule<E>().describe());
+  return value;
 }
 
 /// A cross-field problem found after reading: the key it is reported against and why.

@@ -3,7 +3,6 @@
 #include <ATen/CPUGeneratorImpl.h>
 
 #include "gin/error.h"
-#include "gin/options/model.h"
 #include "modules/detail/gru_inference.h"
 #include "modules/detail/gru_rollout.h"
 #include "modules/detail/matmul.h"
@@ -164,8 +163,8 @@ void ContextEncoderImpl::reset() {
   social = nullptr;
   vgru = nullptr;
   random_noise = nullptr;
-  const std::string& kind = options.kind();
-  if (kind == "social") {
+  const EncoderKind kind = options.kind();
+  if (kind == EncoderKind::social) {
     social = register_module("social", SocialEncoder(SocialEncoderOptions(options.in_channels())
                                                          .channels(options.channels())
                                                          .blocks(options.blocks())
@@ -173,18 +172,18 @@ void ContextEncoderImpl::reset() {
                                                          .temporal_kernel(options.temporal_kernel())
                                                          .gru_layers(options.gru_layers())
                                                          .gru_hidden(options.gru_hidden())));
-  } else if (kind == "vgru") {
+  } else if (kind == EncoderKind::vgru) {
     vgru = register_module("vgru", VanillaGruEncoder(VanillaGruEncoderOptions(options.in_channels())
                                                          .gru_layers(options.gru_layers())
                                                          .gru_hidden(options.gru_hidden())));
-  } else if (kind == "random_noise") {
+  } else if (kind == EncoderKind::random_noise) {
     random_noise =
         register_module("random_noise", RandomNoiseEncoder(RandomNoiseEncoderOptions()
                                                                .gru_layers(options.gru_layers())
                                                                .gru_hidden(options.gru_hidden())
                                                                .seed(options.seed())));
   } else {
-    throw gin::Error("ContextEncoder: encoder kind '" + kind +
+    throw gin::Error(std::string("ContextEncoder: encoder kind '") + config::name_of(kind) +
                      "' is not a torch module; expected social, vgru or random_noise");
   }
 }

@@ -1,6 +1,6 @@
 #pragma once
 /// Social-context encoders: the graph encoder of GIN and the V-GRU and random-noise baselines,
-/// behind one module (ContextEncoder) that picks the kind by the config string.
+/// behind one module (ContextEncoder) that picks the kind by model.encoder.
 #include <cstdint>
 #include <string>
 
@@ -11,11 +11,8 @@
 #include <torch/nn/pimpl.h>
 #include <torch/types.h>
 
+#include "gin/options/model.h"
 #include "modules/graph_conv.h"
-
-namespace gin {
-struct ModelOptions;
-}
 
 namespace gin::modules {
 
@@ -127,8 +124,8 @@ class RandomNoiseEncoderImpl : public torch::nn::Cloneable<RandomNoiseEncoderImp
 TORCH_MODULE(RandomNoiseEncoder);
 
 struct ContextEncoderOptions {
-  /// "social" | "vgru" | "random_noise" (gin::ModelOptions::encoder).
-  TORCH_ARG(std::string, kind) = "social";
+  /// social | vgru | random_noise (gin::ModelOptions::encoder; hmm and none are not modules).
+  TORCH_ARG(gin::EncoderKind, kind) = gin::EncoderKind::social;
   /// C: node feature channels.
   TORCH_ARG(int64_t, in_channels) = 10;
   TORCH_ARG(int64_t, channels) = 64;
@@ -148,7 +145,7 @@ ContextEncoderOptions context_encoder_options(const gin::ModelOptions& model, in
                                               int64_t hops, uint64_t seed = 0);
 
 /// One of the encoders above, chosen by options.kind; the one type the algorithms hold.
-/// Throws gin::Error for an unknown kind (e.g. "hmm" or "none", which are not torch modules).
+/// Throws gin::Error for hmm or none, which are not torch modules.
 class ContextEncoderImpl : public torch::nn::Cloneable<ContextEncoderImpl> {
  public:
   explicit ContextEncoderImpl(const ContextEncoderOptions& options);

@@ -197,15 +197,15 @@ torch::Tensor apply_head(MaxPoolHead& head, const torch::Tensor& z, const torch:
                          const torch::Tensor& mask) {
   return head->forward(z, mask);
 }
-const char* head_name(const FusionDapHead&) { return "dap"; }
-const char* head_name(const MaxPoolHead&) { return "maxpool"; }
+const char* head_name(const FusionDapHead&) { return config::name_of(HeadKind::dap); }
+const char* head_name(const MaxPoolHead&) { return config::name_of(HeadKind::maxpool); }
 
 /// A context encoder's Z -> head -> actor (and its hidden state -> decoder) as an ExportedModel.
 template <class Head>
 ExportedModel encoder_model(ContextEncoder encoder, Head head, SquashedGaussianActor actor,
                             TrajectoryDecoder decoder, const ExportSizes& sizes) {
   GIN_CHECK(encoder && head && actor, "export: encoder, head and actor are required");
-  if (encoder->options.kind() == "random_noise")
+  if (encoder->options.kind() == EncoderKind::random_noise)
     throw gin::Error("export: the random_noise encoder has no deterministic policy to export");
   GIN_CHECK(encoder->options.in_channels() == sizes.channels,
             "export: encoder expects " << encoder->options.in_channels() << " channels, sizes say "
@@ -226,7 +226,7 @@ ExportedModel encoder_model(ContextEncoder encoder, Head head, SquashedGaussianA
     m.modules.push_back(decoder.get());
   }
   m.modules.insert(m.modules.end(), {encoder.get(), head.get(), actor.get()});
-  m.encoder_kind = encoder->options.kind();
+  m.encoder_kind = config::name_of(encoder->options.kind());
   m.head_kind = head_name(head);
   m.action_dim = actor->options.action_dim();
   return m;

@@ -98,7 +98,7 @@ int run_predict_eval(const PredictEvalArgs& a) {
     predictor->load(file.string());
     label = config.method_label();
     out_default = (fs::path(config_path).parent_path() / PretrainFiles::kEval).string();
-    spdlog::info("predictor {} (encoder {})", file.string(), config.model.encoder);
+    spdlog::info("predictor {} (encoder {})", file.string(), config::name_of(config.model.encoder));
   } else {
     std::string checkpoint;
     const RunDirectory run = RunDirectory::from_run_or_checkpoint(a.path, &checkpoint);
@@ -111,7 +111,8 @@ int run_predict_eval(const PredictEvalArgs& a) {
     auto* gin = dynamic_cast<algos::Wcsac*>(agent.get());
     if (gin == nullptr || !gin->has_predictor())
       throw UsageError(a.path + ": this run has no trained predictor (algo.name " +
-                       config.algo.name + ", model.encoder " + config.model.encoder + ")");
+                       config::name_of(config.algo.name) + ", model.encoder " +
+                       config::name_of(config.model.encoder) + ")");
     predictor = std::make_unique<algos::Predictor>(gin->encoder, gin->decoder);
     label = config.method_label();
     out_default = run.root + "/" + PretrainFiles::kEval;

@@ -104,8 +104,9 @@ int run_pretrain(const PretrainArgs& a) {
   const PretrainOptions& p = config.pretrain;
   if (p.train_data.empty())
     throw ConfigError(a.config.path + ": pretrain.train_data is empty (a file from gin collect)");
-  const std::string& kind = config.model.encoder;
-  if (kind != "social" && kind != "vgru" && kind != "hmm")
+  const EncoderKind encoder = config.model.encoder;
+  const std::string kind = config::name_of(encoder);
+  if (encoder != EncoderKind::social && encoder != EncoderKind::vgru && encoder != EncoderKind::hmm)
     throw ConfigError(a.config.path +
                       ": gin pretrain trains model.encoder social (GRIP), vgru "
                       "(V-GRU) or hmm, got '" +
@@ -126,7 +127,7 @@ int run_pretrain(const PretrainArgs& a) {
   spdlog::info("gin pretrain {} -> {} (encoder {}, {} training / {} validation episodes of {})",
                a.config.path, run.root, kind, train_episodes.size(), val_episodes.size(),
                set->episodes.size());
-  if (kind == "hmm") {
+  if (encoder == EncoderKind::hmm) {
     std::vector<int> all = train_episodes;
     all.insert(all.end(), val_episodes.begin(), val_episodes.end());
     pretrain_hmm(config, run, set, all);

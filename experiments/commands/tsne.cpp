@@ -75,7 +75,7 @@ void run_tsne(const TsneArgs& a) {
     throw UsageError("--width/--height: at least 600x400 pixels");
   drawing::LoadedPolicy policy = drawing::load_policy(a.path);
   setup_logging(policy.config.log.level);
-  if (policy.agent->name() != "gin")
+  if (policy.config.algo.name != AlgoKind::gin || policy.config.model.encoder == EncoderKind::hmm)
     throw UsageError("gin tsne needs a GIN run (its social context Z); '" + a.path + "' is " +
                      policy.agent->name());
   const int episodes = a.episodes > 0 ? a.episodes : policy.config.eval.episodes;

@@ -7,8 +7,20 @@
 
 namespace gin {
 
+/// algo.name: SAC (no cost critic), WCSAC (the cost critic on the single-frame state) or GIN
+/// (WCSAC on a social context, with the predictor when algo.prediction is on).
+enum class AlgoKind { sac, wcsac, gin };
+
+namespace config {
+template <>
+struct Names<AlgoKind> {
+  static constexpr std::array<std::pair<AlgoKind, const char*>, 3> entries{
+      {{AlgoKind::sac, "sac"}, {AlgoKind::wcsac, "wcsac"}, {AlgoKind::gin, "gin"}}};
+};
+}  // namespace config
+
 struct AlgoOptions {
-  std::string name = "gin";  ///< sac | wcsac | gin
+  AlgoKind name = AlgoKind::gin;
   double gamma = 0.99;
   double polyak_tau = 0.005;
   int batch_size = 128;
@@ -34,7 +46,7 @@ struct AlgoOptions {
 
   template <class V>
   void visit(V& v) {
-    v("name", name, "algorithm", config::one_of({"sac", "wcsac", "gin"}));
+    v("name", name, "algorithm");
     v("gamma", gamma, "discount", config::left_open(0.0, 1.0));
     v("polyak_tau", polyak_tau, "target update rate", config::left_open(0.0, 1.0));
     v("batch_size", batch_size, "samples per update", config::closed(1, 100000));

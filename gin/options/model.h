@@ -7,12 +7,36 @@
 
 namespace gin {
 
+/// model.encoder: what turns the window of frames into the head's context. social, vgru and
+/// random_noise are torch modules (modules/encoders.h), hmm a Gaussian HMM filtered in Eigen,
+/// none the single-frame state of SAC and WCSAC.
+enum class EncoderKind { social, vgru, random_noise, hmm, none };
+/// model.head: distance-average pooling (the paper's) or max pooling (the "no DAP" ablation).
+enum class HeadKind { dap, maxpool };
+
+namespace config {
+template <>
+struct Names<EncoderKind> {
+  static constexpr std::array<std::pair<EncoderKind, const char*>, 5> entries{
+      {{EncoderKind::social, "social"},
+       {EncoderKind::vgru, "vgru"},
+       {EncoderKind::random_noise, "random_noise"},
+       {EncoderKind::hmm, "hmm"},
+       {EncoderKind::none, "none"}}};
+};
+template <>
+struct Names<HeadKind> {
+  static constexpr std::array<std::pair<HeadKind, const char*>, 2> entries{
+      {{HeadKind::dap, "dap"}, {HeadKind::maxpool, "maxpool"}}};
+};
+}  // namespace config
+
 struct ModelOptions {
-  std::string encoder = "social";  ///< social | vgru | random_noise | hmm | none
-  std::string head = "dap";        ///< dap | maxpool
-  int channels = 64;               ///< graph-conv channels
-  int blocks = 3;                  ///< graph-conv blocks
-  int temporal_kernel = 5;         ///< temporal conv kernel (odd)
+  EncoderKind encoder = EncoderKind::social;
+  HeadKind head = HeadKind::dap;
+  int channels = 64;        ///< graph-conv channels
+  int blocks = 3;           ///< graph-conv blocks
+  int temporal_kernel = 5;  ///< temporal conv kernel (odd)
   int gru_layers = 2;
   int gru_hidden = 64;  ///< Dz
   double decoder_dropout = 0.5;
@@ -30,9 +54,8 @@ struct ModelOptions {
 
   template <class V>
   void visit(V& v) {
-    v("encoder", encoder, "social-context encoder",
-      config::one_of({"social", "vgru", "random_noise", "hmm", "none"}));
-    v("head", head, "pooling head", config::one_of({"dap", "maxpool"}));
+    v("encoder", encoder, "social-context encoder");
+    v("head", head, "pooling head");
     v("channels", channels, "graph-conv channels", config::closed(1, 1024));
     v("blocks", blocks, "graph-conv blocks", config::closed(1, 16));
     v("temporal_kernel", temporal_kernel, "temporal conv kernel (odd)", config::closed(1, 31));
@@ -58,8 +81,9 @@ struct ModelOptions {
   }
   std::vector<config::Problem> cross_check() const {
     std::vector<config::Problem> p;
-    if (maxpool_hidden > 0 && head != "maxpool")
-      p.push_back({"maxpool_hidden", "is for model.head maxpool, the head is '" + head + "'"});
+    if (maxpool_hidden > 0 && head != HeadKind::maxpool)
+      p.push_back({"maxpool_hidden", std::string("is for model.head maxpool, the head is '") +
+                                         config::name_of(head) + "'"});
     if (temporal_kernel % 2 == 0)
       p.push_back({"temporal_kernel",
                    "must be odd (same padding), got " + std::to_string(temporal_kernel)});

@@ -130,17 +130,17 @@ int main(int argc, char** argv) {
       {"gin vgru",
        [](gin::Config& c) {
          c = small_config("gin");
-         c.model.encoder = "vgru";
+         c.model.encoder = gin::EncoderKind::vgru;
        }},
       {"gin random_noise",
        [](gin::Config& c) {
          c = small_config("gin");
-         c.model.encoder = "random_noise";
+         c.model.encoder = gin::EncoderKind::random_noise;
        }},
       {"gin head maxpool",
        [](gin::Config& c) {
          c = small_config("gin");
-         c.model.head = "maxpool";
+         c.model.head = gin::HeadKind::maxpool;
        }},
       {"gin prediction false",
        [](gin::Config& c) {
@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
       {"gin hmm",
        [](gin::Config& c) {
          c = small_config("gin");
-         c.model.encoder = "hmm";
+         c.model.encoder = gin::EncoderKind::hmm;
          c.model.hmm_states = 3;
          c.model.pretrained_encoder = hmm_file();
        }},

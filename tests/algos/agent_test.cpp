@@ -29,13 +29,13 @@ TEST(AgentFactory, BuildsEachAlgorithmAndRejectsBadCombinations) {
   EXPECT_EQ(make_agent(small_config("wcsac"))->name(), "wcsac");
   EXPECT_EQ(make_agent(small_config("gin"))->name(), "gin");
   auto sac_with_encoder = small_config("sac");
-  sac_with_encoder.model.encoder = "social";
+  sac_with_encoder.model.encoder = gin::EncoderKind::social;
   EXPECT_THROW(make_agent(sac_with_encoder), gin::ConfigError);
   auto gin_without_encoder = small_config("gin");
-  gin_without_encoder.model.encoder = "none";
+  gin_without_encoder.model.encoder = gin::EncoderKind::none;
   EXPECT_THROW(make_agent(gin_without_encoder), gin::ConfigError);
   auto gin_hmm = small_config("gin");
-  gin_hmm.model.encoder = "hmm";
+  gin_hmm.model.encoder = gin::EncoderKind::hmm;
   EXPECT_THROW(make_agent(gin_hmm), gin::ConfigError);
 }
 
@@ -59,11 +59,13 @@ TEST(AgentComposition, TheConfigurationNamesTheComponents) {
        with(small_config("wcsac"), [](gin::Config& c) { c.algo.cost_constraint = false; }), "wcsac",
        1, false, false, false},
       {"gin", small_config("gin"), "gin", 4, true, true, true},
-      {"gin vgru", with(small_config("gin"), [](gin::Config& c) { c.model.encoder = "vgru"; }),
+      {"gin vgru",
+       with(small_config("gin"), [](gin::Config& c) { c.model.encoder = gin::EncoderKind::vgru; }),
        "gin", 4, true, true, true},
       {"gin random_noise",
-       with(small_config("gin"), [](gin::Config& c) { c.model.encoder = "random_noise"; }), "gin",
-       4, true, false, true},
+       with(small_config("gin"),
+            [](gin::Config& c) { c.model.encoder = gin::EncoderKind::random_noise; }),
+       "gin", 4, true, false, true},
       {"gin prediction false",
        with(small_config("gin"), [](gin::Config& c) { c.algo.prediction = false; }), "gin", 4, true,
        false, true},
@@ -96,15 +98,15 @@ TEST(AgentFactory, ShippedPresetsBuild) {
     const auto config =
         gin::load_config(std::string(GIN_SOURCE_DIR) + "/experiments/configs/" + name);
     auto agent = make_agent(config);
-    EXPECT_EQ(agent->name(), config.algo.name) << name;
+    EXPECT_EQ(agent->name(), gin::config::name_of(config.algo.name)) << name;
   }
 }
 
 TEST(AgentState, SingleFrameStateIs261AtPaperSizes) {
   gin::Config c;
-  c.algo.name = "sac";
-  c.model.encoder = "none";
-  c.model.head = "maxpool";
+  c.algo.name = gin::AlgoKind::sac;
+  c.model.encoder = gin::EncoderKind::none;
+  c.model.head = gin::HeadKind::maxpool;
   AgentOptions o{c.algo, c.features, c.model, 100, 100, 1};
   Wcsac sac(o);
   toy::InteractingTrafficToy env;
@@ -360,7 +362,7 @@ TEST(AgentUpdate, GinTrainsPredictorAndRl) {
 
 TEST(AgentUpdate, GinRandomNoiseEncoderHasNoPredictor) {
   auto config = small_config("gin");
-  config.model.encoder = "random_noise";
+  config.model.encoder = gin::EncoderKind::random_noise;
   auto agent = make_agent(config);
   toy::InteractingTrafficToy env(8);
   collect(*agent, env, 60);

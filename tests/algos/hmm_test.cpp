@@ -210,8 +210,8 @@ TEST(GaussianHmm, AgentActsOnTheHmmContextOfAFittedFile) {
   const std::string file = ::testing::TempDir() + "agent_hmm.txt";
   gin::io::write_file_atomic(file, hmm.to_text());
   gin::Config c;
-  c.algo.name = "gin";
-  c.model.encoder = "hmm";
+  c.algo.name = gin::AlgoKind::gin;
+  c.model.encoder = gin::EncoderKind::hmm;
   c.model.fusion_dim = 16;
   c.model.actor_hidden = 16;
   c.model.critic_hidden = 16;

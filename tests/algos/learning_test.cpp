@@ -32,13 +32,13 @@ std::uint64_t seed(std::uint64_t base) {
 gin::Config mlp_config(const std::string& name, std::uint64_t seed) {
   gin::Config c;
   c.seed = seed;
-  c.algo.name = name;
+  c.algo.name = gin::config::named<gin::AlgoKind>(name);
   c.algo.batch_size = 64;
   c.algo.lr = 1e-3;
   c.algo.lr_final = 1e-3;
   c.algo.init_entropy_weight = 0.12692801104297263;  // beta = softplus(-2)
-  c.model.encoder = "none";
-  c.model.head = "maxpool";
+  c.model.encoder = gin::EncoderKind::none;
+  c.model.head = gin::HeadKind::maxpool;
   c.model.fusion_dim = 16;
   c.model.actor_hidden = 64;
   c.model.critic_hidden = 64;
@@ -49,8 +49,8 @@ gin::Config mlp_config(const std::string& name, std::uint64_t seed) {
 /// The small GIN of these tests (H 8, T 8, 16 channels, N 6).
 gin::Config gin_config(std::uint64_t seed) {
   gin::Config c = mlp_config("gin", seed);
-  c.model.encoder = "social";
-  c.model.head = "dap";
+  c.model.encoder = gin::EncoderKind::social;
+  c.model.head = gin::HeadKind::dap;
   c.model.channels = 16;
   c.model.blocks = 2;
   c.model.gru_layers = 1;

@@ -246,7 +246,7 @@ TEST(Demonstrations, RoundTripAndCorruptFiles) {
 
 gin::ModelOptions tiny_model(const std::string& encoder) {
   gin::ModelOptions m;
-  m.encoder = encoder;
+  m.encoder = gin::config::named<gin::EncoderKind>(encoder);
   m.channels = 16;
   m.blocks = 1;
   m.temporal_kernel = 3;
@@ -338,7 +338,7 @@ TEST(PredictorTraining, GinStartsFromAPretrainedPredictorFile) {
   const std::string file = ::testing::TempDir() + "pretrained_for_gin.pt";
   pretrained.save(file);
   gin::Config c;
-  c.algo.name = "gin";
+  c.algo.name = gin::AlgoKind::gin;
   c.model = tiny_model("social");
   c.model.fusion_dim = 16;
   c.model.actor_hidden = 16;

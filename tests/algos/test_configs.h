@@ -10,10 +10,11 @@ namespace gin::algos::testing {
 inline gin::Config small_config(const std::string& name) {
   gin::Config c;
   c.seed = 11;
-  c.algo.name = name;
+  c.algo.name = gin::config::named<gin::AlgoKind>(name);
   c.algo.batch_size = 32;
-  c.model.encoder = name == "gin" ? "social" : "none";
-  c.model.head = name == "gin" ? "dap" : "maxpool";
+  const bool social = c.algo.name == gin::AlgoKind::gin;
+  c.model.encoder = social ? gin::EncoderKind::social : gin::EncoderKind::none;
+  c.model.head = social ? gin::HeadKind::dap : gin::HeadKind::maxpool;
   c.model.channels = 8;
   c.model.blocks = 1;
   c.model.gru_layers = 1;

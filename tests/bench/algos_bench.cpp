@@ -33,9 +33,9 @@ long minor_faults() {
 
 gin::Config gin_config(bool paper) {
   gin::Config c;  // defaults are the paper's network sizes
-  c.algo.name = "gin";
-  c.model.encoder = "social";
-  c.model.head = "dap";
+  c.algo.name = gin::AlgoKind::gin;
+  c.model.encoder = gin::EncoderKind::social;
+  c.model.head = gin::HeadKind::dap;
   c.algo.batch_size = paper ? 500 : 128;
   c.features.history = paper ? 24 : 12;
   c.features.horizon = paper ? 24 : 12;
@@ -45,9 +45,9 @@ gin::Config gin_config(bool paper) {
 
 gin::Config mlp_config(const std::string& name) {
   gin::Config c;
-  c.algo.name = name;
-  c.model.encoder = "none";
-  c.model.head = "maxpool";
+  c.algo.name = gin::config::named<gin::AlgoKind>(name);
+  c.model.encoder = gin::EncoderKind::none;
+  c.model.head = gin::HeadKind::maxpool;
   c.algo.batch_size = 256;
   c.train.replay_size = 5000;
   return c;

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <stdexcept>
 #include <string>
 
 #include "gin/config.h"
@@ -26,7 +28,9 @@ TEST(Config, DefaultsWhenEmpty) {
   EXPECT_EQ(c.seed, 1u);
   EXPECT_DOUBLE_EQ(c.env.dt, 0.1);
   EXPECT_EQ(c.features.nodes, 10);
-  EXPECT_EQ(c.algo.name, "gin");
+  EXPECT_EQ(c.algo.name, gin::AlgoKind::gin);
+  EXPECT_EQ(c.model.encoder, gin::EncoderKind::social);
+  EXPECT_EQ(c.model.head, gin::HeadKind::dap);
   EXPECT_EQ(c.method_label(), "gin");
 }
 
@@ -42,6 +46,9 @@ env:
 features:
   wedge: false
   normalization: symmetric
+model:
+  encoder: vgru
+  head: "maxpool"
 log:
   method: GIN-B3
 )",
@@ -53,7 +60,51 @@ log:
   EXPECT_DOUBLE_EQ(c.env.reward.success, 20.0);
   EXPECT_FALSE(c.features.wedge);
   EXPECT_EQ(c.features.normalization, "symmetric");
+  EXPECT_EQ(c.model.encoder, gin::EncoderKind::vgru);
+  EXPECT_EQ(c.model.head, gin::HeadKind::maxpool);
   EXPECT_EQ(c.method_label(), "GIN-B3");
+}
+
+/// Every name of an enum key's table reads back to its own value, and its value writes that name;
+/// `file(name)` is a configuration that sets the key to that name.
+template <class E>
+void expect_names_round_trip(const std::string& key,
+                             const std::function<std::string(const std::string&)>& file) {
+  for (const auto& [value, name] : gin::config::Names<E>::entries) {
+    EXPECT_STREQ(gin::config::name_of(value), name);
+    EXPECT_EQ(gin::config::named<E>(name), value) << name;
+    const gin::Config c = gin::parse_config(file(name), "exp.yaml");
+    EXPECT_NE(gin::to_yaml(c).find(key + ": \"" + name + "\""), std::string::npos) << name;
+  }
+}
+
+TEST(ConfigEnums, EveryNameReadsBackToItsValue) {
+  // model.encoder none is for the single-frame algorithms, the others for gin.
+  expect_names_round_trip<gin::EncoderKind>("encoder", [](const std::string& name) {
+    return "model:\n  encoder: " + name + "\nalgo:\n  name: " + (name == "none" ? "sac" : "gin");
+  });
+  expect_names_round_trip<gin::HeadKind>(
+      "head", [](const std::string& name) { return "model:\n  head: " + name + "\n"; });
+  expect_names_round_trip<gin::AlgoKind>("name", [](const std::string& name) {
+    return "model:\n  encoder: " + std::string(name == "gin" ? "social" : "none") +
+           "\nalgo:\n  name: " + name + "\n";
+  });
+}
+
+TEST(ConfigEnums, ANameOutsideTheTableIsRefusedWithTheAllowedNames) {
+  EXPECT_THROW(gin::config::named<gin::HeadKind>("max"), std::invalid_argument);
+  try {
+    gin::config::named<gin::AlgoKind>("ppo");
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "'ppo' is not allowed: one of: sac, wcsac, gin");
+  }
+  gin::AlgoKind kept = gin::AlgoKind::wcsac;
+  EXPECT_FALSE(gin::config::parse_name("GIN", kept));  // names are case-sensitive
+  EXPECT_EQ(kept, gin::AlgoKind::wcsac);
+  EXPECT_EQ(config_error("algo:\n  name: ppo\n"),
+            "exp.yaml:2: algo.name: 'ppo' is not allowed: one of: sac, wcsac, gin");
+  EXPECT_EQ(config_error("model:\n  head: [dap]\n"),
+            "exp.yaml:2: model.head: expected a string, got a list");
 }
 
 // ---- at least ten distinct bad-config cases, each with the exact key and line ----
@@ -258,6 +309,8 @@ TEST(Config, RoundTripThroughYaml) {
   c.algo.lr = 3e-4;
   c.algo.lr_decay_steps = 1234567;
   c.log.method = "GIN-B7";
+  c.model.encoder = gin::EncoderKind::random_noise;
+  c.model.head = gin::HeadKind::maxpool;
   const std::string text = gin::to_yaml(c);
   const gin::Config back = gin::parse_config(text, "resolved.yaml");
   EXPECT_EQ(gin::to_yaml(back), text);
@@ -267,6 +320,8 @@ TEST(Config, RoundTripThroughYaml) {
   EXPECT_EQ(back.algo.lr, c.algo.lr);
   EXPECT_EQ(back.features.wedge, false);
   EXPECT_EQ(back.log.method, "GIN-B7");
+  EXPECT_EQ(back.model.encoder, gin::EncoderKind::random_noise);
+  EXPECT_EQ(back.model.head, gin::HeadKind::maxpool);
 }
 
 TEST(Config, ShippedConfigsAreValid) {

@@ -13,11 +13,11 @@ TEST(ShippedConfigs, EveryConfigBuildsItsAgent) {
     if (e.path().extension() != ".yaml") continue;
     gin::Config config = gin::load_config(e.path().string());
     // The HMM encoder needs a fitted model file (gin pretrain); its agent is tested in test_algos.
-    if (config.model.encoder == "hmm") continue;
+    if (config.model.encoder == gin::EncoderKind::hmm) continue;
     config.train.replay_size = 100;  // the agent allocates its replay; keep the test small
     std::unique_ptr<gin::algos::Agent> agent;
     EXPECT_NO_THROW(agent = gin::algos::make_agent(config)) << e.path();
-    if (agent) EXPECT_EQ(agent->name(), config.algo.name) << e.path();
+    if (agent) EXPECT_EQ(agent->name(), gin::config::name_of(config.algo.name)) << e.path();
     ++count;
   }
   EXPECT_GE(count, 13);

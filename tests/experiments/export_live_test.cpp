@@ -57,8 +57,8 @@ void PrintTo(const Composition& k, std::ostream* os) { *os << k.label; }
 /// the sensor range, so vehicles enter and leave the graph mid-window.
 gin::Config live_config(const Composition& k) {
   gin::Config c = gin::algos::testing::small_config(k.algo);
-  if (!k.encoder.empty()) c.model.encoder = k.encoder;
-  if (!k.head.empty()) c.model.head = k.head;
+  if (!k.encoder.empty()) c.model.encoder = gin::config::named<gin::EncoderKind>(k.encoder);
+  if (!k.head.empty()) c.model.head = gin::config::named<gin::HeadKind>(k.head);
   c.model.maxpool_hidden = k.maxpool_hidden;
   c.features.history = 8;
   c.features.horizon = 4;
@@ -149,7 +149,7 @@ TEST_P(ExportLiveComposition, FilesMatchTheTrainedAgentOnToyEpisodes) {
   EXPECT_EQ(policy.attr(gin::kExportFormatAttribute).toInt(), gin::kExportFormatVersion);
   // H as the agent reads it: 8 frames for GIN, 1 for the single-frame state of SAC and WCSAC.
   const int h = gin_agent->history();
-  EXPECT_EQ(h, config.algo.name == "gin" ? config.features.history : 1);
+  EXPECT_EQ(h, config.algo.name == gin::AlgoKind::gin ? config.features.history : 1);
   ASSERT_TRUE(policy.hasattr(gin::kExportHistoryAttribute));
   EXPECT_EQ(policy.attr(gin::kExportHistoryAttribute).toInt(), h);
 

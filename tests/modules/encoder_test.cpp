@@ -335,23 +335,24 @@ TEST(ContextEncoder, SwitchesByKindAndRejectsUnknown) {
   model.channels = 16;
   model.gru_hidden = 12;
   const Scene s = random_scene();
-  for (const std::string kind : {"social", "vgru", "random_noise"}) {
+  for (const gin::EncoderKind kind :
+       {gin::EncoderKind::social, gin::EncoderKind::vgru, gin::EncoderKind::random_noise}) {
     model.encoder = kind;
     gm::ContextEncoder enc(gm::context_encoder_options(model, kC, kHops, 3));
     EXPECT_EQ(enc->output_dim(), 12);
     const auto out = enc->forward(s.nodes, s.adjacency, s.mask);
-    EXPECT_EQ(out.z.sizes(), (std::vector<int64_t>{kB, kN, 12})) << kind;
-    EXPECT_EQ(static_cast<bool>(enc->social), kind == "social");
-    EXPECT_EQ(static_cast<bool>(enc->vgru), kind == "vgru");
+    EXPECT_EQ(out.z.sizes(), (std::vector<int64_t>{kB, kN, 12})) << gin::config::name_of(kind);
+    EXPECT_EQ(static_cast<bool>(enc->social), kind == gin::EncoderKind::social);
+    EXPECT_EQ(static_cast<bool>(enc->vgru), kind == gin::EncoderKind::vgru);
     auto copy = std::dynamic_pointer_cast<gm::ContextEncoderImpl>(enc->clone());
-    if (kind != "random_noise") {
+    if (kind != gin::EncoderKind::random_noise) {
       gm::testing::expect_clone_equal_and_distinct(*enc, *copy);
       torch::NoGradGuard g;
       EXPECT_TRUE(torch::equal(copy->forward(s.nodes, s.adjacency, s.mask).z,
                                enc->forward(s.nodes, s.adjacency, s.mask).z));
     }
   }
-  model.encoder = "hmm";
+  model.encoder = gin::EncoderKind::hmm;
   EXPECT_THROW(gm::ContextEncoder(gm::context_encoder_options(model, kC, kHops)), gin::Error);
 }
 

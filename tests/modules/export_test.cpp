@@ -39,8 +39,12 @@ Model small_model(const std::string& kind) {
   m.sizes.nodes = 5;
   m.sizes.hops = 2;
   m.sizes.horizon = 6;
-  m.encoder = gm::ContextEncoder(
-      gm::ContextEncoderOptions().kind(kind).in_channels(10).channels(16).hops(2).gru_hidden(12));
+  m.encoder = gm::ContextEncoder(gm::ContextEncoderOptions()
+                                     .kind(gin::config::named<gin::EncoderKind>(kind))
+                                     .in_channels(10)
+                                     .channels(16)
+                                     .hops(2)
+                                     .gru_hidden(12));
   m.head = gm::FusionDapHead(gm::FusionDapHeadOptions().z_dim(12).out_dim(24));
   m.actor = gm::SquashedGaussianActor(gm::SquashedGaussianActorOptions(24 + 5).hidden(32));
   m.decoder = gm::TrajectoryDecoder(gm::TrajectoryDecoderOptions().gru_hidden(12));
