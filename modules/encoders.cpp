@@ -5,7 +5,6 @@
 #include "gin/error.h"
 #include "modules/detail/gru_inference.h"
 #include "modules/detail/gru_rollout.h"
-#include "modules/detail/matmul.h"
 
 namespace gin::modules {
 
@@ -80,15 +79,7 @@ EncoderOutput SocialEncoderImpl::forward(const torch::Tensor& nodes, const torch
   // sends) in every hop matrix.
   const torch::Tensor adj = adjacency * node_mask(mask).view({b, 1, n, 1});
   torch::Tensor x = masked_node_major(nodes, frames);  // [B, N, H, C], as the GRU wants it
-  // With the AVX-512 products the node-major form (detail/graph_block.h, one autograd node per
-  // block when training) is the fastest at every batch size with two threads: three blocks at
-  // B 1000 take 176 ms against oneDNN's 240 (412 against 382 on one thread), and its backward
-  // beats oneDNN's by more. Without them, oneDNN's channels-last form serves the large batches.
-  const bool node_major = b * n * h <= kNodeMajorMaxRows || detail::kernels_available(x);
-  for (const auto& block : *blocks) {
-    auto& impl = *block->as<GraphConvBlock>();
-    x = node_major ? impl.forward_node_major(x, adj) : impl.forward_channels_last(x, adj);
-  }
+  for (const auto& block : *blocks) x = block->as<GraphConvBlock>()->forward_node_major(x, adj);
   const torch::Tensor hidden = run_gru(gru, x.view({b * n, h, x.size(3)}));
   return {hidden[hidden.size(0) - 1].view({b, n, options.gru_hidden()}), hidden};
 }

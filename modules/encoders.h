@@ -49,10 +49,8 @@ struct SocialEncoderOptions {
   TORCH_ARG(int64_t, gru_hidden) = 64;
 };
 
-/// GIN's social encoder: graph-conv blocks, then a GRU over time for each node. The blocks
-/// take their node-major form (on the product kernels where they run, see
-/// GraphConvBlock) for small inputs (B*N*H <= kNodeMajorMaxRows) and wherever those products
-/// are available; else larger inputs take the channels-last oneDNN form.
+/// GIN's social encoder: graph-conv blocks in their node-major form (GraphConvBlock chooses its
+/// implementation), then a GRU over time for each node.
 /// Masked entries (mask 0) are zeroed at the input and masked nodes' rows of every hop matrix
 /// are zeroed, so a masked node never influences another node. No parameter is tied to a slot.
 class SocialEncoderImpl : public torch::nn::Cloneable<SocialEncoderImpl> {
@@ -63,9 +61,6 @@ class SocialEncoderImpl : public torch::nn::Cloneable<SocialEncoderImpl> {
   /// hidden [layers, B*N, Dz].
   EncoderOutput forward(const torch::Tensor& nodes, const torch::Tensor& adjacency,
                         const torch::Tensor& mask);
-
-  /// Largest B*N*H for the node-major form (batch 10 at N 10, H 24).
-  static constexpr int64_t kNodeMajorMaxRows = 2400;
 
   SocialEncoderOptions options;
   torch::nn::ModuleList blocks{nullptr};

@@ -92,8 +92,8 @@ torch::Tensor GraphConvBlockImpl::forward_node_major(const torch::Tensor& x,
   const int64_t b = x.size(0), n = x.size(1), t = x.size(2);
   check_adjacency(adjacency, b, k, n);
   const torch::Tensor xc = x.contiguous();
-  // The same form on the kernel products: plain without autograd, else as one autograd node.
-  // (Without the kernels the torch operators below are faster than those products' fallbacks.)
+  // The accelerated implementation where the kernels serve x: plain without autograd, else one
+  // autograd node. Elsewhere (no kernels, a TorchScript trace) the torch operators below.
   if (detail::kernels_available(xc)) {
     if (!torch::GradMode::is_enabled())
       return detail::graph_block_forward(xc, adjacency, kernel_weights(*this));
@@ -131,43 +131,6 @@ torch::Tensor GraphConvBlockImpl::forward_node_major(const torch::Tensor& x,
   if (!options.residual()) return torch::relu(temporal_valid).contiguous();
   const torch::Tensor residual = residual_projection ? residual_projection->forward(xc) : xc;
   return torch::relu(temporal_valid + residual).contiguous();
-}
-
-torch::Tensor GraphConvBlockImpl::forward_channels_last(const torch::Tensor& x,
-                                                        const torch::Tensor& adjacency) {
-  const int64_t cin = options.in_channels(), cout = options.out_channels();
-  const int64_t k = options.hops() + 1, kt = options.temporal_kernel(), pad = kt / 2;
-  GIN_CHECK(x.dim() == 4 && x.size(3) == cin,
-            "GraphConvBlock: x must be [B, N, T, " << cin << "], got " << x.sizes());
-  const int64_t b = x.size(0), n = x.size(1), t = x.size(2);
-  check_adjacency(adjacency, b, k, n);
-  // [B, N, T, C] memory seen as a [B, C, N, T] tensor in channels-last strides: oneDNN runs its
-  // nhwc kernels on it and returns channels-last results, so no layout copy is ever made.
-  const torch::Tensor xv = x.contiguous().permute({0, 3, 1, 2});
-  const torch::Tensor a_t = adjacency.transpose(2, 3);  // [B, K, W, V]
-  auto node_major = [&](const torch::Tensor& cl) {      // [B, C, N, T] channels-last -> [B, N, T*C]
-    return cl.permute({0, 2, 3, 1}).reshape({b, n, -1});
-  };
-  // Per hop: the 1x1 conv (with its bias, as the reference), then the hop's graph product.
-  torch::Tensor graph;
-  for (int64_t hop = 0; hop < k; ++hop) {
-    const torch::Tensor w = graph_weight[hop].t().contiguous().view({cout, cin, 1, 1});
-    const torch::Tensor y = node_major(torch::conv2d(xv, w, graph_bias[hop]));  // [B, V, T*C_out]
-    graph = hop == 0 ? torch::bmm(a_t.select(1, hop), y) : graph.baddbmm(a_t.select(1, hop), y);
-  }
-  graph = torch::relu(graph).view({b, n, t, cout}).permute({0, 3, 1, 2});  // channels-last view
-  // Temporal conv along T, the last spatial axis here: kernel (1, kt), "same" padding.
-  const torch::Tensor wt = temporal_weight.permute({2, 1, 0}).unsqueeze(2);  // [out, in, 1, kt]
-  const torch::Tensor temporal =
-      torch::conv2d(graph, wt, temporal_bias, torch::IntArrayRef{1, 1}, torch::IntArrayRef{0, pad})
-          .permute({0, 2, 3, 1});  // [B, N, T, C_out]
-  if (!options.residual()) return torch::relu(temporal).contiguous();
-  if (!residual_projection) return torch::relu(temporal + x).contiguous();
-  const torch::Tensor residual =
-      torch::conv2d(xv, residual_projection->weight.view({cout, cin, 1, 1}),
-                    residual_projection->bias)
-          .permute({0, 2, 3, 1});
-  return torch::relu(temporal + residual).contiguous();
 }
 
 }  // namespace gin::modules

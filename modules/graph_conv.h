@@ -27,21 +27,16 @@ struct GraphConvBlockOptions {
 /// One block: 1x1 conv to (L+1)*C_out channels, product with the hop matrices (summed over
 /// hops), ReLU, temporal conv (kernel, 1), residual, ReLU.
 ///
-/// Three formulations of the same function (tested equal):
+/// Two layouts of the same function (tested equal):
 ///  - forward: [B, C, T, N] with conv2d and einsum, the reference's formulation and layout (kept
 ///    as the readable reference; its einsum and NCHW convs copy layouts);
-///  - forward_channels_last: node-major [B, N, T, C] memory handed to oneDNN as a channels-last
-///    [B, C, N, T] tensor: per hop a 1x1 conv then a batched graph product, and the temporal conv
-///    as a (1, kernel) conv, with no layout copy. The fast form from a few samples up: three
-///    blocks at B 1000, N 10, T 24, 64 channels take about a fifth of the einsum form's time on
-///    one thread (see bench_modules), because oneDNN's nhwc kernels run these tall, narrow
-///    products several times faster than OpenBLAS and the NCHW path;
-///  - forward_node_major: the same layout with every step a matrix product; the graph product
-///    comes before the 1x1 conv (both linear, they commute), and the temporal conv is one
-///    product over the temporal windows. Where the product kernels run (sgemm.h) it runs as
+///  - forward_node_major: node-major [B, N, T, C], the layout the encoder's GRU reads, with every
+///    step a matrix product: the graph product comes before the 1x1 conv (both linear, they
+///    commute), and the temporal conv is one product over the temporal windows. This is the
+///    form the encoder runs and export traces, and its one accelerated implementation is chosen
+///    here: where the product kernels serve the input (detail::kernels_available) it runs as
 ///    detail::graph_block (our own products; one autograd node with its own backward when
-///    training), the fastest form at every batch size; elsewhere on torch's operators, the
-///    fastest at batch 1.
+///    training), else on torch's operators.
 /// Hop matrices follow the ST-GCN convention: out_w = sum_k sum_v A[k, v, w] x_v (column w holds
 /// what node w gathers).
 class GraphConvBlockImpl : public torch::nn::Cloneable<GraphConvBlockImpl> {
@@ -53,8 +48,6 @@ class GraphConvBlockImpl : public torch::nn::Cloneable<GraphConvBlockImpl> {
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& adjacency);
   /// x [B, N, T, C_in], adjacency [B, L+1, N, N] -> [B, N, T, C_out].
   torch::Tensor forward_node_major(const torch::Tensor& x, const torch::Tensor& adjacency);
-  /// Same shapes as forward_node_major, through oneDNN channels-last convolutions.
-  torch::Tensor forward_channels_last(const torch::Tensor& x, const torch::Tensor& adjacency);
 
   GraphConvBlockOptions options;
   /// Graph 1x1 conv weights, [L+1, C_in, C_out] and bias [L+1, C_out].

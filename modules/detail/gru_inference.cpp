@@ -9,7 +9,6 @@
 #include "modules/detail/gru_gates.h"
 #include "modules/detail/matmul.h"
 #include "modules/detail/sgemm.h"
-#include "modules/detail/tall_linear.h"
 
 namespace gin::modules::detail {
 
@@ -28,7 +27,9 @@ GruLayerWeights gru_layer_weights(torch::nn::GRUImpl& gru, int64_t layer) {
           get("bias_hh_l" + l)};
 }
 
-bool can_use_inference_gru(const torch::Tensor& input) { return kernel_path(input); }
+bool can_use_inference_gru(const torch::Tensor& input) {
+  return kernel_path(input) && sgemm_available();
+}
 
 namespace {
 /// The kernel form (sgemm.h, AVX-512 or AVX2): rows are independent sequences, so blocks of kBlockRows rows run through
@@ -78,39 +79,9 @@ void final_hidden_blocked(torch::nn::GRUImpl& gru, const torch::Tensor& x,
 torch::Tensor gru_final_hidden(torch::nn::GRUImpl& gru, const torch::Tensor& x) {
   GIN_CHECK(x.dim() == 3 && gru.options.batch_first(), "inference GRU: x must be [B, T, In]");
   const int64_t layers = gru.options.num_layers(), hidden = gru.options.hidden_size();
-  const int64_t batch = x.size(0), steps = x.size(1);
-  torch::Tensor final_state = torch::zeros({layers, batch, hidden}, x.options());
-  if (sgemm_available()) {
-    final_hidden_blocked(gru, x.contiguous(), final_state);
-    return final_state;
-  }
-  torch::Tensor sequence = x.contiguous();
-  for (int64_t l = 0; l < layers; ++l) {
-    const GruLayerWeights w = gru_layer_weights(gru, l);
-    // Without the kernels: the input projections of every step in one product ([B*T, 3H]), through
-    // oneDNN for tall inputs (tall_linear.h).
-    const torch::Tensor gx =
-        tall_linear(sequence.view({batch * steps, sequence.size(2)}), w.w_ih, w.b_ih);
-    torch::Tensor h = final_state[l];  // a view: updated in place
-    const bool last = l + 1 == layers;
-    torch::Tensor out = last ? torch::Tensor() : torch::empty({batch, steps, hidden}, x.options());
-    const torch::Tensor b_hh = w.b_hh.contiguous();
-    // Recurrent product per step: oneDNN for many rows, else OpenBLAS into one reused buffer
-    // (at batch 1 a torch::linear call costs about 4x the product itself).
-    const bool tall = uses_tall_linear(batch, hidden);
-    const torch::Tensor w_hh_t = w.w_hh.t().contiguous();
-    torch::Tensor gh = torch::empty({batch, 3 * hidden}, x.options());
-    for (int64_t t = 0; t < steps; ++t) {
-      if (tall)
-        gh = tall_linear(h, w.w_hh, torch::Tensor());
-      else
-        at::mm_out(gh, h, w_hh_t);
-      gru_gates(gx.data_ptr<float>() + t * 3 * hidden, steps * 3 * hidden, gh.data_ptr<float>(),
-                b_hh.data_ptr<float>(), h.data_ptr<float>(), batch, hidden,
-                last ? nullptr : out.data_ptr<float>() + t * hidden, steps * hidden);
-    }
-    if (!last) sequence = out;
-  }
+  torch::Tensor final_state = torch::zeros({layers, x.size(0), hidden}, x.options());
+  GIN_CHECK(sgemm_available(), "inference GRU: the product kernels are off (GIN_KERNELS)");
+  final_hidden_blocked(gru, x.contiguous(), final_state);
   return final_state;
 }
 

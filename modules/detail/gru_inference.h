@@ -3,8 +3,9 @@
 ///
 /// At batch 1 (10 nodes) the native GRU spends its time in per-operator overhead (about ten
 /// small operators per layer and step); here each step is one matrix product plus one loop.
-/// Used only when gradients are off and no TorchScript trace is being recorded; the results
-/// equal torch::nn::GRU's (PyTorch gate order r, z, n) to float rounding.
+/// Used only when gradients are off, no TorchScript trace is being recorded and the product
+/// kernels run (sgemm.h); the results equal torch::nn::GRU's (PyTorch gate order r, z, n) to
+/// float rounding. Elsewhere the modules run torch::nn::GRU itself.
 #include <torch/nn/modules/rnn.h>
 #include <torch/types.h>
 
@@ -17,7 +18,8 @@ struct GruLayerWeights {
 };
 GruLayerWeights gru_layer_weights(torch::nn::GRUImpl& gru, int64_t layer);
 
-/// True when the fused path may be used: grad mode off, not tracing, float32 CPU input.
+/// True when the fused path may be used: grad mode off, not tracing, float32 CPU input, the
+/// product kernels on.
 bool can_use_inference_gru(const torch::Tensor& input);
 
 /// Final hidden states [layers, B, H] of a batch-first GRU on x [B, T, In] from h0 = 0.

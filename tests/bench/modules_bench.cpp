@@ -170,28 +170,6 @@ BENCHMARK(BM_GraphBlocksNodeMajorNoGrad)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
-/// The same three blocks in the channels-last oneDNN form (node-major memory).
-static void BM_GraphBlocksChannelsLastNoGrad(benchmark::State& state) {
-  one_thread();
-  Policy p;
-  Batch x(state.range(0));
-  torch::NoGradGuard g;
-  const torch::Tensor in = x.nodes.permute({0, 3, 2, 1}).contiguous();
-  auto step = [&] {
-    torch::Tensor h = in;
-    for (const auto& block : *p.encoder->social->blocks)
-      h = block->as<gm::GraphConvBlock>()->forward_channels_last(h, x.adjacency);
-    benchmark::DoNotOptimize(h.data_ptr<float>());
-  };
-  time_steps(state, step);
-}
-BENCHMARK(BM_GraphBlocksChannelsLastNoGrad)
-    ->Arg(1)
-    ->Arg(10)
-    ->Arg(1000)
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(2.0);
-
 /// The encoder's GRU alone (2 x 64 over H 24 for B*N sequences of 64 channels).
 static void BM_EncoderGruNoGrad(benchmark::State& state) {
   one_thread();

@@ -79,11 +79,6 @@ TEST(GraphConvBlock, MatchesConv2dReference) {
     const torch::Tensor conv_form = block->forward(x, a);
     ASSERT_EQ(conv_form.sizes(), (std::vector<int64_t>{kB, cout, kH, kN}));
     EXPECT_LT(max_abs(conv_form, ref), 1e-4) << "C_out " << cout;
-    const torch::Tensor channels_last =
-        block->forward_channels_last(x.permute({0, 3, 2, 1}).contiguous(), a);
-    ASSERT_EQ(channels_last.sizes(), (std::vector<int64_t>{kB, kN, kH, cout}));
-    EXPECT_TRUE(channels_last.is_contiguous());
-    EXPECT_LT(max_abs(channels_last, ref.permute({0, 3, 2, 1})), 1e-4) << "C_out " << cout;
   }
 }
 
@@ -164,9 +159,6 @@ TEST(GraphConvBlock, KernelOneAndNoResidual) {
               1e-4);
   }
   EXPECT_LT(max_abs(block->forward(x, a), ref), 1e-4);
-  EXPECT_LT(max_abs(block->forward_channels_last(x.permute({0, 3, 2, 1}).contiguous(), a),
-                    ref.permute({0, 3, 2, 1})),
-            1e-4);
 }
 
 TEST(GraphConvBlock, RejectsEvenKernelAndBadShapes) {
@@ -181,12 +173,6 @@ TEST(GraphConvBlock, RejectsEvenKernelAndBadShapes) {
   EXPECT_THROW(block->forward_node_major(torch::zeros({1, 3, 5, 5}), torch::zeros({1, 3, 3, 3})),
                gin::Error);
   EXPECT_NO_THROW(block->forward(torch::zeros({1, 4, 5, 3}), torch::zeros({1, 3, 3, 3})));
-  EXPECT_NO_THROW(
-      block->forward_channels_last(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 3, 3})));
-  EXPECT_THROW(block->forward_channels_last(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 4, 4})),
-               gin::Error);
-  EXPECT_THROW(block->forward_channels_last(torch::zeros({1, 3, 5, 5}), torch::zeros({1, 3, 3, 3})),
-               gin::Error);
   EXPECT_THROW(block->forward(torch::zeros({1, 3, 5, 4}), torch::zeros({1, 3, 4, 4})), gin::Error);
   EXPECT_THROW(block->forward(torch::zeros({1, 4, 5, 3}), torch::zeros({1, 3, 4, 4})), gin::Error);
 }
@@ -197,8 +183,6 @@ TEST(GraphConvBlock, GradientsAndClone) {
   const torch::Tensor a = gm::testing::random_adjacency(kB, kK, kN);
   gm::testing::expect_gradients_everywhere(
       *block, (block->forward_node_major(x, a) * torch::randn({kB, kN, kH, 16})).sum());
-  gm::testing::expect_gradients_everywhere(
-      *block, (block->forward_channels_last(x, a) * torch::randn({kB, kN, kH, 16})).sum());
   const torch::Tensor x_bctn = x.permute({0, 3, 2, 1}).contiguous();
   gm::testing::expect_gradients_everywhere(
       *block, (block->forward(x_bctn, a) * torch::randn({kB, 16, kH, kN})).sum());
@@ -374,14 +358,11 @@ TEST(SocialEncoder, FusedInferenceGruMatchesNativeGru) {
 }
 
 TEST(SocialEncoder, LargeBatchEqualsSmallBatchChunks) {
-  // 60 x 6 x 8 rows take the large-batch form (channels-last, or the node-major kernel form
-  // where the product kernels run); chunks of 3 take the small-batch node-major form.
+  // 60 samples at once (split over row blocks and threads by the kernels) equal chunks of 3.
   torch::NoGradGuard g;
   auto enc = small_social();
   torch::manual_seed(12);
   const int64_t big = 60;
-  ASSERT_GT(big * kN * kH, gm::SocialEncoderImpl::kNodeMajorMaxRows);
-  ASSERT_LE(kB * kN * kH, gm::SocialEncoderImpl::kNodeMajorMaxRows);
   const torch::Tensor nodes = torch::randn({big, kC, kH, kN});
   const torch::Tensor adjacency = gm::testing::random_adjacency(big, kK, kN);
   const torch::Tensor mask = (torch::rand({big, kN}) < 0.7).to(torch::kFloat);
