@@ -68,8 +68,12 @@ DecoderOutput TrajectoryDecoderImpl::forward(const torch::Tensor& hidden,
   std::vector<torch::Tensor> steps;
   steps.reserve(horizon);
   const double keep = 1.0 - options.dropout();
-  const bool fused = !drop && detail::can_use_inference_gru(input);
-  if (!fused && detail::can_use_training_decoder(*gru, *output, input)) {
+  // The accelerated forms where the kernels serve this decoder: with gradients the whole rollout
+  // as one node, without them (and without dropout) the fused step; elsewhere torch's GRU.
+  const bool kernel = detail::decoder_kernel_supports(*gru, *output, input);
+  const bool grad = torch::GradMode::is_enabled();
+  const bool fused = kernel && !grad && !drop;
+  if (kernel && grad) {
     // The whole rollout as one node (detail/gru_rollout.h). The random draws come first, in
     // the step-wise loop's order (per step: dropout, then the teacher-forcing coin), so both
     // forms make the same choices from the same generator state.

@@ -23,10 +23,9 @@ torch::Tensor masked_node_major(const torch::Tensor& nodes, const torch::Tensor&
 
 /// Final hidden states [layers, B, H] of a batch-first GRU over x [B, T, In].
 torch::Tensor run_gru(torch::nn::GRU& gru, const torch::Tensor& x) {
-  if (detail::can_use_inference_gru(x)) return detail::gru_final_hidden(*gru, x);
-  if (detail::can_use_training_gru(*gru, x))
-    return detail::gru_rollout_final_states(*gru, x, torch::Tensor());
-  return std::get<1>(gru->forward(x));
+  if (!detail::gru_kernel_supports(*gru, x)) return std::get<1>(gru->forward(x));
+  if (!torch::GradMode::is_enabled()) return detail::gru_final_hidden(*gru, x);
+  return detail::gru_rollout_final_states(*gru, x, torch::Tensor());
 }
 
 torch::nn::GRU make_gru(int64_t input, int64_t hidden, int64_t layers) {

@@ -27,10 +27,6 @@ GruLayerWeights gru_layer_weights(torch::nn::GRUImpl& gru, int64_t layer) {
           get("bias_hh_l" + l)};
 }
 
-bool can_use_inference_gru(const torch::Tensor& input) {
-  return kernel_path(input) && sgemm_available();
-}
-
 namespace {
 /// The kernel form (sgemm.h, AVX-512 or AVX2): rows are independent sequences, so blocks of kBlockRows rows run through
 /// every step and every layer in turn, the input projection computed step by step. Each

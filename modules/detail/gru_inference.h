@@ -18,10 +18,6 @@ struct GruLayerWeights {
 };
 GruLayerWeights gru_layer_weights(torch::nn::GRUImpl& gru, int64_t layer);
 
-/// True when the fused path may be used: grad mode off, not tracing, float32 CPU input, the
-/// product kernels on.
-bool can_use_inference_gru(const torch::Tensor& input);
-
 /// Final hidden states [layers, B, H] of a batch-first GRU on x [B, T, In] from h0 = 0.
 torch::Tensor gru_final_hidden(torch::nn::GRUImpl& gru, const torch::Tensor& x);
 

@@ -255,8 +255,8 @@ struct DecoderFunction : public torch::autograd::Function<DecoderFunction> {
 
 }  // namespace
 
-bool can_use_training_gru(const torch::nn::GRUImpl& gru, const torch::Tensor& x) {
-  return autograd_kernel_path(x) && gru.options.bias() && !gru.options.bidirectional() &&
+bool gru_kernel_supports(const torch::nn::GRUImpl& gru, const torch::Tensor& x) {
+  return kernels_available(x) && gru.options.bias() && !gru.options.bidirectional() &&
          gru.options.dropout() == 0.0 && gru.options.batch_first();
 }
 
@@ -275,9 +275,9 @@ torch::Tensor gru_rollout_final_states(torch::nn::GRUImpl& gru, const torch::Ten
   return StackFunction::apply(x, initial, torch::TensorList(weights));
 }
 
-bool can_use_training_decoder(const torch::nn::GRUImpl& gru, const torch::nn::LinearImpl& output,
-                              const torch::Tensor& x) {
-  return can_use_training_gru(gru, x) && output.options.bias() &&
+bool decoder_kernel_supports(const torch::nn::GRUImpl& gru, const torch::nn::LinearImpl& output,
+                             const torch::Tensor& x) {
+  return gru_kernel_supports(gru, x) && output.options.bias() &&
          output.options.in_features() == gru.options.hidden_size() &&
          output.options.out_features() == gru.options.input_size();
 }

@@ -12,20 +12,21 @@
 
 namespace gin::modules::detail {
 
-/// True when the rollout may replace gru.forward for x: grad mode on, not tracing, float32
-/// CPU, the product kernels on (sgemm_available), and a batch-first GRU with biases, one direction and no inter-layer
-/// dropout.
-bool can_use_training_gru(const torch::nn::GRUImpl& gru, const torch::Tensor& x);
+/// True when the GRU kernels serve gru on x: kernels_available(x) (matmul.h) and a batch-first
+/// GRU with biases, one direction and no inter-layer dropout. With gradients on the rollout
+/// below stands in for gru.forward, without them gru_final_hidden (gru_inference.h).
+bool gru_kernel_supports(const torch::nn::GRUImpl& gru, const torch::Tensor& x);
 
 /// The final states h_n [layers, B, H] of gru.forward(x, h0) for x [B, T, In], h0 [layers, B, H]
 /// (undefined: zeros); differentiable in x, h0 and every parameter.
 torch::Tensor gru_rollout_final_states(torch::nn::GRUImpl& gru, const torch::Tensor& x,
                                        const torch::Tensor& h0);
 
-/// True when decoder_rollout may serve this GRU and output layer for input x: the conditions
-/// above and an output layer with a bias from the GRU's hidden size back to its input size.
-bool can_use_training_decoder(const torch::nn::GRUImpl& gru, const torch::nn::LinearImpl& output,
-                              const torch::Tensor& x);
+/// True when the decoder's kernels serve this GRU and output layer for input x:
+/// gru_kernel_supports and an output layer with a bias from the GRU's hidden size back to its
+/// input size. With gradients on decoder_rollout runs, without them gru_step per step.
+bool decoder_kernel_supports(const torch::nn::GRUImpl& gru, const torch::nn::LinearImpl& output,
+                             const torch::Tensor& x);
 
 /// The trajectory decoder's rollout (decoder.h): hidden [L, R, H] (the initial states),
 /// first_input [R, D], horizon T, teacher [R, T, D] or undefined, use_truth [T, R] (1 where the

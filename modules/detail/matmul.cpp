@@ -11,21 +11,17 @@
 
 namespace gin::modules::detail {
 
-bool kernel_path(const torch::Tensor& x) {
-  return !torch::GradMode::is_enabled() && !torch::jit::tracer::isTracing() &&
-         x.device().is_cpu() && x.scalar_type() == torch::kFloat;
-}
-
 bool kernels_available(const torch::Tensor& x) {
   return !torch::jit::tracer::isTracing() && x.device().is_cpu() &&
          x.scalar_type() == torch::kFloat && sgemm_available();
 }
 
-bool autograd_kernel_path(const torch::Tensor& x) {
-  return torch::GradMode::is_enabled() && kernels_available(x);
+namespace {
+/// The plain (not differentiable) products may run on the kernel for x.
+bool plain_kernel(const torch::Tensor& x) {
+  return !torch::GradMode::is_enabled() && kernels_available(x);
 }
 
-namespace {
 /// The torch fallback of the products: same results to float rounding.
 void torch_product_into(const torch::Tensor& out, const torch::Tensor& a, const torch::Tensor& w,
                         const torch::Tensor& bias, bool accumulate, bool relu) {
@@ -59,7 +55,7 @@ void matmul_into(const torch::Tensor& out, const torch::Tensor& a, const torch::
                 << a.sizes() << ", " << w.sizes() << ", " << out.sizes());
   const int64_t m = a.size(0), k = a.size(1), n = w.size(1);
   const bool unit = (a.stride(1) == 1 || k == 1) && (out.stride(1) == 1 || n == 1);
-  if (!sgemm_available() || !unit || !kernel_path(a)) {
+  if (!unit || !plain_kernel(a)) {
     torch_product_into(out, a, w, bias, accumulate, relu);
     return;
   }
@@ -82,7 +78,7 @@ void matmul_tn_into(const torch::Tensor& out, const torch::Tensor& a, const torc
   const int64_t k = a.size(0), m = a.size(1), n = b.size(1);
   const bool unit =
       (a.stride(1) == 1 || m == 1) && (b.stride(1) == 1 || n == 1) && out.is_contiguous();
-  if (!sgemm_available() || !unit || !kernel_path(a)) {
+  if (!unit || !plain_kernel(a)) {
     torch_product_into(out, a.t(), b, torch::Tensor(), accumulate, false);
     return;
   }

@@ -1,7 +1,8 @@
 #pragma once
-/// Matrix products for the encoder's inference paths: the product kernel (sgemm.h, AVX-512 or
-/// AVX2) where it runs, torch's products otherwise. Not differentiable: callers use them only
-/// when kernel_path() says so (grad mode off, no TorchScript trace, float32 on the CPU).
+/// Matrix products on the product kernel (sgemm.h, AVX-512 or AVX2) where it serves the input,
+/// torch's products otherwise, and the one condition every accelerated module form asks
+/// (kernels_available). matmul_into, matmul_tn_into and matmul are not differentiable: with
+/// gradients on they take torch's products; linear is.
 #include <ATen/Parallel.h>
 #include <torch/types.h>
 
@@ -10,17 +11,11 @@
 
 namespace gin::modules::detail {
 
-/// True when these products may replace torch's for x: no autograd, no trace, float32 CPU.
-/// (The kernel check is inside: without the kernels they fall back to torch and stay correct.)
-bool kernel_path(const torch::Tensor& x);
-
-/// True when the product kernel serves x: it runs here (sgemm_available), float32 CPU, no trace.
+/// True when the product kernel serves x: it runs here (sgemm_available), float32 CPU, no
+/// TorchScript trace (export records torch's operators). Every module asks this and its own
+/// options (gru_rollout.h) before taking its accelerated form, and grad mode to choose between
+/// that form's plain forward and its autograd node.
 bool kernels_available(const torch::Tensor& x);
-
-/// True when a custom autograd node built on these products may stand in for torch's operators
-/// on x: grad mode on and kernels_available (else torch's own operators are as fast and
-/// already differentiable).
-bool autograd_kernel_path(const torch::Tensor& x);
 
 /// out[M, N] (=|+=) a[M, K] w[K, N] + bias[N] (bias may be undefined), then ReLU if asked.
 /// a and out need unit column stride (any row stride, overlapping rows allowed for a); w is

@@ -112,8 +112,8 @@ TEST(KernelGrid, GruKernelsEqualTorchGruOverOptions) {
         torch::nn::GRUOptions(c.in, c.hidden).num_layers(c.layers).batch_first(true));
     const torch::Tensor x = torch::randn({c.rows, c.steps, c.in}, torch::requires_grad());
     const torch::Tensor h0 = torch::randn({c.layers, c.rows, c.hidden}, torch::requires_grad());
-    EXPECT_EQ(gd::can_use_training_gru(*gru, x), gd::sgemm_available()) << what;
-    if (gd::can_use_training_gru(*gru, x)) {
+    EXPECT_EQ(gd::gru_kernel_supports(*gru, x), gd::sgemm_available()) << what;
+    if (gd::gru_kernel_supports(*gru, x)) {
       std::vector<torch::Tensor> wrt = gru->parameters();
       wrt.push_back(x);
       wrt.push_back(h0);
@@ -121,8 +121,7 @@ TEST(KernelGrid, GruKernelsEqualTorchGruOverOptions) {
                            std::get<1>(gru->forward(x, h0)), wrt, what + ", training");
     }
     torch::NoGradGuard no_grad;
-    EXPECT_EQ(gd::can_use_inference_gru(x), gd::sgemm_available()) << what;
-    if (gd::can_use_inference_gru(x)) {
+    if (gd::gru_kernel_supports(*gru, x)) {
       const torch::Tensor ref = std::get<1>(gru->forward(x));
       EXPECT_LT(max_abs(gd::gru_final_hidden(*gru, x), ref), tolerance(ref))
           << what << ", inference";

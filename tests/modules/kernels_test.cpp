@@ -122,13 +122,13 @@ TEST(Sgemm, WrappersEqualTorchWithOverlappingWindows) {
   torch::Tensor out = torch::empty({groups, t, 5});
   {
     torch::NoGradGuard no_grad;
-    EXPECT_TRUE(gd::kernel_path(padded));
+    EXPECT_EQ(gd::kernels_available(padded), gd::sgemm_available());
     for (int64_t g = 0; g < groups; ++g) gd::matmul_into(out[g], windows[g], w, bias, false, true);
     EXPECT_LT((out - ref).abs().max().item<double>(), 1e-5);
     const torch::Tensor rows = gd::matmul(windows[1], w, bias, true);
     EXPECT_LT((rows - ref[1]).abs().max().item<double>(), 1e-5);
   }
-  EXPECT_FALSE(gd::kernel_path(padded));  // grad mode on: the torch path
+  // grad mode on: the torch path
   out.zero_();
   for (int64_t g = 0; g < groups; ++g) gd::matmul_into(out[g], windows[g], w, bias, false, true);
   EXPECT_LT((out - ref).abs().max().item<double>(), 1e-5);
@@ -172,11 +172,7 @@ TEST(TrainingGru, EqualsTorchGruInValuesAndGradients) {
       torch::nn::GRU gru(torch::nn::GRUOptions(5, hidden).num_layers(2).batch_first(true));
       const torch::Tensor x = torch::randn({rows, 6, 5}, torch::requires_grad());
       const torch::Tensor h0 = torch::randn({2, rows, hidden}, torch::requires_grad());
-      if (!gd::can_use_training_gru(*gru, x)) GTEST_SKIP() << "kernels off: torch's GRU is used";
-      {
-        torch::NoGradGuard no_grad;
-        EXPECT_FALSE(gd::can_use_training_gru(*gru, x));
-      }
+      if (!gd::gru_kernel_supports(*gru, x)) GTEST_SKIP() << "kernels off: torch's GRU is used";
       for (bool with_h0 : {true, false}) {
         const torch::Tensor hn =
             gd::gru_rollout_final_states(*gru, x, with_h0 ? h0 : torch::Tensor());
