@@ -82,10 +82,14 @@ TEST(AgentTargets, TerminalsAreNotBootstrappedTruncationsAre) {
       const float q = t.q[i].item<float>();
       if (batch.terminated[i].item<float>() > 0.5f) {
         EXPECT_EQ(q, reward);  // r + gamma * 0 * (...)
-        if (has_cost) EXPECT_EQ(t.cost_mean[i].item<float>(), static_cast<float>(kStepCost));
+        if (has_cost) {
+          EXPECT_EQ(t.cost_mean[i].item<float>(), static_cast<float>(kStepCost));
+        }
       } else {  // running and truncated rows bootstrap through s'
         EXPECT_GT(std::abs(q - reward), 1e-6f);
-        if (has_cost) EXPECT_GT(std::abs(t.cost_mean[i].item<float>() - kStepCost), 1e-6);
+        if (has_cost) {
+          EXPECT_GT(std::abs(t.cost_mean[i].item<float>() - kStepCost), 1e-6);
+        }
       }
     }
   }
