@@ -170,6 +170,11 @@ class Agent {
   virtual UpdateStats update() = 0;
   /// One gradient step on the given batch (sampled from a store with this agent's windows).
   virtual UpdateStats update(const replay::SampledBatch& batch) = 0;
+  /// One behaviour-cloning step on a batch from the replay: the pooling head and the actor
+  /// (on the state the RL losses read) move the deterministic action tanh(mean) towards the
+  /// recorded action (mean squared error, Adam at algo.lr, gradient clip algo.grad_clip).
+  /// Returns the loss.
+  virtual double clone_update() = 0;
   /// Writes the full training state into `dir` (agent.pt; replay.bin when with_replay).
   virtual void save(const std::string& dir, bool with_replay) const = 0;
   /// Restores what save() wrote; replay.bin is read when present. Throws CheckpointError.

@@ -200,10 +200,15 @@ double masked_ade(const torch::Tensor& predicted, const torch::Tensor& truth,
 torch::Tensor constant_velocity_prediction(const features::SocialGraphBatch& g, int64_t horizon,
                                            double dt) {
   const int64_t h = g.nodes.size(2);
-  // Velocity channels at the reference frame (the last history frame): [B, 2, N] -> [B, N, 2].
-  const torch::Tensor v =
-      g.nodes.index({Slice(), Slice(features::kChannelVx, features::kChannelVy + 1), h - 1})
-          .permute({0, 2, 1});
+  const auto xy = [&](int64_t frame) {  // [B, N, 2]
+    return g.nodes.index({Slice(), Slice(features::kChannelX, features::kChannelY + 1), frame})
+        .permute({0, 2, 1});
+  };
+  const auto present = [&](int64_t frame) {  // [B, N, 1]
+    return g.nodes.index({Slice(), features::kChannelMask, frame}).unsqueeze(2);
+  };
+  const torch::Tensor v = h < 2 ? torch::zeros_like(g.positions)
+                                : (xy(h - 1) - xy(h - 2)) / dt * present(h - 1) * present(h - 2);
   const torch::Tensor steps =
       torch::arange(1, horizon + 1, torch::kFloat).mul(dt).view({1, 1, horizon, 1});
   return g.positions.unsqueeze(2) + v.unsqueeze(2) * steps;  // [B, N, T, 2]

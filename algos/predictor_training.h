@@ -79,7 +79,10 @@ double masked_ade(const torch::Tensor& predicted, const torch::Tensor& truth,
                   const torch::Tensor& mask);
 
 /// Constant-velocity floor: positions [B, N, T, 2] = p + v * dt * k (k = 1..T) from the
-/// reference frame's position and velocity channels (ego frame). `dt` in s.
+/// reference frame's position and each node's velocity over the last history step, v = (x, y at
+/// the reference minus x, y one frame before) / dt in the ego frame (the motion channels are
+/// relative to the ego, so they do not give a vehicle's own velocity). A node not present in
+/// both frames (or H = 1) stands. `dt` in s.
 torch::Tensor constant_velocity_prediction(const features::SocialGraphBatch& graph, int64_t horizon,
                                            double dt);
 

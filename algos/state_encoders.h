@@ -61,6 +61,10 @@ class StateEncoder {
 inline constexpr float kSingleFrameScales[9] = {0.05f, 0.05f, 1.0f, 1.0f, 0.1f,
                                                 0.1f,  0.2f,  0.2f, 1.0f};
 inline constexpr float kPathFeatureScales[5] = {0.1f, 1.0f, 1.0f, 1.0f, 1.0f};
+/// Scales of the leader block (features.leader), applied whatever model.scale_inputs says: gap
+/// by 1/40 m, closing speed by 1/10 m/s, 1/TTC (at most 2 1/s) and the flag by 1, the junction
+/// distance by 1/100 m, so that each lies within about [-1.5, 2].
+inline constexpr float kLeaderFeatureScales[5] = {0.025f, 0.1f, 1.0f, 1.0f, 0.01f};
 
 /// SAC / WCSAC: the single-frame features, multiplied by kSingleFrameScales when `scale_inputs`.
 std::unique_ptr<StateEncoder> single_frame_encoder(bool scale_inputs = false);

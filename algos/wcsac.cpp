@@ -177,7 +177,15 @@ Wcsac::Wcsac(const AgentOptions& options)
   // Head, actor, twin Q and beta, then the cost critic, from the "torch" seed in this order.
   torch::manual_seed(derive_seed(options_.seed, "torch"));
   const int64_t context_features = state_encoder_->context_features();
-  const int64_t state_dim = model.fusion_dim + replay::kPathFeatureCount;
+  const int path_count = features::state_path_features(options_.features.leader);
+  path_scales_ = torch::ones({path_count});
+  for (int k = 0; k < path_count; ++k) {
+    if (k >= features::kLeaderOffset)
+      path_scales_[k] = kLeaderFeatureScales[k - features::kLeaderOffset];
+    else if (model.scale_inputs)
+      path_scales_[k] = kPathFeatureScales[k];
+  }
+  const int64_t state_dim = model.fusion_dim + path_count;
   if (model.head == HeadKind::maxpool) {
     maxpool_head = modules::MaxPoolHead(modules::MaxPoolHeadOptions()
                                             .in_features(context_features)
@@ -268,11 +276,8 @@ torch::Tensor Wcsac::state(const NodeContext& context, const torch::Tensor& path
   const torch::Tensor pooled =
       maxpool_head ? maxpool_head->forward(context.features, context.mask)
                    : dap_head->forward(context.features, context.positions, context.mask);
-  if (!options_.model.scale_inputs) return torch::cat({pooled, path}, 1);
-  // Built once: state() runs for every act and three times per update.
-  static const torch::Tensor scales =
-      torch::tensor(at::ArrayRef<float>(kPathFeatureScales, replay::kPathFeatureCount));
-  return torch::cat({pooled, path * scales}, 1);
+  const torch::Tensor read = path.narrow(1, 0, path_scales_.size(0));
+  return torch::cat({pooled, read * path_scales_}, 1);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -355,6 +360,27 @@ UpdateStats Wcsac::update() {
   UpdateStats stats = update(batch);
   stats.sample_ms = sample_ms;
   return stats;
+}
+
+double Wcsac::clone_update() {
+  const auto& algo = options_.algo;
+  const replay::SampledBatch batch = replay_->sample(algo.batch_size);
+  std::vector<features::FrameWindow> windows;
+  windows.reserve(batch.size());
+  for (const auto& w : batch.state_windows) windows.push_back(features::FrameWindow::of(w));
+  const NodeContext context = state_encoder_->encode(state_graph_->build_batch(windows), true);
+  const torch::Tensor s = state(context, batch.path_features);
+  const torch::Tensor loss = F::mse_loss(actor->act_deterministic(s), batch.action);
+  const std::vector<torch::Tensor> params = concat(
+      actor->parameters(), maxpool_head ? maxpool_head->parameters() : dap_head->parameters());
+  if (!clone_optimizer_)
+    clone_optimizer_ =
+        std::make_unique<torch::optim::Adam>(params, torch::optim::AdamOptions(algo.lr));
+  clone_optimizer_->zero_grad();
+  loss.backward();
+  clip_gradients(params, algo.grad_clip);
+  clone_optimizer_->step();
+  return loss.item<double>();
 }
 
 std::pair<NodeContext, NodeContext> Wcsac::batch_contexts(const replay::SampledBatch& batch,

@@ -76,6 +76,7 @@ class Wcsac : public Agent {
   void observe(const Transition& transition) override;
   UpdateStats update() override;
   UpdateStats update(const replay::SampledBatch& batch) override;
+  double clone_update() override;
   void save(const std::string& dir, bool with_replay) const override;
   void load(const std::string& dir) override;
   long env_steps() const override { return env_steps_; }
@@ -125,7 +126,8 @@ class Wcsac : public Agent {
   struct Bootstrap {
     torch::Tensor next_state, next_action, q_target;
   };
-  /// The state [B, S] = [head(context), F_k] (S = fusion_dim + 5).
+  /// The state [B, S] = [head(context), F_k scaled] (S = fusion_dim + F, F = 10 with
+  /// features.leader, else 5). `path` [B, >= F]: its first F values are read.
   torch::Tensor state(const NodeContext& context, const torch::Tensor& path);
   /// Contexts of s and s' of a batch (one graph build and one encoder pass over 2B windows).
   std::pair<NodeContext, NodeContext> batch_contexts(const replay::SampledBatch& batch,
@@ -149,8 +151,10 @@ class Wcsac : public Agent {
   std::unique_ptr<OnlinePredictor> predictor_;
   std::unique_ptr<features::SocialGraphBuilder> state_graph_;  ///< H = state_encoder_->history()
   std::unique_ptr<replay::FrameStore> replay_;
+  torch::Tensor path_scales_;  ///< [F]: what state() multiplies the path features by
   at::Generator explore_generator_;
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, beta_optimizer_;
+  std::unique_ptr<torch::optim::Adam> clone_optimizer_;  ///< made by the first clone_update()
 };
 
 }  // namespace gin::algos

@@ -16,7 +16,8 @@ add_library(gin_envs_common ${GIN_ENVS_COMMON_SOURCES})
 target_include_directories(gin_envs_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gin_envs_common PUBLIC gin::base)
 target_compile_definitions(gin_envs_common PRIVATE
-  GIN_DEFAULT_MAP="${PROJECT_SOURCE_DIR}/data/maps/default.net.xml")
+  GIN_DEFAULT_MAP="${PROJECT_SOURCE_DIR}/data/maps/default.net.xml"
+  GIN_PROBE_MAP="${PROJECT_SOURCE_DIR}/data/maps/probe.net.xml")
 
 file(GLOB GIN_ENVS_SUMO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sumo/*.cpp)
 add_library(gin_envs_sumo ${GIN_ENVS_SUMO_SOURCES})

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gin/features/path_tracking.h"
 #include "gin/metrics.h"
 #include "gin/scene.h"
 
@@ -16,10 +17,13 @@ namespace gin::envs {
 /// What the agent sees after reset() and every step().
 struct Observation {
   Frame frame;  ///< ego (id 0) and every vehicle within env.sensor_range (centre distance)
-  /// F_k (gin/features/path_tracking.h): speed m/s, e_lat m (> 0 left of the path), e_yaw rad,
-  /// e_lat_ahead m, e_yaw_ahead rad at the point env.look_ahead metres further along the path.
-  std::array<double, 5> path_features{};
+  /// gin/features/path_tracking.h: F_k (speed m/s, e_lat m (> 0 left of the path), e_yaw rad,
+  /// e_lat_ahead m, e_yaw_ahead rad at the point env.look_ahead metres further along the path),
+  /// then the leader block (features::LeaderFeatures: gap, closing speed, 1/TTC, present,
+  /// distance to the next junction) of the route leader (envs/route_corridor.h).
+  std::array<double, features::kPathFeatureCount> path_features{};
   double route_progress = 0.0;  ///< m along the route of the ego's projection
+  std::int64_t leader_id = -1;  ///< the route leader's id, -1 when there is none
 };
 
 /// Why and how the step ended. Reasons: "" (running), "goal", "collision", "off_carriageway"
@@ -36,6 +40,7 @@ struct StepInfo {
   std::int64_t collision_with = -1;  ///< the other vehicle's id ("collision")
   bool collision_from_sumo = false;  ///< found only by SUMO's collision list (backstop)
   bool in_junction = false;          ///< the ego's route position is on a junction internal lane
+  int npc_collisions = 0;            ///< collisions between NPCs SUMO reported in this step
   std::string error;                 ///< SUMO's message ("sim_error")
 
   bool success() const { return reason == "goal"; }
@@ -62,7 +67,9 @@ struct NpcSpec {
   double pos = 0.0;                ///< m along the lane (front bumper)
   double speed = 0.0;              ///< m/s at insertion
   bool lane_changes = true;        ///< false: SUMO's lane changing off for this NPC
-  bool hold = false;               ///< true: kept standing still (speed 0) for the whole episode
+  bool hold = false;               ///< true: kept standing still (speed 0) ...
+  double hold_until = -1.0;        ///< ... until this time (s), then it drives; < 0: all along
+  double max_speed = 0.0;          ///< m/s it drives at most; 0: the lane's limit x speed factor
   std::vector<std::string> route;  ///< edges to drive; empty: the lane's edge only
 };
 

@@ -3,6 +3,8 @@
 // reset, step, npc_states and inject_fault cross to the worker.
 #include "envs/navigation_env.h"
 
+#include "envs/probes.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -90,7 +92,9 @@ NavigationEnv::NavigationEnv(const EnvOptions& options, std::uint64_t root_seed,
                              SimulatorOptions simulator, Start start)
     : simulator_(std::move(simulator)), options_(options), root_seed_(root_seed) {
   GIN_CHECK(options_.dt > 0.0, "env.dt must be positive, got " << options_.dt);
-  net_file_ = options_.net_file.empty() ? default_net_file() : options_.net_file;
+  net_file_ = !options_.net_file.empty()          ? options_.net_file
+              : options_.probe != ProbeKind::none ? probe_net_file()
+                                                  : default_net_file();
   if (!std::ifstream(net_file_).good())
     throw DataError("env.net_file: cannot read the SUMO network '" + net_file_ + "'");
   worker_program_ = simulator_.gui

@@ -9,15 +9,34 @@
 /// the ego. Every reset reloads SUMO with a seed derived from the root seed and the episode
 /// seed, so the same (root_seed, seed) gives a bit-identical episode.
 ///
-/// Traffic: env.npc_count NPCs (SUMO's Krauss car-following and LC2013 lane changing, lane
-/// changes over 2 s, speed factor deviation env.speed_factor_dev) are placed on lanes within
-/// env.npc_route_distance of the route, at least env.npc_start_clearance from the ego at reset.
-/// A share env.ignore_rules_probability ignores right of way and red lights (SUMO speed mode 7).
+/// Traffic: env.npc_count NPCs (SUMO's Krauss car-following and LC2013 lane changing) are placed
+/// on lanes within env.npc_route_distance of the route, at least env.npc_start_clearance from the
+/// ego at reset. How they drive is env.traffic (gin/options/env.h, TrafficKind):
+///  * paper (the default, the paper's CARLA traffic manager): every NPC ignores right of way and
+///    lights (SUMO speed mode 7: it keeps a safe speed behind its leader and still waits for a
+///    foe already inside a junction), does not dawdle (sigma 0), drives at a speed factor drawn
+///    uniformly from [env.npc_speed_factor_min, _max] with time headway env.npc_headway, and
+///    brakes to stop short of the ego whenever its path ahead meets the ego's predicted box
+///    within 3 s (a standing ego too, in junctions too: SUMO's drivers see the ego only as a
+///    leader in their lane). NPCs ahead of the ego within the sensor range are not removed for
+///    standing still, and NPCs near it get a new destination before they would arrive, so none
+///    vanishes in front of it;
+///  * yielding: SUMO's drivers with right of way, dawdling (sigma 0.5) and speed factors
+///    N(1, env.speed_factor_dev); a share env.ignore_rules_probability ignores right of way and
+///    red lights. Queues form at the junction entries.
 /// Every step the environment removes and replaces NPCs that are farther than env.npc_radius
 /// from the ego, that SUMO could not insert within 3 s, that collided with another NPC, that
-/// SUMO teleports (blocked 10 s), or that moved less than 1 m in 10 s (gridlock); replacements
-/// enter at least env.npc_min_spawn_distance from the ego. NPCs that reach their destination
-/// are replaced too. Ids are never reused within an episode.
+/// SUMO teleports (blocked 10 s), or that moved less than 1 m in 10 s (gridlock; with paper
+/// traffic not those ahead of the ego); replacements enter at least env.npc_min_spawn_distance
+/// from the ego. NPCs that reach their destination are replaced too. Ids are never reused
+/// within an episode. SUMO's followers assume the ego brakes at up to env.max_brake.
+///
+/// The observation's path features are F_k and the leader block of the route leader: the
+/// nearest vehicle in the ego's corridor ahead along the route, as the rule driver's gap keeping
+/// finds it (envs/route_corridor.h, gin/features/path_tracking.h).
+///
+/// Probes (env.probe, envs/probes.h): a staged scene per episode on the probe map instead of a
+/// random route and traffic.
 ///
 /// Collisions: the project's oriented-box test (gin/geometry/box.h) of the ego against every
 /// NPC decides; SUMO's collision list (action "warn") is only a backstop. Cost =

@@ -14,13 +14,11 @@ constexpr double kBendWindow = 6.0;      // m over which curvature is measured
 constexpr double kMinCurvature = 1e-4;   // 1/m: straighter than this is straight
 constexpr double kIdmExponent = 4.0;
 constexpr double kCrossingBrakeShare = 0.5;  // of comfort_brake: when braking for crossings starts
-constexpr double kOnPath = 0.05;       // m: an internal lane's points this close lie on the path
-constexpr double kSpanJoin = 0.5;      // m: junction spans closer than this are one junction
-constexpr double kAlignedCos = 0.7;    // cos of the largest heading difference of traffic on
-                                       // the ego's own path (about 45 degrees)
-constexpr double kHoldRoom = 0.3;      // m: this close to the waiting point the ego holds
-constexpr double kMinPlanSpeed = 1.0;  // m/s: lowest top speed of the arrival-time estimate
-constexpr double kMovingSpeed = 0.1;   // m/s: slower vehicles move along their heading
+constexpr double kAlignedCos = 0.7;          // cos of the largest heading difference of traffic on
+                                             // the ego's own path (about 45 degrees)
+constexpr double kHoldRoom = 0.3;            // m: this close to the waiting point the ego holds
+constexpr double kMinPlanSpeed = 1.0;        // m/s: lowest top speed of the arrival-time estimate
+constexpr double kMovingSpeed = 0.1;         // m/s: slower vehicles move along their heading
 
 bool same_point(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
 
@@ -33,16 +31,6 @@ double travel_time(double d, double v, double a, double v_max) {
   const double d_acc = (v_max * v_max - v * v) / (2.0 * a);
   if (d <= d_acc) return (-v + std::sqrt(v * v + 2.0 * a * d)) / a;
   return (v_max - v) / a + (d - d_acc) / v_max;
-}
-
-/// The centre and the four corners of a vehicle's box around `centre`.
-std::array<Vec2, 5> box_points(const AgentState& other, Vec2 centre) {
-  const double oc = std::cos(other.yaw), os = std::sin(other.yaw);
-  const double hl = 0.5 * other.length, hw = 0.5 * other.width;
-  return {centre, Vec2{centre.x + hl * oc - hw * os, centre.y + hl * os + hw * oc},
-          Vec2{centre.x + hl * oc + hw * os, centre.y + hl * os - hw * oc},
-          Vec2{centre.x - hl * oc - hw * os, centre.y - hl * os + hw * oc},
-          Vec2{centre.x - hl * oc + hw * os, centre.y - hl * os - hw * oc}};
 }
 
 /// A vehicle's box points at its constant-velocity position t s on.
@@ -70,39 +58,7 @@ std::array<Vec2, 5> accelerating_box_points(const AgentState& other, double t, d
   return box_points(other, {other.x + dir.x * d, other.y + dir.y * d});
 }
 
-bool in_spans(double s, const std::vector<std::pair<double, double>>& spans) {
-  for (const auto& span : spans)
-    if (s >= span.first && s < span.second) return true;
-  return false;
-}
-
 }  // namespace
-
-std::vector<std::pair<double, double>> junction_spans(const features::Path& path,
-                                                      const RoadNetwork& network) {
-  std::vector<std::pair<double, double>> spans;
-  if (path.points().size() < 2) return spans;
-  for (const LaneInfo& lane : network.lanes()) {
-    if (!lane.internal || lane.shape.size() < 2) continue;
-    const Vec2 a = lane.shape.front(), b = lane.shape.back();
-    const features::PathProjection pa = path.project(a);
-    if (distance(pa.point, a) > kOnPath) continue;
-    const features::PathProjection pb = path.project(b, pa.s, path.length());
-    if (distance(pb.point, b) > kOnPath || pb.s <= pa.s) continue;
-    const Vec2 mid = point_along(lane.shape, 0.5 * polyline_length(lane.shape));
-    if (distance(path.project(mid, pa.s, pb.s).point, mid) > kOnPath) continue;
-    spans.push_back({pa.s, pb.s});
-  }
-  std::sort(spans.begin(), spans.end());
-  std::vector<std::pair<double, double>> merged;
-  for (const auto& span : spans) {
-    if (!merged.empty() && span.first <= merged.back().second + kSpanJoin)
-      merged.back().second = std::max(merged.back().second, span.second);
-    else
-      merged.push_back(span);
-  }
-  return merged;
-}
 
 RuleDriver::RuleDriver(const EnvOptions& env, const RoadNetwork& network, RuleDriverOptions options)
     : env_(env), network_(&network), options_(options) {
@@ -193,51 +149,39 @@ double RuleDriver::desired_speed(double s) const {
 
 RuleDriver::Gaps RuleDriver::scan_traffic(const Observation& obs, double v) const {
   // The nearest point of another vehicle's box that lies in the ego's corridor ahead, now (an
-  // IDM leader with its speed along the path) or, for crossing traffic, at a constant-velocity
-  // predicted time the ego could also be there (a standing obstacle).
-  const AgentState& ego = obs.frame.ego;
-  const double s = obs.route_progress;
-  const double c = std::cos(ego.yaw), si = std::sin(ego.yaw);
+  // IDM leader with its speed along the path, the route leader of envs/route_corridor.h) or,
+  // for crossing traffic, at a constant-velocity predicted time the ego could also be there (a
+  // standing obstacle).
+  const RouteCorridor corridor = corridor_for(obs);
+  const RouteLeader leader = find_route_leader(corridor, obs.frame);
   Gaps gaps;
-  const double s_max = std::min(s + options_.scan_distance, path_.length());
-  const double corridor = 0.5 * ego.width + options_.corridor_margin;
-  const double half_length = 0.5 * ego.length;
+  gaps.leader = leader.gap;
+  gaps.leader_speed = leader.speed;
+  const double half_length = 0.5 * obs.frame.ego.length;
   for (const AgentState& other : obs.frame.agents) {
-    for (double t = 0.0; t <= options_.prediction_horizon + 1e-9; t += options_.prediction_step) {
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const Vec2& p : predicted_box_points(other, t)) {
-        // Only what is in front of the ego: vehicles behind it never block.
-        if ((p.x - ego.x) * c + (p.y - ego.y) * si <= 0.0) continue;
-        const features::PathProjection proj = path_.project(p, s, s_max);
-        if (std::abs(proj.lateral) > corridor || proj.s <= s) continue;
-        // Predicted crossings inside junctions are the junction check's (before entering;
-        // inside, the ego clears the junction).
-        if (t > 0.0 && in_spans(proj.s, junctions_)) continue;
-        nearest = std::min(nearest, proj.s - s);
-      }
+    // A vehicle in the corridor now is a leader, not crossing traffic.
+    if (std::isfinite(corridor.nearest_ahead(box_points(other, {other.x, other.y})))) continue;
+    for (double t = options_.prediction_step; t <= options_.prediction_horizon + 1e-9;
+         t += options_.prediction_step) {
+      // Predicted crossings inside junctions are the junction check's (before entering;
+      // inside, the ego clears the junction).
+      const double nearest = corridor.nearest_ahead(predicted_box_points(other, t), &junctions_);
       if (!std::isfinite(nearest)) continue;
-      if (t > 0.0) {
-        // Time the ego needs to get there at full acceleration: traffic predicted there well
-        // before the ego could arrive will have cleared the path by then.
-        const double a = std::max(env_.max_accel, 1e-3);
-        const double t_reach = (-v + std::sqrt(v * v + 2.0 * a * nearest)) / a;
-        if (t_reach > t + options_.arrival_slack) continue;
-      }
-      const double g = nearest - half_length;
-      if (t == 0.0) {
-        if (g < gaps.leader) {
-          gaps.leader = g;
-          const double heading = path_.heading_at(std::min(s + nearest, path_.length()));
-          gaps.leader_speed =
-              std::max(0.0, other.vx * std::cos(heading) + other.vy * std::sin(heading));
-        }
-      } else {
-        gaps.crossing = std::min(gaps.crossing, g);
-      }
+      // Time the ego needs to get there at full acceleration: traffic predicted there well
+      // before the ego could arrive will have cleared the path by then.
+      const double a = std::max(env_.max_accel, 1e-3);
+      const double t_reach = (-v + std::sqrt(v * v + 2.0 * a * nearest)) / a;
+      if (t_reach > t + options_.arrival_slack) continue;
+      gaps.crossing = std::min(gaps.crossing, nearest - half_length);
       break;
     }
   }
   return gaps;
+}
+
+RouteCorridor RuleDriver::corridor_for(const Observation& obs) const {
+  return RouteCorridor(path_, obs.frame.ego, obs.route_progress, options_.scan_distance,
+                       0.5 * obs.frame.ego.width + options_.corridor_margin);
 }
 
 double RuleDriver::junction_limit(const Observation& obs, double v, double v_des,

@@ -21,6 +21,7 @@
 
 #include "envs/env_types.h"
 #include "envs/road_network.h"
+#include "envs/route_corridor.h"
 #include "gin/features/path_tracking.h"
 #include "gin/options/env.h"
 
@@ -48,11 +49,6 @@ struct RuleDriverOptions {
   double junction_stop_margin = 0.5;   ///< m before the junction's entry where the ego waits
 };
 
-/// [begin, end) arc lengths of `path` on junction internal lanes of `network` (consecutive ones
-/// merged), in order.
-std::vector<std::pair<double, double>> junction_spans(const features::Path& path,
-                                                      const RoadNetwork& network);
-
 class RuleDriver {
  public:
   /// `network` is the environment's (NavigationEnv::network()); it must outlive the driver.
@@ -74,6 +70,8 @@ class RuleDriver {
   double steering(const AgentState& ego, double v, double s) const;
   double desired_speed(double s) const;
   Gaps scan_traffic(const Observation& obs, double v) const;
+  /// The corridor the gap keeping scans (and the observation's leader block reads).
+  RouteCorridor corridor_for(const Observation& obs) const;
   /// `accel` limited by the junction ahead (waiting at its entry).
   double junction_limit(const Observation& obs, double v, double v_des, double accel) const;
   /// Whether traffic off the ego's path is predicted in the junction [begin, end) while the

@@ -25,6 +25,10 @@ struct OptionsWriter {
   void put(int v) { w.i32(v); }
   void put(bool v) { w.boolean(v); }
   void put(const std::string& v) { w.str(v); }
+  template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  void put(E v) {
+    w.i32(static_cast<int>(v));
+  }
   template <class T, class... Rest>
   void operator()(const char*, T& value, Rest&&...) {
     put(value);
@@ -41,6 +45,10 @@ struct OptionsReader {
   void get(const char* name, int& v) { v = r.i32(name); }
   void get(const char* name, bool& v) { v = r.boolean(name); }
   void get(const char* name, std::string& v) { v = r.str(name); }
+  template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  void get(const char* name, E& v) {
+    v = static_cast<E>(r.i32(name));
+  }
   template <class T, class... Rest>
   void operator()(const char* name, T& value, Rest&&...) {
     get(name, value);
@@ -106,6 +114,7 @@ void write_observation(Writer& w, const Observation& o) {
   write_agents(w, o.frame.agents);
   for (double v : o.path_features) w.f64(v);
   w.f64(o.route_progress);
+  w.i64(o.leader_id);
 }
 Observation read_observation(Reader& r) {
   Observation o;
@@ -114,6 +123,7 @@ Observation read_observation(Reader& r) {
   o.frame.agents = read_agents(r, "frame.agents");
   for (double& v : o.path_features) v = r.f64("path_features");
   o.route_progress = r.f64("route_progress");
+  o.leader_id = r.i64("leader_id");
   return o;
 }
 
@@ -381,6 +391,8 @@ void write(Writer& w, const ResetRequest& m) {
     w.f64(n.speed);
     w.boolean(n.lane_changes);
     w.boolean(n.hold);
+    w.f64(n.hold_until);
+    w.f64(n.max_speed);
     write_strings(w, n.route);
   }
   w.boolean(s.random_npcs);
@@ -395,13 +407,15 @@ void read(Reader& r, ResetRequest& m) {
   for (double* v :
        {&s.start_pos, &s.route_length, &s.ego_speed, &s.ego_lateral_offset, &s.ego_yaw_offset})
     *v = r.f64("scenario start");
-  s.npcs.resize(r.count("scenario.npcs", 4 + 8 + 8 + 1 + 1 + 4));
+  s.npcs.resize(r.count("scenario.npcs", 4 + 8 + 8 + 1 + 1 + 8 + 8 + 4));
   for (NpcSpec& n : s.npcs) {
     n.lane = r.str("npc.lane");
     n.pos = r.f64("npc.pos");
     n.speed = r.f64("npc.speed");
     n.lane_changes = r.boolean("npc.lane_changes");
     n.hold = r.boolean("npc.hold");
+    n.hold_until = r.f64("npc.hold_until");
+    n.max_speed = r.f64("npc.max_speed");
     n.route = read_strings(r, "npc.route");
   }
   s.random_npcs = r.boolean("scenario.random_npcs");
@@ -445,6 +459,7 @@ void write(Writer& w, const StepReply& m) {
   w.i64(s.info.collision_with);
   w.boolean(s.info.collision_from_sumo);
   w.boolean(s.info.in_junction);
+  w.i32(s.info.npc_collisions);
   w.str(s.info.error);
   w.i32(m.live_npcs);
 }
@@ -464,6 +479,7 @@ void read(Reader& r, StepReply& m) {
   s.info.collision_with = r.i64("info.collision_with");
   s.info.collision_from_sumo = r.boolean("info.collision_from_sumo");
   s.info.in_junction = r.boolean("info.in_junction");
+  s.info.npc_collisions = r.i32("info.npc_collisions");
   s.info.error = r.str("info.error");
   m.live_npcs = r.i32("live_npcs");
 }

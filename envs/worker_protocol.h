@@ -33,8 +33,8 @@
 namespace gin::envs::protocol {
 
 inline constexpr std::uint32_t kMagic = 0x574E4947u;  // bytes 'G' 'I' 'N' 'W' little-endian
-inline constexpr std::uint16_t kVersion =
-    4;  // 2: InitRequest had single_episode (wave 2 session 3); 3: StepInfo had no in_junction
+/// 5: observations carry F_k with the leader block and the leader's id (4 had F_k only).
+inline constexpr std::uint16_t kVersion = 5;
 inline constexpr std::size_t kHeaderBytes = 12;
 /// Largest payload accepted (the Ready message carries the whole road network: about 0.2 MB
 /// for the default map).

@@ -6,6 +6,7 @@
 #include "algos/agent.h"
 #include "algos/wcsac.h"
 #include "gin/error.h"
+#include "gin/features/path_tracking.h"
 #include "gin/features/social_graph.h"
 
 namespace gin::experiments {
@@ -17,6 +18,7 @@ modules::ExportSizes export_sizes(const Config& config, int history) {
   sizes.nodes = config.features.nodes;
   sizes.hops = config.features.hops;
   sizes.horizon = config.features.horizon;
+  sizes.path_features = features::state_path_features(config.features.leader);
   return sizes;
 }
 

@@ -385,7 +385,26 @@ void Trainer::count_step() {
   }
 }
 
+void Trainer::clone() {
+  const long updates = config_.train.clone_updates;
+  spdlog::info("behaviour cloning: {} updates on the {} transitions of the warm-up", updates,
+               agent_->replay().transitions());
+  const long report = std::max(1L, updates / 10);
+  double sum = 0.0;
+  for (long u = 1; u <= updates; ++u) {
+    sum += agent_->clone_update();
+    if (u % report == 0 || u == updates) {
+      spdlog::info("behaviour cloning: update {}/{} mean loss {:.4f}", u, updates,
+                   sum / static_cast<double>(u % report == 0 ? report : u % report));
+      sum = 0.0;
+    }
+  }
+}
+
 void Trainer::update(Loop& loop) {
+  if (config_.train.clone_updates > 0 && state_.step == config_.train.random_steps &&
+      agent_->replay().transitions() > 0)
+    clone();
   // Updates wait for stored transitions, not env steps: a run resumed without its replay
   // (train.save_replay false) refills the buffer first instead of sampling a handful.
   if (agent_->replay().transitions() <= config_.train.update_after) return;

@@ -54,6 +54,8 @@ class Trainer {
   std::array<double, 2> warmup_action(std::size_t env);
   /// Records one environment's step (or its loss); false when a stop request ended the run.
   bool take_step(Loop& loop, Slot& slot, Taken& taken);
+  /// train.clone_updates behaviour-cloning updates (at the end of the warm-up).
+  void clone();
   void update(Loop& loop);
   /// After an episode's row: the slot's next episode; evaluates and checkpoints when due;
   /// false when stopping.

@@ -72,6 +72,36 @@ CollisionCounts count_collisions(const std::vector<EpisodeSummary>& episodes) {
   return c;
 }
 
+SceneCounts count_scene(const std::vector<EpisodeSummary>& episodes, int graph_slots) {
+  SceneCounts c;
+  c.graph_slots = graph_slots;
+  long standing = 0, leader = 0, outside = 0, npc = 0;
+  for (const EpisodeSummary& e : episodes) {
+    c.steps += e.steps;
+    standing += e.standing_ahead_steps;
+    leader += e.leader_steps;
+    npc += e.npc_collisions;
+    for (std::size_t k = 0; k < e.leader_rank_steps.size(); ++k)
+      if (static_cast<int>(k) >= graph_slots) outside += e.leader_rank_steps[k];
+  }
+  const double per = c.steps > 0 ? 1000.0 / static_cast<double>(c.steps) : 0.0;
+  c.standing_ahead = per * standing;
+  c.leader = per * leader;
+  c.leader_outside = per * outside;
+  c.npc_collisions = per * npc;
+  return c;
+}
+
+std::string format_scene_counts(const SceneCounts& c) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "per 1000 steps: standing_ahead_30m=%.1f leader=%.1f leader_outside_%d_slots=%.1f "
+                "npc_collisions=%.2f (steps=%ld)",
+                c.standing_ahead, c.leader, c.graph_slots, c.leader_outside, c.npc_collisions,
+                c.steps);
+  return buf;
+}
+
 std::string format_collision_counts(const CollisionCounts& c) {
   std::ostringstream os;
   os << "collisions=" << c.total << " front=" << c.front << " (ego faster "

@@ -52,7 +52,7 @@ class FrozenForExport {
 /// Traces fn on the example inputs and wraps the graph as `forward` of a fresh module.
 torch::jit::Module trace_module(const std::string& class_name, const Inputs& example,
                                 const std::vector<std::string>& names, const ExportFn& fn,
-                                int64_t history) {
+                                const ExportSizes& sizes) {
   torch::jit::Stack stack(example.begin(), example.end());
   auto traced = torch::jit::tracer::trace(
       std::move(stack),
@@ -71,7 +71,8 @@ torch::jit::Module trace_module(const std::string& class_name, const Inputs& exa
   module.type()->addMethod(function);
   // A reader can tell this input format from an older one without running the graph.
   module.register_attribute(kExportFormatAttribute, c10::IntType::get(), kExportFormatVersion);
-  module.register_attribute(kExportHistoryAttribute, c10::IntType::get(), history);
+  module.register_attribute(kExportHistoryAttribute, c10::IntType::get(), sizes.history);
+  module.register_attribute(kExportPathFeaturesAttribute, c10::IntType::get(), sizes.path_features);
   return module;
 }
 
@@ -268,14 +269,14 @@ ExportReport export_torchscript(const std::string& dir, const ExportedModel& mod
   trace_module(
       "Policy",
       {example.nodes, example.adjacency, example.positions, example.mask, example.path_features},
-      {"nodes", "adjacency", "positions", "mask", "path_features"}, model.policy, sizes.history)
+      {"nodes", "adjacency", "positions", "mask", "path_features"}, model.policy, sizes)
       .save(report.policy_path);
   if (with_predictor)
     trace_module("Predictor",
                  {example.nodes, example.adjacency, example.mask, example.last_displacement,
                   example.positions},
                  {"nodes", "adjacency", "mask", "last_displacement", "positions"}, model.predictor,
-                 sizes.history)
+                 sizes)
         .save(report.predictor_path);
 
   // Reload from disk and compare with the same functions run natively on fresh inputs.

@@ -9,6 +9,9 @@
 #include <stdexcept>
 
 #include "envs/ego_model.h"
+#include "envs/probes.h"
+#include "envs/route_corridor.h"
+#include "envs/rule_driver.h"
 #include "envs/sumo/ego_lanes.h"
 #include "envs/sumo/sim_util.h"
 #include "envs/sumo/sumo_session.h"
@@ -77,7 +80,8 @@ struct InProcessEnv::Impl {
   std::vector<int> destination_edges;       // drivable edges
   std::vector<Vec2> edge_midpoints;         // per edge
   features::PathTracker tracker;
-  LanePath lane_path;  // of the current route (its lanes for the map matching)
+  LanePath lane_path;   // of the current route (its lanes for the map matching)
+  PathSpans junctions;  // of the current route (the leader block's junction distance)
   Bounds region;
   EgoState ego;
   double prev_abs_lateral = 0.0;
@@ -96,7 +100,9 @@ InProcessEnv::InProcessEnv(const EnvOptions& options, std::uint64_t root_seed)
   GIN_CHECK(options_.dt > 0.0, "env.dt must be positive, got " << options_.dt);
   GIN_CHECK(options_.route_length_min <= options_.route_length_max,
             "env.route_length_min must not exceed env.route_length_max");
-  net_file_ = options_.net_file.empty() ? default_net_file() : options_.net_file;
+  net_file_ = !options_.net_file.empty()          ? options_.net_file
+              : options_.probe != ProbeKind::none ? probe_net_file()
+                                                  : default_net_file();
   if (!std::ifstream(net_file_).good())
     throw DataError("env.net_file: cannot read the SUMO network '" + net_file_ + "'");
   std::vector<std::string> sumo_options = {
@@ -155,7 +161,14 @@ void InProcessEnv::inject_fault(int at_step, FaultKind kind) {
   impl_->fault_kind = kind;
 }
 
-Observation InProcessEnv::reset(std::uint64_t seed) { return reset(seed, ScenarioSpec{}); }
+Observation InProcessEnv::reset(std::uint64_t seed) {
+  if (options_.probe == ProbeKind::none) return reset(seed, ScenarioSpec{});
+  // The probe's scene from the episode's own random source (drawn before the rest of it).
+  Rng draws;
+  draws.engine.seed(derive_seed(episode_seed(seed), "probe"));
+  return reset(seed, probe_scenario(
+                         options_.probe, *network_, [&] { return draws.uniform(); }, options_));
+}
 
 std::uint64_t InProcessEnv::episode_seed(std::uint64_t seed) const {
   return derive_seed(derive_seed(root_seed_, "env"), seed);
@@ -171,8 +184,19 @@ void InProcessEnv::setup_vehicle_types() {
     sumo::VehicleType::copy("DEFAULT_VEHTYPE", kEgoType);
     sumo::VehicleType::setLength(kEgoType, options_.ego_length);
     sumo::VehicleType::setWidth(kEgoType, options_.ego_width);
+    // Followers keep the gap a leader braking this hard needs: the ego brakes at up to
+    // env.max_brake, above SUMO's default 4.5 m/s^2 that they would otherwise assume.
+    sumo::VehicleType::setEmergencyDecel(
+        kEgoType, std::max(options_.max_brake, sumo::VehicleType::getEmergencyDecel(kEgoType)));
+    sumo::VehicleType::setDecel(kEgoType, options_.max_brake);
     sumo::VehicleType::copy("DEFAULT_VEHTYPE", kNpcType);
-    sumo::VehicleType::setSpeedDeviation(kNpcType, options_.speed_factor_dev);
+    if (options_.traffic == TrafficKind::paper) {
+      sumo::VehicleType::setSpeedDeviation(kNpcType, 0.0);  // per NPC, uniform (TrafficManager)
+      sumo::VehicleType::setImperfection(kNpcType, 0.0);    // no dawdling
+      sumo::VehicleType::setTau(kNpcType, options_.npc_headway);
+    } else {
+      sumo::VehicleType::setSpeedDeviation(kNpcType, options_.speed_factor_dev);
+    }
     m.npc_length = sumo::VehicleType::getLength(kNpcType);
     m.npc_width = sumo::VehicleType::getWidth(kNpcType);
   } catch (const std::exception& e) {
@@ -241,6 +265,7 @@ void InProcessEnv::choose_route(const ScenarioSpec& scenario) {
   m.lane_path = std::move(lane_path);
   m.tracker = features::PathTracker(route_path_);
   m.region = bounds_of(route_path_.points());
+  m.junctions = junction_spans(route_path_, *network_);
 }
 
 void InProcessEnv::insert_ego(const ScenarioSpec& scenario) {
@@ -331,9 +356,22 @@ Observation InProcessEnv::observe(double time) {
     if (dx * dx + dy * dy <= r2) obs.frame.agents.push_back(npc.state);
   }
   const features::PathProjection& proj = m.tracker.last();
-  obs.path_features = features::path_tracking_features(route_path_, proj, {m.ego.x, m.ego.y},
-                                                       m.ego.yaw, m.ego.speed, options_.look_ahead)
-                          .to_array();
+  const auto tracking =
+      features::path_tracking_features(route_path_, proj, {m.ego.x, m.ego.y}, m.ego.yaw,
+                                       m.ego.speed, options_.look_ahead)
+          .to_array();
+  // The leader block: the route leader as the rule driver's gap keeping finds it.
+  const RuleDriverOptions driver;
+  const RouteCorridor corridor(route_path_, obs.frame.ego, proj.s, driver.scan_distance,
+                               0.5 * options_.ego_width + driver.corridor_margin);
+  const RouteLeader leader = find_route_leader(corridor, obs.frame);
+  const double front = proj.s + 0.5 * options_.ego_length;
+  const auto block = features::leader_features(leader.gap, m.ego.speed, leader.speed,
+                                               distance_to_junction(m.junctions, front))
+                         .to_array();
+  std::copy(tracking.begin(), tracking.end(), obs.path_features.begin());
+  std::copy(block.begin(), block.end(), obs.path_features.begin() + features::kLeaderOffset);
+  obs.leader_id = leader.id;
   obs.route_progress = proj.s;
   return obs;
 }
@@ -346,9 +384,11 @@ std::int64_t InProcessEnv::advance(const std::array<double, 2>& action, double t
                    options_.dt);
   m.tracker.update({m.ego.x, m.ego.y});
   place_ego();
+  m.traffic->before_step(ego_agent_state(m.ego, options_.ego_length, options_.ego_width), time);
   sumo::Simulation::step();
   m.traffic->read(time);
   const std::int64_t sumo_collision_with = m.traffic->read_collisions(kEgoId);
+  npc_collisions_ = m.traffic->npc_collisions();
   m.traffic->manage({m.ego.x, m.ego.y}, time);
   return sumo_collision_with;
 }
@@ -464,6 +504,7 @@ StepResult InProcessEnv::step(const std::array<double, 2>& action) {
   }
   r.observation = observe(time);
   r.info.route_progress = r.observation.route_progress;
+  r.info.npc_collisions = npc_collisions_;
   const double s_ego = m.tracker.last().s;
   for (const auto& span : m.lane_path.internal_spans)
     r.info.in_junction = r.info.in_junction || (s_ego >= span.first && s_ego < span.second);

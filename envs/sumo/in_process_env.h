@@ -98,6 +98,7 @@ class InProcessEnv {
   std::vector<std::string> route_edges_;
   Observation last_obs_;
   int step_count_ = 0;
+  int npc_collisions_ = 0;  ///< between NPCs in the last step
   bool done_ = true;
 };
 

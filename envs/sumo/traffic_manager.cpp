@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "gin/error.h"
+#include "gin/geometry/box.h"
 
 namespace gin::envs {
 namespace {
@@ -28,6 +30,26 @@ constexpr double kMaxPendingSeconds = 3.0;   // an NPC not inserted by then is d
 // (vehicles queued behind a blocked one, or waiting for a gap the ego's presence never opens).
 constexpr double kStuckNpcSeconds = 10.0;
 constexpr double kStuckNpcDistance = 1.0;  // m
+// With paper traffic an NPC standing ahead of the ego within the sensor range is removed only
+// after this long: long enough to wait behind it, short enough to dissolve a gridlock of NPCs
+// that ignore right of way (they wait for each other inside a junction).
+const double kStuckAheadSeconds =
+    std::getenv("GIN_STUCK_AHEAD") ? std::atof(std::getenv("GIN_STUCK_AHEAD")) : 30.0;
+// Paper traffic's look-out for the ego (CARLA's traffic manager brakes for any vehicle in its
+// path; SUMO's drivers see the ego only as a leader on their lane): each NPC within
+// kYieldRange moves its box along its heading at its speed (at least kYieldMinSpeed, so that
+// a standing NPC does not start into the ego), lengthened by kYieldMargin ahead, and the ego's
+// box at constant velocity, every kYieldStep s up to kYieldHorizon; at the first overlap the
+// NPC's speed is held to what stops it kYieldStopGap short of that point at kYieldDecel.
+constexpr double kYieldRange = 40.0;    // m
+constexpr double kYieldHorizon = 3.0;   // s
+constexpr double kYieldStep = 0.25;     // s
+constexpr double kYieldMinSpeed = 3.0;  // m/s
+constexpr double kYieldMargin = 1.5;    // m
+constexpr double kYieldStopGap = 2.5;   // m (SUMO's minGap)
+constexpr double kYieldDecel = 4.0;     // m/s^2, below SUMO's default decel of 4.5
+constexpr double kReleaseSpeed = -1.0;  // setSpeed(-1): back to SUMO's own car following
+constexpr double kExtendRange = 80.0;   // m: NPCs this close to the ego never arrive
 
 }  // namespace
 
@@ -91,7 +113,13 @@ void TrafficManager::add_staged(const NpcSpec& spec) {
   sumo::Vehicle::add(npc.sumo_id, route_id, kNpcType, "now", std::to_string(l.index),
                      std::to_string(spec.pos), std::to_string(spec.speed));
   if (!spec.lane_changes) sumo::Vehicle::setLaneChangeMode(npc.sumo_id, kLaneChangeModeOff);
-  if (spec.hold) sumo::Vehicle::setSpeed(npc.sumo_id, 0.0);
+  if (spec.max_speed > 0.0) sumo::Vehicle::setMaxSpeed(npc.sumo_id, spec.max_speed);
+  if (options_.traffic == TrafficKind::paper)
+    sumo::Vehicle::setSpeedMode(npc.sumo_id, kSpeedModeIgnoreRules);
+  if (spec.hold) {
+    sumo::Vehicle::setSpeed(npc.sumo_id, 0.0);
+    npc.release_time = spec.hold_until;
+  }
   index_[npc.sumo_id] = npcs_.size();
   npcs_.push_back(npc);
 }
@@ -161,8 +189,13 @@ bool TrafficManager::spawn(Vec2 ego, double min_distance, double time) {
     sumo::Route::add(route_id, route);
     sumo::Vehicle::add(npc.sumo_id, route_id, kNpcType, "now", std::to_string(lane.index),
                        std::to_string(sp.pos), "max");
-    if (rng_.uniform() < options_.ignore_rules_probability)
+    if (options_.traffic == TrafficKind::paper) {
       sumo::Vehicle::setSpeedMode(npc.sumo_id, kSpeedModeIgnoreRules);
+      sumo::Vehicle::setSpeedFactor(
+          npc.sumo_id, rng_.uniform(options_.npc_speed_factor_min, options_.npc_speed_factor_max));
+    } else if (rng_.uniform() < options_.ignore_rules_probability) {
+      sumo::Vehicle::setSpeedMode(npc.sumo_id, kSpeedModeIgnoreRules);
+    }
     index_[npc.sumo_id] = npcs_.size();
     npcs_.push_back(std::move(npc));
     return true;
@@ -245,8 +278,79 @@ void TrafficManager::read_states(double time) {
   }
 }
 
+bool TrafficManager::path_meets_ego(const Npc& npc, const AgentState& ego,
+                                    double* stop_distance) const {
+  const AgentState& a = npc.state;
+  const double c = std::cos(a.yaw), si = std::sin(a.yaw);
+  if ((ego.x - a.x) * c + (ego.y - a.y) * si <= 0.0) return false;  // the ego is not ahead
+  const double v = std::max(std::hypot(a.vx, a.vy), kYieldMinSpeed);
+  for (double t = 0.0; t <= kYieldHorizon + 1e-9; t += kYieldStep) {
+    const double d = v * t + 0.5 * kYieldMargin;
+    const geometry::OrientedBox mine =
+        geometry::make_box(a.x + c * d, a.y + si * d, a.yaw, a.length + kYieldMargin, a.width);
+    const geometry::OrientedBox theirs =
+        geometry::make_box(ego.x + ego.vx * t, ego.y + ego.vy * t, ego.yaw, ego.length, ego.width);
+    if (geometry::boxes_overlap(mine, theirs)) {
+      *stop_distance = v * t;
+      return true;
+    }
+  }
+  return false;
+}
+
+void TrafficManager::before_step(const AgentState& ego, double time) {
+  ego_heading_ = {std::cos(ego.yaw), std::sin(ego.yaw)};
+  for (Npc& npc : npcs_) {
+    if (!npc.inserted) continue;
+    if (npc.hold) {
+      if (npc.release_time < 0.0 || time < npc.release_time) continue;
+      npc.hold = false;
+      sumo::Vehicle::setSpeed(npc.sumo_id, kReleaseSpeed);
+    }
+    if (options_.traffic != TrafficKind::paper) continue;
+    double stop = 0.0;
+    const bool near = distance({npc.state.x, npc.state.y}, {ego.x, ego.y}) <= kYieldRange;
+    if (near && path_meets_ego(npc, ego, &stop)) {
+      const double room = std::max(stop - kYieldStopGap, 0.0);
+      sumo::Vehicle::setSpeed(npc.sumo_id, std::sqrt(2.0 * kYieldDecel * room));
+      npc.yielding = true;
+    } else if (npc.yielding) {
+      sumo::Vehicle::setSpeed(npc.sumo_id, kReleaseSpeed);
+      npc.yielding = false;
+    }
+  }
+}
+
+bool TrafficManager::in_front_of_ego(const Npc& npc, Vec2 ego) const {
+  const double dx = npc.state.x - ego.x, dy = npc.state.y - ego.y;
+  return dx * ego_heading_.x + dy * ego_heading_.y > 0.0 &&
+         std::hypot(dx, dy) <= options_.sensor_range;
+}
+
+void TrafficManager::extend_routes(Vec2 ego) {
+  for (Npc& npc : npcs_) {
+    if (!npc.inserted || !npc.managed || distance({npc.state.x, npc.state.y}, ego) > kExtendRange)
+      continue;
+    const int index = sumo::Vehicle::getRouteIndex(npc.sumo_id);
+    const int last = static_cast<int>(sumo::Vehicle::getRoute(npc.sumo_id).size()) - 1;
+    if (index < 0 || index < last || npc.extended_at == index) continue;
+    npc.extended_at = index;
+    const std::string edge = sumo::Vehicle::getRoadID(npc.sumo_id);
+    const int from = network_.edge_index(edge);
+    if (from < 0) continue;  // on a junction: tried again on the next edge
+    const std::vector<std::string> route = random_route(from);
+    if (route.size() < 2) continue;
+    try {
+      sumo::Vehicle::changeTarget(npc.sumo_id, route.back());
+    } catch (const std::exception&) {
+      // No route from here to there after all: it arrives at its old destination.
+    }
+  }
+}
+
 std::int64_t TrafficManager::read_collisions(const std::string& ego_id) {
   std::int64_t with_ego = -1;
+  npc_collisions_ = 0;
   for (const libsumo::TraCICollision& c : sumo::Simulation::getCollisions()) {
     const bool ego_collider = c.collider == ego_id, ego_victim = c.victim == ego_id;
     if (ego_collider || ego_victim) {
@@ -254,6 +358,7 @@ std::int64_t TrafficManager::read_collisions(const std::string& ego_id) {
       if (it != index_.end()) with_ego = npcs_[it->second].id;
       continue;
     }
+    ++npc_collisions_;
     for (const std::string* id : {&c.collider, &c.victim}) {
       const auto it = index_.find(*id);
       if (it != index_.end()) npcs_[it->second].collided = true;
@@ -269,14 +374,19 @@ void TrafficManager::manage(Vec2 ego, double time) {
     const bool far =
         npc.inserted && distance({npc.state.x, npc.state.y}, ego) > options_.npc_radius;
     const bool stuck = !npc.inserted && time - npc.added_time > kMaxPendingSeconds;
+    // Paper traffic keeps a standing NPC ahead of the ego longer: it is part of the scene there.
+    const double stuck_limit =
+        options_.traffic == TrafficKind::paper && in_front_of_ego(npc, ego) ? kStuckAheadSeconds
+                                                                            : kStuckNpcSeconds;
     const bool jammed =
-        npc.inserted && npc.anchor_time >= 0.0 && time - npc.anchor_time > kStuckNpcSeconds;
+        npc.inserted && npc.anchor_time >= 0.0 && time - npc.anchor_time > stuck_limit;
     if (!far && !stuck && !jammed && !npc.collided) continue;
     sumo::Vehicle::remove(npc.sumo_id);
     npc.sumo_id.clear();
     erased = true;
   }
   if (erased) erase_marked();
+  if (options_.traffic == TrafficKind::paper) extend_routes(ego);
   if (random_npcs_) top_up(ego, options_.npc_min_spawn_distance, time, kSpawnFailuresPerStep);
 }
 

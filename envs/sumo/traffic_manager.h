@@ -26,10 +26,13 @@ struct Npc {
   bool managed = true;  ///< removed and re-inserted by the traffic manager
   bool hold = false;
   bool have_prev = false;
-  bool collided = false;      ///< with another NPC (SUMO's list): removed and replaced
-  Vec2 anchor;                ///< where it was at anchor_time (jam detection)
-  double anchor_time = -1.0;  ///< s; -1: not yet set
-  AgentState state;           ///< latest, centre based
+  bool collided = false;       ///< with another NPC (SUMO's list): removed and replaced
+  bool yielding = false;       ///< paper traffic: its speed is held down for the ego
+  double release_time = -1.0;  ///< s: a held staged NPC drives from then on (< 0: never)
+  int extended_at = -1;        ///< route index at which its route was last extended
+  Vec2 anchor;                 ///< where it was at anchor_time (jam detection)
+  double anchor_time = -1.0;   ///< s; -1: not yet set
+  AgentState state;            ///< latest, centre based
 };
 
 class TrafficManager {
@@ -52,9 +55,16 @@ class TrafficManager {
   void drop_uninserted();
   /// After every SUMO step: departures, arrivals, teleports, then every NPC's state.
   void read(double time);
+  /// Before every SUMO step, with the ego already moved: held staged NPCs whose time has come
+  /// drive off; with paper traffic, every NPC whose path ahead meets the ego's predicted box
+  /// within a few seconds is slowed to stop short of it (and let go once it does not).
+  void before_step(const AgentState& ego, double time);
   /// SUMO's collision list of the last step: NPCs that hit each other are marked for
-  /// replacement; returns the id of the NPC in a collision with `ego_id`, -1 if none.
+  /// replacement (npc_collisions() counts them); returns the id of the NPC in a collision with
+  /// `ego_id`, -1 if none.
   std::int64_t read_collisions(const std::string& ego_id);
+  /// Collisions between NPCs in the last step's list.
+  int npc_collisions() const { return npc_collisions_; }
   /// Removes NPCs farther than env.npc_radius from `ego`, not inserted in time, jammed or
   /// collided, then inserts new ones at least env.npc_min_spawn_distance from the ego.
   void manage(Vec2 ego, double time);
@@ -75,6 +85,14 @@ class TrafficManager {
   bool spawn_point_clear(const SpawnPoint& sp, Vec2 ego) const;
   std::vector<std::string> random_route(int from_edge);
   void top_up(Vec2 ego, double min_distance, double time, int max_failures);
+  /// Paper traffic: whether the NPC's path ahead meets the ego's box within the look-ahead;
+  /// `stop_distance` is how far it may still drive.
+  bool path_meets_ego(const Npc& npc, const AgentState& ego, double* stop_distance) const;
+  /// Paper traffic: NPCs near the ego on the last edge of their route get a new destination,
+  /// so that none arrives (vanishes) in front of the ego.
+  void extend_routes(Vec2 ego);
+  /// Whether an NPC is within the sensor range ahead of the ego (not removed for jamming).
+  bool in_front_of_ego(const Npc& npc, Vec2 ego) const;
   void read_events();
   void read_states(double time);
   void erase_marked();  // NPCs whose sumo_id was cleared
@@ -90,6 +108,8 @@ class TrafficManager {
   std::unordered_map<std::string, std::size_t> index_;  // sumo id -> position in npcs_
   std::int64_t next_id_ = 1;
   bool random_npcs_ = true;
+  int npc_collisions_ = 0;
+  Vec2 ego_heading_{1.0, 0.0};  // the ego's heading at the last before_step
   double npc_length_ = 5.0;
   double npc_width_ = 1.8;
 };

@@ -43,8 +43,8 @@ void print_episode(int index, const EpisodeSummary& e) {
 RolloutResult run_rollout(const Config& config, const std::string& policy, int episodes,
                           std::uint64_t seed, void (*on_episode)(int index, const EpisodeSummary&),
                           const RolloutOptions& options) {
-  if (policy != "random" && policy != "rule")
-    throw UsageError("--policy must be 'random' or 'rule', got '" + policy +
+  if (policy != "random" && policy != "rule" && policy != "full" && policy != "stand")
+    throw UsageError("--policy must be random, rule, full or stand, got '" + policy +
                      "' (exported policies run with gin-drive)");
   if (episodes < 1) throw UsageError("--episodes must be at least 1");
   envs::SimulatorOptions simulator;
@@ -62,6 +62,12 @@ RolloutResult run_rollout(const Config& config, const std::string& policy, int e
   cb.act = [&](int env, int k, const envs::Observation& obs, bool first) {
     const auto e = static_cast<std::size_t>(env);
     if (policy == "rule") return drivers[e].act(obs, pool.env(env).route());
+    if (policy == "full" || policy == "stand") {
+      // The trivial policies: the rule driver's steering, full throttle or full brake.
+      std::array<double, 2> a = drivers[e].act(obs, pool.env(env).route());
+      a[0] = policy == "full" ? 1.0 : -1.0;
+      return a;
+    }
     if (first) rngs[e].seed(derive_seed(explore_root, static_cast<std::uint64_t>(k)));
     const double acc = uniform_action(rngs[e]);
     return std::array<double, 2>{acc, uniform_action(rngs[e])};
@@ -92,12 +98,15 @@ void add_rollout_command(CLI::App& app) {
     SimulationArgs simulation;
   };
   auto args = std::make_shared<Args>();
-  auto* cmd =
-      app.add_subcommand("rollout",
-                         "run episodes without training: gin rollout CONFIG --policy random|rule "
-                         "[--episodes N] [--seed S] [--workers K] [--gui]");
+  auto* cmd = app.add_subcommand(
+      "rollout",
+      "run episodes without training: gin rollout CONFIG --policy random|rule|full|stand "
+      "[--episodes N] [--seed S] [--workers K] [--gui]");
   add_config_args(*cmd, args->config);
-  cmd->add_option("--policy", args->policy, "random or rule (pure pursuit + gap keeping)")
+  cmd->add_option(
+         "--policy", args->policy,
+         "random, rule (pure pursuit + gap keeping), full or stand (the rule driver's steering "
+         "at full throttle or full brake: the trivial policies)")
       ->capture_default_str();
   cmd->add_option("--episodes", args->episodes, "number of episodes")->capture_default_str();
   cmd->add_option("--seed", args->seed, "root seed (default: the config's seed)");
@@ -114,6 +123,8 @@ void add_rollout_command(CLI::App& app) {
     std::printf("summary policy=%s %s\n", args->policy.c_str(),
                 format_metrics_line(r.metrics).c_str());
     std::printf("%s\n", format_collision_counts(count_collisions(r.episodes)).c_str());
+    std::printf("%s\n",
+                format_scene_counts(count_scene(r.episodes, config.features.nodes - 1)).c_str());
     std::printf("env_steps=%lld seconds=%.3f steps_per_second=%.1f workers=%d\n", r.env_steps,
                 r.seconds, r.steps_per_second, options.workers);
   });

@@ -148,7 +148,7 @@ struct EvalArgs {
   SimulationArgs simulation;
 };
 
-void print_metrics_table(const EvaluationResult& r) {
+void print_metrics_table(const EvaluationResult& r, int graph_slots) {
   std::printf("%-16s %12s %12s\n", "metric", "mean", "std");
   for (const auto& [name, v] : metric_list(r.metrics))
     std::printf("%-16s %12.4f %12.4f\n", name.c_str(), v.mean, v.std);
@@ -158,6 +158,7 @@ void print_metrics_table(const EvaluationResult& r) {
   }
   std::printf("episodes=%d\n", r.metrics.episodes);
   std::printf("%s\n", format_collision_counts(count_collisions(r.episodes)).c_str());
+  std::printf("%s\n", format_scene_counts(count_scene(r.episodes, graph_slots)).c_str());
   // Episodes whose simulator failed are not in the metrics above (evaluate()).
   std::printf("sim_error_episodes=%d\n", r.sim_error_episodes);
 }
@@ -184,7 +185,7 @@ void run_eval(const EvalArgs& a) {
   spdlog::info("evaluating {} on {} episodes (seed {}, {} simulators)", dir, episodes, config.seed,
                pool.size());
   const EvaluationResult r = evaluate(*agent, pool, config, episodes);
-  print_metrics_table(r);
+  print_metrics_table(r, config.features.nodes - 1);
   const std::string out = a.out.empty() ? run.eval_json() : a.out;
   io::write_file_atomic(out, evaluation_json(r, agent->env_steps(), dir));
   std::cout << "wrote " << out << "\n";

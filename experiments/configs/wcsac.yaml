@@ -3,9 +3,6 @@ seed: 1
 env:
   dt: 0.1
   npc_count: 40
-  # An episode that ends off the road costs as a hard collision; free, it was the constraint's
-  # escape (docs/RESULTS.md, wave 2 session 4: 0.19 -> 0.39 success on 100 episodes).
-  off_road_cost: 50
 model:
   encoder: none
   head: maxpool

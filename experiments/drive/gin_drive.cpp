@@ -16,6 +16,7 @@
 #include "gin/error.h"
 #include "gin/export_format.h"
 #include "gin/process.h"
+#include "gin/features/path_tracking.h"
 #include "gin/features/social_graph.h"
 #include "gin/metrics.h"
 #include "gin/seed.h"
@@ -32,16 +33,16 @@ struct DriveArgs {
 
 /// The observation of the last H frames as the policy's five inputs (batch 1), the mask per
 /// frame [1, H, N] as the trained agent reads it (frames before the episode start are padding).
-std::vector<torch::jit::IValue> policy_inputs(const gin::features::SocialGraphBuilder& builder,
-                                              const std::deque<gin::Frame>& history,
-                                              const std::array<double, 5>& path) {
+std::vector<torch::jit::IValue> policy_inputs(
+    const gin::features::SocialGraphBuilder& builder, const std::deque<gin::Frame>& history,
+    const std::array<double, gin::features::kPathFeatureCount>& path, int path_features) {
   const int h = builder.history();
   std::vector<const gin::Frame*> window(h, nullptr);
   const int offset = h - static_cast<int>(history.size());
   for (std::size_t i = 0; i < history.size(); ++i) window[offset + i] = &history[i];
   const gin::features::SocialGraph g = builder.build(gin::features::FrameWindow::of(window, h - 1));
-  auto fk = torch::empty({1, 5});
-  for (int i = 0; i < 5; ++i) fk[0][i] = static_cast<float>(path[i]);
+  auto fk = torch::empty({1, path_features});
+  for (int i = 0; i < path_features; ++i) fk[0][i] = static_cast<float>(path[i]);
   return {g.nodes.unsqueeze(0), g.adjacency.unsqueeze(0), g.positions.unsqueeze(0),
           g.mask.unsqueeze(0), fk};
 }
@@ -51,7 +52,8 @@ std::vector<torch::jit::IValue> policy_inputs(const gin::features::SocialGraphBu
 void check_input_format(const torch::jit::Module& policy, const std::string& path) {
   const std::string expected = std::to_string(gin::kExportFormatVersion);
   const std::string redo = "the input format changed (format " + expected +
-                           ": mask per frame [1, H, N]); re-export it with `gin export`";
+                           ": motion channels relative to the ego, path features with the "
+                           "leader block); re-export it with `gin export`";
   if (!policy.hasattr(gin::kExportFormatAttribute))
     throw gin::DataError(path +
                          ": written by an older gin export (format 1, mask [1, N]) or not "
@@ -75,6 +77,16 @@ int policy_history(const torch::jit::Module& policy, const gin::Config& config) 
   return static_cast<int>(h.toInt());
 }
 
+/// F, the path features the policy reads (attribute of every format-3 file).
+int policy_path_features(const torch::jit::Module& policy) {
+  const c10::IValue f = policy.attr(gin::kExportPathFeaturesAttribute);
+  if (!f.isInt() || f.toInt() < 1 || f.toInt() > gin::features::kPathFeatureCount)
+    throw gin::DataError(std::string("policy attribute ") + gin::kExportPathFeaturesAttribute +
+                         " is not in [1, " + std::to_string(gin::features::kPathFeatureCount) +
+                         "]");
+  return static_cast<int>(f.toInt());
+}
+
 int drive(const DriveArgs& a) {
   gin::Config config = gin::load_config(a.config, a.overrides);
   if (a.seed >= 0) config.seed = static_cast<std::uint64_t>(a.seed);
@@ -90,6 +102,7 @@ int drive(const DriveArgs& a) {
   policy.eval();
   gin::FeatureOptions state_features = config.features;
   state_features.history = policy_history(policy, config);
+  const int path_features = policy_path_features(policy);
   const gin::features::SocialGraphBuilder builder(state_features);
   gin::envs::NavigationEnv env(config.env, config.seed);
   torch::NoGradGuard no_grad;
@@ -101,7 +114,8 @@ int drive(const DriveArgs& a) {
     while (true) {
       torch::Tensor action;
       try {
-        action = policy.forward(policy_inputs(builder, history, obs.path_features)).toTensor();
+        action = policy.forward(policy_inputs(builder, history, obs.path_features, path_features))
+                     .toTensor();
       } catch (const std::exception& err) {
         std::string why = err.what();
         why = why.substr(0, why.find('\n'));

@@ -134,6 +134,21 @@ PathTrackingFeatures path_tracking_features(const Path& path, const PathProjecti
   return f;
 }
 
+LeaderFeatures leader_features(double gap, double ego_speed, double leader_speed,
+                               double junction_distance) {
+  LeaderFeatures f;
+  f.junction = std::clamp(junction_distance, 0.0, kJunctionRange);
+  if (!(gap <= kLeaderRange)) {  // none, or beyond the range (also NaN)
+    f.gap = kLeaderRange;
+    return f;
+  }
+  f.present = 1.0;
+  f.gap = std::max(gap, 0.0);
+  f.closing = ego_speed - leader_speed;
+  f.inverse_ttc = std::clamp(f.closing / std::max(f.gap, kMinTtcGap), 0.0, kMaxInverseTtc);
+  return f;
+}
+
 PathTracker::PathTracker(Path path, Options options) : path_(std::move(path)), options_(options) {
   GIN_CHECK(!path_.empty(), "PathTracker needs a path");
   GIN_CHECK(options_.search_back >= 0.0 && options_.search_ahead > 0.0,

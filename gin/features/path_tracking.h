@@ -79,6 +79,48 @@ struct PathTrackingFeatures {
   }
 };
 
+/// The leader block that follows F_k in an observation's path features (the environment fills
+/// it from the route corridor of envs/route_corridor.h, the rule driver's gap keeping):
+///   gap           m from the ego's front bumper to the nearest vehicle in its corridor ahead
+///                 along the route, in [0, kLeaderRange]; kLeaderRange when there is none
+///   closing       m/s, the ego's speed minus the leader's along the path (> 0: closing in);
+///                 0 without a leader
+///   inverse_ttc   1/s, max(closing, 0) / gap clipped to [0, kMaxInverseTtc]; 0 without a leader
+///   present       1 with a leader within kLeaderRange, else 0
+///   junction      m from the front bumper to the entry of the next junction on the route, 0
+///                 inside one, clipped to kJunctionRange (also when none is ahead)
+struct LeaderFeatures {
+  double gap = 0.0;
+  double closing = 0.0;
+  double inverse_ttc = 0.0;
+  double present = 0.0;
+  double junction = 0.0;
+
+  std::array<double, 5> to_array() const { return {gap, closing, inverse_ttc, present, junction}; }
+};
+
+constexpr double kLeaderRange = 40.0;     ///< m: the rule driver's scan distance
+constexpr double kMaxInverseTtc = 2.0;    ///< 1/s: a time to collision of 0.5 s
+constexpr double kJunctionRange = 100.0;  ///< m
+constexpr double kMinTtcGap = 0.1;        ///< m: the smallest gap 1/TTC divides by
+
+/// The leader block from a leader's gap (infinity: none) and both speeds along the path, and the
+/// distance to the next junction (infinity: none).
+LeaderFeatures leader_features(double gap, double ego_speed, double leader_speed,
+                               double junction_distance);
+
+/// How many values F_k (the paper's path tracking) and the leader block have, and the path
+/// features an observation and the replay carry: F_k, then the leader block.
+constexpr int kPathTrackingCount = 5;
+constexpr int kLeaderFeatureCount = 5;
+constexpr int kPathFeatureCount = kPathTrackingCount + kLeaderFeatureCount;
+/// Index of the leader block's first value in the path features.
+constexpr int kLeaderOffset = kPathTrackingCount;
+/// The path features a state reads: all of them with the leader block, else F_k.
+constexpr int state_path_features(bool leader) {
+  return leader ? kPathFeatureCount : kPathTrackingCount;
+}
+
 /// Wraps an angle to (-pi, pi].
 double wrap_angle(double angle);
 

@@ -127,10 +127,14 @@ void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffer
         for (int c = 0; c < kNodeChannels; ++c) p[c * cs] = 0.0f;
         continue;
       }
+      // Motion relative to the ego of the same frame (other minus ego), rotated into the ego
+      // frame of the reference: the ego's own node carries zeros there, a vehicle standing
+      // ahead -v_ego, one moving with the ego 0.
+      const AgentState& me = f->ego;
       double x, y, vx, vy, ax, ay;
       ego.to_local(a->x, a->y, x, y);
-      ego.rotate(a->vx, a->vy, vx, vy);
-      ego.rotate(a->ax, a->ay, ax, ay);
+      ego.rotate(a->vx - me.vx, a->vy - me.vy, vx, vy);
+      ego.rotate(a->ax - me.ax, a->ay - me.ay, ax, ay);
       const double dyaw = a->yaw - ego.yaw;
       p[kChannelX * cs] = static_cast<float>(x);
       p[kChannelY * cs] = static_cast<float>(y);
@@ -140,7 +144,7 @@ void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffer
       p[kChannelVy * cs] = static_cast<float>(vy);
       p[kChannelAx * cs] = static_cast<float>(ax);
       p[kChannelAy * cs] = static_cast<float>(ay);
-      p[kChannelYawRate * cs] = static_cast<float>(a->yaw_rate);
+      p[kChannelYawRate * cs] = static_cast<float>(a->yaw_rate - me.yaw_rate);
       p[kChannelMask * cs] = 1.0f;
     }
   }

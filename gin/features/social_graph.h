@@ -19,13 +19,15 @@
 /// the ego's reference position, +x along its reference heading, +y to its left):
 ///   0 x, 1 y            position (translated and rotated; the ego is at (0, 0) at the reference)
 ///   2 cos, 3 sin        of the heading difference yaw_i(t) - yaw_ego(ref) (no wrap-around jump)
-///   4 vx, 5 vy          velocity rotated into the ego frame
-///   6 ax, 7 ay          acceleration rotated into the ego frame
-///   8 yaw rate          rad/s (a rotation rate is the same in any fixed frame)
+///   4 vx, 5 vy          relative velocity: v_i(t) - v_ego(t), rotated into the ego frame
+///   6 ax, 7 ay          relative acceleration: a_i(t) - a_ego(t), rotated likewise
+///   8 yaw rate          relative angular velocity: w_i(t) - w_ego(t), rad/s
 ///   9 mask              1 where the node exists in that frame
-/// Velocity and acceleration are rotated, not made relative by subtracting the ego's: the ego
-/// frame at the reference is one fixed frame for the whole window, so positions, velocities and
-/// the decoder's displacements stay consistent (the reference code rotated only positions).
+/// The motion channels are the paper's: differences, other minus ego, at the same frame (the
+/// authors' features return delta v, delta a, delta w), so each vehicle's own features carry
+/// its closing speed, and the ego's node is zero there (its speed is F_k's). They are rotated
+/// by the reference frame's ego heading, one fixed rotation for the whole window. Positions
+/// stay absolute in that frame, so the decoder's displacement targets are unchanged.
 ///
 /// Adjacency [L+1, N, N] (L = hops), from the reference frame only:
 ///   a_ij = 1 when both slots are filled and d_ij <= d_close (self loops included);

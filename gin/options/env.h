@@ -7,6 +7,44 @@
 
 namespace gin {
 
+/// env.traffic: how the NPCs drive.
+///  paper     the paper's CARLA traffic manager as SUMO can give it: no stop for lights or right
+///            of way (SUMO speed mode 7: they still regard foes already inside a junction and
+///            keep a safe speed behind their leader), no dawdling (Krauss sigma 0), speed
+///            factors uniform in [npc_speed_factor_min, npc_speed_factor_max], time headway
+///            npc_headway; each NPC brakes for the ego when its path ahead meets the ego's
+///            predicted box (also a standing ego, also in junctions); NPCs near the ego are
+///            neither removed for standing still nor let arrive in front of it
+///  yielding  SUMO's own drivers: right of way and lights kept (but for
+///            ignore_rules_probability of them), Krauss dawdling sigma 0.5, speed factors
+///            N(1, speed_factor_dev); jammed NPCs are replaced wherever they are. Queues form at
+///            the junction entries: the harder scene
+enum class TrafficKind { paper, yielding };
+
+namespace config {
+template <>
+struct Names<TrafficKind> {
+  static constexpr std::array<std::pair<TrafficKind, const char*>, 2> entries{
+      {{TrafficKind::paper, "paper"}, {TrafficKind::yielding, "yielding"}}};
+};
+}  // namespace config
+
+/// env.probe: a staged scene that isolates one skill (envs/probes.h), drawn anew for every
+/// episode from its seed, on the probe map (data/maps/probe.net.xml); none: random routes and
+/// traffic on env.net_file.
+enum class ProbeKind { none, standing, slow_leader, crossing };
+
+namespace config {
+template <>
+struct Names<ProbeKind> {
+  static constexpr std::array<std::pair<ProbeKind, const char*>, 4> entries{
+      {{ProbeKind::none, "none"},
+       {ProbeKind::standing, "standing"},
+       {ProbeKind::slow_leader, "slow_leader"},
+       {ProbeKind::crossing, "crossing"}}};
+};
+}  // namespace config
+
 /// Reward weights (paper Eq. 9 in the authors' code's form).
 struct RewardOptions {
   double success = 10.0;           ///< bonus on reaching the goal
@@ -16,7 +54,9 @@ struct RewardOptions {
   double lateral_progress = 10.0;  ///< reward per m of reduction of |e_lat|
   double steer = 0.5;              ///< penalty per |steer| * |v_lon|
   double heading = 0.5;            ///< penalty per |e_yaw| * |v_lon|
-  double cost = 0.0;               ///< penalty per unit of the step's cost (0: the paper's reward)
+  /// Penalty per unit of the step's cost. 2 makes stopping behind a standing vehicle and waiting
+  /// up to 43 s worth more than running into it at 8 m/s (docs/REWARD.md); 0: the paper's.
+  double cost = 2.0;
 
   template <class V>
   void visit(V& v) {
@@ -51,12 +91,17 @@ struct EnvOptions {
   double npc_start_clearance =
       20.0;  ///< m: NPCs placed at reset start at least this far from the ego
   double npc_route_distance =
-      50.0;                       ///< m: NPCs are placed on lanes within this distance of the route
-  double speed_factor_dev = 0.2;  ///< SUMO speedDev of NPCs (the paper's 20 %)
-  double ignore_rules_probability = 0.1;  ///< share of NPCs that ignore lights and right of way
-  double route_length_min = 150.0;        ///< m
-  double route_length_max = 250.0;        ///< m
-  double goal_radius = 3.5;               ///< m
+      50.0;  ///< m: NPCs are placed on lanes within this distance of the route
+  TrafficKind traffic = TrafficKind::paper;  ///< how the NPCs drive (see TrafficKind)
+  ProbeKind probe = ProbeKind::none;         ///< a staged probe scene instead of random ones
+  double npc_speed_factor_min = 1.0;         ///< paper traffic: speed factors uniform in ...
+  double npc_speed_factor_max = 1.2;         ///< ... [min, max] of the lane's limit
+  double npc_headway = 1.5;                  ///< s: paper traffic's time headway (SUMO tau)
+  double speed_factor_dev = 0.2;             ///< yielding traffic: SUMO speedDev of NPCs
+  double ignore_rules_probability = 0.1;     ///< yielding: share ignoring lights and right of way
+  double route_length_min = 150.0;           ///< m
+  double route_length_max = 250.0;           ///< m
+  double goal_radius = 3.5;                  ///< m
   /// m of |e_lat| that ends the episode in junctions and on one-lane roads; on multi-lane
   /// roads the episode ends only when the ego's centre leaves the same-direction lanes (at
   /// least this far from the route lane's centre).
@@ -75,10 +120,10 @@ struct EnvOptions {
   /// Cost per m/s of relative speed at impact, clipped to [collision_cost_min, collision_cost_max].
   /// 7.5 is the reference's clip(50 * impulse / 10000) with impulse = 1500 kg * relative speed.
   double collision_cost_per_speed = 7.5;
-  /// Cost of an episode that ends off the carriageway or off the route's region. 0 (the
-  /// authors'): such an end is free, and under a cost constraint leaving the road becomes an
-  /// escape from every later cost (docs/RESULTS.md, wave 2 session 4).
-  double off_road_cost = 0.0;
+  /// Cost of an episode that ends off the carriageway or off the route's region, as the
+  /// hardest collision: free (0, the authors'), leaving the road is an escape from every later
+  /// cost under a cost constraint (docs/RESULTS.md) and, with reward.cost, from a crash.
+  double off_road_cost = 50.0;
   /// s a request to the simulator process (a step, a reset with SUMO's reload) may take before
   /// the process counts as hung: it is killed and the call fails as "sim_error". A step takes
   /// well under 1 ms, a reset up to about a second; start-up is allowed at least 30 s.
@@ -111,9 +156,27 @@ struct EnvOptions {
       "m: NPCs placed at reset start at least this far from the ego", config::non_negative());
     v("npc_route_distance", npc_route_distance,
       "m: NPCs are placed on lanes within this distance of the route", config::positive());
-    v("speed_factor_dev", speed_factor_dev, "deviation of NPC speed factors", config::closed(0, 1));
+    v("traffic", traffic,
+      "how NPCs drive: paper (no stop for lights or right of way, brake for vehicles and the "
+      "ego in their path, speed factors npc_speed_factor_min..max, headway npc_headway) or "
+      "yielding (SUMO's drivers keep right of way and dawdle: queues at junctions)");
+    v("probe", probe,
+      "a staged scene per episode on the probe map (envs/probes.h): standing (a vehicle stands "
+      "in the ego's lane 15-60 m ahead and drives off after 5-15 s), slow_leader (a leader at "
+      "50-80 % of the limit on a one-lane road), crossing (a junction with cross traffic); none "
+      "= random routes and traffic on env.net_file");
+    v("npc_speed_factor_min", npc_speed_factor_min,
+      "paper traffic: lowest NPC speed factor (share of the lane's limit)", config::closed(0.1, 3));
+    v("npc_speed_factor_max", npc_speed_factor_max,
+      "paper traffic: highest NPC speed factor (share of the lane's limit)",
+      config::closed(0.1, 3));
+    v("npc_headway", npc_headway, "s: paper traffic's desired time headway (SUMO tau)",
+      config::closed(0.1, 10));
+    v("speed_factor_dev", speed_factor_dev,
+      "yielding traffic: deviation of NPC speed factors N(1, dev)", config::closed(0, 1));
     v("ignore_rules_probability", ignore_rules_probability,
-      "share of NPCs ignoring traffic lights and right of way", config::closed(0, 1));
+      "yielding traffic: share of NPCs ignoring traffic lights and right of way",
+      config::closed(0, 1));
     v("route_length_min", route_length_min, "m", config::positive());
     v("route_length_max", route_length_max, "m", config::positive());
     v("goal_radius", goal_radius, "m: success when the ego is this close to the goal",
@@ -158,6 +221,9 @@ struct EnvOptions {
     if (route_length_min > route_length_max)
       p.push_back({"route_length_min", "must not exceed env.route_length_max (" +
                                            std::to_string(route_length_max) + ")"});
+    if (npc_speed_factor_min > npc_speed_factor_max)
+      p.push_back({"npc_speed_factor_min", "must not exceed env.npc_speed_factor_max (" +
+                                               std::to_string(npc_speed_factor_max) + ")"});
     if (collision_cost_min > collision_cost_max)
       p.push_back({"collision_cost_min", "must not exceed env.collision_cost_max (" +
                                              std::to_string(collision_cost_max) + ")"});

@@ -19,6 +19,9 @@ struct FeatureOptions {
   double eps_length = 0.8;               ///< hazard box margin along the heading, m at full scale
   double eps_width = 0.2;                ///< hazard box margin across, m at full scale
   double margin_speed = 5.0;             ///< m/s at which the margins reach full scale
+  /// The state's path features: F_k, then the leader block (gap, closing speed, 1/TTC, present,
+  /// distance to the next junction; gin/features/path_tracking.h); false: the paper's F_k only.
+  bool leader = true;
 
   template <class V>
   void visit(V& v) {
@@ -35,6 +38,9 @@ struct FeatureOptions {
     v("eps_width", eps_width, "m: hazard box margin across", config::non_negative());
     v("margin_speed", margin_speed, "m/s at which the margins reach full scale",
       config::positive());
+    v("leader", leader,
+      "add the leader block to F_k in the state: gap to the vehicle ahead on the route, closing "
+      "speed, 1/TTC, present flag, distance to the next junction; false = the paper's F_k");
   }
   std::vector<config::Problem> cross_check() const { return {}; }
 };

@@ -19,6 +19,7 @@ struct TrainOptions {
   int threads = 1;                ///< torch intra-op threads
   bool save_replay = true;        ///< store the replay with checkpoints (resume keeps it)
   int envs = 1;                   ///< simulators stepped at once (docs/ARCHITECTURE.md)
+  long clone_updates = 0;  ///< behaviour-cloning updates at the end of the warm-up (0 = none)
 
   template <class V>
   void visit(V& v) {
@@ -54,6 +55,11 @@ struct TrainOptions {
       "the single-environment loop, and another value trains differently (other batches, "
       "other order)",
       config::closed(1, 64));
+    v("clone_updates", clone_updates,
+      "behaviour cloning when the warm-up ends (env step train.random_steps): this many "
+      "updates of the pooling head and the actor towards the replay's actions (with "
+      "warmup_policy rule: the rule driver's), before the first RL update; 0 = none",
+      config::non_negative());
   }
   std::vector<config::Problem> cross_check() const {
     std::vector<config::Problem> problems;

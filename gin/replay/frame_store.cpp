@@ -13,7 +13,9 @@
 namespace gin::replay {
 namespace {
 
-constexpr char kMagic[] = "GINREPLAY1";
+/// 2: each record's path features are F_k and the leader block (10 values); 1 had F_k only.
+constexpr char kMagic[] = "GINREPLAY2";
+constexpr char kMagicV1[] = "GINREPLAY1";
 /// Typical glibc malloc header + rounding of one heap block.
 constexpr std::size_t kHeapBlockOverhead = 16;
 
@@ -325,6 +327,11 @@ void FrameStore::load(const std::string& path) {
   if (!is) throw CheckpointError(path + ": cannot open replay file");
   char magic[sizeof(kMagic)] = {};
   is.read(magic, sizeof(kMagic));
+  if (is && std::string(magic) == kMagicV1)
+    throw CheckpointError(path +
+                          ": a replay of format 1 (path features without the leader block), "
+                          "written by an older gin; start the run afresh or resume without "
+                          "train.save_replay's file");
   if (!is || std::string(magic) != kMagic) throw CheckpointError(path + ": not a gin replay file");
   FrameStoreOptions file_options = options_;
   read_pod(is, file_options.capacity);

@@ -21,13 +21,15 @@
 
 #include <torch/types.h>
 
+#include "gin/features/path_tracking.h"
 #include "gin/scene.h"
 
 namespace gin::replay {
 
-constexpr int kPathFeatureCount = 5;
+/// The path features of a step (gin/features/path_tracking.h): F_k (speed, lateral error,
+/// heading error, the two errors at the look-ahead point), then the leader block.
+constexpr int kPathFeatureCount = features::kPathFeatureCount;
 constexpr int kActionCount = 2;
-/// F_k: speed, lateral error, heading error, and the two errors at the look-ahead point.
 using PathFeatures = std::array<double, kPathFeatureCount>;
 using Action = std::array<double, kActionCount>;
 

@@ -94,22 +94,33 @@ TEST(MaskedErrors, NothingValidGivesZeroAndShapesAreChecked) {
                gin::Error);
 }
 
-TEST(ConstantVelocity, ExtrapolatesReferencePositionAndVelocity) {
+TEST(ConstantVelocity, ExtrapolatesReferencePositionAndLastStep) {
+  namespace gf = gin::features;
   gin::features::SocialGraphBatch g;
-  const int64_t c = gin::features::kNodeChannels, h = 3, n = 2;
+  const int64_t c = gf::kNodeChannels, h = 3, n = 3;
   g.nodes = torch::zeros({1, c, h, n});
   g.positions = torch::zeros({1, n, 2});
   g.positions[0][1][0] = 10.0;
   g.positions[0][1][1] = -2.0;
-  g.nodes[0][gin::features::kChannelVx][h - 1][1] = 4.0;
-  g.nodes[0][gin::features::kChannelVy][h - 1][1] = 1.0;
-  g.nodes[0][gin::features::kChannelVx][0][1] = 100.0;  // an older frame: not used
+  // Node 1 moved by (2, 0.5) m over the last step of 0.5 s: 4 m/s and 1 m/s.
+  g.nodes[0][gf::kChannelX][h - 2][1] = 8.0;
+  g.nodes[0][gf::kChannelY][h - 2][1] = -2.5;
+  g.nodes[0][gf::kChannelX][h - 1][1] = 10.0;
+  g.nodes[0][gf::kChannelY][h - 1][1] = -2.0;
+  g.nodes[0][gf::kChannelX][0][1] = 100.0;      // an older frame: not used
+  g.nodes[0][gf::kChannelVx][h - 1][1] = 50.0;  // a relative velocity: not a vehicle's own
+  for (int64_t t = 0; t < h; ++t) g.nodes[0][gf::kChannelMask][t][1] = 1.0;
+  // Node 2 appears at the reference only: it stands.
+  g.positions[0][2][0] = 5.0;
+  g.nodes[0][gf::kChannelX][h - 1][2] = 5.0;
+  g.nodes[0][gf::kChannelMask][h - 1][2] = 1.0;
   const auto p = constant_velocity_prediction(g, 3, 0.5);
   ASSERT_EQ(p.sizes(), (std::vector<int64_t>{1, n, 3, 2}));
   for (int k = 0; k < 3; ++k) {
     EXPECT_FLOAT_EQ(p[0][1][k][0].item<float>(), 10.0f + 4.0f * 0.5f * (k + 1));
     EXPECT_FLOAT_EQ(p[0][1][k][1].item<float>(), -2.0f + 1.0f * 0.5f * (k + 1));
     EXPECT_FLOAT_EQ(p[0][0][k][0].item<float>(), 0.0f);
+    EXPECT_FLOAT_EQ(p[0][2][k][0].item<float>(), 5.0f);
   }
 }
 

@@ -100,20 +100,22 @@ TEST(SocialGraph, ChannelsRotatedIntoTheEgoFrame) {
   const auto g = builder.build(FrameWindow::of(w));
   ASSERT_EQ(g.nodes.sizes(), (std::vector<int64_t>{gf::kNodeChannels, 1, 3}));
   const auto ch = [&](int c, int n) { return g.nodes[c][0][n].item<float>(); };
-  // Ego: at the origin, heading 0, moving forward (+x) at 3 m/s.
+  // Ego: at the origin, heading 0; its motion channels are relative to itself: zero.
   EXPECT_FLOAT_EQ(ch(gf::kChannelX, 0), 0.0f);
   EXPECT_FLOAT_EQ(ch(gf::kChannelY, 0), 0.0f);
   EXPECT_NEAR(ch(gf::kChannelCosHeading, 0), 1.0, 1e-6);
   EXPECT_NEAR(ch(gf::kChannelSinHeading, 0), 0.0, 1e-6);
-  EXPECT_NEAR(ch(gf::kChannelVx, 0), 3.0, 1e-6);
-  EXPECT_NEAR(ch(gf::kChannelVy, 0), 0.0, 1e-6);
-  // Other: 10 m ahead, heading +90 degrees relative (to the ego's left), moving left at 2 m/s,
-  // accelerating forward (world +y is the ego's +x) at 1 m/s^2.
+  for (int c :
+       {gf::kChannelVx, gf::kChannelVy, gf::kChannelAx, gf::kChannelAy, gf::kChannelYawRate})
+    EXPECT_FLOAT_EQ(ch(c, 0), 0.0f) << "channel " << c;
+  // Other: 10 m ahead, heading +90 degrees relative (to the ego's left), moving left at 2 m/s
+  // while the ego moves forward (+x) at 3 m/s: relative velocity (-3, 2); accelerating forward
+  // (world +y is the ego's +x) at 1 m/s^2.
   EXPECT_NEAR(ch(gf::kChannelX, 1), 10.0, 1e-5);
   EXPECT_NEAR(ch(gf::kChannelY, 1), 0.0, 1e-5);
   EXPECT_NEAR(ch(gf::kChannelCosHeading, 1), 0.0, 1e-6);
   EXPECT_NEAR(ch(gf::kChannelSinHeading, 1), 1.0, 1e-6);
-  EXPECT_NEAR(ch(gf::kChannelVx, 1), 0.0, 1e-6);
+  EXPECT_NEAR(ch(gf::kChannelVx, 1), -3.0, 1e-6);
   EXPECT_NEAR(ch(gf::kChannelVy, 1), 2.0, 1e-6);
   EXPECT_NEAR(ch(gf::kChannelAx, 1), 1.0, 1e-6);
   EXPECT_NEAR(ch(gf::kChannelAy, 1), 0.0, 1e-6);
@@ -123,6 +125,47 @@ TEST(SocialGraph, ChannelsRotatedIntoTheEgoFrame) {
   for (int c = 0; c < gf::kNodeChannels; ++c) EXPECT_FLOAT_EQ(ch(c, 2), 0.0f) << "channel " << c;
   EXPECT_NEAR(g.positions[1][0].item<float>(), 10.0, 1e-5);
   EXPECT_NEAR(g.positions[1][1].item<float>(), 0.0, 1e-5);
+}
+
+TEST(SocialGraph, MotionChannelsAreOtherMinusEgoOfTheSameFrame) {
+  // The ego drives at 8 m/s along a heading of 30 degrees; one vehicle stands 20 m ahead, one
+  // 20 m ahead in the next lane moves with the ego. Two frames: the ego brakes (-2 m/s^2) and
+  // turns (0.2 rad/s) in the second, so the differences are taken frame by frame.
+  const double yaw = kPi / 6, c = std::cos(yaw), s = std::sin(yaw), v = 8.0;
+  std::vector<Frame> frames;
+  for (int t = 0; t < 2; ++t) {
+    AgentState ego = agent(0, c * v * 0.1 * t, s * v * 0.1 * t, yaw);
+    ego.vx = c * v;
+    ego.vy = s * v;
+    if (t == 1) {
+      ego.ax = -2.0 * c;
+      ego.ay = -2.0 * s;
+      ego.yaw_rate = 0.2;
+    }
+    AgentState standing = agent(1, c * 20.0, s * 20.0, yaw);
+    AgentState along = agent(2, c * 20.0 - s * 3.5, s * 20.0 + c * 3.5, yaw);
+    along.vx = ego.vx;
+    along.vy = ego.vy;
+    frames.push_back(frame_with(ego, {standing, along}, 0.1 * t));
+  }
+  const std::vector<const Frame*> w{&frames[0], &frames[1]};
+  const auto g = SocialGraphBuilder(options(3, 2)).build(FrameWindow::of(w));
+  const auto ch = [&](int ch, int h, int n) { return g.nodes[ch][h][n].item<float>(); };
+  ASSERT_EQ(g.ids[1].item<int64_t>(), 1);
+  ASSERT_EQ(g.ids[2].item<int64_t>(), 2);
+  for (int h = 0; h < 2; ++h) {
+    EXPECT_NEAR(ch(gf::kChannelVx, h, 1), -v, 1e-5) << h;  // -v_ego
+    EXPECT_NEAR(ch(gf::kChannelVy, h, 1), 0.0, 1e-5) << h;
+    EXPECT_NEAR(ch(gf::kChannelVx, h, 2), 0.0, 1e-5) << h;  // moves with the ego
+    EXPECT_NEAR(ch(gf::kChannelVy, h, 2), 0.0, 1e-5) << h;
+    EXPECT_NEAR(ch(gf::kChannelVx, h, 0), 0.0, 1e-6) << h;
+  }
+  // Second frame: the ego brakes and turns, the others do not: +2 m/s^2 and -0.2 rad/s.
+  EXPECT_NEAR(ch(gf::kChannelAx, 1, 1), 2.0, 1e-5);
+  EXPECT_NEAR(ch(gf::kChannelAy, 1, 1), 0.0, 1e-5);
+  EXPECT_NEAR(ch(gf::kChannelYawRate, 1, 1), -0.2, 1e-6);
+  EXPECT_NEAR(ch(gf::kChannelAx, 0, 1), 0.0, 1e-6);
+  EXPECT_NEAR(ch(gf::kChannelYawRate, 0, 2), 0.0, 1e-6);
 }
 
 TEST(SocialGraph, HeadingDifferenceHasNoWrapJump) {

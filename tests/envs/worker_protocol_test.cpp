@@ -54,8 +54,9 @@ Observation observation() {
   o.frame.time = 12.3;
   o.frame.ego = agent(0, 1.5);
   o.frame.agents = {agent(7, 2.5), agent(12, 3.5)};
-  o.path_features = {1.0, -0.25, 0.125, 3.0, -1e-9};
+  o.path_features = {1.0, -0.25, 0.125, 3.0, -1e-9, 17.5, 2.25, 0.125, 1.0, 33.0};
   o.route_progress = 42.42;
+  o.leader_id = 12;
   return o;
 }
 
@@ -115,9 +116,10 @@ TEST(WorkerProtocol, StepReplyRoundTripsBitForBit) {
   expect_same(back.result.observation.frame.ego, m.result.observation.frame.ego);
   ASSERT_EQ(back.result.observation.frame.agents.size(), 2u);
   expect_same(back.result.observation.frame.agents[1], m.result.observation.frame.agents[1]);
-  for (int k = 0; k < 5; ++k)
+  for (std::size_t k = 0; k < m.result.observation.path_features.size(); ++k)
     EXPECT_TRUE(
         same_bits(back.result.observation.path_features[k], m.result.observation.path_features[k]));
+  EXPECT_EQ(back.result.observation.leader_id, 12);
   EXPECT_EQ(back.result.observation.frame.time, 12.3);
   EXPECT_EQ(back.result.observation.route_progress, 42.42);
   EXPECT_EQ(back.result.reward, -0.75);

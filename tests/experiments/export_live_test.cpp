@@ -258,12 +258,23 @@ def forward(self, nodes, adjacency, positions, mask, path_features):
 )");
   const std::string file = (root / "policy.pt").string();
   old.save(file);
+  // Format 2: the attribute is there, but the motion channels were absolute velocities and
+  // F_k had no leader block.
+  torch::jit::Module second = old.clone();
+  second.register_attribute(gin::kExportFormatAttribute, c10::IntType::get(), int64_t{2});
+  const std::string file2 = (root / "policy2.pt").string();
+  second.save(file2);
   const std::string config = std::string(GIN_SOURCE_DIR) + "/experiments/configs/gin.yaml";
-  const gin_test::Result r = run_drive(file + " --config " + config + " --episodes 1");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
-  EXPECT_NE(r.output.find(file), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("input format changed"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("re-export"), std::string::npos) << r.output;
+  for (const std::string& f : {file, file2}) {
+    const gin_test::Result r = run_drive(f + " --config " + config + " --episodes 1");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_NE(r.output.find(f), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("input format changed"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("re-export"), std::string::npos) << r.output;
+  }
+  EXPECT_NE(
+      run_drive(file2 + " --config " + config + " --episodes 1").output.find("input format 2"),
+      std::string::npos);
   fs::remove_all(root);
 }

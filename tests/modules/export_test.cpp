@@ -229,7 +229,7 @@ nodes, adjacency, positions, mask, path, last = ts
 policy = torch.jit.load(d + "/policy.pt")
 predictor = torch.jit.load(d + "/predictor.pt")
 assert mask.shape == (1, 8, 5), mask.shape  # per frame [1, H, N]
-assert policy.gin_export_format == 2 and predictor.gin_export_format == 2
+assert policy.gin_export_format == 3 and predictor.gin_export_format == 3
 with torch.no_grad():
     a = policy(nodes, adjacency, positions, mask, path)
     p = predictor(nodes, adjacency, mask, last, positions)

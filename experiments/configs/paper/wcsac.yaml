@@ -5,7 +5,13 @@ env:
   dt: 0.05
   npc_count: 40
   max_episode_seconds: 50
+  # The paper's scene: its traffic, a reward without a charge for costs, free off-road ends.
+  traffic: paper
+  off_road_cost: 0
+  reward:
+    cost: 0
 features:
+  leader: false
   nodes: 10
   history: 1
   horizon: 1
