@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 #include "gin/error.h"
 #include "gin/geometry/box.h"
@@ -33,8 +32,7 @@ constexpr double kStuckNpcDistance = 1.0;  // m
 // With paper traffic an NPC standing ahead of the ego within the sensor range is removed only
 // after this long: long enough to wait behind it, short enough to dissolve a gridlock of NPCs
 // that ignore right of way (they wait for each other inside a junction).
-const double kStuckAheadSeconds =
-    std::getenv("GIN_STUCK_AHEAD") ? std::atof(std::getenv("GIN_STUCK_AHEAD")) : 30.0;
+constexpr double kStuckAheadSeconds = 30.0;
 // Paper traffic's look-out for the ego (CARLA's traffic manager brakes for any vehicle in its
 // path; SUMO's drivers see the ego only as a leader on their lane): each NPC within
 // kYieldRange moves its box along its heading at its speed (at least kYieldMinSpeed, so that

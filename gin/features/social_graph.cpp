@@ -130,7 +130,8 @@ void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffer
       // Motion relative to the ego of the same frame (other minus ego), rotated into the ego
       // frame of the reference: the ego's own node carries zeros there, a vehicle standing
       // ahead -v_ego, one moving with the ego 0.
-      const AgentState& me = f->ego;
+      static const AgentState still{};  // subtracted with features.relative_motion false
+      const AgentState& me = options_.relative_motion ? f->ego : still;
       double x, y, vx, vy, ax, ay;
       ego.to_local(a->x, a->y, x, y);
       ego.rotate(a->vx - me.vx, a->vy - me.vy, vx, vy);

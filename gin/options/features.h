@@ -22,6 +22,9 @@ struct FeatureOptions {
   /// The state's path features: F_k, then the leader block (gap, closing speed, 1/TTC, present,
   /// distance to the next junction; gin/features/path_tracking.h); false: the paper's F_k only.
   bool leader = true;
+  /// Node motion channels as other minus ego (the paper's); false: each vehicle's own velocity,
+  /// acceleration and yaw rate, rotated into the ego frame.
+  bool relative_motion = true;
 
   template <class V>
   void visit(V& v) {
@@ -41,6 +44,9 @@ struct FeatureOptions {
     v("leader", leader,
       "add the leader block to F_k in the state: gap to the vehicle ahead on the route, closing "
       "speed, 1/TTC, present flag, distance to the next junction; false = the paper's F_k");
+    v("relative_motion", relative_motion,
+      "node velocity, acceleration and yaw rate relative to the ego (other minus ego, the "
+      "paper's); false = each vehicle's own, rotated into the ego frame");
   }
   std::vector<config::Problem> cross_check() const { return {}; }
 };
