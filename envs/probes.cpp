@@ -29,8 +29,8 @@ constexpr double kLeaderGapMin = 20.0, kLeaderGapMax = 40.0;    // m
 constexpr double kLeaderShareMin = 0.5, kLeaderShareMax = 0.8;  // of the limit
 constexpr int kCrossersMin = 3, kCrossersMax = 5;
 constexpr double kCrossSpeed = 10.0;      // m/s the crossing vehicles drive at most
-constexpr double kCrossSpread = 2.0;      // s around the ego's arrival at cruise speed
-constexpr double kCrossPlanSpeed = 10.0;  // m/s: the ego's arrival estimate
+constexpr double kCrossSpread = 1.0;      // s before the fastest and after the cruise arrival
+constexpr double kCrossPlanSpeed = 10.0;  // m/s: the ego's slowest arrival considered
 constexpr double kCrossSpacing = 15.0;    // m between crossing vehicles in one lane
 constexpr double kLaneEndMargin = 1.0;    // m kept from a lane's start
 
@@ -103,12 +103,22 @@ ScenarioSpec probe_scenario(ProbeKind kind, const RoadNetwork& net,
     s.npcs.push_back(n);
     return s;
   }
-  // crossing: arrivals around the ego's own at cruise speed, split over both directions.
-  const double ego_arrival = (entry.length - ego_front) / kCrossPlanSpeed;
+  // crossing: arrivals spread over the times the ego could reach the junction, from full
+  // throttle to the cruise speed of kCrossPlanSpeed, split over both directions.
+  const double to_junction = entry.length - ego_front;
+  const double v_top = std::max(env.max_speed, s.ego_speed);
+  const double t_accel = (v_top - s.ego_speed) / env.max_accel;
+  const double d_accel = s.ego_speed * t_accel + 0.5 * env.max_accel * t_accel * t_accel;
+  const double fastest =
+      d_accel >= to_junction
+          ? (std::sqrt(s.ego_speed * s.ego_speed + 2.0 * env.max_accel * to_junction) -
+             s.ego_speed) / env.max_accel
+          : t_accel + (to_junction - d_accel) / v_top;
+  const double cruise = to_junction / kCrossPlanSpeed;
   const int count = kCrossersMin + static_cast<int>(draw() * (kCrossersMax - kCrossersMin + 1));
   std::vector<double> north, south;
   for (int k = 0; k < std::min(count, kCrossersMax); ++k) {
-    const double t = std::max(0.5, ego_arrival + uniform(draw, -kCrossSpread, kCrossSpread));
+    const double t = std::max(0.5, uniform(draw, fastest - kCrossSpread, cruise + kCrossSpread));
     (draw() < 0.5 ? north : south).push_back(t);
   }
   add_crossers(s, net, kNorthbound, north);

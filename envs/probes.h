@@ -10,7 +10,8 @@
 ///   slow_leader  a leader 20-40 m ahead drives at 50-80 % of the limit (at most), the ego
 ///                starts at 5-12 m/s
 ///   crossing     3-5 vehicles cross the junction B1 along the middle column (either direction,
-///                with the traffic of env.traffic), timed to arrive within 2 s of the ego at 10 m/s
+///                at 10 m/s, with the traffic of env.traffic), arriving at times drawn between the
+///                ego's arrival at full throttle minus 1 s and at 10 m/s plus 1 s
 /// Success in each: the goal without contact.
 #include "envs/env_types.h"
 #include "envs/road_network.h"

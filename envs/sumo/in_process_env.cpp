@@ -371,7 +371,7 @@ Observation InProcessEnv::observe(double time) {
                          .to_array();
   std::copy(tracking.begin(), tracking.end(), obs.path_features.begin());
   std::copy(block.begin(), block.end(), obs.path_features.begin() + features::kLeaderOffset);
-  obs.leader_id = leader.id;
+  obs.leader_id = block[3] > 0.0 ? leader.id : -1;  // the block's leader (within its range)
   obs.route_progress = proj.s;
   return obs;
 }

@@ -54,8 +54,12 @@ TEST(RouteCorridor, TheLeaderIsTheNearestVehicleInTheCorridorAhead) {
 
 TEST(RouteCorridor, NothingAheadWithinTheScanDistanceIsNoLeader) {
   Scene s;
-  s.frame.agents = {vehicle(1, 60.0, 0.0)};  // its rear at 57.5: beyond 10 + 40 m
+  s.frame.agents = {vehicle(1, 30.0, 3.5), vehicle(2, 5.0, 0.0)};  // beside, behind
   EXPECT_FALSE(find_route_leader(s.corridor(), s.frame).present());
+  // A vehicle farther than the leader block's range is no leader in the block.
+  s.frame.agents = {vehicle(3, 60.0, 0.0)};  // rear at 57.5: 45.25 m from the ego's front
+  const auto far = find_route_leader(s.corridor(), s.frame);
+  EXPECT_EQ(gf::leader_features(far.gap, 8.0, far.speed, 100.0).present, 0.0);
   const gf::LeaderFeatures f = gf::leader_features(std::numeric_limits<double>::infinity(), 8.0,
                                                    0.0, std::numeric_limits<double>::infinity());
   EXPECT_EQ(f.present, 0.0);
@@ -84,7 +88,7 @@ TEST(LeaderFeatures, ClosingSpeedAndInverseTimeToCollision) {
 TEST(RouteCorridor, DistanceToTheNextJunction) {
   const gin::envs::PathSpans junctions = {{50.0, 60.0}, {150.0, 162.0}};
   EXPECT_DOUBLE_EQ(gin::envs::distance_to_junction(junctions, 12.25), 37.75);
-  EXPECT_DOUBLE_EQ(gin::envs::distance_to_junction(junctions, 55.0), 0.0);  // inside
+  EXPECT_DOUBLE_EQ(gin::envs::distance_to_junction(junctions, 55.0), 0.0);   // inside
   EXPECT_DOUBLE_EQ(gin::envs::distance_to_junction(junctions, 60.0), 90.0);  // just left one
   EXPECT_TRUE(std::isinf(gin::envs::distance_to_junction(junctions, 170.0)));
 }

@@ -29,24 +29,31 @@ TEST(SumoProbes, StandingVehicleIsTheLeaderThenDrivesOff) {
   int successes = 0;
   for (int k = 0; k < 4; ++k) {
     Observation obs = env.reset(static_cast<std::uint64_t>(k));
-    ASSERT_GE(obs.leader_id, 0) << k;
-    EXPECT_GE(leader(obs, 0), 15.0 - 1e-6) << k;  // gap
-    EXPECT_LE(leader(obs, 0), 60.0 + 1e-6) << k;
-    EXPECT_EQ(leader(obs, 3), 1.0) << k;  // present
     const double v0 = obs.path_features[0];
     EXPECT_GE(v0, 5.0 - 1e-6) << k;
     EXPECT_LE(v0, 12.0 + 1e-6) << k;
-    EXPECT_NEAR(leader(obs, 1), v0, 1e-6) << k;  // closing on a standing vehicle
-    // The rule driver stops behind it, waits, and follows it once it has driven off.
-    const std::int64_t id = obs.leader_id;
-    double leader_speed_max = 0.0;
+    // The standing vehicle is the leader once within the sensor range (40 m centre to centre):
+    // at a gap of 15-60 m, closing at the ego's speed. The rule driver stops behind it, waits,
+    // and follows it once it has driven off.
+    std::int64_t id = -1;
+    double first_gap = -1.0, leader_speed_max = 0.0;
     StepResult r;
-    do {
+    while (true) {
+      if (obs.leader_id >= 0 && id < 0) {
+        id = obs.leader_id;
+        first_gap = leader(obs, 0);
+        EXPECT_EQ(leader(obs, 3), 1.0) << k;                           // present
+        EXPECT_NEAR(leader(obs, 1), obs.path_features[0], 1e-6) << k;  // a standing vehicle
+      }
+      if (id >= 0 && obs.leader_id == id)
+        leader_speed_max = std::max(leader_speed_max, obs.path_features[0] - leader(obs, 1));
       r = env.step(driver.act(obs, env.route()));
       obs = r.observation;
-      if (obs.leader_id == id)
-        leader_speed_max = std::max(leader_speed_max, obs.path_features[0] - leader(obs, 1));
-    } while (!r.terminated && !r.truncated);
+      if (r.terminated || r.truncated) break;
+    }
+    ASSERT_GE(id, 0) << k << ": the standing vehicle was never the leader";
+    EXPECT_GE(first_gap, 15.0 - 1.5) << k;  // at most one step (1.2 m) closer than drawn
+    EXPECT_LE(first_gap, 60.0) << k;
     EXPECT_GT(leader_speed_max, 5.0) << k << ": the standing vehicle never drove off";
     successes += r.info.success() ? 1 : 0;
     EXPECT_NE(r.info.reason, "collision") << k;
@@ -63,9 +70,11 @@ TEST(SumoProbes, EveryProbeStagesItsScene) {
       const Observation obs = env.reset(static_cast<std::uint64_t>(k));
       EXPECT_EQ(env.route_edges(), (std::vector<std::string>{"A1B1", "B1C1"}));
       if (kind == gin::ProbeKind::slow_leader) {
-        ASSERT_GE(obs.leader_id, 0);
-        EXPECT_GE(leader(obs, 0), 20.0 - 1e-6);
-        EXPECT_LE(leader(obs, 0), 40.0 + 1e-6);
+        EXPECT_EQ(env.live_npc_count(), 1);
+        if (obs.leader_id >= 0) {  // within the sensor range at the start
+          EXPECT_GE(leader(obs, 0), 20.0 - 1e-6);
+          EXPECT_LE(leader(obs, 0), 40.0 + 1e-6);
+        }
       } else {
         EXPECT_GE(env.live_npc_count(), 1);
         EXPECT_LT(obs.leader_id, 0);       // the crossing traffic is not on the route yet
@@ -78,7 +87,7 @@ TEST(SumoProbes, EveryProbeStagesItsScene) {
 /// The ego stands with its front 1.25 m past the stop line of the northbound approach to B1;
 /// an eastbound vehicle drives towards the junction on the crossing road: in the paper's
 /// traffic it stops short of the ego, SUMO's own drivers do not see it there.
-int crossing_collisions(gin::TrafficKind traffic) {
+int crossing_collisions(gin::TrafficKind traffic, double* closest) {
   gin::EnvOptions o;
   o.probe = gin::ProbeKind::crossing;  // the probe map; the scene below replaces the probe's
   o.traffic = traffic;
@@ -98,18 +107,29 @@ int crossing_collisions(gin::TrafficKind traffic) {
   s.npcs.push_back(npc);
   int collisions = 0;
   env.reset(1, s);
+  double nearest = 1e9;  // m between the centres
   for (int t = 0; t < 150; ++t) {
     const StepResult r = env.step({-1.0, 0.0});
+    for (const gin::AgentState& a : r.observation.frame.agents)
+      nearest = std::min(
+          nearest, std::hypot(a.x - r.observation.frame.ego.x, a.y - r.observation.frame.ego.y));
     if (r.info.reason == "collision") ++collisions;
     if (r.terminated || r.truncated) break;
   }
+  *closest = nearest;
   return collisions;
 }
 
 TEST(SumoProbes, PaperTrafficStopsForAStandingEgoInItsPath) {
-  EXPECT_EQ(crossing_collisions(gin::TrafficKind::paper), 0);
-  const int yielding = crossing_collisions(gin::TrafficKind::yielding);
-  std::printf("standing ego across the crossing road: collisions paper 0, yielding %d\n", yielding);
+  double paper_closest = 0.0, yielding_closest = 0.0;
+  EXPECT_EQ(crossing_collisions(gin::TrafficKind::paper, &paper_closest), 0);
+  // It came up to the ego and stopped there (it did not pass elsewhere or stay away).
+  EXPECT_LT(paper_closest, 8.0);
+  const int yielding = crossing_collisions(gin::TrafficKind::yielding, &yielding_closest);
+  std::printf(
+      "standing ego across the crossing road: paper 0 collisions (closest %.1f m), yielding %d "
+      "(closest %.1f m)\n",
+      paper_closest, yielding, yielding_closest);
 }
 
 }  // namespace

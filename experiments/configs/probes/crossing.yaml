@@ -3,6 +3,9 @@ seed: 1
 env:
   dt: 0.1
   probe: crossing
+  # SUMO's own drivers: they do not brake for an ego in the junction (paper traffic would, and
+  # full throttle would then get through).
+  traffic: yielding
   max_episode_seconds: 60
 model:
   encoder: none
