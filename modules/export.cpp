@@ -159,14 +159,20 @@ void write_spec(const std::string& spec_path, const ExportSizes& s, int64_t acti
                        "seen, out of range, padding before the episode start) or the slot is "
                        "empty; the node is present when its last frame is 1"};
   const SpecEntry path{"path_features", shape_json({1, s.path_features}),
-                       "F_k: speed m/s, cross-track error m, heading error rad, and the two "
-                       "errors at the look-ahead point (m, rad)"};
+                       s.path_features > 5
+                           ? "F_k: speed m/s, cross-track error m, heading error rad, the two "
+                             "errors at the look-ahead point (m, rad); then the leader block: "
+                             "gap m, closing speed m/s, 1/TTC 1/s, present (0/1), distance to "
+                             "the next junction m (gin/features/path_tracking.h)"
+                           : "F_k: speed m/s, cross-track error m, heading error rad, and the two "
+                             "errors at the look-ahead point (m, rad)"};
   const SpecEntry last{"last_displacement", shape_json({1, s.nodes, 2}),
                        "last observed displacement per node (x, y), m per frame"};
   std::ofstream os(spec_path);
   GIN_CHECK(os.good(), "export: cannot write " << spec_path);
   os << "{\n  \"format\": \"gin-cpp TorchScript export\",\n  \"version\": " << kExportFormatVersion
      << ",\n  \"version_attribute\": \"" << kExportFormatAttribute << "\",\n"
+     << "  \"path_features_attribute\": \"" << kExportPathFeaturesAttribute << "\",\n"
      << "  \"encoder\": \"" << encoder_kind << "\",\n"
      << "  \"head\": \"" << head_kind << "\",\n"
      << "  \"traced\": \"shapes are fixed to the ones below (batch 1); inputs are float32 on "

@@ -107,6 +107,7 @@ TEST(AgentState, SingleFrameStateIs261AtPaperSizes) {
   c.algo.name = gin::AlgoKind::sac;
   c.model.encoder = gin::EncoderKind::none;
   c.model.head = gin::HeadKind::maxpool;
+  c.features.leader = false;  // the paper's F_k
   AgentOptions o{c.algo, c.features, c.model, 100, 100, 1};
   Wcsac sac(o);
   toy::InteractingTrafficToy env;
@@ -115,6 +116,13 @@ TEST(AgentState, SingleFrameStateIs261AtPaperSizes) {
   const auto act = sac.act(acting, obs.frame, obs.path, ActMode::kDeterministic);
   EXPECT_LE(std::abs(act.action[0]), 1.0);
   EXPECT_EQ(sac.actor->options.state_dim(), 261);
+  // With the leader block: 5 more.
+  c.features.leader = true;
+  Wcsac with_leader(AgentOptions{c.algo, c.features, c.model, 100, 100, 1});
+  EXPECT_EQ(with_leader.actor->options.state_dim(), 266);
+  EXPECT_LE(
+      std::abs(with_leader.act(acting, obs.frame, obs.path, ActMode::kDeterministic).action[0]),
+      1.0);
 }
 
 TEST(AgentState, ScaledInputsAreTheRawNetworkOnScaledFeatures) {
@@ -123,6 +131,7 @@ TEST(AgentState, ScaledInputsAreTheRawNetworkOnScaledFeatures) {
   // inputs scaled by hand, for SAC (max pool over the 9 features) and GIN (F_k only).
   for (const std::string name : {"sac", "gin"}) {
     gin::Config raw_config = small_config(name);
+    raw_config.features.leader = false;  // F_k alone (the leader block is always scaled)
     gin::Config scaled_config = raw_config;
     scaled_config.model.scale_inputs = true;
     auto raw = make_agent(raw_config);

@@ -198,8 +198,10 @@ TEST(PredictionDataset, ConstantVelocityIsExactOnConstantVelocityTraffic) {
   EXPECT_EQ(e.samples, 29);
   // Valid node-steps: 2 nodes x 3 steps for t <= 26, then 2 x (2, 1) at t = 27, 28.
   EXPECT_DOUBLE_EQ(e.model.count(), 2.0 * (27 * 3 + 2 + 1));
-  EXPECT_LT(e.constant_velocity.ade(), 1e-4);
-  EXPECT_LT(e.constant_velocity.fde(), 1e-4);
+  // Exact but for the first sample, whose one frame gives no velocity (it predicts standing):
+  // 2 nodes x 3 steps of 0.3 k m out of 168 node-steps.
+  EXPECT_LT(e.constant_velocity.ade(), 0.05);
+  EXPECT_LT(e.constant_velocity.fde(), 0.06);
   EXPECT_GT(e.model.ade(), 10 * e.constant_velocity.ade());  // an untrained network is not exact
 }
 

@@ -174,8 +174,8 @@ TEST(Export, RoundTripMatchesNative) {
     for (const auto* key :
          {"\"policy\"", "\"predictor\"", "\"nodes\"", "\"adjacency\"", "\"positions\"", "\"mask\"",
           "\"path_features\"", "\"last_displacement\"", "\"float32\"", "[1, 10, 8, 5]",
-          "[1, 3, 5, 5]", "[1, 8, 5]", "[1, 5, 6, 2]", "batch 1", "\"version\": 2",
-          "\"gin_export_format\""})
+          "[1, 3, 5, 5]", "[1, 8, 5]", "[1, 5, 6, 2]", "batch 1", "\"version\": 3",
+          "\"gin_export_format\"", "\"gin_path_features\""})
       EXPECT_NE(spec.find(key), std::string::npos) << key;
     fs::remove_all(dir);
   }
