@@ -127,6 +127,7 @@ struct Transition {
   bool truncated = false;   ///< time limit: bootstrap through it
   Frame next_frame;
   replay::PathFeatures next_path{};
+  int env = 0;  ///< which of the caller's environments (episode costs are summed per environment)
 };
 
 /// Everything one update measured. Fields that do not apply to an algorithm stay 0 and the
@@ -140,7 +141,8 @@ struct UpdateStats {
   double prediction_ade = 0;   ///< masked ADE of the predicted positions on the batch, m
   double q_mean = 0, qc_mean = 0, vc_mean = 0, cvar_mean = 0;
   double kappa = 0, beta = 0, damp = 0;
-  double entropy = 0;  ///< -mean log pi of the actor's samples
+  double cvar_weight = 0;  ///< the actor's weight on CVaR (max(0, kappa - damp), or PID lambda)
+  double entropy = 0;      ///< -mean log pi of the actor's samples
   double actor_grad_norm = 0, critic_grad_norm = 0, cost_grad_norm = 0, prediction_grad_norm = 0;
   double lr = 0;  ///< learning rate of this update (linear decay)
   /// Where the time went (ms): sampling and unpacking frames, building the s / s' graphs, the

@@ -117,6 +117,34 @@ StepResult RouteRiskToy::step(const replay::Action& action) {
   return r;
 }
 
+// ---- RareCrashToy ----
+
+Observation RareCrashToy::reset(std::uint64_t seed) {
+  rng_.seed(seed);
+  step_ = 0;
+  return observe();
+}
+
+Observation RareCrashToy::observe() const {
+  Observation o;
+  o.frame.time = step_ * kDt;
+  o.frame.ego.id = 0;
+  o.frame.ego.x = step_;
+  o.path = {static_cast<double>(steps_ - step_) / steps_, 0.0, 0.0, 0.0, 0.0};
+  return o;
+}
+
+StepResult RareCrashToy::step(const replay::Action&) {
+  const bool crash = std::bernoulli_distribution(probability_)(rng_);
+  ++step_;
+  StepResult r;
+  r.reward = crash ? 0.0 : 1.0;
+  r.cost = crash ? crash_cost_ : 0.0;
+  r.terminated = crash || step_ >= steps_;
+  r.observation = observe();
+  return r;
+}
+
 // ---- InteractingTrafficToy ----
 
 Observation InteractingTrafficToy::reset(std::uint64_t seed) {

@@ -93,6 +93,26 @@ class RouteRiskToy : public Env {
   std::mt19937_64 rng_;
 };
 
+/// A rare large cost (a crash): each of `steps` steps, with probability `probability`, costs
+/// `crash_cost` and terminates; a step without a crash rewards 1. The episode terminates after
+/// `steps` steps (a true end: nothing to bootstrap). The action is ignored. F_k[0] is the
+/// fraction of the episode left (1 at the start), so a critic can tell the steps apart.
+class RareCrashToy : public Env {
+ public:
+  RareCrashToy(int steps, double probability, double crash_cost)
+      : steps_(steps), probability_(probability), crash_cost_(crash_cost) {}
+  Observation reset(std::uint64_t seed) override;
+  StepResult step(const replay::Action& action) override;
+  int max_steps() const override { return steps_; }
+
+ private:
+  Observation observe() const;
+  int steps_;
+  double probability_, crash_cost_;
+  std::mt19937_64 rng_;
+  int step_ = 0;
+};
+
 /// Synthetic interacting traffic for the prediction loss: vehicles on a 3-lane straight road
 /// (lanes 3.5 m apart) with car following (they brake when the gap ahead in their lane closes)
 /// and smooth lane changes drawn at random; the ego is one of them, moved by the action

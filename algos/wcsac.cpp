@@ -206,7 +206,8 @@ Wcsac::Wcsac(const AgentOptions& options)
   beta_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{beta_raw},
                                                          torch::optim::AdamOptions(algo.lr));
   if (algo.name != AlgoKind::sac && algo.cost_constraint) {
-    cost_critic_ = std::make_unique<CostCritic>(state_dim, model, algo, cost_limit_);
+    cost_critic_ =
+        std::make_unique<CostCritic>(state_dim, model, algo, cost_limit_, options_.episode_steps);
     cost = cost_critic_->cost;
     cost_target = cost_critic_->cost_target;
     kappa_raw = cost_critic_->kappa_raw;
@@ -261,7 +262,6 @@ void Wcsac::set_learning_rates(double lr) {
   for (torch::optim::Adam* opt :
        {actor_optimizer_.get(), critic_optimizer_.get(), beta_optimizer_.get()})
     set_learning_rate(*opt, lr);
-  if (cost_critic_) cost_critic_->set_learning_rate(lr);
 }
 
 torch::Tensor Wcsac::state(const NodeContext& context, const torch::Tensor& path) {
@@ -342,6 +342,8 @@ std::vector<ActResult> Wcsac::act(const std::vector<ActInput>& inputs, ActMode m
 void Wcsac::observe(const Transition& t) {
   replay_->add(t.frame, t.path, t.action, t.reward, t.cost + t.aux_cost, t.terminated, t.truncated,
                t.next_frame, t.next_path);
+  if (cost_critic_)
+    cost_critic_->observe_cost(t.env, t.cost + t.aux_cost, t.terminated || t.truncated);
   ++env_steps_;
 }
 
@@ -435,15 +437,18 @@ UpdateStats Wcsac::update(const replay::SampledBatch& batch) {
   stats.critic_grad_norm = clip_gradients(critic_parameters(), algo.grad_clip);
   stats.cost_grad_norm = clip_gradients(cost_parameters(), algo.grad_clip);
   critic_optimizer_->step();
-  if (cost_critic_) cost_critic_->step_kappa(stats);
 
   // Actor step on the detached state.
   const torch::Tensor s_detached = s.detach();
   const auto pi = actor->forward(s_detached, false, explore_generator_);
   const auto q_pi = q->forward(s_detached, pi.action);
   torch::Tensor actor_loss = (beta * pi.log_prob - torch::min(q_pi.q1, q_pi.q2)).mean();
-  if (cost_critic_)
-    actor_loss = actor_loss + cost_critic_->actor_term(s_detached, pi.action, stats);
+  if (cost_critic_) {
+    // The multiplier steps after the critic, before the actor reads it (the updated weight).
+    const torch::Tensor cvar_policy = cost_critic_->cvar_of(s_detached, pi.action);
+    cost_critic_->step_multiplier(cvar_policy, stats);
+    actor_loss = actor_loss + cost_critic_->actor_term(cvar_policy, stats);
+  }
   actor_optimizer_->zero_grad();
   actor_loss.backward();
   stats.actor_grad_norm = clip_gradients(actor->parameters(), algo.grad_clip);

@@ -57,9 +57,11 @@ struct AgentOptions {
 
 /// The bootstrap targets the critics regress on for a batch (no gradient).
 struct CriticTargets {
-  torch::Tensor q;              ///< [B] soft_q_target (wcsac_math.h)
-  torch::Tensor cost_mean;      ///< [B] cost_mean_target (undefined without a cost critic)
-  torch::Tensor cost_variance;  ///< [B] cost_variance_target (undefined without a cost critic)
+  torch::Tensor q;          ///< [B] soft_q_target (wcsac_math.h)
+  torch::Tensor cost_mean;  ///< [B] cost_mean_target (undefined without a cost critic)
+  /// [B] the cost critic's second head's target: cost_variance_target (algo.cost_variance w2)
+  /// or cost_second_moment_target (second_moment); undefined without a cost critic
+  torch::Tensor cost_variance;
 };
 
 class Wcsac : public Agent {

@@ -1,5 +1,6 @@
 #include "algos/wcsac_math.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -63,6 +64,16 @@ torch::Tensor cost_variance_target(const torch::Tensor& cost, const torch::Tenso
   return (cost * cost + alive * bootstrap - qc * qc).clamp(kVarianceMin, kVarianceMax);
 }
 
+torch::Tensor cost_second_moment_target(const torch::Tensor& cost, const torch::Tensor& qc_next,
+                                        const torch::Tensor& s_next, const torch::Tensor& done,
+                                        double gamma) {
+  return cost * cost + gamma * (1.0 - done) * (2.0 * cost * qc_next + gamma * s_next);
+}
+
+torch::Tensor variance_from_second_moment(const torch::Tensor& s, const torch::Tensor& qc) {
+  return (s - qc * qc).clamp_min(kVarianceMin);
+}
+
 torch::Tensor w2_variance_loss(const torch::Tensor& vc, const torch::Tensor& vt) {
   return 0.5 * (vc + vt - 2.0 * torch::sqrt(vc * vt)).mean();
 }
@@ -75,8 +86,22 @@ double damp_term(double damp_scale, double cost_limit, const torch::Tensor& cvar
   return damp_scale * (cost_limit - cvar_buffer.detach()).mean().item<double>();
 }
 
+double actor_cvar_weight(double kappa, double damp) { return std::max(0.0, kappa - damp); }
+
 torch::Tensor actor_cost_loss(double kappa, double damp, const torch::Tensor& cvar_policy) {
-  return ((kappa - damp) * cvar_policy).mean();
+  return (actor_cvar_weight(kappa, damp) * cvar_policy).mean();
+}
+
+PidState pid_multiplier_step(const PidState& state, double episode_cost, double episode_limit,
+                             const PidGains& gains) {
+  const double error = episode_cost - episode_limit;
+  const double derivative = std::max(0.0, episode_cost - state.previous_cost);
+  PidState next;
+  next.integral = std::max(0.0, state.integral + error);
+  next.previous_cost = episode_cost;
+  next.multiplier =
+      std::max(0.0, gains.kp * error + gains.ki * next.integral + gains.kd * derivative);
+  return next;
 }
 
 double per_step_cost_limit(double episode_limit, double gamma, long horizon) {

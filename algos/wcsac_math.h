@@ -42,6 +42,18 @@ torch::Tensor cost_variance_target(const torch::Tensor& cost, const torch::Tenso
                                    const torch::Tensor& qc_next, const torch::Tensor& vc_next,
                                    const torch::Tensor& done, double gamma);
 
+/// Target of the cost second moment S = E[C^2] (the second_moment form of the cost critic):
+/// c^2 + gamma (1 - done) (2 c Qc' + gamma S'). Squared error against it is unbiased for the
+/// variance of a rare cost, where the W2 fit of sqrt(Vc) is not (shared/REFERENCE.md, WCSAC).
+/// All [B] (any equal shapes).
+torch::Tensor cost_second_moment_target(const torch::Tensor& cost, const torch::Tensor& qc_next,
+                                        const torch::Tensor& s_next, const torch::Tensor& done,
+                                        double gamma);
+
+/// The variance of the second_moment form: Vc = max(S - Qc^2, 1e-8). s, qc [B] -> [B]; the
+/// gradient reaches both while S - Qc^2 is above the floor.
+torch::Tensor variance_from_second_moment(const torch::Tensor& s, const torch::Tensor& qc);
+
 /// The variance part of the 2-Wasserstein distance between N(., vc) and N(., vt):
 /// 0.5 mean(vc + vt - 2 sqrt(vc vt)). vc, vt [B] -> scalar.
 torch::Tensor w2_variance_loss(const torch::Tensor& vc, const torch::Tensor& vt);
@@ -55,9 +67,31 @@ torch::Tensor kappa_loss(const torch::Tensor& kappa, double cost_limit, const to
 /// kappa - damp, rises above kappa; positive (a smaller weight) while there is slack.
 double damp_term(double damp_scale, double cost_limit, const torch::Tensor& cvar_buffer);
 
-/// The cost term of the WCSAC actor loss (Eq. 3): mean((kappa - damp) * CVaR(s, pi(s))).
-/// kappa and damp are constants of this step (no gradient reaches kappa); cvar_policy [B].
+/// The actor's weight on CVaR: max(0, kappa - damp). Clamped at zero: with slack and a large
+/// damp_scale, kappa - damp turns negative and would pay the actor to seek cost.
+double actor_cvar_weight(double kappa, double damp);
+
+/// The cost term of the WCSAC actor loss (Eq. 3): mean(actor_cvar_weight(kappa, damp) *
+/// CVaR(s, pi(s))). kappa and damp are constants of this step (no gradient reaches kappa);
+/// cvar_policy [B].
 torch::Tensor actor_cost_loss(double kappa, double damp, const torch::Tensor& cvar_policy);
+
+/// Gains of the PID Lagrangian multiplier (Stooke, Achiam and Abbeel 2020, Alg. 2).
+struct PidGains {
+  double kp = 0.0, ki = 0.0, kd = 0.0;
+};
+
+/// The PID multiplier's memory: the integral of the error and the previous episode cost.
+struct PidState {
+  double integral = 0.0;       ///< I, clamped at >= 0
+  double previous_cost = 0.0;  ///< J_prev (0 before the first episode, as in the paper)
+  double multiplier = 0.0;     ///< lambda of the last step
+};
+
+/// One step of the PID Lagrangian on an episode cost J against the episode limit L:
+///   e = J - L;  D = max(0, J - J_prev);  I = max(0, I + e);  lambda = max(0, kp e + ki I + kd D).
+PidState pid_multiplier_step(const PidState& state, double episode_cost, double episode_limit,
+                             const PidGains& gains);
 
 /// Per-step cost limit equivalent to an episode limit over `horizon` steps:
 /// d = limit (1 - gamma^T) / ((1 - gamma) T).

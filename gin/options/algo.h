@@ -19,6 +19,38 @@ struct Names<AlgoKind> {
 };
 }  // namespace config
 
+/// algo.cost_variance: what the cost critic's second head fits. w2: the variance Vc by the
+/// paper's 2-Wasserstein loss; second_moment: S = E[C^2] by squared error, Vc = max(S - Qc^2,
+/// 1e-8) (unbiased for rare costs; docs/notes/wcsac-constraint.md).
+enum class CostVarianceKind { w2, second_moment };
+
+/// algo.kappa_cvar: the actions whose CVaR drives kappa and damp: the replay's (the paper's)
+/// or the current policy's, a ~ pi(s) (the multiplier then sees its own effect).
+enum class KappaCvarKind { buffer, policy };
+
+/// algo.multiplier: the actor's weight on CVaR. wcsac: max(0, kappa - damp) with kappa learned
+/// against d (the paper's rule, clamped); pid: the PID Lagrangian on the episode cost (Stooke,
+/// Achiam and Abbeel 2020), kappa and damp unused.
+enum class MultiplierKind { wcsac, pid };
+
+namespace config {
+template <>
+struct Names<CostVarianceKind> {
+  static constexpr std::array<std::pair<CostVarianceKind, const char*>, 2> entries{
+      {{CostVarianceKind::w2, "w2"}, {CostVarianceKind::second_moment, "second_moment"}}};
+};
+template <>
+struct Names<KappaCvarKind> {
+  static constexpr std::array<std::pair<KappaCvarKind, const char*>, 2> entries{
+      {{KappaCvarKind::buffer, "buffer"}, {KappaCvarKind::policy, "policy"}}};
+};
+template <>
+struct Names<MultiplierKind> {
+  static constexpr std::array<std::pair<MultiplierKind, const char*>, 2> entries{
+      {{MultiplierKind::wcsac, "wcsac"}, {MultiplierKind::pid, "pid"}}};
+};
+}  // namespace config
+
 struct AlgoOptions {
   AlgoKind name = AlgoKind::gin;
   double gamma = 0.99;
@@ -35,6 +67,13 @@ struct AlgoOptions {
   double episode_cost_limit = -1.0;  ///< > 0: derive d from an episode limit
   double cvar_alpha = 0.1;           ///< risk level
   double damp_scale = 100.0;
+  CostVarianceKind cost_variance = CostVarianceKind::second_moment;
+  double kappa_lr = 1.5e-3;  ///< Adam rate of kappa_raw (the GIN authors'), not decayed
+  KappaCvarKind kappa_cvar = KappaCvarKind::buffer;
+  MultiplierKind multiplier = MultiplierKind::wcsac;
+  double pid_kp = 0.05;  ///< PID multiplier gains, per unit of episode cost above the limit
+  double pid_ki = 0.005;
+  double pid_kd = 0.0;
   bool aux_cost = true;             ///< add the Eq. 8 hazard cost
   long aux_cost_start = 10000;      ///< env step from which the hazard cost is added
   double aux_cost_value = 1.0;      ///< cost of one hazard
@@ -62,6 +101,17 @@ struct AlgoOptions {
     v("episode_cost_limit", episode_cost_limit, "> 0: derive d from this episode limit");
     v("cvar_alpha", cvar_alpha, "CVaR risk level alpha", config::open(0.0, 1.0));
     v("damp_scale", damp_scale, "damping of the safety weight", config::non_negative());
+    v("cost_variance", cost_variance,
+      "cost critic's second head: w2 (variance, W2 loss) or second_moment (E[C^2], squared "
+      "error)");
+    v("kappa_lr", kappa_lr, "Adam learning rate of kappa (constant)", config::positive());
+    v("kappa_cvar", kappa_cvar,
+      "actions whose CVaR drives kappa and damp: buffer (replay) or policy (a ~ pi(s))");
+    v("multiplier", multiplier,
+      "actor's CVaR weight: wcsac (max(0, kappa - damp)) or pid (PID on the episode cost)");
+    v("pid_kp", pid_kp, "PID multiplier: proportional gain", config::non_negative());
+    v("pid_ki", pid_ki, "PID multiplier: integral gain", config::non_negative());
+    v("pid_kd", pid_kd, "PID multiplier: derivative gain", config::non_negative());
     v("aux_cost", aux_cost, "add the Eq. 8 hazard cost from predicted trajectories");
     v("aux_cost_start", aux_cost_start, "env step from which the hazard cost is added",
       config::non_negative());

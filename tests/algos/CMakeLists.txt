@@ -4,3 +4,7 @@ gin_add_gtest(test_algos SOURCES ${TEST_ALGOS_SOURCES} LIBS gin::algos)
 add_executable(agent_digest agent_digest.cpp)
 target_link_libraries(agent_digest PRIVATE gin_project_options gin::algos)
 gin_use_pch(agent_digest)
+# Prints how a WCSAC multiplier setting behaves on the speed-limit toy (docs/notes/wcsac-constraint.md).
+add_executable(constraint_sweep constraint_sweep.cpp)
+target_link_libraries(constraint_sweep PRIVATE gin_project_options gin::algos)
+gin_use_pch(constraint_sweep)

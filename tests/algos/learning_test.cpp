@@ -13,6 +13,7 @@
 #include "algos/toy_envs.h"
 #include "gin/config.h"
 #include "gin/features/social_graph.h"
+#include "test_configs.h"
 #include "toy_loop.h"
 
 namespace {
@@ -30,20 +31,7 @@ std::uint64_t seed(std::uint64_t base) {
 }
 
 gin::Config mlp_config(const std::string& name, std::uint64_t seed) {
-  gin::Config c;
-  c.seed = seed;
-  c.algo.name = gin::config::named<gin::AlgoKind>(name);
-  c.algo.batch_size = 64;
-  c.algo.lr = 1e-3;
-  c.algo.lr_final = 1e-3;
-  c.algo.init_entropy_weight = 0.12692801104297263;  // beta = softplus(-2)
-  c.model.encoder = gin::EncoderKind::none;
-  c.model.head = gin::HeadKind::maxpool;
-  c.model.fusion_dim = 16;
-  c.model.actor_hidden = 64;
-  c.model.critic_hidden = 64;
-  c.train.replay_size = 20000;
-  return c;
+  return gin::algos::testing::learning_config(name, seed);
 }
 
 /// The small GIN of these tests (H 8, T 8, 16 channels, N 6).
@@ -106,12 +94,8 @@ TEST(WcsacLearning, SpeedLimitToyKeepsTheMeanCostUnderTheLimit) {
   toy_loop::train(*sac, env, {4000, 500, 500}, seed(2));
   const auto sac_result = toy_loop::evaluate(*sac, env, 20, kEvalSeed);
 
-  auto config = mlp_config("wcsac", seed(4));
-  config.algo.cvar_alpha = 0.5;
-  config.algo.damp_scale = 10.0;
-  config.algo.episode_cost_limit = episode_limit;
-  config.env.dt = 0.1;
-  config.env.max_episode_seconds = toy::SpeedLimitToy::kSteps * 0.1;
+  const auto config = gin::algos::testing::speed_limit_config(seed(4));
+  ASSERT_EQ(config.algo.episode_cost_limit, episode_limit);
   auto wcsac = make_agent(config);
   toy_loop::train(*wcsac, env, {4000, 500, 500}, seed(2));
   const auto wcsac_result = toy_loop::evaluate(*wcsac, env, 20, kEvalSeed);

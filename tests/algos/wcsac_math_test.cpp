@@ -70,8 +70,42 @@ TEST(WcsacMath, ActorCostLossWeightsCvarByKappaMinusDamp) {
   EXPECT_NEAR(loss.item<float>(), 15.7 * 2.0, 1e-4);
   loss.backward();
   EXPECT_NEAR(cv.grad()[0].item<float>(), 15.7 / 2.0, 1e-5);
-  // With slack (damp +4 > kappa) the actor may trade cost for reward: the weight is negative.
-  EXPECT_LT(gin::algos::actor_cost_loss(0.7, 4.0, torch::tensor({1.0f})).item<float>(), 0.0f);
+}
+
+TEST(WcsacMath, ActorCvarWeightIsClampedAtZero) {
+  EXPECT_NEAR(gin::algos::actor_cvar_weight(0.7, -15.0), 15.7, 1e-12);
+  EXPECT_NEAR(gin::algos::actor_cvar_weight(0.7, 0.2), 0.5, 1e-12);
+  // With slack (damp +4 > kappa 0.7) kappa - damp is -3.3: the weight is 0, not negative, so the
+  // actor is never paid to seek cost.
+  EXPECT_EQ(gin::algos::actor_cvar_weight(0.7, 4.0), 0.0);
+  auto cv = torch::tensor({1.0f, 3.0f}, torch::requires_grad());
+  const auto loss = gin::algos::actor_cost_loss(0.7, 4.0, cv);
+  EXPECT_EQ(loss.item<float>(), 0.0f);
+  loss.backward();
+  EXPECT_EQ(cv.grad()[0].item<float>(), 0.0f);
+}
+
+TEST(WcsacMath, PidMultiplierHandComputed) {
+  // Limit 10, kp 0.1, ki 0.01, kd 0.5, starting from I 0, J_prev 0:
+  //   J 14: e 4, D max(0, 14 - 0) 14, I 4, lambda 0.4 + 0.04 + 7 = 7.44
+  //   J 12: e 2, D max(0, 12 - 14) 0, I 6, lambda 0.2 + 0.06 = 0.26
+  //   J 0: e -10, D 0, I max(0, 6 - 10) 0, lambda max(0, -1 + 0 + 0) = 0
+  //   J 13: e 3, D 13, I 3, lambda 0.3 + 0.03 + 6.5 = 6.83
+  const gin::algos::PidGains gains{0.1, 0.01, 0.5};
+  gin::algos::PidState s;
+  s = gin::algos::pid_multiplier_step(s, 14.0, 10.0, gains);
+  EXPECT_NEAR(s.integral, 4.0, 1e-12);
+  EXPECT_NEAR(s.multiplier, 7.44, 1e-12);
+  EXPECT_EQ(s.previous_cost, 14.0);
+  s = gin::algos::pid_multiplier_step(s, 12.0, 10.0, gains);
+  EXPECT_NEAR(s.integral, 6.0, 1e-12);
+  EXPECT_NEAR(s.multiplier, 0.26, 1e-12);
+  s = gin::algos::pid_multiplier_step(s, 0.0, 10.0, gains);
+  EXPECT_EQ(s.integral, 0.0);
+  EXPECT_EQ(s.multiplier, 0.0);
+  s = gin::algos::pid_multiplier_step(s, 13.0, 10.0, gains);
+  EXPECT_NEAR(s.integral, 3.0, 1e-12);
+  EXPECT_NEAR(s.multiplier, 6.83, 1e-12);
 }
 
 TEST(WcsacMath, CostMeanTargetMasksDone) {
@@ -97,6 +131,33 @@ TEST(WcsacMath, VarianceTargetHandComputedWithDoneMask) {
       gin::algos::cost_variance_target(torch::zeros({1}), torch::full({1}, 2.0f), torch::zeros({1}),
                                        torch::zeros({1}), torch::ones({1}), 0.99);
   EXPECT_NEAR(low[0].item<float>(), 1e-8, 1e-12);
+}
+
+TEST(WcsacMath, SecondMomentTargetHandComputedWithDoneMask) {
+  // c 1, Qc' 2, S' 5, gamma 0.9: alive 1 + 0.9 (2*1*2 + 0.9*5) = 1 + 0.9 * 8.5 = 8.65; done 1.
+  const auto t = gin::algos::cost_second_moment_target(
+      torch::tensor({1.0f, 1.0f}), torch::tensor({2.0f, 2.0f}), torch::tensor({5.0f, 5.0f}),
+      torch::tensor({0.0f, 1.0f}), 0.9);
+  EXPECT_NEAR(t[0].item<float>(), 8.65, 1e-5);
+  EXPECT_NEAR(t[1].item<float>(), 1.0, 1e-6);
+  // No clipping: c 0 and Qc' 0 give gamma^2 S' (0.81 * 5 = 4.05).
+  const auto quiet = gin::algos::cost_second_moment_target(
+      torch::zeros({1}), torch::zeros({1}), torch::full({1}, 5.0f), torch::zeros({1}), 0.9);
+  EXPECT_NEAR(quiet[0].item<float>(), 4.05, 1e-5);
+}
+
+TEST(WcsacMath, VarianceFromSecondMoment) {
+  // A crash of cost 50 with probability 0.02: S 50, Qc 1 -> Vc 49 = 2500 * 0.02 * 0.98.
+  auto s = torch::tensor({50.0f, 3.0f}, torch::requires_grad());
+  auto qc = torch::tensor({1.0f, 2.0f}, torch::requires_grad());
+  const auto vc = gin::algos::variance_from_second_moment(s, qc);
+  EXPECT_NEAR(vc[0].item<float>(), 49.0, 1e-5);
+  EXPECT_NEAR(vc[1].item<float>(), 1e-8, 1e-12);  // 3 - 4 < 0: the floor
+  vc.sum().backward();
+  // d Vc / d S = 1 and d Vc / d Qc = -2 Qc above the floor; no gradient at the floor.
+  EXPECT_EQ(s.grad()[0].item<float>(), 1.0f);
+  EXPECT_NEAR(qc.grad()[0].item<float>(), -2.0, 1e-6);
+  EXPECT_EQ(s.grad()[1].item<float>(), 0.0f);
 }
 
 TEST(WcsacMath, W2VarianceLoss) {
