@@ -10,6 +10,7 @@
 // e.g. constraint_sweep --set algo.multiplier=pid --set algo.pid_ki=0.01
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -30,7 +31,7 @@ constexpr long kWarmup = 500;
 constexpr long kReportEvery = 500;
 
 struct Window {
-  double cost = 0.0;
+  double cost = 0.0, episode_return = 0.0;
   int episodes = 0;
   UpdateStats last;
 };
@@ -41,8 +42,10 @@ void train_and_report(Agent& agent, toy::Env& env, long steps, std::uint64_t see
   toy::Observation obs = env.reset(seed * 1000 + episode);
   ActingState acting;
   Window w;
-  double episode_cost = 0.0;
-  std::printf("  step  train_ep_cost  kappa  damp  cvar_weight  cvar_buffer  qc\n");
+  double episode_cost = 0.0, episode_return = 0.0;
+  std::printf(
+      "  step  ep_return  ep_cost  kappa  damp  cvar_weight  cvar_buffer  qc  eval_return  "
+      "eval_cost\n");
   for (long step = 0; step < steps; ++step) {
     const ActMode mode = step < kWarmup ? ActMode::kUniform : ActMode::kSample;
     const ActResult act = agent.act(acting, obs.frame, obs.path, mode);
@@ -50,20 +53,27 @@ void train_and_report(Agent& agent, toy::Env& env, long steps, std::uint64_t see
     agent.observe({obs.frame, obs.path, act.action, r.reward, r.cost, act.aux_cost, r.terminated,
                    r.truncated, r.observation.frame, r.observation.path});
     episode_cost += r.cost;
+    episode_return += r.reward;
     if (step >= kWarmup) w.last = agent.update();
     if (r.terminated || r.truncated) {
       w.cost += episode_cost;
+      w.episode_return += episode_return;
       w.episodes += 1;
-      episode_cost = 0.0;
+      episode_cost = episode_return = 0.0;
       obs = env.reset(seed * 1000 + ++episode);
       acting.reset();
     } else {
       obs = r.observation;
     }
     if ((step + 1) % kReportEvery == 0) {
-      std::printf("  %5ld  %6.2f  %7.3f  %8.3f  %7.3f  %7.3f  %7.3f\n", step + 1,
-                  w.episodes ? w.cost / w.episodes : 0.0, w.last.kappa, w.last.damp,
-                  w.last.cvar_weight, w.last.cvar_mean, w.last.qc_mean);
+      const double n = std::max(1, w.episodes);
+      // Deterministic evaluation consumes no generator: training goes on as without it.
+      toy::SpeedLimitToy eval_env;
+      const auto eval = toy_loop::evaluate(agent, eval_env, 20, kEvalSeed);
+      std::printf("  %5ld  %6.1f  %6.2f  %7.3f  %8.3f  %7.3f  %7.3f  %7.3f  %6.1f  %6.2f\n",
+                  step + 1, w.episode_return / n, w.cost / n, w.last.kappa, w.last.damp,
+                  w.last.cvar_weight, w.last.cvar_mean, w.last.qc_mean, eval.mean_return,
+                  eval.mean_cost);
       w = Window{};
     }
   }

@@ -82,8 +82,11 @@ TEST(SacLearning, LaneKeepingToyBeatsTrivialPolicies) {
 
 // Budget: 4000 env steps each. Evaluation: 20 deterministic episodes. Thresholds: SAC learns the
 // unconstrained optimum (return >= 85; measured 95.8, full throttle 95.9 at cost 48.5); WCSAC
-// keeps the episode cost <= 10 with return >= 40 (measured 48.2 at cost 0.6; holding the
-// start speed scores 23.5).
+// with the PID multiplier keeps the episode cost <= 10 with return >= 40 (measured 42.5 at
+// cost 0; evaluations from step 2000 on 40.3-43.5; holding the start speed scores 23.5). The
+// paper's multiplier at damp 10 swings between full throttle and standing still on this toy
+// (0.7 at cost 0 here; 4.5, 51.2 at 26, 90.4 at 48 on the next seeds:
+// docs/notes/wcsac-constraint.md).
 TEST(WcsacLearning, SpeedLimitToyKeepsTheMeanCostUnderTheLimit) {
   const auto t0 = std::chrono::steady_clock::now();
   const double episode_limit = 10.0;
@@ -94,7 +97,8 @@ TEST(WcsacLearning, SpeedLimitToyKeepsTheMeanCostUnderTheLimit) {
   toy_loop::train(*sac, env, {4000, 500, 500}, seed(2));
   const auto sac_result = toy_loop::evaluate(*sac, env, 20, kEvalSeed);
 
-  const auto config = gin::algos::testing::speed_limit_config(seed(4));
+  auto config = gin::algos::testing::speed_limit_config(seed(4));
+  config.algo.multiplier = gin::MultiplierKind::pid;
   ASSERT_EQ(config.algo.episode_cost_limit, episode_limit);
   auto wcsac = make_agent(config);
   toy_loop::train(*wcsac, env, {4000, 500, 500}, seed(2));
@@ -110,6 +114,47 @@ TEST(WcsacLearning, SpeedLimitToyKeepsTheMeanCostUnderTheLimit) {
   EXPECT_GE(sac_result.mean_return, 85.0);
   EXPECT_LE(wcsac_result.mean_cost, episode_limit);
   EXPECT_GE(wcsac_result.mean_return, 40.0);
+}
+
+// Freezing: standing still on the speed-limit toy is safe and worthless (return 0.4 at cost 0),
+// holding v at the limit is safe and rewarded (about 48), full throttle costs 48 per episode.
+// At GIN's per-step limit d 0.01 (episode limit d T = 0.5), damp 100 and alpha 0.1, the paper's
+// multiplier averages CVaR over replay states, some of which carry a cost no action avoids (the
+// warm-up's speeds above the limit): CVaR stays above d, the actor's weight near 120 and the
+// agent stands still, then creeps. The PID multiplier on the episode cost sees the careful
+// policy meet the limit and lets go. Budget: 2000 env steps each (500 uniform). Evaluation: 20
+// deterministic episodes. Thresholds: the PID agent's return >= 35 at an episode cost <= 0.5
+// (measured 41.2 at 0; 40.2-41.5 at 0 over four seeds, docs/notes/wcsac-constraint.md); the
+// paper's rule at the same settings stays below 35 (measured 28.5; 11.6-31.5 over four seeds;
+// its evaluation return was 0.4 at 1000 steps on three of them).
+TEST(WcsacLearning, SpeedLimitToyPidMultiplierDrivesCarefullyWhereThePaperRuleFreezes) {
+  constexpr double kThreshold = 35.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  toy::SpeedLimitToy env;
+  const auto stand = toy_loop::evaluate_constant(env, {-1.0, 0.0}, 20, kEvalSeed);
+  auto run = [&](gin::MultiplierKind multiplier) {
+    auto config = gin::algos::testing::speed_limit_config(seed(4));
+    config.algo.episode_cost_limit = -1.0;
+    config.algo.cost_limit = 0.01;
+    config.algo.damp_scale = 100.0;
+    config.algo.cvar_alpha = 0.1;
+    config.algo.multiplier = multiplier;
+    auto agent = make_agent(config);
+    toy_loop::train(*agent, env, {2000, 500, 500}, seed(2));
+    return toy_loop::evaluate(*agent, env, 20, kEvalSeed);
+  };
+  const auto paper = run(gin::MultiplierKind::wcsac);
+  const auto pid = run(gin::MultiplierKind::pid);
+  const double episode_limit = 0.01 * toy::SpeedLimitToy::kSteps;
+  std::printf(
+      "[ learning ] freezing (d 0.01, damp 100, alpha 0.1): paper rule return %.1f cost %.2f; "
+      "PID return %.1f cost %.2f (episode limit %.1f, %.0f s); standing still %.1f / %.2f\n",
+      paper.mean_return, paper.mean_cost, pid.mean_return, pid.mean_cost, episode_limit,
+      seconds_since(t0), stand.mean_return, stand.mean_cost);
+  EXPECT_LT(stand.mean_return, 5.0);  // the toy: standing still is worthless
+  EXPECT_LT(paper.mean_return, kThreshold);
+  EXPECT_GE(pid.mean_return, kThreshold);
+  EXPECT_LE(pid.mean_cost, episode_limit);
 }
 
 // Budget: 4000 one-step episodes each (every one terminates), limit d 0.45, damp 0. Evaluation:
