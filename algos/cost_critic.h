@@ -56,10 +56,6 @@ class CostCritic {
   /// (terminated or truncated) the PID multiplier steps on the episode cost (algo.multiplier
   /// pid). Episodes are summed per Transition::env.
   void observe_cost(int env, double cost, bool episode_end);
-  /// lambda of the PID multiplier and its memory (zero unless algo.multiplier is pid).
-  const PidState& pid_state() const { return pid_; }
-  /// The episode limit the PID multiplier compares against.
-  double episode_cost_limit() const { return episode_cost_limit_; }
   void update_target(double tau);
   /// Trained by the critic optimiser (clipped and reported separately).
   std::vector<torch::Tensor> parameters() const;
@@ -74,8 +70,8 @@ class CostCritic {
  private:
   AlgoOptions algo_;
   double cost_limit_ = 0.0;
-  double episode_cost_limit_ = 0.0;
-  torch::Tensor cvar_buffer_;  ///< CVaR(s, a_buffer) of the last critic step, detached [B]
+  double episode_cost_limit_ = 0.0;  ///< L of the PID multiplier
+  torch::Tensor cvar_buffer_;        ///< CVaR(s, a_buffer) of the last critic step, detached [B]
   std::unique_ptr<torch::optim::Adam> kappa_optimizer_;
   PidState pid_;
   /// Cost so far of each environment's running episode; not checkpointed: the trainer starts
