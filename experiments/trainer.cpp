@@ -53,6 +53,7 @@ const std::vector<std::string> kTrainColumns = {"episode",
                                                 "qc_mean",
                                                 "cvar_mean",
                                                 "kappa",
+                                                "cvar_weight",
                                                 "beta",
                                                 "entropy",
                                                 "lr"};
@@ -300,6 +301,7 @@ void Trainer::write_episode_row(Loop& loop, Slot& slot, const std::string& reaso
                      num(s.qc_mean),
                      num(s.cvar_mean),
                      num(s.kappa),
+                     num(s.cvar_weight),
                      num(s.beta),
                      num(s.entropy),
                      num(s.lr)});
@@ -441,7 +443,7 @@ bool Trainer::take_step(Loop& loop, Slot& slot, Taken& taken) {
   const algos::ActResult& act = taken.act;
   agent_->observe({slot.observation.frame, slot.observation.path_features, act.action, r.reward,
                    r.cost, act.aux_cost, r.terminated, r.truncated, r.observation.frame,
-                   r.observation.path_features});
+                   r.observation.path_features, slot.env});
   EpisodeSummary& e = slot.summary;
   e.episode_return += r.reward;
   e.cost += r.cost + act.aux_cost;

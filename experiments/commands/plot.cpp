@@ -52,6 +52,7 @@ const std::vector<MetricSpec>& metric_specs() {
       // The constraint and entropy terms, logged per training episode (train.csv) only: the
       // means over the episode's updates.
       {"kappa", "", "kappa", "kappa (cost multiplier)", "kappa", false},
+      {"cvar_weight", "", "cvar_weight", "The actor's weight on CVaR", "weight", false},
       {"cvar", "", "cvar_mean", "CVaR of the cost-to-go", "CVaR", false},
       {"qc", "", "qc_mean", "Qc (mean cost-to-go)", "Qc", false},
       {"beta", "", "beta", "beta (entropy weight)", "beta", false},
@@ -440,7 +441,7 @@ void add_plot_command(CLI::App& app) {
       "--metric", args->metrics,
       "metrics, one panel each (default success_rate distance return cost; also "
       "collision_rate survival_step success_step ade fde; from the training episodes only: "
-      "kappa cvar qc beta entropy)");
+      "kappa cvar_weight cvar qc beta entropy)");
   cmd->add_option("--smooth", args->smooth,
                   "training curve: moving average over N episodes (default 20)");
   cmd->add_flag("--no-train", args->no_train, "draw the evaluation curves only");
