@@ -115,6 +115,18 @@ int run_cli(int argc, char** argv) {
   add_predict_eval_command(app);
 
   try {
+    // An unknown first word is named, with the commands there are (CLI11 would only say that
+    // a subcommand is required).
+    if (argc > 1 && argv[1][0] != '-') {
+      const std::string word = argv[1];
+      std::string names;
+      bool known = false;
+      for (const CLI::App* sub : app.get_subcommands({})) {
+        known = known || sub->get_name() == word;
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+      }
+      if (!known) throw UsageError("unknown command '" + word + "'; the commands are " + names);
+    }
     app.parse(argc, argv);
     return kOk;
   } catch (const CLI::CallForHelp& e) {

@@ -5,6 +5,8 @@
 // environment's step would be. With train.envs 1 this is the single-environment loop.
 #include "experiments/trainer.h"
 
+#include <unistd.h>
+
 #include <spdlog/spdlog.h>
 #include <torch/torch.h>
 
@@ -33,30 +35,23 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-const std::vector<std::string> kTrainColumns = {"episode",
-                                                "step",
-                                                "return",
-                                                "cost",
-                                                "aux_cost",
-                                                "distance",
-                                                "steps",
-                                                "success",
-                                                "collision",
-                                                "reason",
-                                                "q_loss",
-                                                "actor_loss",
-                                                "cost_mean_loss",
-                                                "cost_variance_loss",
-                                                "prediction_loss",
-                                                "prediction_ade",
-                                                "q_mean",
-                                                "qc_mean",
-                                                "cvar_mean",
-                                                "kappa",
-                                                "cvar_weight",
-                                                "beta",
-                                                "entropy",
-                                                "lr"};
+const std::vector<std::string> kTrainColumns = {"episode",         "step",
+                                                "return",          "cost",
+                                                "aux_cost",        "distance",
+                                                "steps",           "success",
+                                                "collision",       "reason",
+                                                "q_loss",          "actor_loss",
+                                                "cost_mean_loss",  "cost_variance_loss",
+                                                "prediction_loss", "prediction_ade",
+                                                "q_mean",          "qc_mean",
+                                                "cvar_mean",       "kappa",
+                                                "cvar_weight",     "beta",
+                                                "entropy",         "lr"};
+
+/// Progress lines into a log file or a pipe (stderr not a terminal): at most every 30 s, or at
+/// each 5 % of the run.
+constexpr double kLoggedProgressSeconds = 30.0;
+constexpr double kLoggedProgressShare = 0.05;
 
 /// The reward the loss test fault (GIN_FAULT_LOSS_STEP) writes: finite, so the replay takes it,
 /// and large enough for the critic loss to overflow.
@@ -515,8 +510,18 @@ bool Trainer::step_environments(Loop& loop) {
 void Trainer::log_progress(Loop& loop, bool force) {
   const auto now = Clock::now();
   const double window = std::chrono::duration<double>(now - loop.last_progress).count();
-  // Every progress_seconds, and once at the last step (so that every run logs its rate).
-  if (window < config_.log.progress_seconds && !force) return;
+  // Every progress_seconds on a terminal; into a file or a pipe at most every
+  // kLoggedProgressSeconds or each kLoggedProgressShare of the run, whichever comes first; and
+  // once at the last step (so that every run logs its rate).
+  const bool terminal = ::isatty(STDERR_FILENO) == 1;
+  const long total_steps = config_.train.total_steps;
+  const long share = std::max(1L, static_cast<long>(kLoggedProgressShare * total_steps));
+  const bool crossed_share = state_.step / share != loop.last_progress_step / share;
+  const double interval = terminal ? config_.log.progress_seconds
+                                   : std::max(config_.log.progress_seconds, kLoggedProgressSeconds);
+  if (!force && window < interval &&
+      !(!terminal && crossed_share && window >= config_.log.progress_seconds))
+    return;
   const long total = config_.train.total_steps;
   const double recent = (state_.step - loop.last_progress_step) / std::max(window, 1e-9);
   loop.last_progress = now;

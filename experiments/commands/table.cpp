@@ -104,9 +104,13 @@ void run_table(const TableArgs& a) {
         continue;
       }
       const MeanStd s = mean_std(it->second);
-      std::snprintf(cell, sizeof cell, " %.3f ± %.3f |", s.mean, s.std);
+      // A spread needs two runs: one run's cell is its value alone (and no std in the CSV).
+      if (s.count >= 2)
+        std::snprintf(cell, sizeof cell, " %.3f ± %.3f |", s.mean, s.std);
+      else
+        std::snprintf(cell, sizeof cell, " %.3f |", s.mean);
       md += cell;
-      csv += "," + num(s.mean) + "," + num(s.std);
+      csv += "," + num(s.mean) + "," + (s.count >= 2 ? num(s.std) : std::string());
     }
     md += "\n";
     csv += "\n";

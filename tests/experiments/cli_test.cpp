@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -29,7 +31,13 @@ TEST(Cli, CommandHelpWorks) {
 
 TEST(Cli, NoCommandIsAUsageError) {
   EXPECT_EQ(run_gin("").code, 64);
-  EXPECT_EQ(run_gin("frobnicate").code, 64);
+  const Result r = run_gin("frobnicate");
+  EXPECT_EQ(r.code, 64);
+  // One line naming the word and the commands there are.
+  EXPECT_NE(r.output.find("unknown command 'frobnicate'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("train"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rollout"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
 }
 
 TEST(Cli, ConfigPrintsTheResolvedYaml) {

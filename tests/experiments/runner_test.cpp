@@ -303,12 +303,29 @@ TEST(RunnerSumo, SupervisedRunPassesSigintOnOnceAndDoesNotRestart) {
 TEST(RunnerSumo, SweepTwoSeedsTwoJobsThenTable) {
   const std::string out = fresh_dir("sweep");
   const auto sweep = run_gin("sweep " + kTiny + " --seeds 1,2 --jobs 2 --out-dir " + out +
-                             " --set train.total_steps=120 --set eval.every_steps=120");
+                             " --set train.total_steps=120 --set eval.every_steps=120"
+                             " --set log.progress_seconds=0.01");
   ASSERT_EQ(sweep.code, 0) << sweep.output;
   const auto table = run_gin("table " + out + "/seed_1 " + out + "/seed_2 --csv " + out + "/t.csv");
   ASSERT_EQ(table.code, 0) << table.output;
   EXPECT_NE(table.output.find("| GIN-tiny | 2 |"), std::string::npos) << table.output;
+  EXPECT_NE(table.output.find(" ± "), std::string::npos) << table.output;
   EXPECT_TRUE(fs::exists(out + "/t.csv"));
+  // One run: its values, no spread.
+  const auto one = run_gin("table " + out + "/seed_1");
+  ASSERT_EQ(one.code, 0) << one.output;
+  EXPECT_NE(one.output.find("| GIN-tiny | 1 |"), std::string::npos) << one.output;
+  EXPECT_EQ(one.output.find("±"), std::string::npos) << one.output;
+  // Progress into a file (stderr not a terminal): at most every 30 s or 5 % of the run, so a
+  // 120-step run logs at most 21 progress lines plus the last, although log.progress_seconds
+  // 0.01 asks for one every 10 ms (what a terminal gets).
+  const std::string log = read_text(out + "/seed_1/log.txt");
+  std::size_t lines = 0;
+  for (std::size_t at = log.find("steps/s ETA"); at != std::string::npos;
+       at = log.find("steps/s ETA", at + 1))
+    ++lines;
+  EXPECT_GE(lines, 1u);
+  EXPECT_LE(lines, 22u) << log;
 }
 
 }  // namespace
