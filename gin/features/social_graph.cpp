@@ -128,10 +128,10 @@ void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffer
         continue;
       }
       // Motion relative to the ego of the same frame (other minus ego), rotated into the ego
-      // frame of the reference: the ego's own node carries zeros there, a vehicle standing
-      // ahead -v_ego, one moving with the ego 0.
-      static const AgentState still{};  // subtracted with features.relative_motion false
-      const AgentState& me = options_.relative_motion ? f->ego : still;
+      // frame of the reference: a vehicle standing ahead has -v_ego, one moving with the ego 0.
+      // The ego's own node keeps its own motion (relative to itself it would be all zeros).
+      static const AgentState still{};  // subtracted for the ego, and with relative_motion false
+      const AgentState& me = options_.relative_motion && n != 0 ? f->ego : still;
       double x, y, vx, vy, ax, ay;
       ego.to_local(a->x, a->y, x, y);
       ego.rotate(a->vx - me.vx, a->vy - me.vy, vx, vy);

@@ -20,14 +20,17 @@
 ///   0 x, 1 y            position (translated and rotated; the ego is at (0, 0) at the reference)
 ///   2 cos, 3 sin        of the heading difference yaw_i(t) - yaw_ego(ref) (no wrap-around jump)
 ///   4 vx, 5 vy          relative velocity: v_i(t) - v_ego(t), rotated into the ego frame
+///                       (the ego's node: v_ego(t))
 ///   6 ax, 7 ay          relative acceleration: a_i(t) - a_ego(t), rotated likewise
 ///   8 yaw rate          relative angular velocity: w_i(t) - w_ego(t), rad/s
 ///   9 mask              1 where the node exists in that frame
-/// The motion channels are the paper's: differences, other minus ego, at the same frame (the
-/// authors' features return delta v, delta a, delta w), so each vehicle's own features carry
-/// its closing speed, and the ego's node is zero there (its speed is F_k's). They are rotated
-/// by the reference frame's ego heading, one fixed rotation for the whole window. Positions
-/// stay absolute in that frame, so the decoder's displacement targets are unchanged.
+/// The motion channels of the other vehicles are the paper's: differences, other minus ego, at
+/// the same frame (the authors' features return delta v, delta a, delta w), so each vehicle's
+/// own features carry its closing speed. The ego's node (slot 0) keeps its own motion: against
+/// itself it would be zero, and the predictor then learns the others' motion worse
+/// (docs/RESULTS.md). All are rotated by the reference frame's ego heading, one fixed rotation
+/// for the whole window. Positions stay absolute in that frame, so the decoder's displacement
+/// targets are unchanged. FeatureOptions::relative_motion false: every node's own motion.
 ///
 /// Adjacency [L+1, N, N] (L = hops), from the reference frame only:
 ///   a_ij = 1 when both slots are filled and d_ij <= d_close (self loops included);

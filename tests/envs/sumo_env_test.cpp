@@ -279,7 +279,7 @@ TEST(SumoEnvTermination, OffCarriagewayOnlyBeyondTheSameDirectionLanes) {
   EXPECT_LT(r.observation.path_features[1], -env.options().off_lane_threshold);
   EXPECT_GT(r.observation.path_features[1], -env.options().off_lane_threshold - 1.0);
   EXPECT_LE(max_lat, env.options().off_lane_threshold);
-  EXPECT_EQ(r.cost, 0.0) << "env.off_road_cost defaults to 0 (the authors')";
+  EXPECT_EQ(r.cost, 50.0) << "env.off_road_cost defaults to 50 (the hardest collision's)";
 }
 
 TEST(SumoEnvTermination, OffRoadEndsCostEnvOffRoadCostAndTheRewardCostWeightChargesIt) {
@@ -507,7 +507,9 @@ TEST(SumoEnvTraffic, NpcsStayAroundTheEgoAndReenterFarFromIt) {
   Observation obs = env.last_observation();
   std::set<std::int64_t> initial;
   for (const auto& a : env.npc_states()) initial.insert(a.id);
-  EXPECT_GE(static_cast<int>(initial.size()), o.npc_count * 3 / 4);
+  // The paper traffic's 1.5 s headway leaves fewer free insertion points at reset (27 of 40
+  // here; 30 or more with SUMO's 1 s).
+  EXPECT_GE(static_cast<int>(initial.size()), o.npc_count * 3 / 5);
   std::set<std::int64_t> seen = initial;
   int late_entries = 0;
   for (int k = 0; k < 300; ++k) {

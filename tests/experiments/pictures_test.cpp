@@ -172,7 +172,8 @@ TEST(Pictures, PlotDrawsTheConstraintTermsOfTheTrainingEpisodes) {
   // An unknown metric names the training-only ones among the allowed.
   const auto bad = run_gin("plot " + dir + "/w1 --out " + out + " --metric kapa");
   EXPECT_NE(bad.code, 0);
-  EXPECT_NE(bad.output.find("kappa, cvar, qc, beta, entropy"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("kappa, cvar_weight, cvar, qc, beta, entropy"), std::string::npos)
+      << bad.output;
 }
 
 TEST(Pictures, PlotBandIsWiderWhereTheRunsDisagree) {
