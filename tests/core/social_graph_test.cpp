@@ -100,14 +100,13 @@ TEST(SocialGraph, ChannelsRotatedIntoTheEgoFrame) {
   const auto g = builder.build(FrameWindow::of(w));
   ASSERT_EQ(g.nodes.sizes(), (std::vector<int64_t>{gf::kNodeChannels, 1, 3}));
   const auto ch = [&](int c, int n) { return g.nodes[c][0][n].item<float>(); };
-  // Ego: at the origin, heading 0; its motion channels are relative to itself: zero.
+  // Ego: at the origin, heading 0, its own motion: forward (+x) at 3 m/s.
   EXPECT_FLOAT_EQ(ch(gf::kChannelX, 0), 0.0f);
   EXPECT_FLOAT_EQ(ch(gf::kChannelY, 0), 0.0f);
   EXPECT_NEAR(ch(gf::kChannelCosHeading, 0), 1.0, 1e-6);
   EXPECT_NEAR(ch(gf::kChannelSinHeading, 0), 0.0, 1e-6);
-  for (int c :
-       {gf::kChannelVx, gf::kChannelVy, gf::kChannelAx, gf::kChannelAy, gf::kChannelYawRate})
-    EXPECT_FLOAT_EQ(ch(c, 0), 0.0f) << "channel " << c;
+  EXPECT_NEAR(ch(gf::kChannelVx, 0), 3.0, 1e-6);
+  EXPECT_NEAR(ch(gf::kChannelVy, 0), 0.0, 1e-6);
   // Other: 10 m ahead, heading +90 degrees relative (to the ego's left), moving left at 2 m/s
   // while the ego moves forward (+x) at 3 m/s: relative velocity (-3, 2); accelerating forward
   // (world +y is the ego's +x) at 1 m/s^2.
@@ -158,7 +157,7 @@ TEST(SocialGraph, MotionChannelsAreOtherMinusEgoOfTheSameFrame) {
     EXPECT_NEAR(ch(gf::kChannelVy, h, 1), 0.0, 1e-5) << h;
     EXPECT_NEAR(ch(gf::kChannelVx, h, 2), 0.0, 1e-5) << h;  // moves with the ego
     EXPECT_NEAR(ch(gf::kChannelVy, h, 2), 0.0, 1e-5) << h;
-    EXPECT_NEAR(ch(gf::kChannelVx, h, 0), 0.0, 1e-6) << h;
+    EXPECT_NEAR(ch(gf::kChannelVx, h, 0), v, 1e-5) << h;  // the ego's own
   }
   // Second frame: the ego brakes and turns, the others do not: +2 m/s^2 and -0.2 rad/s.
   EXPECT_NEAR(ch(gf::kChannelAx, 1, 1), 2.0, 1e-5);
