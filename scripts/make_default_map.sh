@@ -13,24 +13,9 @@ set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 OUT="${1:-$ROOT/data/maps/default.net.xml}"
-export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
-
-netgenerate \
-  --grid \
+"$(dirname "${BASH_SOURCE[0]}")/grid_map.sh" "$OUT" \
   --grid.number 5 \
   --grid.length 100 \
   --grid.attach-length 100 \
-  --default.lanenumber 2 \
-  --default.lanewidth 3.2 \
-  --default.speed 13.89 \
-  --default-junction-type priority \
-  --no-turnarounds true \
-  --seed 1 \
-  --output.street-names false \
-  --no-warnings true \
-  --output-file "$OUT"
-
-# Drop the generator's provenance comment (it holds the absolute output path and the tool version)
-# so that the committed file is byte-identical wherever the script runs.
-sed -i '/^<!-- generated on/,/^-->/d' "$OUT"
+  --default.lanenumber 2
 echo "make_default_map.sh: wrote $OUT"

@@ -9,21 +9,8 @@ set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 OUT="${1:-$ROOT/data/maps/probe.net.xml}"
-export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
-
-netgenerate \
-  --grid \
+"$(dirname "${BASH_SOURCE[0]}")/grid_map.sh" "$OUT" \
   --grid.number 3 \
   --grid.length 150 \
-  --default.lanenumber 1 \
-  --default.lanewidth 3.2 \
-  --default.speed 13.89 \
-  --default-junction-type priority \
-  --no-turnarounds true \
-  --seed 1 \
-  --output.street-names false \
-  --no-warnings true \
-  --output-file "$OUT"
-
-sed -i '/^<!-- generated on/,/^-->/d' "$OUT"
+  --default.lanenumber 1
 echo "make_probe_map.sh: wrote $OUT"
