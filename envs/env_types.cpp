@@ -45,6 +45,7 @@ bool add_step(EpisodeSummary& summary, const StepResult& r, double extra_cost) {
   summary.steps += 1;
   summary.distance = r.info.route_progress;
   summary.npc_collisions += r.info.npc_collisions;
+  summary.sumo_only_contacts += r.info.sumo_only_contact ? 1 : 0;
   note_leader(summary, r.observation);
   if (!r.terminated && !r.truncated) return false;
   summary.reason = r.info.reason;

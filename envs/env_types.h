@@ -38,7 +38,10 @@ struct StepInfo {
   double time = 0.0;                 ///< s since reset
   double collision_speed = 0.0;      ///< m/s relative speed at impact ("collision")
   std::int64_t collision_with = -1;  ///< the other vehicle's id ("collision")
-  bool collision_from_sumo = false;  ///< found only by SUMO's collision list (backstop)
+  /// SUMO's collision list named the ego but the boxes do not overlap: SUMO's lane-based body
+  /// of the ego (moved by moveToXY onto the lane its front was matched to) touched a vehicle
+  /// the ego's own box does not. Counted, not a collision.
+  bool sumo_only_contact = false;
   bool in_junction = false;          ///< the ego's route position is on a junction internal lane
   int npc_collisions = 0;            ///< collisions between NPCs SUMO reported in this step
   std::string error;                 ///< SUMO's message ("sim_error")

@@ -457,7 +457,7 @@ void write(Writer& w, const StepReply& m) {
   w.f64(s.info.time);
   w.f64(s.info.collision_speed);
   w.i64(s.info.collision_with);
-  w.boolean(s.info.collision_from_sumo);
+  w.boolean(s.info.sumo_only_contact);
   w.boolean(s.info.in_junction);
   w.i32(s.info.npc_collisions);
   w.str(s.info.error);
@@ -477,7 +477,7 @@ void read(Reader& r, StepReply& m) {
   s.info.time = r.f64("info.time");
   s.info.collision_speed = r.f64("info.collision_speed");
   s.info.collision_with = r.i64("info.collision_with");
-  s.info.collision_from_sumo = r.boolean("info.collision_from_sumo");
+  s.info.sumo_only_contact = r.boolean("info.sumo_only_contact");
   s.info.in_junction = r.boolean("info.in_junction");
   s.info.npc_collisions = r.i32("info.npc_collisions");
   s.info.error = r.str("info.error");

@@ -75,12 +75,13 @@ CollisionCounts count_collisions(const std::vector<EpisodeSummary>& episodes) {
 SceneCounts count_scene(const std::vector<EpisodeSummary>& episodes, int graph_slots) {
   SceneCounts c;
   c.graph_slots = graph_slots;
-  long standing = 0, leader = 0, outside = 0, npc = 0;
+  long standing = 0, leader = 0, outside = 0, npc = 0, sumo_only = 0;
   for (const EpisodeSummary& e : episodes) {
     c.steps += e.steps;
     standing += e.standing_ahead_steps;
     leader += e.leader_steps;
     npc += e.npc_collisions;
+    sumo_only += e.sumo_only_contacts;
     for (std::size_t k = 0; k < e.leader_rank_steps.size(); ++k)
       if (static_cast<int>(k) >= graph_slots) outside += e.leader_rank_steps[k];
   }
@@ -89,16 +90,17 @@ SceneCounts count_scene(const std::vector<EpisodeSummary>& episodes, int graph_s
   c.leader = per * leader;
   c.leader_outside = per * outside;
   c.npc_collisions = per * npc;
+  c.sumo_only_contacts = per * sumo_only;
   return c;
 }
 
 std::string format_scene_counts(const SceneCounts& c) {
-  char buf[256];
+  char buf[320];
   std::snprintf(buf, sizeof buf,
                 "per 1000 steps: standing_ahead_30m=%.1f leader=%.1f leader_outside_%d_slots=%.1f "
-                "npc_collisions=%.2f (steps=%ld)",
+                "npc_collisions=%.2f sumo_only_contacts=%.2f (steps=%ld)",
                 c.standing_ahead, c.leader, c.graph_slots, c.leader_outside, c.npc_collisions,
-                c.steps);
+                c.sumo_only_contacts, c.steps);
   return buf;
 }
 

@@ -38,6 +38,7 @@ struct EpisodeSummary {
   int leader_steps = 0;          ///< steps with a vehicle ahead in the ego's route corridor
   int standing_ahead_steps = 0;  ///< ... standing (below kStandingSpeed) within kStandingAhead
   int npc_collisions = 0;        ///< collisions between NPCs (SUMO's list)
+  int sumo_only_contacts = 0;    ///< steps with a SUMO contact the boxes do not show
   /// [k]: steps whose leader had k observed vehicles nearer to the ego (centre distance) than
   /// itself; a graph of N nodes holds the leader when k < N - 1.
   std::vector<int> leader_rank_steps;
@@ -53,11 +54,12 @@ struct SceneCounts {
   double leader = 0.0;          ///< steps with a route leader
   double leader_outside = 0.0;  ///< steps whose leader is not among the graph's slots
   double npc_collisions = 0.0;
+  double sumo_only_contacts = 0.0;  ///< steps with a SUMO contact the boxes do not show
   int graph_slots = 0;  ///< N - 1 of the count
 };
 SceneCounts count_scene(const std::vector<EpisodeSummary>& episodes, int graph_slots);
 /// "per 1000 steps: standing_ahead_30m=12.3 leader=456.0 leader_outside_9_slots=1.2
-/// npc_collisions=0.4 (steps=12345)".
+/// npc_collisions=0.4 sumo_only_contacts=0.1 (steps=12345)".
 std::string format_scene_counts(const SceneCounts& c);
 
 /// Collisions of a set of episodes, by where the other vehicle was and what the ego did.

@@ -395,8 +395,11 @@ std::int64_t InProcessEnv::advance(const std::array<double, 2>& action, double t
 
 const AgentState* InProcessEnv::find_collision(const AgentState& ego,
                                                std::int64_t sumo_collision_with,
-                                               bool* from_sumo) const {
-  // The project's oriented-box test against every vehicle; SUMO's list as backstop.
+                                               bool* sumo_only) const {
+  // The project's oriented-box test against every vehicle: the boxes the observation shows.
+  // SUMO's list is only compared with it (sumo_only_contact): SUMO keeps the ego's body on the
+  // lane its front was matched to, which in a junction can be another lane than the one its
+  // box lies on.
   const geometry::OrientedBox ego_box = geometry::box_from_agent(ego);
   const double ego_reach = 0.5 * std::hypot(options_.ego_length, options_.ego_width);
   const AgentState* hit = nullptr;
@@ -410,12 +413,7 @@ const AgentState* InProcessEnv::find_collision(const AgentState& ego,
       hit_distance = d;
     }
   }
-  *from_sumo = false;
-  if (hit == nullptr && sumo_collision_with >= 0) {
-    for (const Npc& npc : impl_->traffic->npcs())
-      if (npc.id == sumo_collision_with) hit = &npc.state;
-    *from_sumo = hit != nullptr;
-  }
+  *sumo_only = hit == nullptr && sumo_collision_with >= 0;
   return hit;
 }
 
@@ -509,7 +507,7 @@ StepResult InProcessEnv::step(const std::array<double, 2>& action) {
   for (const auto& span : m.lane_path.internal_spans)
     r.info.in_junction = r.info.in_junction || (s_ego >= span.first && s_ego < span.second);
   const AgentState* hit =
-      find_collision(r.observation.frame.ego, sumo_collision_with, &r.info.collision_from_sumo);
+      find_collision(r.observation.frame.ego, sumo_collision_with, &r.info.sumo_only_contact);
   end_reason(r, hit);
   r.reward = reward(r, action);
   done_ = r.terminated || r.truncated;

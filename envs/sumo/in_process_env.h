@@ -78,9 +78,10 @@ class InProcessEnv {
   /// Moves the ego, steps SUMO, updates the traffic; returns the NPC SUMO saw colliding with
   /// the ego (-1: none). SUMO's errors pass.
   std::int64_t advance(const std::array<double, 2>& action, double time);
-  /// The vehicle the ego's box overlaps (nearest), else SUMO's collision partner; nullptr if none.
+  /// The vehicle the ego's box overlaps (nearest); nullptr if none. `sumo_only`: SUMO saw a
+  /// collision with the ego (`sumo_collision_with` >= 0) where no box overlaps.
   const AgentState* find_collision(const AgentState& ego, std::int64_t sumo_collision_with,
-                                   bool* from_sumo) const;
+                                   bool* sumo_only) const;
   /// Sets the step's end reason, cost, terminated and truncated.
   void end_reason(StepResult& r, const AgentState* hit) const;
   double reward(const StepResult& r, const std::array<double, 2>& action);

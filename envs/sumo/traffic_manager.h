@@ -28,6 +28,7 @@ struct Npc {
   bool have_prev = false;
   bool collided = false;       ///< with another NPC (SUMO's list): removed and replaced
   bool yielding = false;       ///< paper traffic: its speed is held down for the ego
+  bool lane_locked = false;    ///< paper traffic: no lane changes while beside the ego
   double release_time = -1.0;  ///< s: a held staged NPC drives from then on (< 0: never)
   int extended_at = -1;        ///< route index at which its route was last extended
   Vec2 anchor;                 ///< where it was at anchor_time (jam detection)
@@ -57,7 +58,8 @@ class TrafficManager {
   void read(double time);
   /// Before every SUMO step, with the ego already moved: held staged NPCs whose time has come
   /// drive off; with paper traffic, every NPC whose path ahead meets the ego's predicted box
-  /// within a few seconds is slowed to stop short of it (and let go once it does not).
+  /// within a few seconds is slowed to stop short of it (and let go once it does not), and
+  /// random NPCs next to the ego do not change lanes.
   void before_step(const AgentState& ego, double time);
   /// SUMO's collision list of the last step: NPCs that hit each other are marked for
   /// replacement (npc_collisions() counts them); returns the id of the NPC in a collision with
@@ -85,8 +87,13 @@ class TrafficManager {
   bool spawn_point_clear(const SpawnPoint& sp, Vec2 ego) const;
   std::vector<std::string> random_route(int from_edge);
   void top_up(Vec2 ego, double min_distance, double time, int max_failures);
-  /// Paper traffic: whether the NPC's path ahead meets the ego's box within the look-ahead;
-  /// `stop_distance` is how far it may still drive.
+  /// The centre line an NPC will drive, from its centre, at least `length` m long: its lane
+  /// from where it is, then the lanes its route takes through the junctions ahead (SUMO's
+  /// connections, internal lanes included); straight on along its last direction where the
+  /// route leaves its lane (a lane change) or ends.
+  Polyline path_ahead(const Npc& npc, double length) const;
+  /// Paper traffic: whether the NPC's box, moved along its path ahead, meets the ego's box
+  /// within the look-ahead; `stop_distance` is how far it may still drive.
   bool path_meets_ego(const Npc& npc, const AgentState& ego, double* stop_distance) const;
   /// Paper traffic: NPCs near the ego on the last edge of their route get a new destination,
   /// so that none arrives (vanishes) in front of the ego.
@@ -104,6 +111,7 @@ class TrafficManager {
   std::vector<SpawnPoint> all_spawn_points_;
   std::vector<SpawnPoint> episode_spawn_points_;
   std::vector<int> destination_edges_;  // drivable edges
+  std::vector<int> internal_next_;      // per lane: an internal lane's successor, else -1
   std::vector<Npc> npcs_;
   std::unordered_map<std::string, std::size_t> index_;  // sumo id -> position in npcs_
   std::int64_t next_id_ = 1;

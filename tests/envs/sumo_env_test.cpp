@@ -377,7 +377,7 @@ TEST(SumoEnvCollision, StagedCrashCostsByImpactSpeed) {
   }
   ASSERT_EQ(r.info.reason, "collision");
   EXPECT_TRUE(r.terminated);
-  EXPECT_FALSE(r.info.collision_from_sumo) << "the project's own box test must find it";
+  EXPECT_FALSE(r.info.sumo_only_contact) << "the project's own box test must find it";
   // The episode's summary says how: into the parked car ahead, on the road.
   const gin::CollisionDetail& d = summary.collision_detail;
   EXPECT_TRUE(summary.collision);
@@ -521,8 +521,11 @@ TEST(SumoEnvTraffic, NpcsStayAroundTheEgoAndReenterFarFromIt) {
       EXPECT_LE(d, o.npc_radius + 1e-6);
       if (seen.insert(a.id).second) {
         ++late_entries;
-        // Inserted at least npc_min_spawn_distance away (less what both moved in one step).
-        EXPECT_GE(d, o.npc_min_spawn_distance - 2.0 * o.max_speed * o.dt) << "NPC " << a.id;
+        // Inserted at least npc_min_spawn_distance away, less what both moved until it
+        // appeared: SUMO may hold an insertion back for a step or two until its spot is free.
+        constexpr double kSteps = 3.0;
+        EXPECT_GE(d, o.npc_min_spawn_distance - kSteps * 2.0 * o.max_speed * o.dt)
+            << "NPC " << a.id << " at step " << k;
       }
     }
     EXPECT_LE(static_cast<int>(npcs.size()), o.npc_count);

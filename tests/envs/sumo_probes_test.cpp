@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "envs/navigation_env.h"
 #include "envs/rule_driver.h"
@@ -130,6 +131,64 @@ TEST(SumoProbes, PaperTrafficStopsForAStandingEgoInItsPath) {
       "standing ego across the crossing road: paper 0 collisions (closest %.1f m), yielding %d "
       "(closest %.1f m)\n",
       paper_closest, yielding, yielding_closest);
+}
+
+/// The ego drives into the junction B1 northbound and stops there, its centre `stop_y` m north
+/// (the junction spans y 142.8-157.2, the crossing road's lanes are at y 148.4 and 151.6); one
+/// vehicle approaches from the west along `npc_route`. Returns the collisions of the episode
+/// and the ego's centre y where it stood.
+int turning_collisions(gin::TrafficKind traffic, const std::vector<std::string>& npc_route,
+                       double stop_y, double* stood_y) {
+  gin::EnvOptions o;
+  o.probe = gin::ProbeKind::crossing;
+  o.traffic = traffic;
+  NavigationEnv env(o, 11);
+  double approach = 0.0;
+  for (const auto& lane : env.network().lanes())
+    if (lane.id == "B0B1_0") approach = lane.length;
+  ScenarioSpec s;
+  s.route_edges = {"B0B1", "B1B2"};
+  s.start_pos = approach - 6.0;
+  gin::envs::NpcSpec npc;
+  npc.lane = npc_route.front() + "_0";
+  npc.pos = 60.0;
+  npc.speed = 10.0;
+  npc.lane_changes = false;
+  npc.route = npc_route;
+  s.npcs.push_back(npc);
+  env.reset(1, s);
+  int collisions = 0;
+  bool braking = false;
+  for (int t = 0; t < 200; ++t) {
+    const StepResult r = env.step({braking ? -1.0 : 0.6, 0.0});
+    const double v = r.observation.path_features[0];
+    braking = braking || r.observation.frame.ego.y + v * v / (2.0 * o.max_brake) >= stop_y;
+    *stood_y = r.observation.frame.ego.y;
+    if (r.info.reason == "collision") ++collisions;
+    if (r.terminated || r.truncated) break;
+  }
+  return collisions;
+}
+
+TEST(SumoProbes, PaperTrafficLooksWhereItTurns) {
+  // A left turn from the west sweeps across the ego's lane north of the crossing road, where a
+  // straight look-out along the NPC's heading does not reach; straight traffic from the east
+  // crosses the ego's box too.
+  struct Case {
+    std::vector<std::string> route;
+    const char* name;
+  };
+  for (const Case& c : {Case{{"A1B1", "B1B2"}, "left turn from the west"},
+                        Case{{"C1B1", "B1A1"}, "straight from the east"}}) {
+    double stood = 0.0, stood_yielding = 0.0;
+    EXPECT_EQ(turning_collisions(gin::TrafficKind::paper, c.route, 152.5, &stood), 0) << c.name;
+    EXPECT_GT(stood, 149.0) << c.name << ": the ego did not stand inside the junction";
+    EXPECT_LT(stood, 155.0) << c.name;
+    const int yielding =
+        turning_collisions(gin::TrafficKind::yielding, c.route, 152.5, &stood_yielding);
+    std::printf("ego standing in the junction at y %.1f, %s: paper 0 collisions, yielding %d\n",
+                stood, c.name, yielding);
+  }
 }
 
 }  // namespace

@@ -108,7 +108,7 @@ TEST(WorkerProtocol, StepReplyRoundTripsBitForBit) {
   m.result.info.time = 5.7;
   m.result.info.collision_speed = 4.25;
   m.result.info.collision_with = 12;
-  m.result.info.collision_from_sumo = true;
+  m.result.info.sumo_only_contact = true;
   m.result.info.in_junction = true;
   m.result.info.error = "";
   m.live_npcs = 38;
@@ -129,7 +129,7 @@ TEST(WorkerProtocol, StepReplyRoundTripsBitForBit) {
   EXPECT_EQ(back.result.info.reason, "collision");
   EXPECT_EQ(back.result.info.step, 57);
   EXPECT_EQ(back.result.info.collision_with, 12);
-  EXPECT_TRUE(back.result.info.collision_from_sumo);
+  EXPECT_TRUE(back.result.info.sumo_only_contact);
   EXPECT_TRUE(back.result.info.in_junction);
   EXPECT_EQ(back.live_npcs, 38);
 }
