@@ -443,7 +443,10 @@ UpdateStats Wcsac::update(const replay::SampledBatch& batch) {
   stats.lr = linear_lr(env_steps_, algo.lr, algo.lr_final, algo.lr_decay_steps);
   set_learning_rates(stats.lr);
 
-  if (predictor_) predictor_->update(batch, stats.lr, stats);
+  // updates_ counts the updates before this one, and is checkpointed: a resumed run keeps
+  // the same cadence.
+  if (predictor_ && updates_ % options_.algo.prediction_every == 0)
+    predictor_->update(batch, stats.lr, stats);
 
   auto [context, next_context] = batch_contexts(batch, stats);
   const auto t_rl = Clock::now();

@@ -157,6 +157,8 @@ struct Trainer::Taken {
 /// What one run() keeps between steps.
 struct Trainer::Loop {
   algos::UpdateStats stats;
+  /// The latest update with a prediction step (algo.prediction_every > 1 skips it in others).
+  double prediction_loss = 0.0, prediction_ade = 0.0;
   EpisodeSummary last_episode;
   double last_success = -1.0;
   std::string last_checkpoint;
@@ -290,8 +292,8 @@ void Trainer::write_episode_row(Loop& loop, Slot& slot, const std::string& reaso
                      num(s.actor_loss),
                      num(s.cost_mean_loss),
                      num(s.cost_variance_loss),
-                     num(s.prediction_loss),
-                     num(s.prediction_ade),
+                     num(loop.prediction_loss),
+                     num(loop.prediction_ade),
                      num(s.q_mean),
                      num(s.qc_mean),
                      num(s.cvar_mean),
@@ -417,6 +419,10 @@ void Trainer::update(Loop& loop) {
                            checkpoint_hint(loop.last_checkpoint));
     }
     check_finite(loop.stats, state_.step, loop.last_checkpoint);
+    if (loop.stats.has_prediction) {
+      loop.prediction_loss = loop.stats.prediction_loss;
+      loop.prediction_ade = loop.stats.prediction_ade;
+    }
   }
 }
 

@@ -81,6 +81,7 @@ struct AlgoOptions {
   double prediction_lr = 1e-3;      ///< learning rate of encoder + decoder
   bool rl_grad_to_encoder = false;  ///< let RL gradients reach the encoder
   bool prediction = true;           ///< GIN: train encoder + decoder by the prediction loss
+  int prediction_every = 1;         ///< GIN: one prediction step every this many updates
   bool freeze_encoder = false;      ///< GIN: keep a pretrained encoder + decoder fixed
 
   template <class V>
@@ -121,6 +122,10 @@ struct AlgoOptions {
     v("rl_grad_to_encoder", rl_grad_to_encoder, "let RL gradients reach the encoder");
     v("prediction", prediction,
       "GIN: train encoder + decoder by the prediction loss (false: Table III ablations)");
+    v("prediction_every", prediction_every,
+      "GIN: one prediction step (encoder + decoder) every this many updates (1: every update, "
+      "the paper's); the RL step runs every update",
+      config::closed(1, 1000));
     v("freeze_encoder", freeze_encoder,
       "GIN: no prediction updates (a pretrained encoder + decoder stay fixed; hazards still used)");
   }

@@ -136,6 +136,29 @@ TEST(AgentSwitches, WhatEachGinSwitchTrains) {
   EXPECT_FALSE(kept.decoder);
 }
 
+TEST(AgentSwitches, PredictionEveryKthUpdateStepsThePredictorOnlyThen) {
+  auto config = small_config("gin");
+  config.algo.prediction_every = 3;
+  auto agent = make_agent(config);
+  auto& gin_agent = dynamic_cast<Wcsac&>(*agent);
+  toy::InteractingTrafficToy env(8);
+  play_episode(*agent, env, 3, 40, End::kTruncated);
+  // Updates 0 and 3 step the encoder and decoder; 1 and 2 leave both as they are and still
+  // train the actor.
+  for (int u = 0; u < 4; ++u) {
+    SCOPED_TRACE(u);
+    const auto encoder = snapshot(gin_agent.encoder->parameters());
+    const auto decoder = snapshot(gin_agent.decoder->parameters());
+    const auto actor = snapshot(gin_agent.actor->parameters());
+    const gin::algos::UpdateStats stats = agent->update();
+    const bool due = u % 3 == 0;
+    EXPECT_EQ(stats.has_prediction, due);
+    EXPECT_EQ(any_changed(encoder, gin_agent.encoder->parameters()), due);
+    EXPECT_EQ(any_changed(decoder, gin_agent.decoder->parameters()), due);
+    EXPECT_TRUE(any_changed(actor, gin_agent.actor->parameters()));
+  }
+}
+
 /// The deterministic action after acting on `frames` from the start of an episode.
 gin::replay::Action act_on(Agent& agent, const std::vector<gin::Frame>& frames) {
   const gin::replay::PathFeatures path{5.0, 0.0, 0.0, 0.0, 0.0};

@@ -6,7 +6,7 @@
 // Cases: GIN full update (prediction + WCSAC) at the paper sizes (batch 500, N 10, H 24, T 24,
 // 64 channels, 3 blocks, GRU 2 x 64, H_g 256, MLPs 256) and at the CPU preset
 // (experiments/configs/gin.yaml: batch 128, H 12, T 12); SAC and WCSAC at batch 256. Each at 1
-// and 2 torch threads. The replay is filled from the synthetic interacting-traffic toy (every
+// and 2 torch threads; the CPU preset also with algo.prediction_every 4. The replay is filled from the synthetic interacting-traffic toy (every
 // node slot filled most of the time). Counters: sample/graph/encode/prediction/rl ms per update and
 // minor page faults per update. Prints figures only.
 #include <benchmark/benchmark.h>
@@ -153,6 +153,13 @@ void BM_SacActSample(benchmark::State& state) {
 
 void BM_GinUpdatePaper(benchmark::State& state) { run_updates(state, gin_config(true)); }
 void BM_GinUpdateCpuPreset(benchmark::State& state) { run_updates(state, gin_config(false)); }
+/// The CPU preset with one prediction step every 4 updates (algo.prediction_every), averaged
+/// over whole cycles of 4.
+void BM_GinUpdateCpuPresetPredictionEvery4(benchmark::State& state) {
+  gin::Config c = gin_config(false);
+  c.algo.prediction_every = 4;
+  run_updates(state, c);
+}
 void BM_SacUpdate256(benchmark::State& state) { run_updates(state, mlp_config("sac")); }
 void BM_WcsacUpdate256(benchmark::State& state) { run_updates(state, mlp_config("wcsac")); }
 
@@ -170,6 +177,12 @@ BENCHMARK(BM_GinUpdatePaper)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_GinUpdateCpuPreset)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(20)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_GinUpdateCpuPresetPredictionEvery4)
     ->Arg(1)
     ->Arg(2)
     ->Iterations(20)
