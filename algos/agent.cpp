@@ -29,6 +29,10 @@ std::unique_ptr<Agent> make_agent(const Config& config) {
   o.features = config.features;
   o.model = config.model;
   o.replay_size = config.train.replay_size;
+  o.demo_share = config.train.demo_share;
+  // A record per step and one per episode's last observation; twice the steps is room for
+  // interleaved environments too.
+  o.demo_capacity = 2 * config.train.random_steps + 2;
   o.episode_steps = std::max(1.0, std::round(config.env.max_episode_seconds / config.env.dt));
   o.seed = config.seed;
   return std::make_unique<Wcsac>(o);

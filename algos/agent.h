@@ -128,6 +128,9 @@ struct Transition {
   Frame next_frame;
   replay::PathFeatures next_path{};
   int env = 0;  ///< which of the caller's environments (episode costs are summed per environment)
+  /// An expert's step (the rule driver's warm-up): also kept in the demonstration store where
+  /// the agent has one (train.demo_share).
+  bool demonstration = false;
 };
 
 /// Everything one update measured. Fields that do not apply to an algorithm stay 0 and the

@@ -169,6 +169,12 @@ Wcsac::Wcsac(const AgentOptions& options)
   store.prediction_window = predictor_ ? predictor_->window() : 0;
   store.seed = derive_seed(options_.seed, "replay");
   replay_ = std::make_unique<replay::FrameStore>(store);
+  if (options_.demo_share > 0.0) {
+    replay::FrameStoreOptions demo = store;
+    demo.capacity = std::max(options_.demo_capacity, 2L);
+    demo.seed = derive_seed(options_.seed, "demo_replay");
+    demo_replay_ = std::make_unique<replay::FrameStore>(demo);
+  }
   cost_limit_ = algo.episode_cost_limit > 0.0
                     ? per_step_cost_limit(algo.episode_cost_limit, algo.gamma,
                                           static_cast<long>(std::lround(options_.episode_steps)))
@@ -347,6 +353,9 @@ std::vector<ActResult> Wcsac::act(const std::vector<ActInput>& inputs, ActMode m
 void Wcsac::observe(const Transition& t) {
   replay_->add(t.frame, t.path, t.action, t.reward, t.cost + t.aux_cost, t.terminated, t.truncated,
                t.next_frame, t.next_path);
+  if (t.demonstration && demo_replay_)
+    demo_replay_->add(t.frame, t.path, t.action, t.reward, t.cost + t.aux_cost, t.terminated,
+                      t.truncated, t.next_frame, t.next_path);
   if (cost_critic_)
     cost_critic_->observe_cost(t.env, t.cost + t.aux_cost, t.terminated || t.truncated);
   ++env_steps_;
@@ -355,9 +364,18 @@ void Wcsac::observe(const Transition& t) {
 // ---------------------------------------------------------------------------------------------
 // Learning
 
+replay::SampledBatch Wcsac::sample_batch() {
+  const int size = options_.algo.batch_size;
+  if (!demo_replay_ || demo_replay_->transitions() == 0) return replay_->sample(size);
+  const int demos = std::clamp(static_cast<int>(std::lround(options_.demo_share * size)), 1,
+                               std::max(size - 1, 1));
+  if (demos >= size) return demo_replay_->sample(size);
+  return replay::concat_batches(demo_replay_->sample(demos), replay_->sample(size - demos));
+}
+
 UpdateStats Wcsac::update() {
   const auto t0 = Clock::now();
-  const auto batch = replay_->sample(options_.algo.batch_size);
+  const auto batch = sample_batch();
   const double sample_ms = ms_since(t0);
   UpdateStats stats = update(batch);
   stats.sample_ms = sample_ms;
@@ -544,6 +562,7 @@ void Wcsac::save(const std::string& dir, bool with_replay) const {
     throw CheckpointError(path + ": cannot write the agent: " + e.what());
   }
   if (with_replay) replay_->save(dir + "/replay.bin");
+  if (with_replay && demo_replay_) demo_replay_->save(dir + "/demo_replay.bin");
 }
 
 void Wcsac::load(const std::string& dir) {
@@ -587,6 +606,8 @@ void Wcsac::load(const std::string& dir) {
   }
   const std::string replay_path = dir + "/replay.bin";
   if (std::filesystem::exists(replay_path)) replay_->load(replay_path);
+  const std::string demo_path = dir + "/demo_replay.bin";
+  if (demo_replay_ && std::filesystem::exists(demo_path)) demo_replay_->load(demo_path);
 }
 
 }  // namespace gin::algos

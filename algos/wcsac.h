@@ -52,6 +52,10 @@ struct AgentOptions {
   ModelOptions model;
   long replay_size = 50000;
   double episode_steps = 1000;  ///< T of an episode, for algo.episode_cost_limit
+  /// train.demo_share: share of each update batch from the demonstration store (0: no store),
+  /// which holds up to demo_capacity steps (the warm-up's).
+  double demo_share = 0.0;
+  long demo_capacity = 0;
   std::uint64_t seed = 1;       ///< root seed
 };
 
@@ -84,6 +88,11 @@ class Wcsac : public Agent {
   long env_steps() const override { return env_steps_; }
   long updates() const override { return updates_; }
   replay::FrameStore& replay() override { return *replay_; }
+  /// The demonstration store (train.demo_share > 0), else nullptr.
+  const replay::FrameStore* demonstrations() const { return demo_replay_.get(); }
+  /// The batch update() trains on: algo.batch_size samples, the demonstration share of them
+  /// from the demonstration store once it holds a transition (first), the rest from the replay.
+  replay::SampledBatch sample_batch();
 
   /// The targets update() would regress on for `batch` (the same code), without a gradient
   /// step; draws a' ~ pi(s') from the exploration generator.
@@ -153,6 +162,7 @@ class Wcsac : public Agent {
   std::unique_ptr<OnlinePredictor> predictor_;
   std::unique_ptr<features::SocialGraphBuilder> state_graph_;  ///< H = state_encoder_->history()
   std::unique_ptr<replay::FrameStore> replay_;
+  std::unique_ptr<replay::FrameStore> demo_replay_;  ///< train.demo_share > 0
   torch::Tensor path_scales_;  ///< [F]: what state() multiplies the path features by
   at::Generator explore_generator_;
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, beta_optimizer_;

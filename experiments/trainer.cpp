@@ -152,6 +152,7 @@ struct Trainer::Slot {
 struct Trainer::Taken {
   algos::ActResult act;
   envs::EnvPool::StepOutcome outcome;
+  bool expert = false;  ///< the rule driver's warm-up action: a demonstration
 };
 
 /// What one run() keeps between steps.
@@ -442,9 +443,10 @@ bool Trainer::take_step(Loop& loop, Slot& slot, Taken& taken) {
   envs::StepResult& r = out.result;
   if (faults_->loss_step >= 0 && state_.step >= faults_->loss_step) r.reward = kOverflowingReward;
   const algos::ActResult& act = taken.act;
+  // The rule driver's warm-up steps are the demonstrations (train.demo_share).
   agent_->observe({slot.observation.frame, slot.observation.path_features, act.action, r.reward,
                    r.cost, act.aux_cost, r.terminated, r.truncated, r.observation.frame,
-                   r.observation.path_features, slot.env});
+                   r.observation.path_features, slot.env, taken.expert});
   EpisodeSummary& e = slot.summary;
   e.episode_return += r.reward;
   e.cost += r.cost + act.aux_cost;
@@ -496,7 +498,8 @@ bool Trainer::step_environments(Loop& loop) {
   std::vector<algos::ActResult> acts = agent_->act(inputs, mode);
   // The rule driver replaces the uniform warm-up action; the agent acted all the same, so its
   // generator, its acting state and GIN's hazard cost are those of a uniform warm-up.
-  if (mode == algos::ActMode::kUniform && config_.train.warmup_policy == "rule")
+  const bool expert = mode == algos::ActMode::kUniform && config_.train.warmup_policy == "rule";
+  if (expert)
     for (std::size_t i = 0; i < slots_.size(); ++i) acts[i].action = warmup_action(i);
   std::vector<envs::EnvPool::StepRequest> requests;
   for (std::size_t i = 0; i < slots_.size(); ++i)
@@ -505,7 +508,7 @@ bool Trainer::step_environments(Loop& loop) {
   loop.to_reset.clear();
   // In environment order; the steps past train.total_steps are not taken into training.
   for (std::size_t i = 0; i < slots_.size() && state_.step < config_.train.total_steps; ++i) {
-    Taken taken{std::move(acts[i]), std::move(outcomes[i])};
+    Taken taken{std::move(acts[i]), std::move(outcomes[i]), expert};
     if (!take_step(loop, *slots_[i], taken)) return false;
   }
   if (state_.step < config_.train.total_steps && !loop.to_reset.empty())

@@ -20,6 +20,7 @@ struct TrainOptions {
   bool save_replay = true;        ///< store the replay with checkpoints (resume keeps it)
   int envs = 1;                   ///< simulators stepped at once (docs/ARCHITECTURE.md)
   long clone_updates = 0;  ///< behaviour-cloning updates at the end of the warm-up (0 = none)
+  double demo_share = 0.0;  ///< share of every update batch drawn from the warm-up's expert steps
 
   template <class V>
   void visit(V& v) {
@@ -60,9 +61,18 @@ struct TrainOptions {
       "updates of the pooling head and the actor towards the replay's actions (with "
       "warmup_policy rule: the rule driver's), before the first RL update; 0 = none",
       config::non_negative());
+    v("demo_share", demo_share,
+      "demonstrations mixed into training: with warmup_policy rule the warm-up's steps (the "
+      "rule driver's) are also kept in a demonstration store that is never overwritten, and "
+      "this share of every update batch is drawn from it (the rest from the replay); 0 = none",
+      config::closed(0.0, 0.9));
   }
   std::vector<config::Problem> cross_check() const {
     std::vector<config::Problem> problems;
+    if (demo_share > 0.0 && (warmup_policy != "rule" || random_steps < 1))
+      problems.push_back({"demo_share",
+                          "needs demonstrations: train.warmup_policy rule and train.random_steps "
+                          "above 0 (the warm-up's steps are the demonstrations)"});
     if (update_after >= replay_size)
       problems.push_back({"update_after", "must be below train.replay_size (" +
                                               std::to_string(replay_size) +

@@ -395,4 +395,42 @@ void FrameStore::load(const std::string& path) {
   generator_ = generator;
 }
 
+SampledBatch concat_batches(const SampledBatch& a, const SampledBatch& b) {
+  SampledBatch out;
+  out.records = a.records;
+  out.records.insert(out.records.end(), b.records.begin(), b.records.end());
+  auto join = [](const torch::Tensor& x, const torch::Tensor& y) { return torch::cat({x, y}); };
+  out.path_features = join(a.path_features, b.path_features);
+  out.next_path_features = join(a.next_path_features, b.next_path_features);
+  out.action = join(a.action, b.action);
+  out.reward = join(a.reward, b.reward);
+  out.cost = join(a.cost, b.cost);
+  out.terminated = join(a.terminated, b.terminated);
+  out.truncated = join(a.truncated, b.truncated);
+  // All frames first (no reallocation after), then the windows re-pointed into them.
+  out.frames.reserve(a.frames.size() + b.frames.size());
+  out.frames.insert(out.frames.end(), a.frames.begin(), a.frames.end());
+  out.frames.insert(out.frames.end(), b.frames.begin(), b.frames.end());
+  auto repoint = [&out](const SampledBatch& from, std::size_t offset,
+                        const std::vector<std::vector<const Frame*>>& windows,
+                        std::vector<std::vector<const Frame*>>& into) {
+    for (const auto& window : windows) {
+      std::vector<const Frame*> w;
+      w.reserve(window.size());
+      for (const Frame* f : window)
+        w.push_back(f == nullptr ? nullptr
+                                 : &out.frames[offset + static_cast<std::size_t>(
+                                                            f - from.frames.data())]);
+      into.push_back(std::move(w));
+    }
+  };
+  using Windows = std::vector<std::vector<const Frame*>> SampledBatch::*;
+  for (Windows member : {&SampledBatch::state_windows, &SampledBatch::next_state_windows,
+                         &SampledBatch::prediction_windows}) {
+    repoint(a, 0, a.*member, out.*member);
+    repoint(b, a.frames.size(), b.*member, out.*member);
+  }
+  return out;
+}
+
 }  // namespace gin::replay

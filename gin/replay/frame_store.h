@@ -64,6 +64,11 @@ struct SampledBatch {
   std::size_t size() const { return records.size(); }
 };
 
+/// The samples of `a` followed by those of `b` as one batch (e.g. from two stores): the
+/// tensors joined along the batch, `records` as each store numbered them, the windows pointing
+/// into the joined frames.
+SampledBatch concat_batches(const SampledBatch& a, const SampledBatch& b);
+
 class FrameStore {
  public:
   explicit FrameStore(FrameStoreOptions options);

@@ -159,6 +159,61 @@ TEST(AgentSwitches, PredictionEveryKthUpdateStepsThePredictorOnlyThen) {
   }
 }
 
+/// `steps` uniform steps of one episode, each with reward `reward`, recorded as demonstrations
+/// or not; the last step is a truncation.
+void play_marked(Agent& agent, toy::Env& env, std::uint64_t seed, int steps, double reward,
+                 bool demonstration) {
+  toy::Observation obs = env.reset(seed);
+  ActingState acting;
+  for (int t = 0; t < steps; ++t) {
+    const ActResult act = agent.act(acting, obs.frame, obs.path, ActMode::kUniform);
+    const toy::StepResult r = env.step(act.action);
+    Transition tr{obs.frame, obs.path, act.action, reward, 0.0, act.aux_cost, false,
+                  t + 1 == steps, r.observation.frame, r.observation.path};
+    tr.demonstration = demonstration;
+    agent.observe(tr);
+    obs = r.observation;
+  }
+}
+
+TEST(AgentDemonstrations, EveryBatchDrawsTheDemonstrationShare) {
+  for (const char* name : {"sac", "gin"}) {
+    SCOPED_TRACE(name);
+    auto config = small_config(name);
+    config.train.warmup_policy = "rule";
+    config.train.random_steps = 30;
+    config.train.demo_share = 0.25;  // 8 of the batch of 32
+    auto agent = make_agent(config);
+    auto& wcsac = dynamic_cast<Wcsac&>(*agent);
+    ASSERT_NE(wcsac.demonstrations(), nullptr);
+    toy::InteractingTrafficToy env(8);
+    play_marked(*agent, env, 1, 30, 1.0, true);    // the expert's: reward 1
+    play_marked(*agent, env, 2, 200, 0.0, false);  // the learner's: reward 0
+    EXPECT_EQ(wcsac.demonstrations()->transitions(), 30);
+    EXPECT_EQ(agent->replay().transitions(), 230);  // the replay keeps both
+    for (int k = 0; k < 3; ++k) {
+      const auto batch = wcsac.sample_batch();
+      ASSERT_EQ(batch.size(), 32u);
+      // The first 8 are the store's (all the expert's); the rest the replay's, where the
+      // expert's steps are 30 of 230.
+      EXPECT_EQ(batch.reward.slice(0, 0, 8).sum().item<float>(), 8.0f);
+    }
+    agent->update();  // trains on such a batch
+    // The demonstrations travel with the checkpoint's replay.
+    const std::string dir =
+        (std::filesystem::temp_directory_path() / ("gin_demo_ckpt_" + std::string(name)))
+            .string();
+    agent->save(dir, true);
+    auto back = make_agent(config);
+    back->load(dir);
+    EXPECT_EQ(dynamic_cast<Wcsac&>(*back).demonstrations()->transitions(), 30);
+    std::filesystem::remove_all(dir);
+  }
+  // Without the option there is no store and no demonstration in the batches.
+  auto plain = make_agent(small_config("sac"));
+  EXPECT_EQ(dynamic_cast<Wcsac&>(*plain).demonstrations(), nullptr);
+}
+
 /// The deterministic action after acting on `frames` from the start of an episode.
 gin::replay::Action act_on(Agent& agent, const std::vector<gin::Frame>& frames) {
   const gin::replay::PathFeatures path{5.0, 0.0, 0.0, 0.0, 0.0};

@@ -196,6 +196,18 @@ TEST(ConfigErrors, UpdateAfterMustFitInTheReplay) {
             "never holds that many transitions");
 }
 
+TEST(ConfigErrors, DemonstrationsNeedTheRuleDriversWarmUp) {
+  EXPECT_EQ(config_error("train:\n  demo_share: 0.25\n"),
+            "exp.yaml:2: train.demo_share: needs demonstrations: train.warmup_policy rule and "
+            "train.random_steps above 0 (the warm-up's steps are the demonstrations)");
+  // With the rule driver's warm-up the share is accepted up to 0.9.
+  EXPECT_NO_THROW(gin::parse_config("train:\n  warmup_policy: rule\n  demo_share: 0.25\n",
+                                    "exp.yaml", {}));
+  EXPECT_NE(config_error("train:\n  warmup_policy: rule\n  demo_share: 0.95\n")
+                .find("train.demo_share"),
+            std::string::npos);
+}
+
 TEST(ConfigErrors, EvenTemporalKernel) {
   EXPECT_EQ(config_error("model:\n  temporal_kernel: 4\n"),
             "exp.yaml:2: model.temporal_kernel: must be odd (same padding), got 4");

@@ -97,6 +97,53 @@ struct OnlineRecord {
   std::deque<Frame> history;  // episode frames up to and including t+1
 };
 
+/// `steps` transitions of one episode of synthetic traffic into `store`, reward `reward`.
+void fill_episode(FrameStore& store, std::uint64_t seed, int steps, double reward) {
+  SyntheticTraffic traffic(seed, 4);
+  for (int t = 0; t < steps; ++t) {
+    const Frame obs = traffic.frame;
+    const auto path = traffic.path();
+    traffic.advance(0.1);
+    store.add(obs, path, {0.1, -0.1}, reward, 0.0, false, t == steps - 1, traffic.frame,
+              traffic.path());
+  }
+}
+
+TEST(ReplayFrameStore, ConcatenatedBatchesKeepEachSamplesWindows) {
+  // Two stores (say the replay and the demonstrations): the joined batch is a's samples then
+  // b's, and every window still shows the frames it showed in its own batch.
+  FrameStore a({1000, 3, 6, 1}), b({1000, 3, 6, 2});
+  fill_episode(a, 5, 20, 0.0);
+  fill_episode(b, 9, 12, 1.0);
+  const auto from_a = a.sample(5);
+  const auto from_b = b.sample(3);
+  const auto joined = gin::replay::concat_batches(from_a, from_b);
+  ASSERT_EQ(joined.size(), 8u);
+  EXPECT_EQ(joined.reward.sum().item<float>(), 3.0f);  // b's samples carry reward 1
+  for (long k = 0; k < 8; ++k) EXPECT_EQ(joined.reward[k].item<float>(), k < 5 ? 0.0f : 1.0f);
+  EXPECT_TRUE(torch::equal(joined.action.slice(0, 0, 5), from_a.action));
+  EXPECT_TRUE(torch::equal(joined.path_features.slice(0, 5, 8), from_b.path_features));
+  EXPECT_EQ(joined.frames.size(), from_a.frames.size() + from_b.frames.size());
+  using Windows = std::vector<std::vector<const Frame*>> gin::replay::SampledBatch::*;
+  for (Windows member : {&gin::replay::SampledBatch::state_windows,
+                         &gin::replay::SampledBatch::next_state_windows,
+                         &gin::replay::SampledBatch::prediction_windows}) {
+    ASSERT_EQ((joined.*member).size(), 8u);
+    for (std::size_t s = 0; s < 8; ++s) {
+      const auto& own = s < 5 ? (from_a.*member)[s] : (from_b.*member)[s - 5];
+      const auto& seen = (joined.*member)[s];
+      ASSERT_EQ(seen.size(), own.size());
+      for (std::size_t k = 0; k < own.size(); ++k) {
+        expect_same_frame(seen[k], own[k]);
+        if (seen[k] != nullptr) {  // and it points into the joined batch's own frames
+          EXPECT_GE(seen[k], joined.frames.data());
+          EXPECT_LT(seen[k], joined.frames.data() + joined.frames.size());
+        }
+      }
+    }
+  }
+}
+
 TEST(ReplayFrameStore, WindowsRebuiltEqualOnlineWindowsAcrossEpisodes) {
   const int history = 4, window = 8;
   FrameStore store({/*capacity*/ 1000, history, window, /*seed*/ 3});
