@@ -56,8 +56,9 @@ class StateEncoder {
 /// Fixed input scales of model.scale_inputs, one per channel: the single-frame features are
 /// multiplied by kSingleFrameScales (x, y by 1/20 m; cos, sin by 1; vx, vy by 1/10 m/s;
 /// ax, ay by 1/5 m/s^2; yaw rate by 1 s/rad) and F_k by kPathFeatureScales (speed by
-/// 1/10 m/s; the lateral errors (m) and heading errors (rad) stay). Raw metres saturate the
-/// max-pool head's tanh at the default initialisation (docs/RESULTS.md, wave 2 session 4).
+/// 1/10 m/s; the lateral errors (m) and heading errors (rad) stay), so that every channel is of
+/// order one at the max-pool head's tanh (docs/RESULTS.md, "Levers on SAC and WCSAC": the
+/// scaling alone did not change the learning figures).
 inline constexpr float kSingleFrameScales[9] = {0.05f, 0.05f, 1.0f, 1.0f, 0.1f,
                                                 0.1f,  0.2f,  0.2f, 1.0f};
 inline constexpr float kPathFeatureScales[5] = {0.1f, 1.0f, 1.0f, 1.0f, 1.0f};

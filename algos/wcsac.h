@@ -52,11 +52,11 @@ struct AgentOptions {
   ModelOptions model;
   long replay_size = 50000;
   double episode_steps = 1000;  ///< T of an episode, for algo.episode_cost_limit
+  std::uint64_t seed = 1;       ///< root seed
   /// train.demo_share: share of each update batch from the demonstration store (0: no store),
   /// which holds up to demo_capacity steps (the warm-up's).
   double demo_share = 0.0;
   long demo_capacity = 0;
-  std::uint64_t seed = 1;       ///< root seed
 };
 
 /// The bootstrap targets the critics regress on for a batch (no gradient).

@@ -12,7 +12,7 @@
 /// it stops at the junction's entry, unless it can no longer stop there with full braking. Once
 /// its front is in the junction it clears it, braking only for vehicles in its corridor now. A
 /// vehicle that stops inside a junction blocks the crossing traffic, whose SUMO drivers do not
-/// expect it there (measured in docs/RESULTS.md, "Scene: rule driver, off-lane, map matching").
+/// expect it there (measured in docs/RESULTS.md, "The rule driver on the SUMO-traffic scenes").
 #include <array>
 #include <cstddef>
 #include <limits>

@@ -2,7 +2,7 @@
 # editing this file:
 #   gin::base  config and options, seeds, errors, geometry, path features, metrics, files and
 #              processes. No torch: the simulator worker links only this, so it starts without
-#              loading libtorch (measured in docs/RESULTS.md, wave 2 session 5).
+#              loading libtorch (docs/RESULTS.md, "The worker's start-up without libtorch").
 #   gin::core  gin::base + what is made of tensors (the replay buffer's batches in gin/replay/,
 #              the social graph in gin/features/social_graph.cpp) + torch.
 file(GLOB_RECURSE GIN_BASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -32,8 +32,8 @@ constexpr int kRouteTries = 300;  // random start/goal draws before giving up
 // SUMO's teleporting is off ("--time-to-teleport -1"): it also teleported the ego once it had
 // stood still for that long (SUMO has no per-vehicle switch), after which moveToXY put back a
 // vehicle that SUMO's lanes no longer listed consistently: standing-ego runs ended in the
-// getBackPositionOnLane assertion (docs/RESULTS.md, "Scene: rule driver, off-lane, map
-// matching"), or the ego vanished ("Vehicle 'ego' is not known"). The traffic manager's jam
+// getBackPositionOnLane assertion (docs/RESULTS.md, "The standing ego and the
+// getBackPositionOnLane assertion"), or the ego vanished ("Vehicle 'ego' is not known"). The traffic manager's jam
 // removal dissolves the gridlocks that teleporting dissolved.
 constexpr int kTeleportSeconds = -1;
 constexpr double kGoalInternalMargin = 2.0;   // m: goals are moved out of junctions by this

@@ -10,10 +10,13 @@ algo:
   name: wcsac
   batch_size: 256
   cvar_alpha: 0.5
-  # d from an episode limit (d = 4.0 at 1 000 steps): CVaR settles at d with kappa 1.4-2.1;
-  # the per-step 0.01 froze the policy.
-  episode_cost_limit: 40
-  damp_scale: 10
+  # The PID Lagrangian on each episode's cost (docs/notes/wcsac-constraint.md) against a limit
+  # of 5 per episode (a collision costs clip(7.5 v_rel, 1, 50): one crash at 6.7 m/s in ten
+  # episodes, or a touch at 0.7 m/s in each):
+  # the paper's rule froze at d = 0.01 per step and kept colliding at an episode limit of 40
+  # (docs/RESULTS.md, "The constraint").
+  multiplier: pid
+  episode_cost_limit: 5
   aux_cost: false
 train:
   total_steps: 20000

@@ -28,7 +28,7 @@
 /// the same frame (the authors' features return delta v, delta a, delta w), so each vehicle's
 /// own features carry its closing speed. The ego's node (slot 0) keeps its own motion: against
 /// itself it would be zero, and the predictor then learns the others' motion worse
-/// (docs/RESULTS.md). All are rotated by the reference frame's ego heading, one fixed rotation
+/// (docs/RESULTS.md, "GIN's online predictor and the ego's node"). All are rotated by the reference frame's ego heading, one fixed rotation
 /// for the whole window. Positions stay absolute in that frame, so the decoder's displacement
 /// targets are unchanged. FeatureOptions::relative_motion false: every node's own motion.
 ///

@@ -82,7 +82,8 @@ struct EnvOptions {
   double sensor_range = 40.0;  ///< m
   /// Truncation. 100 s: the scene's junction waits (SUMO keeps right of way) need it; at 50 s
   /// (the reference's 1 000 steps of 20 Hz, experiments/configs/paper/) the rule driver ended
-  /// 18-24 % of its episodes at the limit, at 100 s none (docs/RESULTS.md).
+  /// 18-24 % of its episodes at the limit, at 100 s none (docs/RESULTS.md, "The rule driver on
+  /// the SUMO-traffic scenes").
   double max_episode_seconds = 100.0;
   int npc_count = 40;         ///< NPC vehicles kept near the route
   double npc_radius = 120.0;  ///< m: NPCs farther than this from the ego are re-inserted
@@ -122,14 +123,15 @@ struct EnvOptions {
   double collision_cost_per_speed = 7.5;
   /// Cost of an episode that ends off the carriageway or off the route's region, as the
   /// hardest collision: free (0, the authors'), leaving the road is an escape from every later
-  /// cost under a cost constraint (docs/RESULTS.md) and, with reward.cost, from a crash.
+  /// cost under a cost constraint (docs/RESULTS.md, "The episode cost limit and the off-road
+  /// escape") and, with reward.cost, from a crash.
   double off_road_cost = 50.0;
   /// s a request to the simulator process (a step, a reset with SUMO's reload) may take before
   /// the process counts as hung: it is killed and the call fails as "sim_error". A step takes
   /// well under 1 ms, a reset up to about a second; start-up is allowed at least 30 s.
   double sim_timeout_s = 30.0;
   /// How the ego's pose is handed to SUMO every step (Vehicle::moveToXY); measured in
-  /// docs/RESULTS.md ("Scene: rule driver, off-lane, map matching"):
+  /// docs/RESULTS.md ("The ego's placement in SUMO (map matching)"):
   ///   "sumo": edge "" and lane -1, keepRoute 2 (SUMO matches; the route becomes the matched
   ///           edge). The default: no simulator fault in the measured runs;
   ///   "route": the environment's own map matching onto the route (the route's lane at the

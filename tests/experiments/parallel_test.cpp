@@ -126,8 +126,8 @@ TEST(Parallel, GuiWithoutADisplayStopsWithOneLineBeforeStartingAnything) {
 
 TEST(Parallel, TheSimulatorWorkersDoNotLoadLibtorch) {
   // Their start-up is paid once per simulator (K at once, again after every simulator fault):
-  // libtorch's loading and operator registration were most of it (docs/RESULTS.md, wave 2
-  // session 5). gin itself does load it, which shows that the check can see it.
+  // libtorch's loading and operator registration were most of it (docs/RESULTS.md, "The
+  // worker's start-up without libtorch"). gin itself does load it, which shows that the check can see it.
   const std::string dir = std::filesystem::path(GIN_EXECUTABLE).parent_path().string();
   const Result gin = gin_test::run_command("ldd " + std::string(GIN_EXECUTABLE));
   ASSERT_EQ(gin.code, 0) << gin.output;
