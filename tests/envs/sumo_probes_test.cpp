@@ -85,27 +85,41 @@ TEST(SumoProbes, EveryProbeStagesItsScene) {
   }
 }
 
-/// The ego stands with its front 1.25 m past the stop line of the northbound approach to B1;
-/// an eastbound vehicle drives towards the junction on the crossing road: in the paper's
-/// traffic it stops short of the ego, SUMO's own drivers do not see it there.
-int crossing_collisions(gin::TrafficKind traffic, double* closest) {
+/// The probe map with `traffic`, for a hand-made scene around the junction B1.
+gin::EnvOptions junction_options(gin::TrafficKind traffic) {
   gin::EnvOptions o;
-  o.probe = gin::ProbeKind::crossing;  // the probe map; the scene below replaces the probe's
+  o.probe = gin::ProbeKind::crossing;  // the probe map; the scenes below replace the probe's
   o.traffic = traffic;
-  NavigationEnv env(o, 11);
+  return o;
+}
+
+/// The ego northbound on B0B1 -> B1B2, its start `before_end` m before the end of B0B1, and one
+/// vehicle 60 m along the first edge of `npc_route` at 10 m/s, keeping its lane.
+ScenarioSpec junction_scene(const NavigationEnv& env, double before_end,
+                            const std::vector<std::string>& npc_route) {
   double approach = 0.0;
   for (const auto& lane : env.network().lanes())
     if (lane.id == "B0B1_0") approach = lane.length;
   ScenarioSpec s;
   s.route_edges = {"B0B1", "B1B2"};
-  s.start_pos = approach - 1.0;
+  s.start_pos = approach - before_end;
   gin::envs::NpcSpec npc;
-  npc.lane = "A1B1_0";
+  npc.lane = npc_route.front() + "_0";
   npc.pos = 60.0;
   npc.speed = 10.0;
   npc.lane_changes = false;
-  npc.route = {"A1B1", "B1C1"};
+  npc.route = npc_route;
   s.npcs.push_back(npc);
+  return s;
+}
+
+/// The ego stands with its front 1.25 m past the stop line of the northbound approach to B1;
+/// an eastbound vehicle drives towards the junction on the crossing road: in the paper's
+/// traffic it stops short of the ego, SUMO's own drivers do not see it there.
+int crossing_collisions(gin::TrafficKind traffic, double* closest) {
+  const gin::EnvOptions o = junction_options(traffic);
+  NavigationEnv env(o, 11);
+  const ScenarioSpec s = junction_scene(env, 1.0, {"A1B1", "B1C1"});
   int collisions = 0;
   env.reset(1, s);
   double nearest = 1e9;  // m between the centres
@@ -139,23 +153,9 @@ TEST(SumoProbes, PaperTrafficStopsForAStandingEgoInItsPath) {
 /// and the ego's centre y where it stood.
 int turning_collisions(gin::TrafficKind traffic, const std::vector<std::string>& npc_route,
                        double stop_y, double* stood_y) {
-  gin::EnvOptions o;
-  o.probe = gin::ProbeKind::crossing;
-  o.traffic = traffic;
+  const gin::EnvOptions o = junction_options(traffic);
   NavigationEnv env(o, 11);
-  double approach = 0.0;
-  for (const auto& lane : env.network().lanes())
-    if (lane.id == "B0B1_0") approach = lane.length;
-  ScenarioSpec s;
-  s.route_edges = {"B0B1", "B1B2"};
-  s.start_pos = approach - 6.0;
-  gin::envs::NpcSpec npc;
-  npc.lane = npc_route.front() + "_0";
-  npc.pos = 60.0;
-  npc.speed = 10.0;
-  npc.lane_changes = false;
-  npc.route = npc_route;
-  s.npcs.push_back(npc);
+  const ScenarioSpec s = junction_scene(env, 6.0, npc_route);
   env.reset(1, s);
   int collisions = 0;
   bool braking = false;
