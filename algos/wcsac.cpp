@@ -351,11 +351,11 @@ std::vector<ActResult> Wcsac::act(const std::vector<ActInput>& inputs, ActMode m
 }
 
 void Wcsac::observe(const Transition& t) {
-  replay_->add(t.frame, t.path, t.action, t.reward, t.cost + t.aux_cost, t.terminated, t.truncated,
-               t.next_frame, t.next_path);
-  if (t.demonstration && demo_replay_)
-    demo_replay_->add(t.frame, t.path, t.action, t.reward, t.cost + t.aux_cost, t.terminated,
-                      t.truncated, t.next_frame, t.next_path);
+  // The replay keeps every step; the demonstration store (if any) the expert's too.
+  for (replay::FrameStore* store : {replay_.get(), t.demonstration ? demo_replay_.get() : nullptr})
+    if (store)
+      store->add(t.frame, t.path, t.action, t.reward, t.cost + t.aux_cost, t.terminated,
+                 t.truncated, t.next_frame, t.next_path);
   if (cost_critic_)
     cost_critic_->observe_cost(t.env, t.cost + t.aux_cost, t.terminated || t.truncated);
   ++env_steps_;
@@ -367,9 +367,10 @@ void Wcsac::observe(const Transition& t) {
 replay::SampledBatch Wcsac::sample_batch() {
   const int size = options_.algo.batch_size;
   if (!demo_replay_ || demo_replay_->transitions() == 0) return replay_->sample(size);
+  // At least one sample from each store; a batch of one comes from the demonstrations.
   const int demos = std::clamp(static_cast<int>(std::lround(options_.demo_share * size)), 1,
                                std::max(size - 1, 1));
-  if (demos >= size) return demo_replay_->sample(size);
+  if (demos == size) return demo_replay_->sample(size);
   return replay::concat_batches(demo_replay_->sample(demos), replay_->sample(size - demos));
 }
 
