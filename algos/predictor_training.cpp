@@ -217,8 +217,10 @@ torch::Tensor constant_velocity_prediction(const features::SocialGraphBatch& g, 
 Predictor::Predictor(const ModelOptions& model, const FeatureOptions& features,
                      std::uint64_t seed) {
   torch::manual_seed(derive_seed(seed, "torch-encoder"));
-  encoder = modules::ContextEncoder(modules::context_encoder_options(
-      model, features::kNodeChannels, features.hops, derive_seed(seed, "noise")));
+  encoder = modules::ContextEncoder(
+      modules::context_encoder_options(model, features::kNodeChannels, features.hops,
+                                       derive_seed(seed, "noise"))
+          .own_motion(model.own_motion && features.relative_motion));
   decoder = modules::TrajectoryDecoder(decoder_options(model));
   encoder->eval();
   decoder->eval();

@@ -3,6 +3,7 @@
 #include <ATen/CPUGeneratorImpl.h>
 
 #include "gin/error.h"
+#include "gin/features/social_graph.h"
 #include "modules/detail/gru_inference.h"
 #include "modules/detail/gru_rollout.h"
 
@@ -142,7 +143,8 @@ ContextEncoderOptions context_encoder_options(const gin::ModelOptions& model, in
       .temporal_kernel(model.temporal_kernel)
       .gru_layers(model.gru_layers)
       .gru_hidden(model.gru_hidden)
-      .seed(seed);
+      .seed(seed)
+      .own_motion(model.own_motion);
 }
 
 ContextEncoderImpl::ContextEncoderImpl(const ContextEncoderOptions& options_) : options(options_) {
@@ -154,8 +156,10 @@ void ContextEncoderImpl::reset() {
   vgru = nullptr;
   random_noise = nullptr;
   const EncoderKind kind = options.kind();
+  const int64_t inner_channels =
+      options.in_channels() + (options.own_motion() ? features::kMotionChannels : 0);
   if (kind == EncoderKind::social) {
-    social = register_module("social", SocialEncoder(SocialEncoderOptions(options.in_channels())
+    social = register_module("social", SocialEncoder(SocialEncoderOptions(inner_channels)
                                                          .channels(options.channels())
                                                          .blocks(options.blocks())
                                                          .hops(options.hops())
@@ -163,7 +167,7 @@ void ContextEncoderImpl::reset() {
                                                          .gru_layers(options.gru_layers())
                                                          .gru_hidden(options.gru_hidden())));
   } else if (kind == EncoderKind::vgru) {
-    vgru = register_module("vgru", VanillaGruEncoder(VanillaGruEncoderOptions(options.in_channels())
+    vgru = register_module("vgru", VanillaGruEncoder(VanillaGruEncoderOptions(inner_channels)
                                                          .gru_layers(options.gru_layers())
                                                          .gru_hidden(options.gru_hidden())));
   } else if (kind == EncoderKind::random_noise) {
@@ -181,9 +185,11 @@ void ContextEncoderImpl::reset() {
 EncoderOutput ContextEncoderImpl::forward(const torch::Tensor& nodes,
                                           const torch::Tensor& adjacency,
                                           const torch::Tensor& mask) {
-  if (social) return social->forward(nodes, adjacency, mask);
-  if (vgru) return vgru->forward(nodes, adjacency, mask);
-  return random_noise->forward(nodes, adjacency, mask);
+  if (random_noise) return random_noise->forward(nodes, adjacency, mask);
+  check_nodes(nodes, options.in_channels(), "ContextEncoder");
+  const torch::Tensor input = options.own_motion() ? features::with_own_motion(nodes) : nodes;
+  if (social) return social->forward(input, adjacency, mask);
+  return vgru->forward(input, adjacency, mask);
 }
 
 }  // namespace gin::modules

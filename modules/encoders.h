@@ -133,9 +133,13 @@ struct ContextEncoderOptions {
   TORCH_ARG(int64_t, gru_hidden) = 64;
   /// Seed of the random-noise encoder's generator.
   TORCH_ARG(uint64_t, seed) = 0;
+  /// Append each vehicle's own motion to the relative node channels before the encoder
+  /// (gin::features::with_own_motion): the inner encoder reads in_channels + 5 channels.
+  TORCH_ARG(bool, own_motion) = false;
 };
 
 /// Encoder options from the model section; C and L come from the features (social graph).
+/// own_motion is model.own_motion: a caller whose features are not relative turns it off.
 ContextEncoderOptions context_encoder_options(const gin::ModelOptions& model, int64_t in_channels,
                                               int64_t hops, uint64_t seed = 0);
 

@@ -231,6 +231,20 @@ void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffer
   }
 }
 
+at::Tensor with_own_motion(const at::Tensor& nodes) {
+  GIN_CHECK(nodes.dim() == 4 && nodes.size(1) >= kNodeChannels,
+            "with_own_motion: nodes must be [B, " << kNodeChannels << "+, H, N], got "
+                                                  << nodes.sizes());
+  using at::indexing::Slice;
+  const at::Tensor motion = nodes.index({Slice(), Slice(kChannelVx, kChannelYawRate + 1)});
+  const at::Tensor present = nodes.index({Slice(), Slice(kChannelMask, kChannelMask + 1)});
+  // The ego's motion of each frame, added to every other filled slot.
+  at::Tensor ego = motion.index({Slice(), Slice(), Slice(), Slice(0, 1)}).expand_as(motion);
+  at::Tensor others = at::ones({1, 1, 1, nodes.size(3)}, nodes.options());
+  others.index_put_({Slice(), Slice(), Slice(), 0}, 0.0);
+  return at::cat({nodes, motion + ego * others * present}, 1);
+}
+
 SocialGraph SocialGraphBuilder::build(const FrameWindow& window, bool with_future) const {
   const int64_t N = nodes(), H = history(), T = horizon(), L = hops();
   const auto f32 = at::TensorOptions().dtype(at::kFloat);

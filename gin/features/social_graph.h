@@ -65,6 +65,19 @@ enum NodeChannel : int {
   kNodeChannels = 10,
 };
 
+/// The motion channels (kChannelVx .. kChannelYawRate).
+constexpr int kMotionChannels = kChannelYawRate - kChannelVx + 1;
+
+/// Node features with each vehicle's own motion appended: nodes [B, C, H, N] in the layout
+/// above with relative motion channels -> [B, C + kMotionChannels, H, N], where the new
+/// channels are every node's own velocity, acceleration and yaw rate in the ego frame of the
+/// reference: its relative channels plus the ego's node (slot 0, which keeps its own) of the
+/// same frame; the ego's are its own; masked entries stay 0. They equal the motion channels
+/// that FeatureOptions::relative_motion false builds. The decoder predicts positions in that
+/// frame and needs them; the relative ones carry the closing speeds (docs/RESULTS.md, "Table II
+/// with and without the relative motion channels").
+at::Tensor with_own_motion(const at::Tensor& nodes);
+
 /// Most node slots a builder accepts (FeatureOptions::nodes is validated to [2, 64]).
 constexpr int kMaxGraphNodes = 64;
 

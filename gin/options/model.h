@@ -51,6 +51,7 @@ struct ModelOptions {
       pretrained_encoder;  ///< predictor file (gin pretrain) to start encoder + decoder from
   bool scale_inputs =
       false;  ///< fixed per-channel scales on the RL inputs (algos/state_encoders.h)
+  bool own_motion = false;  ///< the context encoder also reads each vehicle's own motion
 
   template <class V>
   void visit(V& v) {
@@ -78,6 +79,11 @@ struct ModelOptions {
       "multiply the RL inputs by fixed scales: the single-frame features (x, y by 1/20 m, vx, "
       "vy by 1/10 m/s, ax, ay by 1/5 m/s^2) and F_k's speed (by 1/10 m/s); false = raw units "
       "(the authors')");
+    v("own_motion", own_motion,
+      "the context encoder (social, vgru) reads each vehicle's own velocity, acceleration and "
+      "yaw rate (its relative channels plus the ego's) beside the relative ones: the decoder "
+      "predicts positions and needs them; no effect with features.relative_motion false, where "
+      "the channels are already each vehicle's own");
   }
   std::vector<config::Problem> cross_check() const {
     std::vector<config::Problem> p;

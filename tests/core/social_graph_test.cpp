@@ -528,6 +528,43 @@ TEST(SocialGraph, InvariantToAgentOrderAndRigidMotion) {
   }
 }
 
+TEST(SocialGraph, OwnMotionOfTheRelativeChannelsIsEachVehiclesOwn) {
+  // with_own_motion on the relative build equals the motion channels of the build with
+  // relative_motion false, for every node and frame (vehicles missing in some frames), while
+  // the ego accelerates and turns from frame to frame.
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  FeatureOptions relative = options(8, 5, 2, true, "column"), own = relative;
+  own.relative_motion = false;
+  using torch::indexing::Slice;
+  for (int trial = 0; trial < 20; ++trial) {
+    auto frames = random_scene(rng, 12, 7);
+    for (auto& f : frames) {
+      f.ego.vx = 8 * u(rng);
+      f.ego.vy = 2 * u(rng);
+      f.ego.ax = 3 * u(rng);
+      f.ego.ay = u(rng);
+      f.ego.yaw_rate = 0.4 * u(rng);
+    }
+    std::vector<const Frame*> a, b;
+    for (const auto& f : frames) a.push_back(&f);
+    std::vector<gf::FrameWindow> wa{FrameWindow::of(a, 5), FrameWindow::of(a, 6)};
+    const auto rel = SocialGraphBuilder(relative).build_batch(wa);
+    const auto abs = SocialGraphBuilder(own).build_batch(wa);
+    const auto with = gf::with_own_motion(rel.nodes);
+    ASSERT_EQ(with.size(1), gf::kNodeChannels + gf::kMotionChannels);
+    EXPECT_TRUE(torch::equal(with.index({Slice(), Slice(0, gf::kNodeChannels)}), rel.nodes));
+    EXPECT_TRUE(torch::allclose(with.index({Slice(), Slice(gf::kNodeChannels)}),
+                                abs.nodes.index({Slice(), Slice(gf::kChannelVx,
+                                                                gf::kChannelYawRate + 1)}),
+                                1e-5, 1e-5))
+        << trial;
+    // The relative channels differ from the own ones wherever the ego moves.
+    EXPECT_FALSE(torch::allclose(rel.nodes, abs.nodes, 1e-3, 1e-3)) << trial;
+  }
+  EXPECT_THROW(gf::with_own_motion(torch::zeros({1, 9, 2, 3})), gin::Error);
+}
+
 TEST(SocialGraph, BatchedWithTwoThreadsEqualsSingle) {
   std::mt19937_64 rng(3);
   const auto frames = random_scene(rng, 15, 80);

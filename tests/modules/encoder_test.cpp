@@ -5,6 +5,7 @@
 
 #include "gin/error.h"
 #include "gin/options/model.h"
+#include "gin/features/social_graph.h"
 #include "modules/encoders.h"
 #include "modules/graph_conv.h"
 #include "modules/heads.h"
@@ -338,6 +339,45 @@ TEST(ContextEncoder, SwitchesByKindAndRejectsUnknown) {
   }
   model.encoder = gin::EncoderKind::hmm;
   EXPECT_THROW(gm::ContextEncoder(gm::context_encoder_options(model, kC, kHops)), gin::Error);
+}
+
+TEST(ContextEncoder, OwnMotionFeedsTheInnerEncoderTheAppendedChannels) {
+  gin::ModelOptions model;
+  model.channels = 16;
+  model.gru_hidden = 12;
+  model.own_motion = true;
+  const Scene s = random_scene();
+  for (const gin::EncoderKind kind : {gin::EncoderKind::social, gin::EncoderKind::vgru}) {
+    model.encoder = kind;
+    gm::ContextEncoder enc(gm::context_encoder_options(model, kC, kHops, 3));
+    torch::NoGradGuard g;
+    const torch::Tensor input = gin::features::with_own_motion(s.nodes);
+    const torch::Tensor z = enc->forward(s.nodes, s.adjacency, s.mask).z;
+    const torch::Tensor inner = kind == gin::EncoderKind::social
+                                    ? enc->social->forward(input, s.adjacency, s.mask).z
+                                    : enc->vgru->forward(input, s.adjacency, s.mask).z;
+    EXPECT_TRUE(torch::equal(z, inner)) << gin::config::name_of(kind);
+    EXPECT_THROW(enc->forward(input, s.adjacency, s.mask), gin::Error);  // 15 channels given
+  }
+  // V-GRU runs one GRU per node: without own_motion the ego's channels never reach another
+  // node; with it, every node's own velocity holds the ego's.
+  torch::NoGradGuard g;
+  using torch::indexing::Slice;
+  torch::Tensor faster = s.nodes.clone();
+  faster.index_put_({Slice(), gin::features::kChannelVx, Slice(), 0},
+                    faster.index({Slice(), gin::features::kChannelVx, Slice(), 0}) + 3.0);
+  model.encoder = gin::EncoderKind::vgru;
+  for (const bool own : {false, true}) {
+    model.own_motion = own;
+    gm::ContextEncoder enc(gm::context_encoder_options(model, kC, kHops, 3));
+    const torch::Tensor before = enc->forward(s.nodes, s.adjacency, s.mask).z;
+    const torch::Tensor after = enc->forward(faster, s.adjacency, s.mask).z;
+    const double others = max_abs(before.index({1, Slice(1)}), after.index({1, Slice(1)}));
+    if (own)
+      EXPECT_GT(others, 1e-4);
+    else
+      EXPECT_EQ(others, 0.0);
+  }
 }
 
 TEST(SocialEncoder, FusedInferenceGruMatchesNativeGru) {

@@ -31,7 +31,7 @@ struct Model {
   gm::ExportSizes sizes;
 };
 
-Model small_model(const std::string& kind) {
+Model small_model(const std::string& kind, bool own_motion = false) {
   torch::manual_seed(11);
   Model m;
   m.sizes.channels = 10;
@@ -44,7 +44,8 @@ Model small_model(const std::string& kind) {
                                      .in_channels(10)
                                      .channels(16)
                                      .hops(2)
-                                     .gru_hidden(12));
+                                     .gru_hidden(12)
+                                     .own_motion(own_motion));
   m.head = gm::FusionDapHead(gm::FusionDapHeadOptions().z_dim(12).out_dim(24));
   m.actor = gm::SquashedGaussianActor(gm::SquashedGaussianActorOptions(24 + 5).hidden(32));
   m.decoder = gm::TrajectoryDecoder(gm::TrajectoryDecoderOptions().gru_hidden(12));
@@ -179,6 +180,28 @@ TEST(Export, RoundTripMatchesNative) {
       EXPECT_NE(spec.find(key), std::string::npos) << key;
     fs::remove_all(dir);
   }
+}
+
+TEST(Export, OwnMotionEncoderRoundTrips) {
+  // The appended own-motion channels are computed inside the exported files: the inputs stay
+  // the social graph's ten channels.
+  Model m = small_model("social", true);
+  const fs::path dir = fresh_dir("own_motion");
+  const gm::ExportReport r =
+      gm::export_torchscript(dir.string(), m.encoder, m.head, m.actor, m.decoder, m.sizes, 1);
+  EXPECT_LT(r.policy_max_abs_diff, 1e-5);
+  EXPECT_LT(r.predictor_max_abs_diff, 1e-5);
+  m.decoder->eval();
+  const Inputs in = inputs(m.sizes);
+  torch::jit::Module policy = torch::jit::load((dir / "policy.pt").string());
+  const torch::Tensor action =
+      policy.forward({in.nodes, in.adjacency, in.positions, in.mask, in.path}).toTensor();
+  EXPECT_LT(max_abs(action, native_action(m, in)), 1e-5);
+  torch::jit::Module predictor = torch::jit::load((dir / "predictor.pt").string());
+  const torch::Tensor predicted =
+      predictor.forward({in.nodes, in.adjacency, in.mask, in.last, in.positions}).toTensor();
+  EXPECT_LT(max_abs(predicted, native_prediction(m, in)), 1e-5);
+  fs::remove_all(dir);
 }
 
 TEST(Export, WithoutDecoderAndRejectsRandomNoise) {

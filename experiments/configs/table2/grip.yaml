@@ -12,6 +12,7 @@ features:
   horizon: 12
   wedge: false
 model:
+  own_motion: true   # each vehicle's own motion beside the relative channels (docs/RESULTS.md, Table II)
   encoder: social
 algo:
   teacher_forcing: 0.5

@@ -10,6 +10,7 @@ features:
   history: 12
   horizon: 12
 model:
+  own_motion: true   # each vehicle's own motion beside the relative channels (docs/RESULTS.md, Table II)
   encoder: vgru
 algo:
   teacher_forcing: 0.5
