@@ -33,6 +33,7 @@ std::unique_ptr<Agent> make_agent(const Config& config) {
   // A record per step and one per episode's last observation; twice the steps is room for
   // interleaved environments too.
   o.demo_capacity = 2 * config.train.random_steps + 2;
+  o.critic_warmup = config.train.critic_warmup;
   o.episode_steps = std::max(1.0, std::round(config.env.max_episode_seconds / config.env.dt));
   o.seed = config.seed;
   return std::make_unique<Wcsac>(o);

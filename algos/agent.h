@@ -177,8 +177,9 @@ class Agent {
   virtual UpdateStats update(const replay::SampledBatch& batch) = 0;
   /// One behaviour-cloning step on a batch from the replay: the pooling head and the actor
   /// (on the state the RL losses read) move the deterministic action tanh(mean) towards the
-  /// recorded action (mean squared error, Adam at algo.lr, gradient clip algo.grad_clip).
-  /// Returns the loss.
+  /// recorded action (mean squared error), and the actor's log std towards the spread of the
+  /// recorded actions around that mean (their likelihood with the mean held), Adam at algo.lr,
+  /// gradient clip algo.grad_clip. Returns the squared error.
   virtual double clone_update() = 0;
   /// Writes the full training state into `dir` (agent.pt; replay.bin when with_replay).
   virtual void save(const std::string& dir, bool with_replay) const = 0;

@@ -28,6 +28,8 @@ namespace F = torch::nn::functional;
 
 /// Target entropy per action dimension (SAC: -|A|).
 constexpr double kTargetEntropyPerDimension = -1.0;
+/// Recorded actions are clipped to this before atanh in the clone's likelihood term.
+constexpr double kCloneActionBound = 0.995;
 
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -391,7 +393,16 @@ double Wcsac::clone_update() {
   for (const auto& w : batch.state_windows) windows.push_back(features::FrameWindow::of(w));
   const NodeContext context = state_encoder_->encode(state_graph_->build_batch(windows), true);
   const torch::Tensor s = state(context, batch.path_features);
-  const torch::Tensor loss = F::mse_loss(actor->act_deterministic(s), batch.action);
+  // The mean by squared error on the actions; the spread (log std) by the likelihood of the
+  // actions' pre-squash values around the detached mean, so that the stochastic policy that
+  // acts after the clone has the expert's spread, not its initial std of 1.
+  const auto out = actor->forward(s, true);
+  const torch::Tensor mse = F::mse_loss(out.action, batch.action);
+  const torch::Tensor u = torch::atanh(batch.action.clamp(-kCloneActionBound, kCloneActionBound));
+  const torch::Tensor spread = -modules::squashed_gaussian_log_prob(
+                                    u, out.mean.detach(), actor->log_std(actor->trunk->forward(s)))
+                                    .mean();
+  const torch::Tensor loss = mse + spread;
   const std::vector<torch::Tensor> params = concat(
       actor->parameters(), maxpool_head ? maxpool_head->parameters() : dap_head->parameters());
   if (!clone_optimizer_)
@@ -401,7 +412,7 @@ double Wcsac::clone_update() {
   loss.backward();
   clip_gradients(params, algo.grad_clip);
   clone_optimizer_->step();
-  return loss.item<double>();
+  return mse.item<double>();
 }
 
 std::pair<NodeContext, NodeContext> Wcsac::batch_contexts(const replay::SampledBatch& batch,
@@ -486,43 +497,49 @@ UpdateStats Wcsac::update(const replay::SampledBatch& batch) {
   stats.cost_grad_norm = clip_gradients(cost_parameters(), algo.grad_clip);
   critic_optimizer_->step();
 
-  // Actor step on the detached state.
+  // Actor step on the detached state; in the critic warm-up (train.critic_warmup) the actor,
+  // the entropy weight and the multiplier wait.
   const torch::Tensor s_detached = s.detach();
-  const auto pi = actor->forward(s_detached, false, explore_generator_);
-  const auto q_pi = q->forward(s_detached, pi.action);
-  torch::Tensor actor_loss = (beta * pi.log_prob - torch::min(q_pi.q1, q_pi.q2)).mean();
-  if (cost_critic_) {
-    // The multiplier steps after the critic, before the actor reads it (the updated weight).
-    const torch::Tensor cvar_policy = cost_critic_->cvar_of(s_detached, pi.action);
-    cost_critic_->step_multiplier(cvar_policy, stats);
-    actor_loss = actor_loss + cost_critic_->actor_term(cvar_policy, stats);
-  }
-  actor_optimizer_->zero_grad();
-  actor_loss.backward();
-  stats.actor_grad_norm = clip_gradients(actor->parameters(), algo.grad_clip);
-  actor_optimizer_->step();
+  if (updates_ < options_.critic_warmup) {
+    torch::NoGradGuard no_grad;
+    stats.entropy = -actor->forward(s_detached, false, explore_generator_).log_prob.mean().item<double>();
+  } else {
+    const auto pi = actor->forward(s_detached, false, explore_generator_);
+    const auto q_pi = q->forward(s_detached, pi.action);
+    torch::Tensor actor_loss = (beta * pi.log_prob - torch::min(q_pi.q1, q_pi.q2)).mean();
+    if (cost_critic_) {
+      // The multiplier steps after the critic, before the actor reads it (the updated weight).
+      const torch::Tensor cvar_policy = cost_critic_->cvar_of(s_detached, pi.action);
+      cost_critic_->step_multiplier(cvar_policy, stats);
+      actor_loss = actor_loss + cost_critic_->actor_term(cvar_policy, stats);
+    }
+    actor_optimizer_->zero_grad();
+    actor_loss.backward();
+    stats.actor_grad_norm = clip_gradients(actor->parameters(), algo.grad_clip);
+    actor_optimizer_->step();
 
-  // Entropy weight (target -|A|).
-  const double target_entropy = kTargetEntropyPerDimension * replay::kActionCount;
-  const torch::Tensor entropy_loss =
-      -(F::softplus(beta_raw) * (pi.log_prob.detach() + target_entropy)).mean();
-  beta_optimizer_->zero_grad();
-  entropy_loss.backward();
-  beta_optimizer_->step();
+    // Entropy weight (target -|A|).
+    const double target_entropy = kTargetEntropyPerDimension * replay::kActionCount;
+    const torch::Tensor entropy_loss =
+        -(F::softplus(beta_raw) * (pi.log_prob.detach() + target_entropy)).mean();
+    beta_optimizer_->zero_grad();
+    entropy_loss.backward();
+    beta_optimizer_->step();
+    stats.actor_loss = actor_loss.item<double>();
+    stats.entropy_loss = entropy_loss.item<double>();
+    stats.entropy = -pi.log_prob.mean().item<double>();
+    check_finite(stats.actor_loss, "actor loss");
+  }
 
   polyak_update(*q_target, *q, algo.polyak_tau);
   if (cost_critic_) cost_critic_->update_target(algo.polyak_tau);
   ++updates_;
 
   stats.q_loss = q_loss.item<double>();
-  stats.actor_loss = actor_loss.item<double>();
-  stats.entropy_loss = entropy_loss.item<double>();
   stats.q_mean = qs.q1.mean().item<double>();
-  stats.entropy = -pi.log_prob.mean().item<double>();
   stats.beta = F::softplus(beta_raw).item<double>();
   stats.rl_ms = ms_since(t_rl);
   check_finite(stats.q_loss, "Q loss");
-  check_finite(stats.actor_loss, "actor loss");
   return stats;
 }
 

@@ -57,6 +57,9 @@ struct AgentOptions {
   /// which holds up to demo_capacity steps (the warm-up's).
   double demo_share = 0.0;
   long demo_capacity = 0;
+  /// train.critic_warmup: updates (counted from the first) that leave the actor, the entropy
+  /// weight and the multiplier as they are.
+  long critic_warmup = 0;
 };
 
 /// The bootstrap targets the critics regress on for a batch (no gradient).

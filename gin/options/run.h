@@ -21,6 +21,7 @@ struct TrainOptions {
   int envs = 1;                   ///< simulators stepped at once (docs/ARCHITECTURE.md)
   long clone_updates = 0;  ///< behaviour-cloning updates at the end of the warm-up (0 = none)
   double demo_share = 0.0;  ///< share of every update batch drawn from the warm-up's expert steps
+  long critic_warmup = 0;   ///< first RL updates that train the critics only
 
   template <class V>
   void visit(V& v) {
@@ -66,6 +67,12 @@ struct TrainOptions {
       "rule driver's) are also kept in a demonstration store that is never overwritten, and "
       "this share of every update batch is drawn from it (the rest from the replay); 0 = none",
       config::closed(0.0, 0.9));
+    v("critic_warmup", critic_warmup,
+      "the first this many RL updates train the critics (twin Q, the cost critic) and the "
+      "predictor only; the actor, the entropy weight and the multiplier start after them, so "
+      "that a behaviour-cloned actor (train.clone_updates) meets critics that have learnt its "
+      "values; 0 = none",
+      config::non_negative());
   }
   std::vector<config::Problem> cross_check() const {
     std::vector<config::Problem> problems;

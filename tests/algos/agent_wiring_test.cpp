@@ -159,6 +159,87 @@ TEST(AgentSwitches, PredictionEveryKthUpdateStepsThePredictorOnlyThen) {
   }
 }
 
+TEST(AgentSwitches, CriticWarmupHoldsTheActorEntropyAndMultiplier) {
+  // train.critic_warmup 2: updates 0 and 1 train the critics only; from update 2 the actor,
+  // the entropy weight and kappa learn as well.
+  for (const char* name : {"sac", "wcsac", "gin"}) {
+    SCOPED_TRACE(name);
+    auto config = small_config(name);
+    config.train.critic_warmup = 2;
+    auto agent = make_agent(config);
+    auto& w = dynamic_cast<Wcsac&>(*agent);
+    toy::InteractingTrafficToy env(8);
+    play_episode(*agent, env, 3, 40, End::kTruncated);
+    for (int u = 0; u < 4; ++u) {
+      SCOPED_TRACE(u);
+      const auto actor = snapshot(w.actor->parameters());
+      const auto critic = snapshot(w.q->parameters());
+      const auto beta = snapshot({w.beta_raw});
+      const auto kappa = w.cost ? snapshot({w.kappa_raw}) : std::vector<torch::Tensor>{};
+      const gin::algos::UpdateStats stats = agent->update();
+      const bool learns = u >= 2;
+      EXPECT_TRUE(any_changed(critic, w.q->parameters()));
+      EXPECT_EQ(any_changed(actor, w.actor->parameters()), learns);
+      EXPECT_EQ(any_changed(beta, {w.beta_raw}), learns);
+      if (w.cost) EXPECT_EQ(any_changed(kappa, {w.kappa_raw}), learns);
+      EXPECT_GT(stats.entropy, -100.0);  // reported in the warm-up too
+      EXPECT_EQ(stats.actor_loss != 0.0, learns);
+    }
+  }
+}
+
+TEST(AgentClone, ClonesTheRecordedActionsAndTheirSpread) {
+  // Recorded actions tanh(u* + 0.2 e) with a fixed u*: on the recorded states the clone's
+  // deterministic action goes to them, and its std (a parameter, from 1) towards the spread of
+  // their pre-squash values.
+  for (const char* name : {"sac", "gin"}) {
+    SCOPED_TRACE(name);
+    auto config = small_config(name);
+    config.algo.lr = 3e-3;
+    auto agent = make_agent(config);
+    auto& w = dynamic_cast<Wcsac&>(*agent);
+    toy::InteractingTrafficToy env(8);
+    torch::manual_seed(4);
+    const double u0 = 0.4, u1 = -0.3, spread = 0.2;
+    toy::Observation obs = env.reset(5);
+    std::vector<toy::Observation> seen;
+    ActingState acting;
+    for (int t = 0; t < 60; ++t) {
+      seen.push_back(obs);
+      const ActResult act = agent->act(acting, obs.frame, obs.path, ActMode::kUniform);
+      const toy::StepResult r = env.step(act.action);
+      gin::replay::Action recorded{};
+      recorded[0] = std::tanh(u0 + spread * torch::randn({}).item<double>());
+      recorded[1] = std::tanh(u1 + spread * torch::randn({}).item<double>());
+      agent->observe({obs.frame, obs.path, recorded, r.reward, 0.0, act.aux_cost, false, t == 59,
+                      r.observation.frame, r.observation.path});
+      obs = r.observation;
+    }
+    double first = 0.0, last = 0.0;
+    for (int k = 0; k < 600; ++k) {
+      const double mse = agent->clone_update();
+      if (k == 0) first = mse;
+      last = mse;
+    }
+    EXPECT_LT(last, 0.5 * first);
+    const torch::Tensor std = w.actor->log_std_param.exp();
+    for (int j = 0; j < 2; ++j) {
+      EXPECT_GT(std[j].item<float>(), 0.1f) << j;
+      EXPECT_LT(std[j].item<float>(), 0.4f) << j;
+    }
+    // The deterministic actions on the recorded states, in order (the same history windows).
+    ActingState again;
+    double mean0 = 0.0, mean1 = 0.0;
+    for (const auto& o : seen) {
+      const ActResult a = agent->act(again, o.frame, o.path, ActMode::kDeterministic);
+      mean0 += a.action[0] / seen.size();
+      mean1 += a.action[1] / seen.size();
+    }
+    EXPECT_NEAR(mean0, std::tanh(u0), 0.1);
+    EXPECT_NEAR(mean1, std::tanh(u1), 0.1);
+  }
+}
+
 /// `steps` uniform steps of one episode, each with reward `reward`, recorded as demonstrations
 /// or not; the last step is a truncation.
 void play_marked(Agent& agent, toy::Env& env, std::uint64_t seed, int steps, double reward,
