@@ -388,6 +388,13 @@ UpdateStats Wcsac::update() {
 double Wcsac::clone_update() {
   const auto& algo = options_.algo;
   const replay::SampledBatch batch = replay_->sample(algo.batch_size);
+  // GIN's predictor learns on the same batches (every algo.prediction_every-th), so that the
+  // actor is cloned on the context of a trained encoder, which then changes less under it.
+  if (predictor_ && clone_updates_ % algo.prediction_every == 0) {
+    UpdateStats unused;
+    predictor_->update(batch, algo.lr, unused);
+  }
+  ++clone_updates_;
   std::vector<features::FrameWindow> windows;
   windows.reserve(batch.size());
   for (const auto& w : batch.state_windows) windows.push_back(features::FrameWindow::of(w));
@@ -482,9 +489,13 @@ UpdateStats Wcsac::update(const replay::SampledBatch& batch) {
   const auto t_rl = Clock::now();
   const torch::Tensor beta = F::softplus(beta_raw).detach();
 
-  // Critic step: Q, the head (the encoder with rl_grad_to_encoder) and the cost critic.
+  // Critic step: Q, the head (the encoder with rl_grad_to_encoder) and the cost critic. In the
+  // critic warm-up (train.critic_warmup) the head stays as the clone left it: the actor reads
+  // its output, and would otherwise see its input change while it may not follow.
+  const bool warmup = updates_ < options_.critic_warmup;
   const Bootstrap next = bootstrap(next_context, batch, beta);
-  const torch::Tensor s = state(context, batch.path_features);
+  const torch::Tensor s =
+      warmup ? state(context, batch.path_features).detach() : state(context, batch.path_features);
   const auto qs = q->forward(s, batch.action);
   const torch::Tensor q_loss =
       F::mse_loss(qs.q1, next.q_target) + F::mse_loss(qs.q2, next.q_target);
@@ -500,7 +511,7 @@ UpdateStats Wcsac::update(const replay::SampledBatch& batch) {
   // Actor step on the detached state; in the critic warm-up (train.critic_warmup) the actor,
   // the entropy weight and the multiplier wait.
   const torch::Tensor s_detached = s.detach();
-  if (updates_ < options_.critic_warmup) {
+  if (warmup) {
     torch::NoGradGuard no_grad;
     stats.entropy = -actor->forward(s_detached, false, explore_generator_).log_prob.mean().item<double>();
   } else {

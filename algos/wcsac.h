@@ -57,8 +57,8 @@ struct AgentOptions {
   /// which holds up to demo_capacity steps (the warm-up's).
   double demo_share = 0.0;
   long demo_capacity = 0;
-  /// train.critic_warmup: updates (counted from the first) that leave the actor, the entropy
-  /// weight and the multiplier as they are.
+  /// train.critic_warmup: updates (counted from the first) that leave the actor, the pooling
+  /// head, the entropy weight and the multiplier as they are.
   long critic_warmup = 0;
 };
 
@@ -160,6 +160,7 @@ class Wcsac : public Agent {
   double cost_limit_ = 0.0;
   long env_steps_ = 0;
   long updates_ = 0;
+  long clone_updates_ = 0;  ///< clone_update() calls (the predictor's cadence in the clone)
   std::unique_ptr<StateEncoder> state_encoder_;
   std::unique_ptr<CostCritic> cost_critic_;
   std::unique_ptr<OnlinePredictor> predictor_;

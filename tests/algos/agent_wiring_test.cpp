@@ -176,9 +176,14 @@ TEST(AgentSwitches, CriticWarmupHoldsTheActorEntropyAndMultiplier) {
       const auto critic = snapshot(w.q->parameters());
       const auto beta = snapshot({w.beta_raw});
       const auto kappa = w.cost ? snapshot({w.kappa_raw}) : std::vector<torch::Tensor>{};
+      const auto head_params = [&w] {
+        return w.maxpool_head ? w.maxpool_head->parameters() : w.dap_head->parameters();
+      };
+      const auto head = snapshot(head_params());
       const gin::algos::UpdateStats stats = agent->update();
       const bool learns = u >= 2;
       EXPECT_TRUE(any_changed(critic, w.q->parameters()));
+      EXPECT_EQ(any_changed(head, head_params()), learns);
       EXPECT_EQ(any_changed(actor, w.actor->parameters()), learns);
       EXPECT_EQ(any_changed(beta, {w.beta_raw}), learns);
       if (w.cost) EXPECT_EQ(any_changed(kappa, {w.kappa_raw}), learns);
@@ -215,6 +220,9 @@ TEST(AgentClone, ClonesTheRecordedActionsAndTheirSpread) {
                       r.observation.frame, r.observation.path});
       obs = r.observation;
     }
+    // GIN's encoder learns to predict in the clone (its first update is a prediction step).
+    const bool gin = std::string(name) == "gin";
+    const auto encoder = gin ? snapshot(w.encoder->parameters()) : std::vector<torch::Tensor>{};
     double first = 0.0, last = 0.0;
     for (int k = 0; k < 600; ++k) {
       const double mse = agent->clone_update();
@@ -222,6 +230,7 @@ TEST(AgentClone, ClonesTheRecordedActionsAndTheirSpread) {
       last = mse;
     }
     EXPECT_LT(last, 0.5 * first);
+    if (gin) EXPECT_TRUE(any_changed(encoder, w.encoder->parameters()));
     const torch::Tensor std = w.actor->log_std_param.exp();
     for (int j = 0; j < 2; ++j) {
       EXPECT_GT(std[j].item<float>(), 0.1f) << j;
