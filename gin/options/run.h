@@ -60,7 +60,9 @@ struct TrainOptions {
     v("clone_updates", clone_updates,
       "behaviour cloning when the warm-up ends (env step train.random_steps): this many "
       "updates of the pooling head and the actor towards the replay's actions (with "
-      "warmup_policy rule: the rule driver's), before the first RL update; 0 = none",
+      "warmup_policy rule: the rule driver's; the actor's std towards their spread), before "
+      "the first RL update; GIN's predictor learns on every algo.prediction_every-th of these "
+      "batches; 0 = none",
       config::non_negative());
     v("demo_share", demo_share,
       "demonstrations mixed into training: with warmup_policy rule the warm-up's steps (the "
@@ -69,9 +71,9 @@ struct TrainOptions {
       config::closed(0.0, 0.9));
     v("critic_warmup", critic_warmup,
       "the first this many RL updates train the critics (twin Q, the cost critic) and the "
-      "predictor only; the actor, the entropy weight and the multiplier start after them, so "
-      "that a behaviour-cloned actor (train.clone_updates) meets critics that have learnt its "
-      "values; 0 = none",
+      "predictor only, on the pooling head's output as the clone left it; the head, the actor, "
+      "the entropy weight and the multiplier start after them, so that a behaviour-cloned "
+      "actor (train.clone_updates) meets critics that have learnt its values; 0 = none",
       config::non_negative());
   }
   std::vector<config::Problem> cross_check() const {
