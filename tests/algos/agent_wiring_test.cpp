@@ -186,7 +186,9 @@ TEST(AgentSwitches, CriticWarmupHoldsTheActorEntropyAndMultiplier) {
       EXPECT_EQ(any_changed(head, head_params()), learns);
       EXPECT_EQ(any_changed(actor, w.actor->parameters()), learns);
       EXPECT_EQ(any_changed(beta, {w.beta_raw}), learns);
-      if (w.cost) EXPECT_EQ(any_changed(kappa, {w.kappa_raw}), learns);
+      if (w.cost) {
+        EXPECT_EQ(any_changed(kappa, {w.kappa_raw}), learns);
+      }
       EXPECT_GT(stats.entropy, -100.0);  // reported in the warm-up too
       EXPECT_EQ(stats.actor_loss != 0.0, learns);
     }
@@ -230,7 +232,9 @@ TEST(AgentClone, ClonesTheRecordedActionsAndTheirSpread) {
       last = mse;
     }
     EXPECT_LT(last, 0.5 * first);
-    if (gin) EXPECT_TRUE(any_changed(encoder, w.encoder->parameters()));
+    if (gin) {
+      EXPECT_TRUE(any_changed(encoder, w.encoder->parameters()));
+    }
     const torch::Tensor std = w.actor->log_std_param.exp();
     for (int j = 0; j < 2; ++j) {
       EXPECT_GT(std[j].item<float>(), 0.1f) << j;
