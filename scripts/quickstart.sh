@@ -30,8 +30,12 @@ $gin eval "$run" --episodes 5
 $gin export "$run"
 ./build/release/experiments/gin-drive "$run/export/policy.pt" --config "$run/config.yaml" --episodes 1
 elapsed=$(( $(date +%s) - start ))
+# gin eval RUN evaluates the best checkpoint of the training's evaluations (else the latest).
+evaluated=$(grep -o '"checkpoint": "[^"]*"' "$run/eval.json" | cut -d'"' -f4)
+evaluated_step=$(grep -o '"step": [0-9]*' "$run/eval.json" | head -1 | grep -o '[0-9]*$')
 echo
 echo "trained: GIN, $steps env steps: $warmup rule-driver demonstration steps, 5000 behaviour-cloning updates, then $((steps - warmup)) steps of GIN training (1000 critic-only updates first)"
+echo "evaluated: $evaluated (env step $evaluated_step); every evaluation of the training is in $run/eval.csv"
 printf 'wall time: %dm%02ds (training, evaluation, export and the drive)\n' $((elapsed / 60)) $((elapsed % 60))
 echo "run directory: $run"
 echo "  config.yaml log.txt train.csv eval.csv eval.json checkpoints/{latest,best} export/{policy.pt,predictor.pt,spec.json}"
