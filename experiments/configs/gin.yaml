@@ -19,7 +19,7 @@ algo:
   batch_size: 128
   cvar_alpha: 0.5
   # The PID Lagrangian on each episode's cost against a limit of 5, as wcsac.yaml: the paper's
-  # rule (d 0.01 per step, damp 100) froze GIN ("The constraint").
+  # rule (d 0.01 per step, damp 100) froze GIN ("The episode cost limit and the off-road escape").
   multiplier: pid
   episode_cost_limit: 5
   aux_cost: true

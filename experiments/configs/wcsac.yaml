@@ -14,7 +14,7 @@ algo:
   # of 5 per episode (a collision costs clip(7.5 v_rel, 1, 50): one crash at 6.7 m/s in ten
   # episodes, or a touch at 0.7 m/s in each):
   # the paper's rule froze at d = 0.01 per step and kept colliding at an episode limit of 40
-  # (docs/RESULTS.md, "The constraint").
+  # (docs/RESULTS.md, "The episode cost limit and the off-road escape").
   multiplier: pid
   episode_cost_limit: 5
   aux_cost: false
