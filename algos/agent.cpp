@@ -18,12 +18,7 @@ std::vector<const Frame*> ActingState::push(const Frame& frame, int keep) {
   return window;
 }
 
-ActResult Agent::act(ActingState& state, const Frame& frame, const replay::PathFeatures& path,
-                     ActMode mode) {
-  return std::move(act({ActInput{&frame, &path, &state}}, mode).front());
-}
-
-std::unique_ptr<Agent> make_agent(const Config& config) {
+std::unique_ptr<Wcsac> make_agent(const Config& config) {
   AgentOptions o;
   o.algo = config.algo;
   o.features = config.features;

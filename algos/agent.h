@@ -1,7 +1,8 @@
 #pragma once
-/// The algorithm API the runner drives: one `Agent` interface for SAC, WCSAC and GIN.
+/// The types of the agent's API (the agent itself: algos/wcsac.h, one class for SAC, WCSAC and
+/// GIN, which make_agent composes from the configuration).
 ///
-/// A training loop, written against this interface only:
+/// A training loop:
 ///
 ///   auto agent = gin::algos::make_agent(config);          // sac | wcsac | gin, ablations
 ///   ActingState acting;                                   // one per environment
@@ -26,14 +27,14 @@
 /// Evaluation: ActMode::kDeterministic (tanh of the mean; no generator is consumed, so
 /// evaluation does not perturb training's random streams).
 ///
-/// What each algorithm is:
-///  * Sac    single-frame state [MaxPool(9 features per vehicle), F_k] (261 at paper sizes);
+/// What each composition (algo.name) is:
+///  * sac    single-frame state [MaxPool(9 features per vehicle), F_k] (261 at paper sizes);
 ///           twin Q with the min in the target and the actor loss; automatic entropy tuning
 ///           (beta = softplus(raw), target entropy -|A|); polyak targets (clone()).
-///  * Wcsac  Sac + Gaussian cost critic (Qc, Vc), CVaR at risk level alpha, safety weight
+///  * wcsac  sac + Gaussian cost critic (Qc, Vc), CVaR at risk level alpha, safety weight
 ///           kappa = softplus(raw) learned against the per-step limit d, the damp term.
 ///           algo.cost_constraint false turns the cost terms off (the SAC objective).
-///  * Gin    Wcsac on [DAP(Z), F_k] (or MaxPool(Z) with model.head maxpool), Z from the context
+///  * gin    wcsac on [DAP(Z), F_k] (or MaxPool(Z) with model.head maxpool), Z from the context
 ///           encoder (social | vgru | random_noise) over H frames; encoder + decoder trained by
 ///           the masked L1 prediction loss (Eq. 6) on the 2H windows of the replay; Z detached
 ///           for the RL losses unless algo.rl_grad_to_encoder; the Eq. 8 hazard of the predicted
@@ -154,48 +155,13 @@ struct UpdateStats {
   double sample_ms = 0, graph_ms = 0, encode_ms = 0, prediction_ms = 0, rl_ms = 0;
 };
 
-/// The interface every algorithm implements. Not thread-safe.
-class Agent {
- public:
-  virtual ~Agent() = default;
-  /// "sac", "wcsac" or "gin".
-  virtual std::string name() const = 0;
-  /// Picks the action of each environment for its current observation; appends each frame to
-  /// its ActingState. One batched forward pass over the environments; in kSample / kUniform mode
-  /// the draws from the exploration generator happen in input order, so a fixed input sequence
-  /// gives fixed results. A batch of one gives the numbers of acting on that environment alone.
-  virtual std::vector<ActResult> act(const std::vector<ActInput>& inputs, ActMode mode) = 0;
-  /// A batch of one.
-  ActResult act(ActingState& state, const Frame& frame, const replay::PathFeatures& path,
-                ActMode mode);
-  /// Records a step in the agent's replay with cost + aux_cost.
-  /// Counts one environment step (learning-rate schedule and aux-cost start read it).
-  virtual void observe(const Transition& transition) = 0;
-  /// One gradient step on a batch sampled from the agent's replay.
-  virtual UpdateStats update() = 0;
-  /// One gradient step on the given batch (sampled from a store with this agent's windows).
-  virtual UpdateStats update(const replay::SampledBatch& batch) = 0;
-  /// One behaviour-cloning step on a batch from the replay: the pooling head and the actor
-  /// (on the state the RL losses read) move the deterministic action tanh(mean) towards the
-  /// recorded action (mean squared error), and the actor's log std towards the spread of the
-  /// recorded actions around that mean (their likelihood with the mean held), Adam at algo.lr,
-  /// gradient clip algo.grad_clip. Returns the squared error.
-  virtual double clone_update() = 0;
-  /// Writes the full training state into `dir` (agent.pt; replay.bin when with_replay).
-  virtual void save(const std::string& dir, bool with_replay) const = 0;
-  /// Restores what save() wrote; replay.bin is read when present. Throws CheckpointError.
-  virtual void load(const std::string& dir) = 0;
-  /// Environment steps observed and updates done.
-  virtual long env_steps() const = 0;
-  virtual long updates() const = 0;
-  /// The agent's replay.
-  virtual replay::FrameStore& replay() = 0;
-};
+/// The agent: one algorithm, WCSAC, whose compositions are SAC, WCSAC and GIN (algos/wcsac.h).
+class Wcsac;
 
 /// Builds the agent the configuration asks for: algo.name (sac | wcsac | gin), model.encoder,
 /// model.head and the ablation switches (algo.cost_constraint, features.wedge, algo.aux_cost,
 /// algo.prediction). Seeds derive from config.seed ("torch", "explore", "replay").
 /// Throws ConfigError for combinations that cannot work (e.g. gin with encoder none).
-std::unique_ptr<Agent> make_agent(const Config& config);
+std::unique_ptr<Wcsac> make_agent(const Config& config);
 
 }  // namespace gin::algos

@@ -1,5 +1,7 @@
 #include "algos/cost_critic.h"
 
+#include <utility>
+
 #include <torch/torch.h>
 
 #include "algos/checkpoint_io.h"
@@ -11,22 +13,20 @@ namespace gin::algos {
 
 namespace F = torch::nn::functional;
 
-CostCritic::CostCritic(int64_t state_dim, const ModelOptions& model, const AlgoOptions& algo,
-                       double cost_limit, double episode_steps)
-    : algo_(algo),
+CostCritic::CostCritic(AgentNetworks networks, const AlgoOptions& algo, double cost_limit,
+                       double episode_steps)
+    : networks_(std::move(networks)),
+      algo_(algo),
       cost_limit_(cost_limit),
       episode_cost_limit_(algo.episode_cost_limit > 0.0 ? algo.episode_cost_limit
                                                         : cost_limit * episode_steps) {
   cvar_multiplier(algo.cvar_alpha);  // checks alpha in (0, 1) at construction
-  cost = modules::GaussianCostCritic(
-      modules::CriticOptions(state_dim, replay::kActionCount).hidden(model.critic_hidden));
-  cost_target = clone_frozen(cost);
-  kappa_raw = torch::zeros({}, torch::kFloat32).requires_grad_(true);
-  kappa_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{kappa_raw},
-                                                          torch::optim::AdamOptions(algo.kappa_lr));
+  GIN_CHECK(networks_->cost, "CostCritic: the networks were built without a cost critic");
+  kappa_optimizer_ = std::make_unique<torch::optim::Adam>(
+      std::vector<torch::Tensor>{networks_->kappa_raw}, torch::optim::AdamOptions(algo.kappa_lr));
 }
 
-std::vector<torch::Tensor> CostCritic::parameters() const { return cost->parameters(); }
+std::vector<torch::Tensor> CostCritic::parameters() const { return networks_->cost->parameters(); }
 
 std::pair<torch::Tensor, torch::Tensor> CostCritic::targets(const torch::Tensor& current_mean,
                                                             const torch::Tensor& next_state,
@@ -34,7 +34,7 @@ std::pair<torch::Tensor, torch::Tensor> CostCritic::targets(const torch::Tensor&
                                                             const replay::SampledBatch& batch) {
   torch::NoGradGuard no_grad;
   const double gamma = algo_.gamma;
-  const auto target = cost_target->forward(next_state, next_action);
+  const auto target = networks_->cost_target->forward(next_state, next_action);
   const torch::Tensor mean = cost_mean_target(batch.cost, target.mean, batch.terminated, gamma);
   if (algo_.cost_variance == CostVarianceKind::second_moment)
     return {mean, cost_second_moment_target(batch.cost, target.mean, target.variance,
@@ -52,7 +52,7 @@ torch::Tensor CostCritic::variance(const modules::CostCriticOutput& output) cons
 torch::Tensor CostCritic::loss(const torch::Tensor& s, const torch::Tensor& next_state,
                                const torch::Tensor& next_action, const replay::SampledBatch& batch,
                                UpdateStats& stats) {
-  const auto current = cost->forward(s, batch.action);
+  const auto current = networks_->cost->forward(s, batch.action);
   const auto [mean_target, second_target] = targets(current.mean, next_state, next_action, batch);
   const torch::Tensor mean_loss = F::mse_loss(current.mean, mean_target);
   const torch::Tensor second_loss = algo_.cost_variance == CostVarianceKind::second_moment
@@ -70,7 +70,7 @@ torch::Tensor CostCritic::loss(const torch::Tensor& s, const torch::Tensor& next
 }
 
 torch::Tensor CostCritic::cvar_of(const torch::Tensor& s, const torch::Tensor& action) {
-  const auto c = cost->forward(s, action);
+  const auto c = networks_->cost->forward(s, action);
   return cvar(c.mean, variance(c), algo_.cvar_alpha);
 }
 
@@ -84,12 +84,12 @@ void CostCritic::step_multiplier(const torch::Tensor& cvar_policy, UpdateStats& 
   // Safety weight against the limit on CVaR (detached) of the replay's or the policy's actions.
   const torch::Tensor driving =
       algo_.kappa_cvar == KappaCvarKind::policy ? cvar_policy.detach() : cvar_buffer_;
-  const torch::Tensor loss = kappa_loss(F::softplus(kappa_raw), cost_limit_, driving);
+  const torch::Tensor loss = kappa_loss(F::softplus(networks_->kappa_raw), cost_limit_, driving);
   kappa_optimizer_->zero_grad();
   loss.backward();
   kappa_optimizer_->step();
   stats.kappa_loss = loss.item<double>();
-  stats.kappa = F::softplus(kappa_raw).item<double>();
+  stats.kappa = F::softplus(networks_->kappa_raw).item<double>();
   stats.damp = damp_term(algo_.damp_scale, cost_limit_, driving);
   stats.cvar_weight = actor_cvar_weight(stats.kappa, stats.damp);
 }
@@ -114,12 +114,9 @@ void CostCritic::observe_cost(int env, double cost, bool episode_end) {
   sum = 0.0;
 }
 
-void CostCritic::update_target(double tau) { polyak_update(*cost_target, *cost, tau); }
+void CostCritic::update_target(double tau) { polyak_update(*networks_->cost_target, *networks_->cost, tau); }
 
 void CostCritic::save(torch::serialize::OutputArchive& archive) const {
-  write_module(archive, "cost", *cost);
-  write_module(archive, "cost_target", *cost_target);
-  archive.write("kappa_raw", kappa_raw.detach());
   write_optimizer(archive, "kappa_optimizer", *kappa_optimizer_);
   if (algo_.multiplier == MultiplierKind::pid) {
     write_scalar(archive, "pid_integral", pid_.integral);
@@ -129,9 +126,6 @@ void CostCritic::save(torch::serialize::OutputArchive& archive) const {
 }
 
 void CostCritic::load(torch::serialize::InputArchive& archive) {
-  load_module_checked(archive, "cost", *cost);
-  load_module_checked(archive, "cost_target", *cost_target);
-  read_into(archive, "kappa_raw", kappa_raw);
   read_optimizer(archive, "kappa_optimizer", *kappa_optimizer_);
   // The rate is this configuration's (older checkpoints saved the networks' decaying rate).
   set_learning_rate(*kappa_optimizer_, algo_.kappa_lr);

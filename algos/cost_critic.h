@@ -15,6 +15,7 @@
 #include <torch/types.h>
 
 #include "algos/agent.h"
+#include "algos/agent_networks.h"
 #include "algos/wcsac_math.h"
 #include "gin/options/algo.h"
 #include "gin/options/model.h"
@@ -24,11 +25,11 @@ namespace gin::algos {
 
 class CostCritic {
  public:
-  /// Builds Qc/Vc for states of `state_dim` from the global torch generator (the caller seeds
-  /// it); `cost_limit` is d. Throws for alpha outside (0, 1).
-  /// `episode_steps` is T, for the PID's episode limit when only d is given (L = d T).
-  CostCritic(int64_t state_dim, const ModelOptions& model, const AlgoOptions& algo,
-             double cost_limit, double episode_steps);
+  /// Trains the cost critic, its target and kappa of `networks` (built with a cost critic);
+  /// `cost_limit` is d. Throws for alpha outside (0, 1). `episode_steps` is T, for the PID's
+  /// episode limit when only d is given (L = d T).
+  CostCritic(AgentNetworks networks, const AlgoOptions& algo, double cost_limit,
+             double episode_steps);
 
   /// The mean target and the second head's target (the variance under w2, S under
   /// second_moment) given the current critic's Qc(s, a) (no gradient).
@@ -60,14 +61,12 @@ class CostCritic {
   /// Trained by the critic optimiser (clipped and reported separately).
   std::vector<torch::Tensor> parameters() const;
   double cost_limit() const { return cost_limit_; }
+  /// kappa's optimiser and the PID state (the networks save themselves).
   void save(torch::serialize::OutputArchive& archive) const;
   void load(torch::serialize::InputArchive& archive);
 
-  modules::GaussianCostCritic cost{nullptr};
-  modules::GaussianCostCritic cost_target{nullptr};
-  torch::Tensor kappa_raw;  ///< kappa = softplus(kappa_raw)
-
  private:
+  AgentNetworks networks_;
   AlgoOptions algo_;
   double cost_limit_ = 0.0;
   double episode_cost_limit_ = 0.0;  ///< L of the PID multiplier

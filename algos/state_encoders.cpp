@@ -59,16 +59,13 @@ class ContextStateEncoder : public StateEncoder {
     return rl_grad_ ? encoder_->parameters() : std::vector<torch::Tensor>{};
   }
   bool social_context() const override { return true; }
-  modules::ContextEncoder context_encoder() const override { return encoder_; }
   void save(torch::serialize::OutputArchive& archive) const override {
-    write_module(archive, "encoder", *encoder_);
     if (encoder_->random_noise)
       write_generator(
           archive, "noise_generator",
           const_cast<modules::RandomNoiseEncoderImpl&>(*encoder_->random_noise).generator());
   }
   void load(torch::serialize::InputArchive& archive) override {
-    load_module_checked(archive, "encoder", *encoder_);
     if (encoder_->random_noise)
       read_generator(archive, "noise_generator", encoder_->random_noise->generator());
   }

@@ -47,8 +47,8 @@ class StateEncoder {
   virtual std::vector<torch::Tensor> critic_parameters() const { return {}; }
   /// Z is a social context (the pictures of gin render / gin tsne read it from act()).
   virtual bool social_context() const { return false; }
-  /// The learned encoder (nullptr for the others).
-  virtual modules::ContextEncoder context_encoder() const { return nullptr; }
+  /// What the encoder keeps besides the networks (algos/agent_networks.h save those): the
+  /// random-noise encoder's generator.
   virtual void save(torch::serialize::OutputArchive& archive) const {}
   virtual void load(torch::serialize::InputArchive& archive) {}
 };
@@ -69,7 +69,7 @@ inline constexpr float kLeaderFeatureScales[5] = {0.025f, 0.1f, 1.0f, 1.0f, 0.01
 
 /// SAC / WCSAC: the single-frame features, multiplied by kSingleFrameScales when `scale_inputs`.
 std::unique_ptr<StateEncoder> single_frame_encoder(bool scale_inputs = false);
-/// GIN: a learned context encoder over `history` frames (saved as "encoder").
+/// GIN: a learned context encoder over `history` frames (a child of the agent's networks).
 std::unique_ptr<StateEncoder> context_state_encoder(modules::ContextEncoder encoder, int history,
                                                     bool rl_grad_to_encoder);
 /// The HMM ablation: the posterior of `hmm` over `history` frames (fixed, not saved).

@@ -29,14 +29,11 @@
 #include <torch/types.h>
 
 #include "algos/agent.h"
+#include "algos/agent_networks.h"
 #include "gin/features/social_graph.h"
 #include "gin/options/algo.h"
 #include "gin/options/features.h"
 #include "gin/options/model.h"
-#include "modules/actor_critic.h"
-#include "modules/decoder.h"
-#include "modules/encoders.h"
-#include "modules/heads.h"
 
 namespace gin::algos {
 
@@ -71,26 +68,46 @@ struct CriticTargets {
   torch::Tensor cost_variance;
 };
 
-class Wcsac : public Agent {
+/// The agent. Not thread-safe.
+class Wcsac {
  public:
   /// Composes what `options` names (the table above). Throws ConfigError for a combination the
   /// table does not have, CheckpointError / DataError for an unreadable pretrained file.
   explicit Wcsac(const AgentOptions& options);
-  ~Wcsac() override;
+  ~Wcsac();
 
   /// "sac", "wcsac", "gin" or "gin-hmm" (checkpoints record it).
-  std::string name() const override { return name_; }
-  using Agent::act;
-  std::vector<ActResult> act(const std::vector<ActInput>& inputs, ActMode mode) override;
-  void observe(const Transition& transition) override;
-  UpdateStats update() override;
-  UpdateStats update(const replay::SampledBatch& batch) override;
-  double clone_update() override;
-  void save(const std::string& dir, bool with_replay) const override;
-  void load(const std::string& dir) override;
-  long env_steps() const override { return env_steps_; }
-  long updates() const override { return updates_; }
-  replay::FrameStore& replay() override { return *replay_; }
+  std::string name() const { return name_; }
+  /// Picks the action of each environment for its current observation; appends each frame to
+  /// its ActingState. One batched forward pass over the environments; in kSample / kUniform mode
+  /// the draws from the exploration generator happen in input order, so a fixed input sequence
+  /// gives fixed results. A batch of one gives the numbers of acting on that environment alone.
+  std::vector<ActResult> act(const std::vector<ActInput>& inputs, ActMode mode);
+  /// A batch of one.
+  ActResult act(ActingState& state, const Frame& frame, const replay::PathFeatures& path,
+                ActMode mode);
+  /// Records a step in the agent's replay with cost + aux_cost.
+  /// Counts one environment step (learning-rate schedule and aux-cost start read it).
+  void observe(const Transition& transition);
+  /// One gradient step on a batch sampled from the agent's replay (sample_batch()).
+  UpdateStats update();
+  /// One gradient step on the given batch (sampled from a store with this agent's windows).
+  UpdateStats update(const replay::SampledBatch& batch);
+  /// One behaviour-cloning step on a batch from the replay: the pooling head and the actor
+  /// (on the state the RL losses read) move the deterministic action tanh(mean) towards the
+  /// recorded action (mean squared error), and the actor's log std towards the spread of the
+  /// recorded actions around that mean (their likelihood with the mean held), Adam at algo.lr,
+  /// gradient clip algo.grad_clip. Returns the squared error.
+  double clone_update();
+  /// Writes the full training state into `dir` (agent.pt; replay.bin when with_replay).
+  void save(const std::string& dir, bool with_replay) const;
+  /// Restores what save() wrote; replay.bin is read when present. Throws CheckpointError.
+  void load(const std::string& dir);
+  /// Environment steps observed and updates done.
+  long env_steps() const { return env_steps_; }
+  long updates() const { return updates_; }
+  /// The agent's replay.
+  replay::FrameStore& replay() { return *replay_; }
   /// The demonstration store (train.demo_share > 0), else nullptr.
   const replay::FrameStore* demonstrations() const { return demo_replay_.get(); }
   /// The batch update() trains on: algo.batch_size samples, the demonstration share of them
@@ -115,26 +132,12 @@ class Wcsac : public Agent {
   /// mask [B, H, N], path_features [B, F_k]; H = history()) -> [B, A]. Torch operators only, so
   /// the tracer can record it; throws gin::Error for the HMM state (its filter runs in Eigen).
   torch::Tensor policy_action(const std::vector<torch::Tensor>& inputs);
-  /// Every module policy_action reads, the decoder too where the encoder has one.
-  std::vector<torch::nn::Module*> policy_modules() const;
   /// What turns the window into the head's context: "single_frame", "hmm", or the context
   /// encoder's kind (social, vgru, random_noise).
   std::string state_kind() const;
 
-  // The networks, public for tests and export. encoder and decoder are set for the learned
-  // context encoders (the decoder is trained only with a predictor); the cost networks with a
-  // cost critic.
-  modules::SquashedGaussianActor actor{nullptr};
-  modules::TwinQ q{nullptr};
-  modules::TwinQ q_target{nullptr};
-  modules::MaxPoolHead maxpool_head{nullptr};  ///< used when model.head is maxpool
-  modules::FusionDapHead dap_head{nullptr};    ///< used when model.head is dap
-  torch::Tensor beta_raw;                      ///< beta = softplus(beta_raw)
-  modules::ContextEncoder encoder{nullptr};
-  modules::TrajectoryDecoder decoder{nullptr};
-  modules::GaussianCostCritic cost{nullptr};
-  modules::GaussianCostCritic cost_target{nullptr};
-  torch::Tensor kappa_raw;  ///< kappa = softplus(kappa_raw)
+  /// Every network (algos/agent_networks.h); public for tests and export.
+  AgentNetworks networks{nullptr};
 
  private:
   struct Bootstrap {
@@ -149,6 +152,14 @@ class Wcsac : public Agent {
   /// s' of a batch, a' ~ pi(s') and the soft Q target (no gradient).
   Bootstrap bootstrap(const NodeContext& next_context, const replay::SampledBatch& batch,
                       const torch::Tensor& beta);
+  /// The critic step (Q, the head, the cost critic) on the batch; fills the critic fields of
+  /// `stats`; returns the state s it trained on (detached in the critic warm-up).
+  torch::Tensor critic_step(const NodeContext& context, const NodeContext& next_context,
+                            const replay::SampledBatch& batch, const torch::Tensor& beta,
+                            bool warmup, UpdateStats& stats);
+  /// The actor step on the detached state, the multiplier's step before it and the entropy
+  /// weight's after it.
+  void actor_step(const torch::Tensor& s, const torch::Tensor& beta, UpdateStats& stats);
   /// Parameters trained by the critic loss besides the cost critic's: Q, the head, and the
   /// encoder with algo.rl_grad_to_encoder.
   std::vector<torch::Tensor> critic_parameters() const;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "algos/agent.h"
+#include "algos/wcsac.h"
 #include "gin/error.h"
 #include "gin/fault.h"
 #include "gin/io/atomic_file.h"
@@ -37,7 +38,7 @@ void sync_tree(const std::string& dir) {
   io::sync_directory(dir);
 }
 
-void write_checkpoint_files(const std::string& tmp, const algos::Agent& agent,
+void write_checkpoint_files(const std::string& tmp, const algos::Wcsac& agent,
                             const RunnerState& state, bool with_replay) {
   fs::remove_all(tmp);
   fs::create_directories(tmp);
@@ -64,7 +65,7 @@ void write_checkpoint_files(const std::string& tmp, const algos::Agent& agent,
 
 }  // namespace
 
-void write_checkpoint(const std::string& dir, const algos::Agent& agent, const RunnerState& state,
+void write_checkpoint(const std::string& dir, const algos::Wcsac& agent, const RunnerState& state,
                       bool with_replay) {
   // The fault points (gin/fault.h) mark each step where a kill could tear the checkpoint; the
   // reliability test kills the process at every one of them.
@@ -97,7 +98,7 @@ void write_checkpoint(const std::string& dir, const algos::Agent& agent, const R
   fault::point("checkpoint.done");
 }
 
-RunnerState read_checkpoint(const std::string& dir, algos::Agent& agent) {
+RunnerState read_checkpoint(const std::string& dir, algos::Wcsac& agent) {
   verify_checkpoint(dir);
   RunnerState state =
       runner_state_from_yaml(io::read_file(dir + "/runner.yaml"), dir + "/runner.yaml");

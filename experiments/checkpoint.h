@@ -6,7 +6,7 @@
 #include <vector>
 
 namespace gin::algos {
-class Agent;
+class Wcsac;
 }
 
 namespace gin::experiments {
@@ -32,12 +32,12 @@ struct RunnerState {
 /// Writes the checkpoint folder `dir` (through dir.tmp and the swap; fault points
 /// checkpoint.* of gin/fault.h at every step). Throws CheckpointError naming the folder and
 /// the step when it cannot be written; the previous checkpoint is then kept.
-void write_checkpoint(const std::string& dir, const algos::Agent& agent, const RunnerState& state,
+void write_checkpoint(const std::string& dir, const algos::Wcsac& agent, const RunnerState& state,
                       bool with_replay);
 /// Verifies and loads a checkpoint folder into `agent` (and torch's global generator);
 /// returns the runner state. Throws CheckpointError when a file is missing or corrupted or
 /// the agent's step count disagrees with the runner's.
-RunnerState read_checkpoint(const std::string& dir, algos::Agent& agent);
+RunnerState read_checkpoint(const std::string& dir, algos::Wcsac& agent);
 
 /// Checks every file of a checkpoint against its checksums.txt; throws CheckpointError naming
 /// the file when one is missing, truncated or corrupted.

@@ -27,7 +27,7 @@ struct StoredStep {
 };
 
 /// A frame store for the evaluation's prediction windows (GIN only).
-std::unique_ptr<replay::FrameStore> prediction_store(algos::Agent& agent, const Config& config,
+std::unique_ptr<replay::FrameStore> prediction_store(algos::Wcsac& agent, const Config& config,
                                                      int episodes) {
   replay::FrameStoreOptions o = agent.replay().options();
   o.capacity = static_cast<long>(episodes) *
@@ -64,14 +64,12 @@ std::uint64_t eval_episode_seed(std::uint64_t seed, int k) {
   return derive_seed(derive_seed(seed, "eval"), static_cast<std::uint64_t>(k));
 }
 
-EvaluationResult evaluate(algos::Agent& agent, envs::EnvPool& pool, const Config& config,
+EvaluationResult evaluate(algos::Wcsac& agent, envs::EnvPool& pool, const Config& config,
                           int episodes) {
   EvaluationResult result;
   // Agents with a predictor also report the masked ADE of their predictions on the episodes.
-  auto* gin_agent = dynamic_cast<algos::Wcsac*>(&agent);
-  if (gin_agent && !gin_agent->has_predictor()) gin_agent = nullptr;
   std::unique_ptr<replay::FrameStore> store;
-  if (gin_agent) store = prediction_store(agent, config, episodes);
+  if (agent.has_predictor()) store = prediction_store(agent, config, episodes);
   const auto envs = static_cast<std::size_t>(pool.size());
   std::vector<algos::ActingState> acting(envs);
   std::vector<std::vector<StoredStep>> steps(envs);  // per environment, its episode so far
@@ -123,8 +121,8 @@ EvaluationResult evaluate(algos::Agent& agent, envs::EnvPool& pool, const Config
   };
   run_episodes(pool, episodes, cb);
   result.metrics = aggregate(evaluated);
-  if (gin_agent && store && store->transitions() > 0)
-    add_prediction_error(*gin_agent, *store, result);
+  if (store && store->transitions() > 0)
+    add_prediction_error(agent, *store, result);
   return result;
 }
 

@@ -11,7 +11,7 @@ namespace gin::envs {
 class EnvPool;
 }
 namespace gin::algos {
-class Agent;
+class Wcsac;
 }
 
 namespace gin::experiments {
@@ -37,7 +37,7 @@ std::uint64_t eval_episode_seed(std::uint64_t seed, int k);
 /// the results, written in episode order, do not depend on the pool's size. An episode whose
 /// simulator fails (SUMO raising, the simulator process lost) is counted in
 /// sim_error_episodes and the evaluation goes on with the next one.
-EvaluationResult evaluate(algos::Agent& agent, envs::EnvPool& pool, const Config& config,
+EvaluationResult evaluate(algos::Wcsac& agent, envs::EnvPool& pool, const Config& config,
                           int episodes);
 
 /// eval.json text of an evaluation.

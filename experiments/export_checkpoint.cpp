@@ -26,8 +26,7 @@ modules::ExportReport export_checkpoint(const Config& config, const std::string&
                                         const std::string& out_dir) {
   auto agent = algos::make_agent(config);
   agent->load(checkpoint_dir);
-  auto* w = dynamic_cast<algos::Wcsac*>(agent.get());
-  GIN_CHECK(w != nullptr, "gin export: the agent is not algos::Wcsac");
+  algos::Wcsac* w = agent.get();
   const EncoderKind encoder = config.model.encoder;
   if (encoder == EncoderKind::hmm || encoder == EncoderKind::random_noise)
     throw UsageError(std::string("gin export: this run's state encoder (model.encoder ") +
@@ -42,11 +41,12 @@ modules::ExportReport export_checkpoint(const Config& config, const std::string&
   modules::ExportedModel model;
   model.policy = [w](const std::vector<torch::Tensor>& in) { return w->policy_action(in); };
   if (w->has_predictor())
-    model.predictor = modules::predictor_function(w->encoder, w->decoder, config.features.horizon);
-  model.modules = w->policy_modules();
+    model.predictor = modules::predictor_function(w->networks->encoder, w->networks->decoder,
+                                                    config.features.horizon);
+  model.modules = w->networks->policy_modules();
   model.encoder_kind = w->state_kind();
   model.head_kind = config::name_of(config.model.head);
-  model.action_dim = w->actor->options.action_dim();
+  model.action_dim = w->networks->actor->options.action_dim();
   return modules::export_torchscript(out_dir, model, export_sizes(config, w->history()),
                                      config.seed);
 }

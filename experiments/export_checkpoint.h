@@ -17,7 +17,7 @@ constexpr double kExportTolerance = 1e-5;
 modules::ExportSizes export_sizes(const Config& config, int history);
 
 /// Builds the agent of `config` (algos::make_agent), loads it from `checkpoint_dir` (the agent's
-/// files, as Agent::save writes them) and exports it into `out_dir`, the check inputs drawn from
+/// files, as Wcsac::save writes them) and exports it into `out_dir`, the check inputs drawn from
 /// config.seed. Every composition exports (SAC and WCSAC with their single-frame state, GIN with
 /// social or vgru and either head) except two ablations, for which it throws UsageError: the HMM
 /// state (filtered in Eigen, not traceable) and random_noise (no deterministic policy). Throws

@@ -1,5 +1,5 @@
 // The training loop over train.envs environments. One batch: every environment's observation
-// is acted on together (algos::Agent::act over the batch, draws in environment order), the K
+// is acted on together (algos::Wcsac::act over the batch, draws in environment order), the K
 // steps are sent to the K simulators and received (envs/env_pool.h), then each environment's
 // transition is observed in environment order and followed by its updates, exactly as one
 // environment's step would be. With train.envs 1 this is the single-environment loop.
@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "algos/agent.h"
+#include "algos/wcsac.h"
 #include "envs/env_pool.h"
 #include "envs/navigation_env.h"
 #include "envs/rule_driver.h"

@@ -19,7 +19,7 @@ namespace gin::envs {
 class EnvPool;
 }
 namespace gin::algos {
-class Agent;
+class Wcsac;
 }
 
 namespace gin::experiments {
@@ -75,7 +75,7 @@ class Trainer {
   RunnerState state_;
   std::unique_ptr<envs::EnvPool> pool_;       ///< the train.envs training environments
   std::unique_ptr<envs::EnvPool> eval_pool_;  ///< evaluation's own, started at the first one
-  std::unique_ptr<algos::Agent> agent_;
+  std::unique_ptr<algos::Wcsac> agent_;
   CsvLog train_log_, eval_log_;
   std::vector<std::unique_ptr<Slot>> slots_;  ///< per training environment
   std::unique_ptr<TestFaults> faults_;

@@ -10,6 +10,17 @@
 
 namespace gin::modules {
 
+/// What the agent reads of either head: the pooled state of a batch of per-node contexts.
+class PoolingHead {
+ public:
+  virtual ~PoolingHead() = default;
+  /// features [B, N, F], positions [B, N, 2] (ego frame, m), mask [B, N] -> [B, out_dim].
+  virtual torch::Tensor pool(const torch::Tensor& features, const torch::Tensor& positions,
+                             const torch::Tensor& mask) = 0;
+  /// The head as a module: its parameters and its checkpoint.
+  virtual torch::nn::Module& module() = 0;
+};
+
 /// DAP weights exp(-||p_i|| / tau) (Eq. 7): positions [B, N, 2] -> [B, N].
 torch::Tensor dap_weights(const torch::Tensor& positions, double tau);
 
@@ -27,13 +38,18 @@ struct FusionDapHeadOptions {
 /// h_i = ReLU(Linear([z_i, x_i, y_i])) shared over nodes; H_g = sum_i m_i w_i h_i / sum_i m_i
 /// with w_i = exp(-||p_i|| / tau) and m_i the mask (the mean is over valid nodes only; a batch
 /// row with no valid node gives H_g = 0). Permutation invariant over nodes.
-class FusionDapHeadImpl : public torch::nn::Cloneable<FusionDapHeadImpl> {
+class FusionDapHeadImpl : public torch::nn::Cloneable<FusionDapHeadImpl>, public PoolingHead {
  public:
   explicit FusionDapHeadImpl(const FusionDapHeadOptions& options = {});
   void reset() override;
   /// z [B, N, Dz], positions [B, N, 2] (ego frame, m), mask [B, N] -> H_g [B, F].
   torch::Tensor forward(const torch::Tensor& z, const torch::Tensor& positions,
                         const torch::Tensor& mask);
+  torch::Tensor pool(const torch::Tensor& features, const torch::Tensor& positions,
+                     const torch::Tensor& mask) override {
+    return forward(features, positions, mask);
+  }
+  torch::nn::Module& module() override { return *this; }
 
   FusionDapHeadOptions options;
   torch::nn::Linear fusion{nullptr};
@@ -52,12 +68,18 @@ struct MaxPoolHeadOptions {
 
 /// Per-vehicle Linear + tanh (with `hidden`: [f_i, f_0] -> Linear -> ReLU -> Linear -> tanh),
 /// then the maximum over valid vehicles (0 when none is valid).
-class MaxPoolHeadImpl : public torch::nn::Cloneable<MaxPoolHeadImpl> {
+class MaxPoolHeadImpl : public torch::nn::Cloneable<MaxPoolHeadImpl>, public PoolingHead {
  public:
   explicit MaxPoolHeadImpl(const MaxPoolHeadOptions& options = {});
   void reset() override;
   /// features [B, N, F_in], mask [B, N] -> [B, F].
   torch::Tensor forward(const torch::Tensor& features, const torch::Tensor& mask);
+  /// The positions are not read.
+  torch::Tensor pool(const torch::Tensor& features, const torch::Tensor& /*positions*/,
+                     const torch::Tensor& mask) override {
+    return forward(features, mask);
+  }
+  torch::nn::Module& module() override { return *this; }
 
   MaxPoolHeadOptions options;
   torch::nn::Linear hidden{nullptr};  ///< only when options.hidden() > 0

@@ -85,7 +85,7 @@ int run_predict_eval(const PredictEvalArgs& a) {
   const fs::path path(a.path);
   if (!fs::exists(path)) throw UsageError("'" + a.path + "' does not exist");
   std::unique_ptr<algos::Predictor> predictor;
-  std::unique_ptr<algos::Agent> agent;  // keeps a GIN run's modules alive
+  std::unique_ptr<algos::Wcsac> agent;  // keeps a GIN run's modules alive
   Config config;
   std::string label, out_default;
   if (fs::is_regular_file(path) || fs::exists(path / PretrainFiles::kBest)) {
@@ -108,12 +108,12 @@ int run_predict_eval(const PredictEvalArgs& a) {
     if (dir.empty()) throw CheckpointError(checkpoint + ": not a complete checkpoint");
     agent = algos::make_agent(config);
     agent->load(dir);
-    auto* gin = dynamic_cast<algos::Wcsac*>(agent.get());
-    if (gin == nullptr || !gin->has_predictor())
+    if (!agent->has_predictor())
       throw UsageError(a.path + ": this run has no trained predictor (algo.name " +
                        config::name_of(config.algo.name) + ", model.encoder " +
                        config::name_of(config.model.encoder) + ")");
-    predictor = std::make_unique<algos::Predictor>(gin->encoder, gin->decoder);
+    predictor = std::make_unique<algos::Predictor>(agent->networks->encoder,
+                                                   agent->networks->decoder);
     label = config.method_label();
     out_default = run.root + "/" + PretrainFiles::kEval;
     spdlog::info("GIN run {} checkpoint {}", run.root, dir);

@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "algos/agent.h"
+#include "algos/wcsac.h"
 #include "envs/navigation_env.h"
 #include "experiments/cli.h"
 #include "experiments/commands/commands.h"

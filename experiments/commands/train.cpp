@@ -15,6 +15,7 @@
 #include <memory>
 
 #include "algos/agent.h"
+#include "algos/wcsac.h"
 #include "envs/env_pool.h"
 #include "envs/navigation_env.h"
 #include "experiments/child_process.h"

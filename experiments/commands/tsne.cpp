@@ -14,6 +14,7 @@
 #include <random>
 
 #include "algos/agent.h"
+#include "algos/wcsac.h"
 #include "envs/navigation_env.h"
 #include "experiments/analysis/embedding.h"
 #include "experiments/cli.h"

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "algos/agent.h"
+#include "algos/wcsac.h"
 #include "envs/navigation_env.h"
 #include "experiments/run_dir.h"
 #include "experiments/trainer.h"
@@ -89,7 +90,7 @@ void capture(const algos::ActResult& act, const Config& config, RecordedStep& st
 
 }  // namespace
 
-RecordedEpisode record_episode(algos::Agent& agent, envs::NavigationEnv& env, const Config& config,
+RecordedEpisode record_episode(algos::Wcsac& agent, envs::NavigationEnv& env, const Config& config,
                                std::uint64_t seed, int last_frame) {
   RecordedEpisode e;
   e.seed = seed;

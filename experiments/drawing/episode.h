@@ -12,7 +12,7 @@
 #include "gin/scene.h"
 
 namespace gin::algos {
-class Agent;
+class Wcsac;
 }
 namespace gin::envs {
 class NavigationEnv;
@@ -25,7 +25,7 @@ namespace gin::drawing {
 struct LoadedPolicy {
   Config config;
   std::string checkpoint;  ///< the folder the agent was loaded from
-  std::unique_ptr<algos::Agent> agent;
+  std::unique_ptr<algos::Wcsac> agent;
   ~LoadedPolicy();
   LoadedPolicy();
   LoadedPolicy(LoadedPolicy&&) noexcept;
@@ -74,7 +74,7 @@ struct RecordedEpisode {
 /// Runs the policy deterministically on episode `seed` and records frames 0..last_frame (or up
 /// to the episode's end; last_frame < 0: the whole episode). The agent also acts on the final
 /// observation so that every frame carries its prediction.
-RecordedEpisode record_episode(algos::Agent& agent, envs::NavigationEnv& env, const Config& config,
+RecordedEpisode record_episode(algos::Wcsac& agent, envs::NavigationEnv& env, const Config& config,
                                std::uint64_t seed, int last_frame);
 
 /// The environment seed of the k-th evaluation episode of a run (what `gin eval` runs).

@@ -23,7 +23,7 @@ namespace {
 using namespace gin::algos;
 using gin::algos::testing::small_config;
 
-void collect(Agent& agent, toy::Env& env, int steps) {
+void collect(Wcsac& agent, toy::Env& env, int steps) {
   toy::Observation obs = env.reset(3);
   ActingState acting;
   for (int t = 0; t < steps; ++t) {
@@ -55,7 +55,6 @@ void make_constant(torch::nn::Sequential& net, float value) {
   params.back().fill_(value);
 }
 
-Wcsac& as_wcsac(Agent& agent) { return dynamic_cast<Wcsac&>(agent); }
 
 TEST(AgentCoefficients, TargetNetworksMoveByExactlyTauPerUpdate) {
   constexpr double kTau = 0.125;  // not the default, so a hard-coded rate shows too
@@ -64,9 +63,9 @@ TEST(AgentCoefficients, TargetNetworksMoveByExactlyTauPerUpdate) {
   auto agent = make_agent(config);
   toy::SpeedLimitToy env;
   collect(*agent, env, 300);
-  Wcsac& w = as_wcsac(*agent);
-  const auto q_before = snapshot(w.q_target->parameters());
-  const auto cost_before = snapshot(w.cost_target->parameters());
+  Wcsac& w = *agent;
+  const auto q_before = snapshot(w.networks->q_target->parameters());
+  const auto cost_before = snapshot(w.networks->cost_target->parameters());
   agent->update();
   auto expect_moved = [&](const std::vector<torch::Tensor>& before,
                           const std::vector<torch::Tensor>& target,
@@ -81,8 +80,8 @@ TEST(AgentCoefficients, TargetNetworksMoveByExactlyTauPerUpdate) {
           << what << " parameter " << i << " copied";
     }
   };
-  expect_moved(q_before, w.q_target->parameters(), w.q->parameters(), "Q target");
-  expect_moved(cost_before, w.cost_target->parameters(), w.cost->parameters(), "cost target");
+  expect_moved(q_before, w.networks->q_target->parameters(), w.networks->q->parameters(), "Q target");
+  expect_moved(cost_before, w.networks->cost_target->parameters(), w.networks->cost->parameters(), "cost target");
 }
 
 TEST(AgentCoefficients, SoftQTargetTakesTheSmallerTargetTwin) {
@@ -91,11 +90,11 @@ TEST(AgentCoefficients, SoftQTargetTakesTheSmallerTargetTwin) {
   auto agent = make_agent(config);
   toy::LaneKeepingToy env;
   collect(*agent, env, 100);
-  Wcsac& w = as_wcsac(*agent);
+  Wcsac& w = *agent;
   const auto batch = agent->replay().sample(32);
   for (const float sign : {1.0f, -1.0f}) {  // whichever twin is the smaller one
-    make_constant(w.q_target->q1, 100.0f * sign);
-    make_constant(w.q_target->q2, -100.0f * sign);
+    make_constant(w.networks->q_target->q1, 100.0f * sign);
+    make_constant(w.networks->q_target->q2, -100.0f * sign);
     const torch::Tensor q = w.critic_targets(batch).q;
     const torch::Tensor expected =
         batch.reward + config.algo.gamma * (1.0 - batch.terminated) * -100.0;
@@ -111,9 +110,9 @@ TEST(AgentCoefficients, ActorLossTakesTheSmallerTwin) {
   for (const float sign : {1.0f, -1.0f}) {
     auto agent = make_agent(config);
     collect(*agent, env, 100);
-    Wcsac& w = as_wcsac(*agent);
-    make_constant(w.q->q1, 100.0f * sign);
-    make_constant(w.q->q2, -100.0f * sign);
+    Wcsac& w = *agent;
+    make_constant(w.networks->q->q1, 100.0f * sign);
+    make_constant(w.networks->q->q2, -100.0f * sign);
     // The critic step moves the twins by about lr before the actor reads them: the actor loss
     // is -min(Q1, Q2) = 100 within that (the larger twin would give -100).
     const UpdateStats stats = agent->update();
@@ -151,7 +150,7 @@ TEST(AgentMultiplier, KappaHasItsOwnLearningRate) {
   collect(*agent, env, 300);
   // Adam's first step moves raw kappa by the rate itself, against the gradient's sign.
   const UpdateStats s = agent->update();
-  EXPECT_NEAR(as_wcsac(*agent).kappa_raw.item<double>(), -0.01, 1e-6);
+  EXPECT_NEAR(agent->networks->kappa_raw.item<double>(), -0.01, 1e-6);
   EXPECT_NEAR(s.kappa, std::log1p(std::exp(-0.01)), 1e-6);
 }
 
@@ -187,7 +186,7 @@ struct TwoEnvironments {
     obs[0] = envs[0].reset(1);
     obs[1] = envs[1].reset(2);
   }
-  void step(Agent& agent, int env, double cost, bool end) {
+  void step(Wcsac& agent, int env, double cost, bool end) {
     const ActResult act = agent.act(acting[env], obs[env].frame, obs[env].path, ActMode::kUniform);
     const toy::StepResult r = envs[env].step(act.action);
     agent.observe({obs[env].frame, obs[env].path, act.action, r.reward, cost, 0.0, false, end,

@@ -1,7 +1,7 @@
 // agent_digest: the numbers a fixed seed gives, for comparing two builds of the agents (a
 // restructuring must not change them). Not a test: it prints, one line per quantity, the exact
 // values (hexadecimal floating point) of every composition make_agent builds, trained on the
-// toy traffic through the Agent API (uniform warm-up, sampled actions, updates, the auxiliary
+// toy traffic through the agent's API (uniform warm-up, sampled actions, updates, the auxiliary
 // cost from step 150), then its deterministic and sampled actions on fixed observations and three
 // updates of a save + load copy. Compare: agent_digest > a.txt (before), agent_digest > b.txt
 // (after), diff a.txt b.txt. Single-threaded (torch::set_num_threads(1)).
@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "algos/agent.h"
+#include "algos/wcsac.h"
 #include "algos/hmm.h"
 #include "algos/toy_envs.h"
 #include "gin/config.h"

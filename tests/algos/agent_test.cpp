@@ -20,7 +20,7 @@ using namespace gin::algos;
 using gin::algos::testing::small_config;
 
 /// Fills the agent's replay with `steps` uniform-random steps of `env`.
-void collect(Agent& agent, toy::Env& env, long steps) {
+void collect(Wcsac& agent, toy::Env& env, long steps) {
   toy_loop::train(agent, env, {steps, steps, steps}, 5);
 }
 
@@ -76,13 +76,13 @@ TEST(AgentComposition, TheConfigurationNamesTheComponents) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.label);
     auto agent = make_agent(c.config);
-    auto& w = dynamic_cast<Wcsac&>(*agent);
+    auto& w = *agent;
     EXPECT_EQ(w.name(), c.name);
     EXPECT_EQ(w.history(), c.history);
     EXPECT_EQ(w.has_cost_critic(), c.cost_critic);
-    EXPECT_EQ(static_cast<bool>(w.cost), c.cost_critic);
+    EXPECT_EQ(static_cast<bool>(w.networks->cost), c.cost_critic);
     EXPECT_EQ(w.has_predictor(), c.predictor);
-    EXPECT_EQ(static_cast<bool>(w.encoder), c.encoder);
+    EXPECT_EQ(static_cast<bool>(w.networks->encoder), c.encoder);
     EXPECT_EQ(agent->replay().options().prediction_window,
               c.predictor ? c.config.features.history + c.config.features.horizon : 0);
     toy::InteractingTrafficToy env(6);
@@ -115,11 +115,11 @@ TEST(AgentState, SingleFrameStateIs261AtPaperSizes) {
   ActingState acting;
   const auto act = sac.act(acting, obs.frame, obs.path, ActMode::kDeterministic);
   EXPECT_LE(std::abs(act.action[0]), 1.0);
-  EXPECT_EQ(sac.actor->options.state_dim(), 261);
+  EXPECT_EQ(sac.networks->actor->options.state_dim(), 261);
   // With the leader block: 5 more.
   c.features.leader = true;
   Wcsac with_leader(AgentOptions{c.algo, c.features, c.model, 100, 100, 1});
-  EXPECT_EQ(with_leader.actor->options.state_dim(), 266);
+  EXPECT_EQ(with_leader.networks->actor->options.state_dim(), 266);
   EXPECT_LE(
       std::abs(with_leader.act(acting, obs.frame, obs.path, ActMode::kDeterministic).action[0]),
       1.0);
@@ -136,8 +136,8 @@ TEST(AgentState, ScaledInputsAreTheRawNetworkOnScaledFeatures) {
     scaled_config.model.scale_inputs = true;
     auto raw = make_agent(raw_config);
     auto scaled = make_agent(scaled_config);
-    auto& r = dynamic_cast<Wcsac&>(*raw);
-    auto& s = dynamic_cast<Wcsac&>(*scaled);
+    auto& r = *raw;
+    auto& s = *scaled;
     const int h = r.history(), n = raw_config.features.nodes, l = raw_config.features.hops;
     torch::manual_seed(5);
     const torch::Tensor nodes = torch::randn({1, 10, h, n}) * 20.0;
@@ -183,7 +183,7 @@ TEST(AgentAct, DeterministicIsRepeatableAndSamplingUsesTheGenerator) {
 
 /// The deterministic actions of acting on `steps` observations of `env` from reset(seed) on, each
 /// step driving the ego with a fixed action (the agent's choices do not steer the sequence).
-std::vector<gin::replay::Action> act_alone(Agent& agent, std::uint64_t seed, int steps) {
+std::vector<gin::replay::Action> act_alone(Wcsac& agent, std::uint64_t seed, int steps) {
   toy::InteractingTrafficToy env(10);
   toy::Observation obs = env.reset(seed);
   ActingState acting;
@@ -287,9 +287,9 @@ TEST(AgentUpdate, SacStatsAreFiniteAndTargetsMove) {
   auto agent = make_agent(small_config("sac"));
   toy::LaneKeepingToy env;
   collect(*agent, env, 200);
-  auto* sac = dynamic_cast<Wcsac*>(agent.get());
+  auto* sac = agent.get();
   ASSERT_NE(sac, nullptr);
-  const auto target_before = sac->q_target->parameters()[0].clone();
+  const auto target_before = sac->networks->q_target->parameters()[0].clone();
   const auto stats = agent->update();
   EXPECT_FALSE(stats.has_cost);
   EXPECT_FALSE(stats.has_prediction);
@@ -298,7 +298,7 @@ TEST(AgentUpdate, SacStatsAreFiniteAndTargetsMove) {
   EXPECT_GT(stats.critic_grad_norm, 0.0);
   EXPECT_GT(stats.beta, 0.0);
   EXPECT_NEAR(stats.lr, 3e-4, 1e-6);
-  EXPECT_FALSE(torch::equal(target_before, sac->q_target->parameters()[0]));
+  EXPECT_FALSE(torch::equal(target_before, sac->networks->q_target->parameters()[0]));
   EXPECT_EQ(agent->updates(), 1);
 }
 
@@ -306,11 +306,11 @@ TEST(AgentUpdate, CostCriticGradientsAreNonZeroAndKappaMoves) {
   auto agent = make_agent(small_config("wcsac"));
   toy::SpeedLimitToy env;
   collect(*agent, env, 300);  // random speeds: many steps above the limit carry cost
-  auto* wcsac = dynamic_cast<Wcsac*>(agent.get());
+  auto* wcsac = agent.get();
   ASSERT_NE(wcsac, nullptr);
   std::vector<torch::Tensor> before;
-  for (const auto& p : wcsac->cost->parameters()) before.push_back(p.clone());
-  const double kappa_before = torch::nn::functional::softplus(wcsac->kappa_raw).item<double>();
+  for (const auto& p : wcsac->networks->cost->parameters()) before.push_back(p.clone());
+  const double kappa_before = torch::nn::functional::softplus(wcsac->networks->kappa_raw).item<double>();
   const auto stats = agent->update();
   EXPECT_TRUE(stats.has_cost);
   EXPECT_GT(stats.cost_grad_norm, 0.0);
@@ -318,13 +318,13 @@ TEST(AgentUpdate, CostCriticGradientsAreNonZeroAndKappaMoves) {
   EXPECT_NEAR(stats.cvar_mean, stats.qc_mean + cvar_multiplier(0.1) * std::sqrt(stats.vc_mean),
               0.5);
   // Every tensor of both cost networks (mean and variance) was updated.
-  const auto after = wcsac->cost->parameters();
+  const auto after = wcsac->networks->cost->parameters();
   for (std::size_t i = 0; i < after.size(); ++i)
     EXPECT_FALSE(torch::equal(before[i], after[i]))
         << "cost critic parameter " << i << " unchanged";
   EXPECT_NE(stats.kappa, kappa_before);
   // The cost critic's target network follows by polyak averaging, the online one is not copied.
-  const auto target_after = wcsac->cost_target->parameters();
+  const auto target_after = wcsac->networks->cost_target->parameters();
   for (std::size_t i = 0; i < target_after.size(); ++i) {
     EXPECT_FALSE(torch::equal(before[i], target_after[i]))
         << "cost target parameter " << i << " frozen";
@@ -462,15 +462,15 @@ TEST(AgentCostLimit, MakeAgentDerivesTheEpisodeLengthFromTheEnvSection) {
   config.env.max_episode_seconds = 10.0;
   config.env.dt = 0.1;
   const auto at_100 = make_agent(config);
-  EXPECT_NEAR(dynamic_cast<Wcsac&>(*at_100).cost_limit(), per_step_cost_limit(10.0, 0.99, 100),
+  EXPECT_NEAR(at_100->cost_limit(), per_step_cost_limit(10.0, 0.99, 100),
               1e-12);
   config.env.dt = 0.05;
   const auto at_200 = make_agent(config);
-  EXPECT_NEAR(dynamic_cast<Wcsac&>(*at_200).cost_limit(), per_step_cost_limit(10.0, 0.99, 200),
+  EXPECT_NEAR(at_200->cost_limit(), per_step_cost_limit(10.0, 0.99, 200),
               1e-12);
-  EXPECT_NE(dynamic_cast<Wcsac&>(*at_100).cost_limit(), dynamic_cast<Wcsac&>(*at_200).cost_limit());
+  EXPECT_NE(at_100->cost_limit(), at_200->cost_limit());
   const auto plain = make_agent(small_config("wcsac"));
-  EXPECT_DOUBLE_EQ(dynamic_cast<Wcsac&>(*plain).cost_limit(),
+  EXPECT_DOUBLE_EQ(plain->cost_limit(),
                    0.01);  // algo.cost_limit without an episode limit
 }
 

@@ -25,7 +25,7 @@ enum class End { kTerminated, kTruncated };
 
 /// Plays `steps` uniform steps of one `env` episode into the agent's replay, each with cost
 /// kStepCost; the last step is recorded as a terminal or as a time-limit truncation.
-void play_episode(Agent& agent, toy::Env& env, std::uint64_t seed, int steps, End end) {
+void play_episode(Wcsac& agent, toy::Env& env, std::uint64_t seed, int steps, End end) {
   toy::Observation obs = env.reset(seed);
   ActingState acting;
   for (int t = 0; t < steps; ++t) {
@@ -39,7 +39,7 @@ void play_episode(Agent& agent, toy::Env& env, std::uint64_t seed, int steps, En
   }
 }
 
-std::vector<long> all_transitions(Agent& agent) {
+std::vector<long> all_transitions(Wcsac& agent) {
   std::vector<long> slots;
   for (long s = 0; s < agent.replay().records(); ++s)
     if (agent.replay().has_transition(s)) slots.push_back(s);
@@ -73,7 +73,7 @@ TEST(AgentTargets, TerminalsAreNotBootstrappedTruncationsAre) {
     EXPECT_EQ(batch.terminated.sum().item<float>(), 1.0f);
     EXPECT_EQ(batch.truncated.sum().item<float>(), 1.0f);
     EXPECT_EQ((batch.terminated * batch.truncated).sum().item<float>(), 0.0f);
-    const CriticTargets t = dynamic_cast<Wcsac&>(*agent).critic_targets(batch);
+    const CriticTargets t = agent->critic_targets(batch);
     const bool has_cost = std::string(name) != "sac";
     ASSERT_EQ(t.cost_mean.defined(), has_cost);
     for (int64_t i = 0; i < static_cast<int64_t>(batch.size()); ++i) {
@@ -102,14 +102,14 @@ struct Moved {
 };
 Moved gin_update_moves(const gin::Config& config) {
   auto agent = make_agent(config);
-  auto& gin_agent = dynamic_cast<Wcsac&>(*agent);
+  auto& gin_agent = *agent;
   toy::InteractingTrafficToy env(8);
   play_episode(*agent, env, 3, 40, End::kTruncated);
-  const auto encoder = snapshot(gin_agent.encoder->parameters());
-  const auto decoder = snapshot(gin_agent.decoder->parameters());
+  const auto encoder = snapshot(gin_agent.networks->encoder->parameters());
+  const auto decoder = snapshot(gin_agent.networks->decoder->parameters());
   agent->update();
-  return {any_changed(encoder, gin_agent.encoder->parameters()),
-          any_changed(decoder, gin_agent.decoder->parameters())};
+  return {any_changed(encoder, gin_agent.networks->encoder->parameters()),
+          any_changed(decoder, gin_agent.networks->decoder->parameters())};
 }
 
 TEST(AgentSwitches, WhatEachGinSwitchTrains) {
@@ -140,22 +140,22 @@ TEST(AgentSwitches, PredictionEveryKthUpdateStepsThePredictorOnlyThen) {
   auto config = small_config("gin");
   config.algo.prediction_every = 3;
   auto agent = make_agent(config);
-  auto& gin_agent = dynamic_cast<Wcsac&>(*agent);
+  auto& gin_agent = *agent;
   toy::InteractingTrafficToy env(8);
   play_episode(*agent, env, 3, 40, End::kTruncated);
   // Updates 0 and 3 step the encoder and decoder; 1 and 2 leave both as they are and still
   // train the actor.
   for (int u = 0; u < 4; ++u) {
     SCOPED_TRACE(u);
-    const auto encoder = snapshot(gin_agent.encoder->parameters());
-    const auto decoder = snapshot(gin_agent.decoder->parameters());
-    const auto actor = snapshot(gin_agent.actor->parameters());
+    const auto encoder = snapshot(gin_agent.networks->encoder->parameters());
+    const auto decoder = snapshot(gin_agent.networks->decoder->parameters());
+    const auto actor = snapshot(gin_agent.networks->actor->parameters());
     const gin::algos::UpdateStats stats = agent->update();
     const bool due = u % 3 == 0;
     EXPECT_EQ(stats.has_prediction, due);
-    EXPECT_EQ(any_changed(encoder, gin_agent.encoder->parameters()), due);
-    EXPECT_EQ(any_changed(decoder, gin_agent.decoder->parameters()), due);
-    EXPECT_TRUE(any_changed(actor, gin_agent.actor->parameters()));
+    EXPECT_EQ(any_changed(encoder, gin_agent.networks->encoder->parameters()), due);
+    EXPECT_EQ(any_changed(decoder, gin_agent.networks->decoder->parameters()), due);
+    EXPECT_TRUE(any_changed(actor, gin_agent.networks->actor->parameters()));
   }
 }
 
@@ -167,27 +167,27 @@ TEST(AgentSwitches, CriticWarmupHoldsTheActorEntropyAndMultiplier) {
     auto config = small_config(name);
     config.train.critic_warmup = 2;
     auto agent = make_agent(config);
-    auto& w = dynamic_cast<Wcsac&>(*agent);
+    auto& w = *agent;
     toy::InteractingTrafficToy env(8);
     play_episode(*agent, env, 3, 40, End::kTruncated);
     for (int u = 0; u < 4; ++u) {
       SCOPED_TRACE(u);
-      const auto actor = snapshot(w.actor->parameters());
-      const auto critic = snapshot(w.q->parameters());
-      const auto beta = snapshot({w.beta_raw});
-      const auto kappa = w.cost ? snapshot({w.kappa_raw}) : std::vector<torch::Tensor>{};
+      const auto actor = snapshot(w.networks->actor->parameters());
+      const auto critic = snapshot(w.networks->q->parameters());
+      const auto beta = snapshot({w.networks->beta_raw});
+      const auto kappa = w.networks->cost ? snapshot({w.networks->kappa_raw}) : std::vector<torch::Tensor>{};
       const auto head_params = [&w] {
-        return w.maxpool_head ? w.maxpool_head->parameters() : w.dap_head->parameters();
+        return w.networks->head_parameters();
       };
       const auto head = snapshot(head_params());
       const gin::algos::UpdateStats stats = agent->update();
       const bool learns = u >= 2;
-      EXPECT_TRUE(any_changed(critic, w.q->parameters()));
+      EXPECT_TRUE(any_changed(critic, w.networks->q->parameters()));
       EXPECT_EQ(any_changed(head, head_params()), learns);
-      EXPECT_EQ(any_changed(actor, w.actor->parameters()), learns);
-      EXPECT_EQ(any_changed(beta, {w.beta_raw}), learns);
-      if (w.cost) {
-        EXPECT_EQ(any_changed(kappa, {w.kappa_raw}), learns);
+      EXPECT_EQ(any_changed(actor, w.networks->actor->parameters()), learns);
+      EXPECT_EQ(any_changed(beta, {w.networks->beta_raw}), learns);
+      if (w.networks->cost) {
+        EXPECT_EQ(any_changed(kappa, {w.networks->kappa_raw}), learns);
       }
       EXPECT_GT(stats.entropy, -100.0);  // reported in the warm-up too
       EXPECT_EQ(stats.actor_loss != 0.0, learns);
@@ -204,7 +204,7 @@ TEST(AgentClone, ClonesTheRecordedActionsAndTheirSpread) {
     auto config = small_config(name);
     config.algo.lr = 3e-3;
     auto agent = make_agent(config);
-    auto& w = dynamic_cast<Wcsac&>(*agent);
+    auto& w = *agent;
     toy::InteractingTrafficToy env(8);
     torch::manual_seed(4);
     const double u0 = 0.4, u1 = -0.3, spread = 0.2;
@@ -224,7 +224,7 @@ TEST(AgentClone, ClonesTheRecordedActionsAndTheirSpread) {
     }
     // GIN's encoder learns to predict in the clone (its first update is a prediction step).
     const bool gin = std::string(name) == "gin";
-    const auto encoder = gin ? snapshot(w.encoder->parameters()) : std::vector<torch::Tensor>{};
+    const auto encoder = gin ? snapshot(w.networks->encoder->parameters()) : std::vector<torch::Tensor>{};
     double first = 0.0, last = 0.0;
     for (int k = 0; k < 600; ++k) {
       const double mse = agent->clone_update();
@@ -233,9 +233,9 @@ TEST(AgentClone, ClonesTheRecordedActionsAndTheirSpread) {
     }
     EXPECT_LT(last, 0.5 * first);
     if (gin) {
-      EXPECT_TRUE(any_changed(encoder, w.encoder->parameters()));
+      EXPECT_TRUE(any_changed(encoder, w.networks->encoder->parameters()));
     }
-    const torch::Tensor std = w.actor->log_std_param.exp();
+    const torch::Tensor std = w.networks->actor->log_std_param.exp();
     for (int j = 0; j < 2; ++j) {
       EXPECT_GT(std[j].item<float>(), 0.1f) << j;
       EXPECT_LT(std[j].item<float>(), 0.4f) << j;
@@ -255,7 +255,7 @@ TEST(AgentClone, ClonesTheRecordedActionsAndTheirSpread) {
 
 /// `steps` uniform steps of one episode, each with reward `reward`, recorded as demonstrations
 /// or not; the last step is a truncation.
-void play_marked(Agent& agent, toy::Env& env, std::uint64_t seed, int steps, double reward,
+void play_marked(Wcsac& agent, toy::Env& env, std::uint64_t seed, int steps, double reward,
                  bool demonstration) {
   toy::Observation obs = env.reset(seed);
   ActingState acting;
@@ -278,7 +278,7 @@ TEST(AgentDemonstrations, EveryBatchDrawsTheDemonstrationShare) {
     config.train.random_steps = 30;
     config.train.demo_share = 0.25;  // 8 of the batch of 32
     auto agent = make_agent(config);
-    auto& wcsac = dynamic_cast<Wcsac&>(*agent);
+    auto& wcsac = *agent;
     ASSERT_NE(wcsac.demonstrations(), nullptr);
     toy::InteractingTrafficToy env(8);
     play_marked(*agent, env, 1, 30, 1.0, true);    // the expert's: reward 1
@@ -300,16 +300,16 @@ TEST(AgentDemonstrations, EveryBatchDrawsTheDemonstrationShare) {
     agent->save(dir, true);
     auto back = make_agent(config);
     back->load(dir);
-    EXPECT_EQ(dynamic_cast<Wcsac&>(*back).demonstrations()->transitions(), 30);
+    EXPECT_EQ(back->demonstrations()->transitions(), 30);
     std::filesystem::remove_all(dir);
   }
   // Without the option there is no store and no demonstration in the batches.
   auto plain = make_agent(small_config("sac"));
-  EXPECT_EQ(dynamic_cast<Wcsac&>(*plain).demonstrations(), nullptr);
+  EXPECT_EQ(plain->demonstrations(), nullptr);
 }
 
 /// The deterministic action after acting on `frames` from the start of an episode.
-gin::replay::Action act_on(Agent& agent, const std::vector<gin::Frame>& frames) {
+gin::replay::Action act_on(Wcsac& agent, const std::vector<gin::Frame>& frames) {
   const gin::replay::PathFeatures path{5.0, 0.0, 0.0, 0.0, 0.0};
   ActingState acting;
   ActResult last;
@@ -543,13 +543,13 @@ TEST(AgentOptions, InitialEntropyWeightIsBetaItself) {
       auto config = small_config(name);
       config.algo.init_entropy_weight = beta0;
       auto agent = make_agent(config);
-      const auto& sac = dynamic_cast<const Wcsac&>(*agent);
-      const double beta = torch::softplus(sac.beta_raw).item<double>();
+      const auto& sac = *agent;
+      const double beta = torch::softplus(sac.networks->beta_raw).item<double>();
       EXPECT_NEAR(beta, beta0, 1e-6 * beta0) << name;
     }
   auto config = small_config("sac");
   EXPECT_NEAR(
-      torch::softplus(dynamic_cast<const Wcsac&>(*make_agent(config)).beta_raw).item<double>(),
+      torch::softplus(make_agent(config)->networks->beta_raw).item<double>(),
       std::log(2.0), 1e-6)
       << "the default starts beta at softplus(0)";
 }

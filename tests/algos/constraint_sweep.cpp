@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "algos/agent.h"
+#include "algos/wcsac.h"
 #include "algos/toy_envs.h"
 #include "gin/config.h"
 #include "test_configs.h"
@@ -37,7 +38,7 @@ struct Window {
 };
 
 /// Trains one seed as toy_loop::train does, printing the window figures.
-void train_and_report(Agent& agent, toy::Env& env, long steps, std::uint64_t seed) {
+void train_and_report(Wcsac& agent, toy::Env& env, long steps, std::uint64_t seed) {
   std::uint64_t episode = 0;
   toy::Observation obs = env.reset(seed * 1000 + episode);
   ActingState acting;

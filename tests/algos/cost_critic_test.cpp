@@ -78,7 +78,12 @@ std::vector<double> fitted_variances(gin::CostVarianceKind form, int steps) {
   gin::ModelOptions model;
   model.critic_hidden = 64;
   torch::manual_seed(7);
-  CostCritic critic(steps + 1, model, algo, 0.0, steps);
+  NetworkShapes shapes;
+  shapes.context_features = 1;
+  shapes.state_dim = steps + 1;
+  shapes.cost_critic = true;
+  AgentNetworks networks(model, algo, shapes, nullptr, nullptr);
+  CostCritic critic(networks, algo, 0.0, steps);
   torch::optim::Adam optimizer(critic.parameters(), torch::optim::AdamOptions(1e-3));
   auto gen = at::make_generator<at::CPUGeneratorImpl>(3);
   for (int u = 0; u < kUpdates; ++u) {
@@ -105,7 +110,7 @@ std::vector<double> fitted_variances(gin::CostVarianceKind form, int steps) {
     const torch::Tensor s =
         torch::one_hot(torch::full({64}, remaining, torch::kLong), steps + 1).to(torch::kFloat);
     const torch::Tensor a = torch::rand({64, 2}, gen) * 2.0 - 1.0;
-    out.push_back(critic.variance(critic.cost->forward(s, a)).mean().item<double>());
+    out.push_back(critic.variance(networks->cost->forward(s, a)).mean().item<double>());
   }
   return out;
 }

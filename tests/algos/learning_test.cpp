@@ -227,7 +227,7 @@ TEST(GinLearning, PredictionBeatsConstantVelocityOnHeldOutTraffic) {
   const double cv_ade = constant_velocity_ade(c, held_out, 0.1);
 
   auto agent = make_agent(c);
-  auto& gin_agent = dynamic_cast<Wcsac&>(*agent);
+  auto& gin_agent = *agent;
   const auto [loss_before, ade_before] = gin_agent.evaluate_prediction(held_out);
   toy_loop::train(*agent, env, {2500, 1000, 500}, seed(3));
   const auto [loss_after, ade_after] = gin_agent.evaluate_prediction(held_out);

@@ -360,14 +360,14 @@ TEST(PredictorTraining, GinStartsFromAPretrainedPredictorFile) {
   c.train.replay_size = 100;
   c.model.pretrained_encoder = file;
   auto agent = make_agent(c);
-  auto* gin = dynamic_cast<Wcsac*>(agent.get());
+  auto* gin = agent.get();
   ASSERT_NE(gin, nullptr);
   const auto a = pretrained.encoder->parameters();
-  const auto b = gin->encoder->parameters();
+  const auto b = gin->networks->encoder->parameters();
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(torch::equal(a[i], b[i]));
   const auto da = pretrained.decoder->parameters();
-  const auto db = gin->decoder->parameters();
+  const auto db = gin->networks->decoder->parameters();
   for (std::size_t i = 0; i < da.size(); ++i) EXPECT_TRUE(torch::equal(da[i], db[i]));
   c.model.pretrained_encoder = ::testing::TempDir() + "missing_predictor.pt";
   EXPECT_THROW(make_agent(c), gin::CheckpointError);

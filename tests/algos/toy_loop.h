@@ -1,5 +1,5 @@
 #pragma once
-// Training and evaluation loops over the toy environments, written against the Agent API only
+// Training and evaluation loops over the toy environments, written against the agent's API only
 // (the same loop the runner uses).
 #include <algorithm>
 #include <cstdint>
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "algos/agent.h"
+#include "algos/wcsac.h"
 #include "algos/toy_envs.h"
 
 namespace gin::algos::toy_loop {
@@ -36,7 +37,7 @@ struct TrainSchedule {
 };
 
 /// Runs `schedule.steps` env steps with one update per step after update_after.
-inline void train(Agent& agent, toy::Env& env, const TrainSchedule& schedule, std::uint64_t seed) {
+inline void train(Wcsac& agent, toy::Env& env, const TrainSchedule& schedule, std::uint64_t seed) {
   std::uint64_t episode = 0;
   toy::Observation obs = env.reset(seed * 1000 + episode);
   ActingState acting;
@@ -87,7 +88,7 @@ EpisodeSummary evaluate_policy(toy::Env& env, int episodes, std::uint64_t seed, 
 }
 
 /// Deterministic episodes of the agent (no learning).
-inline EpisodeSummary evaluate(Agent& agent, toy::Env& env, int episodes, std::uint64_t seed) {
+inline EpisodeSummary evaluate(Wcsac& agent, toy::Env& env, int episodes, std::uint64_t seed) {
   ActingState acting;
   return evaluate_policy(
       env, episodes, seed, [&] { acting.reset(); },

@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "algos/agent.h"
+#include "algos/wcsac.h"
 #include "algos/toy_envs.h"
 #include "experiments/cli.h"
 #include "gin/process.h"
@@ -53,7 +54,7 @@ gin::Config mlp_config(const std::string& name) {
   return c;
 }
 
-std::unique_ptr<Agent> filled_agent(const gin::Config& config, long steps) {
+std::unique_ptr<Wcsac> filled_agent(const gin::Config& config, long steps) {
   auto agent = make_agent(config);
   toy::InteractingTrafficToy env(24);
   std::uint64_t episode = 0;

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "algos/agent.h"
+#include "algos/wcsac.h"
 #include "gin/config.h"
 
 TEST(ShippedConfigs, EveryConfigBuildsItsAgent) {
@@ -15,7 +16,7 @@ TEST(ShippedConfigs, EveryConfigBuildsItsAgent) {
     // The HMM encoder needs a fitted model file (gin pretrain); its agent is tested in test_algos.
     if (config.model.encoder == gin::EncoderKind::hmm) continue;
     config.train.replay_size = 100;  // the agent allocates its replay; keep the test small
-    std::unique_ptr<gin::algos::Agent> agent;
+    std::unique_ptr<gin::algos::Wcsac> agent;
     EXPECT_NO_THROW(agent = gin::algos::make_agent(config)) << e.path();
     if (agent) EXPECT_EQ(agent->name(), gin::config::name_of(config.algo.name)) << e.path();
     ++count;

@@ -78,7 +78,7 @@ fs::path fresh_dir(const std::string& name) {
 std::map<std::string, torch::Tensor> policy_parameters(ga::Wcsac& agent) {
   std::map<std::string, torch::Tensor> out;
   int i = 0;
-  for (const torch::nn::Module* m : agent.policy_modules()) {
+  for (const torch::nn::Module* m : agent.networks->policy_modules()) {
     const std::string module = std::to_string(i++) + "." + m->name();
     for (const auto& p : m->named_parameters())
       out[module + "." + p.key()] = p.value().detach().clone();
@@ -123,7 +123,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST_P(ExportLiveComposition, FilesMatchTheTrainedAgentOnToyEpisodes) {
   const gin::Config config = live_config(GetParam());
   auto agent = ga::make_agent(config);
-  auto* gin_agent = dynamic_cast<ga::Wcsac*>(agent.get());
+  auto* gin_agent = agent.get();
   ASSERT_NE(gin_agent, nullptr);
   const bool with_predictor = gin_agent->has_predictor();
   const auto initial = policy_parameters(*gin_agent);
