@@ -1,5 +1,5 @@
-# gin::algos: SAC, WCSAC, GIN agents, their numeric helpers and the in-tree toy environments
-# used by the learning tests. Sources are globbed.
+# gin::algos: the agent (SAC, WCSAC and GIN compositions), its components and numeric helpers,
+# offline predictor training and the Gaussian HMM. Sources are globbed.
 file(GLOB GIN_ALGOS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(gin_algos ${GIN_ALGOS_SOURCES})
 add_library(gin::algos ALIAS gin_algos)

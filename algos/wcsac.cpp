@@ -18,6 +18,7 @@
 #include "algos/wcsac_math.h"
 #include "gin/error.h"
 #include "gin/io/atomic_file.h"
+#include "gin/options/compositions.h"
 #include "gin/seed.h"
 
 namespace gin::algos {
@@ -28,28 +29,14 @@ torch::Tensor name_tensor(const std::string& name) {
   return torch::tensor(chars);
 }
 
-bool single_frame(const AlgoOptions& algo) {
-  return algo.name == AlgoKind::sac || algo.name == AlgoKind::wcsac;
-}
-
-/// The composition's name; throws ConfigError for what the table in wcsac.h does not have
-/// (gin/config.cpp rejects these when a file is read; options built in code land here).
+/// The composition's name (gin/options/compositions.h); throws ConfigError for a pair the table
+/// does not have (the configuration reader refuses those; options built in code land here).
 std::string composition_name(const AgentOptions& o) {
-  const EncoderKind encoder = o.model.encoder;
-  if (single_frame(o.algo)) {
-    if (encoder != EncoderKind::none)
-      throw ConfigError(std::string("algo.name ") + config::name_of(o.algo.name) +
-                        " uses the single-frame state: model.encoder must be 'none' (got '" +
-                        config::name_of(encoder) +
-                        "'); for an encoder use algo.name gin with algo.cost_constraint " +
-                        (o.algo.name == AlgoKind::sac ? "false" : "true"));
-    return config::name_of(o.algo.name);
-  }
-  if (encoder == EncoderKind::hmm) return "gin-hmm";
-  if (encoder == EncoderKind::none)
-    throw ConfigError(
-        "algo.name gin needs model.encoder social, vgru, random_noise or hmm (got 'none')");
-  return "gin";
+  const char* name = gin::composition_name(o.algo.name, o.model.encoder);
+  if (name == nullptr)
+    throw ConfigError("model.encoder: " +
+                      composition_problem(o.algo.name, o.model.encoder).encoder_message);
+  return name;
 }
 
 GaussianHmm read_hmm(const AgentOptions& o) {
@@ -126,12 +113,12 @@ Wcsac::Wcsac(const AgentOptions& options)
           at::make_generator<at::CPUGeneratorImpl>(derive_seed(options.seed, "explore"))) {
   const auto& algo = options_.algo;
   const auto& model = options_.model;
-  const int history = single_frame(algo) ? 1 : options_.features.history;
+  const int history = single_frame_state(algo.name) ? 1 : options_.features.history;
 
   // The state encoder (and, for GIN, the predictor sharing its encoder).
   modules::ContextEncoder encoder{nullptr};
   modules::TrajectoryDecoder decoder{nullptr};
-  if (single_frame(algo)) {
+  if (single_frame_state(algo.name)) {
     state_encoder_ = single_frame_encoder(model.scale_inputs);
   } else if (model.encoder == EncoderKind::hmm) {
     state_encoder_ = hmm_state_encoder(read_hmm(options_), history);

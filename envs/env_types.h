@@ -3,11 +3,15 @@
 /// staged scenarios, the fault test hook. Shared by the environment facade (envs/navigation_env.h),
 /// the in-process simulation (envs/sumo/in_process_env.h) and the worker protocol
 /// (envs/worker_protocol.h). No libsumo here.
+///
+/// visit() lists a struct's fields once, in order, for the worker protocol (envs/worker_codec.h:
+/// it writes, reads and fingerprints them): a field added to a struct goes into its visit() too.
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "gin/config_rules.h"
 #include "gin/features/path_tracking.h"
 #include "gin/metrics.h"
 #include "gin/scene.h"
@@ -24,6 +28,14 @@ struct Observation {
   std::array<double, features::kPathFeatureCount> path_features{};
   double route_progress = 0.0;  ///< m along the route of the ego's projection
   std::int64_t leader_id = -1;  ///< the route leader's id, -1 when there is none
+
+  template <class V>
+  void visit(V& v) {
+    v("frame", frame);
+    v("path_features", path_features);
+    v("route_progress", route_progress);
+    v("leader_id", leader_id);
+  }
 };
 
 /// Why and how the step ended. Reasons: "" (running), "goal", "collision", "off_carriageway"
@@ -47,6 +59,21 @@ struct StepInfo {
   std::string error;                 ///< SUMO's message ("sim_error")
 
   bool success() const { return reason == "goal"; }
+
+  template <class V>
+  void visit(V& v) {
+    v("reason", reason);
+    v("route_progress", route_progress);
+    v("route_length", route_length);
+    v("step", step);
+    v("time", time);
+    v("collision_speed", collision_speed);
+    v("collision_with", collision_with);
+    v("sumo_only_contact", sumo_only_contact);
+    v("in_junction", in_junction);
+    v("npc_collisions", npc_collisions);
+    v("error", error);
+  }
 };
 
 struct StepResult {
@@ -56,6 +83,16 @@ struct StepResult {
   bool terminated = false;  ///< goal, collision, off_carriageway, off_region
   bool truncated = false;   ///< time_limit, sim_error (bootstrap through these)
   StepInfo info;
+
+  template <class V>
+  void visit(V& v) {
+    v("observation", observation);
+    v("reward", reward);
+    v("cost", cost);
+    v("terminated", terminated);
+    v("truncated", truncated);
+    v("info", info);
+  }
 };
 
 /// Adds one step to an episode's summary: reward, cost (plus extra_cost, e.g. GIN's auxiliary
@@ -74,6 +111,18 @@ struct NpcSpec {
   double hold_until = -1.0;        ///< ... until this time (s), then it drives; < 0: all along
   double max_speed = 0.0;          ///< m/s it drives at most; 0: the lane's limit x speed factor
   std::vector<std::string> route;  ///< edges to drive; empty: the lane's edge only
+
+  template <class V>
+  void visit(V& v) {
+    v("lane", lane);
+    v("pos", pos);
+    v("speed", speed);
+    v("lane_changes", lane_changes);
+    v("hold", hold);
+    v("hold_until", hold_until);
+    v("max_speed", max_speed);
+    v("route", route);
+  }
 };
 
 /// A staged episode (tests, demonstrations): fixed route and ego start, chosen NPCs.
@@ -87,6 +136,19 @@ struct ScenarioSpec {
   double ego_yaw_offset = 0.0;           ///< rad relative to the path heading at reset
   std::vector<NpcSpec> npcs;
   bool random_npcs = false;  ///< also keep env.npc_count random NPCs around the ego
+
+  template <class V>
+  void visit(V& v) {
+    v("route_edges", route_edges);
+    v("start_lane", start_lane);
+    v("start_pos", start_pos);
+    v("route_length", route_length);
+    v("ego_speed", ego_speed);
+    v("ego_lateral_offset", ego_lateral_offset);
+    v("ego_yaw_offset", ego_yaw_offset);
+    v("npcs", npcs);
+    v("random_npcs", random_npcs);
+  }
 };
 
 /// Test hook for the reliability work: makes the given step of the episode fail.
@@ -94,6 +156,18 @@ enum class FaultKind {
   kSumoError,  ///< behaves like SUMO raising: the step ends truncated, reason "sim_error"
   kThrow,      ///< step() throws gin::SimulationError to the caller
 };
+
+}  // namespace gin::envs
+
+namespace gin::config {
+template <>
+struct Names<envs::FaultKind> {
+  static constexpr std::array<std::pair<envs::FaultKind, const char*>, 2> entries{
+      {{envs::FaultKind::kSumoError, "sumo_error"}, {envs::FaultKind::kThrow, "throw"}}};
+};
+}  // namespace gin::config
+
+namespace gin::envs {
 
 /// The built-in default map (data/maps/default.net.xml of the source tree).
 std::string default_net_file();

@@ -3,14 +3,11 @@
 // reset, step, npc_states and inject_fault cross to the worker.
 #include "envs/navigation_env.h"
 
-#include "envs/probes.h"
-
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
-#include <fstream>
 
 #include "envs/worker_process.h"
 #include "envs/worker_protocol.h"
@@ -86,17 +83,10 @@ T expect(const protocol::Message& m) {
 
 }  // namespace
 
-std::string NavigationEnv::default_net_file() { return envs::default_net_file(); }
-
 NavigationEnv::NavigationEnv(const EnvOptions& options, std::uint64_t root_seed,
                              SimulatorOptions simulator, Start start)
-    : simulator_(std::move(simulator)), options_(options), root_seed_(root_seed) {
-  GIN_CHECK(options_.dt > 0.0, "env.dt must be positive, got " << options_.dt);
-  net_file_ = !options_.net_file.empty()          ? options_.net_file
-              : options_.probe != ProbeKind::none ? probe_net_file()
-                                                  : default_net_file();
-  if (!std::ifstream(net_file_).good())
-    throw DataError("env.net_file: cannot read the SUMO network '" + net_file_ + "'");
+    : Env(options, root_seed), simulator_(std::move(simulator)) {
+  net_file_ = readable_net_file(options_);
   worker_program_ = simulator_.gui
                         ? find_worker_program(simulator_.worker_program, kTraciWorkerVariable,
                                               kTraciWorkerName, GIN_ENV_WORKER_TRACI_PATH)
@@ -151,7 +141,7 @@ void NavigationEnv::receive_start() {
     lane_shapes_ = network_->lane_shapes();
   }
   worker_ = std::move(worker);
-  if (pending_fault_step_ >= 0) inject_fault(pending_fault_step_, pending_fault_kind_);
+  if (pending_fault_step_ >= 0) arm_fault(pending_fault_step_, pending_fault_kind_);
 }
 
 Observation NavigationEnv::reset(std::uint64_t seed) {
@@ -252,7 +242,7 @@ std::vector<AgentState> NavigationEnv::npc_states() const {
       .npcs;
 }
 
-void NavigationEnv::inject_fault(int at_step, FaultKind kind) {
+void NavigationEnv::arm_fault(int at_step, FaultKind kind) {
   if (!worker_ || !worker_->alive()) {
     pending_fault_step_ = at_step;
     pending_fault_kind_ = kind;

@@ -59,10 +59,7 @@
 #include <string>
 #include <vector>
 
-#include "envs/env_types.h"
-#include "envs/road_network.h"
-#include "gin/features/path_tracking.h"
-#include "gin/options/env.h"
+#include "envs/env.h"
 
 namespace gin::envs {
 
@@ -85,7 +82,12 @@ struct SimulatorOptions {
   bool gui = false;
 };
 
-class NavigationEnv {
+/// The Env API (envs/env.h) over the simulator process. Beyond it: reset() and step() also
+/// throw gin::SimulationError when the simulator process is lost (a reset replaces a lost
+/// process and tries once more first; after a step the episode is then over: reset() next);
+/// npc_states() asks the simulator (empty when none runs); inject_fault() arms the running
+/// simulator, or the next one started, and is lost with it if it dies first.
+class NavigationEnv final : public Env {
  public:
   /// Starts the simulator process, which loads the network (env.net_file, or
   /// default_net_file() when empty) and checks options. Throws gin::DataError when the network
@@ -98,21 +100,11 @@ class NavigationEnv {
                          SimulatorOptions simulator = {}, Start start = Start::kWait);
   /// The second half of a deferred start (a no-op otherwise); throws as the constructor does.
   void finish_start();
-  ~NavigationEnv();
-  NavigationEnv(const NavigationEnv&) = delete;
-  NavigationEnv& operator=(const NavigationEnv&) = delete;
+  ~NavigationEnv() override;
 
-  /// Starts an episode: fresh SUMO run seeded from derive_seed(derive_seed(root_seed, "env"),
-  /// seed), random route, ego at the route start (speed 0), env.npc_count NPCs.
-  Observation reset(std::uint64_t seed);
-  /// Starts a staged episode (see ScenarioSpec).
-  Observation reset(std::uint64_t seed, const ScenarioSpec& scenario);
-  /// Both resets throw gin::SimulationError when SUMO fails (a lost simulator process is
-  /// replaced and the reset tried once more first).
-  /// action [acc, steer] in [-1, 1]^2 (clipped; see envs/ego_model.h). Throws gin::Error when
-  /// called before reset() or after the episode ended, gin::SimulationError when the simulator
-  /// process is lost (the episode is then over: reset() next).
-  StepResult step(const std::array<double, 2>& action);
+  Observation reset(std::uint64_t seed) override;
+  Observation reset(std::uint64_t seed, const ScenarioSpec& scenario) override;
+  StepResult step(const std::array<double, 2>& action) override;
 
   /// reset() and step() in two halves, so that several environments compute at once (send to
   /// each, then receive from each; envs/env_pool.h). Between a send and its receive only the
@@ -124,41 +116,16 @@ class NavigationEnv {
   void send_step(const std::array<double, 2>& action);
   StepResult receive_step();
 
-  /// The global path of the current episode (lane centre lines, start to goal).
-  const Polyline& route() const { return route_path_.points(); }
-  const features::Path& route_path() const { return route_path_; }
-  /// The current episode's route edges.
-  const std::vector<std::string>& route_edges() const { return route_edges_; }
-  /// Every lane's centre line and width (normal and junction internal lanes), for rendering.
-  const std::vector<LaneShape>& lane_shapes() const { return lane_shapes_; }
-  const RoadNetwork& network() const { return *network_; }
-  const EnvOptions& options() const { return options_; }
-  const std::string& net_file() const { return net_file_; }
-  /// Steps taken in the current episode.
-  int episode_step() const { return step_count_; }
-  bool episode_done() const { return done_; }
-  /// Last observation (after reset() or step()).
-  const Observation& last_observation() const { return last_obs_; }
-  /// Number of NPCs in the simulation (inserted, not yet arrived) after the last reset/step.
-  int live_npc_count() const { return live_npcs_; }
-  /// Every NPC in the simulation (not only those within the sensor range), sorted by id; asks
-  /// the simulator (empty when none runs).
-  std::vector<AgentState> npc_states() const;
-
-  /// Test hook: step number `at_step` (1 = the first step after reset) of the next episodes
-  /// fails once as `kind` says. A negative value disarms it. Armed in the running simulator
-  /// (or the next one started); lost with it if it dies first.
-  void inject_fault(int at_step, FaultKind kind = FaultKind::kSumoError);
+  int live_npc_count() const override { return live_npcs_; }
+  std::vector<AgentState> npc_states() const override;
 
   /// The simulator process's pid, -1 while none runs (tests, diagnostics).
   int simulator_pid() const;
   /// Simulator processes started so far (1 after construction; +1 per replacement).
   int simulator_starts() const { return starts_; }
 
-  /// The built-in default map (data/maps/default.net.xml of the source tree).
-  static std::string default_net_file();
-
  private:
+  void arm_fault(int at_step, FaultKind kind) override;
   void start_simulator();
   void send_start();           ///< launches the simulator process and sends its start-up request
   void receive_start();        ///< waits for its ready reply (the road network on the first start)
@@ -172,17 +139,6 @@ class NavigationEnv {
   int live_npcs_ = 0;
   int pending_fault_step_ = -1;
   FaultKind pending_fault_kind_ = FaultKind::kSumoError;
-
-  EnvOptions options_;
-  std::uint64_t root_seed_;
-  std::string net_file_;
-  std::unique_ptr<RoadNetwork> network_;
-  std::vector<LaneShape> lane_shapes_;
-  features::Path route_path_;
-  std::vector<std::string> route_edges_;
-  Observation last_obs_;
-  int step_count_ = 0;
-  bool done_ = true;
 };
 
 }  // namespace gin::envs

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <utility>
 
 #include "gin/error.h"
@@ -114,60 +115,136 @@ std::vector<LaneShape> RoadNetwork::lane_shapes() const {
   return out;
 }
 
-LanePath RoadNetwork::lane_path(const std::vector<std::string>& route, double start_pos,
-                                int preferred_start_lane) const {
-  GIN_CHECK(!route.empty(), "lane_path of an empty route");
-  const std::size_t n = route.size();
-  std::vector<int> edge(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    edge[i] = edge_index(route[i]);
-    if (edge[i] < 0 || !edges_[edge[i]].drivable)
+namespace {
+
+constexpr int kUnreachable = std::numeric_limits<int>::max() / 4;
+
+/// The route's edges as indices; throws gin::DataError for an unknown or undrivable edge.
+std::vector<int> route_edge_indices(const RoadNetwork& net, const std::vector<std::string>& route) {
+  std::vector<int> edge(route.size());
+  for (std::size_t i = 0; i < route.size(); ++i) {
+    edge[i] = net.edge_index(route[i]);
+    if (edge[i] < 0 || !net.edges()[edge[i]].drivable)
       throw DataError("route edge '" + route[i] + "' is not a drivable edge of the network");
   }
-  constexpr int kInf = std::numeric_limits<int>::max() / 4;
-  // cost[i][k]: fewest lane changes from arriving on lane k of edge i to the route's end.
-  // choice[i][k]: (departing lane position on edge i, link index on that lane).
-  std::vector<std::vector<int>> cost(n);
-  std::vector<std::vector<std::pair<int, int>>> choice(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    cost[i].assign(edges_[edge[i]].lanes.size(), kInf);
-    choice[i].assign(edges_[edge[i]].lanes.size(), {-1, -1});
-  }
-  for (std::size_t k = 0; k < cost[n - 1].size(); ++k)
-    if (lanes_[edges_[edge[n - 1]].lanes[k]].drivable) cost[n - 1][k] = 0;
-  for (std::size_t ii = n - 1; ii-- > 0;) {
-    const EdgeInfo& e = edges_[edge[ii]];
-    const EdgeInfo& next = edges_[edge[ii + 1]];
-    for (std::size_t k = 0; k < e.lanes.size(); ++k) {
-      if (!lanes_[e.lanes[k]].drivable) continue;
-      for (std::size_t d = 0; d < e.lanes.size(); ++d) {
-        const LaneInfo& depart = lanes_[e.lanes[d]];
-        if (!depart.drivable) continue;
-        const int change = k == d ? 0 : std::abs(static_cast<int>(k) - static_cast<int>(d));
-        for (std::size_t li = 0; li < depart.links.size(); ++li) {
-          const int to = depart.links[li].to_lane;
-          if (lanes_[to].edge != edge[ii + 1]) continue;
-          const auto pos = std::find(next.lanes.begin(), next.lanes.end(), to) - next.lanes.begin();
-          if (cost[ii + 1][pos] >= kInf) continue;
-          const int c = change + cost[ii + 1][pos];
-          if (c < cost[ii][k]) {
-            cost[ii][k] = c;
-            choice[ii][k] = {static_cast<int>(d), static_cast<int>(li)};
-          }
+  return edge;
+}
+
+/// The fewest lane changes along a route, by dynamic programming from its end.
+struct LaneChangePlan {
+  /// cost[i][k]: fewest lane changes from arriving on lane k of edge i to the route's end.
+  std::vector<std::vector<int>> cost;
+  /// choice[i][k]: (departing lane position on edge i, link index on that lane).
+  std::vector<std::vector<std::pair<int, int>>> choice;
+};
+
+/// Fills plan row `i` from row i + 1: each arrival lane k of edge i departs from lane d (|k - d|
+/// changes) over a link into a lane of edge i + 1.
+void plan_edge(const RoadNetwork& net, const std::vector<int>& edge, std::size_t i,
+               LaneChangePlan& plan) {
+  const auto& lanes = net.lanes();
+  const EdgeInfo& e = net.edges()[edge[i]];
+  const EdgeInfo& next = net.edges()[edge[i + 1]];
+  for (std::size_t k = 0; k < e.lanes.size(); ++k) {
+    if (!lanes[e.lanes[k]].drivable) continue;
+    for (std::size_t d = 0; d < e.lanes.size(); ++d) {
+      const LaneInfo& depart = lanes[e.lanes[d]];
+      if (!depart.drivable) continue;
+      const int change = k == d ? 0 : std::abs(static_cast<int>(k) - static_cast<int>(d));
+      for (std::size_t li = 0; li < depart.links.size(); ++li) {
+        const int to = depart.links[li].to_lane;
+        if (lanes[to].edge != edge[i + 1]) continue;
+        const auto pos = std::find(next.lanes.begin(), next.lanes.end(), to) - next.lanes.begin();
+        if (plan.cost[i + 1][pos] >= kUnreachable) continue;
+        const int c = change + plan.cost[i + 1][pos];
+        if (c < plan.cost[i][k]) {
+          plan.cost[i][k] = c;
+          plan.choice[i][k] = {static_cast<int>(d), static_cast<int>(li)};
         }
       }
     }
   }
-  const EdgeInfo& first = edges_[edge[0]];
+}
+
+LaneChangePlan plan_lane_changes(const RoadNetwork& net, const std::vector<int>& edge) {
+  const std::size_t n = edge.size();
+  LaneChangePlan plan;
+  plan.cost.resize(n);
+  plan.choice.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    plan.cost[i].assign(net.edges()[edge[i]].lanes.size(), kUnreachable);
+    plan.choice[i].assign(net.edges()[edge[i]].lanes.size(), {-1, -1});
+  }
+  const EdgeInfo& last = net.edges()[edge[n - 1]];
+  for (std::size_t k = 0; k < plan.cost[n - 1].size(); ++k)
+    if (net.lanes()[last.lanes[k]].drivable) plan.cost[n - 1][k] = 0;
+  for (std::size_t ii = n - 1; ii-- > 0;) plan_edge(net, edge, ii, plan);
+  return plan;
+}
+
+/// The first edge's lane (position in its lane list) with the fewest changes, the one nearest
+/// `preferred` (a SUMO lane index) among equals; -1 when none reaches the end.
+int best_start_lane(const RoadNetwork& net, const EdgeInfo& first, const std::vector<int>& cost,
+                    int preferred) {
   int best = -1;
   for (std::size_t k = 0; k < first.lanes.size(); ++k) {
-    if (cost[0][k] >= kInf) continue;
-    const int dist = std::abs(lanes_[first.lanes[k]].index - preferred_start_lane);
-    if (best < 0 || cost[0][k] < cost[0][best] ||
-        (cost[0][k] == cost[0][best] &&
-         dist < std::abs(lanes_[first.lanes[best]].index - preferred_start_lane)))
+    if (cost[k] >= kUnreachable) continue;
+    const int dist = std::abs(net.lanes()[first.lanes[k]].index - preferred);
+    if (best < 0 || cost[k] < cost[best] ||
+        (cost[k] == cost[best] &&
+         dist < std::abs(net.lanes()[first.lanes[best]].index - preferred)))
       best = static_cast<int>(k);
   }
+  return best;
+}
+
+/// Appends lane `lane_a`'s shape `a` from s0 on, blending into lane `lane_b`'s shape `b` over the
+/// middle half of what is left of the edge, sampling both at the same fraction of their lengths.
+void append_lane_change(LanePath& path, const Polyline& a, const Polyline& b, double s0, int lane_a,
+                        int lane_b) {
+  const double edge_begin = polyline_length(path.points);
+  const double la = polyline_length(a);
+  const double lb = polyline_length(b);
+  const double f0 = s0 / la;
+  const double fb0 = f0 + kBlendStart * (1.0 - f0);
+  const double fb1 = f0 + kBlendEnd * (1.0 - f0);
+  const int samples =
+      std::max(2, static_cast<int>(std::ceil(la * (1.0 - f0) / kBlendSampleSpacing)));
+  Polyline blended;
+  for (int k = 0; k <= samples; ++k) {
+    const double f = f0 + (1.0 - f0) * k / samples;
+    const double w = smoothstep((f - fb0) / (fb1 - fb0));
+    const Vec2 pa = point_along(a, f * la);
+    const Vec2 pb = point_along(b, f * lb);
+    blended.push_back({(1.0 - w) * pa.x + w * pb.x, (1.0 - w) * pa.y + w * pb.y});
+  }
+  append_points(path.points, blended);
+  const double edge_end = polyline_length(path.points);
+  const double mid = edge_begin + 0.5 * (kBlendStart + kBlendEnd) * (edge_end - edge_begin);
+  path.lane_spans.push_back({edge_begin, mid, lane_a});
+  path.lane_spans.push_back({mid, edge_end, lane_b});
+}
+
+/// Appends the junction internal lanes `link` crosses.
+void append_junction(LanePath& path, const RoadNetwork& net, const LaneLink& link) {
+  for (int v : link.via) {
+    const double begin = polyline_length(path.points);
+    append_points(path.points, net.lanes()[v].shape);
+    path.internal_spans.push_back({begin, polyline_length(path.points)});
+    path.lane_spans.push_back({begin, polyline_length(path.points), v});
+  }
+}
+
+}  // namespace
+
+LanePath RoadNetwork::lane_path(const std::vector<std::string>& route, double start_pos,
+                                int preferred_start_lane) const {
+  GIN_CHECK(!route.empty(), "lane_path of an empty route");
+  const std::size_t n = route.size();
+  const std::vector<int> edge = route_edge_indices(*this, route);
+  const LaneChangePlan plan = plan_lane_changes(*this, edge);
+  const EdgeInfo& first = edges_[edge[0]];
+  const int best = best_start_lane(*this, first, plan.cost[0], preferred_start_lane);
   if (best < 0)
     throw DataError("route " + route.front() + " -> " + route.back() +
                     ": consecutive edges are not connected for passenger cars");
@@ -175,51 +252,25 @@ LanePath RoadNetwork::lane_path(const std::vector<std::string>& route, double st
   LanePath path;
   path.edges = route;
   path.start_lane = first.lanes[best];
-  path.lane_changes = cost[0][best];
+  path.lane_changes = plan.cost[0][best];
   int arrive = best;
   for (std::size_t i = 0; i < n; ++i) {
     const EdgeInfo& e = edges_[edge[i]];
     const double s0 = i == 0 ? start_pos : 0.0;
     const bool last = i + 1 == n;
-    const int depart = last ? arrive : choice[i][arrive].first;
+    const int depart = last ? arrive : plan.choice[i][arrive].first;
     const Polyline& a = lanes_[e.lanes[arrive]].shape;
-    const double edge_begin = polyline_length(path.points);
     if (depart == arrive) {
+      const double edge_begin = polyline_length(path.points);
       append_points(path.points, cut_polyline(a, s0, polyline_length(a)));
       path.lane_spans.push_back({edge_begin, polyline_length(path.points), e.lanes[arrive]});
     } else {
-      // Blend from the arrival lane's centre line to the departure lane's over the middle half
-      // of what is left of the edge, sampling both at the same fraction of their lengths.
-      const Polyline& b = lanes_[e.lanes[depart]].shape;
-      const double la = polyline_length(a);
-      const double lb = polyline_length(b);
-      const double f0 = s0 / la;
-      const double fb0 = f0 + kBlendStart * (1.0 - f0);
-      const double fb1 = f0 + kBlendEnd * (1.0 - f0);
-      const int samples =
-          std::max(2, static_cast<int>(std::ceil(la * (1.0 - f0) / kBlendSampleSpacing)));
-      Polyline blended;
-      for (int k = 0; k <= samples; ++k) {
-        const double f = f0 + (1.0 - f0) * k / samples;
-        const double w = smoothstep((f - fb0) / (fb1 - fb0));
-        const Vec2 pa = point_along(a, f * la);
-        const Vec2 pb = point_along(b, f * lb);
-        blended.push_back({(1.0 - w) * pa.x + w * pb.x, (1.0 - w) * pa.y + w * pb.y});
-      }
-      append_points(path.points, blended);
-      const double edge_end = polyline_length(path.points);
-      const double mid = edge_begin + 0.5 * (kBlendStart + kBlendEnd) * (edge_end - edge_begin);
-      path.lane_spans.push_back({edge_begin, mid, e.lanes[arrive]});
-      path.lane_spans.push_back({mid, edge_end, e.lanes[depart]});
+      append_lane_change(path, a, lanes_[e.lanes[depart]].shape, s0, e.lanes[arrive],
+                         e.lanes[depart]);
     }
     if (last) break;
-    const LaneLink& link = lanes_[e.lanes[depart]].links[choice[i][arrive].second];
-    for (int v : link.via) {
-      const double begin = polyline_length(path.points);
-      append_points(path.points, lanes_[v].shape);
-      path.internal_spans.push_back({begin, polyline_length(path.points)});
-      path.lane_spans.push_back({begin, polyline_length(path.points), v});
-    }
+    const LaneLink& link = lanes_[e.lanes[depart]].links[plan.choice[i][arrive].second];
+    append_junction(path, *this, link);
     const EdgeInfo& next = edges_[edge[i + 1]];
     arrive = static_cast<int>(std::find(next.lanes.begin(), next.lanes.end(), link.to_lane) -
                               next.lanes.begin());

@@ -2,6 +2,8 @@
 /// The road network as the environment needs it: lanes with shapes and connections (junction
 /// internal lanes included), read once from the running SUMO simulation, and lane-level paths
 /// along an edge route. Only from_simulation() needs libsumo (envs/sumo/road_network_sumo.cpp).
+/// visit() lists a struct's fields for the worker protocol (envs/worker_codec.h): a field added
+/// to LaneLink, LaneInfo or EdgeInfo goes into its visit() too.
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -23,6 +25,12 @@ struct LaneShape {
 struct LaneLink {
   int to_lane = -1;      ///< index into RoadNetwork::lanes()
   std::vector<int> via;  ///< internal lanes crossed, in order (may be empty)
+
+  template <class V>
+  void visit(V& v) {
+    v("to_lane", to_lane);
+    v("via", via);
+  }
 };
 
 struct LaneInfo {
@@ -35,6 +43,19 @@ struct LaneInfo {
   bool internal = false;
   bool drivable = false;        ///< allows SUMO's vehicle class "passenger"
   std::vector<LaneLink> links;  ///< only for drivable non-internal lanes
+
+  template <class V>
+  void visit(V& v) {
+    v("id", id);
+    v("edge", edge);
+    v("index", index);
+    v("shape", shape);
+    v("width", width);
+    v("length", length);
+    v("internal", internal);
+    v("drivable", drivable);
+    v("links", links);
+  }
 };
 
 struct EdgeInfo {
@@ -42,6 +63,14 @@ struct EdgeInfo {
   std::vector<int> lanes;  ///< lane indices, by SUMO lane index
   bool internal = false;
   bool drivable = false;  ///< has a drivable lane and is not internal
+
+  template <class V>
+  void visit(V& v) {
+    v("id", id);
+    v("lanes", lanes);
+    v("internal", internal);
+    v("drivable", drivable);
+  }
 };
 
 /// Axis-aligned bounds in metres.

@@ -2,19 +2,25 @@
 /// The binary messages between the learner (gin::envs::NavigationEnv) and its simulator worker
 /// process (gin-env-worker, envs/worker/gin_env_worker.cpp), which owns libsumo.
 ///
-/// Every message is a 12-byte header and a payload:
+/// Every message is a 16-byte header and a payload:
 ///
-///   offset 0  u32  magic  kMagic ("GINW" in memory order)
-///   offset 4  u16  version  kVersion (both ends come from the same build; a mismatch is refused)
-///   offset 6  u16  type  MessageType
-///   offset 8  u32  payload length in bytes (at most kMaxPayloadBytes)
+///   offset 0   u32  magic  kMagic ("GINW" in memory order)
+///   offset 4   u16  version  kVersion: this header's layout and the field encoding
+///   offset 6   u16  type  MessageType
+///   offset 8   u32  payload length in bytes (at most kMaxPayloadBytes)
+///   offset 12  u32  schema  schema_id(): the fingerprint of every message's fields
 ///
-/// Payload fields are written in declaration order in the machine's byte order (both processes
-/// run on one machine): integers as fixed-width values, doubles as their 8 bytes (bit-exact, so
-/// an episode through the worker equals one in-process), bools as one byte 0/1, strings as a u32
-/// length and the bytes, lists as a u32 count and the elements. Readers check every length
-/// against the bytes left and throw ProtocolError naming the message, the field and what was
-/// expected; trailing bytes are an error too.
+/// The payload is the message's fields as its visit() lists them, encoded as envs/worker_codec.h
+/// says (doubles as their 8 bytes, bit-exact, so an episode through the worker equals one
+/// in-process; every length checked; errors name the message and the field's path; trailing
+/// bytes are an error too).
+///
+/// The rule for changing a message: edit its fields and its visit() (or the visit() of the
+/// struct it carries, envs/env_types.h, envs/road_network.h, EnvOptions) and nothing else. The
+/// schema fingerprint is computed from those lists (names, types, order, enum names and values,
+/// message types), so two ends built from different field lists refuse each other's first
+/// message in one line ("worker protocol schema ..., expected ..."). kVersion changes only when
+/// this header or the encoding of a field type (envs/worker_codec.h) changes.
 ///
 /// Conversation: the learner sends a request and waits for exactly one reply; the worker never
 /// speaks first. Init -> Ready | Error; Reset -> ResetDone | Error; Step -> StepDone | Error;
@@ -23,19 +29,20 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "envs/env_types.h"
 #include "envs/road_network.h"
-#include "gin/error.h"
+#include "envs/worker_codec.h"
 #include "gin/options/env.h"
 
 namespace gin::envs::protocol {
 
 inline constexpr std::uint32_t kMagic = 0x574E4947u;  // bytes 'G' 'I' 'N' 'W' little-endian
-/// 5: observations carry F_k with the leader block and the leader's id (4 had F_k only).
-inline constexpr std::uint16_t kVersion = 5;
-inline constexpr std::size_t kHeaderBytes = 12;
+/// The byte format (header layout and field encoding); message contents are the schema's.
+inline constexpr std::uint16_t kVersion = 7;
+inline constexpr std::size_t kHeaderBytes = 16;
 /// Largest payload accepted (the Ready message carries the whole road network: about 0.2 MB
 /// for the default map).
 inline constexpr std::uint32_t kMaxPayloadBytes = 64u << 20;
@@ -59,19 +66,13 @@ enum class MessageType : std::uint16_t {
 /// "Init", "StepDone", ...; "unknown type N" for others.
 std::string message_name(std::uint16_t type);
 
-/// A message that does not follow this format (truncated, garbage, wrong type, wrong version).
-class ProtocolError : public SimulationError {
- public:
-  using SimulationError::SimulationError;
-};
-
 struct Header {
   MessageType type = MessageType::kAck;
   std::uint32_t length = 0;  ///< payload bytes
 };
 
-/// Checks magic, version, type and length of the first kHeaderBytes bytes of `bytes`; throws
-/// ProtocolError saying what was expected.
+/// Checks magic, version, schema, type and length of the first kHeaderBytes bytes of `bytes`;
+/// throws ProtocolError saying what was expected.
 Header parse_header(const char* bytes);
 
 /// One received message: its type and payload bytes.
@@ -87,18 +88,37 @@ struct InitRequest {
   static constexpr MessageType kType = MessageType::kInit;
   EnvOptions options;
   std::uint64_t root_seed = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("options", options);
+    v("root_seed", root_seed);
+  }
 };
 /// Worker -> learner: the simulation runs; the road network as the worker read it from SUMO.
 struct ReadyReply {
   static constexpr MessageType kType = MessageType::kReady;
   std::vector<LaneInfo> lanes;
   std::vector<EdgeInfo> edges;
+
+  template <class V>
+  void visit(V& v) {
+    v("lanes", lanes);
+    v("edges", edges);
+  }
 };
 struct ResetRequest {
   static constexpr MessageType kType = MessageType::kReset;
   std::uint64_t seed = 0;
   bool staged = false;  ///< false: a random episode (scenario ignored)
   ScenarioSpec scenario;
+
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed);
+    v("staged", staged);
+    v("scenario", scenario);
+  }
 };
 struct ResetReply {
   static constexpr MessageType kType = MessageType::kResetDone;
@@ -106,30 +126,66 @@ struct ResetReply {
   Polyline route;  ///< the global path's points
   std::vector<std::string> route_edges;
   std::int32_t live_npcs = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("observation", observation);
+    v("route", route);
+    v("route_edges", route_edges);
+    v("live_npcs", live_npcs);
+  }
 };
 struct StepRequest {
   static constexpr MessageType kType = MessageType::kStep;
   std::array<double, 2> action{};
+
+  template <class V>
+  void visit(V& v) {
+    v("action", action);
+  }
 };
 struct StepReply {
   static constexpr MessageType kType = MessageType::kStepDone;
   StepResult result;
   std::int32_t live_npcs = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("result", result);
+    v("live_npcs", live_npcs);
+  }
 };
 struct InjectFaultRequest {
   static constexpr MessageType kType = MessageType::kInjectFault;
   std::int32_t at_step = -1;
   FaultKind kind = FaultKind::kSumoError;
+
+  template <class V>
+  void visit(V& v) {
+    v("at_step", at_step);
+    v("kind", kind);
+  }
 };
 struct NpcStatesRequest {
   static constexpr MessageType kType = MessageType::kNpcStates;
+
+  template <class V>
+  void visit(V&) {}
 };
 struct NpcStatesReply {
   static constexpr MessageType kType = MessageType::kNpcList;
   std::vector<AgentState> npcs;
+
+  template <class V>
+  void visit(V& v) {
+    v("npcs", npcs);
+  }
 };
 struct AckReply {
   static constexpr MessageType kType = MessageType::kAck;
+
+  template <class V>
+  void visit(V&) {}
 };
 /// Worker -> learner: the request failed with an exception the learner rethrows as the same
 /// class; the worker stays usable.
@@ -138,85 +194,64 @@ struct ErrorReply {
   enum class Kind : std::uint8_t { kError = 0, kSimulation = 1, kData = 2, kConfig = 3 };
   Kind kind = Kind::kError;
   std::string message;
+
+  template <class V>
+  void visit(V& v) {
+    v("kind", kind);
+    v("message", message);
+  }
 };
+
+}  // namespace gin::envs::protocol
+
+namespace gin::config {
+template <>
+struct Names<envs::protocol::ErrorReply::Kind> {
+  using Kind = envs::protocol::ErrorReply::Kind;
+  static constexpr std::array<std::pair<Kind, const char*>, 4> entries{
+      {{Kind::kError, "error"},
+       {Kind::kSimulation, "simulation"},
+       {Kind::kData, "data"},
+       {Kind::kConfig, "config"}}};
+};
+}  // namespace gin::config
+
+namespace gin::envs::protocol {
+
+/// Every message, in the order the schema lists them.
+using Messages =
+    std::tuple<InitRequest, ReadyReply, ResetRequest, ResetReply, StepRequest, StepReply,
+               InjectFaultRequest, NpcStatesRequest, NpcStatesReply, AckReply, ErrorReply>;
+
+/// The schema of every message in Messages: its type number, name and schema_text().
+std::string protocol_schema_text();
+/// fingerprint(protocol_schema_text()): equal at both ends exactly when their messages have the
+/// same fields.
+std::uint64_t schema_fingerprint();
+/// schema_fingerprint() folded to the header's 32 bits.
+std::uint32_t schema_id();
 
 // ---- encoding --------------------------------------------------------------------------
 
-/// Appends fields to a message under construction.
-class Writer {
- public:
-  explicit Writer(MessageType type);
-  void u8(std::uint8_t v) { raw(&v, sizeof v); }
-  void u32(std::uint32_t v) { raw(&v, sizeof v); }
-  void i32(std::int32_t v) { raw(&v, sizeof v); }
-  void u64(std::uint64_t v) { raw(&v, sizeof v); }
-  void i64(std::int64_t v) { raw(&v, sizeof v); }
-  void f64(double v) { raw(&v, sizeof v); }
-  void boolean(bool v) { u8(v ? 1 : 0); }
-  void str(const std::string& s);
-  /// The whole message, header included (sets the length).
-  std::string finish() &&;
+/// The header of a `type` message with its length still 0 (finish_message sets it).
+void begin_message(Writer& w, MessageType type);
+/// The whole message, header included, with the header's length set.
+std::string finish_message(Writer&& w);
 
- private:
-  void raw(const void* p, std::size_t n);
-  std::string bytes_;
-};
-
-/// Reads fields of one message's payload; every read names the field it expects.
-class Reader {
- public:
-  Reader(const Message& m);
-  std::uint8_t u8(const char* field);
-  std::uint32_t u32(const char* field);
-  std::int32_t i32(const char* field);
-  std::uint64_t u64(const char* field);
-  std::int64_t i64(const char* field);
-  double f64(const char* field);
-  bool boolean(const char* field);
-  std::string str(const char* field);
-  /// A list's element count, checked against the bytes left (each element takes at least
-  /// `min_element_bytes`).
-  std::uint32_t count(const char* field, std::size_t min_element_bytes);
-  /// Throws when bytes are left over.
-  void finish() const;
-  [[noreturn]] void fail(const std::string& what) const;
-
- private:
-  void raw(void* out, std::size_t n, const char* field, const char* kind);
-  std::string name_;
-  const std::string& data_;
-  std::size_t pos_ = 0;
-};
-
-void write(Writer& w, const InitRequest& m);
-void write(Writer& w, const ReadyReply& m);
-void write(Writer& w, const ResetRequest& m);
-void write(Writer& w, const ResetReply& m);
-void write(Writer& w, const StepRequest& m);
-void write(Writer& w, const StepReply& m);
-void write(Writer& w, const InjectFaultRequest& m);
-void write(Writer& w, const NpcStatesRequest& m);
-void write(Writer& w, const NpcStatesReply& m);
-void write(Writer& w, const AckReply& m);
-void write(Writer& w, const ErrorReply& m);
-void read(Reader& r, InitRequest& m);
-void read(Reader& r, ReadyReply& m);
-void read(Reader& r, ResetRequest& m);
-void read(Reader& r, ResetReply& m);
-void read(Reader& r, StepRequest& m);
-void read(Reader& r, StepReply& m);
-void read(Reader& r, InjectFaultRequest& m);
-void read(Reader& r, NpcStatesRequest& m);
-void read(Reader& r, NpcStatesReply& m);
-void read(Reader& r, AckReply& m);
-void read(Reader& r, ErrorReply& m);
+/// Checks what the fields alone cannot: a ReadyReply's indices point into its lists (a garbage
+/// reply must not become an out-of-range access).
+void validate(Reader& r, const ReadyReply& m);
+template <class T>
+void validate(Reader&, const T&) {}
 
 /// The complete message (header and payload) for `m`.
 template <class T>
 std::string encode(const T& m) {
-  Writer w(T::kType);
-  write(w, m);
-  return std::move(w).finish();
+  Writer w;
+  begin_message(w, T::kType);
+  FieldWriter fields(w);
+  visit_struct(fields, const_cast<T&>(m));  // visit() takes the fields by reference; only read
+  return finish_message(std::move(w));
 }
 
 /// Decodes `m` as a T; throws ProtocolError when it is another type ("expected StepDone, got
@@ -226,9 +261,11 @@ T decode(const Message& m) {
   if (m.type != T::kType)
     throw ProtocolError("expected a " + message_name(static_cast<std::uint16_t>(T::kType)) +
                         " message, got " + message_name(static_cast<std::uint16_t>(m.type)));
-  Reader r(m);
+  Reader r(message_name(static_cast<std::uint16_t>(m.type)), m.payload);
   T out;
-  read(r, out);
+  FieldReader fields(r);
+  visit_struct(fields, out);
+  validate(r, out);
   r.finish();
   return out;
 }

@@ -22,14 +22,28 @@
 #include "gin/process.h"
 
 namespace gin::experiments {
+namespace {
 
-void setup_logging(const std::string& level, const std::string& log_file) {
+spdlog::level::level_enum spdlog_level(LogLevel level) {
+  switch (level) {
+    case LogLevel::trace: return spdlog::level::trace;
+    case LogLevel::debug: return spdlog::level::debug;
+    case LogLevel::info: return spdlog::level::info;
+    case LogLevel::warn: return spdlog::level::warn;
+    case LogLevel::error: return spdlog::level::err;
+  }
+  return spdlog::level::info;
+}
+
+}  // namespace
+
+void setup_logging(LogLevel level, const std::string& log_file) {
   std::vector<spdlog::sink_ptr> sinks;
   sinks.push_back(std::make_shared<spdlog::sinks::stderr_color_sink_mt>());
   if (!log_file.empty())
     sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file, false));
   auto logger = std::make_shared<spdlog::logger>("gin", sinks.begin(), sinks.end());
-  logger->set_level(spdlog::level::from_str(level));
+  logger->set_level(spdlog_level(level));
   logger->set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%^%l%$] %v");
   logger->flush_on(spdlog::level::info);
   spdlog::set_default_logger(logger);

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "gin/options/run.h"
+
 namespace CLI {
 class App;
 }
@@ -18,7 +20,7 @@ int run_cli(int argc, char** argv);
 
 /// Sets up spdlog for the executable: a console sink on stderr and, when `log_file` is not empty,
 /// a file sink. Library code never configures logging.
-void setup_logging(const std::string& level, const std::string& log_file = "");
+void setup_logging(LogLevel level, const std::string& log_file = "");
 
 /// Options shared by commands that read an experiment configuration.
 struct ConfigArgs {

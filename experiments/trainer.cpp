@@ -5,13 +5,10 @@
 // environment's step would be. With train.envs 1 this is the single-environment loop.
 #include "experiments/trainer.h"
 
-#include <unistd.h>
-
 #include <spdlog/spdlog.h>
 #include <torch/torch.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <random>
 #include <cstdlib>
@@ -24,6 +21,7 @@
 #include "envs/navigation_env.h"
 #include "envs/rule_driver.h"
 #include "experiments/signals.h"
+#include "experiments/trainer_state.h"
 #include "gin/error.h"
 #include "gin/fault.h"
 #include "gin/io/atomic_file.h"
@@ -33,8 +31,6 @@
 namespace gin::experiments {
 namespace fs = std::filesystem;
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 const std::vector<std::string> kTrainColumns = {"episode",         "step",
                                                 "return",          "cost",
@@ -49,11 +45,6 @@ const std::vector<std::string> kTrainColumns = {"episode",         "step",
                                                 "cvar_weight",     "beta",
                                                 "entropy",         "lr"};
 
-/// Progress lines into a log file or a pipe (stderr not a terminal): at most every 30 s, or at
-/// each 5 % of the run.
-constexpr double kLoggedProgressSeconds = 30.0;
-constexpr double kLoggedProgressShare = 0.05;
-
 /// The reward the loss test fault (GIN_FAULT_LOSS_STEP) writes: finite, so the replay takes it,
 /// and large enough for the critic loss to overflow.
 constexpr double kOverflowingReward = 1e38;
@@ -67,17 +58,6 @@ std::vector<std::string> eval_columns() {
   c.push_back("ade");
   c.push_back("fde");
   return c;
-}
-
-std::string format_duration(double seconds) {
-  if (!std::isfinite(seconds) || seconds < 0) return "?";
-  const long s = static_cast<long>(seconds);
-  char buf[32];
-  if (s >= 3600)
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
-  return buf;
 }
 
 std::string checkpoint_hint(const std::string& last_checkpoint) {
@@ -139,37 +119,10 @@ struct Trainer::TestFaults {
   }
 };
 
-/// One training environment: its episode so far and the agent's acting state for it.
-struct Trainer::Slot {
-  int env = 0;
-  long episode = 0;  ///< the episode it runs (or starts next, after an end)
-  algos::ActingState acting;
-  envs::Observation observation;
-  EpisodeSummary summary;
-  double aux_cost = 0.0;
-  std::unique_ptr<envs::RuleDriver> driver;  ///< train.warmup_policy rule: the warm-up's actor
-};
-
 struct Trainer::Taken {
   algos::ActResult act;
   envs::EnvPool::StepOutcome outcome;
   bool expert = false;  ///< the rule driver's warm-up action: a demonstration
-};
-
-/// What one run() keeps between steps.
-struct Trainer::Loop {
-  algos::UpdateStats stats;
-  /// The latest update with a prediction step (algo.prediction_every > 1 skips it in others).
-  double prediction_loss = 0.0, prediction_ade = 0.0;
-  EpisodeSummary last_episode;
-  double last_success = -1.0;
-  std::string last_checkpoint;
-  EvaluationResult last_eval;
-  long last_eval_step = -1, last_checkpoint_step = -1;
-  std::vector<int> to_reset;  ///< environments whose episode ended in this batch
-  Clock::time_point last_progress = Clock::now();
-  long last_progress_step = 0;
-  double smoothed_rate = -1.0;  ///< steps/s over recent progress windows
 };
 
 Trainer::Trainer(const Config& config, const RunDirectory& run_dir, bool resume)
@@ -274,84 +227,6 @@ void Trainer::start_episodes(const std::vector<int>& envs) {
     slot.summary = EpisodeSummary{};
     slot.aux_cost = 0.0;
   }
-}
-
-void Trainer::write_episode_row(Loop& loop, Slot& slot, const std::string& reason) {
-  EpisodeSummary& e = slot.summary;
-  const algos::UpdateStats& s = loop.stats;
-  e.reason = reason;
-  train_log_.append({std::to_string(slot.episode),
-                     std::to_string(state_.step),
-                     num(e.episode_return),
-                     num(e.cost),
-                     num(slot.aux_cost),
-                     num(e.distance),
-                     std::to_string(e.steps),
-                     e.success ? "1" : "0",
-                     e.collision ? "1" : "0",
-                     reason,
-                     num(s.q_loss),
-                     num(s.actor_loss),
-                     num(s.cost_mean_loss),
-                     num(s.cost_variance_loss),
-                     num(loop.prediction_loss),
-                     num(loop.prediction_ade),
-                     num(s.q_mean),
-                     num(s.qc_mean),
-                     num(s.cvar_mean),
-                     num(s.kappa),
-                     num(s.cvar_weight),
-                     num(s.beta),
-                     num(s.entropy),
-                     num(s.lr)});
-  state_.train_rows += 1;
-  state_.episode += 1;
-  loop.last_episode = e;
-}
-
-void Trainer::checkpoint(Loop& loop) {
-  state_.env_episodes.clear();
-  for (const auto& slot : slots_) state_.env_episodes.push_back(slot->episode);
-  write_checkpoint(run_.latest_checkpoint(), *agent_, state_, config_.train.save_replay);
-  loop.last_checkpoint_step = state_.step;
-  loop.last_checkpoint = run_.latest_checkpoint();
-  spdlog::info("checkpoint at step {} ({} transitions in the replay, {} updates) -> {}",
-               state_.step, agent_->replay().transitions(), agent_->updates(),
-               loop.last_checkpoint);
-}
-
-EvaluationResult Trainer::run_evaluation() {
-  if (!eval_pool_) {
-    envs::SimulatorOptions simulator;
-    simulator.log_file = (fs::path(run_.root) / "sumo.log").string();
-    eval_pool_ = std::make_unique<envs::EnvPool>(
-        config_.env, config_.seed, std::min(config_.train.envs, config_.eval.episodes), simulator);
-  }
-  const EvaluationResult r = evaluate(*agent_, *eval_pool_, config_, config_.eval.episodes);
-  std::vector<std::string> row{std::to_string(state_.step), std::to_string(r.metrics.episodes)};
-  for (const auto& [name, v] : metric_list(r.metrics)) {
-    row.push_back(num(v.mean));
-    row.push_back(num(v.std));
-  }
-  row.push_back(r.has_prediction ? num(r.ade) : "");
-  row.push_back(r.has_prediction && r.fde > 0 ? num(r.fde) : "");
-  eval_log_.append(row);
-  state_.eval_rows += 1;
-  spdlog::info("eval at step {}: {}{}{}; {}", state_.step, format_metrics_line(r.metrics),
-               r.has_prediction ? fmt::format(" ade={:.3f}", r.ade) : std::string(),
-               r.sim_error_episodes > 0
-                   ? fmt::format(" ({} episodes lost to sim_error)", r.sim_error_episodes)
-                   : std::string(),
-               format_collision_counts(count_collisions(r.episodes)));
-  const double success = r.metrics.success_rate.mean, distance = r.metrics.distance.mean;
-  if (success > state_.best_success ||
-      (success == state_.best_success && distance > state_.best_distance)) {
-    state_.best_success = success;
-    state_.best_distance = distance;
-    write_checkpoint(run_.best_checkpoint(), *agent_, state_, false);
-    spdlog::info("new best checkpoint: success {:.3f}, distance {:.1f} m", success, distance);
-  }
-  return r;
 }
 
 bool Trainer::end_episode(Loop& loop, Slot& slot) {
@@ -499,7 +374,7 @@ bool Trainer::step_environments(Loop& loop) {
   std::vector<algos::ActResult> acts = agent_->act(inputs, mode);
   // The rule driver replaces the uniform warm-up action; the agent acted all the same, so its
   // generator, its acting state and GIN's hazard cost are those of a uniform warm-up.
-  const bool expert = mode == algos::ActMode::kUniform && config_.train.warmup_policy == "rule";
+  const bool expert = mode == algos::ActMode::kUniform && config_.train.warmup_policy == WarmupPolicy::rule;
   if (expert)
     for (std::size_t i = 0; i < slots_.size(); ++i) acts[i].action = warmup_action(i);
   std::vector<envs::EnvPool::StepRequest> requests;
@@ -515,53 +390,6 @@ bool Trainer::step_environments(Loop& loop) {
   if (state_.step < config_.train.total_steps && !loop.to_reset.empty())
     start_episodes(loop.to_reset);
   return true;
-}
-
-void Trainer::log_progress(Loop& loop, bool force) {
-  const auto now = Clock::now();
-  const double window = std::chrono::duration<double>(now - loop.last_progress).count();
-  // Every progress_seconds on a terminal; into a file or a pipe at most every
-  // kLoggedProgressSeconds or each kLoggedProgressShare of the run, whichever comes first; and
-  // once at the last step (so that every run logs its rate).
-  const bool terminal = ::isatty(STDERR_FILENO) == 1;
-  const long total_steps = config_.train.total_steps;
-  const long share = std::max(1L, static_cast<long>(kLoggedProgressShare * total_steps));
-  const bool crossed_share = state_.step / share != loop.last_progress_step / share;
-  const double interval = terminal ? config_.log.progress_seconds
-                                   : std::max(config_.log.progress_seconds, kLoggedProgressSeconds);
-  if (!force && window < interval &&
-      !(!terminal && crossed_share && window >= config_.log.progress_seconds))
-    return;
-  const long total = config_.train.total_steps;
-  const double recent = (state_.step - loop.last_progress_step) / std::max(window, 1e-9);
-  loop.last_progress = now;
-  loop.last_progress_step = state_.step;
-  // The ETA follows the recent rate: the random phase before update_after runs two orders
-  // of magnitude faster than training, so a whole-run average would promise minutes.
-  loop.smoothed_rate = loop.smoothed_rate < 0 ? recent : 0.7 * loop.smoothed_rate + 0.3 * recent;
-  const double rate = loop.smoothed_rate;
-  spdlog::info(
-      "step {}/{} ({:.1f}%) {:.1f} steps/s ETA {} | episodes {} last return {:.2f} "
-      "cost {:.2f} {} | best eval success {:.2f}",
-      state_.step, total, 100.0 * state_.step / total, rate,
-      format_duration((total - state_.step) / std::max(rate, 1e-9)), state_.episode,
-      loop.last_episode.episode_return, loop.last_episode.cost,
-      loop.last_episode.reason.empty() ? "-" : loop.last_episode.reason,
-      std::max(0.0, loop.last_success));
-}
-
-void Trainer::finish(Loop& loop) {
-  for (auto& slot : slots_)  // the episodes the step budget cut
-    if (slot->summary.steps > 0) write_episode_row(loop, *slot, "budget_end");
-  EvaluationResult final_eval =
-      loop.last_eval_step == state_.step ? loop.last_eval : run_evaluation();
-  if (loop.last_checkpoint_step != state_.step) checkpoint(loop);
-  io::write_file_atomic(run_.eval_json(),
-                        evaluation_json(final_eval, state_.step, run_.latest_checkpoint()));
-  spdlog::info(
-      "training finished: {} steps, {} episodes, {} SUMO faults (episodes ended as "
-      "sim_error); run in {}",
-      state_.step, state_.episode, state_.sim_faults, run_.root);
 }
 
 bool Trainer::run() {

@@ -41,8 +41,8 @@ class Trainer {
   const RunnerState& state() const { return state_; }
 
  private:
-  struct Slot;        // one training environment's episode (trainer.cpp)
-  struct Loop;        // what one run() keeps between steps (trainer.cpp)
+  struct Slot;        // one training environment's episode (trainer_state.h)
+  struct Loop;        // what one run() keeps between steps (trainer_state.h)
   struct TestFaults;  // the GIN_FAULT_* settings (gin/fault.h) that apply to this run
   struct Taken;       // one environment's action and step outcome
 

@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "gin/error.h"
+#include "gin/options/compositions.h"
 
 namespace gin {
 namespace config {
@@ -372,30 +373,9 @@ struct CrossProblem {
 /// The rules that join sections, checked when the configuration is read so that `gin config`
 /// rejects what `gin train` would (make_agent relies on them).
 std::vector<CrossProblem> across_sections(const Config& c) {
-  std::vector<CrossProblem> problems;
-  const AlgoKind algo = c.algo.name;
-  const std::string algo_name = config::name_of(algo);
-  const std::string encoder = config::name_of(c.model.encoder);
-  const bool single_frame = algo == AlgoKind::sac || algo == AlgoKind::wcsac;
-  if (single_frame && c.model.encoder != EncoderKind::none) {
-    const std::string instead = std::string("; for a social context use algo.name gin") +
-                                (algo == AlgoKind::sac ? " with algo.cost_constraint false" : "");
-    problems.push_back(
-        {{{"model.encoder", "'" + encoder + "' is not allowed with algo.name " + algo_name +
-                                " (the single-frame state): allowed: none" + instead},
-          {"algo.name", "'" + algo_name + "' is not allowed with model.encoder " + encoder +
-                            ": the single-frame state needs model.encoder none" + instead}}});
-  }
-  if (algo == AlgoKind::gin && c.model.encoder == EncoderKind::none)
-    problems.push_back({{{"model.encoder",
-                          "'none' is not allowed with algo.name gin: allowed: social, vgru, "
-                          "random_noise, hmm; for the single-frame state use algo.name sac or "
-                          "wcsac"},
-                         {"algo.name",
-                          "'gin' is not allowed with model.encoder none: gin needs a social "
-                          "context (model.encoder social, vgru, random_noise or hmm); for the "
-                          "single-frame state use algo.name sac or wcsac"}}});
-  return problems;
+  const CompositionProblem p = composition_problem(c.algo.name, c.model.encoder);
+  if (p.encoder_message.empty()) return {};
+  return {{{{"model.encoder", p.encoder_message}, {"algo.name", p.algo_message}}}};
 }
 
 void check_across_sections(const Config& config, const YAML::Node& root, const Location& where) {

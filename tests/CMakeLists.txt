@@ -1,4 +1,6 @@
-# One gtest binary per folder; each folder globs its *_test.cpp files.
+# One gtest binary per folder; each folder globs its *_test.cpp files. fixtures/ holds what
+# several of them share.
+add_subdirectory(fixtures)
 add_subdirectory(core)
 add_subdirectory(modules)
 add_subdirectory(envs)

@@ -13,57 +13,27 @@
 #include <string>
 #include <vector>
 
-#include "envs/env_types.h"
-#include "envs/road_network.h"
-#include "gin/features/path_tracking.h"
-#include "gin/options/env.h"
+#include "envs/env.h"
 
 namespace gin::envs {
 
-class InProcessEnv {
+/// The Env API (envs/env.h) on libsumo in this process.
+class InProcessEnv final : public Env {
  public:
   /// Loads the network (env.net_file, or default_net_file() when empty) and checks options.
   /// Throws gin::SimulationError when another environment is alive in this process,
   /// gin::DataError when the network cannot be loaded.
   explicit InProcessEnv(const EnvOptions& options, std::uint64_t root_seed);
-  ~InProcessEnv();
-  InProcessEnv(const InProcessEnv&) = delete;
-  InProcessEnv& operator=(const InProcessEnv&) = delete;
+  ~InProcessEnv() override;
 
-  /// Starts an episode: fresh SUMO run seeded from derive_seed(derive_seed(root_seed, "env"),
-  /// seed), random route, ego at the route start (speed 0), env.npc_count NPCs.
-  Observation reset(std::uint64_t seed);
-  /// Starts a staged episode (see ScenarioSpec).
-  Observation reset(std::uint64_t seed, const ScenarioSpec& scenario);
-  /// action [acc, steer] in [-1, 1]^2 (clipped; see envs/ego_model.h). Throws gin::Error when
-  /// called before reset() or after the episode ended.
-  StepResult step(const std::array<double, 2>& action);
-
-  /// The global path of the current episode (lane centre lines, start to goal).
-  const Polyline& route() const { return route_path_.points(); }
-  const features::Path& route_path() const { return route_path_; }
-  /// The current episode's route edges.
-  const std::vector<std::string>& route_edges() const { return route_edges_; }
-  /// Every lane's centre line and width (normal and junction internal lanes), for rendering.
-  const std::vector<LaneShape>& lane_shapes() const { return lane_shapes_; }
-  const RoadNetwork& network() const { return *network_; }
-  const EnvOptions& options() const { return options_; }
-  const std::string& net_file() const { return net_file_; }
-  /// Steps taken in the current episode.
-  int episode_step() const { return step_count_; }
-  bool episode_done() const { return done_; }
-  /// Last observation (after reset() or step()).
-  const Observation& last_observation() const { return last_obs_; }
-  /// Number of NPCs currently in the simulation (inserted, not yet arrived).
-  int live_npc_count() const;
-  /// Every NPC in the simulation (not only those within the sensor range), sorted by id.
-  std::vector<AgentState> npc_states() const;
-
-  /// Test hook: step number `at_step` (1 = the first step after reset) of the next episodes
-  /// fails once as `kind` says. A negative value disarms it.
-  void inject_fault(int at_step, FaultKind kind = FaultKind::kSumoError);
+  Observation reset(std::uint64_t seed) override;
+  Observation reset(std::uint64_t seed, const ScenarioSpec& scenario) override;
+  StepResult step(const std::array<double, 2>& action) override;
+  int live_npc_count() const override;
+  std::vector<AgentState> npc_states() const override;
 
  private:
+  void arm_fault(int at_step, FaultKind kind) override;
   /// derive_seed(derive_seed(root_seed, "env"), seed), and SUMO's --seed from it.
   std::uint64_t episode_seed(std::uint64_t seed) const;
   std::string sumo_seed(std::uint64_t seed) const;
@@ -87,20 +57,9 @@ class InProcessEnv {
   double reward(const StepResult& r, const std::array<double, 2>& action);
   Observation observe(double time);
 
-  struct Impl;
+  struct Impl;  // envs/sumo/in_process_impl.h
   std::unique_ptr<Impl> impl_;
-
-  EnvOptions options_;
-  std::uint64_t root_seed_;
-  std::string net_file_;
-  std::unique_ptr<RoadNetwork> network_;
-  std::vector<LaneShape> lane_shapes_;
-  features::Path route_path_;
-  std::vector<std::string> route_edges_;
-  Observation last_obs_;
-  int step_count_ = 0;
   int npc_collisions_ = 0;  ///< between NPCs in the last step
-  bool done_ = true;
 };
 
 }  // namespace gin::envs

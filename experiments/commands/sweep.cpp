@@ -128,7 +128,7 @@ void add_sweep_command(CLI::App& app) {
                   "most N times (gin train --restarts)")
       ->check(CLI::Range(0, 1000));
   cmd->callback([args]() {
-    setup_logging("info");
+    setup_logging(LogLevel::info);
     run_sweep(*args);
   });
 }

@@ -68,21 +68,20 @@ void stroke_line(cairo_t* cr, const ChartArea& a, const Polyline& line) {
   cairo_stroke(cr);
 }
 
-void run_tsne(const TsneArgs& a) {
+void check_args(const TsneArgs& a) {
   drawing::image_format(a.out, {drawing::ImageFormat::kPng, drawing::ImageFormat::kSvg});
   if (a.clusters < 1 || a.clusters > 12) throw UsageError("--clusters: 1 to 12");
   if (a.max_points < 20) throw UsageError("--max-points: at least 20");
   if (a.width < 600 || a.height < 400)
     throw UsageError("--width/--height: at least 600x400 pixels");
-  drawing::LoadedPolicy policy = drawing::load_policy(a.path);
-  setup_logging(policy.config.log.level);
-  if (policy.config.algo.name != AlgoKind::gin || policy.config.model.encoder == EncoderKind::hmm)
-    throw UsageError("gin tsne needs a GIN run (its social context Z); '" + a.path + "' is " +
-                     policy.agent->name());
-  const int episodes = a.episodes > 0 ? a.episodes : policy.config.eval.episodes;
+}
+
+/// The context samples of `episodes` evaluation episodes; has_future: some have a predicted
+/// future.
+std::vector<ContextSample> collect_samples(const TsneArgs& a, const drawing::LoadedPolicy& policy,
+                                           int episodes, bool& has_future) {
   envs::NavigationEnv env(policy.config.env, policy.config.seed);
   std::vector<ContextSample> samples;
-  bool has_future = false;
   for (int k = 0; k < episodes; ++k) {
     const auto e = drawing::record_episode(*policy.agent, env, policy.config,
                                            drawing::evaluation_episode_seed(policy.config, k), -1);
@@ -100,36 +99,23 @@ void run_tsne(const TsneArgs& a) {
       }
     }
   }
-  const std::size_t collected = samples.size();
-  if (collected < 10)
-    throw DataError("gin tsne: only " + std::to_string(collected) + " context vectors in " +
-                    std::to_string(episodes) + " episodes (need 10; try more --episodes)");
-  if (samples.size() > static_cast<std::size_t>(a.max_points)) {
-    std::mt19937_64 rng(derive_seed(policy.config.seed, "tsne_subsample"));
-    std::shuffle(samples.begin(), samples.end(), rng);
-    samples.resize(a.max_points);
-  }
+  return samples;
+}
+
+/// The samples' Z as the rows of a matrix.
+Eigen::MatrixXd context_matrix(const std::vector<ContextSample>& samples) {
   const Eigen::Index n = static_cast<Eigen::Index>(samples.size());
   const int dz = static_cast<int>(samples.front().z.size());
   Eigen::MatrixXd z(n, dz);
   for (Eigen::Index i = 0; i < n; ++i)
     for (int c = 0; c < dz; ++c) z(i, c) = samples[i].z[c];
-  TsneOptions options;
-  options.perplexity = a.perplexity;
-  options.iterations = a.iterations;
-  options.seed = derive_seed(policy.config.seed, "tsne");
-  const TsneResult embedded = tsne(z, options);
-  const int k = std::min<int>(a.clusters, static_cast<int>(n));
-  const KMeansResult clusters =
-      kmeans(embedded.embedding, k, derive_seed(policy.config.seed, "kmeans"));
-  std::vector<int> sizes(k, 0);
-  for (int l : clusters.labels) sizes[l] += 1;
+  return z;
+}
 
-  // Layout: the map on the left (square), the trajectory panels on the right.
-  drawing::Canvas canvas = drawing::Canvas::for_file(a.out, a.width, a.height);
-  cairo_t* cr = canvas.cr();
-  canvas.clear(drawing::hex(0xf7f7f7));
-  const double top = 78;
+/// The two title lines.
+void draw_title(cairo_t* cr, const TsneArgs& a, const drawing::LoadedPolicy& policy,
+                const TsneResult& embedded, Eigen::Index n, int episodes, int k,
+                bool has_future) {
   char head[256];
   std::snprintf(head, sizeof head,
                 "Social context Z of %s vehicles: %d vectors from %d evaluation episode%s, t-SNE "
@@ -145,6 +131,12 @@ void run_tsne(const TsneArgs& a) {
       "predicted future" +
           std::string(has_future ? "." : " (no predictor in this run)."),
       TextStyle{12.5, false, drawing::hex(0x444444)});
+}
+
+/// The map (left, square): the embedded points coloured by cluster, and each cluster's number
+/// at its centre. Returns the map's area.
+ChartArea draw_map(cairo_t* cr, const TsneArgs& a, double top, const TsneResult& embedded,
+                   const KMeansResult& clusters, Eigen::Index n, int k) {
   const double map_size = std::min(a.height - top - 60, a.width * 0.45);
   ChartArea map;
   map.x = 70;
@@ -182,8 +174,15 @@ void run_tsne(const TsneArgs& a) {
     drawing::draw_text(cr, x, y, std::to_string(c), TextStyle{13.0, true, drawing::hex(0x111111)},
                        Align::kCenter);
   }
+  return map;
+}
 
-  // Trajectory panels: one shared metre scale so that lengths compare across clusters.
+/// Trajectory panels (right of the map), one per cluster: a seeded sample of its members'
+/// histories and futures, on one shared metre scale so that lengths compare across clusters.
+void draw_cluster_panels(cairo_t* cr, const TsneArgs& a, double top, const ChartArea& map,
+                         const std::vector<ContextSample>& samples, const KMeansResult& clusters,
+                         const std::vector<int>& sizes, Eigen::Index n, int k,
+                         std::uint64_t seed) {
   std::vector<double> extent;
   for (const auto& s : samples)
     for (const auto* line : {&s.history, &s.future})
@@ -197,7 +196,7 @@ void run_tsne(const TsneArgs& a) {
   const double cell_h = (a.height - top - 10) / rows;
   const double side = std::max(40.0, std::min(cell_w - 70, cell_h - 70));
   constexpr int kMaxLines = 60;
-  std::mt19937_64 rng(derive_seed(policy.config.seed, "tsne_panels"));
+  std::mt19937_64 rng(derive_seed(seed, "tsne_panels"));
   for (int c = 0; c < k; ++c) {
     ChartArea p;
     p.x = right_x + (c % cols) * cell_w + 50;
@@ -233,6 +232,48 @@ void run_tsne(const TsneArgs& a) {
     cairo_fill(cr);
     cairo_restore(cr);
   }
+}
+
+void run_tsne(const TsneArgs& a) {
+  check_args(a);
+  drawing::LoadedPolicy policy = drawing::load_policy(a.path);
+  setup_logging(policy.config.log.level);
+  if (policy.config.algo.name != AlgoKind::gin || policy.config.model.encoder == EncoderKind::hmm)
+    throw UsageError("gin tsne needs a GIN run (its social context Z); '" + a.path + "' is " +
+                     policy.agent->name());
+  const int episodes = a.episodes > 0 ? a.episodes : policy.config.eval.episodes;
+  bool has_future = false;
+  std::vector<ContextSample> samples = collect_samples(a, policy, episodes, has_future);
+  const std::size_t collected = samples.size();
+  if (collected < 10)
+    throw DataError("gin tsne: only " + std::to_string(collected) + " context vectors in " +
+                    std::to_string(episodes) + " episodes (need 10; try more --episodes)");
+  if (samples.size() > static_cast<std::size_t>(a.max_points)) {
+    std::mt19937_64 rng(derive_seed(policy.config.seed, "tsne_subsample"));
+    std::shuffle(samples.begin(), samples.end(), rng);
+    samples.resize(a.max_points);
+  }
+  const Eigen::Index n = static_cast<Eigen::Index>(samples.size());
+  const Eigen::MatrixXd z = context_matrix(samples);
+  TsneOptions options;
+  options.perplexity = a.perplexity;
+  options.iterations = a.iterations;
+  options.seed = derive_seed(policy.config.seed, "tsne");
+  const TsneResult embedded = tsne(z, options);
+  const int k = std::min<int>(a.clusters, static_cast<int>(n));
+  const KMeansResult clusters =
+      kmeans(embedded.embedding, k, derive_seed(policy.config.seed, "kmeans"));
+  std::vector<int> sizes(k, 0);
+  for (int l : clusters.labels) sizes[l] += 1;
+
+  // Layout: the map on the left (square), the trajectory panels on the right.
+  drawing::Canvas canvas = drawing::Canvas::for_file(a.out, a.width, a.height);
+  cairo_t* cr = canvas.cr();
+  canvas.clear(drawing::hex(0xf7f7f7));
+  const double top = 78;
+  draw_title(cr, a, policy, embedded, n, episodes, k, has_future);
+  const ChartArea map = draw_map(cr, a, top, embedded, clusters, n, k);
+  draw_cluster_panels(cr, a, top, map, samples, clusters, sizes, n, k, policy.config.seed);
   canvas.save(a.out);
   std::cout << "wrote " << a.out << " (" << a.width << "x" << a.height << ", " << n << " of "
             << collected << " context vectors, " << k << " clusters, KL " << embedded.kl.front()

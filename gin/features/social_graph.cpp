@@ -51,50 +51,32 @@ FrameWindow FrameWindow::of(const std::vector<const Frame*>& frames, int referen
 SocialGraphBuilder::SocialGraphBuilder(const FeatureOptions& options) : options_(options) {
   GIN_CHECK(options.nodes >= 2 && options.nodes <= kMaxGraphNodes,
             "features.nodes must be in [2, " << kMaxGraphNodes << "], got " << options.nodes);
-  GIN_CHECK(options.history >= 1, "features.history must be >= 1, got " << options.history);
-  GIN_CHECK(options.horizon >= 1, "features.horizon must be >= 1, got " << options.horizon);
-  GIN_CHECK(options.hops >= 0, "features.hops must be >= 0, got " << options.hops);
-  GIN_CHECK(options.d_close > 0.0, "features.d_close must be positive, got " << options.d_close);
-  GIN_CHECK(options.edge_tau > 0.0, "features.edge_tau must be positive, got " << options.edge_tau);
-  GIN_CHECK(
-      options.normalization == "column" || options.normalization == "symmetric",
-      "features.normalization must be column or symmetric, got '" << options.normalization << "'");
-  symmetric_ = options.normalization == "symmetric";
+  symmetric_ = options.normalization == NormalizationKind::symmetric;
 }
 
-void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffers& out) const {
-  const int N = options_.nodes;
-  const int H = options_.history;
-  const int T = options_.horizon;
-  const int L = options_.hops;
-  GIN_CHECK(window.size > 0 && window.frames != nullptr, "social graph: empty frame window");
-  GIN_CHECK(window.reference >= 0 && window.reference < window.size,
-            "social graph: reference index " << window.reference << " outside a window of "
-                                             << window.size << " frames");
-  const Frame* ref = window.frames[window.reference];
-  GIN_CHECK(ref != nullptr,
-            "social graph: the reference frame (index " << window.reference << ") is padding");
-  const EgoFrame ego(ref->ego);
+namespace {
 
-  // Slot selection at the reference frame: ego, then nearest first (ties by id).
-  std::int64_t slot_id[kMaxGraphNodes];
-  const AgentState* slot_ref[kMaxGraphNodes];
+/// The slots at the reference frame: slot 0 the ego, then the nearest vehicles first (ties by
+/// id). Fills slot_id (-1 when empty) and slot_ref (null when empty) for N slots; returns the
+/// number filled.
+int select_slots(const Frame& ref, int N, std::int64_t* slot_id,
+                 const AgentState** slot_ref) {
   for (int n = 0; n < N; ++n) {
     slot_id[n] = -1;
     slot_ref[n] = nullptr;
   }
-  slot_id[0] = ref->ego.id;
-  slot_ref[0] = &ref->ego;
+  slot_id[0] = ref.ego.id;
+  slot_ref[0] = &ref.ego;
   struct Candidate {
     double d2;
     std::int64_t id;
     const AgentState* agent;
   };
   std::vector<Candidate> candidates;
-  candidates.reserve(ref->agents.size());
-  for (const AgentState& a : ref->agents) {
-    if (a.id == ref->ego.id) continue;
-    const double dx = a.x - ref->ego.x, dy = a.y - ref->ego.y;
+  candidates.reserve(ref.agents.size());
+  for (const AgentState& a : ref.agents) {
+    if (a.id == ref.ego.id) continue;
+    const double dx = a.x - ref.ego.x, dy = a.y - ref.ego.y;
     candidates.push_back({dx * dx + dy * dy, a.id, &a});
   }
   const auto nearer = [](const Candidate& a, const Candidate& b) {
@@ -112,8 +94,15 @@ void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffer
     slot_ref[filled] = candidates[k].agent;
     ++filled;
   }
+  return filled;
+}
 
-  // Node features over the history.
+/// Node features and mask over the history frames.
+void write_node_features(const FeatureOptions& options, const FrameWindow& window,
+                         const EgoFrame& ego, const std::int64_t* slot_id, int filled,
+                         const GraphBuffers& out) {
+  const int N = options.nodes;
+  const int H = options.history;
   const int first = window.reference - H + 1;
   for (int h = 0; h < H; ++h) {
     const Frame* f = frame_at(window, first + h);
@@ -131,7 +120,7 @@ void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffer
       // frame of the reference: a vehicle standing ahead has -v_ego, one moving with the ego 0.
       // The ego's own node keeps its own motion (relative to itself it would be all zeros).
       static const AgentState still{};  // subtracted for the ego, and with relative_motion false
-      const AgentState& me = options_.relative_motion && n != 0 ? f->ego : still;
+      const AgentState& me = options.relative_motion && n != 0 ? f->ego : still;
       double x, y, vx, vy, ax, ay;
       ego.to_local(a->x, a->y, x, y);
       ego.rotate(a->vx - me.vx, a->vy - me.vy, vx, vy);
@@ -149,9 +138,12 @@ void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffer
       p[kChannelMask * cs] = 1.0f;
     }
   }
+}
 
-  // Reference-frame outputs.
-  double lx[kMaxGraphNodes], ly[kMaxGraphNodes];
+/// Reference-frame outputs (positions, valid, ids); lx, ly get the slots' local positions.
+void write_reference_outputs(const EgoFrame& ego, int N, const std::int64_t* slot_id,
+                             const AgentState* const* slot_ref, double* lx, double* ly,
+                             const GraphBuffers& out) {
   for (int n = 0; n < N; ++n) {
     lx[n] = ly[n] = 0.0;
     if (slot_ref[n]) ego.to_local(slot_ref[n]->x, slot_ref[n]->y, lx[n], ly[n]);
@@ -163,72 +155,109 @@ void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffer
     if (out.valid) out.valid[n] = slot_ref[n] ? 1.0f : 0.0f;
     if (out.ids) out.ids[n] = slot_id[n];
   }
+}
 
-  if (out.adjacency) {
-    // Distances and binary adjacency as bit rows (N <= 64).
-    double dist[kMaxGraphNodes][kMaxGraphNodes];
-    std::uint64_t adj[kMaxGraphNodes];
-    for (int i = 0; i < N; ++i) {
-      adj[i] = 0;
-      for (int j = 0; j < N; ++j) {
-        dist[i][j] = std::hypot(lx[i] - lx[j], ly[i] - ly[j]);
-        if (i < filled && j < filled && dist[i][j] <= options_.d_close)
-          adj[i] |= std::uint64_t{1} << j;
-      }
-    }
-    // hop[i][j]: shortest number of hops <= L, or L + 1 when farther or unreachable.
-    int hop[kMaxGraphNodes][kMaxGraphNodes];
-    for (int i = 0; i < N; ++i) {
-      for (int j = 0; j < N; ++j) hop[i][j] = L + 1;
-      if (i >= filled) continue;
-      std::uint64_t reach = std::uint64_t{1} << i;  // row i of a^0
-      hop[i][i] = 0;
-      for (int k = 1; k <= L; ++k) {
-        std::uint64_t next = 0;  // row i of a^k (as a boolean matrix)
-        for (int j = 0; j < filled; ++j)
-          if (reach >> j & 1u) next |= adj[j];
-        for (int j = 0; j < filled; ++j)
-          if ((next >> j & 1u) && hop[i][j] > L) hop[i][j] = k;
-        reach = next;
-      }
-    }
-    double w[kMaxGraphNodes][kMaxGraphNodes];
-    double col[kMaxGraphNodes], row[kMaxGraphNodes];
-    for (int j = 0; j < N; ++j) col[j] = row[j] = 0.0;
-    for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) {
-        w[i][j] = hop[i][j] <= L
-                      ? (options_.wedge ? std::exp(-dist[i][j] / options_.edge_tau) : 1.0)
-                      : 0.0;
-        col[j] += w[i][j];
-        row[i] += w[i][j];
-      }
-    const std::size_t nn = static_cast<std::size_t>(N) * N;
-    std::memset(out.adjacency, 0, sizeof(float) * nn * (L + 1));
-    for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) {
-        if (hop[i][j] > L) continue;
-        const double norm = symmetric_ ? std::sqrt(row[i] * row[j]) : col[j];
-        out.adjacency[hop[i][j] * nn + i * N + j] = static_cast<float>(w[i][j] / norm);
-      }
-  }
-
-  if (out.future || out.future_mask) {
-    for (int t = 0; t < T; ++t) {
-      const Frame* f = frame_at(window, window.reference + 1 + t);
-      for (int n = 0; n < N; ++n) {
-        const AgentState* a = (f != nullptr && n < filled) ? find_agent(*f, slot_id[n]) : nullptr;
-        const std::size_t k = static_cast<std::size_t>(n) * T + t;
-        if (out.future_mask) out.future_mask[k] = a ? 1.0f : 0.0f;
-        if (out.future) {
-          double x = 0.0, y = 0.0;
-          if (a) ego.to_local(a->x, a->y, x, y);
-          out.future[2 * k] = static_cast<float>(x);
-          out.future[2 * k + 1] = static_cast<float>(y);
-        }
-      }
+/// hop[i][j]: shortest number of hops <= L over the binary adjacency bit rows `adj`, or L + 1
+/// when farther or unreachable.
+void hop_counts(const std::uint64_t* adj, int N, int filled, int L,
+                int (*hop)[kMaxGraphNodes]) {
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < N; ++j) hop[i][j] = L + 1;
+    if (i >= filled) continue;
+    std::uint64_t reach = std::uint64_t{1} << i;  // row i of a^0
+    hop[i][i] = 0;
+    for (int k = 1; k <= L; ++k) {
+      std::uint64_t next = 0;  // row i of a^k (as a boolean matrix)
+      for (int j = 0; j < filled; ++j)
+        if (reach >> j & 1u) next |= adj[j];
+      for (int j = 0; j < filled; ++j)
+        if ((next >> j & 1u) && hop[i][j] > L) hop[i][j] = k;
+      reach = next;
     }
   }
+}
+
+/// The normalised adjacency [L+1, N, N] from the slots' local positions.
+void write_adjacency(const FeatureOptions& options, bool symmetric, const double* lx,
+                     const double* ly, int filled, float* adjacency) {
+  const int N = options.nodes;
+  const int L = options.hops;
+  // Distances and binary adjacency as bit rows (N <= 64).
+  double dist[kMaxGraphNodes][kMaxGraphNodes];
+  std::uint64_t adj[kMaxGraphNodes];
+  for (int i = 0; i < N; ++i) {
+    adj[i] = 0;
+    for (int j = 0; j < N; ++j) {
+      dist[i][j] = std::hypot(lx[i] - lx[j], ly[i] - ly[j]);
+      if (i < filled && j < filled && dist[i][j] <= options.d_close)
+        adj[i] |= std::uint64_t{1} << j;
+    }
+  }
+  int hop[kMaxGraphNodes][kMaxGraphNodes];
+  hop_counts(adj, N, filled, L, hop);
+  double w[kMaxGraphNodes][kMaxGraphNodes];
+  double col[kMaxGraphNodes], row[kMaxGraphNodes];
+  for (int j = 0; j < N; ++j) col[j] = row[j] = 0.0;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) {
+      w[i][j] = hop[i][j] <= L
+                    ? (options.wedge ? std::exp(-dist[i][j] / options.edge_tau) : 1.0)
+                    : 0.0;
+      col[j] += w[i][j];
+      row[i] += w[i][j];
+    }
+  const std::size_t nn = static_cast<std::size_t>(N) * N;
+  std::memset(adjacency, 0, sizeof(float) * nn * (L + 1));
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) {
+      if (hop[i][j] > L) continue;
+      const double norm = symmetric ? std::sqrt(row[i] * row[j]) : col[j];
+      adjacency[hop[i][j] * nn + i * N + j] = static_cast<float>(w[i][j] / norm);
+    }
+}
+
+/// Future positions and mask after the reference frame.
+void write_future(const FeatureOptions& options, const FrameWindow& window, const EgoFrame& ego,
+                  const std::int64_t* slot_id, int filled, const GraphBuffers& out) {
+  const int N = options.nodes;
+  const int T = options.horizon;
+  for (int t = 0; t < T; ++t) {
+    const Frame* f = frame_at(window, window.reference + 1 + t);
+    for (int n = 0; n < N; ++n) {
+      const AgentState* a = (f != nullptr && n < filled) ? find_agent(*f, slot_id[n]) : nullptr;
+      const std::size_t k = static_cast<std::size_t>(n) * T + t;
+      if (out.future_mask) out.future_mask[k] = a ? 1.0f : 0.0f;
+      if (out.future) {
+        double x = 0.0, y = 0.0;
+        if (a) ego.to_local(a->x, a->y, x, y);
+        out.future[2 * k] = static_cast<float>(x);
+        out.future[2 * k + 1] = static_cast<float>(y);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void SocialGraphBuilder::build_into(const FrameWindow& window, const GraphBuffers& out) const {
+  const int N = options_.nodes;
+  GIN_CHECK(window.size > 0 && window.frames != nullptr, "social graph: empty frame window");
+  GIN_CHECK(window.reference >= 0 && window.reference < window.size,
+            "social graph: reference index " << window.reference << " outside a window of "
+                                             << window.size << " frames");
+  const Frame* ref = window.frames[window.reference];
+  GIN_CHECK(ref != nullptr,
+            "social graph: the reference frame (index " << window.reference << ") is padding");
+  const EgoFrame ego(ref->ego);
+
+  std::int64_t slot_id[kMaxGraphNodes];
+  const AgentState* slot_ref[kMaxGraphNodes];
+  const int filled = select_slots(*ref, N, slot_id, slot_ref);
+  write_node_features(options_, window, ego, slot_id, filled, out);
+  double lx[kMaxGraphNodes], ly[kMaxGraphNodes];
+  write_reference_outputs(ego, N, slot_id, slot_ref, lx, ly, out);
+  if (out.adjacency) write_adjacency(options_, symmetric_, lx, ly, filled, out.adjacency);
+  if (out.future || out.future_mask) write_future(options_, window, ego, slot_id, filled, out);
 }
 
 at::Tensor with_own_motion(const at::Tensor& nodes) {

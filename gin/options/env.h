@@ -45,6 +45,17 @@ struct Names<ProbeKind> {
 };
 }  // namespace config
 
+/// env.ego_placement: how the ego's pose reaches SUMO (EnvOptions::ego_placement).
+enum class EgoPlacement { sumo, route, nearest };
+
+namespace config {
+template <>
+struct Names<EgoPlacement> {
+  static constexpr std::array<std::pair<EgoPlacement, const char*>, 3> entries{
+      {{EgoPlacement::sumo, "sumo"}, {EgoPlacement::route, "route"}, {EgoPlacement::nearest, "nearest"}}};
+};
+}  // namespace config
+
 /// Reward weights (paper Eq. 9 in the authors' code's form).
 struct RewardOptions {
   double success = 10.0;           ///< bonus on reaching the goal
@@ -139,7 +150,7 @@ struct EnvOptions {
   ///            its route); SUMO still matched the ego onto a junction lane off its route and
   ///            then failed an assertion in its lane-change model (MSLCM_LC2013.cpp:1188);
   ///   "nearest": the nearest drivable lane (own search), keepRoute 2.
-  std::string ego_placement = "sumo";
+  EgoPlacement ego_placement = EgoPlacement::sumo;
   RewardOptions reward;
 
   template <class V>
@@ -214,8 +225,7 @@ struct EnvOptions {
       config::left_open(0.0, 3600.0));
     v("ego_placement", ego_placement,
       "how the ego's pose reaches SUMO: sumo (SUMO matches, keepRoute 2), route (own map "
-      "matching onto the route, keepRoute 1), nearest (own nearest lane, keepRoute 2)",
-      config::one_of({"sumo", "route", "nearest"}));
+      "matching onto the route, keepRoute 1), nearest (own nearest lane, keepRoute 2)");
     v.group("reward", reward);
   }
   std::vector<config::Problem> cross_check() const {

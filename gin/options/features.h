@@ -1,11 +1,24 @@
 #pragma once
 /// Options of the `features` section: social graph (phi_d), path tracking (phi_k), hazard.
+#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gin/config_rules.h"
 
 namespace gin {
+
+/// features.normalization: how the hop matrices are normalised.
+enum class NormalizationKind { column, symmetric };
+
+namespace config {
+template <>
+struct Names<NormalizationKind> {
+  static constexpr std::array<std::pair<NormalizationKind, const char*>, 2> entries{
+      {{NormalizationKind::column, "column"}, {NormalizationKind::symmetric, "symmetric"}}};
+};
+}  // namespace config
 
 struct FeatureOptions {
   int nodes = 10;                        ///< N: ego in slot 0 plus N-1 nearest vehicles
@@ -15,7 +28,7 @@ struct FeatureOptions {
   int hops = 2;                          ///< L: adjacency has L+1 matrices
   bool wedge = true;                     ///< edge weights exp(-d / tau)
   double edge_tau = 5.0;                 ///< m
-  std::string normalization = "column";  ///< "column" (A D^-1) or "symmetric"
+  NormalizationKind normalization = NormalizationKind::column;  ///< A D^-1, or D^-1/2 A D^-1/2
   double eps_length = 0.8;               ///< hazard box margin along the heading, m at full scale
   double eps_width = 0.2;                ///< hazard box margin across, m at full scale
   double margin_speed = 5.0;             ///< m/s at which the margins reach full scale
@@ -35,8 +48,8 @@ struct FeatureOptions {
     v("hops", hops, "L: hop matrices 0..L", config::closed(0, 8));
     v("wedge", wedge, "weight edges by exp(-d / edge_tau)");
     v("edge_tau", edge_tau, "m", config::positive());
-    v("normalization", normalization, "adjacency normalisation",
-      config::one_of({"column", "symmetric"}));
+    v("normalization", normalization,
+      "adjacency normalisation: column (A D^-1) or symmetric (D^-1/2 A D^-1/2)");
     v("eps_length", eps_length, "m: hazard box margin along the heading", config::non_negative());
     v("eps_width", eps_width, "m: hazard box margin across", config::non_negative());
     v("margin_speed", margin_speed, "m/s at which the margins reach full scale",

@@ -1,16 +1,40 @@
 #pragma once
 /// Options of the `train`, `eval` and `log` sections.
+#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gin/config_rules.h"
 
 namespace gin {
 
+/// train.warmup_policy: who acts in the warm-up steps.
+enum class WarmupPolicy { uniform, rule };
+/// log.level.
+enum class LogLevel { trace, debug, info, warn, error };
+
+namespace config {
+template <>
+struct Names<WarmupPolicy> {
+  static constexpr std::array<std::pair<WarmupPolicy, const char*>, 2> entries{
+      {{WarmupPolicy::uniform, "uniform"}, {WarmupPolicy::rule, "rule"}}};
+};
+template <>
+struct Names<LogLevel> {
+  static constexpr std::array<std::pair<LogLevel, const char*>, 5> entries{
+      {{LogLevel::trace, "trace"},
+       {LogLevel::debug, "debug"},
+       {LogLevel::info, "info"},
+       {LogLevel::warn, "warn"},
+       {LogLevel::error, "error"}}};
+};
+}  // namespace config
+
 struct TrainOptions {
   long total_steps = 20000;               ///< env steps
   long random_steps = 2000;               ///< warm-up actions first (warmup_policy)
-  std::string warmup_policy = "uniform";  ///< uniform | rule: who acts in the warm-up steps
+  WarmupPolicy warmup_policy = WarmupPolicy::uniform;  ///< who acts in the warm-up steps
   double warmup_noise = 0.3;              ///< std of the noise on the rule driver's warm-up actions
   long update_after = 1000;               ///< first update once the replay holds more transitions
   double updates_per_step = 1.0;  ///< may be a fraction: 0.5 = one update every second env step
@@ -32,8 +56,7 @@ struct TrainOptions {
     v("warmup_policy", warmup_policy,
       "who acts in the warm-up steps: uniform (uniform-random actions, the authors') or rule "
       "(the rule driver of gin rollout --policy rule, plus train.warmup_noise), so that the "
-      "replay starts with episodes that reach the goal",
-      config::one_of({"uniform", "rule"}));
+      "replay starts with episodes that reach the goal");
     v("warmup_noise", warmup_noise,
       "std of the Gaussian noise added to the rule driver's warm-up actions (then clipped to "
       "[-1, 1]); a function of (seed, step, environment), so resume is exact",
@@ -78,7 +101,7 @@ struct TrainOptions {
   }
   std::vector<config::Problem> cross_check() const {
     std::vector<config::Problem> problems;
-    if (demo_share > 0.0 && (warmup_policy != "rule" || random_steps < 1))
+    if (demo_share > 0.0 && (warmup_policy != WarmupPolicy::rule || random_steps < 1))
       problems.push_back({"demo_share",
                           "needs demonstrations: train.warmup_policy rule and train.random_steps "
                           "above 0 (the warm-up's steps are the demonstrations)"});
@@ -103,13 +126,13 @@ struct EvalOptions {
 };
 
 struct LogOptions {
-  std::string level = "info";     ///< trace | debug | info | warn | error
+  LogLevel level = LogLevel::info;
   std::string method;             ///< label for tables and plots; empty = algo.name
   double progress_seconds = 2.0;  ///< s between progress lines
 
   template <class V>
   void visit(V& v) {
-    v("level", level, "log level", config::one_of({"trace", "debug", "info", "warn", "error"}));
+    v("level", level, "log level");
     v("method", method, "label for tables and plots; empty = algo.name");
     v("progress_seconds", progress_seconds, "s between progress lines", config::positive());
   }

@@ -111,20 +111,47 @@ __attribute__((target_clones("avx512f", "arch=haswell", "default"))) void gru_ro
   }
 }
 
-__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void gru_rollout_backward_rows(
-    const GruRollout& d, const GruRolloutGrads& grad, int64_t r0, int64_t rows, float* scratch) {
-  const int64_t steps = d.steps, h = d.hidden, dim = d.dim, g = 3 * h;
+namespace {
+
+/// The backward pass's scratch arrays (see gru_rollout_scratch_floats).
+struct BackwardScratch {
+  float* d_next;  // [rows, D] dL/d(input of step t + 1), then of step t
+  float* d_disp;  // [rows, D] dL/d(displacement of step t)
+  float* dh;      // [rows, H] dL/d(state of the layer being processed)
+  float* dgx;     // [rows, 3H]
+  float* dgh;     // [rows, 3H]
+  float* direct;  // [rows, H]
+  float* f;       // [rows, H]
+  float* carry;   // [L, rows, H] dL/d(state after step t) from step t + 1
+};
+
+__attribute__((always_inline)) inline BackwardScratch backward_scratch(const GruRollout& d,
+                                                                      int64_t rows,
+                                                                      float* scratch) {
+  const int64_t h = d.hidden, dim = d.dim, g = 3 * h;
+  BackwardScratch s;
+  s.d_next = scratch;
+  s.d_disp = s.d_next + rows * dim;
+  s.dh = s.d_disp + rows * dim;
+  s.dgx = s.dh + rows * h;
+  s.dgh = s.dgx + rows * g;
+  s.direct = s.dgh + rows * g;
+  s.f = s.direct + rows * h;
+  s.carry = s.f + rows * h;
+  return s;
+}
+
+// The steps below are inlined into each clone of gru_rollout_backward_rows, so that they are
+// compiled for the clone's instruction set.
+
+/// Before the last step: no input gradient yet, and each layer's carry is dL/d(final state).
+__attribute__((always_inline)) inline void start_backward(const GruRollout& d,
+                                                          const GruRolloutGrads& grad, int64_t r0,
+                                                          int64_t rows, const BackwardScratch& s) {
+  const int64_t h = d.hidden, dim = d.dim;
   const int64_t layers = static_cast<int64_t>(d.layers.size());
-  const bool decoder = d.given == nullptr;
-  const GruRolloutGradLayout layout = gru_rollout_grad_layout(d);
-  float* d_next = scratch;              // [rows, D] dL/d(input of step t + 1), then of step t
-  float* d_disp = d_next + rows * dim;  // [rows, D] dL/d(displacement of step t)
-  float* dh = d_disp + rows * dim;      // [rows, H] dL/d(state of the layer being processed)
-  float* dgx = dh + rows * h;           // [rows, 3H]
-  float* dgh = dgx + rows * g;          // [rows, 3H]
-  float* direct = dgh + rows * g;       // [rows, H]
-  float* f = direct + rows * h;         // [rows, H]
-  float* carry = f + rows * h;          // [L, rows, H] dL/d(state after step t) from step t + 1
+  float* const d_next = s.d_next;
+  float* const carry = s.carry;
   std::fill(d_next, d_next + rows * dim, 0.0f);
   for (int64_t l = 0; l < layers; ++l) {
     float* c = carry + l * rows * h;
@@ -134,81 +161,126 @@ __attribute__((target_clones("avx512f", "arch=haswell", "default"))) void gru_ro
     else
       std::fill(c, c + rows * h, 0.0f);
   }
+}
+
+/// Decoder mode, step t: from the displacement's gradient back through the output layer to dh,
+/// the top layer's state gradient; the input's gradient starts as the displacement's.
+__attribute__((always_inline)) inline void output_backward(const GruRollout& d,
+                                                           const GruRolloutGrads& grad, int64_t t,
+                                                           int64_t r0, int64_t rows,
+                                                           float* dw_out, float* db_out,
+                                                           const BackwardScratch& s) {
+  const int64_t steps = d.steps, h = d.hidden, dim = d.dim;
+  const int64_t layers = static_cast<int64_t>(d.layers.size());
+  float* const d_next = s.d_next;
+  float* const d_disp = s.d_disp;
+  float* const dh = s.dh;
+  float* const f = s.f;
+  const float* carry_top = s.carry + (layers - 1) * rows * h;
+  // The displacement's gradient: its own, plus the next input's when that input was it.
+  for (int64_t r = 0; r < rows; ++r) {
+    const int64_t at = (r0 + r) * steps + t;
+    const bool through = t + 1 < steps && !truth_after(d, t, r0 + r);
+    for (int64_t k = 0; k < dim; ++k)
+      d_disp[r * dim + k] = grad.d_out[at * dim + k] + (through ? d_next[r * dim + k] : 0.0f);
+    if (grad.d_teacher != nullptr)
+      for (int64_t k = 0; k < dim; ++k)
+        grad.d_teacher[at * dim + k] = t + 1 < steps && !through ? d_next[r * dim + k] : 0.0f;
+  }
+  // Output layer: dW_out += d_disp^T f, and back through the dropout and the tanh.
+  for (int64_t r = 0; r < rows; ++r) {
+    const int64_t at = (r0 + r) * steps + t;
+    const float* y = d.features + at * h;
+    const float* m = dropout_row(d, t, r0 + r);
+    float* fr = f + r * h;
+    for (int64_t j = 0; j < h; ++j) fr[j] = m == nullptr ? y[j] : y[j] * m[j];
+    float* dr = dh + r * h;
+    for (int64_t j = 0; j < h; ++j) dr[j] = 0.0f;
+    for (int64_t k = 0; k < dim; ++k) {
+      const float dk = d_disp[r * dim + k];
+      const float* wk = d.w_out + k * h;
+      float* dwk = dw_out + k * h;
+      for (int64_t j = 0; j < h; ++j) {
+        dwk[j] += dk * fr[j];
+        dr[j] += dk * wk[j];
+      }
+      db_out[k] += dk;
+    }
+    for (int64_t j = 0; j < h; ++j) {
+      const float through = (m == nullptr ? 1.0f : m[j]) * (1.0f - y[j] * y[j]);
+      dr[j] = dr[j] * through + carry_top[r * h + j];
+    }
+  }
+  // The skip connection: the input's gradient starts as the displacement's.
+  std::copy(d_disp, d_disp + rows * dim, d_next);
+}
+
+/// Layer l at step t: from dh, its state's gradient, to its parameters' gradients, its carry
+/// to step t - 1, and the gradient of its input (the layer below's dh, or the step's input).
+__attribute__((always_inline)) inline void layer_backward(const GruRollout& d,
+                                                          const GruRolloutGrads& grad,
+                                                          const GruRolloutGradLayout& layout,
+                                                          int64_t l, int64_t t, int64_t r0,
+                                                          int64_t rows, const BackwardScratch& s) {
+  const int64_t steps = d.steps, h = d.hidden, dim = d.dim, g = 3 * h;
+  const bool decoder = d.given == nullptr;
+  float* const d_next = s.d_next;
+  float* const dh = s.dh;
+  float* const dgx = s.dgx;
+  float* const dgh = s.dgh;
+  float* const direct = s.direct;
+  float* const carry = s.carry;
+  const GruRolloutLayer& w = d.layers[l];
+  const Rows in = layer_input(d, l, t, r0), prev = previous_state(d, l, t, r0);
+  float* carry_l = carry + l * rows * h;
+  for (int64_t r = 0; r < rows; ++r) {
+    const int64_t at = (r0 + r) * steps + t;
+    gru_gates_backward(dh + r * h, w.gates + at * 4 * h, prev.p + r * prev.ld, dgx + r * g,
+                       dgh + r * g, direct + r * h, 1, h);
+  }
+  float* gw_ih = grad.params + layout.offset[4 * l];
+  float* gw_hh = grad.params + layout.offset[4 * l + 1];
+  add_column_sums(grad.params + layout.offset[4 * l + 2], dgx, rows, g);
+  add_column_sums(grad.params + layout.offset[4 * l + 3], dgh, rows, g);
+  sgemm_tn(g, h, rows, dgh, g, prev.p, prev.ld, gw_hh, h, /*accumulate=*/true);
+  sgemm_tn(g, w.in, rows, dgx, g, in.p, in.ld, gw_ih, w.in, /*accumulate=*/true);
+  // dL/d(previous state) = the direct part + dgh W_hh: carried to step t - 1.
+  sgemm_add(rows, h, g, dgh, g, w.w_hh, h, nullptr, carry_l, h, direct, h, false);
+  if (l > 0) {  // the layer below's state: dgx W_ih plus what its own next step sent back
+    sgemm_add(rows, h, g, dgx, g, w.w_ih, h, nullptr, dh, h, carry + (l - 1) * rows * h, h,
+              false);
+  } else if (decoder) {
+    sgemm(rows, dim, g, dgx, g, w.w_ih, dim, nullptr, d_next, dim, /*accumulate=*/true, false);
+  } else if (grad.d_given != nullptr) {
+    sgemm(rows, dim, g, dgx, g, w.w_ih, dim, nullptr, grad.d_given + (r0 * steps + t) * dim,
+          steps * dim, false, false);
+  }
+}
+
+}  // namespace
+
+__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void gru_rollout_backward_rows(
+    const GruRollout& d, const GruRolloutGrads& grad, int64_t r0, int64_t rows, float* scratch) {
+  const int64_t steps = d.steps, h = d.hidden, dim = d.dim;
+  const int64_t layers = static_cast<int64_t>(d.layers.size());
+  const bool decoder = d.given == nullptr;
+  const GruRolloutGradLayout layout = gru_rollout_grad_layout(d);
+  const BackwardScratch s = backward_scratch(d, rows, scratch);
+  start_backward(d, grad, r0, rows, s);
   float* dw_out = decoder ? grad.params + layout.offset[4 * layers] : nullptr;
   float* db_out = decoder ? grad.params + layout.offset[4 * layers + 1] : nullptr;
   for (int64_t t = steps - 1; t >= 0; --t) {
-    const float* carry_top = carry + (layers - 1) * rows * h;
     if (!decoder) {
-      std::copy(carry_top, carry_top + rows * h, dh);
+      const float* carry_top = s.carry + (layers - 1) * rows * h;
+      std::copy(carry_top, carry_top + rows * h, s.dh);
     } else {
-      // The displacement's gradient: its own, plus the next input's when that input was it.
-      for (int64_t r = 0; r < rows; ++r) {
-        const int64_t at = (r0 + r) * steps + t;
-        const bool through = t + 1 < steps && !truth_after(d, t, r0 + r);
-        for (int64_t k = 0; k < dim; ++k)
-          d_disp[r * dim + k] = grad.d_out[at * dim + k] + (through ? d_next[r * dim + k] : 0.0f);
-        if (grad.d_teacher != nullptr)
-          for (int64_t k = 0; k < dim; ++k)
-            grad.d_teacher[at * dim + k] = t + 1 < steps && !through ? d_next[r * dim + k] : 0.0f;
-      }
-      // Output layer: dW_out += d_disp^T f, and back through the dropout and the tanh.
-      for (int64_t r = 0; r < rows; ++r) {
-        const int64_t at = (r0 + r) * steps + t;
-        const float* y = d.features + at * h;
-        const float* m = dropout_row(d, t, r0 + r);
-        float* fr = f + r * h;
-        for (int64_t j = 0; j < h; ++j) fr[j] = m == nullptr ? y[j] : y[j] * m[j];
-        float* dr = dh + r * h;
-        for (int64_t j = 0; j < h; ++j) dr[j] = 0.0f;
-        for (int64_t k = 0; k < dim; ++k) {
-          const float dk = d_disp[r * dim + k];
-          const float* wk = d.w_out + k * h;
-          float* dwk = dw_out + k * h;
-          for (int64_t j = 0; j < h; ++j) {
-            dwk[j] += dk * fr[j];
-            dr[j] += dk * wk[j];
-          }
-          db_out[k] += dk;
-        }
-        for (int64_t j = 0; j < h; ++j) {
-          const float through = (m == nullptr ? 1.0f : m[j]) * (1.0f - y[j] * y[j]);
-          dr[j] = dr[j] * through + carry_top[r * h + j];
-        }
-      }
-      // The skip connection: the input's gradient starts as the displacement's.
-      std::copy(d_disp, d_disp + rows * dim, d_next);
+      output_backward(d, grad, t, r0, rows, dw_out, db_out, s);
     }
-    for (int64_t l = layers - 1; l >= 0; --l) {
-      const GruRolloutLayer& w = d.layers[l];
-      const Rows in = layer_input(d, l, t, r0), prev = previous_state(d, l, t, r0);
-      float* carry_l = carry + l * rows * h;
-      for (int64_t r = 0; r < rows; ++r) {
-        const int64_t at = (r0 + r) * steps + t;
-        gru_gates_backward(dh + r * h, w.gates + at * 4 * h, prev.p + r * prev.ld, dgx + r * g,
-                           dgh + r * g, direct + r * h, 1, h);
-      }
-      float* gw_ih = grad.params + layout.offset[4 * l];
-      float* gw_hh = grad.params + layout.offset[4 * l + 1];
-      add_column_sums(grad.params + layout.offset[4 * l + 2], dgx, rows, g);
-      add_column_sums(grad.params + layout.offset[4 * l + 3], dgh, rows, g);
-      sgemm_tn(g, h, rows, dgh, g, prev.p, prev.ld, gw_hh, h, /*accumulate=*/true);
-      sgemm_tn(g, w.in, rows, dgx, g, in.p, in.ld, gw_ih, w.in, /*accumulate=*/true);
-      // dL/d(previous state) = the direct part + dgh W_hh: carried to step t - 1.
-      sgemm_add(rows, h, g, dgh, g, w.w_hh, h, nullptr, carry_l, h, direct, h, false);
-      if (l > 0) {  // the layer below's state: dgx W_ih plus what its own next step sent back
-        sgemm_add(rows, h, g, dgx, g, w.w_ih, h, nullptr, dh, h, carry + (l - 1) * rows * h, h,
-                  false);
-      } else if (decoder) {
-        sgemm(rows, dim, g, dgx, g, w.w_ih, dim, nullptr, d_next, dim, /*accumulate=*/true, false);
-      } else if (grad.d_given != nullptr) {
-        sgemm(rows, dim, g, dgx, g, w.w_ih, dim, nullptr, grad.d_given + (r0 * steps + t) * dim,
-              steps * dim, false, false);
-      }
-    }
+    for (int64_t l = layers - 1; l >= 0; --l) layer_backward(d, grad, layout, l, t, r0, rows, s);
   }
-  if (decoder) std::copy(d_next, d_next + rows * dim, grad.d_first + r0 * dim);
+  if (decoder) std::copy(s.d_next, s.d_next + rows * dim, grad.d_first + r0 * dim);
   for (int64_t l = 0; l < layers; ++l)
-    std::copy(carry + l * rows * h, carry + (l + 1) * rows * h,
+    std::copy(s.carry + l * rows * h, s.carry + (l + 1) * rows * h,
               grad.d_initial + (l * d.rows + r0) * h);
 }
 

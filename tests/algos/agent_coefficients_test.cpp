@@ -12,7 +12,7 @@
 #include <torch/torch.h>
 
 #include "algos/agent.h"
-#include "algos/toy_envs.h"
+#include "tests/fixtures/toy_envs.h"
 #include "algos/wcsac.h"
 #include "algos/wcsac_math.h"
 #include "gin/config.h"

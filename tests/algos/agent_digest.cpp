@@ -20,7 +20,7 @@
 #include "algos/agent.h"
 #include "algos/wcsac.h"
 #include "algos/hmm.h"
-#include "algos/toy_envs.h"
+#include "tests/fixtures/toy_envs.h"
 #include "gin/config.h"
 #include "gin/io/atomic_file.h"
 #include "test_configs.h"

@@ -6,7 +6,7 @@
 #include "algos/agent.h"
 #include "algos/state_encoders.h"
 #include "algos/wcsac.h"
-#include "algos/toy_envs.h"
+#include "tests/fixtures/toy_envs.h"
 #include "algos/wcsac_math.h"
 #include "gin/config.h"
 #include "gin/error.h"

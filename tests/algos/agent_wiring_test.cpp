@@ -10,7 +10,7 @@
 #include "algos/agent.h"
 #include "algos/predicted_hazard.h"
 #include "algos/wcsac.h"
-#include "algos/toy_envs.h"
+#include "tests/fixtures/toy_envs.h"
 #include "gin/config.h"
 #include "test_configs.h"
 
@@ -274,7 +274,7 @@ TEST(AgentDemonstrations, EveryBatchDrawsTheDemonstrationShare) {
   for (const char* name : {"sac", "gin"}) {
     SCOPED_TRACE(name);
     auto config = small_config(name);
-    config.train.warmup_policy = "rule";
+    config.train.warmup_policy = gin::WarmupPolicy::rule;
     config.train.random_steps = 30;
     config.train.demo_share = 0.25;  // 8 of the batch of 32
     auto agent = make_agent(config);

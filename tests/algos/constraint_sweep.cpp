@@ -18,7 +18,7 @@
 
 #include "algos/agent.h"
 #include "algos/wcsac.h"
-#include "algos/toy_envs.h"
+#include "tests/fixtures/toy_envs.h"
 #include "gin/config.h"
 #include "test_configs.h"
 #include "toy_loop.h"

@@ -13,7 +13,7 @@
 
 #include "algos/checkpoint_io.h"
 #include "algos/cost_critic.h"
-#include "algos/toy_envs.h"
+#include "tests/fixtures/toy_envs.h"
 #include "algos/wcsac_math.h"
 
 namespace {

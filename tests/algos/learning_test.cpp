@@ -10,7 +10,7 @@
 #include "algos/agent.h"
 #include "algos/predictor_training.h"
 #include "algos/wcsac.h"
-#include "algos/toy_envs.h"
+#include "tests/fixtures/toy_envs.h"
 #include "gin/config.h"
 #include "gin/features/social_graph.h"
 #include "test_configs.h"

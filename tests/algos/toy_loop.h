@@ -8,7 +8,7 @@
 
 #include "algos/agent.h"
 #include "algos/wcsac.h"
-#include "algos/toy_envs.h"
+#include "tests/fixtures/toy_envs.h"
 
 namespace gin::algos::toy_loop {
 

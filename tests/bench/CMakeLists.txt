@@ -6,7 +6,7 @@ foreach(source ${BENCH_SOURCES})
   get_filename_component(stem ${source} NAME_WE)
   string(REGEX REPLACE "_bench$" "" name ${stem})
   add_executable(bench_${name} ${source})
-  target_link_libraries(bench_${name} PRIVATE gin_project_options gin::experiments benchmark::benchmark)
+  target_link_libraries(bench_${name} PRIVATE gin_project_options gin::experiments gin_test_fixtures benchmark::benchmark)
   gin_use_pch(bench_${name})
 endforeach()
 # bench_env also measures the in-process simulation (the worker's side) against NavigationEnv.

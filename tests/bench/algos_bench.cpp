@@ -17,7 +17,7 @@
 
 #include "algos/agent.h"
 #include "algos/wcsac.h"
-#include "algos/toy_envs.h"
+#include "tests/fixtures/toy_envs.h"
 #include "experiments/cli.h"
 #include "gin/process.h"
 #include "gin/config.h"

@@ -59,7 +59,7 @@ log:
   EXPECT_EQ(c.env.npc_count, 12);
   EXPECT_DOUBLE_EQ(c.env.reward.success, 20.0);
   EXPECT_FALSE(c.features.wedge);
-  EXPECT_EQ(c.features.normalization, "symmetric");
+  EXPECT_EQ(c.features.normalization, gin::NormalizationKind::symmetric);
   EXPECT_EQ(c.model.encoder, gin::EncoderKind::vgru);
   EXPECT_EQ(c.model.head, gin::HeadKind::maxpool);
   EXPECT_EQ(c.method_label(), "GIN-B3");
@@ -317,7 +317,7 @@ TEST(Config, RoundTripThroughYaml) {
   c.env.net_file = "a \"quoted\" path.net.xml";
   c.env.reward.heading = 0.123456789;
   c.features.wedge = false;
-  c.features.normalization = "symmetric";
+  c.features.normalization = gin::NormalizationKind::symmetric;
   c.algo.lr = 3e-4;
   c.algo.lr_decay_steps = 1234567;
   c.log.method = "GIN-B7";

@@ -40,7 +40,7 @@ Frame frame_with(AgentState ego, std::vector<AgentState> agents, double time = 0
 }
 
 FeatureOptions options(int nodes, int history, int hops = 2, bool wedge = false,
-                       const std::string& norm = "column") {
+                       gin::NormalizationKind norm = gin::NormalizationKind::column) {
   FeatureOptions o;
   o.nodes = nodes;
   o.history = history;
@@ -206,7 +206,7 @@ TEST(SocialGraph, PaddingAndMasking) {
 
 TEST(SocialGraph, AdjacencyAndHopsOnFourVehicles) {
   const Frame f = four_vehicle_scene();
-  const SocialGraphBuilder builder(options(6, 1, /*hops=*/2, /*wedge=*/false, "column"));
+  const SocialGraphBuilder builder(options(6, 1, /*hops=*/2, /*wedge=*/false, gin::NormalizationKind::column));
   const std::vector<const Frame*> w{&f};
   const auto g = builder.build(FrameWindow::of(w));
   ASSERT_EQ(g.adjacency.sizes(), (std::vector<int64_t>{3, 6, 6}));
@@ -257,7 +257,7 @@ TEST(SocialGraph, WedgeWeightsColumnNormalised) {
   const Frame f = four_vehicle_scene();
   const std::vector<const Frame*> w{&f};
   const auto g =
-      SocialGraphBuilder(options(6, 1, 2, /*wedge=*/true, "column")).build(FrameWindow::of(w));
+      SocialGraphBuilder(options(6, 1, 2, /*wedge=*/true, gin::NormalizationKind::column)).build(FrameWindow::of(w));
   const auto e = [](double d) { return std::exp(-d / 5.0); };
   const double d_ac = std::sqrt(340.0);
   // Column sums of the weighted union.
@@ -279,7 +279,7 @@ TEST(SocialGraph, SymmetricNormalisation) {
   const Frame f = four_vehicle_scene();
   const std::vector<const Frame*> w{&f};
   // Unweighted: degrees 3, 4, 4, 3; entry 1 / sqrt(D_i D_j).
-  const auto g = SocialGraphBuilder(options(6, 1, 2, false, "symmetric")).build(FrameWindow::of(w));
+  const auto g = SocialGraphBuilder(options(6, 1, 2, false, gin::NormalizationKind::symmetric)).build(FrameWindow::of(w));
   EXPECT_NEAR(at3(g.adjacency, 0, 0, 0), 1.0 / 3.0, 1e-7);
   EXPECT_NEAR(at3(g.adjacency, 0, 1, 1), 0.25, 1e-7);
   EXPECT_NEAR(at3(g.adjacency, 1, 0, 1), 1.0 / std::sqrt(12.0), 1e-7);
@@ -289,7 +289,7 @@ TEST(SocialGraph, SymmetricNormalisation) {
   const auto total = g.adjacency.sum(0);
   EXPECT_TRUE(torch::allclose(total, total.t()));
   // Weighted: entry w_ij / sqrt(D_i D_j).
-  const auto gw = SocialGraphBuilder(options(6, 1, 2, true, "symmetric")).build(FrameWindow::of(w));
+  const auto gw = SocialGraphBuilder(options(6, 1, 2, true, gin::NormalizationKind::symmetric)).build(FrameWindow::of(w));
   const auto e = [](double d) { return std::exp(-d / 5.0); };
   const double d0 = 1 + e(10) + e(22);
   const double d1 = e(10) + 1 + e(12) + e(std::sqrt(340.0));
@@ -360,7 +360,7 @@ TEST(SocialGraph, BatchedEqualsSingle) {
   }
   std::vector<const Frame*> w;
   for (auto& f : frames) w.push_back(&f);
-  FeatureOptions o = options(5, 4, 2, true, "column");
+  FeatureOptions o = options(5, 4, 2, true, gin::NormalizationKind::column);
   o.horizon = 3;
   const SocialGraphBuilder builder(o);
   std::vector<FrameWindow> windows;
@@ -395,7 +395,6 @@ TEST(SocialGraph, Errors) {
   EXPECT_THROW(builder.build(FrameWindow::of(w, 1)), gin::Error);  // padding as reference
   EXPECT_THROW(builder.build(FrameWindow::of(w, 2)), gin::Error);  // outside the window
   EXPECT_THROW(SocialGraphBuilder(options(65, 2)), gin::Error);
-  EXPECT_THROW(SocialGraphBuilder(options(4, 2, 2, false, "rows")), gin::Error);
   auto batch = builder.allocate_batch(2, false);
   EXPECT_THROW(builder.build_batch_into({FrameWindow::of(w, 0)}, batch), gin::Error);  // B 1 vs 2
 }
@@ -455,7 +454,7 @@ torch::Tensor oracle_adjacency(const torch::Tensor& positions, const torch::Tens
   const auto safe = [](const torch::Tensor& x) {
     return torch::where(x > 0, x, torch::ones_like(x));
   };
-  const auto wn = o.normalization == "column"
+  const auto wn = o.normalization == gin::NormalizationKind::column
                       ? w / safe(col).unsqueeze(0)
                       : w / torch::sqrt(safe(row).unsqueeze(1) * safe(row).unsqueeze(0));
   std::vector<torch::Tensor> per_hop;
@@ -470,7 +469,7 @@ TEST(SocialGraph, AdjacencyMatchesTorchMatrixPowersOnRandomScenes) {
   int checked = 0;
   for (int trial = 0; trial < 200; ++trial) {
     FeatureOptions o =
-        options(10, 2, trial % 4, trial % 2 == 0, trial % 3 ? "column" : "symmetric");
+        options(10, 2, trial % 4, trial % 2 == 0, trial % 3 ? gin::NormalizationKind::column : gin::NormalizationKind::symmetric);
     const auto frames = random_scene(rng, 6 + trial % 15, 2);
     const std::vector<const Frame*> w{&frames[0], &frames[1]};
     const auto g = SocialGraphBuilder(o).build(FrameWindow::of(w));
@@ -485,7 +484,7 @@ TEST(SocialGraph, AdjacencyMatchesTorchMatrixPowersOnRandomScenes) {
 
 TEST(SocialGraph, InvariantToAgentOrderAndRigidMotion) {
   std::mt19937_64 rng(11);
-  const FeatureOptions o = options(8, 5, 2, true, "column");
+  const FeatureOptions o = options(8, 5, 2, true, gin::NormalizationKind::column);
   const SocialGraphBuilder builder(o);
   for (int trial = 0; trial < 20; ++trial) {
     const auto frames = random_scene(rng, 12, 7);
@@ -534,7 +533,7 @@ TEST(SocialGraph, OwnMotionOfTheRelativeChannelsIsEachVehiclesOwn) {
   // the ego accelerates and turns from frame to frame.
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  FeatureOptions relative = options(8, 5, 2, true, "column"), own = relative;
+  FeatureOptions relative = options(8, 5, 2, true, gin::NormalizationKind::column), own = relative;
   own.relative_motion = false;
   using torch::indexing::Slice;
   for (int trial = 0; trial < 20; ++trial) {
@@ -570,7 +569,7 @@ TEST(SocialGraph, BatchedWithTwoThreadsEqualsSingle) {
   const auto frames = random_scene(rng, 15, 80);
   std::vector<const Frame*> all;
   for (const auto& f : frames) all.push_back(&f);
-  FeatureOptions o = options(10, 6, 2, true, "symmetric");
+  FeatureOptions o = options(10, 6, 2, true, gin::NormalizationKind::symmetric);
   o.horizon = 6;
   const SocialGraphBuilder builder(o);
   std::vector<FrameWindow> windows;

@@ -1,12 +1,13 @@
 // The learner <-> simulator worker messages (envs/worker_protocol.h): every message survives a
-// round trip bit for bit, and truncated, garbage or mistyped messages are errors that say what
-// was expected (unit: no SUMO).
+// round trip bit for bit, truncated, garbage or mistyped messages are errors that say what was
+// expected, and the schema fingerprint follows the field lists (unit: no SUMO).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "envs/worker_protocol.h"
 
@@ -316,6 +317,164 @@ TEST(WorkerProtocol, GarbageAndMismatchesAreRefusedSayingWhatWasExpected) {
   flag[protocol::kHeaderBytes + 8] = 5;
   EXPECT_NE(decode_error<protocol::ResetRequest>(flag).find("staged: expected a bool"),
             std::string::npos);
+}
+
+// Test-only structs: the same fields, one more, one renamed, moved or retyped.
+struct Pair {
+  int a = 0;
+  double b = 0.0;
+  template <class V>
+  void visit(V& v) {
+    v("a", a);
+    v("b", b);
+  }
+};
+struct PairPlusOne {
+  int a = 0;
+  double b = 0.0;
+  bool c = false;
+  template <class V>
+  void visit(V& v) {
+    v("a", a);
+    v("b", b);
+    v("c", c);
+  }
+};
+struct PairRenamed {
+  int a = 0;
+  double b = 0.0;
+  template <class V>
+  void visit(V& v) {
+    v("a", a);
+    v("bee", b);
+  }
+};
+struct PairSwapped {
+  int a = 0;
+  double b = 0.0;
+  template <class V>
+  void visit(V& v) {
+    v("b", b);
+    v("a", a);
+  }
+};
+struct PairRetyped {
+  std::int64_t a = 0;
+  double b = 0.0;
+  template <class V>
+  void visit(V& v) {
+    v("a", a);
+    v("b", b);
+  }
+};
+struct Nest {
+  std::vector<Pair> items;
+  template <class V>
+  void visit(V& v) {
+    v("items", items);
+  }
+};
+struct NestPlusOne {
+  std::vector<PairPlusOne> items;
+  template <class V>
+  void visit(V& v) {
+    v("items", items);
+  }
+};
+
+TEST(WorkerProtocol, SchemaFingerprintChangesWithAnyFieldChange) {
+  const std::uint64_t base = protocol::fingerprint_of<Pair>();
+  EXPECT_EQ(protocol::fingerprint_of<Pair>(), base);
+  EXPECT_EQ(protocol::schema_text<Pair>(), "a:i32;b:f64;");
+  EXPECT_NE(protocol::fingerprint_of<PairPlusOne>(), base);
+  EXPECT_NE(protocol::fingerprint_of<PairRenamed>(), base);
+  EXPECT_NE(protocol::fingerprint_of<PairSwapped>(), base);
+  EXPECT_NE(protocol::fingerprint_of<PairRetyped>(), base);
+  // A field added inside a list's element changes the outer struct's fingerprint too.
+  EXPECT_NE(protocol::fingerprint_of<NestPlusOne>(), protocol::fingerprint_of<Nest>());
+  EXPECT_EQ(protocol::schema_text<Nest>(), "items:list[{a:i32;b:f64;}];");
+
+  // The protocol's schema covers nested structs and enum names of the real messages.
+  const std::string text = protocol::protocol_schema_text();
+  EXPECT_NE(text.find("103 StepDone{result{observation{frame{time:f64;ego{id:i64;"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("kind:enum sumo_error=0 throw=1;"), std::string::npos) << text;
+  EXPECT_NE(text.find("ego_placement:enum sumo=0 route=1 nearest=2;"), std::string::npos) << text;
+  EXPECT_EQ(protocol::schema_fingerprint(), protocol::fingerprint(text));
+}
+
+TEST(WorkerProtocol, AnotherSchemaIsRefusedInOneLine) {
+  std::string other = protocol::encode(protocol::StepRequest{});
+  const std::uint32_t theirs = protocol::schema_id() ^ 0x5a5a5a5au;
+  std::memcpy(other.data() + 12, &theirs, 4);
+  try {
+    protocol::parse_message(other);
+    FAIL() << "a message of another schema was accepted";
+  } catch (const protocol::ProtocolError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("worker protocol schema 0x"), std::string::npos) << what;
+    EXPECT_NE(what.find("have different fields"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+}
+
+struct Named {
+  std::string name;
+  double b = 0.0;
+  template <class V>
+  void visit(V& v) {
+    v("name", name);
+    v("b", b);
+  }
+};
+struct NamedList {
+  std::vector<Named> items;
+  template <class V>
+  void visit(V& v) {
+    v("items", items);
+  }
+};
+
+TEST(WorkerProtocol, ErrorsNameTheFieldsPathAndEnumValues) {
+  NamedList n;
+  n.items = {{"first", 1.0}, {"second", 2.0}};
+  protocol::Writer w;
+  protocol::FieldWriter fw(w);
+  protocol::visit_struct(fw, n);
+  // Cut inside the second element's double.
+  const std::string payload = w.bytes().substr(0, w.bytes().size() - 3);
+  protocol::Reader r("NamedList", payload);
+  protocol::FieldReader fr(r);
+  NamedList back;
+  try {
+    protocol::visit_struct(fr, back);
+    FAIL() << "a truncated payload was read";
+  } catch (const protocol::ProtocolError& e) {
+    EXPECT_NE(std::string(e.what()).find("malformed NamedList message: truncated at byte 31: "
+                                         "expected items[1].b (f64, 8 bytes), 5 left"),
+              std::string::npos)
+        << e.what();
+  }
+
+  protocol::InjectFaultRequest f;
+  std::string bytes = protocol::encode(f);
+  const std::int32_t bad = 7;
+  std::memcpy(bytes.data() + protocol::kHeaderBytes + 4, &bad, 4);
+  EXPECT_NE(decode_error<protocol::InjectFaultRequest>(bytes).find(
+                "kind: expected one of sumo_error (0), throw (1), got 7"),
+            std::string::npos)
+      << decode_error<protocol::InjectFaultRequest>(bytes);
+}
+
+TEST(WorkerProtocol, ResetRequestWithoutScenarioRoundTrips) {
+  protocol::ResetRequest req;
+  req.seed = 7;
+  const auto back = round_trip(req);
+  EXPECT_EQ(back.seed, 7u);
+  EXPECT_FALSE(back.staged);
+  EXPECT_TRUE(back.scenario.route_edges.empty());
+  EXPECT_TRUE(back.scenario.npcs.empty());
 }
 
 }  // namespace

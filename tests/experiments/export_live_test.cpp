@@ -20,7 +20,7 @@
 #include "algos/agent.h"
 #include "algos/predictor_training.h"
 #include "algos/wcsac.h"
-#include "algos/toy_envs.h"
+#include "tests/fixtures/toy_envs.h"
 #include "experiments/export_checkpoint.h"
 #include "gin/config.h"
 #include "gin/export_format.h"
