@@ -25,6 +25,7 @@ std::unique_ptr<Wcsac> make_agent(const Config& config) {
   o.model = config.model;
   o.replay_size = config.train.replay_size;
   o.demo_share = config.train.demo_share;
+  o.demo_bc_weight = config.train.demo_bc_weight;
   // A record per step and one per episode's last observation; twice the steps is room for
   // interleaved environments too.
   o.demo_capacity = 2 * config.train.random_steps + 2;

@@ -149,6 +149,7 @@ struct UpdateStats {
   double entropy = 0;      ///< -mean log pi of the actor's samples
   double actor_grad_norm = 0, critic_grad_norm = 0, cost_grad_norm = 0, prediction_grad_norm = 0;
   double lr = 0;  ///< learning rate of this update (linear decay)
+  double demo_bc_loss = 0;  ///< the actor's squared error on the demonstrations (train.demo_bc_weight)
   /// Where the time went (ms): sampling and unpacking frames, building the s / s' graphs, the
   /// encoder forward for s and s', the prediction step (graph, forward, backward, step), the
   /// RL losses and steps.

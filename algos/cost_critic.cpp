@@ -1,5 +1,6 @@
 #include "algos/cost_critic.h"
 
+#include <cmath>
 #include <utility>
 
 #include <torch/torch.h>
@@ -107,11 +108,22 @@ void CostCritic::observe_cost(int env, double cost, bool episode_end) {
     episode_costs_.resize(static_cast<std::size_t>(env) + 1, 0.0);
   double& sum = episode_costs_[static_cast<std::size_t>(env)];
   sum += cost;
-  if (!episode_end) return;
-  if (algo_.multiplier == MultiplierKind::pid)
-    pid_ = pid_multiplier_step(pid_, sum, episode_cost_limit_,
-                               {algo_.pid_kp, algo_.pid_ki, algo_.pid_kd});
-  sum = 0.0;
+  const PidGains gains{algo_.pid_kp, algo_.pid_ki, algo_.pid_kd};
+  const bool pid = algo_.multiplier == MultiplierKind::pid;
+  if (episode_end) {
+    if (pid && algo_.pid_every_steps == 0)
+      pid_ = pid_multiplier_step(pid_, sum, episode_cost_limit_, gains);
+    window_cost_ += sum;
+    ++window_episodes_;
+    sum = 0.0;
+  }
+  if (!pid || algo_.pid_every_steps == 0 || ++window_steps_ < algo_.pid_every_steps) return;
+  if (window_episodes_ > 0)
+    pid_ = pid_multiplier_step(pid_, window_cost_ / static_cast<double>(window_episodes_),
+                               episode_cost_limit_, gains);
+  window_steps_ = 0;
+  window_cost_ = 0.0;
+  window_episodes_ = 0;
 }
 
 void CostCritic::update_target(double tau) { polyak_update(*networks_->cost_target, *networks_->cost, tau); }
@@ -122,6 +134,11 @@ void CostCritic::save(torch::serialize::OutputArchive& archive) const {
     write_scalar(archive, "pid_integral", pid_.integral);
     write_scalar(archive, "pid_previous_cost", pid_.previous_cost);
     write_scalar(archive, "pid_multiplier", pid_.multiplier);
+    if (algo_.pid_every_steps > 0) {
+      write_scalar(archive, "pid_window_steps", static_cast<double>(window_steps_));
+      write_scalar(archive, "pid_window_cost", window_cost_);
+      write_scalar(archive, "pid_window_episodes", static_cast<double>(window_episodes_));
+    }
   }
 }
 
@@ -133,6 +150,11 @@ void CostCritic::load(torch::serialize::InputArchive& archive) {
     pid_.integral = read_scalar(archive, "pid_integral");
     pid_.previous_cost = read_scalar(archive, "pid_previous_cost");
     pid_.multiplier = read_scalar(archive, "pid_multiplier");
+    if (algo_.pid_every_steps > 0) {
+      window_steps_ = std::lround(read_scalar(archive, "pid_window_steps"));
+      window_cost_ = read_scalar(archive, "pid_window_cost");
+      window_episodes_ = std::lround(read_scalar(archive, "pid_window_episodes"));
+    }
   }
   episode_costs_.clear();
 }

@@ -55,7 +55,8 @@ class CostCritic {
   torch::Tensor actor_term(const torch::Tensor& cvar_policy, const UpdateStats& stats) const;
   /// Adds an environment step's cost to its environment's episode; at the episode's end
   /// (terminated or truncated) the PID multiplier steps on the episode cost (algo.multiplier
-  /// pid). Episodes are summed per Transition::env.
+  /// pid), or with algo.pid_every_steps N once every N calls on the mean cost of the episodes
+  /// ended since its last step. Episodes are summed per Transition::env.
   void observe_cost(int env, double cost, bool episode_end);
   void update_target(double tau);
   /// Trained by the critic optimiser (clipped and reported separately).
@@ -73,6 +74,11 @@ class CostCritic {
   torch::Tensor cvar_buffer_;        ///< CVaR(s, a_buffer) of the last critic step, detached [B]
   std::unique_ptr<torch::optim::Adam> kappa_optimizer_;
   PidState pid_;
+  /// algo.pid_every_steps: steps since the PID's last step, the costs and the number of the
+  /// episodes that ended in them (checkpointed).
+  long window_steps_ = 0;
+  double window_cost_ = 0.0;
+  long window_episodes_ = 0;
   /// Cost so far of each environment's running episode; not checkpointed: the trainer starts
   /// the running episodes again after a resume.
   std::vector<double> episode_costs_;

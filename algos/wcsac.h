@@ -54,6 +54,9 @@ struct AgentOptions {
   /// which holds up to demo_capacity steps (the warm-up's).
   double demo_share = 0.0;
   long demo_capacity = 0;
+  /// train.demo_bc_weight: weight w of the actor's cloning term on the batch's demonstrations,
+  /// w max(1, mean|Q|) mean((mu(s) - a_demo)^2) (0: none).
+  double demo_bc_weight = 0.0;
   /// train.critic_warmup: updates (counted from the first) that leave the actor, the pooling
   /// head, the entropy weight and the multiplier as they are.
   long critic_warmup = 0;
@@ -159,7 +162,12 @@ class Wcsac {
                             bool warmup, UpdateStats& stats);
   /// The actor step on the detached state, the multiplier's step before it and the entropy
   /// weight's after it.
-  void actor_step(const torch::Tensor& s, const torch::Tensor& beta, UpdateStats& stats);
+  void actor_step(const torch::Tensor& s, const torch::Tensor& beta,
+                  const replay::SampledBatch& batch, UpdateStats& stats);
+  /// train.demo_bc_weight: the behaviour-cloning term of the actor loss on the batch's
+  /// demonstration rows; q_pi is min(Q1, Q2) of the policy's actions [B].
+  torch::Tensor demo_bc_term(const torch::Tensor& s, const torch::Tensor& q_pi,
+                             const replay::SampledBatch& batch, UpdateStats& stats);
   /// Parameters trained by the critic loss besides the cost critic's: Q, the head, and the
   /// encoder with algo.rl_grad_to_encoder.
   std::vector<torch::Tensor> critic_parameters() const;

@@ -1,5 +1,6 @@
 // The learning half of the agent (algos/wcsac.h): batches, the behaviour-cloning step, the
 // bootstrap targets and the SAC / WCSAC / GIN update.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -42,8 +43,11 @@ replay::SampledBatch Wcsac::sample_batch() {
   // At least one sample from each store; a batch of one comes from the demonstrations.
   const int demos = std::clamp(static_cast<int>(std::lround(options_.demo_share * size)), 1,
                                std::max(size - 1, 1));
-  if (demos == size) return demo_replay_->sample(size);
-  return replay::concat_batches(demo_replay_->sample(demos), replay_->sample(size - demos));
+  replay::SampledBatch batch =
+      demos == size ? demo_replay_->sample(size)
+                    : replay::concat_batches(demo_replay_->sample(demos), replay_->sample(size - demos));
+  batch.demonstrations = demos;
+  return batch;
 }
 
 UpdateStats Wcsac::update() {
@@ -169,11 +173,27 @@ torch::Tensor Wcsac::critic_step(const NodeContext& context, const NodeContext& 
   return s;
 }
 
-void Wcsac::actor_step(const torch::Tensor& s, const torch::Tensor& beta, UpdateStats& stats) {
+torch::Tensor Wcsac::demo_bc_term(const torch::Tensor& s, const torch::Tensor& q_pi,
+                                  const replay::SampledBatch& batch, UpdateStats& stats) {
+  // The deterministic action's squared error to the demonstrations' actions, scaled by the
+  // batch's mean |Q| (at least 1) so that the weight does not depend on the reward's scale.
+  const int64_t demos = batch.demonstrations;
+  const torch::Tensor mean_action = networks->actor->forward(s.narrow(0, 0, demos), true).action;
+  const torch::Tensor mse = F::mse_loss(mean_action, batch.action.narrow(0, 0, demos));
+  stats.demo_bc_loss = mse.item<double>();
+  const double q_scale = std::max(1.0, q_pi.abs().mean().item<double>());
+  return options_.demo_bc_weight * q_scale * mse;
+}
+
+void Wcsac::actor_step(const torch::Tensor& s, const torch::Tensor& beta,
+                       const replay::SampledBatch& batch, UpdateStats& stats) {
   const auto& algo = options_.algo;
   const auto pi = networks->actor->forward(s, false, explore_generator_);
   const auto q_pi = networks->q->forward(s, pi.action);
-  torch::Tensor actor_loss = (beta * pi.log_prob - torch::min(q_pi.q1, q_pi.q2)).mean();
+  const torch::Tensor q_min = torch::min(q_pi.q1, q_pi.q2);
+  torch::Tensor actor_loss = (beta * pi.log_prob - q_min).mean();
+  if (options_.demo_bc_weight > 0.0 && batch.demonstrations > 0)
+    actor_loss = actor_loss + demo_bc_term(s, q_min, batch, stats);
   if (cost_critic_) {
     // The multiplier steps after the critic, before the actor reads it (the updated weight).
     const torch::Tensor cvar_policy = cost_critic_->cvar_of(s, pi.action);
@@ -223,7 +243,7 @@ UpdateStats Wcsac::update(const replay::SampledBatch& batch) {
     stats.entropy =
         -networks->actor->forward(s_detached, false, explore_generator_).log_prob.mean().item<double>();
   } else {
-    actor_step(s_detached, beta, stats);
+    actor_step(s_detached, beta, batch, stats);
   }
 
   polyak_update(*networks->q_target, *networks->q, algo.polyak_tau);

@@ -74,6 +74,7 @@ struct AlgoOptions {
   double pid_kp = 0.05;  ///< PID multiplier gains, per unit of episode cost above the limit
   double pid_ki = 0.005;
   double pid_kd = 0.0;
+  long pid_every_steps = 0;  ///< 0: the PID steps at every episode end; N: every N env steps
   bool aux_cost = true;             ///< add the Eq. 8 hazard cost
   long aux_cost_start = 10000;      ///< env step from which the hazard cost is added
   double aux_cost_value = 1.0;      ///< cost of one hazard
@@ -113,6 +114,12 @@ struct AlgoOptions {
     v("pid_kp", pid_kp, "PID multiplier: proportional gain", config::non_negative());
     v("pid_ki", pid_ki, "PID multiplier: integral gain", config::non_negative());
     v("pid_kd", pid_kd, "PID multiplier: derivative gain", config::non_negative());
+    v("pid_every_steps", pid_every_steps,
+      "PID multiplier: 0 steps it at every episode end on that episode's cost (Stooke et al.); "
+      "N steps it once every N env steps (all environments together) on the mean cost of the "
+      "episodes that ended in them (none ended: no step), so that short costly episodes do not "
+      "wind the integral up faster per env step than long safe ones unwind it",
+      config::non_negative());
     v("aux_cost", aux_cost, "add the Eq. 8 hazard cost from predicted trajectories");
     v("aux_cost_start", aux_cost_start, "env step from which the hazard cost is added",
       config::non_negative());

@@ -45,6 +45,7 @@ struct TrainOptions {
   int envs = 1;                   ///< simulators stepped at once (docs/ARCHITECTURE.md)
   long clone_updates = 0;  ///< behaviour-cloning updates at the end of the warm-up (0 = none)
   double demo_share = 0.0;  ///< share of every update batch drawn from the warm-up's expert steps
+  double demo_bc_weight = 0.0;  ///< weight of the actor's cloning term on those samples
   long critic_warmup = 0;   ///< first RL updates that train the critics only
 
   template <class V>
@@ -92,6 +93,12 @@ struct TrainOptions {
       "rule driver's) are also kept in a demonstration store that is never overwritten, and "
       "this share of every update batch is drawn from it (the rest from the replay); 0 = none",
       config::closed(0.0, 0.9));
+    v("demo_bc_weight", demo_bc_weight,
+      "behaviour regularisation: the actor loss adds w max(1, mean|Q|) mean((mu(s) - a)^2) over the "
+      "batch's demonstration samples (train.demo_share), mu the deterministic action, so that "
+      "the policy stays near the rule driver where the critic does not pay for leaving it; "
+      "0 = none (the paper's actor loss)",
+      config::closed(0.0, 100.0));
     v("critic_warmup", critic_warmup,
       "the first this many RL updates train the critics (twin Q, the cost critic) and the "
       "predictor only, on the pooling head's output as the clone left it; the head, the actor, "
@@ -105,6 +112,9 @@ struct TrainOptions {
       problems.push_back({"demo_share",
                           "needs demonstrations: train.warmup_policy rule and train.random_steps "
                           "above 0 (the warm-up's steps are the demonstrations)"});
+    if (demo_bc_weight > 0.0 && demo_share <= 0.0)
+      problems.push_back({"demo_bc_weight",
+                          "needs demonstrations in the batches: train.demo_share above 0"});
     if (update_after >= replay_size)
       problems.push_back({"update_after", "must be below train.replay_size (" +
                                               std::to_string(replay_size) +

@@ -61,6 +61,8 @@ struct SampledBatch {
   std::vector<std::vector<const Frame*>> state_windows;       ///< [B][H]
   std::vector<std::vector<const Frame*>> next_state_windows;  ///< [B][H]
   std::vector<std::vector<const Frame*>> prediction_windows;  ///< [B][P] (empty if P = 0)
+  /// The first this many samples are demonstrations (set by whoever mixes the batch).
+  long demonstrations = 0;
   std::size_t size() const { return records.size(); }
 };
 

@@ -247,4 +247,44 @@ TEST(AgentMultiplier, PidIntegralRaisesTheWeightWhileEpisodesExceedTheLimit) {
   }
 }
 
+TEST(AgentMultiplier, PidEveryNStepsStepsOnTheMeanCostOfTheEpisodesThatEnded) {
+  auto config = small_config("wcsac");
+  config.algo.multiplier = gin::MultiplierKind::pid;
+  config.algo.episode_cost_limit = 1.0;
+  config.algo.pid_kp = 1.0;  // lambda = mean J - 1 at a window's end
+  config.algo.pid_ki = 0.0;
+  config.algo.pid_kd = 0.0;
+  config.algo.pid_every_steps = 6;
+  auto agent = make_agent(config);
+  TwoEnvironments two;
+  // Steps 1-5: environment 0 ends episodes of J 2 and J 4 (the third not yet ended); no PID
+  // step before the window's sixth step.
+  two.step(*agent, 0, 1.0, false);
+  two.step(*agent, 0, 1.0, true);
+  two.step(*agent, 0, 4.0, true);
+  two.step(*agent, 0, 3.0, false);
+  two.step(*agent, 1, 0.0, false);
+  EXPECT_EQ(agent->update().cvar_weight, 0.0);
+  two.step(*agent, 1, 0.0, false);              // step 6: mean of J 2 and 4
+  EXPECT_EQ(agent->update().cvar_weight, 2.0);
+  // A window in which no episode ends leaves lambda as it was.
+  for (int t = 0; t < 6; ++t) two.step(*agent, 1, 0.0, false);
+  EXPECT_EQ(agent->update().cvar_weight, 2.0);
+
+  // The window is checkpointed: a resumed agent steps where the original does.
+  two.step(*agent, 0, 0.0, true);  // environment 0's running episode ends with J 3
+  const auto dir = std::filesystem::temp_directory_path() / "gin_pid_window_checkpoint";
+  agent->save(dir.string(), true);
+  auto resumed = make_agent(config);
+  resumed->load(dir.string());
+  std::filesystem::remove_all(dir);
+  for (Wcsac* a : {agent.get(), resumed.get()}) {
+    TwoEnvironments more;
+    for (int t = 0; t < 4; ++t) more.step(*a, 1, 0.0, false);
+    EXPECT_EQ(a->update().cvar_weight, 2.0);
+    more.step(*a, 1, 1.0, true);  // step 6 of the window: episodes of J 3 and J 1
+    EXPECT_EQ(a->update().cvar_weight, 1.0);
+  }
+}
+
 }  // namespace

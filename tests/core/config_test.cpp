@@ -206,6 +206,10 @@ TEST(ConfigErrors, DemonstrationsNeedTheRuleDriversWarmUp) {
   EXPECT_NE(config_error("train:\n  warmup_policy: rule\n  demo_share: 0.95\n")
                 .find("train.demo_share"),
             std::string::npos);
+  // The cloning term needs demonstrations in the batches.
+  EXPECT_EQ(config_error("train:\n  demo_bc_weight: 1\n"),
+            "exp.yaml:2: train.demo_bc_weight: needs demonstrations in the batches: "
+            "train.demo_share above 0");
 }
 
 TEST(ConfigErrors, EvenTemporalKernel) {
