@@ -1,7 +1,7 @@
 #pragma once
 /// Starting this executable again as a child process (libsumo allows one simulation per
 /// process): `gin sweep` runs one `gin train` per seed, `gin train --restarts N` runs the
-/// training in a child that it restarts after a crash.
+/// training in a child that it restarts after a crash. Also running other programs (sbatch).
 #include <sys/types.h>
 
 #include <string>
@@ -29,5 +29,26 @@ struct ChildExit {
 
 /// Waits for that child (retrying on EINTR).
 ChildExit wait_child(pid_t pid);
+
+/// Starts the child like spawn_self and waits for it, passing SIGINT and SIGTERM that reach
+/// this process on to it meanwhile (the previous handlers are restored after). Sets
+/// `*stop_forwarded` when one was passed on.
+ChildExit run_child(const std::vector<std::string>& argv, const ChildOptions& options,
+                    bool* stop_forwarded = nullptr);
+
+/// The full path of `program` found on $PATH (a name with a '/' is taken as it is); empty
+/// when there is no executable file of that name.
+std::string find_on_path(const std::string& program);
+
+/// What an external program printed and how it ended.
+struct ProgramOutput {
+  ChildExit exit;
+  std::string out;  ///< its stdout
+  std::string err;  ///< its stderr
+};
+
+/// Runs an external program (argv[0] looked up on $PATH) to its end and collects stdout and
+/// stderr separately. Throws gin::Error when it cannot be started.
+ProgramOutput run_program(const std::vector<std::string>& argv);
 
 }  // namespace gin::experiments

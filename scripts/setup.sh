@@ -15,6 +15,8 @@ PACKAGES=(
   sumo sumo-tools         # SUMO 1.15: libsumocpp, netgenerate, duarouter
   python3-torch           # checks that exported TorchScript loads in Python
   xvfb xauth              # xvfb-run: the --gui test runs sumo-gui on a virtual display
+  slurm-wlm munge         # gin sweep --slurm; the slow tests start a local slurmctld + slurmd
+  openmpi-bin             # mpirun: gin sweep ranks (docs/SCALING.md)
 )
 
 missing=()

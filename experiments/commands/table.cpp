@@ -1,5 +1,6 @@
 // `gin table RUN_DIR... [--markdown FILE] [--csv FILE]`: mean +- std over runs of each run's
-// final evaluation, grouped by method label, in the layout of the paper's Table I.
+// final evaluation, grouped by method label, in the layout of the paper's Table I. A sweep
+// directory (gin sweep) stands for its runs.
 #include <yaml-cpp/yaml.h>
 
 #include <CLI/CLI.hpp>
@@ -12,6 +13,7 @@
 #include "experiments/cli.h"
 #include "experiments/commands/commands.h"
 #include "experiments/run_dir.h"
+#include "experiments/sweep_directory.h"
 #include "gin/config.h"
 #include "gin/error.h"
 #include "gin/io/atomic_file.h"
@@ -67,7 +69,23 @@ void run_table(const TableArgs& a) {
   std::map<std::string, std::map<std::string, std::vector<double>>> by_method;
   std::map<std::string, int> run_count;
   std::vector<std::string> order, missing;
+  // A sweep directory stands for its runs; one that has not started is missing.
+  std::vector<std::string> runs;
   for (const auto& path : a.runs) {
+    if (!std::filesystem::exists(path + "/sweep.yaml")) {
+      runs.push_back(path);
+      continue;
+    }
+    const SweepDirectory sweep = SweepDirectory::open(path);
+    for (std::size_t i = 0; i < sweep.size(); ++i) {
+      if (sweep.progress(i).state != RunState::kNotStarted)
+        runs.push_back(sweep.run_dir(i));
+      else
+        missing.push_back(sweep.run_dir(i) + " (" + sweep.method() + ", seed " +
+                          std::to_string(sweep.manifest().seeds[i]) + "): not started");
+    }
+  }
+  for (const auto& path : runs) {
     const RunDirectory run = RunDirectory::open(path);
     const Config config = load_config(run.config());
     const std::string method = config.method_label();
@@ -131,7 +149,8 @@ void add_table_command(CLI::App& app) {
   auto args = std::make_shared<TableArgs>();
   auto* cmd = app.add_subcommand("table",
                                  "mean +- std over runs, grouped by method (paper Table I layout)");
-  cmd->add_option("RUN_DIR", args->runs, "run directories")->required();
+  cmd->add_option("RUN_DIR", args->runs, "run directories, or sweep directories (their runs)")
+      ->required();
   cmd->add_option("--markdown", args->markdown, "also write the markdown table to this file");
   cmd->add_option("--csv", args->csv, "also write the table as CSV to this file");
   cmd->callback([args]() { run_table(*args); });

@@ -48,14 +48,6 @@ struct TrainArgs {
   int restarts = 0;
 };
 
-volatile sig_atomic_t g_child = 0;      // the supervised training process
-volatile sig_atomic_t g_forwarded = 0;  // a stop signal was passed on to it
-
-void forward_signal(int sig) {
-  g_forwarded = 1;
-  if (g_child > 0) ::kill(static_cast<pid_t>(g_child), sig);
-}
-
 void note_in_log(const RunDirectory& run, const std::string& line) {
   spdlog::warn("{}", line);
   std::ofstream log(run.log(), std::ios::app);
@@ -69,9 +61,8 @@ void note_in_log(const RunDirectory& run, const std::string& line) {
 /// its latest checkpoint (from step 0 when it had none): at most N times. Exit codes pass through.
 void supervise(const TrainArgs& a, const Config& config, const std::string& dir) {
   setup_logging(config.log.level);
-  std::signal(SIGINT, forward_signal);
-  std::signal(SIGTERM, forward_signal);
   bool resume = a.resume;
+  bool forwarded = false;  // a stop signal was passed on to the child
   for (int attempt = 0;; ++attempt) {
     std::vector<std::string> argv{"gin", "train", a.config.path, "--run-dir", dir};
     for (const auto& o : a.config.overrides) {
@@ -82,15 +73,15 @@ void supervise(const TrainArgs& a, const Config& config, const std::string& dir)
     ChildOptions child;
     child.own_process_group = true;
     child.environment = {"GIN_RESTART_COUNT=" + std::to_string(attempt)};
-    g_child = static_cast<sig_atomic_t>(spawn_self(argv, child));
-    const ChildExit end = wait_child(static_cast<pid_t>(g_child));
-    g_child = 0;
+    bool forwarded_now = false;
+    const ChildExit end = run_child(argv, child, &forwarded_now);
+    forwarded = forwarded || forwarded_now;
     if (end.signal == 0) {
       if (end.exit_code == 0) return;
       throw Error("gin train: the training process ended with " + end.describe() +
                   " (its message is above)");
     }
-    const bool crashed = !g_forwarded && end.signal != SIGINT && end.signal != SIGTERM;
+    const bool crashed = !forwarded && end.signal != SIGINT && end.signal != SIGTERM;
     if (!crashed || attempt >= a.restarts)
       throw Error(
           "gin train: the training process died with " + end.describe() +
