@@ -21,6 +21,14 @@ void put(std::ostream& out, T value) {
   out.write(reinterpret_cast<const char*>(&value), sizeof(T));
 }
 
+/// The names a reason may have in the file: "'', 'goal', 'collision', ...".
+std::string quoted_end_reasons() {
+  std::string s;
+  for (const auto& entry : config::Names<EndReason>::entries)
+    s += (s.empty() ? "'" : ", '") + std::string(entry.second) + "'";
+  return s;
+}
+
 void put_agent(std::ostream& out, const AgentState& a) {
   const replay::PackedAgent p = replay::pack(a);
   put<std::int32_t>(out, p.id);
@@ -80,12 +88,12 @@ void write_demonstrations(const std::string& path, const DemonstrationSet& set) 
       put<double>(out, set.dt);
       put<std::uint64_t>(out, set.episodes.size());
       for (const auto& e : set.episodes) {
-        GIN_CHECK(e.reason.size() <= kMaxReasonBytes, "demonstration reason too long");
+        const std::string reason = config::name_of(e.reason);
         put<std::uint64_t>(out, e.seed);
         put<std::uint8_t>(out, e.success ? 1 : 0);
         put<std::uint8_t>(out, e.collision ? 1 : 0);
-        put<std::uint32_t>(out, static_cast<std::uint32_t>(e.reason.size()));
-        out.write(e.reason.data(), static_cast<std::streamsize>(e.reason.size()));
+        put<std::uint32_t>(out, static_cast<std::uint32_t>(reason.size()));
+        out.write(reason.data(), static_cast<std::streamsize>(reason.size()));
         put<double>(out, e.episode_return);
         put<double>(out, e.cost);
         put<double>(out, e.distance);
@@ -126,13 +134,17 @@ DemonstrationSet read_demonstrations(const std::string& path) {
   const auto episodes = in.get<std::uint64_t>();
   if (episodes > bytes.size()) throw DataError(path + ": corrupt episode count");
   set.episodes.resize(episodes);
-  for (auto& e : set.episodes) {
+  for (std::size_t k = 0; k < set.episodes.size(); ++k) {
+    DemonstrationEpisode& e = set.episodes[k];
     e.seed = in.get<std::uint64_t>();
     e.success = in.get<std::uint8_t>() != 0;
     e.collision = in.get<std::uint8_t>() != 0;
-    const auto reason = in.get<std::uint32_t>();
-    if (reason > kMaxReasonBytes) throw DataError(path + ": corrupt reason length");
-    e.reason = in.get_string(reason);
+    const auto reason_bytes = in.get<std::uint32_t>();
+    if (reason_bytes > kMaxReasonBytes) throw DataError(path + ": corrupt reason length");
+    const std::string reason = in.get_string(reason_bytes);
+    if (!config::parse_name(reason, e.reason))
+      throw DataError(path + ": episode " + std::to_string(k) + ": unknown end reason '" + reason +
+                      "' (one of " + quoted_end_reasons() + ")");
     e.episode_return = in.get<double>();
     e.cost = in.get<double>();
     e.distance = in.get<double>();

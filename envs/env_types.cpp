@@ -50,7 +50,7 @@ bool add_step(EpisodeSummary& summary, const StepResult& r, double extra_cost) {
   if (!r.terminated && !r.truncated) return false;
   summary.reason = r.info.reason;
   summary.success = r.info.success();
-  summary.collision = r.info.reason == "collision";
+  summary.collision = r.info.reason == EndReason::collision;
   if (summary.collision) {
     const Frame& f = r.observation.frame;
     CollisionDetail& d = summary.collision_detail;

@@ -38,27 +38,27 @@ struct Observation {
   }
 };
 
-/// Why and how the step ended. Reasons: "" (running), "goal", "collision", "off_carriageway"
-/// (the ego left the same-direction carriageway of its route: on a multi-lane road beyond its
-/// outermost lane, on a one-lane road or in a junction more than env.off_lane_threshold from the
-/// route), "off_region" (terminations), "time_limit", "sim_error" (truncations).
+/// Why and how the step ended. reason: none (running), goal, collision, off_carriageway (the ego
+/// left the same-direction carriageway of its route: on a multi-lane road beyond its outermost
+/// lane, on a one-lane road or in a junction more than env.off_lane_threshold from the route),
+/// off_region (terminations), time_limit, sim_error (truncations).
 struct StepInfo {
-  std::string reason;
+  EndReason reason = EndReason::none;
   double route_progress = 0.0;       ///< m along the route
   double route_length = 0.0;         ///< m
   int step = 0;                      ///< steps taken in this episode (this one included)
   double time = 0.0;                 ///< s since reset
-  double collision_speed = 0.0;      ///< m/s relative speed at impact ("collision")
-  std::int64_t collision_with = -1;  ///< the other vehicle's id ("collision")
+  double collision_speed = 0.0;      ///< m/s relative speed at impact (collision)
+  std::int64_t collision_with = -1;  ///< the other vehicle's id (collision)
   /// SUMO's collision list named the ego but the boxes do not overlap: SUMO's lane-based body
   /// of the ego (moved by moveToXY onto the lane its front was matched to) touched a vehicle
   /// the ego's own box does not. Counted, not a collision.
   bool sumo_only_contact = false;
   bool in_junction = false;          ///< the ego's route position is on a junction internal lane
   int npc_collisions = 0;            ///< collisions between NPCs SUMO reported in this step
-  std::string error;                 ///< SUMO's message ("sim_error")
+  std::string error;                 ///< SUMO's message (sim_error)
 
-  bool success() const { return reason == "goal"; }
+  bool success() const { return reason == EndReason::goal; }
 
   template <class V>
   void visit(V& v) {
@@ -153,7 +153,7 @@ struct ScenarioSpec {
 
 /// Test hook for the reliability work: makes the given step of the episode fail.
 enum class FaultKind {
-  kSumoError,  ///< behaves like SUMO raising: the step ends truncated, reason "sim_error"
+  kSumoError,  ///< behaves like SUMO raising: the step ends truncated, reason sim_error
   kThrow,      ///< step() throws gin::SimulationError to the caller
 };
 

@@ -60,7 +60,7 @@ struct EpisodeRun {
   void finish(int env, std::string error) {
     Slot& s = slots[static_cast<std::size_t>(env)];
     EpisodeEnd end{s.episode, env, std::move(s.summary), std::move(error)};
-    if (!end.error.empty()) end.summary.reason = "sim_error";
+    if (!end.error.empty()) end.summary.reason = EndReason::sim_error;
     if (cb.on_end) cb.on_end(end);
     ended.emplace(end.episode, std::move(end));
     for (auto it = ended.find(next_in_order); it != ended.end(); it = ended.find(next_in_order)) {

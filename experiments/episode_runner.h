@@ -26,7 +26,7 @@ namespace gin::experiments {
 struct EpisodeEnd {
   int episode = 0;
   int env = 0;             ///< the environment of the pool that ran it
-  EpisodeSummary summary;  ///< reason "sim_error" when the simulator failed
+  EpisodeSummary summary;  ///< reason sim_error when the simulator failed
   std::string error;       ///< the simulator's failure (reset or step that threw), else empty
 };
 

@@ -103,10 +103,10 @@ EvaluationResult evaluate(algos::Wcsac& agent, envs::EnvPool& pool, const Config
     // evaluation; the environment's next reset starts a new simulator.
     if (!end.error.empty())
       spdlog::warn("evaluation episode {}: lost to sim_error: {}", end.episode, end.error);
-    else if (end.summary.reason == "sim_error")
+    else if (end.summary.reason == EndReason::sim_error)
       spdlog::warn("evaluation episode {}: lost to sim_error at step {}", end.episode,
                    end.summary.steps);
-    if (end.summary.reason == "sim_error")
+    if (end.summary.reason == EndReason::sim_error)
       result.sim_error_episodes += 1;
     else
       evaluated.push_back(end.summary);
@@ -139,8 +139,8 @@ std::string evaluation_json(const EvaluationResult& r, long step, const std::str
     os << (i ? ", " : "") << "{\"return\": " << e.episode_return << ", \"cost\": " << e.cost
        << ", \"distance\": " << e.distance << ", \"steps\": " << e.steps
        << ", \"success\": " << (e.success ? "true" : "false")
-       << ", \"collision\": " << (e.collision ? "true" : "false") << ", \"reason\": \"" << e.reason
-       << "\"";
+       << ", \"collision\": " << (e.collision ? "true" : "false") << ", \"reason\": \""
+       << config::name_of(e.reason) << "\"";
     if (e.collision) {
       const CollisionDetail& d = e.collision_detail;
       os << ", \"collision_detail\": {\"side\": \"" << d.side

@@ -18,7 +18,7 @@ namespace gin::experiments {
 
 /// Result of one evaluation: episodes and (GIN) masked ADE/FDE on them.
 struct EvaluationResult {
-  /// Every episode, in order; one lost to a simulator failure has reason "sim_error".
+  /// Every episode, in order; one lost to a simulator failure has reason sim_error.
   std::vector<EpisodeSummary> episodes;
   /// Over the episodes that were not lost to a simulator failure.
   NavigationMetrics metrics;

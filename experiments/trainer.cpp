@@ -312,7 +312,7 @@ bool Trainer::take_step(Loop& loop, Slot& slot, Taken& taken) {
     spdlog::warn("SUMO failed at step {}: {}; the episode ends as sim_error", state_.step,
                  out.error);
     state_.sim_faults += 1;
-    write_episode_row(loop, slot, "sim_error");
+    write_episode_row(loop, slot, EndReason::sim_error);
     count_step();
     return end_episode(loop, slot);
   }
@@ -336,8 +336,8 @@ bool Trainer::take_step(Loop& loop, Slot& slot, Taken& taken) {
     return true;
   }
   e.success = r.info.success();
-  e.collision = r.info.reason == "collision";
-  if (r.info.reason == "sim_error") state_.sim_faults += 1;
+  e.collision = r.info.reason == EndReason::collision;
+  if (r.info.reason == EndReason::sim_error) state_.sim_faults += 1;
   write_episode_row(loop, slot, r.info.reason);
   return end_episode(loop, slot);
 }

@@ -15,12 +15,7 @@
 #include "gin/config.h"
 #include "gin/metrics.h"
 
-namespace gin::envs {
-class EnvPool;
-}
-namespace gin::algos {
-class Wcsac;
-}
+// envs::EnvPool and algos::Wcsac: declared by experiments/evaluation.h.
 
 namespace gin::experiments {
 
@@ -62,7 +57,7 @@ class Trainer {
   bool end_episode(Loop& loop, Slot& slot);
   /// One env step more (and the abort test fault).
   void count_step();
-  void write_episode_row(Loop& loop, Slot& slot, const std::string& reason);
+  void write_episode_row(Loop& loop, Slot& slot, EndReason reason);
   void checkpoint(Loop& loop);
   EvaluationResult run_evaluation();
   void log_progress(Loop& loop, bool force);

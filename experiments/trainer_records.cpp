@@ -44,7 +44,7 @@ std::string format_duration(double seconds) {
 
 }  // namespace
 
-void Trainer::write_episode_row(Loop& loop, Slot& slot, const std::string& reason) {
+void Trainer::write_episode_row(Loop& loop, Slot& slot, EndReason reason) {
   EpisodeSummary& e = slot.summary;
   const algos::UpdateStats& s = loop.stats;
   e.reason = reason;
@@ -57,7 +57,7 @@ void Trainer::write_episode_row(Loop& loop, Slot& slot, const std::string& reaso
                      std::to_string(e.steps),
                      e.success ? "1" : "0",
                      e.collision ? "1" : "0",
-                     reason,
+                     config::name_of(reason),
                      num(s.q_loss),
                      num(s.actor_loss),
                      num(s.cost_mean_loss),
@@ -155,13 +155,13 @@ void Trainer::log_progress(Loop& loop, bool force) {
       state_.step, total, 100.0 * state_.step / total, rate,
       format_duration((total - state_.step) / std::max(rate, 1e-9)), state_.episode,
       loop.last_episode.episode_return, loop.last_episode.cost,
-      loop.last_episode.reason.empty() ? "-" : loop.last_episode.reason,
+      loop.last_episode.reason == EndReason::none ? "-" : config::name_of(loop.last_episode.reason),
       std::max(0.0, loop.last_success));
 }
 
 void Trainer::finish(Loop& loop) {
   for (auto& slot : slots_)  // the episodes the step budget cut
-    if (slot->summary.steps > 0) write_episode_row(loop, *slot, "budget_end");
+    if (slot->summary.steps > 0) write_episode_row(loop, *slot, EndReason::budget_end);
   EvaluationResult final_eval =
       loop.last_eval_step == state_.step ? loop.last_eval : run_evaluation();
   if (loop.last_checkpoint_step != state_.step) checkpoint(loop);

@@ -2,9 +2,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <sstream>
 
 namespace gin {
+
+std::ostream& operator<<(std::ostream& os, EndReason reason) {
+  return os << config::name_of(reason);
+}
 
 MeanStd mean_std(const std::vector<double>& values) {
   MeanStd r;

@@ -1,7 +1,50 @@
 #pragma once
 /// The paper's navigation metrics: per-episode summaries and their mean and std over episodes.
+#include <array>
+#include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "gin/config_rules.h"
+
+namespace gin {
+
+/// Why an episode ended (envs::StepInfo::reason, EpisodeSummary::reason). Terminations: goal,
+/// collision, off_carriageway (the ego left the same-direction carriageway of its route),
+/// off_region; truncations: time_limit, sim_error (the simulator failed); budget_end: the
+/// training's step budget cut the episode (train.csv only, never an environment's). Written
+/// everywhere by its name in config::Names<EndReason> ("goal", ...; none is "").
+enum class EndReason {
+  none,
+  goal,
+  collision,
+  off_carriageway,
+  off_region,
+  time_limit,
+  sim_error,
+  budget_end,
+};
+
+/// Prints the reason's name (for test failures and logs).
+std::ostream& operator<<(std::ostream& os, EndReason reason);
+
+}  // namespace gin
+
+namespace gin::config {
+template <>
+struct Names<EndReason> {
+  static constexpr std::array<std::pair<EndReason, const char*>, 8> entries{
+      {{EndReason::none, ""},
+       {EndReason::goal, "goal"},
+       {EndReason::collision, "collision"},
+       {EndReason::off_carriageway, "off_carriageway"},
+       {EndReason::off_region, "off_region"},
+       {EndReason::time_limit, "time_limit"},
+       {EndReason::sim_error, "sim_error"},
+       {EndReason::budget_end, "budget_end"}}};
+};
+}  // namespace gin::config
 
 namespace gin {
 
@@ -26,14 +69,14 @@ constexpr double kStandingSpeed = 0.5;
 
 /// One finished episode.
 struct EpisodeSummary {
-  double episode_return = 0.0;  ///< sum of rewards
-  double cost = 0.0;            ///< sum of costs (environment + auxiliary where used)
-  double distance = 0.0;        ///< m of route progress
-  int steps = 0;                ///< survival step: env steps in the episode
-  bool success = false;         ///< reached the goal
-  bool collision = false;       ///< ended by a collision
-  std::string reason;           ///< termination reason ("goal", "collision", "time_limit", ...)
-  CollisionDetail collision_detail;  ///< filled when collision
+  double episode_return = 0.0;         ///< sum of rewards
+  double cost = 0.0;                   ///< sum of costs (environment + auxiliary where used)
+  double distance = 0.0;               ///< m of route progress
+  int steps = 0;                       ///< survival step: env steps in the episode
+  bool success = false;                ///< reached the goal
+  bool collision = false;              ///< ended by a collision
+  EndReason reason = EndReason::none;  ///< why it ended
+  CollisionDetail collision_detail;    ///< filled when collision
   // The scene as the ego met it (envs::add_step, from each step's observation):
   int leader_steps = 0;          ///< steps with a vehicle ahead in the ego's route corridor
   int standing_ahead_steps = 0;  ///< ... standing (below kStandingSpeed) within kStandingAhead

@@ -107,26 +107,26 @@ void InProcessEnv::end_reason(StepResult& r, const AgentState* hit) const {
   const Vec2 goal = route_path_.points().back();
   const bool at_goal = std::hypot(m.ego.x - goal.x, m.ego.y - goal.y) <= options_.goal_radius;
   if (hit != nullptr) {
-    r.info.reason = "collision";
+    r.info.reason = EndReason::collision;
     r.info.collision_with = hit->id;
     r.info.collision_speed = std::hypot(obs.frame.ego.vx - hit->vx, obs.frame.ego.vy - hit->vy);
     r.cost = std::clamp(options_.collision_cost_per_speed * r.info.collision_speed,
                         options_.collision_cost_min, options_.collision_cost_max);
     r.terminated = true;
   } else if (at_goal) {
-    r.info.reason = "goal";
+    r.info.reason = EndReason::goal;
     r.terminated = true;
   } else if (off_carriageway(*network_, m.lane_path, m.tracker.last().s, {m.ego.x, m.ego.y},
                              obs.path_features[1], options_.off_lane_threshold)) {
-    r.info.reason = "off_carriageway";
+    r.info.reason = EndReason::off_carriageway;
     r.cost = options_.off_road_cost;
     r.terminated = true;
   } else if (!m.region.contains({m.ego.x, m.ego.y}, options_.region_margin)) {
-    r.info.reason = "off_region";
+    r.info.reason = EndReason::off_region;
     r.cost = options_.off_road_cost;
     r.terminated = true;
   } else if (step_count_ >= m.max_steps) {
-    r.info.reason = "time_limit";
+    r.info.reason = EndReason::time_limit;
     r.truncated = true;
   }
 }
@@ -145,7 +145,7 @@ double InProcessEnv::reward(const StepResult& r, const std::array<double, 2>& ac
                        w.lateral_progress * (m.prev_abs_lateral - std::abs(e_lat)) -
                        w.steer * std::abs(steer) * std::abs(v_lon) -
                        w.heading * std::abs(e_yaw) * std::abs(v_lon) +
-                       (r.info.reason == "goal" ? w.success : 0.0) - w.cost * r.cost;
+                       (r.info.reason == EndReason::goal ? w.success : 0.0) - w.cost * r.cost;
   m.prev_abs_lateral = std::abs(e_lat);
   return value;
 }
@@ -179,7 +179,7 @@ StepResult InProcessEnv::step(const std::array<double, 2>& action) {
     done_ = true;
     r.observation = last_obs_;
     r.truncated = true;
-    r.info.reason = "sim_error";
+    r.info.reason = EndReason::sim_error;
     r.info.error = e.what();
     r.info.route_progress = last_obs_.route_progress;
     return r;

@@ -111,7 +111,7 @@ void add_collect_command(CLI::App& app) {
               "episode=%d frames=%zu return=%.3f distance=%.1f success=%d collision=%d "
               "reason=%s\n",
               k, e.frames.size(), e.episode_return, e.distance, e.success ? 1 : 0,
-              e.collision ? 1 : 0, e.reason.c_str());
+              e.collision ? 1 : 0, config::name_of(e.reason));
           std::fflush(stdout);
         },
         resolve_workers(args->simulation));

@@ -28,7 +28,7 @@ void print_episode(int index, const EpisodeSummary& e) {
       "episode=%d return=%.3f cost=%.3f distance=%.1f steps=%d success=%d collision=%d "
       "reason=%s\n",
       index, e.episode_return, e.cost, e.distance, e.steps, e.success ? 1 : 0, e.collision ? 1 : 0,
-      e.reason.c_str());
+      config::name_of(e.reason));
   if (e.collision)
     std::printf(
         "  collision side=%s ego_speed=%.1f other_speed=%.1f x=%.1f y=%.1f in_junction=%d\n",

@@ -131,7 +131,8 @@ RecordedEpisode record_episode(algos::Wcsac& agent, envs::NavigationEnv& env, co
     next.cost = r.cost;
     next.episode_return = current.episode_return + r.reward;
     next.episode_cost = current.episode_cost + r.cost;
-    if (r.terminated || r.truncated) next.reason = r.info.reason.empty() ? "ended" : r.info.reason;
+    if (r.terminated || r.truncated)
+      next.reason = r.info.reason == EndReason::none ? "ended" : config::name_of(r.info.reason);
     obs = r.observation;
     e.steps.push_back(std::move(next));
   }

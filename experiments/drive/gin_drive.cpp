@@ -132,7 +132,7 @@ int drive(const DriveArgs& a) {
       if (static_cast<int>(history.size()) > builder.history()) history.pop_front();
     }
     std::printf("episode %d: return=%.3f cost=%.3f distance=%.1f steps=%d reason=%s\n", k,
-                e.episode_return, e.cost, e.distance, e.steps, e.reason.c_str());
+                e.episode_return, e.cost, e.distance, e.steps, gin::config::name_of(e.reason));
     episodes.push_back(e);
   }
   std::printf("%s\n", gin::format_metrics_line(gin::aggregate(episodes)).c_str());

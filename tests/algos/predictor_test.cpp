@@ -15,6 +15,7 @@
 #include "algos/wcsac.h"
 #include "gin/config.h"
 #include "gin/error.h"
+#include "tests/fixtures/scene_builders.h"
 
 namespace {
 
@@ -124,16 +125,7 @@ TEST(ConstantVelocity, ExtrapolatesReferencePositionAndLastStep) {
   }
 }
 
-gin::AgentState moving(std::int64_t id, double x, double y, double vx, double vy) {
-  gin::AgentState a;
-  a.id = id;
-  a.x = x;
-  a.y = y;
-  a.vx = vx;
-  a.vy = vy;
-  a.yaw = std::atan2(vy, vx);
-  return a;
-}
+using gin_test::moving_at;
 
 /// An episode of `frames` frames at dt: the ego along +x at 5 m/s, vehicle 1 at constant
 /// velocity, vehicle 2 on a circle of radius `radius` (omitted when radius <= 0).
@@ -141,16 +133,17 @@ DemonstrationEpisode synthetic_episode(int frames, double dt, double speed1, dou
                                        double phase) {
   DemonstrationEpisode e;
   e.success = true;
-  e.reason = "goal";
+  e.reason = gin::EndReason::goal;
   for (int t = 0; t < frames; ++t) {
     gin::Frame f;
     f.time = t * dt;
-    f.ego = moving(0, 5.0 * f.time, 0.0, 5.0, 0.0);
-    f.agents.push_back(moving(1, 8.0 + speed1 * f.time, 3.5, speed1, 0.0));
+    f.ego = moving_at(0, 5.0 * f.time, 0.0, 5.0, 0.0);
+    f.agents.push_back(moving_at(1, 8.0 + speed1 * f.time, 3.5, speed1, 0.0));
     if (radius > 0.0) {
       const double w = 4.0 / radius, a = phase + w * f.time;
-      f.agents.push_back(moving(2, 5.0 * f.time + radius * std::cos(a), -6.0 + radius * std::sin(a),
-                                5.0 - 4.0 * std::sin(a), 4.0 * std::cos(a)));
+      f.agents.push_back(moving_at(2, 5.0 * f.time + radius * std::cos(a),
+                                   -6.0 + radius * std::sin(a), 5.0 - 4.0 * std::sin(a),
+                                   4.0 * std::cos(a)));
     }
     e.frames.push_back(f);
   }
@@ -212,7 +205,7 @@ TEST(Demonstrations, RoundTripAndCorruptFiles) {
   set.episodes.push_back(synthetic_episode(3, 0.05, 1.0, 0.0, 0.0));
   set.episodes[1].success = false;
   set.episodes[1].collision = true;
-  set.episodes[1].reason = "collision";
+  set.episodes[1].reason = gin::EndReason::collision;
   set.episodes[1].seed = 77;
   set.episodes[1].episode_return = -3.25;
   set.episodes[1].cost = 12.5;
@@ -226,7 +219,7 @@ TEST(Demonstrations, RoundTripAndCorruptFiles) {
   const auto& e = back.episodes[1];
   EXPECT_FALSE(e.success);
   EXPECT_TRUE(e.collision);
-  EXPECT_EQ(e.reason, "collision");
+  EXPECT_EQ(e.reason, gin::EndReason::collision);
   EXPECT_EQ(e.seed, 77u);
   EXPECT_DOUBLE_EQ(e.episode_return, -3.25);
   EXPECT_DOUBLE_EQ(e.cost, 12.5);
@@ -255,6 +248,21 @@ TEST(Demonstrations, RoundTripAndCorruptFiles) {
     EXPECT_NE(std::string(err.what()).find("not a gin demonstration file"), std::string::npos);
   }
   EXPECT_THROW(read_demonstrations(::testing::TempDir() + "no_such_demo.bin"), gin::DataError);
+  // A reason this build does not know is refused by name.
+  std::string renamed = bytes;
+  const std::size_t at = renamed.find("collision");
+  ASSERT_NE(at, std::string::npos);
+  renamed.replace(at, 9, "collisiox");
+  const std::string unknown = ::testing::TempDir() + "demo_unknown_reason.bin";
+  std::ofstream(unknown, std::ios::binary) << renamed;
+  try {
+    read_demonstrations(unknown);
+    FAIL() << "no error";
+  } catch (const gin::DataError& err) {
+    EXPECT_NE(std::string(err.what()).find("episode 1: unknown end reason 'collisiox'"),
+              std::string::npos)
+        << err.what();
+  }
 }
 
 gin::ModelOptions tiny_model(const std::string& encoder) {

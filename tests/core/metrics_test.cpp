@@ -8,9 +8,9 @@
 
 TEST(Metrics, AggregateByHand) {
   std::vector<gin::EpisodeSummary> eps(3);
-  eps[0] = {10.0, 0.0, 200.0, 100, true, false, "goal", {}};
-  eps[1] = {-2.0, 30.0, 50.0, 40, false, true, "collision", {}};
-  eps[2] = {4.0, 0.0, 120.0, 300, false, false, "time_limit", {}};
+  eps[0] = {10.0, 0.0, 200.0, 100, true, false, gin::EndReason::goal, {}};
+  eps[1] = {-2.0, 30.0, 50.0, 40, false, true, gin::EndReason::collision, {}};
+  eps[2] = {4.0, 0.0, 120.0, 300, false, false, gin::EndReason::time_limit, {}};
   const auto m = gin::aggregate(eps);
   EXPECT_EQ(m.episodes, 3);
   EXPECT_DOUBLE_EQ(m.episode_return.mean, 4.0);
@@ -88,4 +88,14 @@ TEST(AtomicFile, FailureNamesThePathAndKeepsNothingHalfWritten) {
   } catch (const gin::Error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/x.txt"), std::string::npos);
   }
+}
+
+TEST(Metrics, EndReasonNamesAreTheFileFormatsStrings) {
+  using gin::EndReason;
+  EXPECT_STREQ(gin::config::name_of(EndReason::none), "");
+  EXPECT_STREQ(gin::config::name_of(EndReason::off_carriageway), "off_carriageway");
+  EXPECT_STREQ(gin::config::name_of(EndReason::sim_error), "sim_error");
+  for (const auto& [value, name] : gin::config::Names<EndReason>::entries)
+    EXPECT_EQ(gin::config::named<EndReason>(name), value) << name;
+  EXPECT_THROW(gin::config::named<EndReason>("crash"), std::invalid_argument);
 }

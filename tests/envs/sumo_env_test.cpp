@@ -13,6 +13,7 @@
 #include "envs/rule_driver.h"
 #include "gin/error.h"
 #include "gin/seed.h"
+#include "sumo_test_support.h"
 
 namespace {
 
@@ -29,11 +30,7 @@ using gin::envs::StepResult;
 constexpr double kPi = 3.14159265358979323846;
 
 /// Options for staged tests: no random NPCs.
-EnvOptions quiet_options() {
-  EnvOptions o;
-  o.npc_count = 0;
-  return o;
-}
+EnvOptions quiet_options() { return gin_test::options_with_npcs(0); }
 
 /// A straight northbound route on the default map: B0B1, B1B2, B2B3 (x about 204.8, right lane).
 ScenarioSpec straight_route(double start_pos = 5.0, double length = 0.0) {
@@ -134,8 +131,7 @@ TEST(SumoEnv, MissingNetworkIsADataError) {
 }
 
 TEST(SumoEnvRoute, RandomRoutesHaveTheConfiguredLengthAndStayOnTheRoad) {
-  EnvOptions o;
-  o.npc_count = 0;
+  const EnvOptions o = quiet_options();
   NavigationEnv env(o, 11);
   std::set<std::string> starts;
   for (std::uint64_t seed = 0; seed < 8; ++seed) {
@@ -230,14 +226,8 @@ TEST(SumoEnvTermination, GoalWithTheRuleDriver) {
   NavigationEnv env(quiet_options(), 1);
   const Observation first = env.reset(1, straight_route(5.0, 60.0));
   RuleDriver driver(env.options(), env.network());
-  Observation obs = first;
-  StepResult r;
-  for (int k = 0; k < 400; ++k) {
-    r = env.step(driver.act(obs, env.route()));
-    obs = r.observation;
-    if (r.terminated || r.truncated) break;
-  }
-  EXPECT_EQ(r.info.reason, "goal");
+  const StepResult r = gin_test::drive_rule_driver(env, driver, first, 400).last;
+  EXPECT_EQ(r.info.reason, gin::EndReason::goal);
   EXPECT_TRUE(r.terminated);
   EXPECT_FALSE(r.truncated);
   EXPECT_TRUE(r.info.success());
@@ -268,14 +258,14 @@ TEST(SumoEnvTermination, OffCarriagewayOnlyBeyondTheSameDirectionLanes) {
   NavigationEnv env(quiet_options(), 1);
   double max_lat = 0.0;
   StepResult r = steer_until_done(env, 0.15, &max_lat);
-  EXPECT_EQ(r.info.reason, "off_carriageway");
+  EXPECT_EQ(r.info.reason, gin::EndReason::off_carriageway);
   EXPECT_TRUE(r.terminated);
   EXPECT_GT(max_lat, 3.2) << "driving in the left lane of the same direction goes on";
   EXPECT_GT(r.observation.path_features[1], 4.8);
   EXPECT_LT(r.observation.path_features[1], 5.8);
 
   r = steer_until_done(env, -0.15, &max_lat);
-  EXPECT_EQ(r.info.reason, "off_carriageway");
+  EXPECT_EQ(r.info.reason, gin::EndReason::off_carriageway);
   EXPECT_LT(r.observation.path_features[1], -env.options().off_lane_threshold);
   EXPECT_GT(r.observation.path_features[1], -env.options().off_lane_threshold - 1.0);
   EXPECT_LE(max_lat, env.options().off_lane_threshold);
@@ -289,13 +279,13 @@ TEST(SumoEnvTermination, OffRoadEndsCostEnvOffRoadCostAndTheRewardCostWeightChar
   NavigationEnv env(o, 1);
   double max_lat = 0.0;
   const StepResult r = steer_until_done(env, -0.15, &max_lat);
-  ASSERT_EQ(r.info.reason, "off_carriageway");
+  ASSERT_EQ(r.info.reason, gin::EndReason::off_carriageway);
   EXPECT_EQ(r.cost, 20.0);
   // The same drive without the charge: the last step's reward is 0.5 * 20 higher.
   o.reward.cost = 0.0;
   NavigationEnv plain(o, 1);
   const StepResult p = steer_until_done(plain, -0.15, &max_lat);
-  ASSERT_EQ(p.info.reason, "off_carriageway");
+  ASSERT_EQ(p.info.reason, gin::EndReason::off_carriageway);
   EXPECT_NEAR(p.reward - r.reward, 10.0, 1e-9);
 }
 
@@ -308,12 +298,8 @@ TEST(SumoEnvTermination, OffRegion) {
   s.ego_speed = 8.0;
   s.ego_yaw_offset = -kPi / 2;  // drives east, away from a northbound route
   env.reset(1, s);
-  StepResult r;
-  for (int k = 0; k < 100; ++k) {
-    r = env.step({0.0, 0.0});
-    if (r.terminated || r.truncated) break;
-  }
-  EXPECT_EQ(r.info.reason, "off_region");
+  const StepResult r = gin_test::hold_action(env, {0.0, 0.0}, 100);
+  EXPECT_EQ(r.info.reason, gin::EndReason::off_region);
   EXPECT_TRUE(r.terminated);
   EXPECT_GT(r.observation.frame.ego.x, 204.8 + 5.0);
 }
@@ -323,13 +309,8 @@ TEST(SumoEnvTermination, TimeLimitIsATruncation) {
   o.max_episode_seconds = 1.0;
   NavigationEnv env(o, 1);
   env.reset(1, straight_route());
-  StepResult r;
-  int steps = 0;
-  for (; steps < 100; ++steps) {
-    r = env.step({-1.0, 0.0});
-    if (r.terminated || r.truncated) break;
-  }
-  EXPECT_EQ(r.info.reason, "time_limit");
+  const StepResult r = gin_test::hold_action(env, {-1.0, 0.0}, 100);
+  EXPECT_EQ(r.info.reason, gin::EndReason::time_limit);
   EXPECT_TRUE(r.truncated);
   EXPECT_FALSE(r.terminated);
   EXPECT_EQ(r.info.step, 10);
@@ -339,19 +320,15 @@ TEST(SumoEnvTermination, SumoErrorEndsTheEpisodeTruncatedAndResetRecovers) {
   NavigationEnv env(quiet_options(), 1);
   env.reset(1, straight_route());
   env.inject_fault(3);
-  StepResult r;
-  for (int k = 0; k < 10; ++k) {
-    r = env.step({0.5, 0.0});
-    if (r.terminated || r.truncated) break;
-  }
-  EXPECT_EQ(r.info.reason, "sim_error");
+  const StepResult r = gin_test::hold_action(env, {0.5, 0.0}, 10);
+  EXPECT_EQ(r.info.reason, gin::EndReason::sim_error);
   EXPECT_TRUE(r.truncated);
   EXPECT_EQ(r.info.step, 3);
   EXPECT_NE(r.info.error.find("injected"), std::string::npos);
   // A fresh simulation on the next reset.
   env.reset(2, straight_route());
   const StepResult ok = env.step({0.5, 0.0});
-  EXPECT_EQ(ok.info.reason, "");
+  EXPECT_EQ(ok.info.reason, gin::EndReason::none);
   // The throwing form propagates to the caller.
   env.inject_fault(1, gin::envs::FaultKind::kThrow);
   env.reset(3, straight_route());
@@ -375,7 +352,7 @@ TEST(SumoEnvCollision, StagedCrashCostsByImpactSpeed) {
     r = env.step({1.0, 0.0});
     if (gin::envs::add_step(summary, r)) break;
   }
-  ASSERT_EQ(r.info.reason, "collision");
+  ASSERT_EQ(r.info.reason, gin::EndReason::collision);
   EXPECT_TRUE(r.terminated);
   EXPECT_FALSE(r.info.sumo_only_contact) << "the project's own box test must find it";
   // The episode's summary says how: into the parked car ahead, on the road.
@@ -419,7 +396,7 @@ TEST(SumoEnvCollision, RewardCostWeightChargesTheCollisionCost) {
   };
   const auto paper = crash(0.0), charged = crash(2.0);
   ASSERT_EQ(paper.size(), charged.size());
-  ASSERT_EQ(charged.back().info.reason, "collision");
+  ASSERT_EQ(charged.back().info.reason, gin::EndReason::collision);
   for (std::size_t k = 0; k + 1 < paper.size(); ++k) EXPECT_EQ(paper[k].reward, charged[k].reward);
   EXPECT_GE(charged.back().cost, 1.0);
   EXPECT_NEAR(paper.back().reward - charged.back().reward, 2.0 * charged.back().cost, 1e-9);
@@ -435,12 +412,8 @@ TEST(SumoEnvCollision, GentleTouchCostsAtLeastTheMinimum) {
   parked.hold = true;
   s.npcs.push_back(parked);
   env.reset(1, s);
-  StepResult r;
-  for (int k = 0; k < 400; ++k) {
-    r = env.step({0.0, 0.0});
-    if (r.terminated || r.truncated) break;
-  }
-  ASSERT_EQ(r.info.reason, "collision");
+  const StepResult r = gin_test::hold_action(env, {0.0, 0.0}, 400);
+  ASSERT_EQ(r.info.reason, gin::EndReason::collision);
   EXPECT_NEAR(r.info.collision_speed, 0.1, 1e-9);
   EXPECT_DOUBLE_EQ(r.cost, env.options().collision_cost_min);
 }
@@ -475,7 +448,7 @@ TEST(SumoEnvTraffic, NpcBehindAStoppedEgoStopsWithoutCollision) {
   EXPECT_TRUE(seen_moving);
   EXPECT_LT(last_speed, 0.1) << "the NPC should have stopped behind the ego";
   EXPECT_GT(min_gap, 0.5) << "the NPC should keep a gap";
-  EXPECT_EQ(r.info.reason, "");
+  EXPECT_EQ(r.info.reason, gin::EndReason::none);
 }
 
 TEST(SumoEnvTraffic, AStandingEgoIsNeverTeleported) {
@@ -495,7 +468,7 @@ TEST(SumoEnvTraffic, AStandingEgoIsNeverTeleported) {
         ASSERT_NE(id, "ego") << "episode " << k << " step " << step + 1;
       if (r.terminated || r.truncated) break;
     }
-    EXPECT_NE(r.info.reason, "sim_error") << r.info.error;
+    EXPECT_NE(r.info.reason, gin::EndReason::sim_error) << r.info.error;
   }
 }
 
@@ -558,24 +531,20 @@ TEST(SumoEnvIrregular, RealWorldStyleNetworkWorks) {
   for (const auto& lane : env.network().lanes()) sidewalks += lane.drivable ? 0 : 1;
   EXPECT_GT(sidewalks, 0);
   RuleDriver driver(o, env.network());
-  std::map<std::string, int> reasons;
+  std::map<gin::EndReason, int> reasons;
   for (std::uint64_t seed = 0; seed < 6; ++seed) {
-    Observation obs = env.reset(seed);
+    const Observation obs = env.reset(seed);
     const double len = env.route_path().length();
     EXPECT_GE(len, o.route_length_min - 1e-6);
     EXPECT_LE(len, o.route_length_max + 1e-6);
     expect_route_on_road(env);
-    StepResult r;
-    for (int k = 0; k < 600; ++k) {
-      r = env.step(driver.act(obs, env.route()));
-      obs = r.observation;
-      if (r.terminated || r.truncated) break;
-    }
-    EXPECT_NE(r.info.reason, "");
-    EXPECT_NE(r.info.reason, "sim_error") << r.info.error;
+    const StepResult r = gin_test::drive_rule_driver(env, driver, obs, 600).last;
+    EXPECT_NE(r.info.reason, gin::EndReason::none);
+    EXPECT_NE(r.info.reason, gin::EndReason::sim_error) << r.info.error;
     ++reasons[r.info.reason];
   }
-  EXPECT_GE(reasons["goal"], 3) << "the rule driver should reach most goals on a quiet net";
+  EXPECT_GE(reasons[gin::EndReason::goal], 3)
+      << "the rule driver should reach most goals on a quiet net";
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ TEST(SumoProbes, StandingVehicleIsTheLeaderThenDrivesOff) {
     EXPECT_LE(first_gap, 60.0) << k;
     EXPECT_GT(leader_speed_max, 5.0) << k << ": the standing vehicle never drove off";
     successes += r.info.success() ? 1 : 0;
-    EXPECT_NE(r.info.reason, "collision") << k;
+    EXPECT_NE(r.info.reason, gin::EndReason::collision) << k;
   }
   EXPECT_EQ(successes, 4);
 }
@@ -128,7 +128,7 @@ int crossing_collisions(gin::TrafficKind traffic, double* closest) {
     for (const gin::AgentState& a : r.observation.frame.agents)
       nearest = std::min(
           nearest, std::hypot(a.x - r.observation.frame.ego.x, a.y - r.observation.frame.ego.y));
-    if (r.info.reason == "collision") ++collisions;
+    if (r.info.reason == gin::EndReason::collision) ++collisions;
     if (r.terminated || r.truncated) break;
   }
   *closest = nearest;
@@ -164,7 +164,7 @@ int turning_collisions(gin::TrafficKind traffic, const std::vector<std::string>&
     const double v = r.observation.path_features[0];
     braking = braking || r.observation.frame.ego.y + v * v / (2.0 * o.max_brake) >= stop_y;
     *stood_y = r.observation.frame.ego.y;
-    if (r.info.reason == "collision") ++collisions;
+    if (r.info.reason == gin::EndReason::collision) ++collisions;
     if (r.terminated || r.truncated) break;
   }
   return collisions;

@@ -102,7 +102,7 @@ TEST(WorkerProtocol, StepReplyRoundTripsBitForBit) {
   m.result.reward = -0.75;
   m.result.cost = 12.5;
   m.result.terminated = true;
-  m.result.info.reason = "collision";
+  m.result.info.reason = gin::EndReason::collision;
   m.result.info.route_progress = 33.0;
   m.result.info.route_length = 180.5;
   m.result.info.step = 57;
@@ -127,7 +127,7 @@ TEST(WorkerProtocol, StepReplyRoundTripsBitForBit) {
   EXPECT_EQ(back.result.cost, 12.5);
   EXPECT_TRUE(back.result.terminated);
   EXPECT_FALSE(back.result.truncated);
-  EXPECT_EQ(back.result.info.reason, "collision");
+  EXPECT_EQ(back.result.info.reason, gin::EndReason::collision);
   EXPECT_EQ(back.result.info.step, 57);
   EXPECT_EQ(back.result.info.collision_with, 12);
   EXPECT_TRUE(back.result.info.sumo_only_contact);
@@ -241,7 +241,7 @@ TEST(WorkerProtocol, SmallMessagesRoundTrip) {
 TEST(WorkerProtocol, TruncatedPayloadNamesTheMissingField) {
   protocol::StepReply m;
   m.result.observation = observation();
-  m.result.info.reason = "goal";
+  m.result.info.reason = gin::EndReason::goal;
   std::string bytes = protocol::encode(m);
   // Cut the last 4 bytes (live_npcs) and fix the header's length: a well-formed header over a
   // short payload.
@@ -320,8 +320,11 @@ TEST(WorkerProtocol, GarbageAndMismatchesAreRefusedSayingWhatWasExpected) {
 }
 
 // Test-only structs: the same fields, one more, one renamed, moved or retyped.
-struct Pair {
-  int a = 0;
+
+/// Fields a (of type A) and b, in that order.
+template <class A>
+struct PairOf {
+  A a{};
   double b = 0.0;
   template <class V>
   void visit(V& v) {
@@ -329,58 +332,41 @@ struct Pair {
     v("b", b);
   }
 };
-struct PairPlusOne {
-  int a = 0;
-  double b = 0.0;
+using Pair = PairOf<int>;
+struct PairPlusOne : Pair {
   bool c = false;
   template <class V>
   void visit(V& v) {
-    v("a", a);
-    v("b", b);
+    Pair::visit(v);
     v("c", c);
   }
 };
-struct PairRenamed {
-  int a = 0;
-  double b = 0.0;
+struct PairRenamed : Pair {
   template <class V>
   void visit(V& v) {
     v("a", a);
     v("bee", b);
   }
 };
-struct PairSwapped {
-  int a = 0;
-  double b = 0.0;
+struct PairSwapped : Pair {
   template <class V>
   void visit(V& v) {
     v("b", b);
     v("a", a);
   }
 };
-struct PairRetyped {
-  std::int64_t a = 0;
-  double b = 0.0;
-  template <class V>
-  void visit(V& v) {
-    v("a", a);
-    v("b", b);
-  }
-};
-struct Nest {
-  std::vector<Pair> items;
+using PairRetyped = PairOf<std::int64_t>;
+/// One field, the list `items` of T.
+template <class T>
+struct ListOf {
+  std::vector<T> items;
   template <class V>
   void visit(V& v) {
     v("items", items);
   }
 };
-struct NestPlusOne {
-  std::vector<PairPlusOne> items;
-  template <class V>
-  void visit(V& v) {
-    v("items", items);
-  }
-};
+using Nest = ListOf<Pair>;
+using NestPlusOne = ListOf<PairPlusOne>;
 
 TEST(WorkerProtocol, SchemaFingerprintChangesWithAnyFieldChange) {
   const std::uint64_t base = protocol::fingerprint_of<Pair>();
@@ -419,22 +405,7 @@ TEST(WorkerProtocol, AnotherSchemaIsRefusedInOneLine) {
   }
 }
 
-struct Named {
-  std::string name;
-  double b = 0.0;
-  template <class V>
-  void visit(V& v) {
-    v("name", name);
-    v("b", b);
-  }
-};
-struct NamedList {
-  std::vector<Named> items;
-  template <class V>
-  void visit(V& v) {
-    v("items", items);
-  }
-};
+using NamedList = ListOf<PairOf<std::string>>;
 
 TEST(WorkerProtocol, ErrorsNameTheFieldsPathAndEnumValues) {
   NamedList n;

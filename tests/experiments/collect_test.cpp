@@ -9,17 +9,10 @@
 
 namespace {
 
+using gin_test::fresh_dir;
+using gin_test::kTiny;
 using gin_test::Result;
 using gin_test::run_gin;
-
-const std::string kTiny = std::string(GIN_TEST_DATA_DIR) + "/tiny_gin.yaml";
-
-std::string fresh_dir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 TEST(Collect, NeedsExactlyOneOfEpisodesOrSuccesses) {
   const Result both = run_gin("collect " + kTiny + " --episodes 2 --successes 2 --out x.bin");
@@ -39,9 +32,9 @@ TEST(CollectSumo, WritesEpisodesWithFramesAndOutcomes) {
   ASSERT_EQ(set.episodes.size(), 2u);
   for (const auto& e : set.episodes) {
     ASSERT_GE(e.frames.size(), 2u);
-    EXPECT_FALSE(e.reason.empty());
-    EXPECT_EQ(e.success, e.reason == "goal");
-    EXPECT_EQ(e.collision, e.reason == "collision");
+    EXPECT_NE(e.reason, gin::EndReason::none);
+    EXPECT_EQ(e.success, e.reason == gin::EndReason::goal);
+    EXPECT_EQ(e.collision, e.reason == gin::EndReason::collision);
     // max_episode_seconds 8 at dt 0.1: at most 80 steps, so at most 81 frames.
     EXPECT_LE(e.frames.size(), 81u);
     EXPECT_DOUBLE_EQ(e.frames[0].time, 0.0);

@@ -1,14 +1,36 @@
 #pragma once
-// Runs the built `gin` executable from tests (GIN_EXECUTABLE is set by CMake).
+// Runs the built `gin` executable from tests (GIN_EXECUTABLE is set by CMake), and the files
+// and folders those tests share.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 namespace gin_test {
+
+/// The tiny configuration of the end-to-end tests (tests/data/tiny_gin.yaml).
+inline const std::string kTiny = std::string(GIN_TEST_DATA_DIR) + "/tiny_gin.yaml";
+
+/// A path in the test temp folder that does not exist (removed if it did): "gin_" + name + the
+/// process id, so that tests running at the same time do not share it.
+inline std::string fresh_path(const std::string& name) {
+  const std::string path = ::testing::TempDir() + "gin_" + name + "_" + std::to_string(::getpid());
+  std::filesystem::remove_all(path);
+  return path;
+}
+
+/// fresh_path(name), created as an empty folder.
+inline std::string fresh_dir(const std::string& name) {
+  const std::string dir = fresh_path(name);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 struct Result {
   int code = -1;
