@@ -42,30 +42,8 @@ std::uint32_t schema_id() {
 }
 
 std::string message_name(std::uint16_t type) {
-  switch (static_cast<MessageType>(type)) {
-    case MessageType::kInit:
-      return "Init";
-    case MessageType::kReset:
-      return "Reset";
-    case MessageType::kStep:
-      return "Step";
-    case MessageType::kInjectFault:
-      return "InjectFault";
-    case MessageType::kNpcStates:
-      return "NpcStates";
-    case MessageType::kReady:
-      return "Ready";
-    case MessageType::kResetDone:
-      return "ResetDone";
-    case MessageType::kStepDone:
-      return "StepDone";
-    case MessageType::kAck:
-      return "Ack";
-    case MessageType::kNpcList:
-      return "NpcList";
-    case MessageType::kError:
-      return "Error";
-  }
+  for (const auto& entry : config::Names<MessageType>::entries)
+    if (static_cast<std::uint16_t>(entry.first) == type) return entry.second;
   return "unknown type " + std::to_string(type);
 }
 

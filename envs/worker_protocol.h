@@ -63,7 +63,30 @@ enum class MessageType : std::uint16_t {
   kError = 106,
 };
 
-/// "Init", "StepDone", ...; "unknown type N" for others.
+}  // namespace gin::envs::protocol
+
+namespace gin::config {
+template <>
+struct Names<envs::protocol::MessageType> {
+  using T = envs::protocol::MessageType;
+  static constexpr std::array<std::pair<T, const char*>, 11> entries{
+      {{T::kInit, "Init"},
+       {T::kReset, "Reset"},
+       {T::kStep, "Step"},
+       {T::kInjectFault, "InjectFault"},
+       {T::kNpcStates, "NpcStates"},
+       {T::kReady, "Ready"},
+       {T::kResetDone, "ResetDone"},
+       {T::kStepDone, "StepDone"},
+       {T::kAck, "Ack"},
+       {T::kNpcList, "NpcList"},
+       {T::kError, "Error"}}};
+};
+}  // namespace gin::config
+
+namespace gin::envs::protocol {
+
+/// "Init", "StepDone", ... (config::Names<MessageType>); "unknown type N" for others.
 std::string message_name(std::uint16_t type);
 
 struct Header {

@@ -56,6 +56,12 @@ void add_config_args(CLI::App& command, ConfigArgs& args) {
       ->allow_extra_args(false);
 }
 
+void add_run_or_checkpoint_arg(CLI::App& command, std::string& path, const std::string& run) {
+  command.add_option("RUN_OR_CHECKPOINT", path,
+                     run + " (best, else latest checkpoint) or a checkpoint folder")
+      ->required();
+}
+
 void add_simulation_args(CLI::App& command, SimulationArgs& args, bool with_gui) {
   command
       .add_option("--workers", args.workers,

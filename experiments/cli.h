@@ -31,6 +31,11 @@ struct ConfigArgs {
 /// Adds CONFIG and --set to a subcommand.
 void add_config_args(CLI::App& command, ConfigArgs& args);
 
+/// Adds the required RUN_OR_CHECKPOINT (RunDirectory::from_run_or_checkpoint resolves it) to a
+/// subcommand that reads a trained policy; `run` names the runs it takes.
+void add_run_or_checkpoint_arg(CLI::App& command, std::string& path,
+                               const std::string& run = "run directory");
+
 /// Options of commands that run simulations: how many at once, and whether to show them.
 struct SimulationArgs {
   int workers = 0;   ///< --workers K; 0: the cores this process may use (1 with --gui)

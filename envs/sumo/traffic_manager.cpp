@@ -82,27 +82,36 @@ void TrafficManager::begin_episode(const Polyline& route, const Bounds& region, 
   }
 }
 
-void TrafficManager::add_staged(const NpcSpec& spec) {
-  const int lane = network_.lane_index(spec.lane);
-  if (lane < 0) throw DataError("staged NPC: unknown lane '" + spec.lane + "'");
-  const LaneInfo& l = network_.lanes()[lane];
+Npc TrafficManager::new_npc(Vec2 at) {
   Npc npc;
   npc.id = next_id_++;
   npc.sumo_id = "npc." + std::to_string(npc.id);
   npc.length = npc_length_;
   npc.width = npc_width_;
-  npc.managed = false;
-  npc.hold = spec.hold;
   npc.state.id = npc.id;
-  const Vec2 at = point_along(l.shape, spec.pos);
   npc.state.x = at.x;
   npc.state.y = at.y;
+  return npc;
+}
+
+void TrafficManager::add_to_sumo(const Npc& npc, const std::vector<std::string>& route,
+                                 int lane_index, double pos, const std::string& speed) {
   const std::string route_id = npc.sumo_id + ".route";
-  sumo::Route::add(route_id, spec.route.empty()
-                                 ? std::vector<std::string>{network_.edges()[l.edge].id}
-                                 : spec.route);
-  sumo::Vehicle::add(npc.sumo_id, route_id, kNpcType, "now", std::to_string(l.index),
-                     std::to_string(spec.pos), std::to_string(spec.speed));
+  sumo::Route::add(route_id, route);
+  sumo::Vehicle::add(npc.sumo_id, route_id, kNpcType, "now", std::to_string(lane_index),
+                     std::to_string(pos), speed);
+}
+
+void TrafficManager::add_staged(const NpcSpec& spec) {
+  const int lane = network_.lane_index(spec.lane);
+  if (lane < 0) throw DataError("staged NPC: unknown lane '" + spec.lane + "'");
+  const LaneInfo& l = network_.lanes()[lane];
+  Npc npc = new_npc(point_along(l.shape, spec.pos));
+  npc.managed = false;
+  npc.hold = spec.hold;
+  const std::vector<std::string> route =
+      spec.route.empty() ? std::vector<std::string>{network_.edges()[l.edge].id} : spec.route;
+  add_to_sumo(npc, route, l.index, spec.pos, std::to_string(spec.speed));
   if (!spec.lane_changes) sumo::Vehicle::setLaneChangeMode(npc.sumo_id, kLaneChangeModeOff);
   if (spec.max_speed > 0.0) sumo::Vehicle::setMaxSpeed(npc.sumo_id, spec.max_speed);
   if (options_.traffic == TrafficKind::paper)
@@ -166,20 +175,9 @@ bool TrafficManager::spawn(Vec2 ego, double min_distance, double time) {
     if (d < min_distance || d > options_.npc_radius) continue;
     if (!spawn_point_clear(sp, ego)) continue;
     const LaneInfo& lane = network_.lanes()[sp.lane];
-    const std::vector<std::string> route = random_route(lane.edge);
-    Npc npc;
-    npc.id = next_id_++;
-    npc.sumo_id = "npc." + std::to_string(npc.id);
-    npc.length = npc_length_;
-    npc.width = npc_width_;
+    Npc npc = new_npc(sp.xy);
     npc.added_time = time;
-    npc.state.id = npc.id;
-    npc.state.x = sp.xy.x;
-    npc.state.y = sp.xy.y;
-    const std::string route_id = npc.sumo_id + ".route";
-    sumo::Route::add(route_id, route);
-    sumo::Vehicle::add(npc.sumo_id, route_id, kNpcType, "now", std::to_string(lane.index),
-                       std::to_string(sp.pos), "max");
+    add_to_sumo(npc, random_route(lane.edge), lane.index, sp.pos, "max");
     if (options_.traffic == TrafficKind::paper) {
       sumo::Vehicle::setSpeedMode(npc.sumo_id, kSpeedModeIgnoreRules);
       sumo::Vehicle::setSpeedFactor(

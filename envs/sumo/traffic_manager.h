@@ -83,6 +83,12 @@ class TrafficManager {
     double heading = 0.0;  // rad, lane direction there
   };
 
+  /// A new NPC at `at`: the next id, its SUMO id, the configured size.
+  Npc new_npc(Vec2 at);
+  /// Inserts `npc` into SUMO now, on lane `lane_index` of the first edge of `route` at `pos` m,
+  /// with SUMO's departure speed `speed` ("max" or m/s).
+  void add_to_sumo(const Npc& npc, const std::vector<std::string>& route, int lane_index,
+                   double pos, const std::string& speed);
   bool spawn(Vec2 ego, double min_distance, double time);
   bool spawn_point_clear(const SpawnPoint& sp, Vec2 ego) const;
   std::vector<std::string> random_route(int from_edge);

@@ -47,9 +47,7 @@ void add_export_command(CLI::App& app) {
   auto args = std::make_shared<ExportArgs>();
   auto* cmd = app.add_subcommand(
       "export", "TorchScript policy.pt + predictor.pt + spec.json, checked against native");
-  cmd->add_option("RUN_OR_CHECKPOINT", args->path,
-                  "run directory (best, else latest checkpoint) or a checkpoint folder")
-      ->required();
+  add_run_or_checkpoint_arg(*cmd, args->path);
   cmd->add_option("--out", args->out, "output folder (default RUN/export)");
   cmd->callback([args]() { run_export(*args); });
 }

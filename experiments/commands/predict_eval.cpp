@@ -29,6 +29,7 @@
 
 namespace gin::experiments {
 namespace fs = std::filesystem;
+namespace {
 
 void print_prediction_evaluation(const std::string& label, const algos::PredictionEvaluation& e,
                                  double dt) {
@@ -62,6 +63,15 @@ std::string prediction_evaluation_json(const std::string& label, const std::stri
   errors(e.constant_velocity);
   out << "\n}\n";
   return out.str();
+}
+
+}  // namespace
+
+void report_prediction_evaluation(const std::string& label, const std::string& data,
+                                  const algos::PredictionEvaluation& e, double dt,
+                                  const std::string& out) {
+  print_prediction_evaluation(label, e, dt);
+  io::write_file_atomic(out, prediction_evaluation_json(label, data, e, dt));
 }
 
 namespace {
@@ -130,9 +140,8 @@ int run_predict_eval(const PredictEvalArgs& a) {
   if (std::abs(set->dt - config.env.dt) > 1e-9)
     spdlog::warn("the data's dt {} differs from the predictor's env.dt {}", set->dt, config.env.dt);
   const auto e = algos::evaluate_predictor(*predictor, data, a.batch);
-  print_prediction_evaluation(label, e, set->dt);
   const std::string out = a.out.empty() ? out_default : a.out;
-  io::write_file_atomic(out, prediction_evaluation_json(label, a.data, e, set->dt));
+  report_prediction_evaluation(label, a.data, e, set->dt, out);
   std::cout << "wrote " << out << "\n";
   return 0;
 }

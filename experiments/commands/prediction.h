@@ -16,12 +16,12 @@ struct PretrainFiles {
   static constexpr const char* kEval = "predict_eval.json";  ///< test-file errors
 };
 
-/// Prints the ADE/FDE table (model and constant velocity) and the per-step curve.
-void print_prediction_evaluation(const std::string& label, const algos::PredictionEvaluation& e,
-                                 double dt);
-
-/// JSON: {"samples", "model": {"ade", "fde", "curve": [...]}, "constant_velocity": {...}, ...}.
-std::string prediction_evaluation_json(const std::string& label, const std::string& data,
-                                       const algos::PredictionEvaluation& e, double dt);
+/// Prints the ADE/FDE table (model and constant velocity) and the per-step curve of predictor
+/// `label` on the demonstration file `data` (frames `dt` s apart), and writes them to the JSON
+/// file `out`: {"predictor", "data", "samples", "valid_node_steps", "dt", "model": {"ade",
+/// "fde", "curve": [...]}, "constant_velocity": {...}}.
+void report_prediction_evaluation(const std::string& label, const std::string& data,
+                                  const algos::PredictionEvaluation& e, double dt,
+                                  const std::string& out);
 
 }  // namespace gin::experiments

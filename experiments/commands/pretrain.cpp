@@ -165,10 +165,8 @@ int run_pretrain(const PretrainArgs& a) {
         std::make_shared<const algos::DemonstrationSet>(algos::read_demonstrations(p.test_data));
     const algos::PredictionDataset data(test, config.features, {}, 1);
     const auto e = algos::evaluate_predictor(predictor, data, p.batch_size);
-    print_prediction_evaluation(config.method_label(), e, test->dt);
-    io::write_file_atomic(
-        run.root + "/" + PretrainFiles::kEval,
-        prediction_evaluation_json(config.method_label(), p.test_data, e, test->dt));
+    report_prediction_evaluation(config.method_label(), p.test_data, e, test->dt,
+                                 run.root + "/" + PretrainFiles::kEval);
   }
   std::cout << "wrote " << run.root << "/" << PretrainFiles::kBest << "\n";
   return 0;

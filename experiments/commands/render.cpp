@@ -133,9 +133,7 @@ void add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   auto* cmd = app.add_subcommand(
       "render", "draw a deterministic episode from above: PNG/SVG of one step or an animated GIF");
-  cmd->add_option("RUN_OR_CHECKPOINT", args->path,
-                  "run directory (best, else latest checkpoint) or a checkpoint folder")
-      ->required();
+  add_run_or_checkpoint_arg(*cmd, args->path);
   cmd->add_option("--out", args->out, "FILE.png or FILE.svg (one step) or FILE.gif (steps a..b)")
       ->required();
   auto* episode = cmd->add_option("--episode", args->episode,

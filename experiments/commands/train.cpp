@@ -203,9 +203,7 @@ void add_eval_command(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   auto* cmd =
       app.add_subcommand("eval", "deterministic evaluation with the paper's navigation metrics");
-  cmd->add_option("RUN_OR_CHECKPOINT", args->path,
-                  "run directory (best, else latest checkpoint) or a checkpoint folder")
-      ->required();
+  add_run_or_checkpoint_arg(*cmd, args->path);
   cmd->add_option("--episodes", args->episodes, "episodes (default eval.episodes of the run)");
   cmd->add_option("--seed", args->seed, "root seed of the evaluation episodes (default the run's)");
   cmd->add_option("--out", args->out, "where to write eval.json (default RUN/eval.json)");

@@ -287,9 +287,7 @@ void add_tsne_command(CLI::App& app) {
   auto args = std::make_shared<TsneArgs>();
   auto* cmd = app.add_subcommand(
       "tsne", "social-context map (paper Fig. 7): t-SNE of Z over evaluation episodes, clustered");
-  cmd->add_option("RUN_OR_CHECKPOINT", args->path,
-                  "GIN run directory (best, else latest checkpoint) or a checkpoint folder")
-      ->required();
+  add_run_or_checkpoint_arg(*cmd, args->path, "GIN run directory");
   cmd->add_option("--out", args->out, "FILE.png or FILE.svg")->required();
   cmd->add_option("--episodes", args->episodes,
                   "evaluation episodes to collect Z from (default eval.episodes)");

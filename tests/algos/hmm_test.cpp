@@ -16,6 +16,7 @@
 #include "gin/io/atomic_file.h"
 #include "gin/error.h"
 #include "gin/features/social_graph.h"
+#include "test_configs.h"
 
 namespace {
 
@@ -209,15 +210,9 @@ TEST(GaussianHmm, AgentActsOnTheHmmContextOfAFittedFile) {
   hmm.set_parameters(h.pi, h.a, mu4, var4);
   const std::string file = ::testing::TempDir() + "agent_hmm.txt";
   gin::io::write_file_atomic(file, hmm.to_text());
-  gin::Config c;
-  c.algo.name = gin::AlgoKind::gin;
+  gin::Config c = gin::algos::testing::small_config("gin");
   c.model.encoder = gin::EncoderKind::hmm;
-  c.model.fusion_dim = 16;
-  c.model.actor_hidden = 16;
-  c.model.critic_hidden = 16;
-  c.features.nodes = 4;
   c.features.history = 3;
-  c.train.replay_size = 100;
   EXPECT_THROW(gin::algos::make_agent(c), gin::ConfigError);  // no HMM file named
   c.model.pretrained_encoder = file;
   auto agent = gin::algos::make_agent(c);

@@ -98,38 +98,61 @@ double near_collinearity(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
                 std::abs(gg::orientation(c, d, a)), std::abs(gg::orientation(c, d, b))});
   return m / (scale * scale);
 }
-}  // namespace
 
-TEST(GeometryOracle, BoxBoxAgreesWithBoostOn100kCases) {
-  Rng rng(20261212);
-  int hits = 0, disagreements = 0, touching = 0;
-  for (int k = 0; k < kCases; ++k) {
-    const bool grid = k % 4 == 0;
-    const auto a = grid ? rng.grid_box() : rng.box(4.0);
-    const auto b = grid ? rng.grid_box() : rng.box(4.0);
-    const bool ours = gg::boxes_overlap(a, b);
-    touching +=
-        grid && ours && !gg::boxes_overlap(grown(a, -kTouchTolerance), grown(b, -kTouchTolerance));
-    const bool theirs = bg::intersects(to_boost(a), to_boost(b));
-    hits += theirs;
-    if (ours != theirs) {
-      ASSERT_FALSE(grid) << "exact grid case " << k << ": ours " << ours << ", boost " << theirs;
-      ++disagreements;
-      const bool near_touching =
-          gg::boxes_overlap(grown(a, kTouchTolerance), grown(b, kTouchTolerance)) &&
-          !gg::boxes_overlap(grown(a, -kTouchTolerance), grown(b, -kTouchTolerance));
-      ASSERT_TRUE(near_touching) << "case " << k << ": ours " << ours << ", boost " << theirs;
-    }
-    ASSERT_EQ(ours, gg::boxes_overlap(b, a)) << "asymmetric at case " << k;
-  }
-  // The sample must exercise both outcomes.
+/// Prints and checks a test's outcome: the sample hits between a fifth and four fifths of its
+/// cases (both outcomes are exercised) and disagrees with Boost in at most 10 (near-touching).
+void expect_agreement(int hits, int disagreements) {
   std::cout << "  " << hits << " intersecting of " << kCases << ", " << disagreements
             << " near-touching disagreements\n";
   EXPECT_GT(hits, kCases / 5);
   EXPECT_LT(hits, kCases * 4 / 5);
   EXPECT_LE(disagreements, 10);
+}
+
+/// Prints and checks that more than 100 exactly touching grid cases were among those agreed on.
+void expect_touching_exercised(int touching) {
   std::cout << "  " << touching << " exactly touching grid cases agreed\n";
-  EXPECT_GT(touching, 100);  // exact touching is exercised
+  EXPECT_GT(touching, 100);
+}
+
+/// The count of a box test's cases: Boost's hits, our disagreements, exactly touching cases.
+struct BoxTally {
+  int hits = 0, disagreements = 0, touching = 0;
+
+  /// Counts case k. ours(d): our test with the box(es) grown by d m (0: as drawn); theirs:
+  /// Boost's. An exact grid case must agree, any other case agree or be near-touching (ours
+  /// meets at +kTouchTolerance and misses at -kTouchTolerance). False (a test failure) else.
+  template <class Ours>
+  bool count(int k, bool grid, const Ours& ours, bool theirs) {
+    const bool mine = ours(0.0);
+    touching += grid && mine && !ours(-kTouchTolerance);
+    hits += theirs;
+    if (mine == theirs) return true;
+    ++disagreements;
+    if (!grid && ours(kTouchTolerance) && !ours(-kTouchTolerance)) return true;
+    ADD_FAILURE() << (grid ? "exact grid case " : "case ") << k << ": ours " << mine << ", boost "
+                  << theirs;
+    return false;
+  }
+  void expect_exercised() const {
+    expect_agreement(hits, disagreements);
+    expect_touching_exercised(touching);
+  }
+};
+}  // namespace
+
+TEST(GeometryOracle, BoxBoxAgreesWithBoostOn100kCases) {
+  Rng rng(20261212);
+  BoxTally tally;
+  for (int k = 0; k < kCases; ++k) {
+    const bool grid = k % 4 == 0;
+    const auto a = grid ? rng.grid_box() : rng.box(4.0);
+    const auto b = grid ? rng.grid_box() : rng.box(4.0);
+    const auto ours = [&](double d) { return gg::boxes_overlap(grown(a, d), grown(b, d)); };
+    ASSERT_TRUE(tally.count(k, grid, ours, bg::intersects(to_boost(a), to_boost(b))));
+    ASSERT_EQ(gg::boxes_overlap(a, b), gg::boxes_overlap(b, a)) << "asymmetric at case " << k;
+  }
+  tally.expect_exercised();
 }
 
 TEST(GeometryOracle, SegmentSegmentAgreesWithBoostOn100kCases) {
@@ -157,41 +180,22 @@ TEST(GeometryOracle, SegmentSegmentAgreesWithBoostOn100kCases) {
     }
     ASSERT_EQ(ours, gg::segments_intersect(p[2], p[3], p[0], p[1])) << "asymmetric at case " << k;
   }
-  std::cout << "  " << hits << " intersecting of " << kCases << ", " << disagreements
-            << " near-touching disagreements\n";
-  EXPECT_GT(hits, kCases / 5);
-  EXPECT_LT(hits, kCases * 4 / 5);
+  expect_agreement(hits, disagreements);
   EXPECT_GT(degenerate, 1000);  // zero-length segments are exercised
-  EXPECT_LE(disagreements, 10);
 }
 
 TEST(GeometryOracle, PolylineBoxAgreesWithBoostOn100kCases) {
   Rng rng(99);
-  int hits = 0, disagreements = 0, touching = 0;
+  BoxTally tally;
   for (int k = 0; k < kCases; ++k) {
     const bool grid = k % 4 == 0;
     const auto box = grid ? rng.grid_box() : rng.box(2.0);
     const auto line =
         grid ? rng.grid_walk(rng.integer(2, 4)) : rng.walk(rng.integer(2, 10), 5.0, 3.0);
-    const bool ours = gg::polyline_intersects_box(line, box);
-    touching += grid && ours && !gg::polyline_intersects_box(line, grown(box, -kTouchTolerance));
-    const bool theirs = bg::intersects(to_boost(line), to_boost(box));
-    hits += theirs;
-    if (ours != theirs) {
-      ASSERT_FALSE(grid) << "exact grid case " << k << ": ours " << ours << ", boost " << theirs;
-      ++disagreements;
-      const bool near_touching = gg::polyline_intersects_box(line, grown(box, kTouchTolerance)) &&
-                                 !gg::polyline_intersects_box(line, grown(box, -kTouchTolerance));
-      ASSERT_TRUE(near_touching) << "case " << k << ": ours " << ours << ", boost " << theirs;
-    }
+    const auto ours = [&](double d) { return gg::polyline_intersects_box(line, grown(box, d)); };
+    ASSERT_TRUE(tally.count(k, grid, ours, bg::intersects(to_boost(line), to_boost(box))));
   }
-  std::cout << "  " << hits << " intersecting of " << kCases << ", " << disagreements
-            << " near-touching disagreements\n";
-  EXPECT_GT(hits, kCases / 5);
-  EXPECT_LT(hits, kCases * 4 / 5);
-  EXPECT_LE(disagreements, 10);
-  std::cout << "  " << touching << " exactly touching grid cases agreed\n";
-  EXPECT_GT(touching, 100);  // exact touching is exercised
+  tally.expect_exercised();
 }
 
 TEST(GeometryOracle, PolylinePolylineAgreesWithBoostOn100kCases) {
@@ -212,9 +216,5 @@ TEST(GeometryOracle, PolylinePolylineAgreesWithBoostOn100kCases) {
       ASSERT_LT(closest, 1e-9) << "case " << k << ": ours " << ours << ", boost " << theirs;
     }
   }
-  std::cout << "  " << hits << " intersecting of " << kCases << ", " << disagreements
-            << " near-touching disagreements\n";
-  EXPECT_GT(hits, kCases / 5);
-  EXPECT_LT(hits, kCases * 4 / 5);
-  EXPECT_LE(disagreements, 10);
+  expect_agreement(hits, disagreements);
 }

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "gin/error.h"
+#include "tests/fixtures/scene_builders.h"
 
 using gin::AgentState;
 using gin::FeatureOptions;
@@ -23,10 +24,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 AgentState agent(std::int64_t id, double x, double y, double yaw = 0.0) {
-  AgentState a;
-  a.id = id;
-  a.x = x;
-  a.y = y;
+  AgentState a = gin_test::vehicle_at(id, x, y);
   a.yaw = yaw;
   return a;
 }

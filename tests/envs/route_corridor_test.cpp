@@ -7,6 +7,7 @@
 
 #include "envs/route_corridor.h"
 #include "gin/features/path_tracking.h"
+#include "tests/fixtures/scene_builders.h"
 
 namespace {
 
@@ -17,13 +18,9 @@ using gin::envs::RouteCorridor;
 namespace gf = gin::features;
 
 AgentState vehicle(std::int64_t id, double x, double y, double vx = 0.0) {
-  AgentState a;
-  a.id = id;
-  a.x = x;
-  a.y = y;
+  AgentState a = gin_test::vehicle_at(id, x, y);
   a.vx = vx;
   a.length = 5.0;
-  a.width = 1.8;
   return a;
 }
 

@@ -68,8 +68,22 @@ AgentState crossing(double x, double y, double speed) {
   return a;
 }
 
-TEST(RuleDriverJunction, SpansAreTheInternalLanesOnThePath) {
+/// The rule driver of the default options on straight_junction().
+class RuleDriverJunction : public ::testing::Test {
+ protected:
+  /// The driver's throttle with the ego at x (`speed` m/s) and `other` beside it.
+  double throttle_with(double x, double speed, const AgentState& other) {
+    Observation obs = ego_at(x, speed);
+    obs.frame.agents.push_back(other);
+    return driver.act(obs, kRoute)[0];
+  }
+
   const RoadNetwork net = straight_junction();
+  const EnvOptions env{};
+  RuleDriver driver{env, net};
+};
+
+TEST_F(RuleDriverJunction, SpansAreTheInternalLanesOnThePath) {
   const auto spans = gin::envs::junction_spans(gin::features::Path(kRoute), net);
   ASSERT_EQ(spans.size(), 1u);
   EXPECT_NEAR(spans[0].first, 50.0, 1e-9);
@@ -79,42 +93,25 @@ TEST(RuleDriverJunction, SpansAreTheInternalLanesOnThePath) {
   EXPECT_TRUE(gin::envs::junction_spans(gin::features::Path(beside), net).empty());
 }
 
-TEST(RuleDriverJunction, WaitsBeforeTheJunctionForTrafficThatWouldMeetItInside) {
-  const RoadNetwork net = straight_junction();
-  EnvOptions env;
-  RuleDriver driver(env, net);
+TEST_F(RuleDriverJunction, WaitsBeforeTheJunctionForTrafficThatWouldMeetItInside) {
   // Ego front at 42.25 m, 5 m/s; a vehicle 20 m south of the junction at 8 m/s reaches the
   // route in about 2.5 s, when the ego would be in the junction: beyond the 1 s horizon of the
   // short-range crossing check, so only the junction check makes the ego slow down.
-  Observation obs = ego_at(40.0, 5.0);
-  obs.frame.agents.push_back(crossing(55.0, -20.0, 8.0));
-  EXPECT_LT(driver.act(obs, kRoute)[0], 0.0);
+  EXPECT_LT(throttle_with(40.0, 5.0, crossing(55.0, -20.0, 8.0)), 0.0);
   // Without that vehicle it keeps accelerating towards its cruise speed.
   EXPECT_GT(driver.act(ego_at(40.0, 5.0), kRoute)[0], 0.0);
   // Standing at the waiting point it holds.
-  Observation waiting = ego_at(47.0, 0.0);
-  waiting.frame.agents.push_back(crossing(55.0, -12.0, 8.0));
-  EXPECT_DOUBLE_EQ(driver.act(waiting, kRoute)[0], -1.0);
+  EXPECT_DOUBLE_EQ(throttle_with(47.0, 0.0, crossing(55.0, -12.0, 8.0)), -1.0);
   // Traffic that has passed the junction's conflict point does not hold it.
-  Observation passed = ego_at(47.0, 0.0);
-  passed.frame.agents.push_back(crossing(55.0, 12.0, 8.0));
-  EXPECT_GT(driver.act(passed, kRoute)[0], 0.0);
+  EXPECT_GT(throttle_with(47.0, 0.0, crossing(55.0, 12.0, 8.0)), 0.0);
 }
 
-TEST(RuleDriverJunction, ClearsTheJunctionOnceInside) {
-  const RoadNetwork net = straight_junction();
-  EnvOptions env;
-  RuleDriver driver(env, net);
+TEST_F(RuleDriverJunction, ClearsTheJunctionOnceInside) {
   // Ego front at 54.25 m, inside the junction; a vehicle predicted to cross 3 m ahead within
   // half a second: the ego goes on (stopping there would leave it in the crossing traffic).
-  Observation obs = ego_at(52.0, 5.0);
-  obs.frame.agents.push_back(crossing(57.5, -6.0, 8.0));
-  EXPECT_GT(driver.act(obs, kRoute)[0], 0.0);
+  EXPECT_GT(throttle_with(52.0, 5.0, crossing(57.5, -6.0, 8.0)), 0.0);
   // A vehicle standing in its corridor now still stops it.
-  Observation blocked = ego_at(52.0, 5.0);
-  AgentState standing = crossing(58.0, 0.0, 0.0);
-  blocked.frame.agents.push_back(standing);
-  EXPECT_LT(driver.act(blocked, kRoute)[0], 0.0);
+  EXPECT_LT(throttle_with(52.0, 5.0, crossing(58.0, 0.0, 0.0)), 0.0);
 }
 
 }  // namespace

@@ -9,40 +9,28 @@
 #include "envs/env_pool.h"
 #include "envs/navigation_env.h"
 #include "gin/error.h"
+#include "sumo_test_support.h"
 
 namespace {
 
 using gin::envs::EnvPool;
 using gin::envs::NavigationEnv;
+using gin_test::append_positions;
 
 constexpr std::uint64_t kRootSeed = 3;
 constexpr int kSteps = 40;
 
-gin::EnvOptions options() {
-  gin::EnvOptions o;
-  o.npc_count = 10;
-  return o;
-}
+gin::EnvOptions options() { return gin_test::options_with_npcs(10); }
 
 std::array<double, 2> action_at(int k, int env) { return {0.5 - 0.01 * k, 0.02 * (env + 1)}; }
-
-/// Ego and NPC positions and the reward of a step, appended to `t`.
-void record(std::vector<double>& t, const gin::envs::StepResult& r) {
-  t.push_back(r.observation.frame.ego.x);
-  t.push_back(r.observation.frame.ego.y);
-  for (const auto& a : r.observation.frame.agents) {
-    t.push_back(a.x);
-    t.push_back(a.y);
-  }
-  t.push_back(r.reward);
-}
 
 /// Episode `seed` alone in a fresh environment, with the actions environment `env` gets.
 std::vector<double> alone(std::uint64_t seed, int env, int steps = kSteps) {
   NavigationEnv e(options(), kRootSeed);
   e.reset(seed);
   std::vector<double> t;
-  for (int k = 0; k < steps && !e.episode_done(); ++k) record(t, e.step(action_at(k, env)));
+  for (int k = 0; k < steps && !e.episode_done(); ++k)
+    append_positions(t, e.step(action_at(k, env)));
   return t;
 }
 
@@ -66,7 +54,7 @@ TEST(EnvPoolSumo, ConcurrentEpisodesEqualTheSameEpisodesOneAtATime) {
     ASSERT_EQ(out.size(), batch.size());
     for (std::size_t i = 0; i < out.size(); ++i) {
       ASSERT_TRUE(out[i].ok()) << out[i].error;
-      record(traces[batch[i].env], out[i].result);
+      append_positions(traces[batch[i].env], out[i].result);
       if (out[i].result.terminated || out[i].result.truncated) running[batch[i].env] = false;
     }
   }
@@ -88,7 +76,7 @@ TEST(EnvPoolSumo, OneSimulatorLostLeavesTheOthersUndisturbed) {
     if (k <= kKillAt) batch.push_back({1, action_at(k, 1)});
     const auto out = pool.step(batch);
     ASSERT_TRUE(out[0].ok()) << out[0].error;
-    record(trace0, out[0].result);
+    append_positions(trace0, out[0].result);
     if (k == kKillAt) {
       EXPECT_FALSE(out[1].ok());
       EXPECT_NE(out[1].error.find("lost during step 6"), std::string::npos) << out[1].error;
@@ -106,7 +94,7 @@ TEST(EnvPoolSumo, OneSimulatorLostLeavesTheOthersUndisturbed) {
   for (int k = 0; k < 10 && !pool.env(1).episode_done(); ++k) {
     const auto out = pool.step({{1, action_at(k, 1)}});
     ASSERT_TRUE(out[0].ok()) << out[0].error;
-    record(trace1, out[0].result);
+    append_positions(trace1, out[0].result);
   }
   EXPECT_EQ(trace1, alone(22, 1, 10));
   EXPECT_EQ(pool.env(1).simulator_starts(), 2);

@@ -15,6 +15,7 @@
 #include "envs/navigation_env.h"
 #include "gin/error.h"
 #include "gin/fault.h"
+#include "sumo_test_support.h"
 
 namespace {
 
@@ -24,11 +25,7 @@ using gin::envs::StepResult;
 constexpr std::uint64_t kSeed = 4;
 constexpr int kStepsBeforeFault = 5;
 
-gin::EnvOptions options() {
-  gin::EnvOptions o;
-  o.npc_count = 10;
-  return o;
-}
+gin::EnvOptions options() { return gin_test::options_with_npcs(10); }
 
 /// The ego and NPC positions of up to `steps` steps of episode `seed` under a fixed action.
 std::vector<double> trace(NavigationEnv& env, std::uint64_t seed, int steps) {
@@ -36,13 +33,7 @@ std::vector<double> trace(NavigationEnv& env, std::uint64_t seed, int steps) {
   env.reset(seed);
   for (int k = 0; k < steps; ++k) {
     const StepResult r = env.step({0.4, 0.02});
-    t.push_back(r.observation.frame.ego.x);
-    t.push_back(r.observation.frame.ego.y);
-    for (const auto& a : r.observation.frame.agents) {
-      t.push_back(a.x);
-      t.push_back(a.y);
-    }
-    t.push_back(r.reward);
+    gin_test::append_positions(t, r);
     if (r.terminated || r.truncated) break;
   }
   return t;

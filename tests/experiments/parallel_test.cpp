@@ -13,10 +13,10 @@
 
 namespace {
 
+using gin_test::fresh_dir;
+using gin_test::kTiny;
 using gin_test::Result;
 using gin_test::run_gin;
-
-const std::string kTiny = std::string(GIN_TEST_DATA_DIR) + "/tiny_gin.yaml";
 
 /// The lines of `text` that start with `prefix`, in order.
 std::vector<std::string> lines_starting(const std::string& text, const std::string& prefix) {
@@ -25,13 +25,6 @@ std::vector<std::string> lines_starting(const std::string& text, const std::stri
   for (std::string line; std::getline(in, line);)
     if (line.rfind(prefix, 0) == 0) out.push_back(line);
   return out;
-}
-
-std::string fresh_dir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
 }
 
 TEST(ParallelSumo, RolloutEpisodesAreTheSameForOneAndTwoWorkers) {

@@ -18,20 +18,12 @@
 #include "gin_process.h"
 
 namespace fs = std::filesystem;
+using gin_test::fresh_dir;
+using gin_test::kTiny;
 using gin_test::read_text;
 using gin_test::run_gin;
 
 namespace {
-
-const std::string kTiny = std::string(GIN_TEST_DATA_DIR) + "/tiny_gin.yaml";
-
-std::string fresh_dir(const std::string& name) {
-  const std::string dir =
-      ::testing::TempDir() + "gin_pictures_" + name + "_" + std::to_string(::getpid());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 /// A decoded PNG: size and 0xRRGGBB pixels.
 struct Image {

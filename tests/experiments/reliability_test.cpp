@@ -20,19 +20,12 @@
 #include "gin_process.h"
 
 namespace fs = std::filesystem;
+using gin_test::fresh_path;
+using gin_test::kTiny;
 using gin_test::read_text;
 using gin_test::run_gin;
 
 namespace {
-
-const std::string kTiny = std::string(GIN_TEST_DATA_DIR) + "/tiny_gin.yaml";
-
-std::string fresh_dir(const std::string& name) {
-  const std::string dir =
-      ::testing::TempDir() + "gin_rel_" + name + "_" + std::to_string(::getpid());
-  fs::remove_all(dir);
-  return dir;
-}
 
 long checkpoint_step(const std::string& dir) {
   const std::string text = read_text(dir + "/runner.yaml");
@@ -42,7 +35,7 @@ long checkpoint_step(const std::string& dir) {
 
 /// A finished tiny run to damage in the checkpoint tests (120 steps).
 std::string trained_run(const std::string& name) {
-  const std::string run = fresh_dir(name);
+  const std::string run = fresh_path(name);
   const auto r = run_gin("train " + kTiny + " --run-dir " + run + " --set train.total_steps=120");
   EXPECT_EQ(r.code, 0) << r.output;
   return run;
@@ -56,32 +49,31 @@ int line_count(const std::string& text) {
 
 // ---------------------------------------------------------------- bad input
 
-TEST(ReliabilitySumo, MissingNetFileIsOneLineAndLeavesNoRun) {
-  const std::string run = fresh_dir("nonet");
-  const auto r =
-      run_gin("train " + kTiny + " --run-dir " + run + " --set env.net_file=/no/such/map.net.xml");
+/// `gin train` of the tiny configuration with `overrides` stops with a data error (exit code 2)
+/// whose one-line message holds `expected`, before it writes a run directory.
+void expect_refused_before_the_run(const std::string& name, const std::string& overrides,
+                                   const std::string& expected) {
+  const std::string run = fresh_path(name);
+  const auto r = run_gin("train " + kTiny + " --run-dir " + run + overrides);
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("/no/such/map.net.xml"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("gin: error: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(run)) << "a run directory was left behind";
 }
 
+TEST(ReliabilitySumo, MissingNetFileIsOneLineAndLeavesNoRun) {
+  expect_refused_before_the_run("nonet", " --set env.net_file=/no/such/map.net.xml",
+                                "/no/such/map.net.xml");
+}
+
 TEST(ReliabilitySumo, FileThatIsNotASumoNetwork) {
-  const std::string run = fresh_dir("notnet");
   const std::string net = gin_test::write_temp("not_a_network.net.xml", "<html>hello</html>\n");
-  const auto r = run_gin("train " + kTiny + " --run-dir " + run + " --set env.net_file=" + net);
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("not_a_network.net.xml"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(run));
+  expect_refused_before_the_run("notnet", " --set env.net_file=" + net, "not_a_network.net.xml");
 }
 
 TEST(ReliabilitySumo, NetworkWithoutARouteOfTheRequestedLength) {
-  const std::string run = fresh_dir("noroute");
-  const auto r = run_gin("train " + kTiny + " --run-dir " + run +
-                         " --set env.route_length_min=50000 --set env.route_length_max=60000");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("route"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(run));
+  expect_refused_before_the_run(
+      "noroute", " --set env.route_length_min=50000 --set env.route_length_max=60000", "route");
 }
 
 TEST(ReliabilitySumo, CheckpointFromAnotherConfigNamesTheTensor) {
@@ -136,7 +128,7 @@ TEST(ReliabilitySumo, PolicyWithOtherInputShapesThanTheConfig) {
 TEST(ReliabilitySumo, FullDiskWhileCheckpointingKeepsThePreviousCheckpoint) {
   // A 200 KiB file-size limit: the first checkpoint (~100 KiB of agent) may fit or not; the
   // replay (save_replay) does not. Either way: exit 2 with a message, no torn checkpoint.
-  const std::string run = fresh_dir("diskfull");
+  const std::string run = fresh_path("diskfull");
   const std::string cmd = "sh -c 'ulimit -f 200; exec " + std::string(GIN_EXECUTABLE) + " train " +
                           kTiny + " --run-dir " + run +
                           " --set train.save_replay=true --set train.replay_size=200000' 2>&1";
@@ -160,7 +152,7 @@ TEST(ReliabilitySumo, FullDiskWhileCheckpointingKeepsThePreviousCheckpoint) {
 
 TEST(ReliabilitySumo, SumoErrorMidEpisodeTruncatesAndTrainingContinues) {
   for (const char* kind : {"error", "throw"}) {
-    const std::string run = fresh_dir(std::string("sumofault_") + kind);
+    const std::string run = fresh_path(std::string("sumofault_") + kind);
     const auto r = run_gin(std::string("train ") + kTiny + " --run-dir " + run);
     ASSERT_EQ(r.code, 0) << r.output;  // warm-up: the same run without the hook works
     fs::remove_all(run);
@@ -196,7 +188,7 @@ static std::vector<long> replay_sizes(const std::string& log) {
 TEST(ReliabilitySumo, SimulatorProcessCrashMidEpisodeIsSimErrorAndTrainingGoesOn) {
   for (const char* sig : {"KILL", "ABRT", "SEGV"}) {
     SCOPED_TRACE(sig);
-    const std::string run = fresh_dir(std::string("simcrash_") + sig);
+    const std::string run = fresh_path(std::string("simcrash_") + sig);
     const auto r = run_gin("train " + kTiny + " --run-dir " + run,
                            std::string("GIN_FAULT_SIGNAL_AT=env_worker.step:30:") + sig);
     ASSERT_EQ(r.code, 0) << r.output;
@@ -244,7 +236,7 @@ TEST(ReliabilitySumo, EvalReportsEpisodesLostToSimError) {
 }
 
 TEST(ReliabilitySumo, NonFiniteLossStopsNamingLossAndStepThenResumes) {
-  const std::string run = fresh_dir("nan");
+  const std::string run = fresh_path("nan");
   const std::string cmd = std::string("GIN_FAULT_LOSS_STEP=150 ") + GIN_EXECUTABLE + " train " +
                           kTiny + " --run-dir " + run + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -277,12 +269,12 @@ bool episodes_contiguous(const std::string& csv) {
 TEST(ReliabilitySumo, ProcessAbortIsRestartedFromTheLatestCheckpoint) {
   // As libsumo aborting on an internal assertion: the hook aborts at env step 150 (checkpoints
   // every 80 steps), in the first attempt only.
-  const std::string bare = fresh_dir("abort_bare");
+  const std::string bare = fresh_path("abort_bare");
   const auto died = run_gin("train " + kTiny + " --run-dir " + bare, "GIN_FAULT_ABORT_STEP=150");
   EXPECT_EQ(died.code, 128 + SIGABRT) << died.output;
   EXPECT_EQ(checkpoint_step(bare + "/checkpoints/latest"), 80);
 
-  const std::string run = fresh_dir("abort_supervised");
+  const std::string run = fresh_path("abort_supervised");
   const auto r =
       run_gin("train " + kTiny + " --run-dir " + run + " --restarts 2", "GIN_FAULT_ABORT_STEP=150");
   ASSERT_EQ(r.code, 0) << r.output;
@@ -341,7 +333,7 @@ int gin_status(const std::string& args, const std::string& env_name, const std::
 TEST(ReliabilitySumo, SigkillAtEveryCheckpointFaultPointLeavesALoadableCheckpoint) {
   // 1. A traced run without a kill: which points a run reaches, in order. Runs are deterministic,
   //    so a run killed at the n-th hit of a point has gone the same way up to there.
-  const std::string traced = fresh_dir("killtrace");
+  const std::string traced = fresh_path("killtrace");
   const std::string trace_file = traced + ".trace";
   fs::remove(trace_file);
   const std::string traced_log = traced + ".log";
@@ -388,7 +380,7 @@ TEST(ReliabilitySumo, SigkillAtEveryCheckpointFaultPointLeavesALoadableCheckpoin
   for (const Kill& k : kills) {
     const std::string what = k.point + ":" + std::to_string(k.hit);
     SCOPED_TRACE("GIN_FAULT_KILL_AT=" + what);
-    const std::string run = fresh_dir("kill_" + std::to_string(&k - kills.data()));
+    const std::string run = fresh_path("kill_" + std::to_string(&k - kills.data()));
     const std::string args = "train " + kTiny + " --run-dir " + run + kKillTestSets;
     const std::string log = run + ".log";
     const int status = gin_status(args, "GIN_FAULT_KILL_AT", what, log);
@@ -432,7 +424,7 @@ TEST(ReliabilitySumo, SigkillAtEveryCheckpointFaultPointLeavesALoadableCheckpoin
 }
 
 TEST(ReliabilitySumo, SweepWithACrashingSeedFinishesTheOthersAndTableReportsIt) {
-  const std::string out = fresh_dir("sweepcrash");
+  const std::string out = fresh_path("sweepcrash");
   const std::string cmd = std::string("GIN_FAULT_SEED=2 GIN_FAULT_LOSS_STEP=50 ") + GIN_EXECUTABLE +
                           " sweep " + kTiny + " --seeds 1,2 --jobs 2 --out-dir " + out +
                           " --set train.total_steps=120 2>&1";
@@ -473,7 +465,7 @@ int differing_tensors(const std::string& run_a, const std::string& run_b) {
 }
 
 TEST(DeterminismSumo, SameSeedSingleThreadIsBitIdenticalDifferentSeedDiffers) {
-  const std::string a = fresh_dir("det_a"), b = fresh_dir("det_b"), c = fresh_dir("det_c");
+  const std::string a = fresh_path("det_a"), b = fresh_path("det_b"), c = fresh_path("det_c");
   const std::string common =
       " --set train.total_steps=2000 --set train.threads=1 "
       "--set eval.every_steps=1000 --set train.checkpoint_every=1000";
@@ -508,7 +500,7 @@ int occurrences(const std::string& text, const std::string& what) {
 // fault seam, so at the same place every time) and resumed, it finishes, and two resumes of
 // the same checkpoint are identical too.
 TEST(DeterminismSumo, TwoEnvironmentsAreBitIdenticalRunToRunAndResume) {
-  const std::string a = fresh_dir("det2_a"), b = fresh_dir("det2_b");
+  const std::string a = fresh_path("det2_a"), b = fresh_path("det2_b");
   const std::string common =
       " --set train.envs=2 --set train.total_steps=400 "
       "--set train.threads=1 --set eval.every_steps=200";
@@ -528,7 +520,7 @@ TEST(DeterminismSumo, TwoEnvironmentsAreBitIdenticalRunToRunAndResume) {
       read_text(a + "/checkpoints/latest/runner.yaml").find("env_episodes: [") != std::string::npos,
       true);
 
-  const std::string killed = fresh_dir("det2_killed"), copy = fresh_dir("det2_copy");
+  const std::string killed = fresh_path("det2_killed"), copy = fresh_path("det2_copy");
   const auto died = run_gin("train " + kTiny + " --run-dir " + killed + common,
                             "GIN_FAULT_KILL_AT=checkpoint.done:2");
   ASSERT_EQ(died.code, 128 + SIGKILL) << died.output;

@@ -17,19 +17,12 @@
 #include "gin_process.h"
 
 namespace fs = std::filesystem;
+using gin_test::fresh_path;
+using gin_test::kTiny;
 using gin_test::read_text;
 using gin_test::run_gin;
 
 namespace {
-
-const std::string kTiny = std::string(GIN_TEST_DATA_DIR) + "/tiny_gin.yaml";
-
-std::string fresh_dir(const std::string& name) {
-  const std::string dir =
-      ::testing::TempDir() + "gin_runner_" + name + "_" + std::to_string(::getpid());
-  fs::remove_all(dir);
-  return dir;
-}
 
 /// Episode column of train.csv.
 std::vector<long> episodes_of(const std::string& train_csv) {
@@ -71,6 +64,22 @@ pid_t start_gin(const std::string& args) {
   return pid;
 }
 
+/// Starts `gin args` (a training into `run`), sends it one SIGINT once its first episode is
+/// logged and waits for it; returns the step of its last checkpoint. A run that ends before its
+/// first episode, or exits other than with 0, is a test failure (and -1 when it ended early).
+long train_until_sigint(const std::string& args, const std::string& run) {
+  const pid_t pid = start_gin(args);
+  int status = 0;
+  if (!wait_for_first_episode(pid, run, &status)) {
+    ADD_FAILURE() << "gin train exited early with status " << status;
+    return -1;
+  }
+  ::kill(pid, SIGINT);
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "wait status " << status;
+  return checkpoint_step(run);
+}
+
 namespace {
 /// gin-drive on RUN/export/policy.pt with RUN/config.yaml, one episode; stdout and stderr.
 gin_test::Result drive_exported(const std::string& run) {
@@ -80,7 +89,7 @@ gin_test::Result drive_exported(const std::string& run) {
 }  // namespace
 
 TEST(RunnerSumo, TinyTrainingRunWritesEveryFileThenEvalAndExport) {
-  const std::string run = fresh_dir("e2e");
+  const std::string run = fresh_path("e2e");
   const auto train = run_gin("train " + kTiny + " --run-dir " + run);
   ASSERT_EQ(train.code, 0) << train.output;
   for (const char* f : {"config.yaml", "log.txt", "train.csv", "eval.csv", "eval.json",
@@ -112,7 +121,7 @@ TEST(RunnerSumo, SacAndWcsacRunsExportAndGinDriveDrivesThem) {
   // The single-frame baselines deploy as GIN does: policy.pt (H = 1, no predictor.pt) and
   // spec.json, which gin-drive loads and drives with.
   for (const std::string algo : {"sac", "wcsac"}) {
-    const std::string run = fresh_dir("export_" + algo);
+    const std::string run = fresh_path("export_" + algo);
     const auto train = run_gin("train " + kTiny + " --run-dir " + run + " --set algo.name=" + algo +
                                " --set model.encoder=none --set model.head=maxpool" +
                                " --set train.total_steps=80 --set eval.every_steps=80");
@@ -131,7 +140,7 @@ TEST(RunnerSumo, SacAndWcsacRunsExportAndGinDriveDrivesThem) {
 }
 
 TEST(RunnerSumo, ExistingRunDirectoryWithoutResumeIsRefused) {
-  const std::string run = fresh_dir("exists");
+  const std::string run = fresh_path("exists");
   fs::create_directories(run);
   std::ofstream(run + "/something") << "x";
   const auto r = run_gin("train " + kTiny + " --run-dir " + run);
@@ -140,7 +149,7 @@ TEST(RunnerSumo, ExistingRunDirectoryWithoutResumeIsRefused) {
 }
 
 TEST(RunnerSumo, SigkillThenResumeEndsAtTheSameStepsWithoutGaps) {
-  const std::string run = fresh_dir("kill");
+  const std::string run = fresh_path("kill");
   const std::string args = "train " + kTiny + " --run-dir " + run + " --set train.total_steps=400";
   const pid_t pid = start_gin(args);
   // Kill it once the first checkpoint exists.
@@ -191,7 +200,7 @@ std::string killed_after_first_checkpoint_then_resumed(const std::string& run,
 
 TEST(RunnerSumo, ResumeKeepsTheReplayByDefaultAndUpdatesWaitForStoredTransitions) {
   // Default: the checkpoint holds the replay, the resumed run continues with all of it.
-  const std::string kept = fresh_dir("replay_kept");
+  const std::string kept = fresh_path("replay_kept");
   const std::string kept_log = killed_after_first_checkpoint_then_resumed(kept, "");
   const long resumed_with = number_before(kept_log, "resumed ", " transitions in the replay");
   EXPECT_GE(resumed_with, 80) << kept_log;
@@ -200,7 +209,7 @@ TEST(RunnerSumo, ResumeKeepsTheReplayByDefaultAndUpdatesWaitForStoredTransitions
   EXPECT_EQ(updates_kept, 200) << kept_log;
   // Without the replay (train.save_replay false) the resumed run refills update_after
   // transitions before it updates again, instead of sampling batches from a handful.
-  const std::string lost = fresh_dir("replay_lost");
+  const std::string lost = fresh_path("replay_lost");
   const std::string lost_log =
       killed_after_first_checkpoint_then_resumed(lost, " --set train.save_replay=false");
   EXPECT_EQ(number_before(lost_log, "resumed ", " transitions in the replay"), 0) << lost_log;
@@ -210,7 +219,7 @@ TEST(RunnerSumo, ResumeKeepsTheReplayByDefaultAndUpdatesWaitForStoredTransitions
 TEST(RunnerSumo, FractionalUpdatesPerStepAreSpreadAndSurviveResume) {
   // train.updates_per_step 0.5: one update every second env step once the replay holds
   // update_after (40) transitions: steps 41..240 run 100 updates, killed and resumed or not.
-  const std::string run = fresh_dir("half_updates");
+  const std::string run = fresh_path("half_updates");
   const std::string log =
       killed_after_first_checkpoint_then_resumed(run, " --set train.updates_per_step=0.5");
   EXPECT_EQ(number_before(log, "checkpoint at step 240", " updates"), 100) << log;
@@ -240,7 +249,7 @@ TEST(RunnerSumo, RuleDriverWarmUpDrivesAlongTheRouteWhereUniformActionsDoNot) {
   const char* variants[3] = {"", " --set train.warmup_policy=rule",
                              " --set train.warmup_policy=rule --set train.warmup_noise=0"};
   for (int v = 0; v < 3; ++v) {
-    const std::string run = fresh_dir("warmup" + std::to_string(v));
+    const std::string run = fresh_path("warmup" + std::to_string(v));
     const auto r = run_gin("train " + kTiny + " --run-dir " + run + common + variants[v]);
     ASSERT_EQ(r.code, 0) << r.output;
     distance[v] = train_column_mean(run + "/train.csv", "distance");
@@ -254,22 +263,14 @@ TEST(RunnerSumo, RuleDriverWarmUpDrivesAlongTheRouteWhereUniformActionsDoNot) {
 }
 
 TEST(RunnerSumo, SigintThenResumeEqualsAnUninterruptedRun) {
-  const std::string straight = fresh_dir("straight");
-  const std::string stopped = fresh_dir("stopped");
+  const std::string straight = fresh_path("straight");
+  const std::string stopped = fresh_path("stopped");
   const std::string common = " --set train.total_steps=300 --set train.save_replay=true";
   const auto a = run_gin("train " + kTiny + " --run-dir " + straight + common);
   ASSERT_EQ(a.code, 0) << a.output;
 
   const std::string args = "train " + kTiny + " --run-dir " + stopped + common;
-  const pid_t pid = start_gin(args);
-  int status = 0;
-  ASSERT_TRUE(wait_for_first_episode(pid, stopped, &status))
-      << "gin train exited early with status " << status;
-  ::kill(pid, SIGINT);
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0);
-  const long at = checkpoint_step(stopped);
+  const long at = train_until_sigint(args, stopped);
   ASSERT_GT(at, 0);
   ASSERT_LT(at, 300) << "finished before the signal";
 
@@ -282,17 +283,9 @@ TEST(RunnerSumo, SigintThenResumeEqualsAnUninterruptedRun) {
 TEST(RunnerSumo, SupervisedRunPassesSigintOnOnceAndDoesNotRestart) {
   // gin train --restarts: the parent gets the signal and forwards it once, so the child stops at
   // the end of its episode (a second SIGINT would mean "stop now"), and a stop is not a crash.
-  const std::string run = fresh_dir("supervised_sigint");
-  const pid_t pid = start_gin("train " + kTiny + " --run-dir " + run +
-                              " --set train.total_steps=300 --restarts 3");
-  int status = 0;
-  ASSERT_TRUE(wait_for_first_episode(pid, run, &status))
-      << "gin train exited early with status " << status;
-  ::kill(pid, SIGINT);
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0);
-  const long at = checkpoint_step(run);
+  const std::string run = fresh_path("supervised_sigint");
+  const long at = train_until_sigint(
+      "train " + kTiny + " --run-dir " + run + " --set train.total_steps=300 --restarts 3", run);
   EXPECT_GT(at, 0);
   EXPECT_LT(at, 300) << "finished before the signal";
   EXPECT_EQ(read_text(run + "/log.txt").find("[supervisor]"), std::string::npos);
@@ -301,7 +294,7 @@ TEST(RunnerSumo, SupervisedRunPassesSigintOnOnceAndDoesNotRestart) {
 }
 
 TEST(RunnerSumo, SweepTwoSeedsTwoJobsThenTable) {
-  const std::string out = fresh_dir("sweep");
+  const std::string out = fresh_path("sweep");
   const auto sweep = run_gin("sweep " + kTiny + " --seeds 1,2 --jobs 2 --out-dir " + out +
                              " --set train.total_steps=120 --set eval.every_steps=120"
                              " --set log.progress_seconds=0.01");
