@@ -87,7 +87,9 @@ ChildExit wait_child(pid_t pid) {
 
 ChildExit run_child(const std::vector<std::string>& argv, const ChildOptions& options,
                     bool* stop_forwarded) {
-  struct sigaction forward {}, old_int{}, old_term{};
+  struct sigaction forward = {};
+  struct sigaction old_int = {};
+  struct sigaction old_term = {};
   forward.sa_handler = forward_stop_signal;
   sigemptyset(&forward.sa_mask);
   g_forwarded = 0;
@@ -113,8 +115,9 @@ ChildExit run_child(const std::vector<std::string>& argv, const ChildOptions& op
 
 std::string find_on_path(const std::string& program) {
   auto executable = [](const std::string& path) {
-    struct stat st {};
-    return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(path.c_str(), X_OK) == 0;
+    struct stat st = {};
+    return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
+           ::access(path.c_str(), X_OK) == 0;
   };
   if (program.find('/') != std::string::npos) return executable(program) ? program : "";
   const char* path = std::getenv("PATH");

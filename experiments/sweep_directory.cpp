@@ -124,12 +124,11 @@ SweepDirectory SweepDirectory::create(const std::string& root, const Config& con
   const std::string config_text = to_yaml(config);
   if (fs::exists(sweep.manifest_path())) {
     const SweepManifest old = read_manifest(sweep.manifest_path());
-    const std::string why =
-        old.seeds != manifest.seeds
-            ? "its seeds are " + join_seeds(old.seeds) + ", not " + join_seeds(manifest.seeds)
-        : read_file(sweep.config_path()) != config_text
-            ? "its sweep_config.yaml differs from this configuration"
-            : "";
+    const std::string why = old.seeds != manifest.seeds ? "its seeds are " + join_seeds(old.seeds) +
+                                                              ", not " + join_seeds(manifest.seeds)
+                            : read_file(sweep.config_path()) != config_text
+                                ? "its sweep_config.yaml differs from this configuration"
+                                : "";
     if (!why.empty())
       throw UsageError(root + " holds another sweep (" + why +
                        "); use another --out-dir, or the same seeds and configuration");
@@ -177,8 +176,13 @@ RunProgress SweepDirectory::progress(std::size_t index) const {
 
 std::vector<std::string> SweepDirectory::train_argv(std::size_t index, bool resume) const {
   const std::string run = run_dir(index);
-  std::vector<std::string> argv{"gin",     "train", config_path(), "--run-dir",
-                                run,       "--set", "seed=" + std::to_string(manifest_.seeds[index])};
+  std::vector<std::string> argv{"gin",
+                                "train",
+                                config_path(),
+                                "--run-dir",
+                                run,
+                                "--set",
+                                "seed=" + std::to_string(manifest_.seeds[index])};
   if (resume && fs::exists(RunDirectory{run}.config())) argv.push_back("--resume");
   if (manifest_.restarts > 0) {
     argv.push_back("--restarts");
@@ -189,8 +193,7 @@ std::vector<std::string> SweepDirectory::train_argv(std::size_t index, bool resu
 
 SweepRank sweep_rank_from_environment() {
   const std::pair<const char*, const char*> sources[] = {
-      {"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"},
-      {"SLURM_PROCID", "SLURM_STEP_NUM_TASKS"}};
+      {"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"}, {"SLURM_PROCID", "SLURM_STEP_NUM_TASKS"}};
   for (const auto& [rank_name, size_name] : sources) {
     const long rank = environment_number(rank_name);
     const long size = environment_number(size_name);
@@ -206,7 +209,8 @@ SweepRank sweep_rank_from_environment() {
 
 std::vector<std::size_t> share_of_tasks(std::size_t tasks, int rank, int size) {
   std::vector<std::size_t> share;
-  for (std::size_t i = static_cast<std::size_t>(rank); i < tasks; i += static_cast<std::size_t>(size))
+  for (std::size_t i = static_cast<std::size_t>(rank); i < tasks;
+       i += static_cast<std::size_t>(size))
     share.push_back(i);
   return share;
 }
@@ -215,7 +219,8 @@ long parse_slurm_time(const std::string& text) {
   if (text == "INFINITE" || text == "UNLIMITED" || text == "infinite" || text == "unlimited")
     return -1;
   // Slurm's forms; the first group is days when a '-' follows it.
-  static const std::regex form(R"(^(?:(\d+)-(\d+)(?::(\d+)(?::(\d+))?)?|(\d+)(?::(\d+)(?::(\d+))?)?)$)");
+  static const std::regex form(
+      R"(^(?:(\d+)-(\d+)(?::(\d+)(?::(\d+))?)?|(\d+)(?::(\d+)(?::(\d+))?)?)$)");
   std::smatch m;
   if (!std::regex_match(text, m, form))
     throw UsageError("--time: '" + text +

@@ -63,10 +63,9 @@ SweepDirectory make_sweep(const SweepArgs& a, Config* config_out) {
   manifest.restarts = a.restarts;
   manifest.source = a.config.path;
   manifest.overrides = a.config.overrides;
-  const std::string out = a.out_dir.empty()
-                              ? "runs/sweep-" + config.method_label() + "-" +
-                                    fs::path(a.config.path).stem().string()
-                              : a.out_dir;
+  const std::string out = a.out_dir.empty() ? "runs/sweep-" + config.method_label() + "-" +
+                                                  fs::path(a.config.path).stem().string()
+                                            : a.out_dir;
   *config_out = config;
   return SweepDirectory::create(out, config, manifest);
 }
@@ -91,8 +90,8 @@ void run_tasks(const SweepDirectory& sweep, const std::vector<std::size_t>& indi
       spdlog::info("sweep: seed {} finished", seed_of(sweep, index));
     } else {
       failed.push_back(seed_of(sweep, index) + " (exit " + std::to_string(code) + ")");
-      spdlog::error("sweep: seed {} failed with exit code {} (see {})", seed_of(sweep, index),
-                    code, sweep.child_log(index));
+      spdlog::error("sweep: seed {} failed with exit code {} (see {})", seed_of(sweep, index), code,
+                    sweep.child_log(index));
     }
     running.erase(it);
   };
@@ -179,8 +178,8 @@ void submit_to_slurm(const SweepArgs& a) {
     // A short limit gets its stop signal at three quarters of it.
     const long limit = parse_slurm_time(options.time);
     if (limit > 0)
-      options.stop_before_limit_s =
-          static_cast<int>(std::clamp(limit / 4, 1L, static_cast<long>(options.stop_before_limit_s)));
+      options.stop_before_limit_s = static_cast<int>(
+          std::clamp(limit / 4, 1L, static_cast<long>(options.stop_before_limit_s)));
   }
   const std::string sbatch = find_on_path("sbatch");
   if (sbatch.empty())
@@ -189,14 +188,13 @@ void submit_to_slurm(const SweepArgs& a) {
         "on Debian they are in slurm-client)");
   Config config;
   const SweepDirectory sweep = make_sweep(a, &config);
-  const int cpus = options.cpus_per_task > 0 ? options.cpus_per_task
-                                             : config.train.threads + config.train.envs;
+  const int cpus =
+      options.cpus_per_task > 0 ? options.cpus_per_task : config.train.threads + config.train.envs;
   char self[4096];
   const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
   if (n <= 0) throw Error("--slurm: cannot find this executable (/proc/self/exe)");
   const std::string gin(self, static_cast<std::size_t>(n));
-  io::write_file_atomic(sweep.batch_script_path(),
-                        slurm_batch_script(sweep, options, cpus, gin));
+  io::write_file_atomic(sweep.batch_script_path(), slurm_batch_script(sweep, options, cpus, gin));
 
   std::vector<std::string> todo;
   for (std::size_t i = 0; i < sweep.size(); ++i)
@@ -254,8 +252,7 @@ void print_status(const std::string& dir) {
     std::vector<std::string> ids;
     for (std::string line; std::getline(jobs, line);)
       if (!line.empty()) ids.push_back(line);
-    std::cout << "Slurm jobs: " << join(ids, ", ") << " (squeue -j " << join(ids, ",")
-              << ")\n";
+    std::cout << "Slurm jobs: " << join(ids, ", ") << " (squeue -j " << join(ids, ",") << ")\n";
   }
   std::cout << sweep.size() - unfinished.size() << " of " << sweep.size() << " finished";
   if (!unfinished.empty() && fs::exists(sweep.batch_script_path()))

@@ -88,8 +88,8 @@ TEST(SweepDirectory, SeedListsAndRankShares) {
 
 TEST(SweepDirectory, RankFromOpenMpiThenSrunElseAlone) {
   using gin::experiments::sweep_rank_from_environment;
-  for (const char* v : {"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE", "SLURM_PROCID",
-                        "SLURM_STEP_NUM_TASKS"})
+  for (const char* v :
+       {"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE", "SLURM_PROCID", "SLURM_STEP_NUM_TASKS"})
     ::unsetenv(v);
   EXPECT_EQ(sweep_rank_from_environment().size, 1);
   EXPECT_TRUE(sweep_rank_from_environment().source.empty());
@@ -110,8 +110,8 @@ TEST(SweepDirectory, RankFromOpenMpiThenSrunElseAlone) {
   EXPECT_THROW(sweep_rank_from_environment(), gin::Error);
   ::setenv("OMPI_COMM_WORLD_RANK", "x", 1);
   EXPECT_THROW(sweep_rank_from_environment(), gin::Error);
-  for (const char* v : {"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE", "SLURM_PROCID",
-                        "SLURM_STEP_NUM_TASKS"})
+  for (const char* v :
+       {"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE", "SLURM_PROCID", "SLURM_STEP_NUM_TASKS"})
     ::unsetenv(v);
 }
 
@@ -134,9 +134,9 @@ TEST(SweepDirectory, ManifestRoundTripsAndAnotherSweepIsRefused) {
   EXPECT_THROW(read.run_dir(2), gin::UsageError);
   EXPECT_EQ(read.progress(0).state, RunState::kNotStarted);
   // Task 1 trains seed 3 on the frozen configuration; --resume only once its run has started.
-  const std::vector<std::string> fresh{"gin",  "train", dir + "/sweep_config.yaml",
-                                       "--run-dir", dir + "/seed_3", "--set", "seed=3",
-                                       "--restarts", "2"};
+  const std::vector<std::string> fresh{"gin",       "train",         dir + "/sweep_config.yaml",
+                                       "--run-dir", dir + "/seed_3", "--set",
+                                       "seed=3",    "--restarts",    "2"};
   EXPECT_EQ(read.train_argv(1, true), fresh);
   fs::create_directories(dir + "/seed_3");
   std::ofstream(dir + "/seed_3/config.yaml") << "seed: 3\n";
@@ -349,11 +349,11 @@ class LocalSlurm {
       return;
     }
     socket_ = dir_ + "/munge/munge.sock";
-    pids_.push_back(start_daemon({"/usr/sbin/munged", "-F", "-f", "--socket=" + socket_,
-                                  "--key-file=" + key, "--log-file=" + dir_ + "/munged.log",
-                                  "--pid-file=" + dir_ + "/munged.pid",
-                                  "--seed-file=" + dir_ + "/munged.seed"},
-                                 dir_ + "/munged.out"));
+    pids_.push_back(
+        start_daemon({"/usr/sbin/munged", "-F", "-f", "--socket=" + socket_, "--key-file=" + key,
+                      "--log-file=" + dir_ + "/munged.log", "--pid-file=" + dir_ + "/munged.pid",
+                      "--seed-file=" + dir_ + "/munged.seed"},
+                     dir_ + "/munged.out"));
     conf_ = dir_ + "/slurm.conf";
     write_conf();
     pids_.push_back(start_daemon({"/usr/sbin/slurmctld", "-D", "-f", conf_}, dir_ + "/ctld.out"));
@@ -395,10 +395,8 @@ class LocalSlurm {
       << "AuthType=auth/munge\nCredType=cred/munge\nAuthInfo=socket=" << socket_ << "\n"
       << "SlurmUser=root\nSlurmdUser=root\n"
       << "StateSaveLocation=" << dir_ << "/state\nSlurmdSpoolDir=" << dir_ << "/spool\n"
-      << "SlurmctldPidFile=" << dir_ << "/slurmctld.pid\nSlurmdPidFile=" << dir_
-      << "/slurmd.pid\n"
-      << "SlurmctldLogFile=" << dir_ << "/slurmctld.log\nSlurmdLogFile=" << dir_
-      << "/slurmd.log\n"
+      << "SlurmctldPidFile=" << dir_ << "/slurmctld.pid\nSlurmdPidFile=" << dir_ << "/slurmd.pid\n"
+      << "SlurmctldLogFile=" << dir_ << "/slurmctld.log\nSlurmdLogFile=" << dir_ << "/slurmd.log\n"
       << "ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none\nMpiDefault=none\n"
       << "SelectType=select/cons_tres\nSelectTypeParameters=CR_CPU\n"
       << "JobAcctGatherType=jobacct_gather/none\nAccountingStorageType=accounting_storage/none\n"
@@ -426,8 +424,7 @@ TEST(SweepClusterSlow, SlurmJobArrayOfTwoTinyRunsThenStatusAndTable) {
 
   const auto submit = run_gin(sweep_args + " --cpus-per-task 1 --time 20", slurm.env());
   ASSERT_EQ(submit.code, 0) << submit.output;
-  EXPECT_NE(submit.output.find("2 of 2 tasks (--array=0,1)"), std::string::npos)
-      << submit.output;
+  EXPECT_NE(submit.output.find("2 of 2 tasks (--array=0,1)"), std::string::npos) << submit.output;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(10);
   std::string status;
   while (std::chrono::steady_clock::now() < deadline) {
@@ -473,7 +470,7 @@ TEST(SweepClusterSlow, MpirunTwoRanksRunOneSeedEach) {
                              " --seeds 1,2 --out-dir " + dir + kShort);
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string source = "(OMPI_COMM_WORLD_RANK/OMPI_COMM_WORLD_SIZE)";
-  EXPECT_NE(r.output.find("[1,0]<stderr>:") , std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[1,0]<stderr>:"), std::string::npos) << r.output;
   EXPECT_EQ(count_of(r.output, "rank 0 of 2 " + source + ": seeds 1\n"), 1u) << r.output;
   EXPECT_EQ(count_of(r.output, "rank 1 of 2 " + source + ": seeds 2\n"), 1u) << r.output;
   // Rank 0 started seed 1, rank 1 seed 2, each once.
