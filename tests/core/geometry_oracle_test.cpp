@@ -69,6 +69,8 @@ struct Rng {
   gg::OrientedBox grid_box() {
     return gg::make_box(integer(-3, 3), integer(-3, 3), 0.0, 2 * integer(0, 3), 2 * integer(0, 2));
   }
+  /// A grid box when `grid`, else box(spread): the two kinds of case the box tests draw.
+  gg::OrientedBox box_case(bool grid, double spread) { return grid ? grid_box() : box(spread); }
   gin::Polyline grid_walk(int points) {
     gin::Polyline line;
     for (int i = 0; i < points; ++i)
@@ -146,8 +148,8 @@ TEST(GeometryOracle, BoxBoxAgreesWithBoostOn100kCases) {
   BoxTally tally;
   for (int k = 0; k < kCases; ++k) {
     const bool grid = k % 4 == 0;
-    const auto a = grid ? rng.grid_box() : rng.box(4.0);
-    const auto b = grid ? rng.grid_box() : rng.box(4.0);
+    const auto a = rng.box_case(grid, 4.0);
+    const auto b = rng.box_case(grid, 4.0);
     const auto ours = [&](double d) { return gg::boxes_overlap(grown(a, d), grown(b, d)); };
     ASSERT_TRUE(tally.count(k, grid, ours, bg::intersects(to_boost(a), to_boost(b))));
     ASSERT_EQ(gg::boxes_overlap(a, b), gg::boxes_overlap(b, a)) << "asymmetric at case " << k;
@@ -189,7 +191,7 @@ TEST(GeometryOracle, PolylineBoxAgreesWithBoostOn100kCases) {
   BoxTally tally;
   for (int k = 0; k < kCases; ++k) {
     const bool grid = k % 4 == 0;
-    const auto box = grid ? rng.grid_box() : rng.box(2.0);
+    const auto box = rng.box_case(grid, 2.0);
     const auto line =
         grid ? rng.grid_walk(rng.integer(2, 4)) : rng.walk(rng.integer(2, 10), 5.0, 3.0);
     const auto ours = [&](double d) { return gg::polyline_intersects_box(line, grown(box, d)); };

@@ -275,13 +275,25 @@ std::string shared_run() {
   return path;
 }
 
+/// What `gin render` of the shared run wrote: its result and the picture's path.
+struct Rendered {
+  gin_test::Result result;
+  std::string file;
+};
+
+/// `gin render` of the shared run with `args`, into `file` in a fresh folder `name`.
+Rendered render_shared_run(const std::string& name, const std::string& file,
+                           const std::string& args) {
+  Rendered r;
+  r.file = fresh_dir(name) + "/" + file;
+  r.result = run_gin("render " + shared_run() + " " + args + " --out " + r.file);
+  return r;
+}
+
 TEST(PicturesSumo, RenderPngHasTheRedEgoAtTheCentreAndACaption) {
-  const std::string run = shared_run();
-  const std::string dir = fresh_dir("render");
-  const std::string out = dir + "/step.png";
-  const auto r = run_gin("render " + run + " --steps 5 --width 640 --height 480 --out " + out);
-  ASSERT_EQ(r.code, 0) << r.output;
-  const Image im = read_png(out);
+  const Rendered r = render_shared_run("render", "step.png", "--steps 5 --width 640 --height 480");
+  ASSERT_EQ(r.result.code, 0) << r.result.output;
+  const Image im = read_png(r.file);
   ASSERT_EQ(im.width, 640);
   ASSERT_EQ(im.height, 480);
   EXPECT_EQ(count_colour(im, kEgoRed, 316, 236, 324, 244, 4), 64) << "the ego is not at the centre";
@@ -291,16 +303,14 @@ TEST(PicturesSumo, RenderPngHasTheRedEgoAtTheCentreAndACaption) {
   for (int y = 12; y < 40; ++y)
     for (int x = 12; x < 300; ++x) dark += channel(im.at(x, y), 8) < 80;
   EXPECT_GT(dark, 100) << "no caption text";
-  EXPECT_NE(r.output.find("step 5"), std::string::npos) << r.output;
+  EXPECT_NE(r.result.output.find("step 5"), std::string::npos) << r.result.output;
 }
 
 TEST(PicturesSumo, RenderGifHasOneFramePerStepWithTheEgoAtTheCentre) {
-  const std::string run = shared_run();
-  const std::string dir = fresh_dir("gif");
-  const std::string out = dir + "/episode.gif";
-  const auto r = run_gin("render " + run + " --steps 2:8 --width 320 --height 320 --out " + out);
-  ASSERT_EQ(r.code, 0) << r.output;
-  const auto gif = gin::drawing::read_gif(out);
+  const Rendered r =
+      render_shared_run("gif", "episode.gif", "--steps 2:8 --width 320 --height 320");
+  ASSERT_EQ(r.result.code, 0) << r.result.output;
+  const auto gif = gin::drawing::read_gif(r.file);
   EXPECT_EQ(gif.width, 320);
   EXPECT_EQ(gif.height, 320);
   ASSERT_EQ(gif.frames.size(), 7u);

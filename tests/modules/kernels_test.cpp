@@ -22,6 +22,19 @@ std::vector<gd::KernelIsa> kernel_isas_here() {
     if (static_cast<int>(isa) <= static_cast<int>(gd::processor_kernel_isa())) out.push_back(isa);
   return out;
 }
+
+/// Runs `check` once in every kernel instruction set of kernel_isas_here(), torch seeded with
+/// `seed` before each; stops at the first fatal failure.
+template <class Check>
+void in_every_kernel_isa(std::uint64_t seed, const Check& check) {
+  for (gd::KernelIsa isa : kernel_isas_here()) {
+    SCOPED_TRACE(gd::kernel_isa_name(isa));
+    const gd::ScopedKernelIsa use(isa);
+    torch::manual_seed(seed);
+    check();
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+}
 }  // namespace
 
 // The vectorisable exp of the GRU gates: relative error within 5e-7 of std::exp over the range
@@ -66,10 +79,7 @@ TEST(GruGates, MatchTorchCellFormula) {
 // strides, bias, accumulation and ReLU.
 TEST(Sgemm, EqualsTorchProductOverShapesAndOptions) {
   if (kernel_isas_here().empty()) GTEST_SKIP() << "this processor has neither AVX-512F nor AVX2";
-  for (gd::KernelIsa isa : kernel_isas_here()) {
-    SCOPED_TRACE(gd::kernel_isa_name(isa));
-    const gd::ScopedKernelIsa use(isa);
-    torch::manual_seed(7);
+  in_every_kernel_isa(7, [] {
     for (int64_t m : {1, 5, 6, 7, 13, 61, 300})
       for (int64_t n : {1, 7, 8, 9, 15, 16, 17, 33, 64, 65, 130, 192})
         for (int64_t k : {1, 10, 64}) {
@@ -91,7 +101,7 @@ TEST(Sgemm, EqualsTorchProductOverShapesAndOptions) {
                 << m << "x" << k << "x" << n << " variant " << variant;
           }
         }
-  }
+  });
 }
 
 // Asking for an instruction set this processor lacks is an error that names it.
@@ -138,10 +148,7 @@ TEST(Sgemm, WrappersEqualTorchWithOverlappingWindows) {
 // The transposed-A form (weight gradients): a reduction over K rows, across its cache chunks.
 TEST(Sgemm, TransposedFormEqualsTorchOverLongReductions) {
   if (kernel_isas_here().empty()) GTEST_SKIP() << "this processor has neither AVX-512F nor AVX2";
-  for (gd::KernelIsa isa : kernel_isas_here()) {
-    SCOPED_TRACE(gd::kernel_isa_name(isa));
-    const gd::ScopedKernelIsa use(isa);
-    torch::manual_seed(9);
+  in_every_kernel_isa(9, [] {
     for (int64_t k : {1, 255, 256, 257, 1000})
       for (int64_t m : {5, 64, 192})
         for (int64_t n : {7, 64, 192}) {
@@ -158,7 +165,7 @@ TEST(Sgemm, TransposedFormEqualsTorchOverLongReductions) {
                 << k << " rows, " << m << "x" << n << (accumulate ? " accumulated" : "");
           }
         }
-  }
+  });
 }
 
 // The encoders' training GRU (detail::gru_rollout_final_states, one autograd node over every
