@@ -1,7 +1,7 @@
 // gin sweep beyond one process (docs/SCALING.md): the sweep directory and its Slurm helpers
 // (unit), a task that is stopped and run again resumes its run (sumo), and for real on this
-// machine (slow): a 2-task Slurm job array on a local slurmctld + slurmd, and a 2-run sweep
-// under `mpirun -np 2`.
+// machine (slow): a 2-task Slurm job array on a local slurmctld + slurmd, a task requeued as a
+// preemption requeues it, and a 2-run sweep under `mpirun -np 2`.
 #include <gtest/gtest.h>
 
 #include <netinet/in.h>
@@ -379,6 +379,14 @@ class LocalSlurm {
   }
 
   const std::string& why_not() const { return why_not_; }
+  void wait_until_queue_is_empty(std::chrono::seconds at_most) const {
+    const auto deadline = std::chrono::steady_clock::now() + at_most;
+    while (std::chrono::steady_clock::now() < deadline) {
+      const auto queue = run_command(env() + " squeue -h -o %i");
+      if (queue.code == 0 && queue.output.empty()) return;
+      std::this_thread::sleep_for(std::chrono::seconds(1));
+    }
+  }
   /// The environment Slurm's commands need to find this cluster.
   std::string env() const { return "SLURM_CONF=" + conf_; }
 
@@ -425,15 +433,8 @@ TEST(SweepClusterSlow, SlurmJobArrayOfTwoTinyRunsThenStatusAndTable) {
   const auto submit = run_gin(sweep_args + " --cpus-per-task 1 --time 20", slurm.env());
   ASSERT_EQ(submit.code, 0) << submit.output;
   EXPECT_NE(submit.output.find("2 of 2 tasks (--array=0,1)"), std::string::npos) << submit.output;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(10);
-  std::string status;
-  while (std::chrono::steady_clock::now() < deadline) {
-    status = run_gin("sweep --status " + dir).output;
-    const auto queue = run_command(slurm.env() + " squeue -h -o %i");
-    if (queue.code == 0 && queue.output.empty()) break;
-    std::this_thread::sleep_for(std::chrono::seconds(2));
-  }
-  status = run_gin("sweep --status " + dir).output;
+  slurm.wait_until_queue_is_empty(std::chrono::minutes(10));
+  const std::string status = run_gin("sweep --status " + dir).output;
   EXPECT_NE(status.find("2 of 2 finished"), std::string::npos)
       << status << read_text(dir + "/seed_1.log");
   EXPECT_NE(status.find("Slurm jobs: "), std::string::npos) << status;
@@ -458,6 +459,50 @@ TEST(SweepClusterSlow, SlurmJobArrayOfTwoTinyRunsThenStatusAndTable) {
   const auto again = run_gin(sweep_args, slurm.env());
   EXPECT_EQ(again.code, 0) << again.output;
   EXPECT_NE(again.output.find("nothing submitted"), std::string::npos) << again.output;
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+TEST(SweepClusterSlow, RequeuedTaskResumesItsRunFromTheCheckpoint) {
+  LocalSlurm slurm;
+  if (!slurm.why_not().empty()) GTEST_SKIP() << "no local Slurm cluster: " << slurm.why_not();
+  const std::string dir = fresh_dir("requeue");
+  constexpr long kSteps = 3000;  // long enough to be caught after its first checkpoint
+  const auto submit = run_gin("sweep " + kTiny + " --seeds 9 --out-dir " + dir +
+                                  " --set train.total_steps=" + std::to_string(kSteps) +
+                                  " --set eval.every_steps=" + std::to_string(kSteps) +
+                                  " --slurm --cpus-per-task 1",
+                              slurm.env());
+  ASSERT_EQ(submit.code, 0) << submit.output;
+  std::string job = read_text(dir + "/slurm_jobs.txt");
+  job = job.substr(0, job.find('\n')) + "_0";
+  const std::string run = dir + "/seed_9";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (checkpoint_step(run) <= 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_GT(checkpoint_step(run), 0) << "no checkpoint within 5 minutes";
+  ASSERT_LT(checkpoint_step(run), kSteps) << "finished before it could be requeued";
+  // What a preemption with PreemptMode=REQUEUE does: SIGTERM, then the task is queued again
+  // (eligible at once instead of after Slurm's requeue delay).
+  const auto requeue = run_command(slurm.env() + " scontrol requeue " + job);
+  ASSERT_EQ(requeue.code, 0) << requeue.output;
+  for (int i = 0;
+       i < 50 &&
+       run_command(slurm.env() + " scontrol update jobid=" + job + " StartTime=now").code != 0;
+       ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  slurm.wait_until_queue_is_empty(std::chrono::minutes(10));
+  std::string out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().rfind("slurm-", 0) == 0) out += read_text(e.path());
+  EXPECT_NE(out.find("(stop signal); run the task again"), std::string::npos) << out;
+  EXPECT_NE(out.find("(resuming from step "), std::string::npos) << out;
+  EXPECT_NE(out.find("sweep: task 0 (seed 9) finished"), std::string::npos) << out;
+  EXPECT_EQ(checkpoint_step(run), kSteps);
+  EXPECT_TRUE(fs::exists(run + "/eval.json"));
+  EXPECT_NE(read_text(run + "/log.txt").find("(resume)"), std::string::npos);
+  const auto rows = gin::experiments::read_csv(run + "/train.csv");
+  for (std::size_t i = 2; i < rows.size(); ++i)
+    EXPECT_EQ(std::stol(rows[i][0]), std::stol(rows[i - 1][0]) + 1) << "row " << i;
   if (!HasFailure()) fs::remove_all(dir);
 }
 
