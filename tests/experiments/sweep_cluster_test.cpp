@@ -27,23 +27,17 @@ namespace fs = std::filesystem;
 using gin::experiments::RunState;
 using gin::experiments::SweepDirectory;
 using gin::experiments::SweepManifest;
+using gin_test::fresh_path;
+using gin_test::kTiny;
 using gin_test::read_text;
 using gin_test::run_command;
 using gin_test::run_gin;
 
 namespace {
 
-const std::string kTiny = std::string(GIN_TEST_DATA_DIR) + "/tiny_gin.yaml";
 /// Short trainings: 120 steps, one evaluation at the end.
 const std::string kShort =
     " --set train.total_steps=120 --set eval.every_steps=120 --set train.checkpoint_every=60";
-
-std::string fresh_dir(const std::string& name) {
-  const std::string dir =
-      ::testing::TempDir() + "gin_sweep_" + name + "_" + std::to_string(::getpid());
-  fs::remove_all(dir);
-  return dir;
-}
 
 std::size_t count_of(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -116,7 +110,7 @@ TEST(SweepDirectory, RankFromOpenMpiThenSrunElseAlone) {
 }
 
 TEST(SweepDirectory, ManifestRoundTripsAndAnotherSweepIsRefused) {
-  const std::string dir = fresh_dir("manifest");
+  const std::string dir = fresh_path("sweep_manifest");
   const gin::Config config = gin::load_config(kTiny, {"train.total_steps=100"});
   SweepManifest m;
   m.seeds = {7, 3};
@@ -155,7 +149,7 @@ TEST(SweepDirectory, ManifestRoundTripsAndAnotherSweepIsRefused) {
 }
 
 TEST(SweepDirectory, BatchScriptIsAnArrayOfOneTaskPerSeed) {
-  const std::string dir = fresh_dir("script");
+  const std::string dir = fresh_path("sweep_script");
   SweepManifest m;
   m.seeds = {1, 2, 3};
   const SweepDirectory sweep = SweepDirectory::create(dir, gin::load_config(kTiny), m);
@@ -185,7 +179,7 @@ TEST(SweepDirectory, ProgramOutputKeepsStdoutAndStderrApart) {
 }
 
 TEST(SweepCli, SlurmErrorsAreOneClearLine) {
-  const std::string dir = fresh_dir("slurmerr");
+  const std::string dir = fresh_path("sweep_slurmerr");
   const auto bad_time = run_gin("sweep " + kTiny + " --seeds 1 --slurm --time 1h --out-dir " + dir);
   EXPECT_EQ(bad_time.code, 64) << bad_time.output;
   EXPECT_NE(bad_time.output.find("--time: '1h' is not a Slurm time limit"), std::string::npos)
@@ -204,7 +198,7 @@ TEST(SweepCli, SlurmErrorsAreOneClearLine) {
       << no_sbatch.output;
   EXPECT_FALSE(fs::exists(dir));
   // sbatch that fails: its stderr is in the message.
-  const std::string bin = fresh_dir("fakebin");
+  const std::string bin = fresh_path("sweep_fakebin");
   fs::create_directories(bin);
   std::ofstream(bin + "/sbatch") << "#!/bin/sh\necho 'sbatch: error: Batch job submission "
                                     "failed: Invalid account' >&2\nexit 1\n";
@@ -236,7 +230,7 @@ long checkpoint_step(const std::string& run) {
 }
 
 TEST(SweepTaskSumo, StoppedTaskFailsThenResumesFromItsCheckpointWhenRunAgain) {
-  const std::string dir = fresh_dir("task");
+  const std::string dir = fresh_path("sweep_task");
   SweepManifest m;
   m.seeds = {4};
   m.source = kTiny;
@@ -340,7 +334,7 @@ class LocalSlurm {
         why_not_ = std::string(program) + " is not installed (scripts/setup.sh installs Slurm)";
         return;
       }
-    dir_ = fresh_dir("slurm");
+    dir_ = fresh_path("sweep_slurm");
     for (const char* sub : {"munge", "state", "spool"}) fs::create_directories(dir_ + "/" + sub);
     fs::permissions(dir_ + "/munge", fs::perms::owner_all);
     const std::string key = dir_ + "/munge/munge.key";
@@ -421,7 +415,7 @@ class LocalSlurm {
 TEST(SweepClusterSlow, SlurmJobArrayOfTwoTinyRunsThenStatusAndTable) {
   LocalSlurm slurm;
   if (!slurm.why_not().empty()) GTEST_SKIP() << "no local Slurm cluster: " << slurm.why_not();
-  const std::string dir = fresh_dir("slurmsweep");
+  const std::string dir = fresh_path("sweep_slurmsweep");
   const std::string sweep_args =
       "sweep " + kTiny + " --seeds 1,2 --out-dir " + dir + kShort + " --slurm";
   const auto bad = run_gin(sweep_args + " --partition nosuchpartition", slurm.env());
@@ -465,7 +459,7 @@ TEST(SweepClusterSlow, SlurmJobArrayOfTwoTinyRunsThenStatusAndTable) {
 TEST(SweepClusterSlow, RequeuedTaskResumesItsRunFromTheCheckpoint) {
   LocalSlurm slurm;
   if (!slurm.why_not().empty()) GTEST_SKIP() << "no local Slurm cluster: " << slurm.why_not();
-  const std::string dir = fresh_dir("requeue");
+  const std::string dir = fresh_path("sweep_requeue");
   constexpr long kSteps = 3000;  // long enough to be caught after its first checkpoint
   const auto submit = run_gin("sweep " + kTiny + " --seeds 9 --out-dir " + dir +
                                   " --set train.total_steps=" + std::to_string(kSteps) +
@@ -509,7 +503,7 @@ TEST(SweepClusterSlow, RequeuedTaskResumesItsRunFromTheCheckpoint) {
 TEST(SweepClusterSlow, MpirunTwoRanksRunOneSeedEach) {
   if (gin::experiments::find_on_path("mpirun").empty())
     GTEST_SKIP() << "mpirun is not installed (scripts/setup.sh installs openmpi-bin)";
-  const std::string dir = fresh_dir("mpi");
+  const std::string dir = fresh_path("sweep_mpi");
   const auto r = run_command("mpirun --allow-run-as-root --oversubscribe --tag-output -np 2 " +
                              std::string(GIN_EXECUTABLE) + " sweep " + kTiny +
                              " --seeds 1,2 --out-dir " + dir + kShort);
