@@ -10,9 +10,12 @@ EnvPool::EnvPool(const EnvOptions& options, std::uint64_t root_seed, int size,
                  const SimulatorOptions& simulator) {
   GIN_CHECK(size >= 1, "an environment pool needs at least one environment, got " << size);
   // Launched together, then awaited: the simulators load their networks at the same time.
-  for (int i = 0; i < size; ++i)
-    envs_.push_back(std::make_unique<NavigationEnv>(options, root_seed, simulator,
-                                                    NavigationEnv::Start::kDeferred));
+  for (int i = 0; i < size; ++i) {
+    SimulatorOptions own = simulator;
+    own.env_index = i;  // env.workers_at: environment i uses address i mod n
+    envs_.push_back(
+        std::make_unique<NavigationEnv>(options, root_seed, own, NavigationEnv::Start::kDeferred));
+  }
   for (auto& env : envs_) env->finish_start();
   send_errors_.resize(envs_.size());
 }

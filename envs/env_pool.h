@@ -1,5 +1,6 @@
 #pragma once
-/// K navigation environments stepped at the same time (one simulator process each).
+/// K navigation environments stepped at the same time (one simulator process each; with
+/// env.workers_at environment i connects to address i mod n).
 ///
 /// A request to an environment is sent, and its reply received later: send to several, then
 /// receive from each, and their simulators compute concurrently (the batch calls step() and

@@ -7,11 +7,15 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <stdexcept>
+#include <thread>
 
 #include "envs/worker_process.h"
 #include "envs/worker_protocol.h"
 #include "gin/error.h"
+#include "gin/io/host_port.h"
 
 #ifndef GIN_ENV_WORKER_PATH
 #define GIN_ENV_WORKER_PATH ""
@@ -37,6 +41,28 @@ constexpr int kResetTries = 2;
 // With sumo-gui a user may pause the simulation in its window for as long as they like.
 constexpr double kGuiTimeoutSeconds =
     7 * 24 * 3600.0;  // a reset whose simulator is lost is tried once more
+// A remote simulator that cannot be reached is tried again after these waits (doubling).
+constexpr double kFirstRetrySeconds = 0.25;
+constexpr double kLongestRetrySeconds = 5.0;
+
+std::string format_seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", s);
+  return buf;
+}
+
+/// The address environment `index` of a pool uses, "" when env.workers_at is empty.
+std::string remote_address(const EnvOptions& options, int index) {
+  std::vector<io::HostPort> addresses;
+  try {
+    addresses = io::parse_host_port_list(options.workers_at);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("env.workers_at: ") + e.what());
+  }
+  if (addresses.empty()) return "";
+  const auto n = static_cast<int>(addresses.size());
+  return addresses[static_cast<std::size_t>(((index % n) + n) % n)].text();
+}
 
 bool executable(const std::string& path) {
   return !path.empty() && ::access(path.c_str(), X_OK) == 0 && fs::is_regular_file(path);
@@ -87,11 +113,17 @@ NavigationEnv::NavigationEnv(const EnvOptions& options, std::uint64_t root_seed,
                              SimulatorOptions simulator, Start start)
     : Env(options, root_seed), simulator_(std::move(simulator)) {
   net_file_ = readable_net_file(options_);
-  worker_program_ = simulator_.gui
-                        ? find_worker_program(simulator_.worker_program, kTraciWorkerVariable,
-                                              kTraciWorkerName, GIN_ENV_WORKER_TRACI_PATH)
-                        : find_worker_program(simulator_.worker_program, kWorkerVariable,
-                                              kWorkerName, GIN_ENV_WORKER_PATH);
+  address_ = remote_address(options_, simulator_.env_index);
+  if (!address_.empty() && simulator_.gui)
+    throw ConfigError(
+        "--gui shows a simulator of this machine: it cannot be combined with env.workers_at (" +
+        options_.workers_at + ")");
+  if (address_.empty())
+    worker_program_ = simulator_.gui
+                          ? find_worker_program(simulator_.worker_program, kTraciWorkerVariable,
+                                                kTraciWorkerName, GIN_ENV_WORKER_TRACI_PATH)
+                          : find_worker_program(simulator_.worker_program, kWorkerVariable,
+                                                kWorkerName, GIN_ENV_WORKER_PATH);
   send_start();
   if (start == Start::kWait) receive_start();
 }
@@ -111,6 +143,40 @@ void NavigationEnv::start_simulator() {
   receive_start();
 }
 
+void NavigationEnv::notify(const std::string& line) const {
+  append_log_line(simulator_.log_file, "[gin] " + line);
+  if (simulator_.notice) simulator_.notice(line);
+}
+
+std::unique_ptr<WorkerProcess> NavigationEnv::connect_remote(const WorkerLaunch& launch) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  double wait_s = kFirstRetrySeconds;
+  unreachable_ = false;
+  for (int attempt = 1;; ++attempt) {
+    try {
+      auto worker = std::make_unique<WorkerProcess>(launch);
+      if (attempt > 1)
+        notify("reached the simulator at " + address_ + " after " + std::to_string(attempt) +
+               " attempts");
+      return worker;
+    } catch (const SimulationError& e) {
+      const double waited_s = std::chrono::duration<double>(Clock::now() - start).count();
+      const double left_s = options_.workers_reconnect_s - waited_s;
+      unreachable_ = left_s <= 0.0;
+      if (unreachable_)
+        throw SimulationError(std::string(e.what()) + " (" + std::to_string(attempt) +
+                              " attempts in " + format_seconds(waited_s) +
+                              " s, env.workers_reconnect_s " +
+                              format_seconds(options_.workers_reconnect_s) + ")");
+      const double next_s = std::min(wait_s, left_s);
+      notify(std::string(e.what()) + "; trying again in " + format_seconds(next_s) + " s");
+      std::this_thread::sleep_for(std::chrono::duration<double>(next_s));
+      wait_s = std::min(2.0 * wait_s, kLongestRetrySeconds);
+    }
+  }
+}
+
 void NavigationEnv::send_start() {
   worker_.reset();
   WorkerLaunch launch;
@@ -118,11 +184,16 @@ void NavigationEnv::send_start() {
   launch.log_file = simulator_.log_file;
   launch.timeout_s = simulator_.gui ? kGuiTimeoutSeconds : options_.sim_timeout_s;
   launch.gui = simulator_.gui;
-  // A test fault (GIN_FAULT_KILL_AT, GIN_FAULT_SIGNAL_AT) fires once per process: only the
-  // first simulator this process starts gets the variables, whichever environment starts it.
-  static std::atomic<bool> fault_variables_passed{false};
-  launch.pass_fault_variables = !fault_variables_passed.exchange(true);
-  starting_ = std::make_unique<WorkerProcess>(launch);
+  launch.address = address_;
+  if (address_.empty()) {
+    // A test fault (GIN_FAULT_KILL_AT, GIN_FAULT_SIGNAL_AT) fires once per process: only the
+    // first simulator this process starts gets the variables, whichever environment starts it.
+    static std::atomic<bool> fault_variables_passed{false};
+    launch.pass_fault_variables = !fault_variables_passed.exchange(true);
+    starting_ = std::make_unique<WorkerProcess>(launch);
+  } else {
+    starting_ = connect_remote(launch);
+  }
   ++starts_;
   protocol::InitRequest init;
   init.options = options_;
@@ -167,7 +238,8 @@ void NavigationEnv::send_reset(std::uint64_t seed, const ScenarioSpec* scenario)
       worker_->send(pending_reset_, "reset");
       return;
     } catch (const SimulationError&) {
-      if ((worker_ && worker_->alive()) || attempt >= kResetTries) throw;
+      // An unreachable remote simulator was retried for env.workers_reconnect_s already.
+      if ((worker_ && worker_->alive()) || attempt >= kResetTries || unreachable_) throw;
     }
   }
 }
@@ -193,7 +265,7 @@ Observation NavigationEnv::receive_reset() {
     } catch (const SimulationError&) {
       // An error the simulator replied (no route, SUMO raising) leaves it running: rethrown.
       // A lost simulator process is replaced once; the same loss twice is rethrown.
-      if ((worker_ && worker_->alive()) || attempt >= kResetTries) throw;
+      if ((worker_ && worker_->alive()) || attempt >= kResetTries || unreachable_) throw;
     }
   }
 }

@@ -53,8 +53,16 @@
 /// SUMO's last output, the episode is over, and the next reset() starts a new worker. Several
 /// NavigationEnv objects may be alive at once (one worker each). Episodes are bit-identical to
 /// the in-process simulation (doubles cross the pipe as their bytes). Not thread-safe.
+///
+/// With env.workers_at the simulator is a session of a `gin-env-worker --listen` process
+/// (possibly on another machine) reached over TCP, with the same messages: the environment
+/// connects instead of starting a process, a lost connection is a lost simulator (the step
+/// throws SimulationError naming the address, the next reset() reconnects), and a worker that
+/// cannot be reached is retried with backoff for env.workers_reconnect_s before the reset or
+/// the constructor throws.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +72,7 @@
 namespace gin::envs {
 
 class WorkerProcess;
+struct WorkerLaunch;
 
 /// Where the simulator process's output goes, and which program it is.
 struct SimulatorOptions {
@@ -80,6 +89,12 @@ struct SimulatorOptions {
   /// its own that the environment's steps drive over TraCI, so a --gui episode is the headless
   /// one; needs a display. Steps then wait for the window (no env.sim_timeout_s).
   bool gui = false;
+  /// Which environment of a pool this is: with env.workers_at it connects to address
+  /// env_index mod n.
+  int env_index = 0;
+  /// Called with one line when a remote simulator cannot be reached and is retried, and when
+  /// it is reached again (the runner logs it); the lines also go to `log_file`.
+  std::function<void(const std::string&)> notice;
 };
 
 /// The Env API (envs/env.h) over the simulator process. Beyond it: reset() and step() also
@@ -119,14 +134,19 @@ class NavigationEnv final : public Env {
   int live_npc_count() const override { return live_npcs_; }
   std::vector<AgentState> npc_states() const override;
 
-  /// The simulator process's pid, -1 while none runs (tests, diagnostics).
+  /// The simulator process's pid, -1 while none runs or it is remote (tests, diagnostics).
   int simulator_pid() const;
+  /// "HOST:PORT" of the remote simulator (env.workers_at); empty for a local one.
+  const std::string& simulator_address() const { return address_; }
   /// Simulator processes started so far (1 after construction; +1 per replacement).
   int simulator_starts() const { return starts_; }
 
  private:
   void arm_fault(int at_step, FaultKind kind) override;
   void start_simulator();
+  /// Connects to address_, retrying with backoff for env.workers_reconnect_s.
+  std::unique_ptr<WorkerProcess> connect_remote(const WorkerLaunch& launch);
+  void notify(const std::string& line) const;
   void send_start();           ///< launches the simulator process and sends its start-up request
   void receive_start();        ///< waits for its ready reply (the road network on the first start)
   std::string pending_reset_;  ///< the encoded reset request in flight (sent again on a loss)
@@ -135,6 +155,8 @@ class NavigationEnv final : public Env {
   std::unique_ptr<WorkerProcess> starting_;  ///< between send_start() and receive_start()
   SimulatorOptions simulator_;
   std::string worker_program_;
+  std::string address_;  ///< the remote simulator's; empty: a local process
+  bool unreachable_ = false;  ///< the last connect_remote() gave up (a reset does not retry it)
   int starts_ = 0;
   int live_npcs_ = 0;
   int pending_fault_step_ = -1;

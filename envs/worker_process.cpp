@@ -1,9 +1,13 @@
 #include "envs/worker_process.h"
 
 #include <fcntl.h>
+#include <netdb.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/socket.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,9 +18,12 @@
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <stdexcept>
 #include <vector>
 
+#include "gin/error.h"
 #include "gin/fault.h"
+#include "gin/io/host_port.h"
 
 extern char** environ;
 
@@ -83,10 +90,63 @@ std::string format_seconds(double s) {
   ::_exit(kExitExecFailed);
 }
 
+Clock::time_point deadline_after(double seconds) {
+  return Clock::now() + std::chrono::microseconds(static_cast<long long>(std::ceil(seconds * 1e6)));
+}
+
+int milliseconds_until(Clock::time_point deadline) {
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+  return static_cast<int>(std::max<long long>(0, left.count()));
+}
+
+/// A connected, non-blocking TCP socket to `a`, or -1 with the reason in `error`.
+int connect_before(const addrinfo& a, Clock::time_point deadline, std::string& error) {
+  const int fd = ::socket(a.ai_family, a.ai_socktype | SOCK_CLOEXEC | SOCK_NONBLOCK, a.ai_protocol);
+  if (fd < 0) {
+    error = std::strerror(errno);
+    return -1;
+  }
+  int rc = ::connect(fd, a.ai_addr, a.ai_addrlen);
+  if (rc != 0 && errno == EINPROGRESS) {
+    pollfd p{fd, POLLOUT, 0};
+    int ready = 0;
+    do {
+      ready = ::poll(&p, 1, milliseconds_until(deadline));
+    } while (ready < 0 && errno == EINTR);
+    int so_error = ETIMEDOUT;
+    socklen_t length = sizeof so_error;
+    if (ready > 0) ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &so_error, &length);
+    rc = so_error == 0 ? 0 : -1;
+    errno = so_error;
+  }
+  if (rc != 0) {
+    error = errno == ETIMEDOUT ? "no answer (connection timed out)" : std::strerror(errno);
+    ::close(fd);
+    return -1;
+  }
+  // Requests and replies are small and strictly alternate: Nagle's delay would hold each one.
+  const int one = 1;
+  ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  return fd;
+}
+
 }  // namespace
+
+void append_log_line(const std::string& file, const std::string& line) {
+  if (file.empty()) return;
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, kLogFileMode);
+  if (fd < 0) return;
+  const std::string text = line + "\n";
+  [[maybe_unused]] const ssize_t ignored = ::write(fd, text.data(), text.size());
+  ::close(fd);
+}
 
 WorkerProcess::WorkerProcess(WorkerLaunch launch) : launch_(std::move(launch)) {
   ignore_sigpipe_once();
+  if (!launch_.address.empty()) {
+    connect_remote();
+    return;
+  }
   int request[2], reply[2], log[2];
   if (::pipe2(request, O_CLOEXEC) != 0 || ::pipe2(reply, O_CLOEXEC) != 0 ||
       ::pipe2(log, O_CLOEXEC) != 0)
@@ -126,15 +186,43 @@ WorkerProcess::WorkerProcess(WorkerLaunch launch) : launch_(std::move(launch)) {
                           std::strerror(fork_errno));
   }
   pid_ = pid;
+  open_ = true;
   for (int fd : {request_fd_, reply_fd_, log_fd_}) set_nonblocking(fd);
-  if (!launch_.log_file.empty()) {
-    log_file_fd_ =
-        ::open(launch_.log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, kLogFileMode);
-    if (log_file_fd_ >= 0) {
-      const std::string line = "[gin] simulator process " + std::to_string(pid_) + " started\n";
-      [[maybe_unused]] const ssize_t ignored = ::write(log_file_fd_, line.data(), line.size());
-    }
+  open_log_file("simulator process " + std::to_string(pid_) + " started");
+}
+
+void WorkerProcess::connect_remote() {
+  const std::string& address = launch_.address;
+  io::HostPort target;
+  try {
+    target = io::parse_host_port(address);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("simulator address: ") + e.what());
   }
+  const std::string prefix = "cannot connect to the simulator at " + address + ": ";
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  addrinfo* found = nullptr;
+  const std::string port = std::to_string(target.port);
+  if (const int rc = ::getaddrinfo(target.host.c_str(), port.c_str(), &hints, &found); rc != 0)
+    throw SimulationError(prefix + ::gai_strerror(rc));
+  const auto deadline = deadline_after(launch_.timeout_s);
+  std::string error = "the name has no address";
+  int fd = -1;
+  for (const addrinfo* a = found; a != nullptr && fd < 0; a = a->ai_next)
+    fd = connect_before(*a, deadline, error);
+  ::freeaddrinfo(found);
+  if (fd < 0) throw SimulationError(prefix + error);
+  request_fd_ = fd;
+  reply_fd_ = ::fcntl(fd, F_DUPFD_CLOEXEC, 0);  // both ends are the one socket
+  if (reply_fd_ < 0) {
+    const int dup_errno = errno;
+    close_fds();
+    throw SimulationError(prefix + std::strerror(dup_errno));
+  }
+  open_ = true;
+  open_log_file("connected to the simulator at " + address);
 }
 
 WorkerProcess::~WorkerProcess() {
@@ -145,6 +233,19 @@ WorkerProcess::~WorkerProcess() {
     }
   }
   close_fds();
+}
+
+void WorkerProcess::open_log_file(const std::string& first_line) {
+  if (launch_.log_file.empty()) return;
+  log_file_fd_ =
+      ::open(launch_.log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, kLogFileMode);
+  write_log_line(first_line);
+}
+
+void WorkerProcess::write_log_line(const std::string& text) {
+  if (log_file_fd_ < 0) return;
+  const std::string line = "[gin] " + text + "\n";
+  [[maybe_unused]] const ssize_t ignored = ::write(log_file_fd_, line.data(), line.size());
 }
 
 void WorkerProcess::close_fds() {
@@ -210,7 +311,19 @@ std::string WorkerProcess::describe_status(int status) const {
   return "it ended with wait status " + std::to_string(status);
 }
 
+void WorkerProcess::fail_remote(const std::string& cause, const std::string& what) {
+  open_ = false;
+  awaiting_ = false;
+  const std::string message =
+      "simulator at " + launch_.address + " lost during " + what + ": " + cause;
+  write_log_line(message);
+  close_fds();  // the remote session sees the connection end and exits
+  throw SimulationError(message);
+}
+
 void WorkerProcess::fail(const std::string& cause, const std::string& what, bool by_itself) {
+  // A remote worker has no process here to wait for or kill.
+  if (!launch_.address.empty()) fail_remote(cause, what);
   const pid_t pid = pid_;
   int status = 0;
   bool reaped = false;
@@ -238,16 +351,14 @@ void WorkerProcess::fail(const std::string& cause, const std::string& what, bool
     reason = describe_status(status);
   }
   pid_ = -1;
+  open_ = false;
   awaiting_ = false;
   drain_log(kLogDrainMs);
   const std::string output = last_output();
   const std::string message = "simulator process " + std::to_string(pid) + " lost during " + what +
                               ": " + reason +
                               (output.empty() ? "" : "; its last output: " + output);
-  if (log_file_fd_ >= 0) {
-    const std::string line = "[gin] " + message + "\n";
-    [[maybe_unused]] const ssize_t ignored = ::write(log_file_fd_, line.data(), line.size());
-  }
+  write_log_line(message);
   close_fds();
   throw SimulationError(message);
 }
@@ -258,8 +369,14 @@ protocol::Message WorkerProcess::call(const std::string& request, const std::str
   return receive();
 }
 
+const char* WorkerProcess::channel_name(bool request) const {
+  if (!launch_.address.empty()) return "the connection";
+  return request ? "its request pipe" : "its reply pipe";
+}
+
 std::string WorkerProcess::no_reply_cause() const {
-  return "no reply within " + format_seconds(pending_timeout_s_) + " s (hung)";
+  return "no reply within " + format_seconds(pending_timeout_s_) + " s (" +
+         (launch_.address.empty() ? "hung" : "hung, or the network is down") + ")";
 }
 
 bool WorkerProcess::wait_ready(int fd, short events) {
@@ -283,8 +400,7 @@ void WorkerProcess::send(const std::string& request, const std::string& what, do
                                                << " is awaited");
   pending_timeout_s_ = timeout_s >= 0.0 ? timeout_s : launch_.timeout_s;
   pending_what_ = what;
-  deadline_ = Clock::now() + std::chrono::microseconds(
-                                 static_cast<long long>(std::ceil(pending_timeout_s_ * 1e6)));
+  deadline_ = deadline_after(pending_timeout_s_);
   std::size_t sent = 0;
   while (sent < request.size()) {
     const ssize_t n = ::write(request_fd_, request.data() + sent, request.size() - sent);
@@ -293,7 +409,7 @@ void WorkerProcess::send(const std::string& request, const std::string& what, do
     } else if (errno == EAGAIN) {
       if (!wait_ready(request_fd_, POLLOUT)) fail(no_reply_cause(), what, false);
     } else if (errno != EINTR) {
-      fail(std::string("its request pipe failed (") + std::strerror(errno) + ")", what,
+      fail(std::string(channel_name(true)) + " failed (" + std::strerror(errno) + ")", what,
            errno == EPIPE);
     }
   }
@@ -324,11 +440,14 @@ protocol::Message WorkerProcess::receive() {
                  " bytes after the message)",
              what, false);
     } else if (n == 0) {
-      fail("it closed its reply pipe", what, true);
+      fail(
+          launch_.address.empty() ? "it closed its reply pipe" : "the worker closed the connection",
+          what, true);
     } else if (errno == EAGAIN) {
       if (!wait_ready(reply_fd_, POLLIN)) fail(no_reply_cause(), what, false);
     } else if (errno != EINTR) {
-      fail(std::string("its reply pipe failed (") + std::strerror(errno) + ")", what, false);
+      fail(std::string(channel_name(false)) + " failed (" + std::strerror(errno) + ")", what,
+           false);
     }
   }
   try {

@@ -1,6 +1,7 @@
 #pragma once
-/// The learner's side of one simulator worker process (gin-env-worker): starting it, one
-/// request/reply exchange at a time with a timeout, its output, and what happened when it died.
+/// The learner's side of one simulator worker process (gin-env-worker): starting it (or
+/// connecting to a remote one), one request/reply exchange at a time with a timeout, its
+/// output, and what happened when it died.
 /// An exchange is send() then receive() (or call(), both at once): between the two the worker
 /// computes while the learner does other work, e.g. sends to the workers of other environments
 /// (envs/env_pool.h steps several at once this way).
@@ -21,6 +22,13 @@
 /// lines of its output. The object is dead afterwards (alive() false); start a new one.
 /// SIGPIPE is ignored in this process from the first start on (a write to a dead worker must
 /// fail with EPIPE, not kill the learner). Not thread-safe; several objects may run at once.
+///
+/// Remote (WorkerLaunch::address set): the worker is a session of `gin-env-worker --listen` on
+/// another machine (or this one), and requests and replies cross one TCP connection (Nagle off)
+/// with the same messages and checks as the pipes. The constructor connects (at most the
+/// launch's timeout); an exchange's failure closes the connection and throws SimulationError
+/// naming the address ("simulator at 10.0.0.2:7000 lost during step 57: the worker closed the
+/// connection"); the worker's output stays on its machine. pid() is -1.
 #include <sys/types.h>
 
 #include <chrono>
@@ -39,15 +47,23 @@ struct WorkerLaunch {
   /// environment (restarted workers; gin/fault.h)
   bool pass_fault_variables = true;
   bool gui = false;  ///< the worker runs sumo-gui instead of sumo (its --gui flag)
+  /// "HOST:PORT" of a `gin-env-worker --listen`: connect to it instead of starting `program`
+  std::string address;
 };
+
+/// Appends one line to `file` (nothing when it is empty or cannot be opened): the learner's
+/// notes about its simulators in RUN/sumo.log.
+void append_log_line(const std::string& file, const std::string& line);
 
 class WorkerProcess {
  public:
   /// Lines of the worker's output kept for error messages.
   static constexpr std::size_t kTailLines = 20;
 
-  /// Starts the worker. Throws gin::SimulationError when the pipes or the process cannot be
-  /// made (a program that cannot be executed shows up at the first exchange: exit status 127).
+  /// Starts the worker, or connects to the remote one. Throws gin::SimulationError when the
+  /// pipes or the process cannot be made (a program that cannot be executed shows up at the
+  /// first exchange: exit status 127), or the remote worker cannot be reached ("cannot connect
+  /// to the simulator at HOST:PORT: Connection refused").
   explicit WorkerProcess(WorkerLaunch launch);
   /// Kills and reaps a live worker (it holds nothing worth a graceful exit).
   ~WorkerProcess();
@@ -68,22 +84,32 @@ class WorkerProcess {
   /// True between send() and receive().
   bool awaiting_reply() const { return awaiting_; }
 
-  bool alive() const { return pid_ > 0; }
+  bool alive() const { return open_; }
+  /// The local worker's process id; -1 for a remote one.
   pid_t pid() const { return pid_; }
+  /// "HOST:PORT" of a remote worker; empty for a local one.
+  const std::string& address() const { return launch_.address; }
   /// The last lines of the worker's output, joined with " | " (empty when there was none).
   std::string last_output() const;
 
  private:
+  void connect_remote();
   [[noreturn]] void fail(const std::string& cause, const std::string& what, bool by_itself);
+  [[noreturn]] void fail_remote(const std::string& cause, const std::string& what);
   void drain_log(int wait_ms);
   void close_fds();
+  void open_log_file(const std::string& first_line);
+  void write_log_line(const std::string& text);  ///< "[gin] text" into the log file
   std::string describe_status(int status) const;
   /// Waits until `fd` is ready for `events` or the deadline passes, draining the output.
   bool wait_ready(int fd, short events);
   std::string no_reply_cause() const;
+  /// "its request pipe", "its reply pipe"; "the connection" for a remote worker.
+  const char* channel_name(bool request) const;
 
   WorkerLaunch launch_;
   pid_t pid_ = -1;
+  bool open_ = false;  ///< the process runs (local) or the connection is up (remote)
   int request_fd_ = -1;
   int reply_fd_ = -1;
   int log_fd_ = -1;

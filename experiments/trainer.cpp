@@ -27,6 +27,7 @@
 #include "gin/io/atomic_file.h"
 #include "gin/random.h"
 #include "gin/seed.h"
+#include "experiments/simulators.h"
 
 namespace gin::experiments {
 namespace fs = std::filesystem;
@@ -128,7 +129,10 @@ struct Trainer::Taken {
 Trainer::Trainer(const Config& config, const RunDirectory& run_dir, bool resume)
     : config_(config), run_(run_dir) {
   if (resume) {
-    const Config saved = load_config(run_.config());
+    Config saved = load_config(run_.config());
+    // Where the simulators run is not part of the experiment: a run may resume on others.
+    saved.env.workers_at = config.env.workers_at;
+    saved.env.workers_reconnect_s = config.env.workers_reconnect_s;
     const std::string diff = first_difference(to_yaml(config), to_yaml(saved));
     if (!diff.empty())
       throw UsageError("--resume: the configuration differs from " + run_.config() + ": " + diff +
@@ -137,9 +141,9 @@ Trainer::Trainer(const Config& config, const RunDirectory& run_dir, bool resume)
     io::write_file_atomic(run_.config(), to_yaml(config_));
   }
   // SUMO's messages and every simulator loss go into RUN/sumo.log (the line before a crash).
-  envs::SimulatorOptions simulator;
-  simulator.log_file = (fs::path(run_.root) / "sumo.log").string();
-  pool_ = std::make_unique<envs::EnvPool>(config_.env, config_.seed, config_.train.envs, simulator);
+  pool_ = std::make_unique<envs::EnvPool>(
+      config_.env, config_.seed, config_.train.envs,
+      simulator_options((fs::path(run_.root) / "sumo.log").string()));
   agent_ = algos::make_agent(config_);
   restart_count_ = restart_count_from_environment();
   faults_ = std::make_unique<TestFaults>(TestFaults::read(config_.seed, restart_count_));

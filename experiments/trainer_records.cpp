@@ -17,6 +17,7 @@
 #include "envs/env_pool.h"
 #include "experiments/trainer_state.h"
 #include "gin/io/atomic_file.h"
+#include "experiments/simulators.h"
 
 namespace gin::experiments {
 namespace fs = std::filesystem;
@@ -90,10 +91,9 @@ void Trainer::checkpoint(Loop& loop) {
 
 EvaluationResult Trainer::run_evaluation() {
   if (!eval_pool_) {
-    envs::SimulatorOptions simulator;
-    simulator.log_file = (fs::path(run_.root) / "sumo.log").string();
     eval_pool_ = std::make_unique<envs::EnvPool>(
-        config_.env, config_.seed, std::min(config_.train.envs, config_.eval.episodes), simulator);
+        config_.env, config_.seed, std::min(config_.train.envs, config_.eval.episodes),
+        simulator_options((fs::path(run_.root) / "sumo.log").string()));
   }
   const EvaluationResult r = evaluate(*agent_, *eval_pool_, config_, config_.eval.episodes);
   std::vector<std::string> row{std::to_string(state_.step), std::to_string(r.metrics.episodes)};

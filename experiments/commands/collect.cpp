@@ -19,6 +19,7 @@
 #include "gin/config.h"
 #include "gin/error.h"
 #include "gin/seed.h"
+#include "experiments/simulators.h"
 
 namespace gin::experiments {
 
@@ -28,7 +29,8 @@ algos::DemonstrationSet collect_demonstrations(
   if (episodes < 1 && successes_wanted < 1)
     throw UsageError("gin collect: --episodes or --successes must be at least 1");
   const int to_run = successes_wanted > 0 ? max_episodes : episodes;
-  envs::EnvPool pool(config.env, seed, std::max(1, std::min(workers, to_run)));
+  envs::EnvPool pool(config.env, seed, std::max(1, std::min(workers, to_run)),
+                     simulator_options(""));
   std::vector<envs::RuleDriver> drivers(static_cast<std::size_t>(pool.size()),
                                         envs::RuleDriver(config.env, pool.env(0).network()));
   std::vector<std::vector<Frame>> frames(static_cast<std::size_t>(pool.size()));  // per env

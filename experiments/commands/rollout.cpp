@@ -16,6 +16,7 @@
 #include "gin/error.h"
 #include "gin/random.h"
 #include "gin/seed.h"
+#include "experiments/simulators.h"
 
 namespace gin::experiments {
 namespace {
@@ -47,9 +48,8 @@ RolloutResult run_rollout(const Config& config, const std::string& policy, int e
     throw UsageError("--policy must be random, rule, full or stand, got '" + policy +
                      "' (exported policies run with gin-drive)");
   if (episodes < 1) throw UsageError("--episodes must be at least 1");
-  envs::SimulatorOptions simulator;
-  simulator.gui = options.gui;
-  envs::EnvPool pool(config.env, seed, std::max(1, std::min(options.workers, episodes)), simulator);
+  envs::EnvPool pool(config.env, seed, std::max(1, std::min(options.workers, episodes)),
+                     simulator_options("", options.gui));
   // Per environment: the rule driver and the random generator of the episode it runs.
   std::vector<envs::RuleDriver> drivers(static_cast<std::size_t>(pool.size()),
                                         envs::RuleDriver(config.env, pool.env(0).network()));

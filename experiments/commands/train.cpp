@@ -26,6 +26,7 @@
 #include "gin/error.h"
 #include "gin/io/atomic_file.h"
 #include "gin/seed.h"
+#include "experiments/simulators.h"
 
 namespace gin::experiments {
 
@@ -170,10 +171,9 @@ void run_eval(const EvalArgs& a) {
   verify_checkpoint(dir);
   auto agent = algos::make_agent(config);
   agent->load(dir);
-  envs::SimulatorOptions simulator;  // SUMO's messages beside the training's (RUN/sumo.log)
-  simulator.log_file = run.root + "/sumo.log";
-  simulator.gui = a.simulation.gui;
-  envs::EnvPool pool(config.env, config.seed, std::min(workers, episodes), simulator);
+  // SUMO's messages beside the training's (RUN/sumo.log)
+  envs::EnvPool pool(config.env, config.seed, std::min(workers, episodes),
+                     simulator_options(run.root + "/sumo.log", a.simulation.gui));
   spdlog::info("evaluating {} on {} episodes (seed {}, {} simulators)", dir, episodes, config.seed,
                pool.size());
   const EvaluationResult r = evaluate(*agent, pool, config, episodes);

@@ -1,9 +1,11 @@
 #pragma once
 /// Options of the `env` section: the SUMO navigation environment.
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "gin/config_rules.h"
+#include "gin/io/host_port.h"
 
 namespace gin {
 
@@ -151,6 +153,14 @@ struct EnvOptions {
   ///            then failed an assertion in its lane-change model (MSLCM_LC2013.cpp:1188);
   ///   "nearest": the nearest drivable lane (own search), keepRoute 2.
   EgoPlacement ego_placement = EgoPlacement::sumo;
+  /// Remote simulators: "HOST:PORT,HOST:PORT,..." of `gin-env-worker --listen` processes
+  /// (docs/SCALING.md, "Remote simulators"). Environment k of a pool (train.envs, --workers)
+  /// connects to address k mod n; one address may serve several environments (one simulator
+  /// process per connection there). Empty: every environment starts a local worker.
+  std::string workers_at;
+  /// s a remote simulator that cannot be reached is retried (every 0.25 s, doubling to 5 s)
+  /// before a reset fails with an error naming its address.
+  double workers_reconnect_s = 60.0;
   RewardOptions reward;
 
   template <class V>
@@ -226,6 +236,13 @@ struct EnvOptions {
     v("ego_placement", ego_placement,
       "how the ego's pose reaches SUMO: sumo (SUMO matches, keepRoute 2), route (own map "
       "matching onto the route, keepRoute 1), nearest (own nearest lane, keepRoute 2)");
+    v("workers_at", workers_at,
+      "remote simulators: HOST:PORT,... of gin-env-worker --listen processes, environment k "
+      "uses address k mod n; empty = a local simulator process per environment");
+    v("workers_reconnect_s", workers_reconnect_s,
+      "s a remote simulator that cannot be reached is retried (backoff 0.25 s doubling to 5 s) "
+      "before the reset fails",
+      config::closed(0.0, 86400.0));
     v.group("reward", reward);
   }
   std::vector<config::Problem> cross_check() const {
@@ -239,6 +256,11 @@ struct EnvOptions {
     if (collision_cost_min > collision_cost_max)
       p.push_back({"collision_cost_min", "must not exceed env.collision_cost_max (" +
                                              std::to_string(collision_cost_max) + ")"});
+    try {
+      io::parse_host_port_list(workers_at);
+    } catch (const std::invalid_argument& e) {
+      p.push_back({"workers_at", e.what()});
+    }
     return p;
   }
 };
