@@ -31,6 +31,7 @@
 #include "gin/config.h"
 #include "gin/error.h"
 #include "gin/io/host_port.h"
+#include "sumo_test_support.h"
 
 namespace {
 
@@ -48,11 +49,7 @@ constexpr int kEpisodeSteps = 80;
 constexpr int kStepsBeforeKill = 5;
 constexpr double kListenerStartSeconds = 20.0;
 
-gin::EnvOptions options() {
-  gin::EnvOptions o;
-  o.npc_count = 10;
-  return o;
-}
+gin::EnvOptions options() { return gin_test::options_with_npcs(10); }
 
 /// The action of step k: some throttle and a slow weave, so that the ego moves among the NPCs.
 std::array<double, 2> action_at(int k) { return {0.5, 0.15 * std::sin(0.1 * k)}; }
@@ -73,19 +70,6 @@ std::vector<std::string> record(NavigationEnv& env, std::uint64_t seed) {
   return steps;
 }
 
-/// A port on 127.0.0.1 that nothing listens on (bound, then released).
-int free_port() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t length = sizeof a;
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &length);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
 /// A socket listening on 127.0.0.1 that never accepts: connections complete (the kernel's
 /// backlog) and then hear nothing.
 struct SilentListener {
@@ -104,6 +88,9 @@ struct SilentListener {
   ~SilentListener() { ::close(fd); }
   std::string address() const { return "127.0.0.1:" + std::to_string(port); }
 };
+
+/// A port on 127.0.0.1 that nothing listens on (listened on, then released).
+int free_port() { return SilentListener().port; }
 
 /// A `gin-env-worker --listen` child, run as `prefix... gin-env-worker --listen listen` (a
 /// prefix such as `ip netns exec NS`, or `sh -c 'sleep 1; exec "$@"' sh` to start it later).
